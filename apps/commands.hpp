@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the root app. A subcommand's
+// callback throws skydome::InputError for bad input (exit 2) or ProcessingError (exit 1).
+#include <CLI/CLI.hpp>
+
+namespace skydome::cli {
+
+void AddSunCommand(CLI::App& app);
+void AddInfoCommand(CLI::App& app);
+
+}  // namespace skydome::cli

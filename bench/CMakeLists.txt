@@ -1,0 +1,7 @@
+# One Google Benchmark executable per bench/*.cpp. Benchmarks are never tests.
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(source ${bench_sources})
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(bench_${stem} ${source})
+  target_link_libraries(bench_${stem} PRIVATE skydome::skydome benchmark::benchmark TBB::tbb)
+endforeach()

@@ -1,0 +1,23 @@
+#pragma once
+// A lidar point cloud in memory. Coordinates are double: in the source CRS as read, in ENU metres
+// once converted (see source_to_enu.hpp).
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skydome/lidar/geometry_class.hpp"
+
+namespace skydome {
+
+struct PointCloud {
+  std::vector<Eigen::Vector3d> xyz;           ///< metres (or degrees for wgs84 x/y) per `crs_note`
+  std::vector<std::uint8_t> las_class;        ///< ASPRS code per point; empty when the source has none
+  std::vector<Eigen::Vector3f> normals;       ///< optional, unit; empty when absent
+  std::string crs_note;                       ///< CRS found in the file (GeoKeys/WKT), "" if none
+
+  std::size_t size() const { return xyz.size(); }
+  bool has_classes() const { return !las_class.empty(); }
+};
+
+}  // namespace skydome
