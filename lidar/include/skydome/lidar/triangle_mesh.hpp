@@ -21,6 +21,8 @@ struct TriangleMesh {
   std::vector<SurfaceKind> surface;          ///< per triangle; kUnknown where the source has none
   std::vector<GeometryClass> geometry_class; ///< per triangle
   std::string crs_note;                      ///< CRS found in the file (srsName), "" if none
+  int crs_epsg = 0;                          ///< EPSG code parsed from crs_note, 0 if none
+  std::size_t dropped_degenerate = 0;        ///< triangles dropped on reading (zero area, repeated index)
 
   std::size_t triangle_count() const { return triangles.size(); }
 };
