@@ -10,6 +10,7 @@
 #include <regex>
 #include <vector>
 
+#include "file_extension.hpp"
 #include "las_bytes.hpp"
 #include "skydome/core/error.hpp"
 
@@ -325,8 +326,7 @@ LasHeader ReadLasHeader(const std::string& path) {
 }
 
 PointCloud ReadLas(const std::string& path, LasHeader* header_out) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".laz" || ext == ".LAZ") FailLaz(path, "the .laz extension");
+  if (LowerExtension(path) == ".laz") FailLaz(path, "the .laz extension");
   const LasHeader header = ReadLasHeader(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("LAS file '" + path + "': cannot be opened");

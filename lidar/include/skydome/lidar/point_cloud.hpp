@@ -24,6 +24,7 @@ struct PointCloud {
   std::vector<float> scan_angle_deg;          ///< LAS scan angle, degrees (rank for 0-5, 0.006 deg steps for 6-10)
 
   int crs_epsg = 0;                           ///< EPSG code from the file's GeoKeys or WKT, 0 if none
+  std::size_t dropped_non_finite = 0;         ///< PLY/PCD points with a NaN coordinate, dropped on reading
 
   std::size_t size() const { return xyz.size(); }
   bool has_classes() const { return !las_class.empty(); }

@@ -1,0 +1,153 @@
+#include "pcl_readers.hpp"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/PolygonMesh.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+
+#include <cstring>
+#include <filesystem>
+#include <optional>
+
+#include "file_extension.hpp"
+#include "mesh_builder.hpp"
+#include "skydome/core/error.hpp"
+
+namespace skydome {
+namespace {
+
+/// Reads one named scalar field of a PCLPointCloud2 as double, whatever its stored type.
+class FieldReader {
+ public:
+  static std::optional<FieldReader> Find(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+    for (const auto& f : cloud.fields) {
+      if (f.name == name) return FieldReader(cloud, f);
+    }
+    return std::nullopt;
+  }
+
+  double operator()(std::size_t point) const {
+    const std::uint8_t* p = cloud_->data.data() + point * cloud_->point_step + offset_;
+    switch (datatype_) {
+      case pcl::PCLPointField::INT8: return Get<std::int8_t>(p);
+      case pcl::PCLPointField::UINT8: return Get<std::uint8_t>(p);
+      case pcl::PCLPointField::INT16: return Get<std::int16_t>(p);
+      case pcl::PCLPointField::UINT16: return Get<std::uint16_t>(p);
+      case pcl::PCLPointField::INT32: return Get<std::int32_t>(p);
+      case pcl::PCLPointField::UINT32: return Get<std::uint32_t>(p);
+      case pcl::PCLPointField::FLOAT32: return Get<float>(p);
+      case pcl::PCLPointField::FLOAT64: return Get<double>(p);
+      default: return std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+
+ private:
+  FieldReader(const pcl::PCLPointCloud2& cloud, const pcl::PCLPointField& field)
+      : cloud_(&cloud), offset_(field.offset), datatype_(field.datatype) {}
+
+  template <typename T>
+  static double Get(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  }
+
+  const pcl::PCLPointCloud2* cloud_;
+  std::uint32_t offset_;
+  std::uint8_t datatype_;
+};
+
+struct XyzFields {
+  FieldReader x, y, z;
+};
+
+XyzFields RequireXyz(const pcl::PCLPointCloud2& cloud, const std::string& path) {
+  auto x = FieldReader::Find(cloud, "x");
+  auto y = FieldReader::Find(cloud, "y");
+  auto z = FieldReader::Find(cloud, "z");
+  if (!x || !y || !z) throw InputError("point file '" + path + "': no x, y, z fields");
+  return {*x, *y, *z};
+}
+
+void CheckLayout(const pcl::PCLPointCloud2& cloud, const std::string& path) {
+  const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
+  if (cloud.data.size() < n * cloud.point_step) {
+    throw InputError("point file '" + path + "': " + std::to_string(n) + " points declared but only " +
+                     std::to_string(cloud.data.size()) + " bytes of data read");
+  }
+}
+
+pcl::PCLPointCloud2 LoadCloud(const std::string& path, const std::string& ext) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError("point file '" + path + "': cannot be opened");
+  pcl::PCLPointCloud2 cloud;
+  const int rc = ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud);
+  if (rc < 0) throw InputError("point file '" + path + "': PCL cannot parse it as " + ext.substr(1));
+  CheckLayout(cloud, path);
+  return cloud;
+}
+
+}  // namespace
+
+PointCloud ReadPclPointCloud(const std::string& path) {
+  const std::string ext = LowerExtension(path);
+  const pcl::PCLPointCloud2 cloud = LoadCloud(path, ext);
+  const XyzFields xyz = RequireXyz(cloud, path);
+  const auto nx = FieldReader::Find(cloud, "normal_x");
+  const auto ny = FieldReader::Find(cloud, "normal_y");
+  const auto nz = FieldReader::Find(cloud, "normal_z");
+  const bool with_normals = nx && ny && nz;
+
+  PointCloud out;
+  const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
+  out.xyz.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p(xyz.x(i), xyz.y(i), xyz.z(i));
+    if (!p.allFinite()) {
+      ++out.dropped_non_finite;
+      continue;
+    }
+    out.xyz.push_back(p);
+    if (!with_normals) continue;
+    Eigen::Vector3f normal(static_cast<float>((*nx)(i)), static_cast<float>((*ny)(i)), static_cast<float>((*nz)(i)));
+    const float length = normal.norm();
+    // A missing or broken normal becomes zero rather than NaN: the point itself is still valid.
+    out.normals.push_back(std::isfinite(length) && length > 0 ? Eigen::Vector3f(normal / length) : Eigen::Vector3f::Zero());
+  }
+  return out;
+}
+
+TriangleMesh ReadPlyMesh(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError("PLY file '" + path + "': cannot be opened");
+  pcl::PolygonMesh ply;
+  if (pcl::io::loadPLYFile(path, ply) < 0) throw InputError("PLY file '" + path + "': PCL cannot parse it");
+  CheckLayout(ply.cloud, path);
+  const XyzFields xyz = RequireXyz(ply.cloud, path);
+
+  MeshBuilder builder;
+  const std::size_t n = static_cast<std::size_t>(ply.cloud.width) * ply.cloud.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p(xyz.x(i), xyz.y(i), xyz.z(i));
+    if (!p.allFinite()) throw InputError("PLY file '" + path + "': vertex " + std::to_string(i) + " is not finite");
+    builder.AddVertex(p);
+  }
+  const std::uint32_t object = builder.Object(std::filesystem::path(path).stem().string());
+  for (std::size_t f = 0; f < ply.polygons.size(); ++f) {
+    const auto& face = ply.polygons[f].vertices;
+    for (const auto index : face) {
+      const auto wide = static_cast<long long>(index);
+      if (wide < 0 || static_cast<std::size_t>(wide) >= n) {
+        throw InputError("PLY file '" + path + "': face " + std::to_string(f) + " uses vertex " +
+                         std::to_string(index) + " of " + std::to_string(n));
+      }
+    }
+    builder.AddPolygon(std::vector<std::uint32_t>(face.begin(), face.end()), object, SurfaceKind::kUnknown,
+                       GeometryClass::kUnknown);
+  }
+  TriangleMesh mesh = builder.Take();
+  if (mesh.triangles.empty() && mesh.dropped_degenerate == 0) {
+    throw InputError("PLY file '" + path + "': no faces (a point cloud? give it as a point_cloud source)");
+  }
+  return mesh;
+}
+
+}  // namespace skydome
