@@ -161,6 +161,9 @@ TriangleMesh ReadCityGml(const std::string& path) {
     model = citygml::load(path, params, logger);
   } catch (const std::exception& e) {
     throw InputError("CityGML file '" + path + "': cannot be parsed (" + e.what() + ")");
+  } catch (...) {  // Xerces throws its own exception types, not derived from std::exception
+    throw InputError("CityGML file '" + path + "': cannot be parsed (XML error" +
+                     (logger->messages().empty() ? std::string() : ": " + logger->messages()) + ")");
   }
   if (!model) {
     throw InputError("CityGML file '" + path + "': cannot be parsed" +

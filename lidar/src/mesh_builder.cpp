@@ -1,5 +1,7 @@
 #include "mesh_builder.hpp"
 
+#include <Eigen/Geometry>
+
 namespace skydome {
 
 bool IsDegenerateTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
