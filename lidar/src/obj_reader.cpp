@@ -75,8 +75,9 @@ class ObjParser {
     // Only the vertex index matters: the part before the first '/'.
     const std::string head = word.substr(0, word.find('/'));
     long long index = 0;
+    const char* begin = head.data() + (head.size() > 1 && head[0] == '+' ? 1 : 0);
     const char* end = head.data() + head.size();
-    const auto [ptr, ec] = std::from_chars(head.data(), end, index);
+    const auto [ptr, ec] = std::from_chars(begin, end, index);
     if (ec != std::errc() || ptr != end || head.empty()) Fail("face index '" + word + "' is not an integer");
     const long long count = static_cast<long long>(builder_.vertex_count());
     const long long resolved = index < 0 ? count + index : index - 1;
