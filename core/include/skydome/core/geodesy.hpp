@@ -2,6 +2,7 @@
 // The world frame (local ENU from the manifest origin) and the coordinate reference systems that
 // sources arrive in. Everything in double; heights are taken as given plus `height_offset_m`
 // (CONTRACT.md: that is how orthometric heights become ellipsoidal ones, no geoid grid here).
+// Parameters and conventions: docs/geodesy.md.
 #include <Eigen/Core>
 #include <memory>
 #include <span>
@@ -24,9 +25,12 @@ struct Crs {
   int utm_zone = 0;        ///< 1..60, only for kUtm
   bool utm_north = true;   ///< only for kUtm
 
-  /// Parses "enu", "ecef", "wgs84", "utm:<zone><N|S>" (e.g. "utm:33N"), "lambert93".
-  /// Throws InputError naming the text and the valid forms.
+  /// Parses "enu", "ecef", "wgs84", "utm:<zone><N|S>" (e.g. "utm:33N"), "lambert93" (case is
+  /// ignored). The letter after a UTM zone is the hemisphere (N north, S south), not an MGRS
+  /// latitude band. Throws InputError naming the text and the valid forms, also for a zone
+  /// outside 1..60.
   static Crs Parse(const std::string& text);
+  /// The canonical text, e.g. "utm:33N"; Parse(ToString()) gives the same Crs.
   std::string ToString() const;
 };
 
@@ -41,8 +45,10 @@ class EnuFrame {
 
   const Geodetic& origin() const { return origin_; }
 
+  /// Throws InputError on a non-finite input or |lat| > 90.
   Eigen::Vector3d EnuFromGeodetic(const Geodetic& g) const;
   Geodetic GeodeticFromEnu(const Eigen::Vector3d& enu_m) const;
+  /// Throws InputError on a non-finite input.
   Eigen::Vector3d EnuFromEcef(const Eigen::Vector3d& ecef_m) const;
   Eigen::Vector3d EcefFromEnu(const Eigen::Vector3d& enu_m) const;
 
@@ -56,17 +62,60 @@ class EnuFrame {
 /// kWgs84 (x = lon deg, y = lat deg, z = height m, the GIS/LAS axis order); kUtm and kLambert93
 /// (x = easting m, y = northing m, z = height m).
 /// Returns ENU metres relative to `frame`'s origin, with `height_offset_m` added to the source's
-/// height first (for kEcef and kEnu, it is added along the local up). Throws InputError on a
-/// non-finite input or a coordinate outside the CRS's domain.
+/// height first (for kEnu along the frame's up; for kEcef to the point's own ellipsoidal height,
+/// i.e. along the normal through the point). Throws InputError on a non-finite input or a
+/// coordinate outside the CRS's domain (|lat| > 90, |lon| > 180, a UTM zone outside 1..60 or a
+/// UTM easting/northing outside GeographicLib's accepted ranges).
 Eigen::Vector3d EnuFromCrs(const EnuFrame& frame, const Crs& crs, const Eigen::Vector3d& xyz,
                            double height_offset_m);
 
-/// Batch form of EnuFromCrs, same rules; `out` is resized to `in.size()`.
+/// Batch form of EnuFromCrs, same rules; `out` is resized to `in.size()`. The error message of a
+/// bad point names its index.
 void EnuFromCrs(const EnuFrame& frame, const Crs& crs, std::span<const Eigen::Vector3d> in,
                 double height_offset_m, std::vector<Eigen::Vector3d>& out);
 
-/// Lambert-93 (EPSG:2154): easting/northing in metres from geodetic (RGF93 taken as WGS84), and back.
+/// Geodetic (WGS84) to ECEF and back, metres.
+Eigen::Vector3d EcefFromGeodetic(const Geodetic& g);
+Geodetic GeodeticFromEcef(const Eigen::Vector3d& ecef_m);
+
+/// A Lambert conformal conic with two standard parallels (EPSG method 9802), on an ellipsoid.
+struct LambertConic2SP {
+  double a_m = 0;                 ///< equatorial radius
+  double inverse_flattening = 0;  ///< 1/f
+  double lat1_deg = 0;            ///< first standard parallel
+  double lat2_deg = 0;            ///< second standard parallel
+  double lat_origin_deg = 0;      ///< latitude of the false origin
+  double lon_origin_deg = 0;      ///< longitude of the false origin (central meridian)
+  double false_easting_m = 0;
+  double false_northing_m = 0;
+};
+
+/// EPSG:2154 (RGF93 / Lambert-93): GRS80 (a = 6378137 m, 1/f = 298.257222101), parallels 44 and
+/// 49 deg N, false origin 46.5 N 3 E at (700000, 6600000) m.
+inline constexpr LambertConic2SP kLambert93{6378137.0, 298.257222101, 44.0, 49.0,
+                                            46.5,      3.0,           700000.0, 6600000.0};
+
+/// Easting/northing (m) of a latitude/longitude on `p`'s ellipsoid (GeographicLib's
+/// LambertConformalConic). Throws InputError on non-finite input or |lat| > 90.
+Eigen::Vector2d LccFromGeodetic(const LambertConic2SP& p, double lat_deg, double lon_deg);
+/// (lat, lon) deg of an easting/northing (m). Throws InputError on non-finite input.
+Eigen::Vector2d GeodeticFromLcc(const LambertConic2SP& p, double easting_m, double northing_m);
+
+/// Lambert-93 (EPSG:2154): easting/northing in metres from geodetic, and back. RGF93 is taken as
+/// WGS84 (they agree to a few centimetres in France, well below what a street scene needs).
 Eigen::Vector2d Lambert93FromGeodetic(double lat_deg, double lon_deg);
 Eigen::Vector2d GeodeticFromLambert93(double easting_m, double northing_m);  ///< (lat, lon) deg
+
+/// UTM easting/northing (m) of a WGS84 latitude/longitude in the given zone and hemisphere
+/// (northings of the southern hemisphere carry the 10000 km false northing). Throws InputError
+/// on non-finite input, |lat| > 90 or a zone outside 1..60.
+Eigen::Vector2d UtmFromGeodetic(int zone, bool north, double lat_deg, double lon_deg);
+/// (lat, lon) deg of a UTM easting/northing. Throws InputError on non-finite input, a zone
+/// outside 1..60 or an easting/northing outside GeographicLib's ranges.
+Eigen::Vector2d GeodeticFromUtm(int zone, bool north, double easting_m, double northing_m);
+/// The standard UTM zone (1..60) of a point, with the Norway and Svalbard exceptions; the
+/// hemisphere is lat >= 0. Throws InputError on non-finite input or |lat| > 90 (and for the
+/// polar caps beyond 84 N / 80 S, which UTM does not cover).
+Crs UtmCrsFor(double lat_deg, double lon_deg);
 
 }  // namespace skydome
