@@ -156,6 +156,22 @@ std::string UtcTime::ToIso8601() const {
   return buffer;
 }
 
+CivilUtc ToCivilUtc(const UtcTime& t) {
+  const std::int64_t days = t.unix_seconds >= 0
+                                ? t.unix_seconds / kSecondsPerDay
+                                : -((-t.unix_seconds + kSecondsPerDay - 1) / kSecondsPerDay);
+  const std::int64_t second_of_day = t.unix_seconds - days * kSecondsPerDay;
+  const CivilDate date = CivilFromDays(days);
+  CivilUtc c;
+  c.year = date.year;
+  c.month = date.month;
+  c.day = date.day;
+  c.hour = static_cast<int>(second_of_day / 3600);
+  c.minute = static_cast<int>(second_of_day / 60 % 60);
+  c.second = static_cast<double>(second_of_day % 60) + t.fraction_s;
+  return c;
+}
+
 UtcTime ParseIso8601(std::string_view text) {
   Cursor cur(text);
   const int year = cur.Digits(4, "year");

@@ -19,6 +19,17 @@ struct UtcTime {
   std::string ToIso8601() const;
 };
 
+/// The proleptic Gregorian calendar date and time of day of an instant, in UTC.
+struct CivilUtc {
+  std::int64_t year = 1970;
+  int month = 1;   ///< 1..12
+  int day = 1;     ///< 1..31
+  int hour = 0;    ///< 0..23
+  int minute = 0;  ///< 0..59
+  double second = 0;  ///< [0, 60): leap seconds do not appear (POSIX time)
+};
+CivilUtc ToCivilUtc(const UtcTime& t);
+
 /// Parses "YYYY-MM-DDThh:mm[:ss[.fff...]](Z|±hh[:mm]|±hhmm)". A text without a zone, or with an
 /// invalid date or time field, throws InputError naming the text. A leap second (ss = 60) is
 /// accepted and mapped onto the first instant of the next second, as POSIX time does.
