@@ -15,7 +15,12 @@ enum class CameraModel {
 /// "pinhole", "opencv", "fisheye", "equirectangular".
 std::string ToString(CameraModel model);
 
+/// The inverse of ToString; throws InputError naming `where` (e.g. "cameras.left.model") for any
+/// other name.
+CameraModel ParseCameraModel(const std::string& name, const std::string& where);
+
 /// Intrinsics in pixels, OpenCV's pixel convention: the centre of the top-left pixel is (0, 0).
+/// A plain record of the manifest's numbers; Camera::Create (camera.hpp) validates it.
 struct CameraIntrinsics {
   CameraModel model = CameraModel::kPinhole;
   int width_px = 0;
