@@ -6,6 +6,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,7 @@ std::vector<std::uint8_t> ExpectImageRoundTrip(const Camera& camera) {
     const Eigen::Vector2d pixel(double(i % width), double(i / width));
     worst_px = std::max(worst_px, (back[i] - pixel).norm());
   }
+  ::testing::Test::RecordProperty("worst_px", (std::ostringstream() << std::scientific << worst_px).str());
   EXPECT_LT(worst_px, kRoundTripPx) << ToString(camera.model());
   return valid;
 }

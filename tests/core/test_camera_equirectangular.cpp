@@ -1,7 +1,10 @@
 // The equirectangular camera against closed forms and CONTRACT.md's dome-grid formula.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "skydome/core/camera.hpp"
@@ -83,6 +86,7 @@ TEST(EquirectangularCamera, WholeImageRoundTrip) {
       worst_px = std::max(worst_px, std::abs(du));
     }
   }
+  RecordProperty("worst_px", (std::ostringstream() << std::scientific << worst_px).str());
   EXPECT_LT(worst_px, 1e-9);
 }
 

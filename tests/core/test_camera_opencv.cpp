@@ -5,6 +5,8 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "skydome/core/camera.hpp"
@@ -77,6 +79,7 @@ TEST_P(RationalModel, ProjectMatchesCvProjectPoints) {
     ASSERT_TRUE(pixel.has_value()) << i;
     worst_px = std::max(worst_px, std::hypot(pixel->x() - expected[i].x, pixel->y() - expected[i].y));
   }
+  RecordProperty("worst_px", (std::ostringstream() << std::scientific << worst_px).str());
   EXPECT_LT(worst_px, kAgreementPx);
 }
 
@@ -96,6 +99,7 @@ TEST_P(RationalModel, UnprojectMatchesCvUndistortPointsWithTightCriteria) {
     const double v = in.fy_px * ray->y() / ray->z() + in.cy_px;
     worst_px = std::max(worst_px, std::hypot(u - undistorted[i].x, v - undistorted[i].y));
   }
+  RecordProperty("worst_px", (std::ostringstream() << std::scientific << worst_px).str());
   EXPECT_LT(worst_px, kAgreementPx);
 }
 
@@ -108,7 +112,9 @@ TEST_P(RationalModel, DefaultCvUndistortPointsIsNotEnough) {
   cv::undistortPoints(corner, loose, CameraMatrix(in), GetParam(), cv::noArray(), CameraMatrix(in));
   cv::undistortPoints(corner, tight, CameraMatrix(in), GetParam(), cv::noArray(), CameraMatrix(in),
                       kTightCriteria);
-  EXPECT_GT(std::hypot(loose[0].x - tight[0].x, loose[0].y - tight[0].y), 1e-3);
+  const double default_error_px = std::hypot(loose[0].x - tight[0].x, loose[0].y - tight[0].y);
+  RecordProperty("default_error_px", (std::ostringstream() << std::scientific << default_error_px).str());
+  EXPECT_GT(default_error_px, 1e-3);
   const auto ray = camera.Unproject(Eigen::Vector2d(0.0, 0.0));
   ASSERT_TRUE(ray.has_value());
   EXPECT_NEAR(in.fx_px * ray->x() / ray->z() + in.cx_px, tight[0].x, kAgreementPx);
@@ -140,6 +146,7 @@ TEST(FisheyeModel, ProjectMatchesCvFisheyeProjectPoints) {
     ASSERT_TRUE(pixel.has_value()) << i;
     worst_px = std::max(worst_px, std::hypot(pixel->x() - expected[i].x, pixel->y() - expected[i].y));
   }
+  RecordProperty("worst_px", (std::ostringstream() << std::scientific << worst_px).str());
   EXPECT_LT(worst_px, kAgreementPx);
 }
 
@@ -164,6 +171,7 @@ TEST(FisheyeModel, UnprojectMatchesCvFisheyeUndistortPointsWithTightCriteria) {
     const double v = in.fy_px * ray->y() / ray->z() + in.cy_px;
     worst_px = std::max(worst_px, std::hypot(u - undistorted[i].x, v - undistorted[i].y));
   }
+  RecordProperty("worst_px", (std::ostringstream() << std::scientific << worst_px).str());
   EXPECT_LT(worst_px, kAgreementPx);
 }
 
