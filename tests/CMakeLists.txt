@@ -1,5 +1,5 @@
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR)
-skydome_add_tests(lidar skydome::lidar embree)
+skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
 if(SKYDOME_BUILD_APPS)
   skydome_add_tests(apps skydome::core)
   file(GLOB app_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")
