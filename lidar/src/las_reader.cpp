@@ -209,6 +209,10 @@ void ValidateHeader(const LasHeader& header, const std::string& path, std::uint6
       Fail(path, std::string(kAxis[a]) + " offset is not finite (header offset " + std::to_string(155 + 8 * a) + ")");
     }
   }
+  if (header.offset_to_points > file_size) {
+    Fail(path, "truncated: the point data offset " + std::to_string(header.offset_to_points) +
+                   " is beyond the file size " + std::to_string(file_size));
+  }
   if (header.offset_to_points < header.header_size) {
     Fail(path, "offset to point data " + std::to_string(header.offset_to_points) + " is inside the " +
                    std::to_string(header.header_size) + "-byte header");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "las_test_bytes.hpp"
 #include "skydome/core/error.hpp"
@@ -204,6 +205,65 @@ TEST(LasCrs, WktRecordText) {
   const PointCloud c = ReadLas(WriteFile("wkt.las", Build(s)));
   EXPECT_EQ(c.crs_note, wkt);
   EXPECT_EQ(c.crs_epsg, 2154);
+}
+
+TEST(LasCrs, WktInAnEvlr) {
+  // LAS 1.4 allows the WKT record after the points, as an EVLR (60-byte header, 64-bit length).
+  LasSpec s;
+  s.minor = 4;
+  s.format = 6;
+  s.points = ThreePoints();
+  std::string bytes = Build(s);
+  const std::string wkt = R"(PROJCS["ETRS89 / UTM zone 33N",AUTHORITY["EPSG","25833"]])";
+  const std::uint64_t evlr_at = bytes.size();
+  std::string evlr(60, '\0');
+  std::memcpy(evlr.data() + 2, "LASF_Projection", 15);
+  las_test::Put<std::uint16_t>(evlr, 18, 2112);
+  las_test::Put<std::uint64_t>(evlr, 20, wkt.size() + 1);
+  bytes += evlr + wkt + std::string(1, '\0');
+  las_test::Put<std::uint64_t>(bytes, 235, evlr_at);
+  las_test::Put<std::uint32_t>(bytes, 243, 1);
+  LasHeader h;
+  const PointCloud c = ReadLas(WriteFile("evlr.las", bytes), &h);
+  EXPECT_EQ(h.evlr_count, 1u);
+  EXPECT_EQ(c.crs_note, wkt);
+  EXPECT_EQ(c.crs_epsg, 25833);
+  EXPECT_EQ(c.size(), 3u);
+  // An EVLR that claims more bytes than the file holds.
+  las_test::Put<std::uint64_t>(bytes, evlr_at + 20, 1u << 30);
+  const std::string msg = InputErrorOf([&] { ReadLas(WriteFile("evlr_bad.las", bytes)); });
+  EXPECT_NE(msg.find("EVLR 0"), std::string::npos) << msg;
+}
+
+TEST(LasBad, EveryTruncationAndRandomCorruptionIsAnInputErrorOrReads) {
+  // No crash, no other exception type: every prefix of a valid file, and files with random bytes
+  // overwritten (fixed seed), either read or throw InputError.
+  LasSpec s;
+  s.minor = 4;
+  s.format = 7;
+  s.points = ThreePoints();
+  s.vlrs.push_back({"LASF_Projection", 34735, GeoKeys(3072, 25833)});
+  const std::string bytes = Build(s);
+  std::size_t errors = 0;
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    try {
+      const PointCloud c = ReadLas(WriteFile("prefix.las", bytes.substr(0, n)));
+      ADD_FAILURE() << "a " << n << "-byte prefix read as " << c.size() << " points";
+    } catch (const InputError&) {
+      ++errors;
+    }
+  }
+  EXPECT_EQ(errors, bytes.size());
+  std::mt19937 rng(12345);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string corrupt = bytes;
+    for (int k = 0; k < 4; ++k) corrupt[rng() % corrupt.size()] = static_cast<char>(rng() & 0xFF);
+    try {
+      const PointCloud c = ReadLas(WriteFile("corrupt.las", corrupt));
+      for (const auto& p : c.xyz) ASSERT_TRUE(p.allFinite());
+    } catch (const InputError&) {
+    }
+  }
 }
 
 TEST(LasBad, MissingFile) {
