@@ -120,7 +120,9 @@ TEST(CityGml, SurfaceAreasMatchTheFilesPolygons) {
   for (auto kind : {SurfaceKind::kWall, SurfaceKind::kRoof, SurfaceKind::kGround}) {
     const double expected = Reference().area_m2.at(kind);
     EXPECT_GT(expected, 100.0);
-    EXPECT_NEAR(area[kind], expected, 1e-3 * expected) << "surface " << static_cast<int>(kind);
+    EXPECT_NEAR(area[kind], expected, 1e-4 * expected) << "surface " << static_cast<int>(kind);
+    std::cout << "surface " << static_cast<int>(kind) << ": triangles " << area[kind] << " m2, polygons "
+              << expected << " m2, relative difference " << (area[kind] - expected) / expected << "\n";
   }
   std::cout << "walls " << area[SurfaceKind::kWall] << " m2, roofs " << area[SurfaceKind::kRoof] << " m2, grounds "
             << area[SurfaceKind::kGround] << " m2, " << m.triangle_count() << " triangles, "
