@@ -77,10 +77,21 @@ void CheckLayout(const pcl::PCLPointCloud2& cloud, const std::string& path) {
   }
 }
 
+/// PCL's readers mostly return -1, but some paths throw (pcl::IOException, std::bad_alloc on a
+/// header that promises too much): all of it is bad input here.
+template <typename F>
+int Guarded(const std::string& path, F&& load) {
+  try {
+    return load();
+  } catch (const std::exception& e) {
+    throw InputError("'" + path + "': PCL cannot read it (" + e.what() + ")");
+  }
+}
+
 pcl::PCLPointCloud2 LoadCloud(const std::string& path, const std::string& ext) {
   if (!std::filesystem::is_regular_file(path)) throw InputError("point file '" + path + "': cannot be opened");
   pcl::PCLPointCloud2 cloud;
-  const int rc = ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud);
+  const int rc = Guarded(path, [&] { return ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud); });
   if (rc < 0) throw InputError("point file '" + path + "': PCL cannot parse it as " + ext.substr(1));
   CheckLayout(cloud, path);
   return cloud;
@@ -119,7 +130,7 @@ PointCloud ReadPclPointCloud(const std::string& path) {
 TriangleMesh ReadPlyMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError("PLY file '" + path + "': cannot be opened");
   pcl::PolygonMesh ply;
-  if (pcl::io::loadPLYFile(path, ply) < 0) throw InputError("PLY file '" + path + "': PCL cannot parse it");
+  if (Guarded(path, [&] { return pcl::io::loadPLYFile(path, ply); }) < 0) throw InputError("PLY file '" + path + "': PCL cannot parse it");
   CheckLayout(ply.cloud, path);
   const XyzFields xyz = RequireXyz(ply.cloud, path);
 

@@ -122,6 +122,21 @@ TEST(PointCloudReader, BadInputs) {
                                            "WIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n"))
                 .find("no x, y, z"),
             std::string::npos);
+  // Headers that promise far more points than the data holds.
+  EXPECT_NE(ErrorOf(WriteText("short_binary.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                                 "WIDTH 100000000\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+                                                 "POINTS 100000000\nDATA binary\n0123456789ab"))
+                .find("short_binary.pcd"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(WriteText("short_ascii.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                                "WIDTH 5\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 5\nDATA ascii\n1 2 3\n"))
+                .find("short_ascii.pcd"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(WriteText("short_binary.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\n"
+                                                 "property float x\nproperty float y\nproperty float z\n"
+                                                 "end_header\n0123456789ab"))
+                .find("short_binary.ply"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(WriteText("compressed.laz", "LASF")).find("compressed LAS is not supported"), std::string::npos);
 }
 
