@@ -34,14 +34,20 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# Lower layers first: an arrow only ever points down (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(lidar)
+add_subdirectory(segmentation)
+add_subdirectory(skydome)
+add_subdirectory(fusion)
+add_subdirectory(simulation)
 
 # The umbrella: everything a library user needs, one name.
 add_library(skydome_umbrella INTERFACE)
 add_library(skydome::skydome ALIAS skydome_umbrella)
 set_target_properties(skydome_umbrella PROPERTIES EXPORT_NAME skydome)
-target_link_libraries(skydome_umbrella INTERFACE skydome_core skydome_lidar)
+get_property(skydome_module_targets GLOBAL PROPERTY SKYDOME_MODULE_TARGETS)
+target_link_libraries(skydome_umbrella INTERFACE ${skydome_module_targets})
 set_property(GLOBAL APPEND PROPERTY SKYDOME_EXPORTED_TARGETS skydome_umbrella)
 
 if(SKYDOME_BUILD_APPS)

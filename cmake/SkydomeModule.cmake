@@ -3,6 +3,9 @@
 function(skydome_add_module name)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
   set(target skydome_${name})
+  if(NOT sources)
+    return()  # a module whose issue has not landed yet
+  endif()
   add_library(${target} ${sources})
   add_library(skydome::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES
@@ -16,6 +19,7 @@ function(skydome_add_module name)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   set_property(GLOBAL APPEND PROPERTY SKYDOME_EXPORTED_TARGETS ${target})
+  set_property(GLOBAL APPEND PROPERTY SKYDOME_MODULE_TARGETS ${target})
 endfunction()
 
 # skydome_add_tests(MODULE LIBS...) makes one GoogleTest executable per tests/<MODULE>/*.cpp.
