@@ -1,7 +1,7 @@
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR)
 skydome_add_tests(lidar skydome::lidar embree)
 if(SKYDOME_BUILD_APPS)
-  skydome_add_tests(apps skydome::core)
+  skydome_add_tests(apps skydome::core nlohmann_json::nlohmann_json)
   file(GLOB app_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")
   foreach(source ${app_tests})
     get_filename_component(stem ${source} NAME_WE)
