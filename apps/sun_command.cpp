@@ -38,8 +38,8 @@ void PrintText(const SunArgs& args, const UtcTime& t, const SolarPosition& p) {
   std::printf("time (UTC)        %s\n", t.ToIso8601().c_str());
   std::printf("site              lat %.6f deg, lon %.6f deg, height %.2f m\n", args.lat_deg,
               args.lon_deg, args.height_m);
-  std::printf("zenith            %.6f deg (with refraction; geometric %.6f deg)\n",
-              p.zenith_deg, p.zenith_geometric_deg);
+  std::printf("zenith            %.6f deg (with refraction; geometric %.6f deg)\n", p.zenith_deg,
+              p.zenith_geometric_deg);
   std::printf("azimuth           %.6f deg (from north, clockwise)\n", p.azimuth_deg);
   std::printf("elevation         %.6f deg%s\n", p.elevation_deg,
               p.zenith_deg > 90.0 ? " (below the horizon)" : "");

@@ -10,7 +10,8 @@
 namespace skydome {
 namespace {
 
-constexpr const char* kValidForms = "enu, ecef, wgs84, utm:<zone 1..60><N|S> (e.g. utm:31N), lambert93";
+constexpr const char* kValidForms =
+    "enu, ecef, wgs84, utm:<zone 1..60><N|S> (e.g. utm:31N), lambert93";
 
 [[noreturn]] void RejectCrs(const std::string& text, const std::string& why) {
   throw InputError("crs '" + text + "': " + why + "; valid forms: " + kValidForms);
@@ -71,11 +72,16 @@ Crs Crs::Parse(const std::string& text) {
 
 std::string Crs::ToString() const {
   switch (kind) {
-    case Kind::kEnu: return "enu";
-    case Kind::kEcef: return "ecef";
-    case Kind::kWgs84: return "wgs84";
-    case Kind::kLambert93: return "lambert93";
-    case Kind::kUtm: return "utm:" + std::to_string(utm_zone) + (utm_north ? "N" : "S");
+    case Kind::kEnu:
+      return "enu";
+    case Kind::kEcef:
+      return "ecef";
+    case Kind::kWgs84:
+      return "wgs84";
+    case Kind::kLambert93:
+      return "lambert93";
+    case Kind::kUtm:
+      return "utm:" + std::to_string(utm_zone) + (utm_north ? "N" : "S");
   }
   return "unknown";
 }
@@ -94,7 +100,8 @@ Eigen::Vector3d EnuFromCrs(const EnuFrame& frame, const Crs& crs, const Eigen::V
     case Crs::Kind::kWgs84:
       return frame.EnuFromGeodetic({xyz.y(), xyz.x(), xyz.z() + height_offset_m});
     case Crs::Kind::kUtm: {
-      const Eigen::Vector2d lat_lon = GeodeticFromUtm(crs.utm_zone, crs.utm_north, xyz.x(), xyz.y());
+      const Eigen::Vector2d lat_lon =
+          GeodeticFromUtm(crs.utm_zone, crs.utm_north, xyz.x(), xyz.y());
       return frame.EnuFromGeodetic({lat_lon.x(), lat_lon.y(), xyz.z() + height_offset_m});
     }
     case Crs::Kind::kLambert93: {

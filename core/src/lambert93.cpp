@@ -34,8 +34,7 @@ struct LccProjection {
   double y_false_origin_m;
 
   explicit LccProjection(const LambertConic2SP& p)
-      : lcc(p.a_m, 1.0 / p.inverse_flattening, p.lat1_deg, p.lat2_deg, 1.0),
-        y_false_origin_m(0) {
+      : lcc(p.a_m, 1.0 / p.inverse_flattening, p.lat1_deg, p.lat2_deg, 1.0), y_false_origin_m(0) {
     double x = 0;
     lcc.Forward(p.lon_origin_deg, p.lat_origin_deg, p.lon_origin_deg, x, y_false_origin_m);
   }
@@ -92,8 +91,8 @@ Eigen::Vector2d UtmFromGeodetic(int zone, bool north, double lat_deg, double lon
     double x = 0, y = 0;
     GeographicLib::UTMUPS::Forward(lat_deg, lon_deg, got_zone, got_north, x, y, zone);
     // Forward picks the hemisphere from the latitude; the caller's may differ near the equator.
-    if (got_north != north) y += north ? -GeographicLib::UTMUPS::UTMShift()
-                                       : GeographicLib::UTMUPS::UTMShift();
+    if (got_north != north)
+      y += north ? -GeographicLib::UTMUPS::UTMShift() : GeographicLib::UTMUPS::UTMShift();
     return {x, y};
   } catch (const GeographicLib::GeographicErr& e) {
     throw InputError("UTM zone " + std::to_string(zone) + ": " + e.what());

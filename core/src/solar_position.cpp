@@ -70,9 +70,9 @@ Nutation ComputeNutation(double jce) {
 
 // Mean obliquity of the ecliptic, arc seconds (SPA eq. 24, Laskar's polynomial in U = JME / 10).
 double MeanObliquityArcsec(double jme) {
-  return Polynomial({2.45, 5.79, 27.87, 7.12, -39.05, -249.67, -51.38, 1999.25, -1.55, -4680.93,
-                     84381.448},
-                    jme / 10.0);
+  return Polynomial(
+      {2.45, 5.79, 27.87, 7.12, -39.05, -249.67, -51.38, 1999.25, -1.55, -4680.93, 84381.448},
+      jme / 10.0);
 }
 
 // Atmospheric refraction correction of the true elevation e0 (SPA eq. 42), deg.
@@ -83,7 +83,8 @@ double RefractionDeg(double e0_deg, const SolarPositionOptions& o) {
 }
 
 void CheckFiniteField(double value, const char* field) {
-  if (!std::isfinite(value)) throw InputError(std::string("solar position: ") + field + " not finite");
+  if (!std::isfinite(value))
+    throw InputError(std::string("solar position: ") + field + " not finite");
 }
 
 void CheckRange(double value, double lo, double hi, const char* field) {
@@ -116,13 +117,11 @@ double DecimalYear(const UtcTime& time) {
 double DeltaTEspenakMeeus(double y) {
   if (y < -500) return Polynomial({32.0, 0.0, -20.0}, (y - 1820) / 100);
   if (y < 500) {
-    return Polynomial({0.0090316521, 0.022174192, -0.1798452, -5.952053, 33.78311, -1014.41,
-                       10583.6},
-                      y / 100);
+    return Polynomial(
+        {0.0090316521, 0.022174192, -0.1798452, -5.952053, 33.78311, -1014.41, 10583.6}, y / 100);
   }
   if (y < 1600) {
-    return Polynomial({0.0083572073, -0.005050998, -0.8503463, 0.319781, 71.23472, -556.01,
-                       1574.2},
+    return Polynomial({0.0083572073, -0.005050998, -0.8503463, 0.319781, 71.23472, -556.01, 1574.2},
                       (y - 1000) / 100);
   }
   if (y < 1700) return Polynomial({1.0 / 7129, -0.01532, -0.9808, 120}, y - 1600);
@@ -135,16 +134,14 @@ double DeltaTEspenakMeeus(double y) {
                       y - 1800);
   }
   if (y < 1900) {
-    return Polynomial({1.0 / 233174, -0.0004473624, 0.01680668, -0.251754, 0.5737, 7.62},
-                      y - 1860);
+    return Polynomial({1.0 / 233174, -0.0004473624, 0.01680668, -0.251754, 0.5737, 7.62}, y - 1860);
   }
   if (y < 1920) return Polynomial({-0.000197, 0.0061966, -0.0598939, 1.494119, -2.79}, y - 1900);
   if (y < 1941) return Polynomial({0.0020936, -0.076100, 0.84493, 21.20}, y - 1920);
   if (y < 1961) return Polynomial({1.0 / 2547, -1.0 / 233, 0.407, 29.07}, y - 1950);
   if (y < 1986) return Polynomial({-1.0 / 718, -1.0 / 260, 1.067, 45.45}, y - 1975);
   if (y < 2005) {
-    return Polynomial({0.00002373599, 0.000651814, 0.0017275, -0.060374, 0.3345, 63.86},
-                      y - 2000);
+    return Polynomial({0.00002373599, 0.000651814, 0.0017275, -0.060374, 0.3345, 63.86}, y - 2000);
   }
   if (y < 2050) return Polynomial({0.005589, 0.32217, 62.92}, y - 2000);
   if (y < 2150) {
@@ -212,11 +209,10 @@ SolarPosition ComputeSolarPosition(const UtcTime& time, const Geodetic& site,
 
   // Steps 9-10: geocentric right ascension and declination.
   const double b = Rad(beta);
-  const double alpha = LimitDegrees(
-      Deg(std::atan2(std::sin(lambda) * std::cos(eps) - std::tan(b) * std::sin(eps),
-                     std::cos(lambda))));
-  const double delta = Deg(std::asin(std::sin(b) * std::cos(eps) +
-                                     std::cos(b) * std::sin(eps) * std::sin(lambda)));
+  const double alpha = LimitDegrees(Deg(std::atan2(
+      std::sin(lambda) * std::cos(eps) - std::tan(b) * std::sin(eps), std::cos(lambda))));
+  const double delta =
+      Deg(std::asin(std::sin(b) * std::cos(eps) + std::cos(b) * std::sin(eps) * std::sin(lambda)));
   p.geocentric_right_ascension_deg = alpha;
   p.geocentric_declination_deg = delta;
 
@@ -232,8 +228,8 @@ SolarPosition ComputeSolarPosition(const UtcTime& time, const Geodetic& site,
   const double y = 0.99664719 * std::sin(u) + site.height_m / 6378140.0 * std::sin(phi);
   const double hr = Rad(h);
   const double dr = Rad(delta);
-  const double d_alpha = std::atan2(-x * std::sin(xi) * std::sin(hr),
-                                    std::cos(dr) - x * std::sin(xi) * std::cos(hr));
+  const double d_alpha =
+      std::atan2(-x * std::sin(xi) * std::sin(hr), std::cos(dr) - x * std::sin(xi) * std::cos(hr));
   const double delta_prime = std::atan2((std::sin(dr) - y * std::sin(xi)) * std::cos(d_alpha),
                                         std::cos(dr) - x * std::sin(xi) * std::cos(hr));
   p.right_ascension_deg = LimitDegrees(alpha + Deg(d_alpha));
@@ -252,8 +248,9 @@ SolarPosition ComputeSolarPosition(const UtcTime& time, const Geodetic& site,
   p.elevation_deg = e;
 
   // Step 17: azimuth, astronomers' (from south, westward) turned to navigators' (from north).
-  const double gamma = Deg(std::atan2(std::sin(h_prime), std::cos(h_prime) * std::sin(phi) -
-                                                             std::tan(delta_prime) * std::cos(phi)));
+  const double gamma =
+      Deg(std::atan2(std::sin(h_prime),
+                     std::cos(h_prime) * std::sin(phi) - std::tan(delta_prime) * std::cos(phi)));
   p.azimuth_deg = LimitDegrees(gamma + 180.0);
 
   // Appendix A.1: equation of time, from the sun's mean longitude.

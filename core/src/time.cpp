@@ -79,8 +79,8 @@ class Cursor {
     for (int i = 0; i < count; ++i) {
       const char c = Peek();
       if (c < '0' || c > '9') {
-        Reject(text_, std::string("field ") + field + " needs " + std::to_string(count) +
-                          " digits");
+        Reject(text_,
+               std::string("field ") + field + " needs " + std::to_string(count) + " digits");
       }
       value = value * 10 + (c - '0');
       ++pos_;
@@ -125,41 +125,24 @@ int ParseZoneOffsetSeconds(std::string_view text, Cursor& cur) {
   return sign * (hours * 3600 + minutes * 60);
 }
 
+// Whole days since the epoch, rounded towards minus infinity (instants before 1970 too).
+std::int64_t FloorDays(std::int64_t seconds) {
+  return seconds >= 0 ? seconds / kSecondsPerDay
+                      : -((-seconds + kSecondsPerDay - 1) / kSecondsPerDay);
+}
+
 }  // namespace
 
 double UtcTime::JulianDay() const {
-  // Whole days and the rest kept apart so that the fraction of the day is exact before adding.
-  const std::int64_t days = unix_seconds >= 0 ? unix_seconds / kSecondsPerDay
-                                              : -((-unix_seconds + kSecondsPerDay - 1) /
-                                                  kSecondsPerDay);
-  const double seconds_of_day = static_cast<double>(unix_seconds - days * kSecondsPerDay) +
-                                fraction_s;
+  // Whole days and the second of the day kept apart: the day's fraction is exact before adding.
+  const std::int64_t days = FloorDays(unix_seconds);
+  const double seconds_of_day =
+      static_cast<double>(unix_seconds - days * kSecondsPerDay) + fraction_s;
   return kJulianDayOfUnixEpoch + static_cast<double>(days) + seconds_of_day / kSecondsPerDay;
 }
 
-std::string UtcTime::ToIso8601() const {
-  std::int64_t seconds = unix_seconds;
-  long long millis = std::llround(fraction_s * 1000.0);
-  if (millis >= 1000) {
-    seconds += millis / 1000;
-    millis %= 1000;
-  }
-  std::int64_t days = seconds >= 0 ? seconds / kSecondsPerDay
-                                   : -((-seconds + kSecondsPerDay - 1) / kSecondsPerDay);
-  const std::int64_t second_of_day = seconds - days * kSecondsPerDay;
-  const CivilDate date = CivilFromDays(days);
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%04lld-%02d-%02dT%02d:%02d:%02d.%03lldZ",
-                static_cast<long long>(date.year), date.month, date.day,
-                static_cast<int>(second_of_day / 3600), static_cast<int>(second_of_day / 60 % 60),
-                static_cast<int>(second_of_day % 60), millis);
-  return buffer;
-}
-
 CivilUtc ToCivilUtc(const UtcTime& t) {
-  const std::int64_t days = t.unix_seconds >= 0
-                                ? t.unix_seconds / kSecondsPerDay
-                                : -((-t.unix_seconds + kSecondsPerDay - 1) / kSecondsPerDay);
+  const std::int64_t days = FloorDays(t.unix_seconds);
   const std::int64_t second_of_day = t.unix_seconds - days * kSecondsPerDay;
   const CivilDate date = CivilFromDays(days);
   CivilUtc c;
@@ -170,6 +153,20 @@ CivilUtc ToCivilUtc(const UtcTime& t) {
   c.minute = static_cast<int>(second_of_day / 60 % 60);
   c.second = static_cast<double>(second_of_day % 60) + t.fraction_s;
   return c;
+}
+
+std::string UtcTime::ToIso8601() const {
+  // Rounded to the millisecond first, so 59.9996 s prints as the next second.
+  UtcTime rounded{unix_seconds, 0.0};
+  long long millis = std::llround(fraction_s * 1000.0);
+  rounded.unix_seconds += millis / 1000;
+  millis %= 1000;
+  const CivilUtc c = ToCivilUtc(rounded);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%04lld-%02d-%02dT%02d:%02d:%02d.%03lldZ",
+                static_cast<long long>(c.year), c.month, c.day, c.hour, c.minute,
+                static_cast<int>(c.second), millis);
+  return buffer;
 }
 
 UtcTime ParseIso8601(std::string_view text) {
@@ -191,12 +188,12 @@ UtcTime ParseIso8601(std::string_view text) {
     second = cur.Digits(2, "second");
     if (cur.Accept('.') || cur.Accept(',')) {
       if (!cur.NextIsDigit()) Reject(text, "a decimal point needs digits after it");
-      double scale = 0.1;
+      std::string digits = "0.";
       while (cur.NextIsDigit()) {
-        fraction += scale * (cur.Peek() - '0');
-        scale *= 0.1;
+        digits += cur.Peek();
         cur.Accept(cur.Peek());
       }
+      fraction = std::stod(digits);  // correctly rounded, unlike summing digit * 10^-k
     }
   }
   const int offset_s = ParseZoneOffsetSeconds(text, cur);
@@ -208,8 +205,8 @@ UtcTime ParseIso8601(std::string_view text) {
   CheckRange(text, minute, 0, 59, "minute");
   CheckRange(text, second, 0, 60, "second");
 
-  const std::int64_t local_seconds = DaysFromCivil(year, month, day) * kSecondsPerDay +
-                                     hour * 3600 + minute * 60 + second;
+  const std::int64_t local_seconds =
+      DaysFromCivil(year, month, day) * kSecondsPerDay + hour * 3600 + minute * 60 + second;
   UtcTime t;
   t.unix_seconds = local_seconds - offset_s;
   t.fraction_s = fraction >= 1.0 ? std::nextafter(1.0, 0.0) : fraction;

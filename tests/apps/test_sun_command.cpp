@@ -47,8 +47,8 @@ TEST(SunCommand, JsonReproducesThePublishedSpaCase) {
 TEST(SunCommand, TextOutputNamesTheQuantities) {
   const Result r = RunCli(kPublishedCase);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* word : {"zenith", "azimuth", "elevation", "2003-10-17T19:30:30.000Z",
-                           "50.1116", "194.3402"}) {
+  for (const char* word :
+       {"zenith", "azimuth", "elevation", "2003-10-17T19:30:30.000Z", "50.1116", "194.3402"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
   }
 }
@@ -82,8 +82,8 @@ TEST(SunCommand, BadInputExitsWithTwoAndSaysWhy) {
 TEST(SunCommand, HelpDocumentsTheOptions) {
   const Result r = RunCli("sun --help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option : {"--time", "--lat", "--lon", "--height", "--pressure",
-                             "--temperature", "--delta-t", "--json"}) {
+  for (const char* option : {"--time", "--lat", "--lon", "--height", "--pressure", "--temperature",
+                             "--delta-t", "--json"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
 }

@@ -118,8 +118,7 @@ Eigen::Vector2d UtmKruger(int zone, bool north, double lat_deg, double lon_deg) 
 TEST(Ecef, MatchesEpsgGuidanceNoteExample) {
   // EPSG GN 7-2, method 9602: 53°48'33.820"N 2°07'46.380"E 73.0 m (WGS84) -> X, Y, Z. The
   // angles are given to 0.001" (1.5 cm), hence the tolerance.
-  const Eigen::Vector3d x =
-      EcefFromGeodetic({Dms(53, 48, 33.820), Dms(2, 7, 46.380), 73.0});
+  const Eigen::Vector3d x = EcefFromGeodetic({Dms(53, 48, 33.820), Dms(2, 7, 46.380), 73.0});
   EXPECT_NEAR(x.x(), 3771793.968, 0.02);
   EXPECT_NEAR(x.y(), 140253.342, 0.02);
   EXPECT_NEAR(x.z(), 5124304.349, 0.02);
@@ -161,7 +160,8 @@ TEST(Enu, MatchesClosedFormRotationNearParis) {
   const EnuFrame frame(origin);
   for (const Geodetic& g : {Geodetic{48.8443, 2.4237, 35.0}, Geodetic{48.85, 2.43, 60.0},
                             Geodetic{48.80, 2.35, -20.0}, Geodetic{49.5, 3.5, 1000.0}}) {
-    const Eigen::Vector3d want = EnuClosedForm(origin, EcefClosedForm(g.lat_deg, g.lon_deg, g.height_m));
+    const Eigen::Vector3d want =
+        EnuClosedForm(origin, EcefClosedForm(g.lat_deg, g.lon_deg, g.height_m));
     EXPECT_LT((frame.EnuFromGeodetic(g) - want).norm(), 1e-6);
     const Geodetic back = frame.GeodeticFromEnu(want);
     EXPECT_NEAR(back.lat_deg, g.lat_deg, 1e-11);
@@ -202,8 +202,8 @@ TEST(Lcc, SnyderFormulasReproduceEpsgTexasExample) {
   // closed form used as the independent reference below.
   const double a = 6378206.4, b = 6356583.8;
   const double fe = 2000000.0 * kUsSurveyFoot_m;
-  const SnyderLcc snyder(a, a / (a - b), Dms(28, 23, 0), Dms(30, 17, 0), Dms(27, 50, 0), -99.0,
-                         fe, 0.0);
+  const SnyderLcc snyder(a, a / (a - b), Dms(28, 23, 0), Dms(30, 17, 0), Dms(27, 50, 0), -99.0, fe,
+                         0.0);
   const Eigen::Vector2d en = snyder.Forward(28.5, -96.0) / kUsSurveyFoot_m;
   EXPECT_NEAR(en.x(), 2963503.91, 0.01);
   EXPECT_NEAR(en.y(), 254759.80, 0.01);
@@ -211,13 +211,19 @@ TEST(Lcc, SnyderFormulasReproduceEpsgTexasExample) {
 
 TEST(Lcc, LibraryReproducesEpsgTexasExample) {
   const double a = 6378206.4, b = 6356583.8;
-  const LambertConic2SP texas{a,  a / (a - b), Dms(28, 23, 0), Dms(30, 17, 0), Dms(27, 50, 0),
-                              -99.0, 2000000.0 * kUsSurveyFoot_m, 0.0};
+  const LambertConic2SP texas{a,
+                              a / (a - b),
+                              Dms(28, 23, 0),
+                              Dms(30, 17, 0),
+                              Dms(27, 50, 0),
+                              -99.0,
+                              2000000.0 * kUsSurveyFoot_m,
+                              0.0};
   const Eigen::Vector2d en = LccFromGeodetic(texas, 28.5, -96.0) / kUsSurveyFoot_m;
   EXPECT_NEAR(en.x(), 2963503.91, 0.01);
   EXPECT_NEAR(en.y(), 254759.80, 0.01);
-  const Eigen::Vector2d ll = GeodeticFromLcc(texas, 2963503.91 * kUsSurveyFoot_m,
-                                             254759.80 * kUsSurveyFoot_m);
+  const Eigen::Vector2d ll =
+      GeodeticFromLcc(texas, 2963503.91 * kUsSurveyFoot_m, 254759.80 * kUsSurveyFoot_m);
   EXPECT_NEAR(ll.x(), 28.5, 1e-7);  // 0.01 ft is ~3e-8 deg
   EXPECT_NEAR(ll.y(), -96.0, 1e-7);
 }
@@ -272,8 +278,10 @@ TEST(Lambert93, SourceCoordinatesLandInEnuAtMillimetreLevel) {
   const SnyderLcc snyder(6378137.0, 298.257222101, 44, 49, 46.5, 3, 700000, 6600000);
   const Geodetic p{48.8451, 2.4249, 41.5};
   const Eigen::Vector2d en = snyder.Forward(p.lat_deg, p.lon_deg);
-  const Eigen::Vector3d want = EnuClosedForm(origin, EcefClosedForm(p.lat_deg, p.lon_deg, 41.5 + 2.0));
-  const Eigen::Vector3d got = EnuFromCrs(frame, Crs::Parse("lambert93"), {en.x(), en.y(), 41.5}, 2.0);
+  const Eigen::Vector3d want =
+      EnuClosedForm(origin, EcefClosedForm(p.lat_deg, p.lon_deg, 41.5 + 2.0));
+  const Eigen::Vector3d got =
+      EnuFromCrs(frame, Crs::Parse("lambert93"), {en.x(), en.y(), 41.5}, 2.0);
   EXPECT_LT((got - want).norm(), 1e-3);
 }
 
@@ -288,11 +296,15 @@ TEST(Utm, MatchesGeoConvertDocumentationExample) {
 }
 
 TEST(Utm, MatchesKrugerSeriesInBothHemispheres) {
-  struct Case { int zone; bool north; double lat, lon; };
-  for (const Case& c : {Case{31, true, 48.8443, 2.4237}, Case{33, true, 60.0, 12.0},
-                        Case{13, true, 39.742476, -105.1786}, Case{56, false, -33.8688, 151.2093},
-                        Case{19, false, -54.8, -68.3}, Case{1, true, 0.5, -179.5},
-                        Case{60, false, -0.5, 179.5}}) {
+  struct Case {
+    int zone;
+    bool north;
+    double lat, lon;
+  };
+  for (const Case& c :
+       {Case{31, true, 48.8443, 2.4237}, Case{33, true, 60.0, 12.0},
+        Case{13, true, 39.742476, -105.1786}, Case{56, false, -33.8688, 151.2093},
+        Case{19, false, -54.8, -68.3}, Case{1, true, 0.5, -179.5}, Case{60, false, -0.5, 179.5}}) {
     const Eigen::Vector2d got = UtmFromGeodetic(c.zone, c.north, c.lat, c.lon);
     EXPECT_LT((got - UtmKruger(c.zone, c.north, c.lat, c.lon)).norm(), 1e-3) << c.lat;
   }
@@ -358,17 +370,24 @@ TEST(EnuFromCrs, EveryKindWithHeightOffset) {
   const Eigen::Vector3d want =
       EnuClosedForm(origin, EcefClosedForm(p.lat_deg, p.lon_deg, p.height_m + offset));
 
-  const Eigen::Vector3d wgs = EnuFromCrs(frame, Crs::Parse("wgs84"), {p.lon_deg, p.lat_deg, p.height_m}, offset);
+  const Eigen::Vector3d wgs =
+      EnuFromCrs(frame, Crs::Parse("wgs84"), {p.lon_deg, p.lat_deg, p.height_m}, offset);
   EXPECT_LT((wgs - want).norm(), 1e-6);
 
   const Eigen::Vector3d ecef = EcefClosedForm(p.lat_deg, p.lon_deg, p.height_m);
   EXPECT_LT((EnuFromCrs(frame, Crs::Parse("ecef"), ecef, offset) - want).norm(), 1e-6);
 
   const Eigen::Vector2d utm = UtmKruger(31, true, p.lat_deg, p.lon_deg);
-  EXPECT_LT((EnuFromCrs(frame, Crs::Parse("utm:31N"), {utm.x(), utm.y(), p.height_m}, offset) - want).norm(), 2e-3);
+  EXPECT_LT(
+      (EnuFromCrs(frame, Crs::Parse("utm:31N"), {utm.x(), utm.y(), p.height_m}, offset) - want)
+          .norm(),
+      2e-3);
 
   const Eigen::Vector3d enu(12.0, -4.0, 2.5);
-  EXPECT_LT((EnuFromCrs(frame, Crs::Parse("enu"), enu, offset) - Eigen::Vector3d(12.0, -4.0, 2.5 + offset)).norm(), 1e-12);
+  EXPECT_LT((EnuFromCrs(frame, Crs::Parse("enu"), enu, offset) -
+             Eigen::Vector3d(12.0, -4.0, 2.5 + offset))
+                .norm(),
+            1e-12);
 
   std::vector<Eigen::Vector3d> in = {{p.lon_deg, p.lat_deg, p.height_m}, {2.4237, 48.8443, 35.0}};
   std::vector<Eigen::Vector3d> out;

@@ -47,17 +47,18 @@ Noaa NoaaSolarPosition(const UtcTime& t, double lat_deg, double lon_deg) {
   const double obliq = mean_obliq + 0.00256 * std::cos(omega * kDeg);
   const double decl = std::asin(std::sin(obliq * kDeg) * std::sin(app_long * kDeg)) / kDeg;
   const double y = std::pow(std::tan(obliq * kDeg / 2), 2);
-  const double eot = 4 / kDeg *
-                     (y * std::sin(2 * l0 * kDeg) - 2 * ecc * std::sin(m * kDeg) +
-                      4 * ecc * y * std::sin(m * kDeg) * std::cos(2 * l0 * kDeg) -
-                      0.5 * y * y * std::sin(4 * l0 * kDeg) -
-                      1.25 * ecc * ecc * std::sin(2 * m * kDeg));
+  const double eot =
+      4 / kDeg *
+      (y * std::sin(2 * l0 * kDeg) - 2 * ecc * std::sin(m * kDeg) +
+       4 * ecc * y * std::sin(m * kDeg) * std::cos(2 * l0 * kDeg) -
+       0.5 * y * y * std::sin(4 * l0 * kDeg) - 1.25 * ecc * ecc * std::sin(2 * m * kDeg));
   const double minutes_utc =
       static_cast<double>(((t.unix_seconds % 86400) + 86400) % 86400) / 60.0 + t.fraction_s / 60;
   const double true_solar_min = std::fmod(minutes_utc + eot + 4 * lon_deg + 1440 * 2, 1440.0);
   const double hour_angle = true_solar_min / 4 - 180;
-  const double cos_zen = std::sin(lat_deg * kDeg) * std::sin(decl * kDeg) +
-                         std::cos(lat_deg * kDeg) * std::cos(decl * kDeg) * std::cos(hour_angle * kDeg);
+  const double cos_zen =
+      std::sin(lat_deg * kDeg) * std::sin(decl * kDeg) +
+      std::cos(lat_deg * kDeg) * std::cos(decl * kDeg) * std::cos(hour_angle * kDeg);
   const double zen = std::acos(std::clamp(cos_zen, -1.0, 1.0)) / kDeg;
   // Azimuth from north clockwise, from the ENU components of the direction.
   const double ha = hour_angle * kDeg, d = decl * kDeg, p = lat_deg * kDeg;
@@ -124,7 +125,8 @@ TEST(Spa, AgreesWithNoaaFormulaAroundTheWorld) {
         // SPA includes parallax (<= 0.0025 deg); NOAA's low-precision terms ~0.01 deg.
         EXPECT_NEAR(p.zenith_deg, noaa.zenith_deg, 0.03) << when << " " << lat << " " << lon;
         if (noaa.zenith_deg > 1.0 && std::abs(lat) < 89) {
-          EXPECT_LT(AngleDiffDeg(p.azimuth_deg, noaa.azimuth_deg), 0.05 / std::sin(noaa.zenith_deg * kDeg))
+          EXPECT_LT(AngleDiffDeg(p.azimuth_deg, noaa.azimuth_deg),
+                    0.05 / std::sin(noaa.zenith_deg * kDeg))
               << when << " " << lat << " " << lon;
         }
         EXPECT_NEAR(p.geocentric_declination_deg, noaa.declination_deg, 0.01);
@@ -151,8 +153,8 @@ TEST(Spa, SunAtTheZenithOfTheSubsolarPoint) {
 
 TEST(Spa, BelowTheHorizonAtNight) {
   // Paris, 01:00 local summer time: the sun is well below the horizon, no refraction applied.
-  const SolarPosition p = ComputeSolarPosition(ParseIso8601("2011-07-19T01:00:00+02:00"),
-                                               {48.8443, 2.4237, 35});
+  const SolarPosition p =
+      ComputeSolarPosition(ParseIso8601("2011-07-19T01:00:00+02:00"), {48.8443, 2.4237, 35});
   EXPECT_GT(p.zenith_deg, 100.0);
   EXPECT_DOUBLE_EQ(p.zenith_deg, p.zenith_geometric_deg);
   EXPECT_LT(SunDirectionEnu(p).z(), 0.0);
@@ -237,8 +239,8 @@ TEST(Spa, DefaultDeltaTFollowsObservedValues) {
   EXPECT_NEAR(DeltaTEspenakMeeus(2005.0), 64.7, 1.0);
   EXPECT_NEAR(DecimalYear(ParseIso8601("2003-10-17T19:30:30Z")), 2003.0 + 9.5 / 12, 1e-12);
   // The polynomial pieces join without jumps at their boundaries.
-  for (double y : {1600.0, 1700.0, 1800.0, 1860.0, 1900.0, 1920.0, 1941.0, 1961.0, 1986.0,
-                   2005.0, 2050.0, 2150.0}) {
+  for (double y : {1600.0, 1700.0, 1800.0, 1860.0, 1900.0, 1920.0, 1941.0, 1961.0, 1986.0, 2005.0,
+                   2050.0, 2150.0}) {
     EXPECT_NEAR(DeltaTEspenakMeeus(y - 1e-6), DeltaTEspenakMeeus(y), 2.0) << y;
   }
   // Defaulted ΔT changes the published case by far less than the tolerance of a dome.

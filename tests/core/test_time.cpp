@@ -113,6 +113,28 @@ TEST(Iso8601, RejectsTextWithoutZoneOrMalformed) {
   ExpectRejected("2011-07-19T09:12:31EST");
 }
 
+TEST(UtcTime, CivilBreakdownBeforeAndAfterTheEpoch) {
+  const CivilUtc before = ToCivilUtc(ParseIso8601("1969-12-31T23:59:59.5Z"));
+  EXPECT_EQ(before.year, 1969);
+  EXPECT_EQ(before.month, 12);
+  EXPECT_EQ(before.day, 31);
+  EXPECT_EQ(before.hour, 23);
+  EXPECT_EQ(before.minute, 59);
+  EXPECT_DOUBLE_EQ(before.second, 59.5);
+  const CivilUtc leap_day = ToCivilUtc(ParseIso8601("2024-02-29T23:30:00-01:00"));
+  EXPECT_EQ(leap_day.month, 3);
+  EXPECT_EQ(leap_day.day, 1);
+  EXPECT_EQ(leap_day.hour, 0);
+  EXPECT_EQ(leap_day.minute, 30);
+  // Round trip through text for every day of a leap year, against timegm.
+  UtcTime t = ParseIso8601("2024-01-01T06:00:00Z");
+  for (int d = 0; d < 366; ++d) {
+    EXPECT_EQ(ParseIso8601(t.ToIso8601()).unix_seconds, t.unix_seconds) << t.ToIso8601();
+    t.unix_seconds += 86400;
+  }
+  EXPECT_EQ(t.ToIso8601(), "2025-01-01T06:00:00.000Z");
+}
+
 TEST(UtcTime, JulianDayOfKnownEpochs) {
   // J2000.0 is JD 2451545.0 (2000-01-01T12:00:00 TT; here taken as UT, as SPA's JD is).
   EXPECT_DOUBLE_EQ(ParseIso8601("2000-01-01T12:00:00Z").JulianDay(), 2451545.0);

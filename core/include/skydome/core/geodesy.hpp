@@ -22,8 +22,8 @@ struct Geodetic {
 struct Crs {
   enum class Kind { kEnu, kEcef, kWgs84, kUtm, kLambert93 };
   Kind kind = Kind::kEnu;
-  int utm_zone = 0;        ///< 1..60, only for kUtm
-  bool utm_north = true;   ///< only for kUtm
+  int utm_zone = 0;       ///< 1..60, only for kUtm
+  bool utm_north = true;  ///< only for kUtm
 
   /// Parses "enu", "ecef", "wgs84", "utm:<zone><N|S>" (e.g. "utm:33N"), "lambert93" (case is
   /// ignored). The letter after a UTM zone is the hemisphere (N north, S south), not an MGRS
@@ -92,7 +92,7 @@ struct LambertConic2SP {
 
 /// EPSG:2154 (RGF93 / Lambert-93): GRS80 (a = 6378137 m, 1/f = 298.257222101), parallels 44 and
 /// 49 deg N, false origin 46.5 N 3 E at (700000, 6600000) m.
-inline constexpr LambertConic2SP kLambert93{6378137.0, 298.257222101, 44.0, 49.0,
+inline constexpr LambertConic2SP kLambert93{6378137.0, 298.257222101, 44.0,     49.0,
                                             46.5,      3.0,           700000.0, 6600000.0};
 
 /// Easting/northing (m) of a latitude/longitude on `p`'s ellipsoid (GeographicLib's

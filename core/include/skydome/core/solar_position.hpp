@@ -44,12 +44,12 @@ struct SolarPosition {
   double delta_t_s = 0;             ///< ΔT used
   double julian_day = 0;            ///< JD (UT)
   // Intermediate values of SPA, as the paper's Table A5.1 lists them.
-  double heliocentric_longitude_deg = 0;   ///< L, 0..360
-  double heliocentric_latitude_deg = 0;    ///< B
-  double earth_radius_au = 0;              ///< R
-  double nutation_longitude_deg = 0;       ///< Δψ
-  double nutation_obliquity_deg = 0;       ///< Δε
-  double true_obliquity_deg = 0;           ///< ε
+  double heliocentric_longitude_deg = 0;      ///< L, 0..360
+  double heliocentric_latitude_deg = 0;       ///< B
+  double earth_radius_au = 0;                 ///< R
+  double nutation_longitude_deg = 0;          ///< Δψ
+  double nutation_obliquity_deg = 0;          ///< Δε
+  double true_obliquity_deg = 0;              ///< ε
   double geocentric_right_ascension_deg = 0;  ///< α
   double geocentric_declination_deg = 0;      ///< δ
   double observer_hour_angle_deg = 0;         ///< H (geocentric), 0..360

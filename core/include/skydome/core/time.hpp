@@ -22,10 +22,10 @@ struct UtcTime {
 /// The proleptic Gregorian calendar date and time of day of an instant, in UTC.
 struct CivilUtc {
   std::int64_t year = 1970;
-  int month = 1;   ///< 1..12
-  int day = 1;     ///< 1..31
-  int hour = 0;    ///< 0..23
-  int minute = 0;  ///< 0..59
+  int month = 1;      ///< 1..12
+  int day = 1;        ///< 1..31
+  int hour = 0;       ///< 0..23
+  int minute = 0;     ///< 0..59
   double second = 0;  ///< [0, 60): leap seconds do not appear (POSIX time)
 };
 CivilUtc ToCivilUtc(const UtcTime& t);
