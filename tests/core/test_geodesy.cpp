@@ -243,10 +243,10 @@ TEST(Lambert93, MatchesSnyderAndIgnConstantsAcrossFrance) {
     for (double lon = -5.5; lon <= 10.0; lon += 1.25) {
       const Eigen::Vector2d got = Lambert93FromGeodetic(lat, lon);
       EXPECT_LT((got - snyder.Forward(lat, lon)).norm(), 1e-3) << lat << " " << lon;
-      // IGN's constants are published to 1 mm (c) and 1e-10 (n), so 2 mm here.
+      // IGN's constants are published to 1 mm (c) and 1e-10 (n); they agree to ~0.2 mm.
       const Eigen::Vector2d ign =
           IgnAlg0003(Grs80E(), kL93N, kL93C, 3 * kDeg, kL93Xs, kL93Ys, lon * kDeg, lat * kDeg);
-      EXPECT_LT((got - ign).norm(), 2e-3) << lat << " " << lon;
+      EXPECT_LT((got - ign).norm(), 1e-3) << lat << " " << lon;
       const Eigen::Vector2d back = GeodeticFromLambert93(got.x(), got.y());
       EXPECT_NEAR(back.x(), lat, 1e-10);
       EXPECT_NEAR(back.y(), lon, 1e-10);

@@ -92,8 +92,14 @@ struct LambertConic2SP {
 
 /// EPSG:2154 (RGF93 / Lambert-93): GRS80 (a = 6378137 m, 1/f = 298.257222101), parallels 44 and
 /// 49 deg N, false origin 46.5 N 3 E at (700000, 6600000) m.
-inline constexpr LambertConic2SP kLambert93{6378137.0, 298.257222101, 44.0,     49.0,
-                                            46.5,      3.0,           700000.0, 6600000.0};
+inline constexpr LambertConic2SP kLambert93{.a_m = 6378137.0,
+                                            .inverse_flattening = 298.257222101,
+                                            .lat1_deg = 44.0,
+                                            .lat2_deg = 49.0,
+                                            .lat_origin_deg = 46.5,
+                                            .lon_origin_deg = 3.0,
+                                            .false_easting_m = 700000.0,
+                                            .false_northing_m = 6600000.0};
 
 /// Easting/northing (m) of a latitude/longitude on `p`'s ellipsoid (GeographicLib's
 /// LambertConformalConic). Throws InputError on non-finite input or |lat| > 90.
