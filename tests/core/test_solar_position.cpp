@@ -96,8 +96,7 @@ TEST(Spa, PublishedExampleIntermediateValues) {
   EXPECT_NEAR(p.observer_hour_angle_deg, 11.105900, 5e-6);
   EXPECT_NEAR(p.right_ascension_deg, 202.22704, 5e-6);
   EXPECT_NEAR(p.declination_deg, -9.316179, 5e-7);
-  // H' = H - Δα with Δα = α' - α from the published values above.
-  EXPECT_NEAR(p.hour_angle_deg, 11.105900 - (202.22704 - 202.22741), 2e-5);
+  EXPECT_NEAR(p.hour_angle_deg, 11.10627, 5e-6);
   EXPECT_NEAR(90.0 - p.zenith_geometric_deg, 39.872046, 5e-7);
   EXPECT_NEAR(p.elevation_deg, 39.888378, 5e-7);
 }
@@ -107,7 +106,8 @@ TEST(Spa, PublishedExampleZenithAndAzimuth) {
   EXPECT_NEAR(p.zenith_deg, 50.11162, 1e-5);
   EXPECT_NEAR(p.azimuth_deg, 194.34024, 1e-5);
   EXPECT_DOUBLE_EQ(p.delta_t_s, 67.0);
-  // NOAA's equation of time for the same instant (mid-October: about +14.6 min).
+  // The published equation of time, 14.641503 min; NOAA's formula agrees to a few seconds.
+  EXPECT_NEAR(p.equation_of_time_min, 14.641503, 5e-5);
   const Noaa noaa = NoaaSolarPosition(ParseIso8601("2003-10-17T19:30:30Z"), 39.742476, -105.1786);
   EXPECT_NEAR(p.equation_of_time_min, noaa.eot_min, 0.05);
 }
