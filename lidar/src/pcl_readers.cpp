@@ -5,7 +5,10 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <filesystem>
 #include <optional>
 
@@ -57,6 +60,12 @@ class FieldReader {
   std::uint8_t datatype_;
 };
 
+template <typename T>
+T ClampTo(double v) {
+  if (!std::isfinite(v) || v <= 0) return 0;
+  return static_cast<T>(std::min(v, static_cast<double>(std::numeric_limits<T>::max())));
+}
+
 struct XyzFields {
   FieldReader x, y, z;
 };
@@ -107,6 +116,11 @@ PointCloud ReadPclPointCloud(const std::string& path) {
   const auto ny = FieldReader::Find(cloud, "normal_y");
   const auto nz = FieldReader::Find(cloud, "normal_z");
   const bool with_normals = nx && ny && nz;
+  // PDAL writes LAS attributes under these names; keep them when present.
+  auto classification = FieldReader::Find(cloud, "classification");
+  if (!classification) classification = FieldReader::Find(cloud, "Classification");
+  auto intensity = FieldReader::Find(cloud, "intensity");
+  if (!intensity) intensity = FieldReader::Find(cloud, "Intensity");
 
   PointCloud out;
   const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
@@ -118,6 +132,8 @@ PointCloud ReadPclPointCloud(const std::string& path) {
       continue;
     }
     out.xyz.push_back(p);
+    if (classification) out.las_class.push_back(ClampTo<std::uint8_t>((*classification)(i)));
+    if (intensity) out.intensity.push_back(ClampTo<std::uint16_t>((*intensity)(i)));
     if (!with_normals) continue;
     Eigen::Vector3f normal(static_cast<float>((*nx)(i)), static_cast<float>((*ny)(i)), static_cast<float>((*nz)(i)));
     const float length = normal.norm();

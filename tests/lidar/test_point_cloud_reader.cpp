@@ -89,6 +89,18 @@ TEST(PointCloudReader, AsciiPcdXyzOnly) {
   EXPECT_TRUE(c.normals.empty());
 }
 
+TEST(PointCloudReader, PlyWithPdalClassification) {
+  const std::string path = WriteText("classified.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                     "property double x\nproperty double y\nproperty double z\n"
+                                     "property uchar classification\nproperty ushort intensity\nend_header\n"
+                                     "1 2 3 2 100\n4 5 6 6 65535\n7 8 9 5 0\n");
+  const PointCloud c = ReadPointCloud(path);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c.las_class, (std::vector<std::uint8_t>{2, 6, 5}));
+  EXPECT_EQ(c.intensity, (std::vector<std::uint16_t>{100, 65535, 0}));
+}
+
 TEST(PointCloudReader, LasByExtension) {
   PointCloud in;
   in.xyz = {{1.0, 2.0, 3.0}, {4.0, 5.0, 6.0}};
