@@ -175,7 +175,6 @@ void ParsePublicHeader(const std::vector<unsigned char>& h, const std::string& p
     FailLaz(path, "point format byte " + std::to_string(format_byte) + " has the compression bit set");
   }
   header.point_format = format_byte;
-  (void)path;
 }
 
 void ParseHeader14(const std::vector<unsigned char>& h, LasHeader& header) {
@@ -313,12 +312,10 @@ LasHeader ReadLasHeader(const std::string& path) {
     Fail(path, "truncated: " + std::to_string(file_size) + " bytes, shorter than the 227-byte LAS header");
   }
   LasHeader header;
-  auto h = ReadBytes(in, path, 0, 227, "public header");
+  const auto h = ReadBytes(in, path, 0, std::min<std::uint64_t>(file_size, 375), "public header");
   ParsePublicHeader(h, path, header);
-  if (header.version_major == 1 && header.version_minor >= 3 && header.header_size >= 235) {
-    h = ReadBytes(in, path, 0, std::min<std::uint64_t>(file_size, 375), "public header");
-  }
-  if (header.version_major == 1 && header.version_minor >= 4) {
+  // A 1.4 header whose size field is short is reported by ValidateHeader, not read further.
+  if (header.version_major == 1 && header.version_minor >= 4 && header.header_size >= 375) {
     if (h.size() < 375) Fail(path, "truncated: a LAS 1.4 header needs 375 bytes, the file has " + std::to_string(file_size));
     ParseHeader14(h, header);
   }

@@ -295,6 +295,17 @@ TEST(LasBad, Truncated14Header) {
   EXPECT_NE(InputErrorOf([&] { ReadLas(path); }).find("375"), std::string::npos);
 }
 
+TEST(LasBad, HeaderSizeTooSmallForVersion) {
+  LasSpec s;
+  s.minor = 4;
+  s.format = 6;
+  s.points = ThreePoints();
+  std::string bytes = Build(s);
+  las_test::Put<std::uint16_t>(bytes, 94, 235);  // a 1.3-sized header in a 1.4 file
+  const std::string msg = InputErrorOf([&] { ReadLas(WriteFile("small_header.las", bytes)); });
+  EXPECT_NE(msg.find("header size 235 is below the 375 bytes of LAS 1.4"), std::string::npos) << msg;
+}
+
 TEST(LasBad, TruncatedPointBlock) {
   LasSpec s;
   s.format = 3;
