@@ -5,6 +5,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfRgbaFile.h>
 #include <ImfStringAttribute.h>
 #include <ImfVecAttribute.h>
 #include <gtest/gtest.h>
@@ -383,9 +384,27 @@ TEST(ImageIoRealData, MtTamWestHdrPhotoReads) {
     if (v == 0) ++zeros;
     sum += v;
   }
-  // A real photograph: positive radiance everywhere but for a couple of exact zeros (2 samples
-  // of the file, counted by hand) where the source camera recorded nothing.
-  EXPECT_LE(zeros, 2u);
+  EXPECT_GT(sum, 0.0);
+
+  // Outside reference: OpenEXR's RGBA reader (halves) gives the same values, zeros included (a
+  // real photograph: positive everywhere but for a couple of samples that recorded nothing).
+  Imf::RgbaInputFile rgba(path.string().c_str());
+  const Imath::Box2i dw = rgba.dataWindow();
+  const int width = dw.max.x - dw.min.x + 1;
+  const int height = dw.max.y - dw.min.y + 1;
+  std::vector<Imf::Rgba> pixels(static_cast<std::size_t>(width) * height);
+  rgba.setFrameBuffer(pixels.data() - dw.min.x - dw.min.y * width, 1, width);
+  rgba.readPixels(dw.min.y, dw.max.y);
+  std::size_t reference_zeros = 0;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const float reference[3] = {pixels[i].r, pixels[i].g, pixels[i].b};
+    for (int c = 0; c < 3; ++c) {
+      if (reference[c] == 0) ++reference_zeros;
+      ASSERT_EQ(raw.stored.rgb[i * 3 + c], reference[c]) << "pixel " << i << " channel " << c;
+    }
+  }
+  EXPECT_EQ(zeros, reference_zeros);
+  EXPECT_LE(zeros, 10u);
   EXPECT_GT(sum, 0.0);
   for (std::uint8_t flags : raw.stored.saturated) ASSERT_EQ(flags, 0);
 
