@@ -88,6 +88,11 @@ double PositiveNumber(const Context& ctx, const json& value, const std::string& 
 }
 
 int Integer(const Context& ctx, const json& value, const std::string& key) {
+  if (value.is_number_float()) {
+    std::ostringstream what;
+    what << "must be an integer, not " << value.get<double>();
+    ctx.Fail(key, what.str());
+  }
   if (!value.is_number_integer()) ctx.Fail(key, "must be an integer, not " + TypeName(value));
   const auto number = value.get<std::int64_t>();
   if (number < -1000000000 || number > 1000000000) ctx.Fail(key, "integer out of range");

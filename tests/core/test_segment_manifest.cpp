@@ -233,7 +233,7 @@ TEST_F(SegmentManifestTest, WrongTypesAreNamed) {
   std::string message = ErrorOf();
   EXPECT_TRUE(Has(message, "cameras.left.width: must be an integer, not a string")) << message;
   manifest_["cameras"]["left"]["width"] = 16.5;
-  EXPECT_TRUE(Has(ErrorOf(), "cameras.left.width: must be an integer"));
+  EXPECT_TRUE(Has(ErrorOf(), "cameras.left.width: must be an integer, not 16.5"));
   manifest_["cameras"]["left"]["width"] = 16;
   manifest_["images"][0]["position"] = {1, 2};
   EXPECT_TRUE(Has(ErrorOf(), "images[0].position: must hold 3 numbers, not 2"));
