@@ -230,6 +230,28 @@ TEST_F(ImageIo, HalfExrYGivesGreyRgb) {
   }
 }
 
+TEST_F(ImageIo, ExrDataWindowAwayFromTheOriginReadsFromItsFirstPixel) {
+  // A 3x2 data window starting at (10, 20) inside a larger display window.
+  const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(63, 63));
+  const Imath::Box2i data(Imath::V2i(10, 20), Imath::V2i(12, 21));
+  Imf::Header header(display, data);
+  header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+  std::vector<float> values = {1, 2, 3, 4, 5, 6};
+  Imf::FrameBuffer frame;
+  frame.insert("Y", Imf::Slice::Make(Imf::FLOAT, values.data(), data));
+  {
+    Imf::OutputFile file(Path("offset.exr").string().c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(2);
+  }
+  const RawImage raw = ReadImage(Path("offset.exr"));
+  ASSERT_EQ(raw.stored.width_px, 3);
+  ASSERT_EQ(raw.stored.height_px, 2);
+  EXPECT_EQ(raw.stored.At(0, 0, 0), 1.0f);
+  EXPECT_EQ(raw.stored.At(2, 1, 1), 6.0f);
+  EXPECT_EQ(ReadImageInfo(Path("offset.exr")).width_px, 3);
+}
+
 TEST_F(ImageIo, ExrWithoutRgbOrYOrWithNanIsRejected) {
   WriteExrByHand(Path("z.exr"), 1, 1, {"Z"}, {1.0f});
   const std::string no_rgb = MessageOf([&] { ReadImage(Path("z.exr")); });
