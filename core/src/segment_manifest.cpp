@@ -9,6 +9,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "skydome/core/camera.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_io.hpp"
 
@@ -218,6 +219,8 @@ CameraSpec ReadCamera(const Context& ctx, const std::string& name, const json& v
   if (const json* d = Optional(value, "distortion")) {
     k.distortion = Numbers(ctx, *d, Join(key, "distortion"), std::nullopt);
   }
+  // The camera models own the rest: distortion counts per model, equirectangular W = 2H.
+  Camera::Create(k, ctx.file + ": " + key);
   if (const json* b = Optional(value, "bit_depth")) {
     camera.bit_depth = Integer(ctx, *b, Join(key, "bit_depth"));
     if (!(camera.bit_depth >= 1 && camera.bit_depth <= 16) && camera.bit_depth != 32) {

@@ -273,6 +273,20 @@ TEST_F(SegmentManifestTest, UnknownModelAndBadCameraValues) {
   EXPECT_TRUE(Has(ErrorOf(), "cameras.left.saturation: is above the largest 12-bit value"));
 }
 
+TEST_F(SegmentManifestTest, CameraModelRulesComeFromTheCameraModels) {
+  manifest_["cameras"]["left"]["distortion"] = {-0.12, 0.03, 0.0};
+  std::string message = ErrorOf();
+  EXPECT_TRUE(Has(message, "segment.json: cameras.left: ")) << message;
+  EXPECT_TRUE(Has(message, "opencv")) << message;
+  manifest_["cameras"]["left"]["distortion"] = {-0.12, 0.03, 0.0, 0.0};
+  manifest_["cameras"]["right"] = {{"model", "equirectangular"}, {"width", 16}, {"height", 12}};
+  message = ErrorOf(LoadOptions{.check_files = false});
+  EXPECT_TRUE(Has(message, "segment.json: cameras.right: ")) << message;
+  EXPECT_TRUE(Has(message, "equirectangular")) << message;
+  manifest_["cameras"]["right"]["width"] = 24;
+  EXPECT_NO_THROW(LoadSegmentManifest(Write(), LoadOptions{.check_files = false}));
+}
+
 TEST_F(SegmentManifestTest, MissingFilesAreNamed) {
   manifest_["images"][1]["file"] = "images/nope.png";
   std::string message = ErrorOf();
