@@ -10,7 +10,8 @@ namespace skydome::cli {
 
 void AddInfoCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "info", "Validate a segment manifest and summarise it (cameras, images, trajectory, geometry)");
+      "info",
+      "Validate a segment manifest and summarise it (cameras, images, trajectory, geometry)");
   auto manifest_path = std::make_shared<std::string>();
   cmd->add_option("SEGMENT", *manifest_path, "the segment manifest (segment.json)")->required();
   cmd->callback([manifest_path] {

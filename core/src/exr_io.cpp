@@ -46,9 +46,12 @@ std::string ChannelNames(const Imf::ChannelList& channels) {
 
 StoredType FromExrType(Imf::PixelType type) {
   switch (type) {
-    case Imf::HALF: return StoredType::kHalf;
-    case Imf::FLOAT: return StoredType::kFloat;
-    default: return StoredType::kUint32;
+    case Imf::HALF:
+      return StoredType::kHalf;
+    case Imf::FLOAT:
+      return StoredType::kFloat;
+    default:
+      return StoredType::kUint32;
   }
 }
 
@@ -73,20 +76,28 @@ void ReadChannelsAsFloat(Imf::InputFile& file, const Window& window,
   out.assign(static_cast<std::size_t>(window.width) * window.height * stride, 0.0f);
   Imf::FrameBuffer frame;
   for (std::size_t c = 0; c < names.size(); ++c) {
-    frame.insert(names[c], Imf::Slice::Make(Imf::FLOAT, out.data() + c, window.data,
-                                            sizeof(float) * stride,
-                                            sizeof(float) * stride * window.width));
+    frame.insert(names[c],
+                 Imf::Slice::Make(Imf::FLOAT, out.data() + c, window.data, sizeof(float) * stride,
+                                  sizeof(float) * stride * window.width));
   }
   file.setFrameBuffer(frame);
   file.readPixels(window.data.min.y, window.data.max.y);
 }
 
 void InsertAttribute(Imf::Header& header, const std::string& name, const ExrAttribute& value) {
-  static const std::set<std::string> kOwnedByWriter = {
-      "channels",         "compression",        "dataWindow",        "displayWindow",
-      "lineOrder",        "pixelAspectRatio",   "screenWindowCenter", "screenWindowWidth",
-      "tiles",            "type",               "name",              "version",
-      "chunkCount"};
+  static const std::set<std::string> kOwnedByWriter = {"channels",
+                                                       "compression",
+                                                       "dataWindow",
+                                                       "displayWindow",
+                                                       "lineOrder",
+                                                       "pixelAspectRatio",
+                                                       "screenWindowCenter",
+                                                       "screenWindowWidth",
+                                                       "tiles",
+                                                       "type",
+                                                       "name",
+                                                       "version",
+                                                       "chunkCount"};
   if (name.empty() || kOwnedByWriter.count(name)) {
     throw InputError("EXR attribute name \"" + name + "\" is reserved by the writer");
   }
@@ -109,7 +120,7 @@ void InsertAttribute(Imf::Header& header, const std::string& name, const ExrAttr
           header.insert(name, Imf::FloatVectorAttribute(v));
         } else {
           header.insert(name, Imf::EnvmapAttribute(v == ExrEnvmap::kLatLong ? Imf::ENVMAP_LATLONG
-                                                                           : Imf::ENVMAP_CUBE));
+                                                                            : Imf::ENVMAP_CUBE));
         }
       },
       value);
@@ -140,10 +151,10 @@ void WriteExrWhole(const std::filesystem::path& path, int width, int height,
   Imf::FrameBuffer frame;
   for (const ChannelSource& channel : channels) {
     header.channels().insert(channel.name, Imf::Channel(Imf::FLOAT));
-    frame.insert(channel.name,
-                 Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(channel.first)),
-                            sizeof(float) * channel.stride,
-                            sizeof(float) * channel.stride * width));
+    frame.insert(
+        channel.name,
+        Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(channel.first)),
+                   sizeof(float) * channel.stride, sizeof(float) * channel.stride * width));
   }
   const std::filesystem::path temporary = TemporaryNameFor(path);
   try {
@@ -236,8 +247,8 @@ RawImage ReadExrImage(const std::filesystem::path& path, const ReadImageOptions&
       const float v = grey ? values[i] : values[i * 3 + c];
       if (!std::isfinite(v)) {
         std::ostringstream message;
-        message << Quoted(path) << ": pixel (" << i % image.width_px << ", "
-                << i / image.width_px << ") is not finite";
+        message << Quoted(path) << ": pixel (" << i % image.width_px << ", " << i / image.width_px
+                << ") is not finite";
         throw InputError(message.str());
       }
       image.rgb[i * 3 + c] = v;
@@ -274,7 +285,8 @@ ExrAttributes ReadExrAttributes(const std::filesystem::path& path) {
       } else if (auto* fv = dynamic_cast<const Imf::FloatVectorAttribute*>(&a)) {
         attributes[name] = fv->value();
       } else if (auto* env = dynamic_cast<const Imf::EnvmapAttribute*>(&a)) {
-        attributes[name] = env->value() == Imf::ENVMAP_LATLONG ? ExrEnvmap::kLatLong : ExrEnvmap::kCube;
+        attributes[name] =
+            env->value() == Imf::ENVMAP_LATLONG ? ExrEnvmap::kLatLong : ExrEnvmap::kCube;
       }
     }
   } catch (const std::exception& e) {
@@ -283,8 +295,8 @@ ExrAttributes ReadExrAttributes(const std::filesystem::path& path) {
   return attributes;
 }
 
-std::vector<float> ReadExrChannel(const std::filesystem::path& path, const std::string& channel_name,
-                                  int* width_px, int* height_px) {
+std::vector<float> ReadExrChannel(const std::filesystem::path& path,
+                                  const std::string& channel_name, int* width_px, int* height_px) {
   RequireFile(path);
   std::vector<float> values;
   try {

@@ -23,7 +23,8 @@ void RequireFile(const std::filesystem::path& path) {
   }
 }
 
-constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P',  'N',  'G',
+                                                        '\r', '\n', 0x1a, '\n'};
 
 std::uint32_t BigEndian32(const unsigned char* bytes) {
   return (std::uint32_t(bytes[0]) << 24) | (std::uint32_t(bytes[1]) << 16) |
@@ -46,12 +47,23 @@ std::optional<ImageInfo> ReadPngHeader(const std::filesystem::path& path) {
   const int colour_type = head[25];
   info.stored_type = bit_depth == 16 ? StoredType::kUint16 : StoredType::kUint8;
   switch (colour_type) {
-    case 0: info.channels = 1; break;  // grey
-    case 2: info.channels = 3; break;  // RGB
-    case 3: info.channels = 3; break;  // palette, decoded to RGB
-    case 4: info.channels = 2; break;  // grey + alpha
-    case 6: info.channels = 4; break;  // RGBA
-    default: throw InputError(path.string() + ": PNG with an invalid colour type");
+    case 0:
+      info.channels = 1;
+      break;  // grey
+    case 2:
+      info.channels = 3;
+      break;  // RGB
+    case 3:
+      info.channels = 3;
+      break;  // palette, decoded to RGB
+    case 4:
+      info.channels = 2;
+      break;  // grey + alpha
+    case 6:
+      info.channels = 4;
+      break;  // RGBA
+    default:
+      throw InputError(path.string() + ": PNG with an invalid colour type");
   }
   if (info.width_px <= 0 || info.height_px <= 0) {
     throw InputError(path.string() + ": PNG with an empty or invalid size");
@@ -74,8 +86,10 @@ cv::Mat DecodeWithOpenCV(const std::filesystem::path& path) {
 
 StoredType FromCvDepth(const std::filesystem::path& path, int depth) {
   switch (depth) {
-    case CV_8U: return StoredType::kUint8;
-    case CV_16U: return StoredType::kUint16;
+    case CV_8U:
+      return StoredType::kUint8;
+    case CV_16U:
+      return StoredType::kUint16;
     default:
       throw InputError(path.string() +
                        ": unsupported sample type (PNG/TIFF must be 8 or 16-bit unsigned)");
@@ -97,8 +111,8 @@ void CopyStoredValues(const cv::Mat& mat, const std::filesystem::path& path, dou
                       double saturation, LinearImage& image) {
   const int channels = mat.channels();
   // OpenCV's order is B, G, R (A); grey and grey + alpha give R = G = B.
-  const std::array<int, 3> source_of = channels >= 3 ? std::array<int, 3>{2, 1, 0}
-                                                     : std::array<int, 3>{0, 0, 0};
+  const std::array<int, 3> source_of =
+      channels >= 3 ? std::array<int, 3>{2, 1, 0} : std::array<int, 3>{0, 0, 0};
   for (int y = 0; y < mat.rows; ++y) {
     const T* row = mat.ptr<T>(y);
     for (int x = 0; x < mat.cols; ++x) {
@@ -146,11 +160,16 @@ RawImage ReadIntegerImage(const std::filesystem::path& path, const ReadImageOpti
 
 std::string ToString(StoredType type) {
   switch (type) {
-    case StoredType::kUint8: return "uint8";
-    case StoredType::kUint16: return "uint16";
-    case StoredType::kHalf: return "half";
-    case StoredType::kFloat: return "float";
-    case StoredType::kUint32: return "uint32";
+    case StoredType::kUint8:
+      return "uint8";
+    case StoredType::kUint16:
+      return "uint16";
+    case StoredType::kHalf:
+      return "half";
+    case StoredType::kFloat:
+      return "float";
+    case StoredType::kUint32:
+      return "uint32";
   }
   return "unknown";
 }

@@ -35,8 +35,8 @@ FlatField LoadFlatField(const std::filesystem::path& path) {
       const std::size_t pixel = i / 3;
       std::ostringstream message;
       message << path.string() << ": flat-field value " << flat.rgb[i] << " at pixel ("
-              << pixel % flat.width_px << ", " << pixel / flat.width_px
-              << ") channel " << "RGB"[i % 3] << " is not > 0";
+              << pixel % flat.width_px << ", " << pixel / flat.width_px << ") channel "
+              << "RGB"[i % 3] << " is not > 0";
       throw InputError(message.str());
     }
   }
@@ -52,9 +52,8 @@ LinearImage ToRelativeRadiance(const RawImage& raw, const ExposureSettings& sett
   }
   RequirePositive(raw.source, "exposure_s", settings.exposure_s);
   RequirePositive(raw.source, "gain", settings.gain);
-  if (flat_field &&
-      (flat_field->width_px != in.width_px || flat_field->height_px != in.height_px ||
-       flat_field->rgb.size() != in.rgb.size())) {
+  if (flat_field && (flat_field->width_px != in.width_px || flat_field->height_px != in.height_px ||
+                     flat_field->rgb.size() != in.rgb.size())) {
     std::ostringstream message;
     message << flat_field->source.string() << ": flat-field is " << flat_field->width_px << "x"
             << flat_field->height_px << " but image " << raw.source.string() << " is "

@@ -113,7 +113,8 @@ std::vector<double> Numbers(const Context& ctx, const json& value, const std::st
                       std::to_string(value.size()));
   }
   std::vector<double> numbers;
-  for (std::size_t i = 0; i < value.size(); ++i) numbers.push_back(Number(ctx, value[i], Index(key, i)));
+  for (std::size_t i = 0; i < value.size(); ++i)
+    numbers.push_back(Number(ctx, value[i], Index(key, i)));
   return numbers;
 }
 
@@ -138,7 +139,8 @@ void RequireFileExists(const Context& ctx, const std::string& key, const std::st
   }
 }
 
-ImageInfo InfoOrFail(const Context& ctx, const std::string& key, const std::filesystem::path& path) {
+ImageInfo InfoOrFail(const Context& ctx, const std::string& key,
+                     const std::filesystem::path& path) {
   try {
     return ReadImageInfo(path);
   } catch (const InputError& e) {
@@ -146,7 +148,9 @@ ImageInfo InfoOrFail(const Context& ctx, const std::string& key, const std::file
   }
 }
 
-std::string Size(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+std::string Size(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
 
 Geodetic ReadOrigin(const Context& ctx, const json& root) {
   const json& value = Required(ctx, root, "", "origin");
@@ -189,7 +193,8 @@ void CheckFlatFieldFile(const Context& ctx, const CameraSpec& camera, const std:
   if (!info.IsFloat()) {
     ctx.Fail(key, relative + " must be a float EXR, not " + ToString(info.stored_type));
   }
-  if (info.width_px != camera.intrinsics.width_px || info.height_px != camera.intrinsics.height_px) {
+  if (info.width_px != camera.intrinsics.width_px ||
+      info.height_px != camera.intrinsics.height_px) {
     ctx.Fail(key, relative + " is " + Size(info.width_px, info.height_px) + " but camera \"" +
                       camera.name + "\" is " +
                       Size(camera.intrinsics.width_px, camera.intrinsics.height_px));
@@ -312,7 +317,8 @@ Eigen::Vector3d ReadPosition(const Context& ctx, const json& value, const std::s
 }
 
 ImageEntry ReadImageEntry(const Context& ctx, const json& value, const std::string& key,
-                          const std::map<std::string, CameraSpec>& cameras, const UtcTime& segment_time) {
+                          const std::map<std::string, CameraSpec>& cameras,
+                          const UtcTime& segment_time) {
   RequireObject(ctx, value, key);
   WarnUnknownKeys(ctx, value, key,
                   {"file", "camera", "time", "position", "rotation_wxyz", "exposure_s", "gain"});
@@ -323,8 +329,8 @@ ImageEntry ReadImageEntry(const Context& ctx, const json& value, const std::stri
   image.camera = String(ctx, Required(ctx, value, key, "camera"), Join(key, "camera"));
   const auto camera = cameras.find(image.camera);
   if (camera == cameras.end()) {
-    ctx.Fail(Join(key, "camera"), "unknown camera \"" + image.camera + "\" (cameras: " +
-                                      KnownCameras(cameras) + ")");
+    ctx.Fail(Join(key, "camera"),
+             "unknown camera \"" + image.camera + "\" (cameras: " + KnownCameras(cameras) + ")");
   }
   image.time = segment_time;
   if (const json* t = Optional(value, "time")) {
@@ -338,7 +344,8 @@ ImageEntry ReadImageEntry(const Context& ctx, const json& value, const std::stri
   image.pose = MakePose(q[0], q[1], q[2], q[3], position, ctx.file + ": " + key);
   image.exposure_s =
       PositiveNumber(ctx, Required(ctx, value, key, "exposure_s"), Join(key, "exposure_s"));
-  if (const json* g = Optional(value, "gain")) image.gain = PositiveNumber(ctx, *g, Join(key, "gain"));
+  if (const json* g = Optional(value, "gain"))
+    image.gain = PositiveNumber(ctx, *g, Join(key, "gain"));
   if (ctx.options.check_files) CheckImageFile(ctx, Join(key, "file"), image, camera->second);
   return image;
 }
@@ -423,8 +430,8 @@ SegmentManifest LoadSegmentManifest(const std::filesystem::path& json_path,
                                     const LoadOptions& options) {
   const json root = ParseFile(json_path);
   SegmentManifest manifest;
-  manifest.folder = json_path.parent_path().empty() ? std::filesystem::path(".")
-                                                    : json_path.parent_path();
+  manifest.folder =
+      json_path.parent_path().empty() ? std::filesystem::path(".") : json_path.parent_path();
   const Context ctx{json_path.string(), manifest.folder, options, &manifest.warnings};
   if (!root.is_object()) throw InputError(ctx.file + ": must hold a JSON object");
   WarnUnknownKeys(ctx, root, "",

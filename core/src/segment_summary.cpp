@@ -9,7 +9,8 @@ namespace skydome {
 namespace {
 
 double SecondsBetween(const UtcTime& from, const UtcTime& to) {
-  return static_cast<double>(to.unix_seconds - from.unix_seconds) + (to.fraction_s - from.fraction_s);
+  return static_cast<double>(to.unix_seconds - from.unix_seconds) +
+         (to.fraction_s - from.fraction_s);
 }
 
 bool Earlier(const UtcTime& a, const UtcTime& b) { return SecondsBetween(b, a) < 0; }
@@ -20,8 +21,9 @@ double TrajectoryLength_m(const SegmentManifest& manifest, const std::string& ca
   for (const ImageEntry& image : manifest.images) {
     if (image.camera == camera) images.push_back(&image);
   }
-  std::stable_sort(images.begin(), images.end(),
-                   [](const ImageEntry* a, const ImageEntry* b) { return Earlier(a->time, b->time); });
+  std::stable_sort(images.begin(), images.end(), [](const ImageEntry* a, const ImageEntry* b) {
+    return Earlier(a->time, b->time);
+  });
   double length_m = 0;
   for (std::size_t i = 1; i < images.size(); ++i) {
     length_m += (images[i]->pose.C_world - images[i - 1]->pose.C_world).norm();
@@ -57,9 +59,10 @@ void SummariseCameras(const SegmentManifest& manifest, std::ostringstream& out) 
     out << ", white balance " << camera.white_balance[0] << " " << camera.white_balance[1] << " "
         << camera.white_balance[2];
     out << ", flat-field "
-        << (camera.flat_field.empty() ? "none" : Relative(camera.flat_field, manifest.folder)) << "\n";
-    out << "    images: " << count << ", trajectory " << Fixed(TrajectoryLength_m(manifest, name), 2)
-        << " m\n";
+        << (camera.flat_field.empty() ? "none" : Relative(camera.flat_field, manifest.folder))
+        << "\n";
+    out << "    images: " << count << ", trajectory "
+        << Fixed(TrajectoryLength_m(manifest, name), 2) << " m\n";
   }
 }
 

@@ -1,7 +1,7 @@
-// Writes the bundled sample segment (samples/segment/): a manifest, four 160x120 16-bit PNGs holding
-// 12-bit values (a blue sky above a skyline of grey walls, one image with a small clipped glare),
-// and a flat-field EXR for the left camera, whose images carry its vignetting.
-// Usage: make_sample_segment OUTPUT_FOLDER
+// Writes the bundled sample segment (samples/segment/): a manifest, four 160x120 16-bit PNGs
+// holding 12-bit values (a blue sky above a skyline of grey walls, one image with a small clipped
+// glare), and a flat-field EXR for the left camera, whose images carry its vignetting. Usage:
+// make_sample_segment OUTPUT_FOLDER
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -92,7 +92,9 @@ cv::Vec3w Shade(const Eigen::Vector3d& d_world, int x, int y, const Shot& shot) 
     const double boost = 2600 * std::exp(-(dx * dx + dy * dy) / 30.0);
     r += boost, g += boost, b += 1.4 * boost;
   }
-  auto dn = [](double v) { return static_cast<std::uint16_t>(std::lround(std::clamp(v, 0.0, kMaxDn))); };
+  auto dn = [](double v) {
+    return static_cast<std::uint16_t>(std::lround(std::clamp(v, 0.0, kMaxDn)));
+  };
   return cv::Vec3w(dn(b), dn(g), dn(r));
 }
 
@@ -114,7 +116,8 @@ void WriteImage(const fs::path& path, const Shot& shot) {
 void WriteFlatField(const fs::path& path) {
   std::vector<float> y_values(kWidth * kHeight);
   for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x) y_values[y * kWidth + x] = static_cast<float>(Vignetting(x, y));
+    for (int x = 0; x < kWidth; ++x)
+      y_values[y * kWidth + x] = static_cast<float>(Vignetting(x, y));
   fs::create_directories(path.parent_path());
   Imf::Header header(kWidth, kHeight);
   header.compression() = Imf::ZIP_COMPRESSION;
@@ -132,7 +135,8 @@ std::string Iso8601(double offset_s) {
   // The segment starts at 2011-07-19T09:12:31Z; shots are less than a minute apart.
   const int millis = static_cast<int>(std::lround(offset_s * 1000));
   char text[64];
-  std::snprintf(text, sizeof text, "2011-07-19T09:12:%02d.%03dZ", 31 + millis / 1000, millis % 1000);
+  std::snprintf(text, sizeof text, "2011-07-19T09:12:%02d.%03dZ", 31 + millis / 1000,
+                millis % 1000);
   return text;
 }
 
@@ -194,6 +198,7 @@ int main(int argc, char** argv) {
   manifest["geometry"] = ordered_json::array();
   WriteFlatField(out / "calib" / "left_flat.exr");
   std::ofstream(out / "segment.json") << manifest.dump(2) << "\n";
-  std::cout << "wrote " << out / "segment.json" << "\n";
+  std::cout << "wrote " << out / "segment.json"
+            << "\n";
   return 0;
 }

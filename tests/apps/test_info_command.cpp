@@ -46,10 +46,12 @@ TEST(InfoCommand, SummarisesTheBundledSample) {
   EXPECT_TRUE(Has(run.output, "right: pinhole 160x120")) << run.output;
   EXPECT_TRUE(Has(run.output, "images: 4")) << run.output;
   // Two shots 0.25 s apart, the vehicle 2 m further east: each camera travels 2 m.
-  EXPECT_TRUE(Has(run.output, "time span: 2011-07-19T09:12:31.000Z .. 2011-07-19T09:12:31.250Z (0.250 s)"))
+  EXPECT_TRUE(
+      Has(run.output, "time span: 2011-07-19T09:12:31.000Z .. 2011-07-19T09:12:31.250Z (0.250 s)"))
       << run.output;
   EXPECT_TRUE(Has(run.output, "trajectory length: 2.00 m")) << run.output;
-  EXPECT_TRUE(Has(run.output, "east 0.00 .. 2.00, north -0.80 .. 0.80, up 2.60 .. 2.60")) << run.output;
+  EXPECT_TRUE(Has(run.output, "east 0.00 .. 2.00, north -0.80 .. 0.80, up 2.60 .. 2.60"))
+      << run.output;
   EXPECT_TRUE(Has(run.output, "geometry: none")) << run.output;
   EXPECT_TRUE(Has(run.output, "warnings: 0")) << run.output;
 }

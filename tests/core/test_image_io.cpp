@@ -48,8 +48,9 @@ std::string MessageOf(const std::function<void()>& f) {
 }
 
 /// Writes an EXR with OpenEXR's own API, channels of FLOAT or HALF from interleaved values.
-void WriteExrByHand(const fs::path& path, int width, int height, const std::vector<std::string>& names,
-                    std::vector<float> values, Imf::PixelType type = Imf::FLOAT) {
+void WriteExrByHand(const fs::path& path, int width, int height,
+                    const std::vector<std::string>& names, std::vector<float> values,
+                    Imf::PixelType type = Imf::FLOAT) {
   Imf::Header header(width, height);
   Imf::FrameBuffer frame;
   const std::size_t n = names.size();
@@ -88,7 +89,7 @@ TEST_F(ImageIo, Reads8BitPngAsRgbFromOpenCVsBgr) {
 
 TEST_F(ImageIo, TwelveBitValuesInSixteenBitPngSaturateOneChannelOnly) {
   cv::Mat bgr(1, 3, CV_16UC3);
-  bgr.at<cv::Vec3w>(0, 0) = cv::Vec3w(4095, 1234, 17);  // B clipped, G, R not
+  bgr.at<cv::Vec3w>(0, 0) = cv::Vec3w(4095, 1234, 17);    // B clipped, G, R not
   bgr.at<cv::Vec3w>(0, 1) = cv::Vec3w(4094, 4094, 4094);  // one below the 12-bit maximum
   bgr.at<cv::Vec3w>(0, 2) = cv::Vec3w(0, 4095, 0);        // G clipped
   ASSERT_TRUE(cv::imwrite(Path("b.png").string(), bgr));
@@ -193,7 +194,8 @@ TEST_F(ImageIo, ImageInfoAgreesWithOpenCVsDecoding) {
     EXPECT_EQ(info.width_px, decoded.cols) << name;
     EXPECT_EQ(info.height_px, decoded.rows) << name;
     EXPECT_EQ(info.channels, decoded.channels()) << name;
-    EXPECT_EQ(info.stored_type, decoded.depth() == CV_16U ? StoredType::kUint16 : StoredType::kUint8)
+    EXPECT_EQ(info.stored_type,
+              decoded.depth() == CV_16U ? StoredType::kUint16 : StoredType::kUint8)
         << name;
   }
   WriteExrByHand(Path("y.exr"), 6, 2, {"Y"}, std::vector<float>(12, 0.5f), Imf::HALF);
@@ -207,8 +209,8 @@ TEST_F(ImageIo, ImageInfoAgreesWithOpenCVsDecoding) {
 
 TEST_F(ImageIo, FloatExrRgbReadsExactlyAndFlagsOnlyWithASaturationValue) {
   const std::vector<float> values = {0.25f, 1.5f, 1e6f, -0.125f, 3.0f, 7.75f};
-  WriteExrByHand(Path("rgb.exr"), 2, 1, {"B", "G", "R"}, {values[2], values[1], values[0], values[5],
-                                                       values[4], values[3]});
+  WriteExrByHand(Path("rgb.exr"), 2, 1, {"B", "G", "R"},
+                 {values[2], values[1], values[0], values[5], values[4], values[3]});
   const RawImage raw = ReadImage(Path("rgb.exr"));
   EXPECT_EQ(raw.stored_type, StoredType::kFloat);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(raw.stored.rgb[i], values[i]);
@@ -275,7 +277,8 @@ TEST_F(ImageIo, MissingGarbageAndTruncatedFilesGiveInputErrorNamingTheFile) {
     EXPECT_NE(MessageOf([&] { ReadImageInfo(Path(name)); }).find(name), std::string::npos);
   }
   { std::ofstream(Path("garbage.png")) << "this is not an image"; }
-  EXPECT_NE(MessageOf([&] { ReadImage(Path("garbage.png")); }).find("garbage.png"), std::string::npos);
+  EXPECT_NE(MessageOf([&] { ReadImage(Path("garbage.png")); }).find("garbage.png"),
+            std::string::npos);
   EXPECT_THROW(ReadImageInfo(Path("garbage.png")), InputError);
 
   cv::Mat noise(64, 64, CV_16UC3);
@@ -307,7 +310,8 @@ TEST_F(ImageIo, WrittenExrIsReadByOpenExrWithItsAttributes) {
   Imf::InputFile file(Path("out.exr").string().c_str());
   const Imf::Header& header = file.header();
   ASSERT_NE(header.findTypedAttribute<Imf::EnvmapAttribute>("envmap"), nullptr);
-  EXPECT_EQ(header.findTypedAttribute<Imf::EnvmapAttribute>("envmap")->value(), Imf::ENVMAP_LATLONG);
+  EXPECT_EQ(header.findTypedAttribute<Imf::EnvmapAttribute>("envmap")->value(),
+            Imf::ENVMAP_LATLONG);
   const auto* sun = header.findTypedAttribute<Imf::V3fAttribute>("sunDirection");
   ASSERT_NE(sun, nullptr);
   EXPECT_EQ(sun->value(), Imath::V3f(0.1f, 0.8f, -0.2f));
@@ -322,8 +326,9 @@ TEST_F(ImageIo, WrittenExrIsReadByOpenExrWithItsAttributes) {
   std::vector<float> back(18);
   Imf::FrameBuffer frame;
   for (int c = 0; c < 3; ++c) {
-    frame.insert(std::string(1, "RGB"[c]), Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data() + c),
-                                                     3 * sizeof(float), 9 * sizeof(float)));
+    frame.insert(std::string(1, "RGB"[c]),
+                 Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data() + c), 3 * sizeof(float),
+                            9 * sizeof(float)));
   }
   file.setFrameBuffer(frame);
   file.readPixels(0, 1);
@@ -332,7 +337,8 @@ TEST_F(ImageIo, WrittenExrIsReadByOpenExrWithItsAttributes) {
   // The library's own reader sees the same attributes.
   const ExrAttributes read = ReadExrAttributes(Path("out.exr"));
   EXPECT_EQ(std::get<ExrEnvmap>(read.at("envmap")), ExrEnvmap::kLatLong);
-  EXPECT_EQ(std::get<std::vector<float>>(read.at("perezR")), std::get<std::vector<float>>(attributes["perezR"]));
+  EXPECT_EQ(std::get<std::vector<float>>(read.at("perezR")),
+            std::get<std::vector<float>>(attributes["perezR"]));
   EXPECT_EQ(std::get<std::string>(read.at("skyModel")), "perez");
 }
 

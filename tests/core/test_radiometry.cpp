@@ -82,7 +82,8 @@ TEST_F(Radiometry, ContractFormulaAgainstHandComputedNumbers) {
   EXPECT_FLOAT_EQ(out.rgb[1], 100000.0f);
   EXPECT_FLOAT_EQ(out.rgb[2], 125000.0f);
 
-  // Without a flat-field: 1000 / (2 * 0.01 * 2) = 25000, 2000 / 0.02 = 100000, 3000 / 0.03 = 100000.
+  // Without a flat-field: 1000 / (2 * 0.01 * 2) = 25000, 2000 / 0.02 = 100000, 3000 / 0.03 =
+  // 100000.
   const LinearImage plain = ToRelativeRadiance(OnePixel(1000, 2000, 3000), settings);
   EXPECT_FLOAT_EQ(plain.rgb[0], 25000.0f);
   EXPECT_FLOAT_EQ(plain.rgb[1], 100000.0f);
@@ -91,9 +92,9 @@ TEST_F(Radiometry, ContractFormulaAgainstHandComputedNumbers) {
 
 TEST_F(Radiometry, RosyArtifactFlagsComeFromStoredValues) {
   // Two 12-bit pixels in a 16-bit PNG. Pixel 0: blue clipped at 4095. Pixel 1: blue 3000, not
-  // clipped. The flat-field darkens blue (0.6 and 0.5): after division pixel 1's blue is 6000, above
-  // 4095, and pixel 0's 6825. Clipping is a property of the stored value: pixel 0 is flagged on blue
-  // only, pixel 1 not at all, whatever the division did.
+  // clipped. The flat-field darkens blue (0.6 and 0.5): after division pixel 1's blue is 6000,
+  // above 4095, and pixel 0's 6825. Clipping is a property of the stored value: pixel 0 is flagged
+  // on blue only, pixel 1 not at all, whatever the division did.
   cv::Mat bgr(1, 2, CV_16UC3);
   bgr.at<cv::Vec3w>(0, 0) = cv::Vec3w(4095, 3000, 2500);
   bgr.at<cv::Vec3w>(0, 1) = cv::Vec3w(3000, 2000, 1500);
@@ -133,9 +134,10 @@ TEST_F(Radiometry, FlatFieldSizeMismatchNamesTheFile) {
 }
 
 TEST_F(Radiometry, FlatFieldZeroNegativeOrNonFiniteNamesTheFile) {
-  const std::vector<std::pair<std::string, float>> bad = {
-      {"zero.exr", 0.0f}, {"negative.exr", -0.5f}, {"nan.exr", std::nanf("")},
-      {"inf.exr", INFINITY}};
+  const std::vector<std::pair<std::string, float>> bad = {{"zero.exr", 0.0f},
+                                                          {"negative.exr", -0.5f},
+                                                          {"nan.exr", std::nanf("")},
+                                                          {"inf.exr", INFINITY}};
   for (const auto& [name, value] : bad) {
     WriteFlat(Path(name), 2, 1, {"R", "G", "B"}, {1, 1, 1, 1, value, 1});
     EXPECT_THROW(LoadFlatField(Path(name)), InputError) << name;
@@ -164,8 +166,9 @@ TEST_F(Radiometry, NonPositiveExposureGainOrWhiteBalanceIsRejected) {
   EXPECT_THROW(ToRelativeRadiance(OnePixel(1, 1, 1), settings), InputError);
   settings = {};
   settings.white_balance[2] = std::nan("");
-  EXPECT_NE(MessageOf([&] { ToRelativeRadiance(OnePixel(1, 1, 1), settings); }).find("white_balance[2]"),
-            std::string::npos);
+  EXPECT_NE(
+      MessageOf([&] { ToRelativeRadiance(OnePixel(1, 1, 1), settings); }).find("white_balance[2]"),
+      std::string::npos);
 }
 
 }  // namespace

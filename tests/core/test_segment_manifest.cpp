@@ -201,11 +201,8 @@ TEST_F(SegmentManifestTest, UnknownKeysGiveWarningsNotErrors) {
 
 TEST_F(SegmentManifestTest, MissingRequiredKeysAreNamed) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"version"}, "version"},
-      {{"origin"}, "origin"},
-      {{"time"}, "time"},
-      {{"cameras"}, "cameras"},
-      {{"images"}, "images"},
+      {{"version"}, "version"}, {{"origin"}, "origin"}, {{"time"}, "time"},
+      {{"cameras"}, "cameras"}, {{"images"}, "images"},
   };
   for (const auto& [keys, named] : cases) {
     const json saved = manifest_;
@@ -307,7 +304,8 @@ TEST_F(SegmentManifestTest, MissingFilesAreNamed) {
 TEST_F(SegmentManifestTest, ImageOrFlatFieldOfAnotherSizeIsNamed) {
   manifest_["images"][2]["file"] = "images/small.png";
   std::string message = ErrorOf();
-  EXPECT_TRUE(Has(message, "images[2].file: images/small.png is 10x8 but camera \"right\" is 16x12"))
+  EXPECT_TRUE(
+      Has(message, "images[2].file: images/small.png is 10x8 but camera \"right\" is 16x12"))
       << message;
   manifest_["images"][2]["file"] = "images/right_000.png";
   manifest_["cameras"]["left"]["flat_field"] = "calib/small_flat.exr";

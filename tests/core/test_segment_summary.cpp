@@ -36,7 +36,8 @@ SegmentManifest Example() {
   // front: listed out of time order; in time order its centres go (0,0,0) -> (3,4,0) -> (3,4,12):
   // 5 + 12 = 17 m. pano: one image, no path.
   m.images = {Shot("front", 1311066753, 0.5, {3, 4, 12}), Shot("front", 1311066751, 0.0, {0, 0, 0}),
-              Shot("pano", 1311066750, 0.75, {-1, 2, 1}), Shot("front", 1311066752, 0.0, {3, 4, 0})};
+              Shot("pano", 1311066750, 0.75, {-1, 2, 1}),
+              Shot("front", 1311066752, 0.0, {3, 4, 0})};
   GeometrySource lidar;
   lidar.type = GeometrySource::Type::kPointCloud;
   lidar.file = "lidar/a.las";
@@ -60,7 +61,8 @@ TEST(SegmentSummary, HandComputedSpanLengthAndBox) {
   EXPECT_TRUE(Has(s, "images: 1, trajectory 0.00 m")) << s;
   EXPECT_TRUE(Has(s, "images: 4\n")) << s;
   // 09:12:30.750 .. 09:12:33.500: 2.75 s.
-  EXPECT_TRUE(Has(s, "time span: 2011-07-19T09:12:30.750Z .. 2011-07-19T09:12:33.500Z (2.750 s)")) << s;
+  EXPECT_TRUE(Has(s, "time span: 2011-07-19T09:12:30.750Z .. 2011-07-19T09:12:33.500Z (2.750 s)"))
+      << s;
   EXPECT_TRUE(Has(s, "trajectory length: 17.00 m")) << s;
   EXPECT_TRUE(Has(s, "east -1.00 .. 3.00, north 0.00 .. 4.00, up 0.00 .. 12.00")) << s;
   EXPECT_TRUE(Has(s, "point_cloud lidar/a.las, crs utm:31N, height offset 44.500 m")) << s;

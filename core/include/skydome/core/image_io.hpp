@@ -27,7 +27,9 @@ struct ImageInfo {
   int height_px = 0;
   int channels = 0;  ///< as stored: 1 grey or Y, 3 RGB, 4 RGBA ...
   StoredType stored_type = StoredType::kUint8;
-  bool IsFloat() const { return stored_type == StoredType::kHalf || stored_type == StoredType::kFloat; }
+  bool IsFloat() const {
+    return stored_type == StoredType::kHalf || stored_type == StoredType::kFloat;
+  }
 };
 
 /// Throws InputError naming the file if it is missing, unreadable or of an unknown format.
@@ -67,8 +69,8 @@ using ExrAttribute = std::variant<std::string, float, double, int, Eigen::Vector
                                   std::vector<float>, ExrEnvmap>;
 using ExrAttributes = std::map<std::string, ExrAttribute>;
 
-/// The header attributes of an EXR file whose type is one of ExrAttribute's; others (chromaticities,
-/// boxes, the channel list...) are left out. Throws InputError naming the file.
+/// The header attributes of an EXR file whose type is one of ExrAttribute's; others
+/// (chromaticities, boxes, the channel list...) are left out. Throws InputError naming the file.
 ExrAttributes ReadExrAttributes(const std::filesystem::path& path);
 
 /// Writes a float32 RGB EXR (ZIP-compressed) of `image.rgb` with `attributes` in its header. The
@@ -86,7 +88,8 @@ void WriteExrSingleChannel(const std::filesystem::path& path, int width_px, int 
 
 /// Reads one channel of an EXR as float (all of it, row-major). Throws InputError naming the file
 /// and the channels it has if `channel_name` is not among them.
-std::vector<float> ReadExrChannel(const std::filesystem::path& path, const std::string& channel_name,
-                                  int* width_px = nullptr, int* height_px = nullptr);
+std::vector<float> ReadExrChannel(const std::filesystem::path& path,
+                                  const std::string& channel_name, int* width_px = nullptr,
+                                  int* height_px = nullptr);
 
 }  // namespace skydome

@@ -27,9 +27,7 @@ struct LinearImage {
         saturated(static_cast<std::size_t>(width) * height, 0) {}
 
   std::size_t PixelCount() const { return static_cast<std::size_t>(width_px) * height_px; }
-  std::size_t PixelIndex(int x, int y) const {
-    return static_cast<std::size_t>(y) * width_px + x;
-  }
+  std::size_t PixelIndex(int x, int y) const { return static_cast<std::size_t>(y) * width_px + x; }
   float& At(int x, int y, int channel) { return rgb[PixelIndex(x, y) * 3 + channel]; }
   float At(int x, int y, int channel) const { return rgb[PixelIndex(x, y) * 3 + channel]; }
   /// The contract's overexposed pixel: any channel clipped.

@@ -29,12 +29,12 @@ struct CameraSpec {
 
 /// One entry of `images`.
 struct ImageEntry {
-  std::string file;             ///< as written, relative to the manifest's folder
-  std::filesystem::path path;   ///< resolved against the manifest's folder
-  std::string camera;           ///< a key of SegmentManifest::cameras
-  UtcTime time;                 ///< its own `time`, or the segment's
+  std::string file;            ///< as written, relative to the manifest's folder
+  std::filesystem::path path;  ///< resolved against the manifest's folder
+  std::string camera;          ///< a key of SegmentManifest::cameras
+  UtcTime time;                ///< its own `time`, or the segment's
   bool has_own_time = false;
-  Pose pose;                    ///< R_world_from_camera and C in ENU metres
+  Pose pose;  ///< R_world_from_camera and C in ENU metres
   double exposure_s = 0;
   double gain = 1.0;
 };
