@@ -1,7 +1,7 @@
 // Writes the bundled sample segment (samples/segment/): a manifest, four 160x120 16-bit PNGs
-// holding 12-bit values (a blue sky above a skyline of grey walls, one image with a small clipped
-// glare), and a flat-field EXR for the left camera, whose images carry its vignetting. Usage:
-// make_sample_segment OUTPUT_FOLDER
+// holding 12-bit values (a blue sky above a skyline of grey walls; the right camera sees the sun,
+// clipped at its centre), and a flat-field EXR for the left camera, whose images carry its
+// vignetting. Usage: make_sample_segment OUTPUT_FOLDER
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -29,6 +29,10 @@ constexpr double kCx_px = (kWidth - 1) / 2.0;
 constexpr double kCy_px = (kHeight - 1) / 2.0;
 constexpr double kMaxDn = 4095.0;  // 12-bit
 constexpr double kPi = 3.14159265358979323846;
+// The sun at the segment's time and origin (2011-07-19T09:12:31Z, 48.8443 N, 2.4237 E, 35 m), as
+// `skydome sun` gives it (NREL SPA with refraction): zenith 42.9117°, azimuth 115.7891°.
+constexpr double kSunZenith_deg = 42.9117;
+constexpr double kSunAzimuth_deg = 115.7891;
 
 /// R_world_from_camera for a camera looking at azimuth `azimuth_deg` (from north, clockwise),
 /// tilted up by `tilt_deg`, with no roll. Columns: camera x (right), y (down), z (forward) in ENU.
@@ -63,7 +67,7 @@ struct Shot {
   Eigen::Vector3d position_enu;
   double azimuth_deg, tilt_deg;
   bool vignetted;
-  bool glare;
+  bool sees_sun;
 };
 
 /// DN (B, G, R) of one pixel: sky brighter and whiter towards the horizon; grey walls with windows.
@@ -72,7 +76,8 @@ cv::Vec3w Shade(const Eigen::Vector3d& d_world, int x, int y, const Shot& shot) 
   double azimuth_deg = std::atan2(d_world.x(), d_world.y()) * 180 / kPi;
   if (azimuth_deg < 0) azimuth_deg += 360;
   double r, g, b;
-  if (elevation_deg > SkylineElevation_deg(azimuth_deg, shot.position_enu.x())) {
+  const bool sky = elevation_deg > SkylineElevation_deg(azimuth_deg, shot.position_enu.x());
+  if (sky) {
     const double h = std::clamp(elevation_deg / 90.0, 0.0, 1.0);  // 0 horizon .. 1 zenith
     r = 1700 - 1100 * h;
     g = 2300 - 900 * h;
@@ -83,14 +88,18 @@ cv::Vec3w Shade(const Eigen::Vector3d& d_world, int x, int y, const Shot& shot) 
     const double level = window ? 420 : 900 + 4 * elevation_deg;
     r = g = b = level;
   }
+  if (shot.sees_sun && sky) {
+    // A clipped disc and a glare around it, by the angle to the sun; blue saturates first.
+    const double z = kSunZenith_deg * kPi / 180, a = kSunAzimuth_deg * kPi / 180;
+    const Eigen::Vector3d sun(std::sin(a) * std::sin(z), std::cos(a) * std::sin(z), std::cos(z));
+    const double gamma_deg = std::acos(std::clamp(d_world.dot(sun), -1.0, 1.0)) * 180 / kPi;
+    const double boost =
+        5000 * std::exp(-(gamma_deg / 2.5) * (gamma_deg / 2.5)) + 600 * std::exp(-gamma_deg / 10);
+    r += boost, g += boost, b += 1.2 * boost;
+  }
   if (shot.vignetted) {
     const double v = Vignetting(x, y);
     r *= v, g *= v, b *= v;
-  }
-  if (shot.glare) {  // a small clipped patch: blue saturates first
-    const double dx = x - 20, dy = y - 12;
-    const double boost = 2600 * std::exp(-(dx * dx + dy * dy) / 30.0);
-    r += boost, g += boost, b += 1.4 * boost;
   }
   auto dn = [](double v) {
     return static_cast<std::uint16_t>(std::lround(std::clamp(v, 0.0, kMaxDn)));
@@ -166,13 +175,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  // A vehicle driving east at 8 m/s; the left camera looks north, the right one south, both 25°
-  // up. The images hold 12-bit values (0..4095) in 16-bit PNG files.
+  // A vehicle driving east at 8 m/s with two oblique cameras, 25° up: the left one looks north-west,
+  // the right one south-east, towards the sun. The images hold 12-bit values (0..4095) in 16-bit
+  // PNG files.
   const std::vector<Shot> shots = {
-      {"images/left_000.png", "left", 0.00, {0.0, 0.8, 2.6}, 0.0, 25.0, true, false},
-      {"images/right_000.png", "right", 0.00, {0.0, -0.8, 2.6}, 180.0, 25.0, false, true},
-      {"images/left_001.png", "left", 0.25, {2.0, 0.8, 2.6}, 0.0, 25.0, true, false},
-      {"images/right_001.png", "right", 0.25, {2.0, -0.8, 2.6}, 180.0, 25.0, false, false},
+      {"images/left_000.png", "left", 0.00, {0.0, 0.8, 2.6}, 315.0, 25.0, true, false},
+      {"images/right_000.png", "right", 0.00, {0.0, -0.8, 2.6}, 135.0, 25.0, false, true},
+      {"images/left_001.png", "left", 0.25, {2.0, 0.8, 2.6}, 315.0, 25.0, true, false},
+      {"images/right_001.png", "right", 0.25, {2.0, -0.8, 2.6}, 135.0, 25.0, false, true},
   };
   ordered_json manifest;
   manifest["version"] = 1;

@@ -56,7 +56,7 @@ TEST(SegmentImages, SampleImageToRelativeRadianceMatchesTheFormulaOnOpenCVsValue
 
 TEST(SegmentImages, SampleGlareIsFlaggedOnStoredTwelveBitValues) {
   const SegmentManifest manifest = LoadSegmentManifest(kSample);
-  const ImageEntry& image = manifest.images.at(1);  // right_000: a small clipped glare
+  const ImageEntry& image = manifest.images.at(1);  // right_000: the sun, clipped
   const CameraSpec& camera = manifest.cameras.at(image.camera);
   const LinearImage radiance = ReadRelativeRadiance(image, camera, nullptr);
   const cv::Mat bgr = cv::imread(image.path.string(), cv::IMREAD_UNCHANGED);
