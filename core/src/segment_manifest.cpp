@@ -408,6 +408,9 @@ std::vector<GeometrySource> ReadGeometry(const Context& ctx, const json& root) {
 
 json ParseFile(const std::filesystem::path& json_path) {
   std::error_code ec;
+  if (std::filesystem::is_directory(json_path, ec)) {
+    throw InputError(json_path.string() + ": is a folder, not a manifest file (its segment.json?)");
+  }
   if (!std::filesystem::is_regular_file(json_path, ec)) {
     throw InputError(json_path.string() + ": file not found");
   }

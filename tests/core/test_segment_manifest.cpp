@@ -424,6 +424,12 @@ TEST_F(SegmentManifestTest, MissingOrBrokenManifestFile) {
   } catch (const InputError& e) {
     EXPECT_TRUE(Has(e.what(), "absent.json: file not found")) << e.what();
   }
+  try {
+    LoadSegmentManifest(folder_);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_TRUE(Has(e.what(), "is a folder, not a manifest file")) << e.what();
+  }
   const fs::path path = WriteText("{\"version\": 1,\n \"name\": }");
   try {
     LoadSegmentManifest(path);
