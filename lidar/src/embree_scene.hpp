@@ -37,7 +37,7 @@ struct SceneGeometryRecord {
 
 struct RayScene::Impl {
   RaySceneOptions options;
-  EmbreeErrorSink errors;
+  mutable EmbreeErrorSink errors;  // casting is const but may record Embree errors
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   bool committed = false;

@@ -103,7 +103,7 @@ void RayCasterOptions::Check() const {
 }
 
 RayCaster::RayCaster(const RayScene& scene, RayCasterOptions options)
-    : scene_(&scene), options_(options) {
+    : scene_(&scene.impl()), options_(options) {
   options_.Check();
   if (!scene.committed()) throw ProcessingError("RayCaster: the scene is not committed");
 }
@@ -111,14 +111,13 @@ RayCaster::RayCaster(const RayScene& scene, RayCasterOptions options)
 namespace {
 
 template <typename Out, typename CastFn>
-void Cast(const RayScene& scene, const RayCasterOptions& options, std::span<const Ray> rays,
+void Cast(const RayScene::Impl& impl, const RayCasterOptions& options, std::span<const Ray> rays,
           std::span<Out> out, const char* what, CastFn&& cast) {
   if (out.size() != rays.size()) {
     throw std::invalid_argument(std::string("RayCaster::") + what + ": " +
                                 std::to_string(out.size()) + " outputs for " +
                                 std::to_string(rays.size()) + " rays");
   }
-  RayScene::Impl& impl = const_cast<RayScene::Impl&>(scene.impl());
   const Eigen::Vector3d origin = impl.local_origin_enu.value_or(Eigen::Vector3d::Zero());
   const std::size_t bad =
       RunBlocks(rays.size(), options.block_size, options.threads,

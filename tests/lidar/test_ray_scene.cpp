@@ -207,6 +207,13 @@ TEST(RayScene, MovedSceneStillCasts) {
   std::vector<Hit> hits(1);
   RayCaster(scene).Intersect(rays, hits);
   EXPECT_NEAR(hits[0].distance_m, 4.0, 1e-6);
+  // A caster made before the move keeps working after it (it holds the scene's pimpl).
+  const RayCaster caster(scene);
+  RayScene moved_again = std::move(scene);
+  hits[0] = Hit{};
+  caster.Intersect(rays, hits);
+  EXPECT_NEAR(hits[0].distance_m, 4.0, 1e-6);
+  EXPECT_TRUE(moved_again.committed());
 }
 
 // Embree reports errors through the device callback; they come back as ProcessingError with

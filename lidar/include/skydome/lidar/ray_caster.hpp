@@ -9,10 +9,9 @@
 #include <span>
 
 #include "skydome/lidar/geometry_class.hpp"
+#include "skydome/lidar/ray_scene.hpp"
 
 namespace skydome {
-
-class RayScene;
 
 /// One ray. The direction need not be unit (it is normalised here); t_near and t_far are metres
 /// along it. t_near must be >= 0; t_near > t_far is an empty interval (a miss).
@@ -63,7 +62,8 @@ struct RayCasterOptions {
 
 class RayCaster {
  public:
-  /// The scene must be committed and outlive the caster. Throws ProcessingError otherwise.
+  /// The scene must be committed (else ProcessingError) and stay alive while the caster is used;
+  /// moving the RayScene object is fine.
   explicit RayCaster(const RayScene& scene, RayCasterOptions options = {});
 
   /// Closest hit per ray. `hits.size()` must equal `rays.size()` (else std::invalid_argument).
@@ -77,7 +77,7 @@ class RayCaster {
   const RayCasterOptions& options() const { return options_; }
 
  private:
-  const RayScene* scene_;
+  const RayScene::Impl* scene_;  // the pimpl: stable when the RayScene object is moved
   RayCasterOptions options_;
 };
 

@@ -1,0 +1,292 @@
+// Ray-caster throughput on a 1M-triangle city (terrain + a grid of box buildings) and on 1M lidar
+// discs, with coherent primary rays from a 1920x1080 pinhole at street level. Reports Mrays/s
+// (wall time) per mode: packets of 16 and 8, 1M streams, single rays; closest hit and occlusion.
+// Run: build/bin/bench_ray_caster --benchmark_min_time=2   (see docs/ray_casting.md)
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "skydome/lidar/ray_caster.hpp"
+#include "skydome/lidar/ray_scene.hpp"
+
+namespace {
+
+using skydome::GeometryClass;
+using skydome::Hit;
+using skydome::Ray;
+using skydome::RayCaster;
+using skydome::RayCasterOptions;
+using skydome::RayCastMode;
+using skydome::RayScene;
+using skydome::TriangleMesh;
+
+constexpr int kTerrainCells = 512;     // 512^2 cells x 2 = 524,288 triangles
+constexpr int kBlocks = 200;           // 200^2 boxes x 12 = 480,000 triangles
+constexpr double kBlockPitch_m = 10.0;
+constexpr double kCityExtent_m = kBlocks * kBlockPitch_m;  // 2 km
+// A georeferenced place (Lambert-93-like magnitudes), so the local-origin path is exercised.
+const Eigen::Vector3d kCityCorner_enu(6.5e5, 6.86e6, 35.0);
+
+double TerrainHeight_m(double x, double y) {
+  return 0.5 * std::sin(x / 37.0) * std::cos(y / 23.0);
+}
+
+double BuildingHeight_m(int i, int j) { return 6.0 + 3.0 * ((i * 7 + j * 13) % 9); }
+
+void AppendBox(TriangleMesh& mesh, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+  for (int c = 0; c < 8; ++c) {
+    mesh.vertices.emplace_back((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                               (c & 4) ? hi.z() : lo.z());
+  }
+  static const std::uint32_t quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                            {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& q : quads) {
+    mesh.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    mesh.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+}
+
+TriangleMesh MakeTerrain() {
+  TriangleMesh mesh;
+  const double step = kCityExtent_m / kTerrainCells;
+  for (int i = 0; i <= kTerrainCells; ++i) {
+    for (int j = 0; j <= kTerrainCells; ++j) {
+      const double x = i * step, y = j * step;
+      mesh.vertices.push_back(kCityCorner_enu + Eigen::Vector3d(x, y, TerrainHeight_m(x, y)));
+    }
+  }
+  const auto row = static_cast<std::uint32_t>(kTerrainCells + 1);
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(kTerrainCells); ++i) {
+    for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(kTerrainCells); ++j) {
+      const std::uint32_t v = i * row + j;
+      mesh.triangles.push_back({v, v + row, v + row + 1});
+      mesh.triangles.push_back({v, v + row + 1, v + 1});
+    }
+  }
+  return mesh;
+}
+
+// 6 m x 6 m footprints on a 10 m pitch: 4 m streets along x and y.
+TriangleMesh MakeBuildings() {
+  TriangleMesh mesh;
+  for (int i = 0; i < kBlocks; ++i) {
+    for (int j = 0; j < kBlocks; ++j) {
+      const Eigen::Vector3d lo =
+          kCityCorner_enu + Eigen::Vector3d(i * kBlockPitch_m + 2.0, j * kBlockPitch_m + 2.0, -1.0);
+      AppendBox(mesh, lo, lo + Eigen::Vector3d(6.0, 6.0, 1.0 + BuildingHeight_m(i, j)));
+    }
+  }
+  return mesh;
+}
+
+// Lidar-like: 490,000 ground points and 510,000 facade points with normals = 1,000,000 discs.
+struct Discs {
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<float> radii;
+  std::vector<Eigen::Vector3f> normals;
+};
+
+Discs MakeDiscs() {
+  Discs d;
+  const int ground_side = 700;
+  const double step = kCityExtent_m / ground_side;
+  for (int i = 0; i < ground_side; ++i) {
+    for (int j = 0; j < ground_side; ++j) {
+      const double x = (i + 0.5) * step, y = (j + 0.5) * step;
+      d.centres.push_back(kCityCorner_enu + Eigen::Vector3d(x, y, TerrainHeight_m(x, y)));
+      d.radii.push_back(static_cast<float>(0.6 * step));
+      d.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    }
+  }
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t facade_points = 1000000 - d.centres.size();
+  for (std::size_t k = 0; k < facade_points; ++k) {
+    const int i = static_cast<int>(u(rng) * kBlocks), j = static_cast<int>(u(rng) * kBlocks);
+    const int wall = static_cast<int>(u(rng) * 4);
+    const double s = 6.0 * u(rng), z = BuildingHeight_m(i, j) * u(rng);
+    const Eigen::Vector3d lo(i * kBlockPitch_m + 2.0, j * kBlockPitch_m + 2.0, 0.0);
+    Eigen::Vector3d p;
+    Eigen::Vector3f n;
+    switch (wall) {
+      case 0: p = lo + Eigen::Vector3d(0, s, z), n = -Eigen::Vector3f::UnitX(); break;
+      case 1: p = lo + Eigen::Vector3d(6, s, z), n = Eigen::Vector3f::UnitX(); break;
+      case 2: p = lo + Eigen::Vector3d(s, 0, z), n = -Eigen::Vector3f::UnitY(); break;
+      default: p = lo + Eigen::Vector3d(s, 6, z), n = Eigen::Vector3f::UnitY(); break;
+    }
+    d.centres.push_back(kCityCorner_enu + p);
+    d.radii.push_back(0.25f);
+    d.normals.push_back(n);
+  }
+  return d;
+}
+
+// A 1920x1080 pinhole, 90 degrees across, 1.7 m above a street crossing, looking along a
+// street yawed 20 degrees and pitched up 25: some rays go to the sky, most to facades and ground, the
+// rest to the sky. Pixels in row-major order: neighbouring rays are neighbours in a packet.
+std::vector<Ray> CameraRays(int width = 1920, int height = 1080) {
+  const Eigen::Vector3d centre =
+      kCityCorner_enu + Eigen::Vector3d(100 * kBlockPitch_m + 1.0, 100 * kBlockPitch_m + 1.0, 1.7);
+  const double yaw = 20.0 * M_PI / 180.0, pitch = 25.0 * M_PI / 180.0;
+  const Eigen::Vector3d forward(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                std::sin(pitch));
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d down = forward.cross(right);
+  const double f_px = (width / 2.0) / std::tan(45.0 * M_PI / 180.0);
+  std::vector<Ray> rays;
+  rays.reserve(static_cast<std::size_t>(width) * height);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const Eigen::Vector3d d = f_px * forward + (u - (width - 1) / 2.0) * right +
+                                (v - (height - 1) / 2.0) * down;
+      Ray r;
+      r.origin_enu = centre;
+      r.direction = d.normalized().cast<float>();
+      rays.push_back(r);
+    }
+  }
+  return rays;
+}
+
+const RayScene& TriangleCity() {
+  static const std::unique_ptr<RayScene> scene = [] {
+    auto s = std::make_unique<RayScene>();
+    s->AddMesh(MakeTerrain(), GeometryClass::kGround, "terrain");
+    s->AddMesh(MakeBuildings(), GeometryClass::kBuilding, "buildings");
+    s->Commit();
+    return s;
+  }();
+  return *scene;
+}
+
+const RayScene& DiscCity(bool oriented) {
+  auto make = [oriented] {
+    const Discs d = MakeDiscs();
+    auto s = std::make_unique<RayScene>();
+    s->AddDiscs(d.centres, d.radii,
+                oriented ? std::span<const Eigen::Vector3f>(d.normals)
+                         : std::span<const Eigen::Vector3f>(),
+                {}, "discs");
+    s->Commit();
+    return s;
+  };
+  if (oriented) {
+    static const std::unique_ptr<RayScene> scene = make();
+    return *scene;
+  }
+  static const std::unique_ptr<RayScene> scene = make();
+  return *scene;
+}
+
+const std::vector<Ray>& PrimaryRays() {
+  static const std::vector<Ray> rays = CameraRays();
+  return rays;
+}
+
+// The same rays in a random order: what coherence buys.
+const std::vector<Ray>& ShuffledRays() {
+  static const std::vector<Ray> rays = [] {
+    std::vector<Ray> r = CameraRays();
+    std::shuffle(r.begin(), r.end(), std::mt19937(5));
+    return r;
+  }();
+  return rays;
+}
+
+RayCasterOptions Options(int mode) {
+  RayCasterOptions options;
+  options.mode = static_cast<RayCastMode>(mode);
+  return options;
+}
+
+void SetCounters(benchmark::State& state, std::size_t rays, double hit_fraction) {
+  state.counters["Mrays/s"] = benchmark::Counter(
+      static_cast<double>(rays) * static_cast<double>(state.iterations()) * 1e-6,
+      benchmark::Counter::kIsRate);
+  state.counters["hit_fraction"] = hit_fraction;
+}
+
+double HitFraction(const std::vector<Hit>& hits) {
+  return static_cast<double>(std::count_if(hits.begin(), hits.end(),
+                                           [](const Hit& h) { return h.hit(); })) /
+         static_cast<double>(hits.size());
+}
+
+void CastIntersect(benchmark::State& state, const RayScene& scene, const std::vector<Ray>& rays,
+                   RayCasterOptions options) {
+  const RayCaster caster(scene, options);
+  std::vector<Hit> hits(rays.size());
+  for (auto _ : state) {
+    caster.Intersect(rays, hits);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  SetCounters(state, rays.size(), HitFraction(hits));
+}
+
+void BM_TrianglesIntersect(benchmark::State& state) {
+  CastIntersect(state, TriangleCity(), PrimaryRays(), Options(state.range(0)));
+}
+
+void BM_TrianglesIntersectIncoherent(benchmark::State& state) {
+  RayCasterOptions options = Options(state.range(0));
+  options.coherent = false;
+  CastIntersect(state, TriangleCity(), ShuffledRays(), options);
+}
+
+void BM_TrianglesOccluded(benchmark::State& state) {
+  const RayCaster caster(TriangleCity(), Options(state.range(0)));
+  const std::vector<Ray>& rays = PrimaryRays();
+  std::vector<std::uint8_t> occluded(rays.size());
+  for (auto _ : state) {
+    caster.Occluded(rays, occluded);
+    benchmark::DoNotOptimize(occluded.data());
+  }
+  SetCounters(state, rays.size(),
+              static_cast<double>(std::count(occluded.begin(), occluded.end(), 1)) /
+                  static_cast<double>(rays.size()));
+}
+
+void BM_DiscsIntersect(benchmark::State& state) {
+  CastIntersect(state, DiscCity(false), PrimaryRays(), Options(state.range(0)));
+}
+
+void BM_OrientedDiscsIntersect(benchmark::State& state) {
+  CastIntersect(state, DiscCity(true), PrimaryRays(), Options(state.range(0)));
+}
+
+void BM_TrianglesCommit(benchmark::State& state) {
+  const TriangleMesh terrain = MakeTerrain(), buildings = MakeBuildings();
+  for (auto _ : state) {
+    RayScene scene;
+    scene.AddMesh(terrain, GeometryClass::kGround);
+    scene.AddMesh(buildings, GeometryClass::kBuilding);
+    scene.Commit();
+    benchmark::DoNotOptimize(&scene);
+  }
+  state.counters["Mtriangles/s"] = benchmark::Counter(
+      static_cast<double>(terrain.triangle_count() + buildings.triangle_count()) *
+          static_cast<double>(state.iterations()) * 1e-6,
+      benchmark::Counter::kIsRate);
+}
+
+// Modes: 0 packet16, 1 packet8, 2 stream, 3 single ray (RayCastMode's order).
+void AllModes(benchmark::internal::Benchmark* b) {
+  b->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(BM_TrianglesIntersect)->Apply(AllModes);
+BENCHMARK(BM_TrianglesIntersectIncoherent)->Apply(AllModes);
+BENCHMARK(BM_TrianglesOccluded)->Apply(AllModes);
+BENCHMARK(BM_DiscsIntersect)->Apply(AllModes);
+BENCHMARK(BM_OrientedDiscsIntersect)->Apply(AllModes);
+BENCHMARK(BM_TrianglesCommit)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
