@@ -85,44 +85,80 @@ TriangleMesh MakeBuildings() {
   return mesh;
 }
 
-// Lidar-like: 490,000 ground points and 510,000 facade points with normals = 1,000,000 discs.
+// Lidar-like: a mobile-mapping neighbourhood, 200 m x 200 m around the camera, sampled on a
+// jittered grid: ground at 0.5 m spacing (160,000 discs, r = 0.35 m) and every facade of the
+// 400 buildings there at the spacing that brings the total to about 1,000,000 discs (r = 0.7 x
+// spacing, so the walls are closed). Normals point out of the surfaces (for the oriented case).
 struct Discs {
   std::vector<Eigen::Vector3d> centres;
   std::vector<float> radii;
   std::vector<Eigen::Vector3f> normals;
 };
 
+constexpr int kDiscBlock0 = 90, kDiscBlocks = 20;  // blocks 90..109 in x and y
+constexpr std::size_t kTargetDiscs = 1000000;
+
 Discs MakeDiscs() {
   Discs d;
-  const int ground_side = 700;
-  const double step = kCityExtent_m / ground_side;
-  for (int i = 0; i < ground_side; ++i) {
-    for (int j = 0; j < ground_side; ++j) {
-      const double x = (i + 0.5) * step, y = (j + 0.5) * step;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  const double x0 = kDiscBlock0 * kBlockPitch_m, side = kDiscBlocks * kBlockPitch_m;
+  const double ground_step = 0.5;
+  const int ground_n = static_cast<int>(side / ground_step);
+  for (int i = 0; i < ground_n; ++i) {
+    for (int j = 0; j < ground_n; ++j) {
+      const double x = x0 + (i + 0.5 + jitter(rng)) * ground_step;
+      const double y = x0 + (j + 0.5 + jitter(rng)) * ground_step;
       d.centres.push_back(kCityCorner_enu + Eigen::Vector3d(x, y, TerrainHeight_m(x, y)));
-      d.radii.push_back(static_cast<float>(0.6 * step));
+      d.radii.push_back(static_cast<float>(0.7 * ground_step));
       d.normals.emplace_back(0.0f, 0.0f, 1.0f);
     }
   }
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::size_t facade_points = 1000000 - d.centres.size();
-  for (std::size_t k = 0; k < facade_points; ++k) {
-    const int i = static_cast<int>(u(rng) * kBlocks), j = static_cast<int>(u(rng) * kBlocks);
-    const int wall = static_cast<int>(u(rng) * 4);
-    const double s = 6.0 * u(rng), z = BuildingHeight_m(i, j) * u(rng);
-    const Eigen::Vector3d lo(i * kBlockPitch_m + 2.0, j * kBlockPitch_m + 2.0, 0.0);
-    Eigen::Vector3d p;
-    Eigen::Vector3f n;
-    switch (wall) {
-      case 0: p = lo + Eigen::Vector3d(0, s, z), n = -Eigen::Vector3f::UnitX(); break;
-      case 1: p = lo + Eigen::Vector3d(6, s, z), n = Eigen::Vector3f::UnitX(); break;
-      case 2: p = lo + Eigen::Vector3d(s, 0, z), n = -Eigen::Vector3f::UnitY(); break;
-      default: p = lo + Eigen::Vector3d(s, 6, z), n = Eigen::Vector3f::UnitY(); break;
+  double wall_area = 0.0;
+  for (int i = kDiscBlock0; i < kDiscBlock0 + kDiscBlocks; ++i) {
+    for (int j = kDiscBlock0; j < kDiscBlock0 + kDiscBlocks; ++j) {
+      wall_area += 4.0 * 6.0 * BuildingHeight_m(i, j);
     }
-    d.centres.push_back(kCityCorner_enu + p);
-    d.radii.push_back(0.25f);
-    d.normals.push_back(n);
+  }
+  // The spacing from the area, then made finer until the rounded grids reach the target.
+  double step = std::sqrt(wall_area / static_cast<double>(kTargetDiscs - d.centres.size()));
+  auto wall_discs = [&](double st) {
+    std::size_t n = 0;
+    const auto across_n = static_cast<std::size_t>(std::round(6.0 / st));
+    for (int i = kDiscBlock0; i < kDiscBlock0 + kDiscBlocks; ++i) {
+      for (int j = kDiscBlock0; j < kDiscBlock0 + kDiscBlocks; ++j) {
+        n += 4 * across_n * static_cast<std::size_t>(std::round(BuildingHeight_m(i, j) / st));
+      }
+    }
+    return n;
+  };
+  while (d.centres.size() + wall_discs(step) < kTargetDiscs) step *= 0.999;
+  const int across = static_cast<int>(std::round(6.0 / step));
+  const double du = 6.0 / across;
+  for (int i = kDiscBlock0; i < kDiscBlock0 + kDiscBlocks; ++i) {
+    for (int j = kDiscBlock0; j < kDiscBlock0 + kDiscBlocks; ++j) {
+      const Eigen::Vector3d lo(i * kBlockPitch_m + 2.0, j * kBlockPitch_m + 2.0, 0.0);
+      const int up = static_cast<int>(std::round(BuildingHeight_m(i, j) / step));
+      const double dz = BuildingHeight_m(i, j) / up;
+      for (int wall = 0; wall < 4; ++wall) {
+        for (int a = 0; a < across; ++a) {
+          for (int b = 0; b < up; ++b) {
+            const double s = (a + 0.5 + 0.5 * jitter(rng)) * du, z = (b + 0.5 + 0.5 * jitter(rng)) * dz;
+            Eigen::Vector3d p;
+            Eigen::Vector3f n;
+            switch (wall) {
+              case 0: p = lo + Eigen::Vector3d(0, s, z), n = -Eigen::Vector3f::UnitX(); break;
+              case 1: p = lo + Eigen::Vector3d(6, s, z), n = Eigen::Vector3f::UnitX(); break;
+              case 2: p = lo + Eigen::Vector3d(s, 0, z), n = -Eigen::Vector3f::UnitY(); break;
+              default: p = lo + Eigen::Vector3d(s, 6, z), n = Eigen::Vector3f::UnitY(); break;
+            }
+            d.centres.push_back(kCityCorner_enu + p);
+            d.radii.push_back(static_cast<float>(0.7 * std::max(du, dz)));
+            d.normals.push_back(n);
+          }
+        }
+      }
+    }
   }
   return d;
 }
@@ -227,6 +263,9 @@ void CastIntersect(benchmark::State& state, const RayScene& scene, const std::ve
     benchmark::DoNotOptimize(hits.data());
   }
   SetCounters(state, rays.size(), HitFraction(hits));
+  if (scene.stats().triangles > 0) {
+    state.counters["triangles"] = static_cast<double>(scene.stats().triangles);
+  }
 }
 
 void BM_TrianglesIntersect(benchmark::State& state) {
@@ -254,10 +293,19 @@ void BM_TrianglesOccluded(benchmark::State& state) {
 
 void BM_DiscsIntersect(benchmark::State& state) {
   CastIntersect(state, DiscCity(false), PrimaryRays(), Options(state.range(0)));
+  state.counters["discs"] = static_cast<double>(DiscCity(false).stats().discs);
 }
 
 void BM_OrientedDiscsIntersect(benchmark::State& state) {
   CastIntersect(state, DiscCity(true), PrimaryRays(), Options(state.range(0)));
+  state.counters["discs"] = static_cast<double>(DiscCity(true).stats().discs);
+}
+
+// Rays per TBB task, for the two fastest modes.
+void BM_TrianglesIntersectBlockSize(benchmark::State& state) {
+  RayCasterOptions options = Options(state.range(0));
+  options.block_size = static_cast<std::size_t>(state.range(1));
+  CastIntersect(state, TriangleCity(), PrimaryRays(), options);
 }
 
 void BM_TrianglesCommit(benchmark::State& state) {
@@ -285,6 +333,11 @@ BENCHMARK(BM_TrianglesIntersectIncoherent)->Apply(AllModes);
 BENCHMARK(BM_TrianglesOccluded)->Apply(AllModes);
 BENCHMARK(BM_DiscsIntersect)->Apply(AllModes);
 BENCHMARK(BM_OrientedDiscsIntersect)->Apply(AllModes);
+BENCHMARK(BM_TrianglesIntersectBlockSize)
+    ->ArgNames({"mode", "block"})
+    ->ArgsProduct({{0, 2}, {256, 1024, 4096, 16384}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrianglesCommit)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
