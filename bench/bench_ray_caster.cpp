@@ -301,6 +301,35 @@ void BM_OrientedDiscsIntersect(benchmark::State& state) {
   state.counters["discs"] = static_cast<double>(DiscCity(true).stats().discs);
 }
 
+// One thread, timed by its CPU time: the per-core figure, much less sensitive than wall time to
+// other work on a shared machine.
+void BM_TrianglesIntersectOneThread(benchmark::State& state) {
+  RayCasterOptions options = Options(state.range(0));
+  options.threads = 1;
+  CastIntersect(state, TriangleCity(), PrimaryRays(), options);
+}
+
+void BM_TrianglesOccludedOneThread(benchmark::State& state) {
+  RayCasterOptions options = Options(state.range(0));
+  options.threads = 1;
+  const RayCaster caster(TriangleCity(), options);
+  const std::vector<Ray>& rays = PrimaryRays();
+  std::vector<std::uint8_t> occluded(rays.size());
+  for (auto _ : state) {
+    caster.Occluded(rays, occluded);
+    benchmark::DoNotOptimize(occluded.data());
+  }
+  SetCounters(state, rays.size(),
+              static_cast<double>(std::count(occluded.begin(), occluded.end(), 1)) /
+                  static_cast<double>(rays.size()));
+}
+
+void BM_DiscsIntersectOneThread(benchmark::State& state) {
+  RayCasterOptions options = Options(state.range(0));
+  options.threads = 1;
+  CastIntersect(state, DiscCity(false), PrimaryRays(), options);
+}
+
 // Rays per TBB task, for the two fastest modes.
 void BM_TrianglesIntersectBlockSize(benchmark::State& state) {
   RayCasterOptions options = Options(state.range(0));
@@ -333,6 +362,12 @@ BENCHMARK(BM_TrianglesIntersectIncoherent)->Apply(AllModes);
 BENCHMARK(BM_TrianglesOccluded)->Apply(AllModes);
 BENCHMARK(BM_DiscsIntersect)->Apply(AllModes);
 BENCHMARK(BM_OrientedDiscsIntersect)->Apply(AllModes);
+void AllModesCpuTime(benchmark::internal::Benchmark* b) {
+  b->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_TrianglesIntersectOneThread)->Apply(AllModesCpuTime);
+BENCHMARK(BM_TrianglesOccludedOneThread)->Apply(AllModesCpuTime);
+BENCHMARK(BM_DiscsIntersectOneThread)->Apply(AllModesCpuTime);
 BENCHMARK(BM_TrianglesIntersectBlockSize)
     ->ArgNames({"mode", "block"})
     ->ArgsProduct({{0, 2}, {256, 1024, 4096, 16384}})
