@@ -205,6 +205,22 @@ std::uint32_t RayScene::AddDiscs(std::span<const Eigen::Vector3d> centres_enu,
   return id;
 }
 
+std::uint32_t RayScene::AddPointCloud(const PointCloud& cloud, std::span<const float> radii_m,
+                                      GeometryClass default_class,
+                                      std::string_view source_name) {
+  if (cloud.has_classes() && cloud.las_class.size() != cloud.size()) {
+    throw InputError(std::string(source_name) + ": " + std::to_string(cloud.las_class.size()) +
+                     " classification codes for " + std::to_string(cloud.size()) + " points");
+  }
+  std::vector<GeometryClass> classes(cloud.size(), default_class);
+  if (cloud.has_classes()) {
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      classes[i] = GeometryClassFromLasCode(cloud.las_class[i]);
+    }
+  }
+  return AddDiscs(cloud.xyz, radii_m, cloud.normals, classes, source_name);
+}
+
 void RayScene::Commit() {
   Impl& impl = *impl_;
   if (impl.committed) return;

@@ -187,6 +187,46 @@ TEST(RayScene, DiscInputErrorsNameTheSourceAndIndex) {
   EXPECT_EQ(scene.geometry_count(), 1u);
 }
 
+// A point cloud as discs: LAS codes give the classes (2 ground, 5 vegetation, 6 building, 1
+// unknown), its normals make the discs oriented, and the hits say so.
+TEST(RayScene, PointCloudBecomesDiscsWithLasClasses) {
+  PointCloud cloud;
+  cloud.xyz = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}, {30, 0, 0}};
+  cloud.las_class = {2, 5, 6, 1};
+  cloud.normals.assign(4, Eigen::Vector3f::UnitZ());
+  const std::vector<float> radii(4, 0.5f);
+  RayScene scene;
+  const std::uint32_t id = scene.AddPointCloud(cloud, radii, GeometryClass::kOther, "scan.las");
+  scene.Commit();
+  EXPECT_EQ(scene.geometry_kind(id), SceneGeometryKind::kOrientedDiscs);
+  std::vector<Ray> rays(4);
+  for (int i = 0; i < 4; ++i) {
+    rays[i].origin_enu = cloud.xyz[i] + Eigen::Vector3d(0.2, -0.1, 3.0);
+    rays[i].direction = -Eigen::Vector3f::UnitZ();
+  }
+  std::vector<Hit> hits(4);
+  RayCaster(scene).Intersect(rays, hits);
+  const GeometryClass expected[] = {GeometryClass::kGround, GeometryClass::kVegetation,
+                                    GeometryClass::kBuilding, GeometryClass::kUnknown};
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(hits[i].hit()) << i;
+    EXPECT_EQ(hits[i].primitive_id, static_cast<std::uint32_t>(i));
+    EXPECT_EQ(hits[i].cls, expected[i]);
+    EXPECT_NEAR(hits[i].distance_m, 3.0, 1e-6);
+  }
+  // Without LAS codes the default class applies; without normals the discs face the rays.
+  PointCloud plain;
+  plain.xyz = cloud.xyz;
+  RayScene second;
+  second.AddPointCloud(plain, radii, GeometryClass::kVegetation);
+  EXPECT_EQ(second.primitive_class(0, 3), GeometryClass::kVegetation);
+  EXPECT_EQ(second.geometry_kind(0), SceneGeometryKind::kViewFacingDiscs);
+  PointCloud short_codes = cloud;
+  short_codes.las_class.pop_back();
+  EXPECT_TRUE(Contains(MessageOf([&] { second.AddPointCloud(short_codes, radii, GeometryClass::kOther, "x.las"); }),
+                       "3 classification codes for 4 points"));
+}
+
 TEST(RayScene, NothingCanBeAddedAfterCommit) {
   RayScene scene;
   scene.Commit();

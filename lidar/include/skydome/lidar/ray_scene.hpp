@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "skydome/lidar/geometry_class.hpp"
+#include "skydome/lidar/point_cloud.hpp"
 #include "skydome/lidar/triangle_mesh.hpp"
 
 namespace skydome {
@@ -76,6 +77,14 @@ class RayScene {
                          std::span<const Eigen::Vector3f> normals,
                          std::span<const GeometryClass> classes,
                          std::string_view source_name = "discs");
+
+  /// A point cloud (ENU metres) as discs: classes from its LAS codes when it has them
+  /// (GeometryClassFromLasCode), else `default_class`; oriented discs when it has normals.
+  /// `radii_m`: one per point. Same checks as AddDiscs (also: cloud.normals and cloud.las_class
+  /// must be empty or one per point).
+  std::uint32_t AddPointCloud(const PointCloud& cloud, std::span<const float> radii_m,
+                              GeometryClass default_class,
+                              std::string_view source_name = "point cloud");
 
   /// Builds the BVH. After it the scene is read-only and can be given to RayCasters. An empty
   /// scene commits fine (every ray misses). Embree errors throw ProcessingError.
