@@ -25,16 +25,14 @@ using skydome::RayCastMode;
 using skydome::RayScene;
 using skydome::TriangleMesh;
 
-constexpr int kTerrainCells = 512;     // 512^2 cells x 2 = 524,288 triangles
-constexpr int kBlocks = 200;           // 200^2 boxes x 12 = 480,000 triangles
+constexpr int kTerrainCells = 512;  // 512^2 cells x 2 = 524,288 triangles
+constexpr int kBlocks = 200;        // 200^2 boxes x 12 = 480,000 triangles
 constexpr double kBlockPitch_m = 10.0;
 constexpr double kCityExtent_m = kBlocks * kBlockPitch_m;  // 2 km
 // A georeferenced place (Lambert-93-like magnitudes), so the local-origin path is exercised.
 const Eigen::Vector3d kCityCorner_enu(6.5e5, 6.86e6, 35.0);
 
-double TerrainHeight_m(double x, double y) {
-  return 0.5 * std::sin(x / 37.0) * std::cos(y / 23.0);
-}
+double TerrainHeight_m(double x, double y) { return 0.5 * std::sin(x / 37.0) * std::cos(y / 23.0); }
 
 double BuildingHeight_m(int i, int j) { return 6.0 + 3.0 * ((i * 7 + j * 13) % 9); }
 
@@ -143,14 +141,23 @@ Discs MakeDiscs() {
       for (int wall = 0; wall < 4; ++wall) {
         for (int a = 0; a < across; ++a) {
           for (int b = 0; b < up; ++b) {
-            const double s = (a + 0.5 + 0.5 * jitter(rng)) * du, z = (b + 0.5 + 0.5 * jitter(rng)) * dz;
+            const double s = (a + 0.5 + 0.5 * jitter(rng)) * du,
+                         z = (b + 0.5 + 0.5 * jitter(rng)) * dz;
             Eigen::Vector3d p;
             Eigen::Vector3f n;
             switch (wall) {
-              case 0: p = lo + Eigen::Vector3d(0, s, z), n = -Eigen::Vector3f::UnitX(); break;
-              case 1: p = lo + Eigen::Vector3d(6, s, z), n = Eigen::Vector3f::UnitX(); break;
-              case 2: p = lo + Eigen::Vector3d(s, 0, z), n = -Eigen::Vector3f::UnitY(); break;
-              default: p = lo + Eigen::Vector3d(s, 6, z), n = Eigen::Vector3f::UnitY(); break;
+              case 0:
+                p = lo + Eigen::Vector3d(0, s, z), n = -Eigen::Vector3f::UnitX();
+                break;
+              case 1:
+                p = lo + Eigen::Vector3d(6, s, z), n = Eigen::Vector3f::UnitX();
+                break;
+              case 2:
+                p = lo + Eigen::Vector3d(s, 0, z), n = -Eigen::Vector3f::UnitY();
+                break;
+              default:
+                p = lo + Eigen::Vector3d(s, 6, z), n = Eigen::Vector3f::UnitY();
+                break;
             }
             d.centres.push_back(kCityCorner_enu + p);
             d.radii.push_back(static_cast<float>(0.7 * std::max(du, dz)));
@@ -164,8 +171,8 @@ Discs MakeDiscs() {
 }
 
 // A 1920x1080 pinhole, 90 degrees across, 1.7 m above a street crossing, looking along a
-// street yawed 20 degrees and pitched up 25: some rays go to the sky, most to facades and ground, the
-// rest to the sky. Pixels in row-major order: neighbouring rays are neighbours in a packet.
+// street yawed 20 degrees and pitched up 25: some rays go to the sky, most to facades and ground,
+// the rest to the sky. Pixels in row-major order: neighbouring rays are neighbours in a packet.
 std::vector<Ray> CameraRays(int width = 1920, int height = 1080) {
   const Eigen::Vector3d centre =
       kCityCorner_enu + Eigen::Vector3d(100 * kBlockPitch_m + 1.0, 100 * kBlockPitch_m + 1.0, 1.7);
@@ -179,8 +186,8 @@ std::vector<Ray> CameraRays(int width = 1920, int height = 1080) {
   rays.reserve(static_cast<std::size_t>(width) * height);
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
-      const Eigen::Vector3d d = f_px * forward + (u - (width - 1) / 2.0) * right +
-                                (v - (height - 1) / 2.0) * down;
+      const Eigen::Vector3d d =
+          f_px * forward + (u - (width - 1) / 2.0) * right + (v - (height - 1) / 2.0) * down;
       Ray r;
       r.origin_enu = centre;
       r.direction = d.normalized().cast<float>();
@@ -205,10 +212,10 @@ const RayScene& DiscCity(bool oriented) {
   auto make = [oriented] {
     const Discs d = MakeDiscs();
     auto s = std::make_unique<RayScene>();
-    s->AddDiscs(d.centres, d.radii,
-                oriented ? std::span<const Eigen::Vector3f>(d.normals)
-                         : std::span<const Eigen::Vector3f>(),
-                {}, "discs");
+    s->AddDiscs(
+        d.centres, d.radii,
+        oriented ? std::span<const Eigen::Vector3f>(d.normals) : std::span<const Eigen::Vector3f>(),
+        {}, "discs");
     s->Commit();
     return s;
   };
@@ -242,15 +249,15 @@ RayCasterOptions Options(int mode) {
 }
 
 void SetCounters(benchmark::State& state, std::size_t rays, double hit_fraction) {
-  state.counters["Mrays/s"] = benchmark::Counter(
-      static_cast<double>(rays) * static_cast<double>(state.iterations()) * 1e-6,
-      benchmark::Counter::kIsRate);
+  state.counters["Mrays/s"] =
+      benchmark::Counter(static_cast<double>(rays) * static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate);
   state.counters["hit_fraction"] = hit_fraction;
 }
 
 double HitFraction(const std::vector<Hit>& hits) {
-  return static_cast<double>(std::count_if(hits.begin(), hits.end(),
-                                           [](const Hit& h) { return h.hit(); })) /
+  return static_cast<double>(
+             std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); })) /
          static_cast<double>(hits.size());
 }
 

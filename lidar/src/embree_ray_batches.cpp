@@ -11,8 +11,8 @@ namespace {
 RTCIntersectContext MakeContext(bool coherent) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
-                           : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  context.flags =
+      coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   return context;
 }
 
@@ -223,10 +223,18 @@ void IntersectBatch(const RayScene::Impl& scene, RayCastMode mode, bool coherent
                     std::span<const LocalRay> rays, std::span<Hit> hits) {
   RTCIntersectContext context = MakeContext(coherent);
   switch (mode) {
-    case RayCastMode::kPacket16: IntersectPackets<16>(scene, context, rays, hits); return;
-    case RayCastMode::kPacket8: IntersectPackets<8>(scene, context, rays, hits); return;
-    case RayCastMode::kStream: IntersectStream(scene, context, rays, hits); return;
-    case RayCastMode::kSingleRay: IntersectSingle(scene, context, rays, hits); return;
+    case RayCastMode::kPacket16:
+      IntersectPackets<16>(scene, context, rays, hits);
+      return;
+    case RayCastMode::kPacket8:
+      IntersectPackets<8>(scene, context, rays, hits);
+      return;
+    case RayCastMode::kStream:
+      IntersectStream(scene, context, rays, hits);
+      return;
+    case RayCastMode::kSingleRay:
+      IntersectSingle(scene, context, rays, hits);
+      return;
   }
 }
 
@@ -234,10 +242,18 @@ void OccludedBatch(const RayScene::Impl& scene, RayCastMode mode, bool coherent,
                    std::span<const LocalRay> rays, std::span<std::uint8_t> occluded) {
   RTCIntersectContext context = MakeContext(coherent);
   switch (mode) {
-    case RayCastMode::kPacket16: OccludedPackets<16>(scene, context, rays, occluded); return;
-    case RayCastMode::kPacket8: OccludedPackets<8>(scene, context, rays, occluded); return;
-    case RayCastMode::kStream: OccludedStream(scene, context, rays, occluded); return;
-    case RayCastMode::kSingleRay: OccludedSingle(scene, context, rays, occluded); return;
+    case RayCastMode::kPacket16:
+      OccludedPackets<16>(scene, context, rays, occluded);
+      return;
+    case RayCastMode::kPacket8:
+      OccludedPackets<8>(scene, context, rays, occluded);
+      return;
+    case RayCastMode::kStream:
+      OccludedStream(scene, context, rays, occluded);
+      return;
+    case RayCastMode::kSingleRay:
+      OccludedSingle(scene, context, rays, occluded);
+      return;
   }
 }
 

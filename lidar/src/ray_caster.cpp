@@ -89,8 +89,8 @@ std::string BadRayMessage(std::span<const Ray> rays, std::size_t index) {
          ": needs a finite origin, a finite non-zero direction, 0 <= t_near (finite) and a "
          "non-NaN t_far (origin " +
          std::to_string(r.origin_enu.x()) + ", " + std::to_string(r.origin_enu.y()) + ", " +
-         std::to_string(r.origin_enu.z()) + "; t_near " + std::to_string(r.t_near) +
-         ", t_far " + std::to_string(r.t_far) + ")";
+         std::to_string(r.origin_enu.z()) + "; t_near " + std::to_string(r.t_near) + ", t_far " +
+         std::to_string(r.t_far) + ")";
 }
 
 }  // namespace
@@ -119,19 +119,18 @@ void Cast(const RayScene::Impl& impl, const RayCasterOptions& options, std::span
                                 std::to_string(rays.size()) + " rays");
   }
   const Eigen::Vector3d origin = impl.local_origin_enu.value_or(Eigen::Vector3d::Zero());
-  const std::size_t bad =
-      RunBlocks(rays.size(), options.block_size, options.threads,
-                [&](std::size_t begin, std::size_t end) {
-                  thread_local std::vector<LocalRay> local;
-                  const std::size_t bad_in_block =
-                      PrepareBlock(rays.subspan(begin, end - begin), origin, local);
-                  if (bad_in_block != kNoBadRay) return begin + bad_in_block;
-                  cast(impl, std::span<const LocalRay>(local), out.subspan(begin, end - begin));
-                  return kNoBadRay;
-                });
+  const std::size_t bad = RunBlocks(
+      rays.size(), options.block_size, options.threads, [&](std::size_t begin, std::size_t end) {
+        thread_local std::vector<LocalRay> local;
+        const std::size_t bad_in_block =
+            PrepareBlock(rays.subspan(begin, end - begin), origin, local);
+        if (bad_in_block != kNoBadRay) return begin + bad_in_block;
+        cast(impl, std::span<const LocalRay>(local), out.subspan(begin, end - begin));
+        return kNoBadRay;
+      });
   impl.errors.ThrowIfError(what);
-  if (bad != kNoBadRay) throw InputError(std::string("RayCaster::") + what + ": " +
-                                         BadRayMessage(rays, bad));
+  if (bad != kNoBadRay)
+    throw InputError(std::string("RayCaster::") + what + ": " + BadRayMessage(rays, bad));
 }
 
 }  // namespace

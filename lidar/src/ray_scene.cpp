@@ -23,9 +23,12 @@ bool AllFinite(const Eigen::Vector3d& p) { return p.allFinite(); }
 
 RTCBuildQuality ToEmbree(SceneBuildQuality q) {
   switch (q) {
-    case SceneBuildQuality::kLow: return RTC_BUILD_QUALITY_LOW;
-    case SceneBuildQuality::kHigh: return RTC_BUILD_QUALITY_HIGH;
-    case SceneBuildQuality::kMedium: break;
+    case SceneBuildQuality::kLow:
+      return RTC_BUILD_QUALITY_LOW;
+    case SceneBuildQuality::kHigh:
+      return RTC_BUILD_QUALITY_HIGH;
+    case SceneBuildQuality::kMedium:
+      break;
   }
   return RTC_BUILD_QUALITY_MEDIUM;
 }
@@ -75,8 +78,8 @@ const Eigen::Vector3d& EnsureOrigin(RayScene::Impl& impl, const Eigen::AlignedBo
 
 void NoteLocalExtent(RayScene::Impl& impl, const Eigen::AlignedBox3d& box) {
   const Eigen::Vector3d& o = *impl.local_origin_enu;
-  const double extent = std::max((box.min() - o).cwiseAbs().maxCoeff(),
-                                 (box.max() - o).cwiseAbs().maxCoeff());
+  const double extent =
+      std::max((box.min() - o).cwiseAbs().maxCoeff(), (box.max() - o).cwiseAbs().maxCoeff());
   impl.stats.max_local_coordinate_m = std::max(impl.stats.max_local_coordinate_m, extent);
 }
 
@@ -142,8 +145,8 @@ std::uint32_t RayScene::AddMesh(const TriangleMesh& mesh, GeometryClass default_
 namespace {
 
 void ValidateDiscs(std::span<const Eigen::Vector3d> centres, std::span<const float> radii,
-                   std::span<const Eigen::Vector3f> normals,
-                   std::span<const GeometryClass> classes, std::string_view source) {
+                   std::span<const Eigen::Vector3f> normals, std::span<const GeometryClass> classes,
+                   std::string_view source) {
   const std::size_t n = centres.size();
   auto size_error = [&](const char* what, std::size_t got) {
     return InputError(std::string(source) + ": " + std::to_string(got) + " " + what + " for " +
@@ -206,8 +209,7 @@ std::uint32_t RayScene::AddDiscs(std::span<const Eigen::Vector3d> centres_enu,
 }
 
 std::uint32_t RayScene::AddPointCloud(const PointCloud& cloud, std::span<const float> radii_m,
-                                      GeometryClass default_class,
-                                      std::string_view source_name) {
+                                      GeometryClass default_class, std::string_view source_name) {
   if (cloud.has_classes() && cloud.las_class.size() != cloud.size()) {
     throw InputError(std::string(source_name) + ": " + std::to_string(cloud.las_class.size()) +
                      " classification codes for " + std::to_string(cloud.size()) + " points");

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -72,12 +72,13 @@ TEST(RayCasterBox, PerpendicularRaysHitEachFaceAtItsDistance) {
     double s, w;  // fractions along the face's b-a and d-a edges
   };
   const Case cases[] = {
-      {{-5, 1.0, 3.0}, {1, 0, 0}, 5.0, test::kMinusX, 3.0 / 4.0, 1.0 / 3.0},   // s along z, w along y
-      {{7, 0.6, 1.0}, {-1, 0, 0}, 5.0, test::kPlusX, 0.2, 0.25},               // s along y, w along z
-      {{0.5, -2.5, 3.5}, {0, 1, 0}, 2.5, test::kMinusY, 0.25, 0.875},         // s along x, w along z
-      {{1.5, 10, 0.5}, {0, -1, 0}, 7.0, test::kPlusY, 0.125, 0.75},           // s along z, w along x
-      {{1.9, 0.3, -1.25}, {0, 0, 1}, 1.25, test::kMinusZ, 0.1, 0.95},         // s along y, w along x
-      {{0.2, 2.7, 9}, {0, 0, -1}, 5.0, test::kPlusZ, 0.1, 0.9},               // s along x, w along y
+      {{-5, 1.0, 3.0}, {1, 0, 0}, 5.0, test::kMinusX, 3.0 / 4.0, 1.0 / 3.0},  // s along z, w along
+                                                                              // y
+      {{7, 0.6, 1.0}, {-1, 0, 0}, 5.0, test::kPlusX, 0.2, 0.25},       // s along y, w along z
+      {{0.5, -2.5, 3.5}, {0, 1, 0}, 2.5, test::kMinusY, 0.25, 0.875},  // s along x, w along z
+      {{1.5, 10, 0.5}, {0, -1, 0}, 7.0, test::kPlusY, 0.125, 0.75},    // s along z, w along x
+      {{1.9, 0.3, -1.25}, {0, 0, 1}, 1.25, test::kMinusZ, 0.1, 0.95},  // s along y, w along x
+      {{0.2, 2.7, 9}, {0, 0, -1}, 5.0, test::kPlusZ, 0.1, 0.9},        // s along x, w along y
   };
   for (RayCastMode mode : kAllModes) {
     std::vector<Ray> rays;
@@ -143,9 +144,9 @@ TEST(RayCasterBox, GrazingRayInTheTopFacePlaneEntersThroughTheEdge) {
   scene.AddMesh(MakeBox({0, 0, 0}, {2, 3, 4}), GeometryClass::kBuilding);
   scene.Commit();
   const std::vector<Ray> rays = {
-      MakeRay({-1, 1.3, 4.0}, {1, 0, 0}),          // exactly in the plane z = 4
-      MakeRay({-1, 1.3, 4.0 + 1e-4}, {1, 0, 0}),   // just above: misses everything
-      MakeRay({-1, 1.3, 4.0 - 1e-4}, {1, 0, 0}),   // just below: the -x face
+      MakeRay({-1, 1.3, 4.0}, {1, 0, 0}),         // exactly in the plane z = 4
+      MakeRay({-1, 1.3, 4.0 + 1e-4}, {1, 0, 0}),  // just above: misses everything
+      MakeRay({-1, 1.3, 4.0 - 1e-4}, {1, 0, 0}),  // just below: the -x face
   };
   for (RayCastMode mode : kAllModes) {
     SCOPED_TRACE(testing::Message() << "mode " << int(mode));
@@ -194,8 +195,8 @@ TEST(RayCasterSphere, HitsLieWithinTheTessellationBound) {
   const TriangleMesh mesh = test::MakeIcosphere(centre, radius, 5);
   double rho_max = 0.0;
   for (const auto& t : mesh.triangles) {
-    rho_max = std::max(rho_max, test::Circumradius(mesh.vertices[t[0]], mesh.vertices[t[1]],
-                                                   mesh.vertices[t[2]]));
+    rho_max = std::max(
+        rho_max, test::Circumradius(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
   }
   const double h = std::sqrt(radius * radius - rho_max * rho_max);
   ASSERT_LT(radius - h, 3e-3);  // the bound is tight enough to mean something (2.8 mm)
@@ -226,8 +227,8 @@ TEST(RayCasterSphere, HitsLieWithinTheTessellationBound) {
       EXPECT_LE(outside[i].distance_m, far - h + tol);
       EXPECT_GE(inside[i].distance_m, h - tol);
       EXPECT_LE(inside[i].distance_m, radius + tol);
-      const double angle = std::acos(std::min(
-          1.0, static_cast<double>(outside[i].normal_enu.cast<double>().dot(radial[i]))));
+      const double angle = std::acos(
+          std::min(1.0, static_cast<double>(outside[i].normal_enu.cast<double>().dot(radial[i]))));
       EXPECT_LE(angle, max_angle) << i;
     }
   }
@@ -247,10 +248,10 @@ TEST(RayCasterDiscs, ViewFacingDiscHitsInsideTheRadiusAndMissesOutside) {
   const Eigen::Vector3d d = Eigen::Vector3d(1, 0.1, 0.05).normalized();
   const Eigen::Vector3d e = d.cross(Eigen::Vector3d::UnitZ()).normalized();  // perpendicular to d
   const std::vector<Ray> rays = {
-      MakeRay(c - 10.0 * d, d.cast<float>()),                         // through the centre
-      MakeRay(c - 10.0 * d + 0.999 * r * e, d.cast<float>()),         // just inside the rim
-      MakeRay(c - 10.0 * d + 1.001 * r * e, d.cast<float>()),         // just outside
-      MakeRay(c + 10.0 * d, (-d).cast<float>()),                      // from the other side
+      MakeRay(c - 10.0 * d, d.cast<float>()),                  // through the centre
+      MakeRay(c - 10.0 * d + 0.999 * r * e, d.cast<float>()),  // just inside the rim
+      MakeRay(c - 10.0 * d + 1.001 * r * e, d.cast<float>()),  // just outside
+      MakeRay(c + 10.0 * d, (-d).cast<float>()),               // from the other side
   };
   for (RayCastMode mode : kAllModes) {
     SCOPED_TRACE(testing::Message() << "mode " << int(mode));
@@ -386,7 +387,7 @@ std::unique_ptr<City> MakeCity(int build_threads = 0) {
         boxes.triangles.push_back({base + tri[0], base + tri[1], base + tri[2]});
         // Walls and roof are building; the bottom face is "ground" contact, "other" on purpose.
         boxes.geometry_class.push_back(t / 2 == test::kMinusZ ? GeometryClass::kOther
-                                                             : GeometryClass::kBuilding);
+                                                              : GeometryClass::kBuilding);
       }
     }
   }
@@ -422,8 +423,8 @@ std::vector<Ray> RandomRays(int count, std::uint32_t seed) {
   std::vector<Ray> rays;
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector3d d(gauss(rng), gauss(rng), gauss(rng));
-    rays.push_back(MakeRay({xy(rng), xy(rng), z(rng)}, d.cast<float>(), 0.0f,
-                           i % 4 == 0 ? t_far(rng) : kInf));
+    rays.push_back(
+        MakeRay({xy(rng), xy(rng), z(rng)}, d.cast<float>(), 0.0f, i % 4 == 0 ? t_far(rng) : kInf));
   }
   return rays;
 }
@@ -599,7 +600,8 @@ TEST(RayCasterDeterminism, BitIdenticalForAnyBuildThreadCount) {
 TEST(RayCasterDeterminism, ModesAgreeWithSingleRays) {
   const auto city = MakeCity();
   const std::vector<Ray> rays = RandomRays(20000, 29);
-  const std::vector<Hit> single = IntersectAll(city->scene, rays, WithMode(RayCastMode::kSingleRay));
+  const std::vector<Hit> single =
+      IntersectAll(city->scene, rays, WithMode(RayCastMode::kSingleRay));
   for (RayCastMode mode : {RayCastMode::kPacket16, RayCastMode::kPacket8, RayCastMode::kStream}) {
     SCOPED_TRACE(testing::Message() << "mode " << int(mode));
     const std::vector<Hit> hits = IntersectAll(city->scene, rays, WithMode(mode));

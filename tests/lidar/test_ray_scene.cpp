@@ -99,9 +99,9 @@ TEST(RayScene, IdsKindsClassesAndCounts) {
   EXPECT_EQ(scene.geometry_kind(3), SceneGeometryKind::kOrientedDiscs);
   EXPECT_EQ(scene.primitive_class(0, 0), GeometryClass::kBuilding);  // the mesh's own classes win
   EXPECT_EQ(scene.primitive_class(0, 11), GeometryClass::kVegetation);
-  EXPECT_EQ(scene.primitive_class(1, 5), GeometryClass::kGround);    // the default class
+  EXPECT_EQ(scene.primitive_class(1, 5), GeometryClass::kGround);  // the default class
   EXPECT_EQ(scene.primitive_class(2, 1), GeometryClass::kOther);
-  EXPECT_EQ(scene.primitive_class(3, 2), GeometryClass::kUnknown);   // no classes given
+  EXPECT_EQ(scene.primitive_class(3, 2), GeometryClass::kUnknown);  // no classes given
   EXPECT_THROW(scene.primitive_class(0, 12), std::out_of_range);
   EXPECT_THROW(scene.primitive_class(4, 0), std::out_of_range);
   EXPECT_EQ(scene.stats().geometries, 4u);
@@ -122,7 +122,8 @@ TEST(RayScene, DegenerateTrianglesAreCountedAndNeverHit) {
   EXPECT_EQ(scene.stats().degenerate_triangles, 2u);
   const RayCaster caster(scene);
   std::vector<Ray> rays(2);
-  rays[0].origin_enu = {0.5, 0.0, 1.0};  // onto the collinear triangle's line (and the real one's edge)
+  rays[0].origin_enu = {0.5, 0.0,
+                        1.0};  // onto the collinear triangle's line (and the real one's edge)
   rays[0].direction = {0, 0, -1};
   rays[1].origin_enu = {0.25, 0.25, 1.0};  // inside the real triangle
   rays[1].direction = {0, 0, -1};
@@ -138,17 +139,20 @@ TEST(RayScene, MeshInputErrorsNameTheSourceAndIndex) {
   RayScene scene;
   TriangleMesh bad_vertex = MakeBox({0, 0, 0}, {1, 1, 1});
   bad_vertex.vertices[5].y() = std::numeric_limits<double>::infinity();
-  const std::string m1 = MessageOf([&] { scene.AddMesh(bad_vertex, GeometryClass::kOther, "a.gml"); });
+  const std::string m1 =
+      MessageOf([&] { scene.AddMesh(bad_vertex, GeometryClass::kOther, "a.gml"); });
   EXPECT_TRUE(Contains(m1, "a.gml") && Contains(m1, "vertex 5")) << m1;
 
   TriangleMesh bad_index = MakeBox({0, 0, 0}, {1, 1, 1});
   bad_index.triangles[7][2] = 8;
-  const std::string m2 = MessageOf([&] { scene.AddMesh(bad_index, GeometryClass::kOther, "b.obj"); });
+  const std::string m2 =
+      MessageOf([&] { scene.AddMesh(bad_index, GeometryClass::kOther, "b.obj"); });
   EXPECT_TRUE(Contains(m2, "b.obj") && Contains(m2, "triangle 7")) << m2;
 
   TriangleMesh bad_classes = MakeBox({0, 0, 0}, {1, 1, 1});
   bad_classes.geometry_class.assign(5, GeometryClass::kBuilding);
-  const std::string m3 = MessageOf([&] { scene.AddMesh(bad_classes, GeometryClass::kOther, "c.ply"); });
+  const std::string m3 =
+      MessageOf([&] { scene.AddMesh(bad_classes, GeometryClass::kOther, "c.ply"); });
   EXPECT_TRUE(Contains(m3, "c.ply") && Contains(m3, "geometry_class")) << m3;
   EXPECT_EQ(scene.geometry_count(), 0u);  // nothing half-added
 }
@@ -223,8 +227,9 @@ TEST(RayScene, PointCloudBecomesDiscsWithLasClasses) {
   EXPECT_EQ(second.geometry_kind(0), SceneGeometryKind::kViewFacingDiscs);
   PointCloud short_codes = cloud;
   short_codes.las_class.pop_back();
-  EXPECT_TRUE(Contains(MessageOf([&] { second.AddPointCloud(short_codes, radii, GeometryClass::kOther, "x.las"); }),
-                       "3 classification codes for 4 points"));
+  EXPECT_TRUE(Contains(
+      MessageOf([&] { second.AddPointCloud(short_codes, radii, GeometryClass::kOther, "x.las"); }),
+      "3 classification codes for 4 points"));
 }
 
 TEST(RayScene, NothingCanBeAddedAfterCommit) {

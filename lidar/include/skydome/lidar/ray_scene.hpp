@@ -73,8 +73,7 @@ class RayScene {
   /// `source_name` and the index on a non-finite centre, a radius that is not finite and > 0, a
   /// zero or non-finite normal, or sizes that differ.
   std::uint32_t AddDiscs(std::span<const Eigen::Vector3d> centres_enu,
-                         std::span<const float> radii_m,
-                         std::span<const Eigen::Vector3f> normals,
+                         std::span<const float> radii_m, std::span<const Eigen::Vector3f> normals,
                          std::span<const GeometryClass> classes,
                          std::string_view source_name = "discs");
 
