@@ -337,6 +337,22 @@ void BM_DiscsIntersectOneThread(benchmark::State& state) {
   CastIntersect(state, DiscCity(false), PrimaryRays(), options);
 }
 
+// What the scene options cost or buy: robust (watertight) on/off, BVH quality medium/high.
+// One thread, packets of 16, CPU time; the scene is rebuilt for each pair.
+void BM_TrianglesSceneOptions(benchmark::State& state) {
+  skydome::RaySceneOptions scene_options;
+  scene_options.robust = state.range(0) != 0;
+  scene_options.build_quality =
+      state.range(1) != 0 ? skydome::SceneBuildQuality::kHigh : skydome::SceneBuildQuality::kMedium;
+  RayScene scene(scene_options);
+  scene.AddMesh(MakeTerrain(), GeometryClass::kGround, "terrain");
+  scene.AddMesh(MakeBuildings(), GeometryClass::kBuilding, "buildings");
+  scene.Commit();
+  RayCasterOptions options = Options(0);
+  options.threads = 1;
+  CastIntersect(state, scene, PrimaryRays(), options);
+}
+
 // Rays per TBB task, for the two fastest modes.
 void BM_TrianglesIntersectBlockSize(benchmark::State& state) {
   RayCasterOptions options = Options(state.range(0));
@@ -375,6 +391,10 @@ void AllModesCpuTime(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_TrianglesIntersectOneThread)->Apply(AllModesCpuTime);
 BENCHMARK(BM_TrianglesOccludedOneThread)->Apply(AllModesCpuTime);
 BENCHMARK(BM_DiscsIntersectOneThread)->Apply(AllModesCpuTime);
+BENCHMARK(BM_TrianglesSceneOptions)
+    ->ArgNames({"robust", "high_quality"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrianglesIntersectBlockSize)
     ->ArgNames({"mode", "block"})
     ->ArgsProduct({{0, 2}, {256, 1024, 4096, 16384}})
