@@ -1,4 +1,5 @@
-skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR)
+skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
+  nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
 # Test folders mirror the source folders; skydome/ holds the target skydome::sky.
 foreach(pair segmentation:segmentation skydome:sky fusion:fusion simulation:simulation)

@@ -10,7 +10,9 @@
 #include <cstring>
 #include <limits>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "file_extension.hpp"
 #include "mesh_builder.hpp"
@@ -97,8 +99,67 @@ int Guarded(const std::string& path, F&& load) {
   }
 }
 
+/// What a PLY or PCD header promises: the point count and the fewest bytes its data can take.
+struct DeclaredData {
+  std::uint64_t points = 0;
+  std::uint64_t min_bytes_per_point = 0;
+  std::uint64_t header_bytes = 0;
+};
+
+std::uint64_t PlyTypeBytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "double" || type == "float64" || type == "int64" || type == "uint64") return 8;
+  return 4;
+}
+
+/// Reads the header by hand, so that a header promising 1e8 points that the file cannot hold is
+/// refused before PCL allocates (and zeroes) gigabytes for them. ASCII data needs at least two
+/// bytes ("0 ") per value.
+std::optional<DeclaredData> ReadDeclaredData(const std::string& path, const std::string& ext) {
+  std::ifstream in(path, std::ios::binary);
+  DeclaredData d;
+  std::string line;
+  bool binary = false, in_vertex = false;
+  std::uint64_t values = 0, bytes = 0;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (ext == ".ply") {
+      if (key == "format") { std::string f; words >> f; binary = f != "ascii"; }
+      if (key == "element") { std::string name; words >> name; in_vertex = name == "vertex"; if (in_vertex) words >> d.points; }
+      if (key == "property" && in_vertex) { std::string type; words >> type; if (type != "list") { ++values; bytes += PlyTypeBytes(type); } }
+      if (key == "end_header") break;
+    } else {
+      if (key == "SIZE") { std::uint64_t b; bytes = 0; while (words >> b) bytes += b; }
+      if (key == "COUNT") { std::uint64_t c; values = 0; while (words >> c) values += c; }
+      if (key == "POINTS") words >> d.points;
+      if (key == "DATA") { std::string f; words >> f; binary = f != "ascii"; break; }
+    }
+  }
+  if (!in) return std::nullopt;  // let PCL report the malformed header
+  d.header_bytes = static_cast<std::uint64_t>(in.tellg());
+  d.min_bytes_per_point = binary ? bytes : 2 * values;
+  return d;
+}
+
+void CheckDeclaredSize(const std::string& path, const std::string& ext) {
+  const auto declared = ReadDeclaredData(path, ext);
+  if (!declared || declared->min_bytes_per_point == 0) return;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path);
+  const std::uint64_t available = file_bytes - std::min(file_bytes, declared->header_bytes);
+  if (declared->points > available / declared->min_bytes_per_point) {
+    throw InputError("point file '" + path + "': the header declares " + std::to_string(declared->points) +
+                     " points, but the file holds " + std::to_string(available) +
+                     " bytes of data, room for at most " +
+                     std::to_string(available / declared->min_bytes_per_point));
+  }
+}
+
 pcl::PCLPointCloud2 LoadCloud(const std::string& path, const std::string& ext) {
   if (!std::filesystem::is_regular_file(path)) throw InputError("point file '" + path + "': cannot be opened");
+  CheckDeclaredSize(path, ext);
   pcl::PCLPointCloud2 cloud;
   const int rc = Guarded(path, [&] { return ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud); });
   if (rc < 0) throw InputError("point file '" + path + "': PCL cannot parse it as " + ext.substr(1));
