@@ -65,8 +65,8 @@ TEST(Atmosphere, RayleighOpticalDepthAtSeaLevelMatchesBucholtz1995) {
   for (int i = 0; i < kBandCount; ++i) {
     const double l = sky.params().wavelengths_nm[i];
     // Our column is p / (m g) at 1013.25 hPa; Bucholtz integrated the 1962 standard atmosphere.
-    // His and Bodhaine's computations differ by ~1 %; we hold ours to 1.5 %.
-    EXPECT_NEAR(tau[i] / BucholtzOpticalDepth(l), 1.0, 0.015) << l << " nm: " << tau[i];
+    // Measured: 0.1 % to 0.4 % below his values from 400 to 1000 nm.
+    EXPECT_NEAR(tau[i] / BucholtzOpticalDepth(l), 1.0, 0.006) << l << " nm: " << tau[i];
   }
   // The values themselves (Bucholtz's fit, U.S. 1962 at sea level): 0.361 at 400 nm, 0.143 at
   // 500, 0.0972 at 550, 0.0365 at 700.
