@@ -138,6 +138,45 @@ SingleScatteringSky::SingleScatteringSky(const AtmosphereParams& params)
     beta_ozone_[i] = OzoneCrossSectionM2(l) * ozone_peak_per_m3;
     solar_[i] = SolarSpectralIrradiance(l, params_.sun_distance_au);
   }
+  const int steps = std::max(params_.sun_steps, 32);
+  sun_table_.resize(std::size_t(kTableAltitudes) * kTableCosines);
+  for (int i = 0; i < kTableAltitudes; ++i) {
+    const double x = double(i) / (kTableAltitudes - 1);
+    const Eigen::Vector3d p(0, 0, params_.earth_radius_m + params_.top_altitude_m * x * x);
+    for (int j = 0; j < kTableCosines; ++j) {
+      const double y = 2.0 * j / (kTableCosines - 1) - 1;
+      const double mu = std::copysign(y * y, y);
+      const Eigen::Vector3d dir(std::sqrt(std::max(0.0, 1 - mu * mu)), 0, mu);
+      ColumnDensities& c = sun_table_[std::size_t(i) * kTableCosines + j];
+      if (HitsGround(p, dir)) {
+        c = {1e12, 1e12, 1e12};  // the Earth's shadow: no sunlight
+      } else {
+        c = ColumnToTop(p, dir, steps);
+      }
+    }
+  }
+}
+
+ColumnDensities SingleScatteringSky::SunColumnFromTable(const Eigen::Vector3d& p,
+                                                        const Eigen::Vector3d& sun_dir) const {
+  const double r = p.norm();
+  const double a = std::clamp(r - params_.earth_radius_m, 0.0, params_.top_altitude_m);
+  const double mu = std::clamp(p.dot(sun_dir) / r, -1.0, 1.0);
+  const double fx = std::sqrt(a / params_.top_altitude_m) * (kTableAltitudes - 1);
+  const double fy =
+      (0.5 + 0.5 * std::copysign(std::sqrt(std::abs(mu)), mu)) * (kTableCosines - 1);
+  const int i = std::min(int(fx), kTableAltitudes - 2);
+  const int j = std::min(int(fy), kTableCosines - 2);
+  const double u = fx - i, v = fy - j;
+  const auto at = [&](int ii, int jj) -> const ColumnDensities& {
+    return sun_table_[std::size_t(ii) * kTableCosines + jj];
+  };
+  const auto mix = [&](double ColumnDensities::*m) {
+    return (1 - u) * ((1 - v) * at(i, j).*m + v * at(i, j + 1).*m) +
+           u * ((1 - v) * at(i + 1, j).*m + v * at(i + 1, j + 1).*m);
+  };
+  return {mix(&ColumnDensities::rayleigh_m), mix(&ColumnDensities::aerosol_m),
+          mix(&ColumnDensities::ozone_m)};
 }
 
 Eigen::Vector3d SingleScatteringSky::PlanetFromEnu(const Eigen::Vector3d& enu_m) const {
@@ -228,7 +267,7 @@ PathRadiance SingleScatteringSky::March(const Eigen::Vector3d& start, const Eige
     const double shadow = occluder ? occluder->SunTransmittance(p, sun_dir) : 1.0;
     if (shadow <= 0) continue;
     const Spectrum t_view = Exp(OpticalDepth(half));
-    const Spectrum t_sun = Exp(OpticalDepth(ColumnToTop(p, sun_dir, params_.sun_steps)));
+    const Spectrum t_sun = Exp(OpticalDepth(SunColumnFromTable(p, sun_dir)));
     for (int k = 0; k < kBandCount; ++k) {
       const double scattering =
           beta_rayleigh_[k] * rho_r * phase_r + beta_aerosol_sca_[k] * rho_m * phase_m;

@@ -246,6 +246,28 @@ TEST(Atmosphere, RayleighSkyMatchesThePlaneParallelSingleScatteringSolution) {
   }
 }
 
+TEST(Atmosphere, SunColumnTableMatchesDirectMarching) {
+  // The table March reads the sun's columns from, against a 2000-step march, at altitudes
+  // 0-60 km and sun elevations from 2 to 90 deg: optical depth to 1 %, transmittance to 2e-3.
+  const SingleScatteringSky sky{AtmosphereParams{}};
+  for (double altitude : {0.0, 150.0, 900.0, 3000.0, 12000.0, 30000.0, 60000.0}) {
+    for (double elevation_deg : {2.0, 5.0, 10.0, 25.0, 50.0, 90.0}) {
+      const Eigen::Vector3d p(0, 0, sky.params().earth_radius_m + altitude);
+      const Eigen::Vector3d s = EnuFromZenithAzimuth((90 - elevation_deg) * kDeg, 0.3);
+      const Spectrum exact = sky.OpticalDepth(sky.ColumnToTop(p, s, 2000));
+      const Spectrum table = sky.OpticalDepth(sky.SunColumnFromTable(p, s));
+      for (int k = 0; k < kBandCount; ++k) {
+        EXPECT_NEAR(table[k] / exact[k], 1.0, 1e-2) << altitude << " m, " << elevation_deg;
+        EXPECT_NEAR(std::exp(-table[k]), std::exp(-exact[k]), 2e-3) << altitude << " m";
+      }
+    }
+  }
+  // Below the horizon of a point the table is in the Earth's shadow.
+  const Eigen::Vector3d ground(0, 0, sky.params().earth_radius_m + 10);
+  const Spectrum dark = sky.OpticalDepth(sky.SunColumnFromTable(ground, {0, 0.8, -0.6}));
+  EXPECT_GT(dark[0], 1e3);
+}
+
 TEST(Atmosphere, LowerHemisphereIsZero) {
   const SingleScatteringSky sky{AtmosphereParams{}};
   const Spectrum l = sky.Radiance(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1, -0.2).normalized(),

@@ -5,6 +5,7 @@
 // does). Positions are "planet" coordinates: the ENU axes of the segment origin, with the origin
 // at the Earth's centre, so the segment origin is (0, 0, earth_radius_m + ground_altitude_m).
 #include <Eigen/Core>
+#include <vector>
 
 #include "skydome/simulation/spectrum.hpp"
 
@@ -116,9 +117,15 @@ class SingleScatteringSky {
                               int steps) const;
   /// Spectral optical depth of a column.
   Spectrum OpticalDepth(const ColumnDensities& c) const;
-  /// Transmittance from a point to the sun (0 when the Earth is in the way).
+  /// Transmittance from a point to the sun (0 when the Earth is in the way), marched with
+  /// `sun_steps`.
   Spectrum SunTransmittance(const Eigen::Vector3d& point_planet,
                             const Eigen::Vector3d& sun_dir) const;
+  /// The column from a point to the top towards the sun, interpolated (bilinear) in a table over
+  /// altitude and the cosine of the sun's zenith angle there, built once with max(sun_steps, 32)
+  /// steps per entry: what March uses at each of its samples. Huge where the Earth is in the way.
+  ColumnDensities SunColumnFromTable(const Eigen::Vector3d& point_planet,
+                                     const Eigen::Vector3d& sun_dir) const;
 
   /// Single scattering along the view ray from `start_planet` over t in [t0_m, t1_m], sunlit from
   /// `sun_dir` (unit, planet = ENU axes), with the sunlight of each point scaled by `occluder`
@@ -143,6 +150,11 @@ class SingleScatteringSky {
   Spectrum beta_aerosol_sca_{};
   Spectrum beta_ozone_{};
   Spectrum solar_{};
+  // Sun columns on (altitude = top x^2, cosine = sign(2y-1) (2y-1)^2) nodes: dense near the
+  // ground and near the horizon, where the columns change fastest.
+  static constexpr int kTableAltitudes = 64;
+  static constexpr int kTableCosines = 128;
+  std::vector<ColumnDensities> sun_table_;
 };
 
 }  // namespace skydome
