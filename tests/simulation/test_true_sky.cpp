@@ -285,7 +285,8 @@ TEST(TrueSkyPreview, DISABLED_WritePngPreviews) {
   };
   for (const Case c : {Case{"clear", 0.0, 30}, Case{"clear", 0.0, 80}, Case{"cloudy50", 0.5, 30},
                        Case{"cloudy50", 0.5, 80}, Case{"overcast", 1.0, 30},
-                       Case{"overcast", 1.0, 80}}) {
+                       Case{"overcast", 1.0, 80}, Case{"clear", 0.0, 4},
+                       Case{"cloudy50", 0.5, 4}}) {
     TrueSkyOptions o;
     o.grid = DomeGrid::FromHeight(256);
     if (c.cover > 0) {
