@@ -134,19 +134,24 @@ TEST(DomeGrid, LatitudeTrapezoidIsHCotHalfH) {
   }
 }
 
-TEST(DomeGrid, RawWeightsIntegrateTo4PiWithinTheDerivedBound) {
+TEST(DomeGrid, RawWeightsIntegrateTo4PiAnd2PiWithinTheDerivedBound) {
   // sum over all W columns of cos(lat) dlat dlon = 4 pi (W/(W-1)) (h/2) cot(h/2): the duplicated
   // seam column adds 1/(W-1), the latitude trapezoid loses 1 - x cot x <= 1.1 x^2/3 (x = h/2 <= 1/2).
   for (int height : {8, 64, 512}) {
     const DomeGrid g = DomeGrid::FromHeight(height);
     const double h = g.RowStepRad();
-    double raw = 0;
+    double raw = 0, raw_upper = 0;
     for (int y = 0; y < g.height_px; ++y) {
-      for (int x = 0; x < g.width_px; ++x) raw += g.SolidAngleWeight(y) * h * g.ColumnStepRad();
+      for (int x = 0; x < g.width_px; ++x) {
+        raw += g.SolidAngleWeight(y) * h * g.ColumnStepRad();
+        raw_upper += g.SolidAngleWeight(y) * h * g.ColumnStepRad() * g.UpperHemisphereShare(y);
+      }
     }
     const double bound = 1.0 / (g.width_px - 1) + 1.1 * h * h / 12;
     EXPECT_LT(std::abs(raw / (4 * kPi) - 1), bound) << height;
     EXPECT_GT(std::abs(raw / (4 * kPi) - 1), 0.0);
+    // The upper rows are half of the symmetric row set: the same relative error against 2 pi.
+    EXPECT_LT(std::abs(raw_upper / (2 * kPi) - 1), bound) << height;
   }
 }
 
