@@ -1,0 +1,75 @@
+#include "skydome/simulation/sensor_artifacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+namespace skydome {
+
+std::array<double, 3> VeilRadiance(const std::array<double, 3>& sun_irradiance, double cos_sun_axis,
+                                   const FlareOptions& options) {
+  std::array<double, 3> veil{0.0, 0.0, 0.0};
+  if (!options.veil.enabled || !(cos_sun_axis > 0.0)) return veil;
+  const double angular = std::pow(std::min(cos_sun_axis, 1.0), options.veil_exponent);
+  for (int c = 0; c < 3; ++c) veil[c] = options.veil.strength * sun_irradiance[c] / std::numbers::pi * angular;
+  return veil;
+}
+
+double GlareRadiance(double sun_irradiance_c, double r_px, const FlareOptions& options) {
+  if (!options.glare.enabled) return 0.0;
+  const double u = r_px / options.glare_radius_px;
+  return options.glare.strength * sun_irradiance_c / std::numbers::pi * std::pow(1.0 + u * u, -1.5);
+}
+
+void ApplySmear(const ChargeImage& incident, const SmearOptions& options, ChargeImage& charge) {
+  if (!options.artifact.enabled || options.artifact.strength == 0.0) return;
+  const int w = incident.width_px;
+  std::vector<double> column_sum(3 * static_cast<std::size_t>(w), 0.0);
+  // Row by row in a fixed order: the sums, hence the bits, do not depend on threads.
+  for (int y = 0; y < incident.height_px; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) column_sum[3 * x + c] += incident.At(x, y, c);
+  for (int y = 0; y < charge.height_px; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) charge.At(x, y, c) += options.artifact.strength * column_sum[3 * x + c];
+}
+
+std::array<double, 3> ApplyFullWellAndBloom(double full_well_e, const BloomOptions& options, ChargeImage& charge) {
+  const int w = charge.width_px;
+  const int h = charge.height_px;
+  cv::Mat over(h, w, CV_64FC3, cv::Scalar::all(0.0));
+  std::array<double, 3> total{0.0, 0.0, 0.0};
+  int x0 = w, y0 = h, x1 = -1, y1 = -1;  // bounding box of the over-full pixels
+  for (int y = 0; y < h; ++y) {
+    auto* row = over.ptr<cv::Vec3d>(y);
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double& e = charge.At(x, y, c);
+        if (e <= full_well_e) continue;
+        row[x][c] = e - full_well_e;
+        total[c] += e - full_well_e;
+        e = full_well_e;
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+  }
+  if (!options.artifact.enabled || options.artifact.strength == 0.0 || x1 < 0) return total;
+  // Blur only the over-full area grown by the kernel's reach: the sun is small, the image is not.
+  const int reach = static_cast<int>(std::ceil(4.0 * options.sigma_px));
+  const cv::Rect roi(cv::Point(std::max(0, x0 - reach), std::max(0, y0 - reach)),
+                     cv::Point(std::min(w, x1 + reach + 1), std::min(h, y1 + reach + 1)));
+  cv::Mat spill;
+  cv::GaussianBlur(over(roi), spill, cv::Size(2 * reach + 1, 2 * reach + 1), options.sigma_px, options.sigma_px,
+                   cv::BORDER_CONSTANT);
+  for (int y = 0; y < roi.height; ++y) {
+    const auto* row = spill.ptr<cv::Vec3d>(y);
+    for (int x = 0; x < roi.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double& e = charge.At(roi.x + x, roi.y + y, c);
+        e = std::min(full_well_e, e + options.artifact.strength * row[x][c]);
+      }
+  }
+  return total;
+}
+
+}  // namespace skydome
