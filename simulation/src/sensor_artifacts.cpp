@@ -35,6 +35,30 @@ void ApplySmear(const ChargeImage& incident, const SmearOptions& options, Charge
       for (int c = 0; c < 3; ++c) charge.At(x, y, c) += options.artifact.strength * column_sum[3 * x + c];
 }
 
+namespace {
+
+struct Box {
+  int x0, y0, x1, y1;  // inclusive
+};
+
+// Adds weight * (over blurred by a Gaussian of sigma_px) to charge. Only the over-full area grown by
+// the kernel's reach is blurred: the sun is small, the image is not.
+void SpreadOverflow(const cv::Mat& over, const Box& box, double sigma_px, double weight, ChargeImage& charge) {
+  const int reach = static_cast<int>(std::ceil(4.0 * sigma_px));
+  const cv::Rect roi(cv::Point(std::max(0, box.x0 - reach), std::max(0, box.y0 - reach)),
+                     cv::Point(std::min(over.cols, box.x1 + reach + 1), std::min(over.rows, box.y1 + reach + 1)));
+  cv::Mat spill;
+  cv::GaussianBlur(over(roi), spill, cv::Size(2 * reach + 1, 2 * reach + 1), sigma_px, sigma_px,
+                   cv::BORDER_CONSTANT | cv::BORDER_ISOLATED);
+  for (int y = 0; y < roi.height; ++y) {
+    const auto* row = spill.ptr<cv::Vec3d>(y);
+    for (int x = 0; x < roi.width; ++x)
+      for (int c = 0; c < 3; ++c) charge.At(roi.x + x, roi.y + y, c) += weight * row[x][c];
+  }
+}
+
+}  // namespace
+
 std::array<double, 3> ApplyFullWellAndBloom(double full_well_e, const BloomOptions& options, ChargeImage& charge) {
   const int w = charge.width_px;
   const int h = charge.height_px;
@@ -54,21 +78,9 @@ std::array<double, 3> ApplyFullWellAndBloom(double full_well_e, const BloomOptio
       }
   }
   if (!options.artifact.enabled || options.artifact.strength == 0.0 || x1 < 0) return total;
-  // Blur only the over-full area grown by the kernel's reach: the sun is small, the image is not.
-  const int reach = static_cast<int>(std::ceil(4.0 * options.sigma_px));
-  const cv::Rect roi(cv::Point(std::max(0, x0 - reach), std::max(0, y0 - reach)),
-                     cv::Point(std::min(w, x1 + reach + 1), std::min(h, y1 + reach + 1)));
-  cv::Mat spill;
-  cv::GaussianBlur(over(roi), spill, cv::Size(2 * reach + 1, 2 * reach + 1), options.sigma_px, options.sigma_px,
-                   cv::BORDER_CONSTANT);
-  for (int y = 0; y < roi.height; ++y) {
-    const auto* row = spill.ptr<cv::Vec3d>(y);
-    for (int x = 0; x < roi.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        double& e = charge.At(roi.x + x, roi.y + y, c);
-        e = std::min(full_well_e, e + options.artifact.strength * row[x][c]);
-      }
-  }
+  for (const double scale : {1.0, 3.0, 9.0}) SpreadOverflow(over, {x0, y0, x1, y1}, scale * options.sigma_px,
+                                                            options.artifact.strength / 3.0, charge);
+  for (double& e : charge.electrons) e = std::min(full_well_e, e);
   return total;
 }
 

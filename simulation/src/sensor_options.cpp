@@ -51,6 +51,7 @@ SensorOptions SensorOptions::Ideal() {
   o.read_noise_e = 0.0;
   o.shot_noise = false;
   o.white_balance = {1.0, 1.0, 1.0};
+  o.radiance_to_electrons = {30000.0, 30000.0, 30000.0};
   o.vignetting.enabled = false;
   o.bloom.artifact.enabled = false;
   o.smear.artifact.enabled = false;
@@ -62,7 +63,7 @@ SensorOptions SensorOptions::Ideal() {
 SensorOptions SensorOptions::Worn() {
   SensorOptions o;
   o.smear.artifact = {true, 1e-4};
-  o.bloom.artifact = {true, 0.1};
+  o.bloom.artifact = {true, 0.01};
   o.flare.veil = {true, 0.05};
   o.read_noise_e = 12.0;
   return o;

@@ -27,10 +27,12 @@ struct ChargeImage {
 
 /// Bloom: charge beyond the full well spills into the neighbouring pixels. `strength` (in [0, 1])
 /// is the share of the over-full charge that spills (the rest is drained by the anti-blooming
-/// gate), spread by a Gaussian of `sigma_px`; charge spread past the image's edge is lost.
+/// gate), spread by a kernel of unit sum: the mean of three Gaussians of sigma_px, 3 sigma_px and
+/// 9 sigma_px, whose long tail makes the soft halo of figure 2 rather than a larger, sharp-edged
+/// sun. Charge spread past the image's edge is lost.
 struct BloomOptions {
-  Artifact artifact{true, 0.02};
-  double sigma_px = 6.0;  ///< > 0
+  Artifact artifact{true, 0.002};
+  double sigma_px = 3.0;  ///< > 0, the narrowest of the three
 };
 
 /// Vertical smear of a frame-transfer CCD whose shutter no longer closes during the transfer:

@@ -53,7 +53,8 @@ struct SensorOptions {
   SmearOptions smear;
   FlareOptions flare;
 
-  /// Everything off: no noise, no vignetting, no bloom, smear, veil or glare, white balance 1.
+  /// Everything off: no noise, no vignetting, no bloom, smear, veil or glare, white balance 1 and
+  /// the same response (30000) in every channel.
   static SensorOptions Ideal();
   /// The worn-out sensor of the paper's figure 3: strong smear and bloom, more veil.
   static SensorOptions Worn();
