@@ -4,6 +4,9 @@
 #include <numbers>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "skydome/core/error.hpp"
 
 namespace skydome {
@@ -24,14 +27,25 @@ void VignettingOptions::Check() const {
             "must be finite and >= 0");
 }
 
+namespace {
+
+// rho * tan(alpha) for pixel (x, y): the tangent of the field angle of a pinhole with that corner angle.
+struct FieldTangent {
+  double cx, cy, scale;
+  FieldTangent(int width_px, int height_px, double corner_angle_deg)
+      : cx((width_px - 1) / 2.0), cy((height_px - 1) / 2.0) {
+    const double half_diagonal = std::hypot(cx, cy);
+    scale = half_diagonal > 0.0 ? std::tan(corner_angle_deg * std::numbers::pi / 180.0) / half_diagonal : 0.0;
+  }
+  double operator()(double x, double y) const { return std::hypot(x - cx, y - cy) * scale; }
+};
+
+}  // namespace
+
 double VignettingFactor(double x_px, double y_px, int width_px, int height_px, int channel,
                         const VignettingOptions& options) {
   if (!options.enabled) return 1.0;
-  const double cx = (width_px - 1) / 2.0;
-  const double cy = (height_px - 1) / 2.0;
-  const double half_diagonal = std::hypot(cx, cy);
-  const double rho = half_diagonal > 0.0 ? std::hypot(x_px - cx, y_px - cy) / half_diagonal : 0.0;
-  const double tan_field = rho * std::tan(options.corner_angle_deg * std::numbers::pi / 180.0);
+  const double tan_field = FieldTangent(width_px, height_px, options.corner_angle_deg)(x_px, y_px);
   return std::pow(1.0 + tan_field * tan_field, -2.0 * options.strength * options.channel_scale[channel]);
 }
 
@@ -45,11 +59,17 @@ FlatField MakeFlatField(int width_px, int height_px, const VignettingOptions& op
   flat.height_px = height_px;
   flat.factor.assign(3 * static_cast<std::size_t>(width_px) * height_px, 1.0f);
   if (!options.enabled) return flat;
-  for (int y = 0; y < height_px; ++y)
-    for (int x = 0; x < width_px; ++x)
-      for (int c = 0; c < 3; ++c)
-        flat.factor[(static_cast<std::size_t>(y) * width_px + x) * 3 + c] =
-            static_cast<float>(VignettingFactor(x, y, width_px, height_px, c, options));
+  const FieldTangent tangent(width_px, height_px, options.corner_angle_deg);
+  tbb::parallel_for(tbb::blocked_range<int>(0, height_px), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < width_px; ++x) {
+        const double t = tangent(x, y);
+        const double log_base = std::log1p(t * t);
+        for (int c = 0; c < 3; ++c)
+          flat.factor[(static_cast<std::size_t>(y) * width_px + x) * 3 + c] =
+              static_cast<float>(std::exp(-2.0 * options.strength * options.channel_scale[c] * log_base));
+      }
+  });
   return flat;
 }
 

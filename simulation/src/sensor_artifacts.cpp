@@ -41,15 +41,17 @@ struct Box {
   int x0, y0, x1, y1;  // inclusive
 };
 
-// Adds weight * (over blurred by a Gaussian of sigma_px) to charge. Only the over-full area grown by
-// the kernel's reach is blurred: the sun is small, the image is not.
-void SpreadOverflow(const cv::Mat& over, const Box& box, double sigma_px, double weight, ChargeImage& charge) {
+// Adds weight * (over blurred by a Gaussian of sigma_px) to charge; `over` covers `box` of the
+// w x h image. Only the box grown by the kernel's reach is blurred: the sun is small, the image is not.
+void SpreadOverflow(const cv::Mat& over, const Box& box, int w, int h, double sigma_px, double weight,
+                    ChargeImage& charge) {
   const int reach = static_cast<int>(std::ceil(4.0 * sigma_px));
   const cv::Rect roi(cv::Point(std::max(0, box.x0 - reach), std::max(0, box.y0 - reach)),
-                     cv::Point(std::min(over.cols, box.x1 + reach + 1), std::min(over.rows, box.y1 + reach + 1)));
+                     cv::Point(std::min(w, box.x1 + reach + 1), std::min(h, box.y1 + reach + 1)));
+  cv::Mat padded(roi.height, roi.width, CV_64FC3, cv::Scalar::all(0.0));
+  over.copyTo(padded(cv::Rect(box.x0 - roi.x, box.y0 - roi.y, over.cols, over.rows)));
   cv::Mat spill;
-  cv::GaussianBlur(over(roi), spill, cv::Size(2 * reach + 1, 2 * reach + 1), sigma_px, sigma_px,
-                   cv::BORDER_CONSTANT | cv::BORDER_ISOLATED);
+  cv::GaussianBlur(padded, spill, cv::Size(2 * reach + 1, 2 * reach + 1), sigma_px, sigma_px, cv::BORDER_CONSTANT);
   for (int y = 0; y < roi.height; ++y) {
     const auto* row = spill.ptr<cv::Vec3d>(y);
     for (int x = 0; x < roi.width; ++x)
@@ -62,24 +64,31 @@ void SpreadOverflow(const cv::Mat& over, const Box& box, double sigma_px, double
 std::array<double, 3> ApplyFullWellAndBloom(double full_well_e, const BloomOptions& options, ChargeImage& charge) {
   const int w = charge.width_px;
   const int h = charge.height_px;
-  cv::Mat over(h, w, CV_64FC3, cv::Scalar::all(0.0));
   std::array<double, 3> total{0.0, 0.0, 0.0};
-  int x0 = w, y0 = h, x1 = -1, y1 = -1;  // bounding box of the over-full pixels
-  for (int y = 0; y < h; ++y) {
-    auto* row = over.ptr<cv::Vec3d>(y);
+  Box box{w, h, -1, -1};  // of the over-full pixels
+  for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double e = charge.At(x, y, c);
+        if (e <= full_well_e) continue;
+        total[c] += e - full_well_e;
+        box = {std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
+      }
+  const bool spill = options.artifact.enabled && options.artifact.strength > 0.0 && box.x1 >= 0;
+  // The over-full charge, on the box only: a full-size image of it would mostly hold zeros.
+  cv::Mat over;
+  if (spill) over = cv::Mat(box.y1 - box.y0 + 1, box.x1 - box.x0 + 1, CV_64FC3, cv::Scalar::all(0.0));
+  for (int y = std::max(0, box.y0); y <= box.y1; ++y)
+    for (int x = box.x0; x <= box.x1; ++x)
       for (int c = 0; c < 3; ++c) {
         double& e = charge.At(x, y, c);
         if (e <= full_well_e) continue;
-        row[x][c] = e - full_well_e;
-        total[c] += e - full_well_e;
+        if (spill) over.at<cv::Vec3d>(y - box.y0, x - box.x0)[c] = e - full_well_e;
         e = full_well_e;
-        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
       }
-  }
-  if (!options.artifact.enabled || options.artifact.strength == 0.0 || x1 < 0) return total;
-  for (const double scale : {1.0, 3.0, 9.0}) SpreadOverflow(over, {x0, y0, x1, y1}, scale * options.sigma_px,
-                                                            options.artifact.strength / 3.0, charge);
+  if (!spill) return total;
+  for (const double scale : {1.0, 3.0, 9.0})
+    SpreadOverflow(over, box, w, h, scale * options.sigma_px, options.artifact.strength / 3.0, charge);
   for (double& e : charge.electrons) e = std::min(full_well_e, e);
   return total;
 }

@@ -52,11 +52,12 @@ ChargeImage IncidentCharge(const LinearRadianceImage& radiance, double exposure_
   tbb::parallel_for(tbb::blocked_range<int>(0, radiance.height_px), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y)
       for (int x = 0; x < w; ++x) {
-        const double r_px = glare ? std::hypot(x - context.sun_px->x(), y - context.sun_px->y()) : 0.0;
+        // The glare's profile is the same in every channel: one pow per pixel.
+        const double profile =
+            glare ? GlareRadiance(1.0, std::hypot(x - context.sun_px->x(), y - context.sun_px->y()), options.flare) : 0.0;
         for (int c = 0; c < 3; ++c) {
           const std::size_t i = (static_cast<std::size_t>(y) * w + x) * 3 + c;
-          double light = radiance.rgb[i] + veil[c];
-          if (glare) light += GlareRadiance(context.sun_irradiance[c], r_px, options.flare);
+          const double light = radiance.rgb[i] + veil[c] + profile * context.sun_irradiance[c];
           charge.electrons[i] = options.radiance_to_electrons[c] * exposure_s * double(flat.factor[i]) * light;
         }
       }

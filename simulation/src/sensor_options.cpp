@@ -64,7 +64,7 @@ SensorOptions SensorOptions::Worn() {
   SensorOptions o;
   o.smear.artifact = {true, 1e-4};
   o.bloom.artifact = {true, 0.01};
-  o.flare.veil = {true, 0.05};
+  o.flare.veil = {true, 0.03};
   o.read_noise_e = 12.0;
   return o;
 }

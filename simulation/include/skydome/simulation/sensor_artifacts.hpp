@@ -49,7 +49,7 @@ struct SmearOptions {
 /// radiance at r pixels from the sun's image = glare_strength * E_sun,c / pi *
 /// (1 + (r / glare_radius_px)^2)^(-3/2).
 struct FlareOptions {
-  Artifact veil{true, 0.02};
+  Artifact veil{true, 0.01};
   double veil_exponent = 1.0;  ///< >= 0
   Artifact glare{true, 0.3};
   double glare_radius_px = 20.0;  ///< > 0
