@@ -73,4 +73,21 @@ FlatField MakeFlatField(int width_px, int height_px, const VignettingOptions& op
   return flat;
 }
 
+FlatField MiscalibratedFlatField(const FlatField& truth, double corner_error) {
+  if (!(std::isfinite(corner_error) && corner_error > -1.0))
+    throw InputError("MiscalibratedFlatField: corner_error must be finite and > -1, is " + std::to_string(corner_error));
+  FlatField off = truth;
+  // tan(45°) = 1: the tangent is then rho itself.
+  const FieldTangent rho(truth.width_px, truth.height_px, 45.0);
+  for (int y = 0; y < truth.height_px; ++y)
+    for (int x = 0; x < truth.width_px; ++x) {
+      const double r = rho(x, y);
+      for (int c = 0; c < 3; ++c) {
+        float& f = off.factor[(static_cast<std::size_t>(y) * truth.width_px + x) * 3 + c];
+        f = static_cast<float>(f * (1.0 + corner_error * r * r));
+      }
+    }
+  return off;
+}
+
 }  // namespace skydome

@@ -1,5 +1,6 @@
 // SensorOptions: validation and the presets.
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "skydome/core/error.hpp"
@@ -12,12 +13,18 @@ void Require(bool ok, const std::string& field, const std::string& what) {
   if (!ok) throw InputError("SensorOptions." + field + ": " + what);
 }
 
+std::string Str(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 bool FinitePositive(double v) { return std::isfinite(v) && v > 0.0; }
 bool FiniteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 void CheckArtifact(const Artifact& a, const std::string& field, double max_strength) {
   Require(FiniteNonNegative(a.strength) && a.strength <= max_strength, field + ".strength",
-          "must be finite, >= 0 and <= " + std::to_string(max_strength) + ", is " + std::to_string(a.strength));
+          "must be finite, >= 0 and <= " + Str(max_strength) + ", is " + Str(a.strength));
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "skydome/core/error.hpp"
 #include "skydome/simulation/flat_field.hpp"
@@ -73,6 +75,20 @@ TEST(FlatField, OffOrZeroStrengthIsOne) {
   const FlatField one = MakeFlatField(1, 1, VignettingOptions{});
   EXPECT_EQ(one.factor.size(), 3u);
   EXPECT_EQ(one.At(0, 0, 2), 1.0f);
+}
+
+TEST(FlatField, MiscalibrationIsExactAtTheCentreAndOffAtTheCorners) {
+  const int w = 41, h = 21;
+  const FlatField truth = MakeFlatField(w, h, VignettingOptions{});
+  const FlatField off = MiscalibratedFlatField(truth, 0.05);
+  EXPECT_EQ(off.At(20, 10, 1), truth.At(20, 10, 1));
+  for (const auto& [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {40, 0}, {0, 20}, {40, 20}})
+    EXPECT_NEAR(off.At(x, y, 0) / truth.At(x, y, 0), 1.05, 1e-6);
+  // Half-way along the diagonal: rho = 1/2, 1 + 0.05 / 4.
+  EXPECT_NEAR(off.At(10, 5, 2) / truth.At(10, 5, 2), 1.0125, 1e-6);
+  EXPECT_EQ(MiscalibratedFlatField(truth, 0.0).factor, truth.factor);
+  EXPECT_THROW(MiscalibratedFlatField(truth, -1.0), InputError);
+  EXPECT_THROW(MiscalibratedFlatField(truth, std::nan("")), InputError);
 }
 
 TEST(FlatField, BadOptionsNameTheField) {

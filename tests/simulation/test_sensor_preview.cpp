@@ -102,9 +102,9 @@ TEST_F(SensorPreview, WritesMontageWhenAsked) {
       cv::imwrite(std::string(dir) + "/zoom_" + panel.name + ".png", zoom);
     }
     cv::Mat tile;
-    cv::resize(image, tile, cv::Size(256, 160), 0, 0, cv::INTER_AREA);
-    cv::putText(tile, panel.name, cv::Point(5, 154), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3);
-    cv::putText(tile, panel.name, cv::Point(5, 154), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1);
+    cv::resize(image, tile, cv::Size(240, 150), 0, 0, cv::INTER_AREA);
+    cv::putText(tile, panel.name, cv::Point(5, 144), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3);
+    cv::putText(tile, panel.name, cv::Point(5, 144), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1);
     tiles.push_back(tile);
   }
   ASSERT_EQ(tiles.size(), 10u);

@@ -40,4 +40,9 @@ double VignettingFactor(double x_px, double y_px, int width_px, int height_px, i
 /// The flat-field of a width x height camera; throws InputError for a size < 1 or bad options.
 FlatField MakeFlatField(int width_px, int height_px, const VignettingOptions& options);
 
+/// A calibration file that is off (the paper's "inaccuracy of the flat-field correction"):
+/// `truth` times (1 + corner_error * rho^2), rho as for VignettingOptions, so the centre is exact
+/// and the corners are off by the relative `corner_error` (finite, > -1, else InputError).
+FlatField MiscalibratedFlatField(const FlatField& truth, double corner_error);
+
 }  // namespace skydome
