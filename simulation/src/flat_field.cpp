@@ -1,11 +1,11 @@
 #include "skydome/simulation/flat_field.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <numbers>
 #include <string>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include "skydome/core/error.hpp"
 
@@ -20,8 +20,8 @@ void Require(bool ok, const std::string& field, const std::string& what) {
 
 void VignettingOptions::Check() const {
   Require(std::isfinite(strength) && strength >= 0.0, "strength", "must be finite and >= 0");
-  Require(std::isfinite(corner_angle_deg) && corner_angle_deg > 0.0 && corner_angle_deg <= 89.0,
-          "corner_angle_deg", "must be in (0, 89]");
+  Require(std::isfinite(corner_angle_deg) && corner_angle_deg > 0.0 && corner_angle_deg <= 89.0, "corner_angle_deg",
+          "must be in (0, 89]");
   for (int c = 0; c < 3; ++c)
     Require(std::isfinite(channel_scale[c]) && channel_scale[c] >= 0.0, "channel_scale[" + std::to_string(c) + "]",
             "must be finite and >= 0");
@@ -75,7 +75,8 @@ FlatField MakeFlatField(int width_px, int height_px, const VignettingOptions& op
 
 FlatField MiscalibratedFlatField(const FlatField& truth, double corner_error) {
   if (!(std::isfinite(corner_error) && corner_error > -1.0))
-    throw InputError("MiscalibratedFlatField: corner_error must be finite and > -1, is " + std::to_string(corner_error));
+    throw InputError("MiscalibratedFlatField: corner_error must be finite and > -1, is " +
+                     std::to_string(corner_error));
   FlatField off = truth;
   // tan(45°) = 1: the tangent is then rho itself.
   const FieldTangent rho(truth.width_px, truth.height_px, 45.0);

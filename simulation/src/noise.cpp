@@ -25,9 +25,7 @@ CounterRng::CounterRng(std::uint64_t seed, std::uint64_t image_index, std::uint6
 
 std::uint64_t CounterRng::NextBits() { return SplitMix64(key_ ^ SplitMix64(draw_++)); }
 
-double CounterRng::NextUniform() {
-  return (static_cast<double>(NextBits() >> 11) + 0.5) * 0x1.0p-53;
-}
+double CounterRng::NextUniform() { return (static_cast<double>(NextBits() >> 11) + 0.5) * 0x1.0p-53; }
 
 double CounterRng::NextNormal() {
   const double u1 = NextUniform();

@@ -21,7 +21,8 @@ void CheckInputs(const LinearRadianceImage& radiance, double exposure_s, double 
                      " values, not 3 per pixel");
   if (!(std::isfinite(exposure_s) && exposure_s > 0.0))
     throw InputError("Expose: exposure_s must be finite and > 0, is " + std::to_string(exposure_s));
-  if (!(std::isfinite(gain) && gain > 0.0)) throw InputError("Expose: gain must be finite and > 0, is " + std::to_string(gain));
+  if (!(std::isfinite(gain) && gain > 0.0))
+    throw InputError("Expose: gain must be finite and > 0, is " + std::to_string(gain));
   for (std::size_t i = 0; i < radiance.rgb.size(); ++i) {
     const float v = radiance.rgb[i];
     if (std::isfinite(v) && v >= 0.0f) continue;
@@ -54,7 +55,8 @@ ChargeImage IncidentCharge(const LinearRadianceImage& radiance, double exposure_
       for (int x = 0; x < w; ++x) {
         // The glare's profile is the same in every channel: one pow per pixel.
         const double profile =
-            glare ? GlareRadiance(1.0, std::hypot(x - context.sun_px->x(), y - context.sun_px->y()), options.flare) : 0.0;
+            glare ? GlareRadiance(1.0, std::hypot(x - context.sun_px->x(), y - context.sun_px->y()), options.flare)
+                  : 0.0;
         for (int c = 0; c < 3; ++c) {
           const std::size_t i = (static_cast<std::size_t>(y) * w + x) * 3 + c;
           const double light = radiance.rgb[i] + veil[c] + profile * context.sun_irradiance[c];

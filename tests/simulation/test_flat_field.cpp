@@ -31,7 +31,7 @@ TEST(FlatField, StrengthOneIsTheCosFourthLaw) {
       for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(flat.At(x, y, c) - cos4));
     }
   EXPECT_LT(worst, 1e-6);
-  EXPECT_FLOAT_EQ(flat.At(30, 20, 1), 1.0f);                                          // the centre
+  EXPECT_FLOAT_EQ(flat.At(30, 20, 1), 1.0f);                                                  // the centre
   EXPECT_NEAR(flat.At(0, 0, 0), std::pow(std::cos(40.0 * std::numbers::pi / 180), 4), 1e-7);  // a corner
 }
 

@@ -41,7 +41,8 @@ TEST(CounterRng, UniformHasTheMomentsOfU01) {
   }
   const double mean = sum / kSamples, var = sum2 / kSamples - mean * mean;
   EXPECT_NEAR(mean, 0.5, 5 * std::sqrt(1.0 / 12 / kSamples));
-  EXPECT_NEAR(var, 1.0 / 12, 5 * std::sqrt(1.0 / 180 / kSamples));  // Var(s^2) = (mu4 - sigma^4) / n, 1/80 - 1/144 = 1/180
+  EXPECT_NEAR(var, 1.0 / 12,
+              5 * std::sqrt(1.0 / 180 / kSamples));  // Var(s^2) = (mu4 - sigma^4) / n, 1/80 - 1/144 = 1/180
 }
 
 TEST(CounterRng, NormalHasZeroMeanUnitVarianceAndNoSkew) {
@@ -74,8 +75,8 @@ void ExpectPoissonMoments(double lambda) {
 TEST(SamplePoisson, MeanAndVarianceEqualLambdaOnBothPaths) {
   ExpectPoissonMoments(0.3);
   ExpectPoissonMoments(5.0);
-  ExpectPoissonMoments(63.0);   // last exact inversion
-  ExpectPoissonMoments(64.0);   // first normal approximation
+  ExpectPoissonMoments(63.0);  // last exact inversion
+  ExpectPoissonMoments(64.0);  // first normal approximation
   ExpectPoissonMoments(5000.0);
 }
 

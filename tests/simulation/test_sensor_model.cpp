@@ -25,7 +25,9 @@ LinearRadianceImage Constant(int w, int h, std::array<float, 3> rgb) {
   return image;
 }
 
-std::uint16_t Dn(const SensorOutput& out, int x, int y, int c) { return out.dn[(std::size_t(y) * out.width_px + x) * 3 + c]; }
+std::uint16_t Dn(const SensorOutput& out, int x, int y, int c) {
+  return out.dn[(std::size_t(y) * out.width_px + x) * 3 + c];
+}
 
 std::string ErrorOf(const std::function<void()>& f) {
   try {
@@ -58,7 +60,8 @@ TEST(SensorExpose, RelativeRadianceTimesTheFactorIsTheRadiance) {
   o.vignetting.enabled = true;
   o.vignetting.channel_scale = {1.1, 1.0, 0.9};
   LinearRadianceImage radiance = Constant(64, 40, {0, 0, 0});
-  for (std::size_t i = 0; i < radiance.rgb.size(); ++i) radiance.rgb[i] = 20.0f + float((i * 7919) % 1000) / 20.0f;  // 20 .. 70: nothing clips
+  for (std::size_t i = 0; i < radiance.rgb.size(); ++i)
+    radiance.rgb[i] = 20.0f + float((i * 7919) % 1000) / 20.0f;  // 20 .. 70: nothing clips
   const double t = 0.004, gain = 1.5;
   const SensorOutput out = Expose(radiance, t, gain, {}, o);
   for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(out.relative_to_radiance[c], 4.5 / o.radiance_to_electrons[c]);
@@ -136,8 +139,8 @@ TEST(SensorExpose, ShotNoiseVarianceIsTheMeanInElectrons) {
   const double n = double(w) * h;
   for (const double mean_e : {12.0, 1000.0}) {
     // e = 30000 * 0.001 * L = 30 L
-    const SensorOutput out = Expose(Constant(w, h, {float(mean_e / 30), float(mean_e / 30), float(mean_e / 30)}),
-                                    0.001, 1.0, {}, o);
+    const SensorOutput out =
+        Expose(Constant(w, h, {float(mean_e / 30), float(mean_e / 30), float(mean_e / 30)}), 0.001, 1.0, {}, o);
     double s1 = 0, s2 = 0;
     for (std::size_t i = 1; i < out.dn.size(); i += 3) s1 += out.dn[i], s2 += double(out.dn[i]) * out.dn[i];
     const double mean = s1 / n, var = s2 / n - mean * mean;
@@ -186,6 +189,46 @@ TEST(SensorExpose, VeilIsZeroBehindGrowsInFrontAndIsRecorded) {
     // The image gains the recorded offset (to the rounding of the two images).
     EXPECT_NEAR(Dn(out, 3, 3, 1) - Dn(base, 3, 3, 1), out.veil_dn[1], 1.0);
   }
+}
+
+TEST(SensorExpose, VeilIsOneConstantInRelativeRadianceThroughTheVignetting) {
+  SensorOptions o = SensorOptions::Ideal();
+  o.vignetting.enabled = true;
+  SensorOptions veiled = o;
+  veiled.flare.veil = {true, 0.05};
+  SensorContext context;
+  context.sun_direction_camera = Eigen::Vector3d(0.3, -0.2, 0.9).normalized();
+  context.sun_irradiance = {200, 150, 100};
+  const LinearRadianceImage image = Constant(40, 30, {30, 30, 30});
+  const double t = 0.002;
+  const SensorOutput base = Expose(image, t, 1.0, context, o);
+  const SensorOutput out = Expose(image, t, 1.0, context, veiled);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(out.veil_relative[c],
+                0.05 * context.sun_irradiance[c] / std::numbers::pi * 0.9 / std::sqrt(0.09 + 0.04 + 0.81) * 30000 / 4.5,
+                1e-9);
+    for (int y = 0; y < 30; y += 7)
+      for (int x = 0; x < 40; x += 9) {
+        const double flat = out.flat_field.At(x, y, c);
+        const double lift = (Dn(out, x, y, c) - Dn(base, x, y, c)) / (t * flat);
+        ASSERT_NEAR(lift, out.veil_relative[c], 2.0 / (t * flat)) << x << "," << y << "," << c;
+      }
+  }
+}
+
+TEST(SensorExpose, SmearThroughTheChainIsTheColumnSumInDn) {
+  SensorOptions o = SensorOptions::Ideal();
+  o.smear.artifact = {true, 1e-3};
+  LinearRadianceImage image = Constant(6, 50, {1, 1, 1});
+  for (int y = 10; y < 14; ++y)
+    for (int c = 0; c < 3; ++c) image.rgb[(y * 6 + 2) * 3 + c] = 100;  // a bright patch in column 2
+  const double t = 0.001;                                              // e = 30 L
+  const SensorOutput out = Expose(image, t, 1.0, {}, o);
+  // Column 2: 46 pixels of 30 e and 4 of 3000 e: 13380 e, smear 13.38 e = 2.97 DN on every pixel.
+  // Other columns: 50 * 30 e = 1500 e, smear 1.5 e = 0.33 DN.
+  EXPECT_EQ(Dn(out, 2, 40, 1), std::round((30 + 13.38) / 4.5));
+  EXPECT_EQ(Dn(out, 2, 11, 1), std::round((3000 + 13.38) / 4.5));
+  EXPECT_EQ(Dn(out, 0, 40, 1), std::round((30 + 1.5) / 4.5));
 }
 
 TEST(SensorExpose, SameSeedSameBitsWhateverTheThreadsOtherSeedsDiffer) {

@@ -95,7 +95,8 @@ TEST_F(SensorPreview, WritesMontageWhenAsked) {
     cv::Mat image = ToneMap(out);
     if (dir) {
       cv::imwrite(std::string(dir) + "/sensor_" + panel.name + ".png", image);
-      const cv::Point sun(static_cast<int>(pattern_.context.sun_px->x()), static_cast<int>(pattern_.context.sun_px->y()));
+      const cv::Point sun(static_cast<int>(pattern_.context.sun_px->x()),
+                          static_cast<int>(pattern_.context.sun_px->y()));
       const cv::Rect around = cv::Rect(sun.x - 70, sun.y - 70, 140, 140) & cv::Rect(0, 0, image.cols, image.rows);
       cv::Mat zoom;
       cv::resize(image(around), zoom, cv::Size(), 3, 3, cv::INTER_NEAREST);
@@ -141,7 +142,8 @@ TEST_F(SensorPreview, SmearStreaksTheSunsColumnOnly) {
   const int wall_y = pattern_.radiance.height_px - 10;
   EXPECT_GT(Dn(smear, sx, wall_y, 1), Dn(base, sx, wall_y, 1) + 100);  // the streak through the walls
   // A column far from the sun gains only the smear of its own (dim) light.
-  EXPECT_GT(Dn(smear, sx, wall_y, 1) - Dn(base, sx, wall_y, 1), 10 * (Dn(smear, 20, wall_y, 1) - Dn(base, 20, wall_y, 1)));
+  EXPECT_GT(Dn(smear, sx, wall_y, 1) - Dn(base, sx, wall_y, 1),
+            10 * (Dn(smear, 20, wall_y, 1) - Dn(base, 20, wall_y, 1)));
 }
 
 TEST_F(SensorPreview, VeilLiftsTheDarkestPixels) {
@@ -149,7 +151,8 @@ TEST_F(SensorPreview, VeilLiftsTheDarkestPixels) {
   const SensorOutput base = Run(o);
   o.flare.veil = {true, 0.05};
   const SensorOutput veil = Run(o);
-  const double lift = Dn(veil, 30, pattern_.radiance.height_px - 5, 1) - Dn(base, 30, pattern_.radiance.height_px - 5, 1);
+  const double lift =
+      Dn(veil, 30, pattern_.radiance.height_px - 5, 1) - Dn(base, 30, pattern_.radiance.height_px - 5, 1);
   EXPECT_NEAR(lift, veil.veil_dn[1], 1.0);
   EXPECT_GT(veil.veil_dn[1], 50.0);
 }

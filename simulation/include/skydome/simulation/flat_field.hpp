@@ -12,8 +12,8 @@ namespace skydome {
 /// corners see alpha off axis; real lenses are partly compensated (strength < 1).
 struct VignettingOptions {
   bool enabled = true;
-  double strength = 0.5;           ///< >= 0; 0.5 darkens the corners to 0.5 at alpha = 45°
-  double corner_angle_deg = 45.0;  ///< in (0, 89]: the field angle of the corners
+  double strength = 0.5;                               ///< >= 0; 0.5 darkens the corners to 0.5 at alpha = 45°
+  double corner_angle_deg = 45.0;                      ///< in (0, 89]: the field angle of the corners
   std::array<double, 3> channel_scale{1.0, 1.0, 1.0};  ///< R, G, B multipliers of strength (>= 0)
 
   /// Throws InputError naming the field ("vignetting.strength") for a value out of range.

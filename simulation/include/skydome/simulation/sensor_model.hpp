@@ -103,8 +103,8 @@ std::array<double, 3> RelativeToRadiance(const SensorOptions& options);
 /// Exposes `radiance` for `exposure_s` seconds at analog `gain`. Deterministic: the same inputs and
 /// seed give the same bits whatever the thread count. Throws InputError for bad options, a
 /// non-finite or negative radiance (naming the pixel), exposure_s or gain <= 0 or non-finite.
-SensorOutput Expose(const LinearRadianceImage& radiance, double exposure_s, double gain,
-                    const SensorContext& context, const SensorOptions& options);
+SensorOutput Expose(const LinearRadianceImage& radiance, double exposure_s, double gain, const SensorContext& context,
+                    const SensorOptions& options);
 
 /// The exposure that puts the `quantile` (in (0, 1)) of the green radiance of `radiance` at
 /// `target_dn` stored DN (noise-free, no artifacts, on axis): an auto-exposure for the renderer.
