@@ -2,6 +2,7 @@
 // A street-like test pattern for the sensor tests: a blue sky brightening towards the horizon and
 // around a small, very bright sun in its upper part, grey walls with windows below.
 #include <cmath>
+#include <numbers>
 
 #include "skydome/simulation/sensor_model.hpp"
 
@@ -49,7 +50,7 @@ inline TestPattern MakeTestPattern(int w = 640, int h = 400) {
   const Eigen::Vector3d sun_ray((sun_x - (w - 1) / 2.0) / p.focal_px, (sun_y - (h - 1) / 2.0) / p.focal_px, 1.0);
   p.context.sun_direction_camera = sun_ray.normalized();
   p.context.sun_px = Eigen::Vector2d(sun_x, sun_y);
-  const double sun_solid_angle_sr = M_PI * sun_r_px * sun_r_px / (p.focal_px * p.focal_px);
+  const double sun_solid_angle_sr = std::numbers::pi * sun_r_px * sun_r_px / (p.focal_px * p.focal_px);
   p.context.sun_irradiance = {sun_radiance * sun_solid_angle_sr, sun_radiance * sun_solid_angle_sr,
                               sun_radiance * sun_solid_angle_sr};
   p.context.seed = 42;
