@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "skydome/core/segment_manifest.hpp"
 #include "skydome/core/segment_summary.hpp"
+#include "skydome/lidar/geometry_summary.hpp"
 
 namespace skydome::cli {
 
@@ -14,9 +15,14 @@ void AddInfoCommand(CLI::App& app) {
       "Validate a segment manifest and summarise it (cameras, images, trajectory, geometry)");
   auto manifest_path = std::make_shared<std::string>();
   cmd->add_option("SEGMENT", *manifest_path, "the segment manifest (segment.json)")->required();
-  cmd->callback([manifest_path] {
+  auto skip_geometry = std::make_shared<bool>(false);
+  cmd->add_flag("--no-geometry", *skip_geometry,
+                "do not read the geometry sources (by default each is read into ENU and summarised)");
+  cmd->callback([manifest_path, skip_geometry] {
     const SegmentManifest manifest = LoadSegmentManifest(*manifest_path);
-    std::cout << SummariseSegment(manifest);
+    // Read everything before printing anything: bad input prints only the error.
+    const std::string geometry = *skip_geometry ? "" : SummariseGeometry(manifest);
+    std::cout << SummariseSegment(manifest) << geometry;
   });
 }
 

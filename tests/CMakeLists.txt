@@ -11,7 +11,7 @@ foreach(pair segmentation:segmentation skydome:sky fusion:fusion simulation:simu
   endif()
 endforeach()
 if(SKYDOME_BUILD_APPS)
-  skydome_add_tests(apps skydome::core nlohmann_json::nlohmann_json)
+  skydome_add_tests(apps skydome::skydome nlohmann_json::nlohmann_json)
   file(GLOB app_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")
   foreach(source ${app_tests})
     get_filename_component(stem ${source} NAME_WE)

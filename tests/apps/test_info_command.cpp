@@ -7,30 +7,15 @@
 #include <fstream>
 #include <string>
 
+#include "apps/cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
-CliRun RunCli(const std::string& arguments) {
-  CliRun run;
-  const std::string command = std::string(SKYDOME_CLI) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) run.output += buffer;
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-bool Has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using skydome::test::CliRun;
+using skydome::test::Has;
+using skydome::test::RunCli;
 
 const fs::path kSample = fs::path(SKYDOME_SOURCE_DIR) / "samples" / "segment" / "segment.json";
 

@@ -6,36 +6,23 @@
 #include <array>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+
+#include "apps/cli_run.hpp"
 #include <string>
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Result RunCli(const std::string& args) {
-  const std::string command = std::string(SKYDOME_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using skydome::test::CliRun;
+using skydome::test::RunCli;
 
 constexpr const char* kPublishedCase =
     "sun --time 2003-10-17T12:30:30-07:00 --lat 39.742476 --lon -105.1786 --height 1830.14 "
     "--pressure 820 --temperature 11 --delta-t 67";
 
 TEST(SunCommand, JsonReproducesThePublishedSpaCase) {
-  const Result r = RunCli(std::string(kPublishedCase) + " --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const CliRun r = RunCli(std::string(kPublishedCase) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
   // Reda & Andreas (2004), Table A5.1.
   EXPECT_NEAR(j.at("zenith_deg").get<double>(), 50.11162, 1e-5);
   EXPECT_NEAR(j.at("azimuth_deg").get<double>(), 194.34024, 1e-5);
@@ -45,31 +32,31 @@ TEST(SunCommand, JsonReproducesThePublishedSpaCase) {
 }
 
 TEST(SunCommand, TextOutputNamesTheQuantities) {
-  const Result r = RunCli(kPublishedCase);
-  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const CliRun r = RunCli(kPublishedCase);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* word :
        {"zenith", "azimuth", "elevation", "2003-10-17T19:30:30.000Z", "50.1116", "194.3402"}) {
-    EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
+    EXPECT_NE(r.output.find(word), std::string::npos) << word << "\n" << r.output;
   }
 }
 
 TEST(SunCommand, DefaultsGiveASunBelowTheHorizonAtNight) {
-  const Result r = RunCli("sun --time 2011-07-19T01:00:00+02:00 --lat 48.8443 --lon 2.4237 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const CliRun r = RunCli("sun --time 2011-07-19T01:00:00+02:00 --lat 48.8443 --lon 2.4237 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
   EXPECT_GT(j.at("zenith_deg").get<double>(), 90.0);
   EXPECT_DOUBLE_EQ(j.at("pressure_mbar").get<double>(), 1013.25);
 }
 
 TEST(SunCommand, BadInputExitsWithTwoAndSaysWhy) {
-  const Result lat = RunCli("sun --time 2011-07-19T09:12:31Z --lat 95 --lon 2");
+  const CliRun lat = RunCli("sun --time 2011-07-19T09:12:31Z --lat 95 --lon 2");
   EXPECT_EQ(lat.exit_code, 2);
-  EXPECT_NE(lat.out.find("--lat"), std::string::npos) << lat.out;
+  EXPECT_NE(lat.output.find("--lat"), std::string::npos) << lat.output;
 
-  const Result zone = RunCli("sun --time 2011-07-19T09:12:31 --lat 48 --lon 2");
+  const CliRun zone = RunCli("sun --time 2011-07-19T09:12:31 --lat 48 --lon 2");
   EXPECT_EQ(zone.exit_code, 2);
-  EXPECT_NE(zone.out.find("2011-07-19T09:12:31"), std::string::npos) << zone.out;
-  EXPECT_NE(zone.out.find("zone"), std::string::npos) << zone.out;
+  EXPECT_NE(zone.output.find("2011-07-19T09:12:31"), std::string::npos) << zone.output;
+  EXPECT_NE(zone.output.find("zone"), std::string::npos) << zone.output;
 
   EXPECT_EQ(RunCli("sun --time 2011-02-30T09:12:31Z --lat 48 --lon 2").exit_code, 2);
   EXPECT_EQ(RunCli("sun --time 2011-07-19T09:12:31Z --lat 48 --lon 200").exit_code, 2);
@@ -80,11 +67,11 @@ TEST(SunCommand, BadInputExitsWithTwoAndSaysWhy) {
 }
 
 TEST(SunCommand, HelpDocumentsTheOptions) {
-  const Result r = RunCli("sun --help");
+  const CliRun r = RunCli("sun --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* option : {"--time", "--lat", "--lon", "--height", "--pressure", "--temperature",
                              "--delta-t", "--json"}) {
-    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+    EXPECT_NE(r.output.find(option), std::string::npos) << option;
   }
 }
 
