@@ -1,0 +1,104 @@
+// The given LoD2 model against the true world: simpler, heights off by <= 0.5 m, buildings missing.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "skydome/core/error.hpp"
+#include "skydome/simulation/given_geometry.hpp"
+
+namespace skydome {
+namespace {
+
+const StreetScene& Scene() {
+  static const StreetScene s = BuildStreetScene({});
+  return s;
+}
+
+double MaxZ(const Lod2Building& b) {
+  double z = 0;
+  for (const auto& p : b.polygons)
+    for (const auto& v : p.ring_enu) z = std::max(z, v.z());
+  return z;
+}
+
+TEST(GivenGeometry, HeightsOffByAtMostTheOption) {
+  const GivenCityModel m = DeriveCityModel(Scene());
+  std::map<std::string, const Building*> truth;
+  for (const auto& b : Scene().buildings) truth[b.id] = &b;
+  double largest = 0;
+  int off = 0;
+  for (const auto& b : m.buildings) {
+    const Building& t = *truth.at(b.id);
+    const double dz = MaxZ(b) - t.ridge_height_m;  // the top, from the polygons themselves
+    EXPECT_LE(std::abs(dz), 0.5 + 1e-9) << b.id;
+    EXPECT_NEAR(dz, b.height_error_m, 1e-9);
+    largest = std::max(largest, std::abs(dz));
+    off += std::abs(dz) > 0.01;
+  }
+  EXPECT_GT(largest, 0.25);  // the errors are used, not all zero
+  EXPECT_GT(off, static_cast<int>(m.buildings.size()) / 2);
+}
+
+TEST(GivenGeometry, BuildingsMissingAsAsked) {
+  const GivenCityModel m = DeriveCityModel(Scene());
+  EXPECT_EQ(m.dropped_ids.size(), 2u);
+  EXPECT_EQ(m.buildings.size() + 2, Scene().buildings.size());
+  std::set<std::string> given;
+  for (const auto& b : m.buildings) given.insert(b.id);
+  for (const auto& id : m.dropped_ids) EXPECT_EQ(given.count(id), 0u);
+  GivenGeometryOptions o;
+  o.dropped_buildings = 1000;  // never all of them
+  EXPECT_EQ(DeriveCityModel(Scene(), o).buildings.size(), 1u);
+}
+
+TEST(GivenGeometry, SimplerThanTheTruth) {
+  const GivenCityModel m = DeriveCityModel(Scene());
+  const TriangleMesh lod2 = TriangulateCityModel(m);
+  std::size_t true_building_triangles = 0;
+  for (auto c : Scene().mesh.geometry_class) true_building_triangles += c == GeometryClass::kBuilding;
+  EXPECT_LT(lod2.triangle_count() * 20, true_building_triangles);
+  for (const auto& b : m.buildings) {
+    std::map<SurfaceKind, int> kinds;
+    for (const auto& p : b.polygons) ++kinds[p.kind];
+    EXPECT_EQ(kinds[SurfaceKind::kGround], 1);
+    EXPECT_GE(kinds[SurfaceKind::kRoof], 1);
+    EXPECT_EQ(kinds[SurfaceKind::kWall], 4);
+  }
+  for (auto c : lod2.geometry_class) EXPECT_EQ(c, GeometryClass::kBuilding);
+}
+
+// Each polygon is planar and wound counter-clockwise seen from outside: its Newell normal points
+// away from the building's centre (a second computation, not the code's own winding logic).
+TEST(GivenGeometry, PolygonsPlanarAndFacingOut) {
+  for (const auto& b : DeriveCityModel(Scene()).buildings) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (const auto& p : b.polygons)
+      for (const auto& v : p.ring_enu) centre += v, ++n;
+    centre /= n;
+    for (const auto& p : b.polygons) {
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero(), mean = Eigen::Vector3d::Zero();
+      for (std::size_t k = 0; k < p.ring_enu.size(); ++k) {
+        normal += p.ring_enu[k].cross(p.ring_enu[(k + 1) % p.ring_enu.size()]);
+        mean += p.ring_enu[k];
+      }
+      mean /= p.ring_enu.size();
+      normal.normalize();
+      EXPECT_GT(normal.dot(mean - centre), 0) << b.id;
+      for (const auto& v : p.ring_enu) EXPECT_NEAR(normal.dot(v - mean), 0, 1e-9);
+    }
+  }
+}
+
+TEST(GivenGeometry, BadOptionsAreInputErrors) {
+  GivenGeometryOptions o;
+  o.max_height_error_m = -1;
+  EXPECT_THROW(DeriveCityModel(Scene(), o), InputError);
+  o = {};
+  o.dropped_buildings = -1;
+  EXPECT_THROW(DeriveCityModel(Scene(), o), InputError);
+}
+
+}  // namespace
+}  // namespace skydome
