@@ -65,7 +65,7 @@ void AddTrees(StreetMeshBuilder& bld, StreetScene& scene, street_random::Rng& rn
   const StreetSceneOptions& o = scene.options;
   const std::uint16_t bark = bld.Material("trunk", MaterialKind::kTrunk, Eigen::Vector3f(0.12f, 0.09f, 0.07f));
   const std::uint16_t leaf = bld.Material("leaf", MaterialKind::kLeaf, Eigen::Vector3f(0.06f, 0.14f, 0.04f));
-  const double trunk_x = RoadHalf(o) + 1.2;
+  const double trunk_x = RoadHalf(o) + 0.9;
   const double radius = std::min(o.crown_radius_m, 0.5 * o.street_width_m - trunk_x - 0.5);
   if (o.trees <= 0 || radius < 1.0) return;
   const double spacing = o.street_length_m / o.trees;

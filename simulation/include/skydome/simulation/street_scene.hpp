@@ -21,7 +21,7 @@ namespace skydome {
 
 struct StreetSceneOptions {
   double street_width_m = 18.0;        ///< facade to facade (road plus both sidewalks), > 0
-  double sidewalk_width_m = 3.5;       ///< each side; the road is what remains, >= 3 m
+  double sidewalk_width_m = 4.0;       ///< each side; the road is what remains, >= 3 m
   double street_length_m = 140.0;      ///< built length along the street
   double street_heading_deg = 0.0;     ///< azimuth of the street's `along` axis (0 = north)
   double min_building_height_m = 5.0;  ///< eave heights are uniform in [min, max]
@@ -37,7 +37,7 @@ struct StreetSceneOptions {
   double cross_street_width_m = 16.0;
   double floor_height_m = 3.1;
   double bay_width_m = 2.7;            ///< window spacing along a facade
-  double window_fraction = 0.55;       ///< mean share of facade cells with a window
+  double window_fraction = 0.65;       ///< mean share of facade cells with a window
   double window_recess_m = 0.18;       ///< glass set back into the wall (a recess LoD2 lacks)
   double min_wall_albedo = 0.2;        ///< grey-ish walls: albedo uniform in [min, max]
   double max_wall_albedo = 0.6;
@@ -45,7 +45,7 @@ struct StreetSceneOptions {
   double gabled_roof_probability = 0.4;
   double balcony_probability = 0.35;   ///< share of buildings with balconies on the street facade
   double chimney_probability = 0.6;
-  int trees = 10;                      ///< street trees along the sidewalks
+  int trees = 12;                      ///< street trees along the sidewalks
   double crown_radius_m = 2.8;         ///< clipped to leave 0.5 m to the facades
   double leaves_per_m3 = 5.0;          ///< leaf quads per cubic metre of crown (optical depth ~1)
   double leaf_size_m = 0.28;
