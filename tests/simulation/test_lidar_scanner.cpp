@@ -340,5 +340,30 @@ TEST(LidarScanner, TopViewPreview) {
   EXPECT_TRUE(cv::imwrite(TempPath("top.png"), img));
 }
 
+// The right-hand facades of the canyon seen from the street (along, height): multi-beam points
+// white, profiler points orange; the multi-beam's points stop well below the rooflines.
+TEST(LidarScanner, SideViewPreview) {
+  const ScanRun& r = Canyon();
+  const double px = 0.1, half = 40.0, top = 45.0;
+  const int w = static_cast<int>(2 * half / px), h = static_cast<int>(top / px);
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(25, 25, 25));
+  std::size_t profiler_high = 0, multi_high = 0;
+  for (std::size_t i = 0; i < r.scan.cloud.size(); ++i) {
+    const Eigen::Vector3d& p = r.scan.cloud.xyz[i];
+    const Eigen::Vector2d st = r.scene.StreetFromEnu(p);
+    if (st.x() < 0.5 * r.scene.options.street_width_m - 0.5) continue;
+    const int x = static_cast<int>((st.y() + half) / px), y = static_cast<int>((top - p.z()) / px);
+    if (x < 0 || y < 0 || x >= w || y >= h) continue;
+    const bool multi = r.scan.source[i] == LidarSource::kMultiBeam;
+    (multi ? multi_high : profiler_high) += p.z() > 20.0;
+    cv::Vec3b& v = img.at<cv::Vec3b>(y, x);
+    if (multi) v = cv::Vec3b(235, 235, 235);
+    else if (v[0] != 235) v = cv::Vec3b(0, 140, 255);
+  }
+  EXPECT_EQ(multi_high, 0u);
+  EXPECT_GT(profiler_high, 100u);
+  EXPECT_TRUE(cv::imwrite(TempPath("side.png"), img));
+}
+
 }  // namespace
 }  // namespace skydome
