@@ -1,0 +1,471 @@
+// `skydome synth`: the world, the sky, the rig along the trajectory, each image rendered and
+// exposed, the lidar scanned, the city model derived, and every file written with its truth.
+#include "skydome/simulation/segment_synthesizer.hpp"
+
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/core/error.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/lidar/las_writer.hpp"
+#include "skydome/simulation/citygml_writer.hpp"
+#include "skydome/simulation/obj_writer.hpp"
+#include "skydome/simulation/ply_writer.hpp"
+#include "skydome/simulation/renderer.hpp"
+#include "skydome/simulation/sensor_io.hpp"
+#include "skydome/simulation/truth_files.hpp"
+#include "synth_city.hpp"
+#include "synth_output.hpp"
+
+namespace skydome {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using synth::AddSeconds;
+
+/// Buildings of a --city model count when a vertex lies this close to the street's centre line.
+constexpr double kCityNearRadius_m = 60.0;
+
+json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json Arr(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
+json Quat(const Eigen::Quaterniond& q) { return json::array({q.w(), q.x(), q.y(), q.z()}); }
+
+json PoseJson(const Pose& p) {
+  return {{"position", Vec(p.C_world)}, {"rotation_wxyz", Quat(p.R_world_from_camera.normalized())}};
+}
+
+/// The contract CRS the georeferenced files are written in: Lambert-93 over France, else UTM.
+Crs ChooseCrs(const Geodetic& origin) {
+  if (origin.lat_deg > 41.0 && origin.lat_deg < 51.5 && origin.lon_deg > -5.5 && origin.lon_deg < 10.0) {
+    return Crs::Parse("lambert93");
+  }
+  return UtmCrsFor(origin.lat_deg, origin.lon_deg);
+}
+
+int EpsgOf(const Crs& crs) {
+  if (crs.kind == Crs::Kind::kLambert93) return 2154;
+  if (crs.kind == Crs::Kind::kUtm) return (crs.utm_north ? 32600 : 32700) + crs.utm_zone;
+  return 0;
+}
+
+/// A short WKT1 naming the CRS by its EPSG code (what LAS readers look for).
+std::string WktOf(const Crs& crs) {
+  const int epsg = EpsgOf(crs);
+  if (epsg == 0) return "";
+  const std::string name = crs.kind == Crs::Kind::kLambert93
+                               ? "RGF93 / Lambert-93"
+                               : "WGS 84 / UTM zone " + std::to_string(crs.utm_zone) + (crs.utm_north ? "N" : "S");
+  return "PROJCS[\"" + name + "\",AUTHORITY[\"EPSG\",\"" + std::to_string(epsg) + "\"]]";
+}
+
+Eigen::Vector3d CrsFromEnu(const EnuFrame& frame, const Crs& crs, const Eigen::Vector3d& enu) {
+  const Geodetic g = frame.GeodeticFromEnu(enu);
+  Eigen::Vector2d en;
+  if (crs.kind == Crs::Kind::kLambert93) {
+    en = Lambert93FromGeodetic(g.lat_deg, g.lon_deg);
+  } else {
+    en = UtmFromGeodetic(crs.utm_zone, crs.utm_north, g.lat_deg, g.lon_deg);
+  }
+  return {en.x(), en.y(), g.height_m};
+}
+
+/// --sky-exr: a float EXR on the contract's dome grid, finite and >= 0.
+void CheckSkyExr(const fs::path& path) {
+  if (!fs::is_regular_file(path)) throw InputError("--sky-exr " + path.string() + ": no such file");
+  const RawImage raw = ReadImage(path);
+  const LinearImage& im = raw.stored;
+  if (im.height_px < 2 || im.width_px != 2 * im.height_px) {
+    throw InputError("--sky-exr " + path.string() + ": " + std::to_string(im.width_px) + " x " +
+                     std::to_string(im.height_px) + " is not the contract's dome grid (W = 2 H)");
+  }
+  for (const float v : im.rgb) {
+    if (!std::isfinite(v) || v < 0) throw InputError("--sky-exr " + path.string() + ": a negative or non-finite value");
+  }
+  // The true sky (true_sky.hpp) is tabulated from its atmosphere and has no constructor from a
+  // given dome yet: refuse rather than render a sky other than the one the user gave.
+  throw InputError("--sky-exr " + path.string() +
+                   ": a given sky is not supported by this build yet (the renderer's true sky cannot be "
+                   "set from a dome); leave --sky-exr out to use the simulated atmosphere");
+}
+
+struct World {
+  StreetScene scene;
+  std::optional<synth::UserCity> city;
+};
+
+World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
+  World w{BuildStreetScene(o.street), std::nullopt};
+  if (!o.city_file.empty()) {
+    const double half = 0.5 * o.street.street_length_m;
+    w.city = synth::LoadUserCity(o.city_file, frame, w.scene, half, kCityNearRadius_m);
+    synth::ReplaceBuildings(w.scene, w.city->mesh_enu);
+  }
+  return w;
+}
+
+json CameraJson(const RigCamera& cam, const SensorOptions& sensor) {
+  const auto& k = cam.intrinsics;
+  json j = {{"model", ToString(k.model)},
+            {"width", k.width_px},
+            {"height", k.height_px},
+            {"bit_depth", sensor.bit_depth},
+            {"flat_field", "calib/" + cam.name + "_flat.exr"},
+            {"white_balance", Arr(sensor.white_balance)}};
+  if (k.model != CameraModel::kEquirectangular) {
+    j["fx"] = k.fx_px;
+    j["fy"] = k.fy_px;
+    j["cx"] = k.cx_px;
+    j["cy"] = k.cy_px;
+    j["distortion"] = k.distortion;
+  }
+  return j;
+}
+
+/// The sun as the sensor sees it for one image.
+SensorContext MakeContext(const SynthOptions& o, const TrueSky& sky, const Camera& camera, const Pose& pose,
+                          std::size_t index) {
+  SensorContext ctx;
+  const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
+  ctx.sun_direction_camera = pose.CameraFromWorldDirection(sun);
+  if (const auto px = camera.Project(ctx.sun_direction_camera)) ctx.sun_px = *px;
+  if (sun.z() > 0) {
+    const Eigen::Vector3d e = sky.DirectIrradianceRgb();
+    ctx.sun_irradiance = {e.x(), e.y(), e.z()};
+  }
+  ctx.seed = o.seed;
+  ctx.image_index = index;
+  return ctx;
+}
+
+std::vector<std::uint8_t> LabelBytes(const RenderedImage& r, bool contract_sky) {
+  std::vector<std::uint8_t> out(r.label.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = contract_sky ? (IsSkyInContract(r.label[i]) ? 255 : 0) : static_cast<std::uint8_t>(r.label[i]);
+  }
+  return out;
+}
+
+std::vector<float> DnAsFloat(const SensorOutput& s) {
+  return std::vector<float>(s.dn.begin(), s.dn.end());
+}
+
+json LabelLegend() {
+  json legend = json::array();
+  for (int v = 0; v <= static_cast<int>(TruthLabel::kOther); ++v) {
+    const auto l = static_cast<TruthLabel>(v);
+    legend.push_back({{"value", v}, {"name", ToString(l)}, {"contract_sky", IsSkyInContract(l)}});
+  }
+  return legend;
+}
+
+json OptionsJson(const SynthOptions& o) {
+  json sky = {{"grid", {o.sky.grid.width_px, o.sky.grid.height_px}},
+              {"angstrom_turbidity", o.sky.atmosphere.angstrom_turbidity},
+              {"angstrom_exponent", o.sky.atmosphere.angstrom_exponent},
+              {"ozone_column_du", o.sky.atmosphere.ozone_column_du},
+              {"surface_pressure_hpa", o.sky.atmosphere.surface_pressure_hpa},
+              {"ground_albedo", o.sky.atmosphere.ground_albedo},
+              {"sun_angular_diameter_deg", o.sky.sun_disk.angular_diameter_deg},
+              {"sun_limb_darkening_u", o.sky.sun_disk.limb_darkening_u}};
+  if (o.sky.clouds) {
+    const auto& c = *o.sky.clouds;
+    sky["clouds"] = {{"cover", c.cover},
+                     {"height_m", c.height_m},
+                     {"feature_size_m", c.feature_size_m},
+                     {"octaves", c.octaves},
+                     {"seed", c.seed},
+                     {"optical_depth_max", c.optical_depth_max},
+                     {"optical_depth_floor", c.optical_depth_floor},
+                     {"asymmetry", c.asymmetry}};
+  } else {
+    sky["clouds"] = nullptr;
+  }
+  const auto& s = o.sensor;
+  json sensor = {{"bit_depth", s.bit_depth},
+                 {"full_well_e", s.full_well_e},
+                 {"gain_e_per_dn", s.gain_e_per_dn},
+                 {"read_noise_e", s.read_noise_e},
+                 {"shot_noise", s.shot_noise},
+                 {"radiance_to_electrons", Arr(s.radiance_to_electrons)},
+                 {"white_balance", Arr(s.white_balance)},
+                 {"vignetting", {{"enabled", s.vignetting.enabled},
+                                 {"strength", s.vignetting.strength},
+                                 {"corner_angle_deg", s.vignetting.corner_angle_deg}}}};
+  const auto& st = o.street;
+  json street = {{"street_width_m", st.street_width_m},       {"sidewalk_width_m", st.sidewalk_width_m},
+                 {"street_length_m", st.street_length_m},     {"street_heading_deg", st.street_heading_deg},
+                 {"min_building_height_m", st.min_building_height_m},
+                 {"max_building_height_m", st.max_building_height_m},
+                 {"trees", st.trees},                         {"cars", st.cars},
+                 {"cables", st.cables},                       {"crane", st.crane},
+                 {"seed", st.seed}};
+  return {{"preset", o.preset},
+          {"size", ToString(o.size)},
+          {"seed", o.seed},
+          {"time", o.time.ToIso8601()},
+          {"origin", {{"lat", o.origin.lat_deg}, {"lon", o.origin.lon_deg}, {"height", o.origin.height_m}}},
+          {"city_file", o.city_file.string()},
+          {"sky_exr", o.sky_exr.string()},
+          {"street", street},
+          {"trajectory", {{"speed_mps", o.trajectory.speed_mps}, {"start_along_m", o.trajectory.start_along_m},
+                          {"length_m", o.trajectory.length_m}, {"lane_offset_m", o.trajectory.lane_offset_m},
+                          {"seed", o.trajectory.seed}}},
+          {"rig", {{"width_px", o.rig.width_px}, {"height_px", o.rig.height_px},
+                   {"horizontal_fov_deg", o.rig.horizontal_fov_deg}, {"k1", o.rig.k1}, {"k2", o.rig.k2},
+                   {"mount_height_m", o.rig.mount_height_m}, {"equirectangular", o.rig.equirectangular}}},
+          {"shots", {{"interval_s", o.shots.interval_s}, {"max_epochs", o.shots.max_epochs},
+                     {"seed", o.shots.seed},
+                     {"pose_errors", {{"attitude_sigma_deg", o.shots.pose_errors.attitude_sigma_deg},
+                                      {"position_sigma_m", o.shots.pose_errors.position_sigma_m},
+                                      {"seed", o.shots.pose_errors.seed}}}}},
+          {"lidar", {{"multi_beam", o.lidar.use_multi_beam}, {"profiler", o.lidar.use_profiler},
+                     {"multi_beam_azimuth_step_deg", o.lidar.multi_beam.azimuth_step_deg},
+                     {"profiler_line_rate_hz", o.lidar.profiler.line_rate_hz},
+                     {"range_noise_m", o.lidar.range_noise_m}, {"seed", o.lidar.seed}}},
+          {"given_city_model", {{"max_height_error_m", o.given.max_height_error_m},
+                                {"dropped_buildings", o.given.dropped_buildings}, {"seed", o.given.seed}}},
+          {"sky", sky},
+          {"sensor", sensor},
+          {"render", {{"samples_per_pixel", o.samples_per_pixel}, {"bounces", o.bounces}}},
+          {"exposure", {{"quantile", o.exposure_quantile}, {"target_dn", o.exposure_target_dn}, {"gain", o.gain}}}};
+}
+
+void WriteJson(const fs::path& path, const json& j) {
+  fs::create_directories(path.parent_path());
+  std::ofstream f(path);
+  f << j.dump(2) << "\n";
+  if (!f) throw ProcessingError(path.string() + ": cannot write");
+}
+
+class Synthesizer {
+ public:
+  Synthesizer(const SynthOptions& o, const fs::path& dir) : o_(o), dir_(dir), frame_(o.origin) {}
+
+  SynthSummary Run() {
+    World world = BuildWorld(o_, frame_);
+    const Trajectory trajectory = Trajectory::AlongStreet(world.scene, o_.trajectory);
+    const std::vector<RigCamera> rig = MakeRig(o_.rig);
+    const std::vector<ImageShot> shots = PlanShots(trajectory, rig, o_.shots);
+    CheckCamerasOutsideBuildings(world.scene, rig, shots);
+    if (!o_.sky_exr.empty()) CheckSkyExr(o_.sky_exr);
+
+    // The truth dome is the sky seen from the segment's centre, at the cameras' height.
+    observer_ = trajectory.At(0.5 * trajectory.duration_s()).position_enu;
+    observer_.z() = o_.rig.mount_height_m;
+    TrueSkyOptions sky_options = o_.sky;
+    sky_options.threads = o_.threads;
+    sky_options.atmosphere.ground_altitude_m = std::max(0.0, o_.origin.height_m);
+    const TrueSky sky = TrueSky::ForSiteAndTime(sky_options, o_.origin, o_.time, observer_);
+    crs_ = ChooseCrs(o_.origin);
+
+    summary_.crs = world.city ? world.city->crs.ToString() : crs_.ToString();
+    const ZenithAzimuth sun = ZenithAzimuthFromEnu(sky.sun_direction_enu());
+    summary_.sun_zenith_deg = sun.zenith_rad * 180.0 / M_PI;
+    summary_.sun_azimuth_deg = sun.azimuth_rad * 180.0 / M_PI;
+    summary_.relative_to_truth = RelativeToRadiance(o_.sensor);
+
+    json images = RenderImages(world.scene, sky, rig, shots);
+    json geometry = WriteGeometry(world, trajectory);
+    WriteManifest(rig, images, geometry);
+    WriteTruth(sky, images);
+    return summary_;
+  }
+
+ private:
+  json RenderImages(const StreetScene& scene, const TrueSky& sky, const std::vector<RigCamera>& rig,
+                    const std::vector<ImageShot>& shots) {
+    const StreetRenderer renderer(scene, sky);
+    RenderOptions ro;
+    ro.samples_per_pixel = o_.samples_per_pixel;
+    ro.bounces = o_.bounces;
+    ro.seed = o_.seed;
+    ro.threads = o_.threads;
+    json images = json::array();
+    std::map<std::size_t, bool> flat_written;
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+      const ImageShot& shot = shots[i];
+      const RigCamera& rc = rig[shot.camera];
+      const Camera camera = Camera::Create(rc.intrinsics, "cameras." + rc.name);
+      const RenderedImage r = renderer.Render(camera, shot.true_pose, ro, i);
+      const LinearRadianceImage linear{r.width_px, r.height_px, r.radiance_rgb};
+      const double exposure_s =
+          ChooseExposure(linear, o_.gain, o_.sensor, o_.exposure_quantile, o_.exposure_target_dn);
+      const SensorOutput s = Expose(linear, exposure_s, o_.gain, MakeContext(o_, sky, camera, shot.true_pose, i), o_.sensor);
+
+      char stem[96];
+      std::snprintf(stem, sizeof stem, "%s_%03zu", rc.name.c_str(), shot.epoch);
+      const std::string file = std::string("images/") + stem + ".png";
+      WriteStoredImagePng((dir_ / file).string(), s);
+      if (!flat_written[shot.camera]) {
+        fs::create_directories(dir_ / "calib");
+        WriteFlatFieldExr((dir_ / "calib" / (rc.name + "_flat.exr")).string(), s.flat_field);
+        flat_written[shot.camera] = true;
+      }
+      WriteLabelPng(dir_ / "truth/labels" / file, r.width_px, r.height_px, LabelBytes(r, false));
+      WriteLabelPng(dir_ / "truth/labels_sky" / file, r.width_px, r.height_px, LabelBytes(r, true));
+      const double white = 0.5 * ((1 << o_.sensor.bit_depth) - 1);
+      WritePreviewPng(dir_ / "truth/previews" / (std::string(stem) + ".png"), s.width_px, s.height_px, DnAsFloat(s),
+                      white);
+
+      std::size_t sky_pixels = 0;
+      for (const auto l : r.label) sky_pixels += IsSkyInContract(l) ? 1 : 0;
+      json entry = {{"file", file},
+                    {"camera", rc.name},
+                    {"time", AddSeconds(o_.time, shot.time_s).ToIso8601()},
+                    {"position", Vec(shot.given_pose.C_world)},
+                    {"rotation_wxyz", Quat(shot.given_pose.R_world_from_camera.normalized())},
+                    {"exposure_s", exposure_s},
+                    {"gain", o_.gain}};
+      json truth = {{"file", file},
+                    {"labels", "labels/" + file},
+                    {"labels_sky", "labels_sky/" + file},
+                    {"time_s", shot.time_s},
+                    {"true_pose", PoseJson(shot.true_pose)},
+                    {"given_pose", PoseJson(shot.given_pose)},
+                    {"veil_relative", Arr(s.veil_relative)},
+                    {"veil_dn", Arr(s.veil_dn)},
+                    {"relative_to_truth", Arr(s.relative_to_radiance)},
+                    {"sun_in_view", r.sun_in_view},
+                    {"sun_angle_to_axis_deg", r.sun_angle_to_axis_deg},
+                    {"sky_pixels", sky_pixels}};
+      if (r.sun_in_view) truth["sun_pixel"] = {r.sun_pixel.x(), r.sun_pixel.y()};
+      image_truth_.push_back(truth);
+      images.push_back(entry);
+    }
+    summary_.images = shots.size();
+    return images;
+  }
+
+  json WriteGeometry(const World& world, const Trajectory& trajectory) {
+    const RayScene ray_scene = MakeRayScene(world.scene);
+    LidarScan scan = ScanStreet(world.scene, ray_scene, trajectory, o_.lidar);
+    for (auto& p : scan.cloud.xyz) p = CrsFromEnu(frame_, crs_, p);
+    fs::create_directories(dir_ / "lidar");
+    LasWriteOptions las;
+    las.wkt = WktOf(crs_);
+    WriteLas((dir_ / "lidar/segment.las").string(), scan.cloud, las);
+    WritePly((dir_ / "lidar/segment.ply").string(), scan.cloud);
+    summary_.lidar_points = scan.cloud.size();
+    lidar_stats_ = {{"points", scan.cloud.size()}, {"pulses", scan.pulses}, {"lost", scan.lost},
+                    {"glass", scan.glass},         {"leaf_passes", scan.leaf_passes}};
+
+    json geometry = json::array();
+    geometry.push_back({{"type", "point_cloud"}, {"file", "lidar/segment.las"}, {"crs", crs_.ToString()},
+                        {"height_offset", 0.0}});
+    fs::create_directories(dir_ / "city");
+    if (world.city) {
+      const std::string name = "city/given" + o_.city_file.extension().string();
+      fs::copy_file(o_.city_file, dir_ / name);
+      geometry.push_back({{"type", "mesh"}, {"file", name}, {"crs", world.city->crs.ToString()},
+                          {"height_offset", 0.0}});
+      summary_.city_buildings = world.city->buildings_near;
+      city_truth_ = {{"source", o_.city_file.string()}, {"buildings_near", world.city->buildings_near}};
+    } else {
+      const GivenCityModel model = DeriveCityModel(world.scene, o_.given);
+      WriteCityGml((dir_ / "city/block.gml").string(), model, frame_, crs_);
+      WriteCityModelObj((dir_ / "city/block.obj").string(), model);
+      geometry.push_back({{"type", "mesh"}, {"file", "city/block.gml"}, {"crs", crs_.ToString()},
+                          {"height_offset", 0.0}});
+      summary_.city_buildings = model.buildings.size();
+      city_truth_ = {{"buildings", model.buildings.size()}, {"dropped_ids", model.dropped_ids}};
+    }
+    return geometry;
+  }
+
+  void WriteManifest(const std::vector<RigCamera>& rig, const json& images, const json& geometry) {
+    json cameras = json::object();
+    for (const auto& cam : rig) cameras[cam.name] = CameraJson(cam, o_.sensor);
+    const json manifest = {
+        {"version", 1},
+        {"name", o_.name},
+        {"origin", {{"lat", o_.origin.lat_deg}, {"lon", o_.origin.lon_deg}, {"height", o_.origin.height_m}}},
+        {"time", o_.time.ToIso8601()},
+        {"cameras", cameras},
+        {"images", images},
+        {"geometry", geometry}};
+    WriteJson(dir_ / "segment.json", manifest);
+  }
+
+  void WriteTruth(const TrueSky& sky, const json& images) {
+    const Dome& dome = sky.dome();
+    LinearImage im(dome.grid.width_px, dome.grid.height_px);
+    im.rgb = dome.rgb;
+    const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
+    const auto& f = summary_.relative_to_truth;
+    ExrAttributes attrs{{"envmap", ExrEnvmap::kLatLong},
+                        {"sunDirectionEnu", sun},
+                        {"sunZenithDeg", summary_.sun_zenith_deg},
+                        {"sunAzimuthDeg", summary_.sun_azimuth_deg},
+                        {"timeUtc", o_.time.ToIso8601()},
+                        {"originLatLonHeight", Eigen::Vector3d(o_.origin.lat_deg, o_.origin.lon_deg, o_.origin.height_m)},
+                        {"observerEnu", observer_},
+                        {"relativeToTruth", Eigen::Vector3d(f[0], f[1], f[2])},
+                        {"skyModel", std::string("skydome true sky: single-scattering atmosphere") +
+                                         (o_.sky.clouds ? " + cloud layer" : "") + ", sun disk left out"},
+                        {"units", std::string("true-sky radiance (camera RGB of W m-2 sr-1 nm-1); "
+                                              "= contract relative radiance * relativeToTruth")}};
+    fs::create_directories(dir_ / "truth");
+    WriteExr(dir_ / "truth/dome.exr", im, attrs);
+    WritePreviewPng(dir_ / "truth/previews/dome.png", im.width_px, im.height_px, im.rgb, PreviewWhite(dome));
+
+    const Eigen::Vector3d direct = sky.DirectIrradianceRgb();
+    const json truth = {
+        {"version", 1},
+        {"generator", "skydome synth"},
+        {"options", OptionsJson(o_)},
+        {"dome", {{"file", "dome.exr"},
+                  {"grid", {dome.grid.width_px, dome.grid.height_px}},
+                  {"observer_enu", Vec(observer_)},
+                  {"note", "the sky seen from the segment's centre (observer_enu, at the cameras' height); "
+                           "clouds at a finite height show parallax from the other camera positions"},
+                  {"sun_disk", "left out of the dome; its direct irradiance is direct_irradiance_rgb"},
+                  {"units", "true-sky radiance; relative radiance (CONTRACT.md) * relative_to_truth = truth"}}},
+        {"sun", {{"zenith_deg", summary_.sun_zenith_deg}, {"azimuth_deg", summary_.sun_azimuth_deg},
+                 {"direction_enu", Vec(sun)}, {"direct_irradiance_rgb", Vec(direct)}}},
+        {"relative_to_truth", Arr(f)},
+        {"crs", crs_.ToString()},
+        {"lidar", lidar_stats_},
+        {"city_model", city_truth_},
+        {"labels", {{"legend", LabelLegend()},
+                    {"labels", "truth/labels/<image path>.png: 8-bit TruthLabel values"},
+                    {"labels_sky", "truth/labels_sky/<image path>.png: 255 where the contract takes it as sky "
+                                   "(sky, cloud, sun), 0 elsewhere"}}},
+        {"images", image_truth_},
+        {"image_count", images.size()}};
+    WriteJson(dir_ / "truth/truth.json", truth);
+  }
+
+  static double PreviewWhite(const Dome& dome) {
+    double peak = 0;
+    for (const float v : dome.rgb) peak = std::max(peak, static_cast<double>(v));
+    return peak > 0 ? peak : 1.0;
+  }
+
+  const SynthOptions& o_;
+  fs::path dir_;
+  EnuFrame frame_;
+  Crs crs_;
+  Eigen::Vector3d observer_ = Eigen::Vector3d::Zero();
+  SynthSummary summary_;
+  json image_truth_ = json::array();
+  json lidar_stats_ = json::object();
+  json city_truth_ = json::object();
+};
+
+}  // namespace
+
+SynthSummary SynthesizeSegment(const SynthOptions& options, const fs::path& out_dir) {
+  options.Check();
+  if (out_dir.empty()) throw InputError("synth: no output folder given");
+  synth::StagedOutput staged(out_dir);
+  SynthSummary summary = Synthesizer(options, staged.partial_dir()).Run();
+  staged.Commit();
+  return summary;
+}
+
+}  // namespace skydome
