@@ -35,6 +35,11 @@ function(skydome_add_tests module)
       SKYDOME_SHARED_DATA_DIR="${SKYDOME_SHARED_DATA_DIR}"
       SKYDOME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       SKYDOME_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${module}." )
+    # SKYDOME_FIXTURES_<target>, when set by the caller: ctest fixtures its tests require.
+    set(fixture_properties)
+    if(DEFINED SKYDOME_FIXTURES_${target})
+      set(fixture_properties PROPERTIES FIXTURES_REQUIRED "${SKYDOME_FIXTURES_${target}}")
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${module}." ${fixture_properties})
   endforeach()
 endfunction()

@@ -1,3 +1,6 @@
+# Shared rendered segments (ctest fixtures): made once, read by the tests that name them.
+set(SKYDOME_FIXTURES_simulation_test_segment_synthesizer synth_clear_small)
+set(SKYDOME_FIXTURES_apps_test_synth_command synth_clear_small)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
@@ -7,7 +10,8 @@ foreach(pair segmentation:segmentation skydome:sky fusion:fusion simulation:simu
   list(GET pair 0 folder)
   list(GET pair 1 module)
   if(TARGET skydome_${module})
-    skydome_add_tests(${folder} skydome::${module} ${OpenCV_LIBS} OpenEXR::OpenEXR TBB::tbb)
+    skydome_add_tests(${folder} skydome::${module} ${OpenCV_LIBS} OpenEXR::OpenEXR TBB::tbb
+      nlohmann_json::nlohmann_json)
   endif()
 endforeach()
 if(SKYDOME_BUILD_APPS)
@@ -18,4 +22,10 @@ if(SKYDOME_BUILD_APPS)
     add_dependencies(apps_${stem} skydome_cli)
     target_compile_definitions(apps_${stem} PRIVATE SKYDOME_CLI="$<TARGET_FILE:skydome_cli>")
   endforeach()
+endif()
+if(SKYDOME_BUILD_APPS AND TARGET skydome_simulation)
+  set(synth_fixture_dir "${CMAKE_BINARY_DIR}/fixtures/clear_small")
+  add_test(NAME fixture.synth_clear_small
+    COMMAND $<TARGET_FILE:skydome_cli> synth --out "${synth_fixture_dir}" --preset clear --size small --seed 1)
+  set_tests_properties(fixture.synth_clear_small PROPERTIES FIXTURES_SETUP synth_clear_small)
 endif()

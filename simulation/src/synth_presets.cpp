@@ -11,6 +11,8 @@
 namespace skydome {
 namespace {
 
+constexpr double kResponseScale = 2000.0;
+
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -101,6 +103,9 @@ SynthOptions SynthOptions::FromPreset(const std::string& preset, SynthSize size,
   o.name = "synth-" + preset + "-" + ToString(size);
   o.time = ParseIso8601("2011-07-19T09:12:31Z");  // sun ~40 deg up, in the east-south-east
   o.street.street_heading_deg = 20.0;  // not along a grid axis: catches swapped axes
+  // The true sky's units (camera RGB of W m-2 sr-1 nm-1) are ~0.05 for a blue sky: a response
+  // 2000 times the sensor model's generic one gives the milliseconds of a real street camera.
+  for (auto& k : o.sensor.radiance_to_electrons) k *= kResponseScale;
   ApplySize(o);
   if (preset == "cloudy") o.sky.clouds = Cumulus();
   if (preset == "overcast") o.sky.clouds = Overcast();
@@ -111,7 +116,10 @@ SynthOptions SynthOptions::FromPreset(const std::string& preset, SynthSize size,
     o.street = StreetSceneOptions::Canyon();
     o.street.street_heading_deg = heading;
   }
-  if (preset == "worn-sensor") o.sensor = SensorOptions::Worn();
+  if (preset == "worn-sensor") {
+    o.sensor = SensorOptions::Worn();
+    for (auto& k : o.sensor.radiance_to_electrons) k *= kResponseScale;
+  }
   ApplySeeds(o);
   return o;
 }
