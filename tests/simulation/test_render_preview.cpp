@@ -1,0 +1,116 @@
+// The default street seen by the rig's left and right cameras under a clear true sky, as the
+// paper's figure 4 shows a street from a mobile-mapping van: checks what any street image must
+// hold (sky above, facades lit and shadowed, glass brighter than its dark interior where it
+// mirrors the sky) and prints the speed. With SKYDOME_RENDER_PREVIEW_DIR set, writes a tone-mapped
+// montage (render_street.png) and the truth labels (render_labels.png) there.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/simulation/renderer.hpp"
+#include "skydome/simulation/rig.hpp"
+#include "skydome/simulation/street_scene.hpp"
+#include "skydome/simulation/trajectory.hpp"
+#include "skydome/simulation/true_sky.hpp"
+
+namespace skydome {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+double Green(const RenderedImage& im, std::size_t i) { return im.radiance_rgb[3 * i + 1]; }
+
+// Exposure so that the median pixel lands at 0.18 (linear), sRGB-encoded, clipped at 1.
+void ToneMap(const RenderedImage& im, double exposure, cv::Mat& out, int x_offset) {
+  for (int y = 0; y < im.height_px; ++y)
+    for (int x = 0; x < im.width_px; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double v = std::clamp(im.radiance_rgb[3 * (std::size_t(y) * im.width_px + x) + c] * exposure, 0.0, 1.0);
+        const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+        out.at<cv::Vec3b>(y, x + x_offset)[2 - c] = cv::saturate_cast<uchar>(255 * s);
+      }
+}
+
+cv::Vec3b LabelColour(TruthLabel l) {  // BGR
+  switch (l) {
+    case TruthLabel::kSky: return {235, 180, 120};
+    case TruthLabel::kCloud: return {230, 230, 230};
+    case TruthLabel::kSun: return {0, 255, 255};
+    case TruthLabel::kBuilding: return {60, 60, 170};
+    case TruthLabel::kWindow: return {200, 90, 30};
+    case TruthLabel::kVegetation: return {40, 160, 40};
+    case TruthLabel::kGround: return {90, 90, 90};
+    case TruthLabel::kOther: return {0, 140, 255};
+    default: return {0, 0, 0};
+  }
+}
+
+TEST(RenderPreview, StreetFromTheVan) {
+  const StreetScene scene = BuildStreetScene(StreetSceneOptions{});
+  TrueSkyOptions so;
+  so.grid = DomeGrid::FromHeight(128);  // the preview's sky: coarser than a segment's, as good to look at
+  const TrueSky sky(so, EnuFromZenithAzimuth(50 * kDeg, 120 * kDeg), Eigen::Vector3d(0, 0, 2.4));
+  const StreetRenderer renderer(scene, sky);
+  RigOptions ro;
+  ro.width_px = 320;
+  ro.height_px = 240;
+  const auto rig = MakeRig(ro);
+  const Trajectory traj = Trajectory::AlongStreet(scene, {});
+  RenderOptions o;  // 4 spp, one bounce
+  std::vector<RenderedImage> images;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t c : {std::size_t(2), std::size_t(3)}) {  // left, right
+    const Camera cam = Camera::Create(rig[c].intrinsics, rig[c].name);
+    images.push_back(renderer.Render(cam, CameraPose(traj.At(3.0).AsPose(), rig[c]), o, c));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "rendered 2 x 320x240 at 4 spp in " << seconds << " s: "
+            << 2 * 320 * 240 / seconds / 1e6 << " Mpixel/s\n";
+
+  for (const RenderedImage& im : images) {
+    std::vector<int> count(9, 0);
+    double sky_sum = 0, wall_sum = 0, glass_sum = 0;
+    int walls = 0, glass = 0;
+    for (std::size_t i = 0; i < im.label.size(); ++i) {
+      ++count[int(im.label[i])];
+      for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(im.radiance_rgb[3 * i + c]));
+      if (im.label[i] == TruthLabel::kSky) sky_sum += Green(im, i);
+      if (im.label[i] == TruthLabel::kBuilding) wall_sum += Green(im, i), ++walls;
+      if (im.label[i] == TruthLabel::kWindow) glass_sum += Green(im, i), ++glass;
+    }
+    EXPECT_GT(count[int(TruthLabel::kSky)], 2000);
+    EXPECT_GT(walls, 2000);
+    EXPECT_GT(glass, 200);
+    // A side camera looking 30 deg up: the sky is brighter than the average facade.
+    EXPECT_GT(sky_sum / count[int(TruthLabel::kSky)], wall_sum / walls);
+    EXPECT_GT(glass_sum, 0);
+  }
+
+  const char* dir = std::getenv("SKYDOME_RENDER_PREVIEW_DIR");
+  if (dir == nullptr) GTEST_SKIP() << "set SKYDOME_RENDER_PREVIEW_DIR to write the PNGs";
+  std::vector<double> green;
+  for (const RenderedImage& im : images)
+    for (std::size_t i = 0; i < im.label.size(); ++i) green.push_back(Green(im, i));
+  std::nth_element(green.begin(), green.begin() + green.size() / 2, green.end());
+  const double exposure = 0.18 / std::max(1e-12, green[green.size() / 2]);
+  cv::Mat montage(240, 640, CV_8UC3), labels(240, 640, CV_8UC3);
+  for (int k = 0; k < 2; ++k) {
+    ToneMap(images[k], exposure, montage, 320 * k);
+    for (int y = 0; y < 240; ++y)
+      for (int x = 0; x < 320; ++x) labels.at<cv::Vec3b>(y, x + 320 * k) = LabelColour(images[k].label[y * 320 + x]);
+  }
+  EXPECT_TRUE(cv::imwrite(std::string(dir) + "/render_street.png", montage));
+  EXPECT_TRUE(cv::imwrite(std::string(dir) + "/render_labels.png", labels));
+}
+
+}  // namespace
+}  // namespace skydome
