@@ -18,11 +18,18 @@ void RequireFiniteNonNegative(const Eigen::Vector3d& v, const char* what) {
   }
 }
 
+// Within ~25 deg of the sun (the disk is at most 5 deg in radius): only then is the disk's exact
+// angle worth its atan2.
+bool NearSun(const Eigen::Vector3d& dir, const Eigen::Vector3d& sun) {
+  return dir.dot(sun) >= 0.9 * dir.norm();
+}
+
 }  // namespace
 
 bool RenderSky::InSunDisk(const Eigen::Vector3d& dir_enu) const {
   if (dir_enu.z() < 0) return false;
   const Eigen::Vector3d s = SunDirection();
+  if (!NearSun(dir_enu, s)) return false;
   // atan2 keeps precision at the disk's tiny angles; the bound matches SunDisk::LimbDarkening's.
   return std::atan2(dir_enu.cross(s).norm(), dir_enu.dot(s)) < SunAngularRadiusRad();
 }
@@ -38,7 +45,7 @@ Eigen::Vector3d TrueSkyLight::Radiance(const Eigen::Vector3d& dir_enu) const {
 }
 
 Eigen::Vector3d TrueSkyLight::SunDiskRadiance(const Eigen::Vector3d& dir_enu) const {
-  if (dir_enu.z() < 0) return Eigen::Vector3d::Zero();
+  if (dir_enu.z() < 0 || !NearSun(dir_enu, sun_direction_)) return Eigen::Vector3d::Zero();
   const double disk = sky_->model().options().sun_disk.Radiance(dir_enu, sun_direction_, 1.0);
   return disk > 0 ? Eigen::Vector3d(disk * sun_irradiance_) : Eigen::Vector3d::Zero();
 }
@@ -76,7 +83,7 @@ Eigen::Vector3d UniformSky::Radiance(const Eigen::Vector3d& dir_enu) const {
 }
 
 Eigen::Vector3d UniformSky::SunDiskRadiance(const Eigen::Vector3d& dir_enu) const {
-  if (dir_enu.z() < 0) return Eigen::Vector3d::Zero();
+  if (dir_enu.z() < 0 || !NearSun(dir_enu, sun_direction_)) return Eigen::Vector3d::Zero();
   const double disk = disk_.Radiance(dir_enu, sun_direction_, 1.0);
   return disk > 0 ? Eigen::Vector3d(disk * sun_irradiance_) : Eigen::Vector3d::Zero();
 }

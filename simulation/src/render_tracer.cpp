@@ -1,5 +1,7 @@
 #include "render_tracer.hpp"
 
+#include <tbb/task_arena.h>
+
 #include <cmath>
 #include <numbers>
 #include <span>
@@ -37,16 +39,43 @@ struct Query {
   std::uint32_t pixel;
 };
 
+/// Runs a ray cast without letting this thread pick up another tile while it waits (that tile
+/// would share this thread's buffers).
+template <typename F>
+void Isolated(F&& f) {
+  tbb::this_task_arena::isolate(f);
+}
+
 std::uint32_t ChildId(std::uint32_t parent, std::uint32_t child) {
   const std::uint64_t h = SplitMix64((std::uint64_t(parent) << 32) | (child + 1u));
   return std::uint32_t(h >> 32) | 0x80000000u;  // disjoint from the camera samples' ids
 }
 
+/// A tile's working memory, kept per thread between tiles (allocating it afresh for every tile
+/// costs more in page faults than the tracing).
+struct TileBuffers {
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<int> valid, escaped;
+  std::vector<double> rotation;
+  std::vector<Ray> rays, next_rays, query_rays, label_rays;
+  std::vector<Path> paths, next_paths;
+  std::vector<Query> queries;
+  std::vector<Hit> hits;
+  std::vector<std::uint8_t> occluded;
+  std::vector<std::uint32_t> label_pixels;
+};
+
 class TileTracer {
  public:
-  TileTracer(const Frame& frame, int x0, int y0, int x1, int y1)
-      : f_(frame), o_(frame.options), x0_(x0), y0_(y0), w_(x1 - x0), h_(y1 - y0) {
+  TileTracer(const Frame& frame, int x0, int y0, int x1, int y1, TileBuffers& b)
+      : f_(frame), o_(frame.options), x0_(x0), y0_(y0), w_(x1 - x0), h_(y1 - y0),
+        sum_(b.sum), valid_(b.valid), escaped_(b.escaped), rotation_(b.rotation), rays_(b.rays),
+        next_rays_(b.next_rays), query_rays_(b.query_rays), label_rays_(b.label_rays),
+        paths_(b.paths), next_paths_(b.next_paths), queries_(b.queries), hits_(b.hits),
+        occluded_(b.occluded), label_pixels_(b.label_pixels) {
     const std::size_t n = std::size_t(w_) * h_;
+    rays_.clear();
+    paths_.clear();
     sum_.assign(n, Eigen::Vector3d::Zero());
     valid_.assign(n, 0);
     escaped_.assign(n, 0);
@@ -99,7 +128,7 @@ class TileTracer {
   /// One depth: intersect every live path, add what escapes, shade what hits.
   void Step(bool camera_rays) {
     hits_.resize(rays_.size());
-    (camera_rays ? f_.primary_caster : f_.secondary_caster)->Intersect(rays_, hits_);
+    Isolated([&] { (camera_rays ? f_.primary_caster : f_.secondary_caster)->Intersect(rays_, hits_); });
     next_rays_.clear();
     next_paths_.clear();
     query_rays_.clear();
@@ -115,7 +144,7 @@ class TileTracer {
       Shade(rays_[i], d, hits_[i], path);
     }
     occluded_.resize(query_rays_.size());
-    f_.secondary_caster->Occluded(query_rays_, occluded_);
+    Isolated([&] { f_.secondary_caster->Occluded(query_rays_, occluded_); });
     for (std::size_t i = 0; i < queries_.size(); ++i) {
       if (!occluded_[i]) sum_[queries_[i].pixel] += queries_[i].value.cast<double>();
     }
@@ -201,16 +230,19 @@ class TileTracer {
   }
 
   void Labels(RenderedImage& out) {
-    std::vector<Ray> rays;
-    std::vector<std::uint32_t> pixel;
+    std::vector<Ray>& rays = label_rays_;
+    std::vector<std::uint32_t>& pixel = label_pixels_;
+    rays.clear();
+    pixel.clear();
     for (std::uint32_t p = 0; p < sum_.size(); ++p) {
       const auto dir = f_.camera->Unproject(PixelCentre(p));
       if (!dir) continue;
       rays.push_back(CameraRay(*dir));
       pixel.push_back(p);
     }
-    std::vector<Hit> hits(rays.size());
-    f_.primary_caster->Intersect(rays, hits);
+    std::vector<Hit>& hits = hits_;
+    hits.resize(rays.size());
+    Isolated([&] { f_.primary_caster->Intersect(rays, hits); });
     for (std::size_t i = 0; i < rays.size(); ++i) {
       TruthLabel label;
       if (hits[i].hit()) {
@@ -235,14 +267,15 @@ class TileTracer {
   const Frame& f_;
   const RenderOptions& o_;
   int x0_, y0_, w_, h_;
-  std::vector<Eigen::Vector3d> sum_;
-  std::vector<int> valid_, escaped_;
-  std::vector<double> rotation_;
-  std::vector<Ray> rays_, next_rays_, query_rays_;
-  std::vector<Path> paths_, next_paths_;
-  std::vector<Query> queries_;
-  std::vector<Hit> hits_;
-  std::vector<std::uint8_t> occluded_;
+  std::vector<Eigen::Vector3d>& sum_;
+  std::vector<int>&valid_, &escaped_;
+  std::vector<double>& rotation_;
+  std::vector<Ray>&rays_, &next_rays_, &query_rays_, &label_rays_;
+  std::vector<Path>&paths_, &next_paths_;
+  std::vector<Query>& queries_;
+  std::vector<Hit>& hits_;
+  std::vector<std::uint8_t>& occluded_;
+  std::vector<std::uint32_t>& label_pixels_;
 };
 
 }  // namespace
@@ -257,7 +290,8 @@ TruthLabel EscapeLabel(const Frame& frame, const Eigen::Vector3d& dir_enu) {
 }
 
 void TraceTile(const Frame& frame, int x0, int y0, int x1, int y1, RenderedImage& out) {
-  TileTracer(frame, x0, y0, x1, y1).Run(out);
+  thread_local TileBuffers buffers;
+  TileTracer(frame, x0, y0, x1, y1, buffers).Run(out);
 }
 
 }  // namespace skydome::render

@@ -133,7 +133,7 @@ struct StreetRenderer::Impl {
         sky(std::move(k)),
         scene(std::move(built)),
         primary(scene, RayCasterOptions{RayCastMode::kPacket16, 1024, 0, true}),
-        secondary(scene, RayCasterOptions{RayCastMode::kPacket16, 1024, 0, false}),
+        secondary(scene, RayCasterOptions{RayCastMode::kStream, 1024, 0, false}),
         horizontal_sky_irradiance(HorizontalSkyIrradiance(*sky)) {}
 };
 

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
@@ -54,6 +55,23 @@ cv::Vec3b LabelColour(TruthLabel l) {  // BGR
   }
 }
 
+// A montage of the images (exposure: the median pixel at 0.18) and of their labels.
+void WritePreview(const std::vector<RenderedImage>& images, const std::string& dir) {
+  std::vector<double> green;
+  for (const RenderedImage& im : images)
+    for (std::size_t i = 0; i < im.label.size(); ++i) green.push_back(Green(im, i));
+  std::nth_element(green.begin(), green.begin() + green.size() / 2, green.end());
+  const double exposure = 0.18 / std::max(1e-12, green[green.size() / 2]);
+  cv::Mat montage(240, 640, CV_8UC3), labels(240, 640, CV_8UC3);
+  for (int k = 0; k < 2; ++k) {
+    ToneMap(images[k], exposure, montage, 320 * k);
+    for (int y = 0; y < 240; ++y)
+      for (int x = 0; x < 320; ++x) labels.at<cv::Vec3b>(y, x + 320 * k) = LabelColour(images[k].label[y * 320 + x]);
+  }
+  EXPECT_TRUE(cv::imwrite(dir + "/render_street.png", montage));
+  EXPECT_TRUE(cv::imwrite(dir + "/render_labels.png", labels));
+}
+
 TEST(RenderPreview, StreetFromTheVan) {
   const StreetScene scene = BuildStreetScene(StreetSceneOptions{});
   TrueSkyOptions so;
@@ -66,50 +84,48 @@ TEST(RenderPreview, StreetFromTheVan) {
   const auto rig = MakeRig(ro);
   const Trajectory traj = Trajectory::AlongStreet(scene, {});
   RenderOptions o;  // 4 spp, one bounce
+  if (const char* spp = std::getenv("SKYDOME_RENDER_PREVIEW_SPP")) o.samples_per_pixel = std::atoi(spp);
   std::vector<RenderedImage> images;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   for (std::size_t c : {std::size_t(2), std::size_t(3)}) {  // left, right
     const Camera cam = Camera::Create(rig[c].intrinsics, rig[c].name);
     images.push_back(renderer.Render(cam, CameraPose(traj.At(3.0).AsPose(), rig[c]), o, c));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "rendered 2 x 320x240 at 4 spp in " << seconds << " s: "
-            << 2 * 320 * 240 / seconds / 1e6 << " Mpixel/s\n";
+  const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  std::cout << "rendered 2 x 320x240 at 4 spp in " << seconds << " s wall, " << cpu_s
+            << " s CPU: " << 2 * 320 * 240 / seconds / 1e6 << " Mpixel/s, "
+            << 2 * 320 * 240 / cpu_s / 1e6 << " Mpixel/s per CPU core\n";
+
+  const char* dir = std::getenv("SKYDOME_RENDER_PREVIEW_DIR");
+  if (dir != nullptr) WritePreview(images, dir);
 
   for (const RenderedImage& im : images) {
     std::vector<int> count(9, 0);
     double sky_sum = 0, wall_sum = 0, glass_sum = 0;
+    double sky_red = 0, sky_blue = 0, wall_red = 0, wall_blue = 0, glass_red = 0, glass_blue = 0;
     int walls = 0, glass = 0;
     for (std::size_t i = 0; i < im.label.size(); ++i) {
       ++count[int(im.label[i])];
       for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(im.radiance_rgb[3 * i + c]));
-      if (im.label[i] == TruthLabel::kSky) sky_sum += Green(im, i);
-      if (im.label[i] == TruthLabel::kBuilding) wall_sum += Green(im, i), ++walls;
-      if (im.label[i] == TruthLabel::kWindow) glass_sum += Green(im, i), ++glass;
+      const double red = im.radiance_rgb[3 * i], blue = im.radiance_rgb[3 * i + 2];
+      if (im.label[i] == TruthLabel::kSky) sky_sum += Green(im, i), sky_red += red, sky_blue += blue;
+      if (im.label[i] == TruthLabel::kBuilding) {
+        wall_sum += Green(im, i), wall_red += red, wall_blue += blue, ++walls;
+      }
+      if (im.label[i] == TruthLabel::kWindow) {
+        glass_sum += Green(im, i), glass_red += red, glass_blue += blue, ++glass;
+      }
     }
     EXPECT_GT(count[int(TruthLabel::kSky)], 2000);
     EXPECT_GT(walls, 2000);
     EXPECT_GT(glass, 200);
-    // A side camera looking 30 deg up: the sky is brighter than the average facade.
-    EXPECT_GT(sky_sum / count[int(TruthLabel::kSky)], wall_sum / walls);
-    EXPECT_GT(glass_sum, 0);
+    // The sky is blue; the glass mirrors it (bluer than the grey walls).
+    EXPECT_GT(sky_blue / sky_red, 1.1);
+    EXPECT_GT(glass_blue / glass_red, wall_blue / wall_red);
   }
 
-  const char* dir = std::getenv("SKYDOME_RENDER_PREVIEW_DIR");
-  if (dir == nullptr) GTEST_SKIP() << "set SKYDOME_RENDER_PREVIEW_DIR to write the PNGs";
-  std::vector<double> green;
-  for (const RenderedImage& im : images)
-    for (std::size_t i = 0; i < im.label.size(); ++i) green.push_back(Green(im, i));
-  std::nth_element(green.begin(), green.begin() + green.size() / 2, green.end());
-  const double exposure = 0.18 / std::max(1e-12, green[green.size() / 2]);
-  cv::Mat montage(240, 640, CV_8UC3), labels(240, 640, CV_8UC3);
-  for (int k = 0; k < 2; ++k) {
-    ToneMap(images[k], exposure, montage, 320 * k);
-    for (int y = 0; y < 240; ++y)
-      for (int x = 0; x < 320; ++x) labels.at<cv::Vec3b>(y, x + 320 * k) = LabelColour(images[k].label[y * 320 + x]);
-  }
-  EXPECT_TRUE(cv::imwrite(std::string(dir) + "/render_street.png", montage));
-  EXPECT_TRUE(cv::imwrite(std::string(dir) + "/render_labels.png", labels));
 }
 
 }  // namespace

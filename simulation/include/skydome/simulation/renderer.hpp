@@ -60,7 +60,7 @@ struct RenderOptions {
   int threads = 0;  ///< 0: TBB's default. The image does not depend on it.
   /// Cosine-weighted sky rays per sample at the first surface a camera ray meets (deeper surfaces
   /// get one), stratified over the pixel's samples. >= 1.
-  int sky_rays = 2;
+  int sky_rays = 4;
   /// A direction whose slant cloud optical depth exceeds this is labelled kCloud (else kSky).
   double cloud_optical_depth_threshold = 0.1;
   /// Window glass: Schlick's Fresnel reflectance at normal incidence (1 at grazing), in [0, 1];
