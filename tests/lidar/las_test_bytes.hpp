@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch.hpp"
+
 namespace las_test {
 
 inline void PutBytes(std::string& b, std::size_t at, const void* src, std::size_t n) {
@@ -100,11 +102,7 @@ inline std::string Build(const LasSpec& s) {
   return b;
 }
 
-inline std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_tmp" / "lidar";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+inline std::string TempPath(const std::string& name) { return skydome::test::ScratchPath(name); }
 
 inline std::string WriteFile(const std::string& name, const std::string& bytes) {
   const std::string path = TempPath(name);

@@ -15,6 +15,7 @@
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/citygml_reader.hpp"
 #include "skydome/lidar/mesh_reader.hpp"
+#include "support/scratch.hpp"
 
 namespace skydome {
 namespace {
@@ -140,11 +141,7 @@ TEST(CityGml, SrsNameForms) {
 }
 
 std::string WriteText(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_tmp" / "lidar";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
-  return path;
+  return test::WriteScratch(name, text);
 }
 
 TEST(CityGml, BadFiles) {

@@ -7,16 +7,13 @@
 
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/mesh_reader.hpp"
+#include "support/scratch.hpp"
 
 namespace skydome {
 namespace {
 
 std::string WriteText(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_tmp" / "lidar";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
-  return path;
+  return test::WriteScratch(name, text);
 }
 
 std::string ErrorOf(const std::string& path) {

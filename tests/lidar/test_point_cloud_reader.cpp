@@ -8,16 +8,13 @@
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/las_writer.hpp"
 #include "skydome/lidar/point_cloud_reader.hpp"
+#include "support/scratch.hpp"
 
 namespace skydome {
 namespace {
 
 std::string WriteText(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_tmp" / "lidar";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
-  return path;
+  return test::WriteScratch(name, text);
 }
 
 TEST(PointCloudReader, AsciiPlyDoublesWithNormals) {
@@ -105,9 +102,7 @@ TEST(PointCloudReader, LasByExtension) {
   PointCloud in;
   in.xyz = {{1.0, 2.0, 3.0}, {4.0, 5.0, 6.0}};
   in.las_class = {2, 6};
-  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_tmp" / "lidar";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "dispatch.LAS").string();
+  const std::string path = test::ScratchPath("dispatch.LAS");
   WriteLas(path, in);
   const PointCloud c = ReadPointCloud(path);
   ASSERT_EQ(c.size(), 2u);
