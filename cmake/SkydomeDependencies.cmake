@@ -9,6 +9,7 @@ find_package(OpenEXR 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(Ceres REQUIRED)
 
 # GeographicLib ships only a find module, under its own share folder.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
