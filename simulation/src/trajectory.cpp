@@ -51,12 +51,34 @@ Trajectory Trajectory::AlongStreet(const StreetScene& scene, const TrajectoryOpt
                 options.start_along_m + options.length_m <= 0.5 * so.street_length_m + 60,
             "trajectory options 'start_along_m'/'length_m': the path leaves the modelled street");
   }
-  street_random::Rng rng(options.seed);
-  for (int k = 0; k < 6; ++k) {
-    t.sway_freq_hz_[k] = rng.Uniform(0.15, 0.8);
-    t.sway_phase_[k] = rng.Uniform(0, 2 * std::numbers::pi);
-  }
+  t.InitSway();
   return t;
+}
+
+Trajectory Trajectory::Straight(const Eigen::Vector3d& start_enu, double heading_deg, const TrajectoryOptions& options) {
+  options.Check();
+  Require(start_enu.allFinite() && std::isfinite(heading_deg), "straight trajectory: start or heading not finite");
+  Trajectory t;
+  t.options_ = options;
+  t.options_.start_along_m = 0;
+  t.options_.lane_offset_m = 0;
+  t.options_.turn_at_crossroads = false;
+  const double h = heading_deg * kDeg;
+  t.along_enu_ = Eigen::Vector2d(std::sin(h), std::cos(h));
+  t.across_enu_ = Eigen::Vector2d(std::cos(h), -std::sin(h));
+  t.heading_offset_deg_ = heading_deg;
+  t.origin_enu_ = start_enu;
+  t.turn_start_m_ = std::numeric_limits<double>::infinity();
+  t.InitSway();
+  return t;
+}
+
+void Trajectory::InitSway() {
+  street_random::Rng rng(options_.seed);
+  for (int k = 0; k < 6; ++k) {
+    sway_freq_hz_[k] = rng.Uniform(0.15, 0.8);
+    sway_phase_[k] = rng.Uniform(0, 2 * std::numbers::pi);
+  }
 }
 
 Eigen::Vector2d Trajectory::StreetPoint(double s, double& heading_street_rad) const {
@@ -80,8 +102,8 @@ VehicleState Trajectory::At(double time_s) const {
   v.time_s = std::clamp(time_s, 0.0, duration_s());
   double heading_rad = 0;
   const Eigen::Vector2d st = StreetPoint(v.time_s * options_.speed_mps, heading_rad);
-  const Eigen::Vector2d p = st.x() * across_enu_ + st.y() * along_enu_;
-  v.position_enu = Eigen::Vector3d(p.x(), p.y(), 0.0);
+  const Eigen::Vector2d p = origin_enu_.head<2>() + st.x() * across_enu_ + st.y() * along_enu_;
+  v.position_enu = Eigen::Vector3d(p.x(), p.y(), origin_enu_.z());
   v.heading_deg = heading_offset_deg_ + heading_rad / kDeg;
   // Three sines per angle of amplitude sigma sqrt(2/3): variance sigma^2, smooth.
   const double a = options_.sway_sigma_deg * std::sqrt(2.0 / 3.0);

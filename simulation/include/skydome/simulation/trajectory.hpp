@@ -43,6 +43,11 @@ class Trajectory {
   /// crossroads, or for a path that leaves the road.
   static Trajectory AlongStreet(const StreetScene& scene, const TrajectoryOptions& options);
 
+  /// A straight path from `start_enu` (its z is the ground height) along azimuth `heading_deg`,
+  /// for a street found in a real city model. Uses the options' speed, length, sway and seed
+  /// (not start_along_m, lane_offset_m or the turn). Throws InputError for bad options.
+  static Trajectory Straight(const Eigen::Vector3d& start_enu, double heading_deg, const TrajectoryOptions& options);
+
   double duration_s() const { return options_.length_m / options_.speed_mps; }
   /// The true state at a time in [0, duration] (clamped to it).
   VehicleState At(double time_s) const;
@@ -50,9 +55,11 @@ class Trajectory {
 
  private:
   Eigen::Vector2d StreetPoint(double s_m, double& heading_street_rad) const;
+  void InitSway();
   TrajectoryOptions options_;
   Eigen::Vector2d along_enu_, across_enu_;
   double heading_offset_deg_ = 0;
+  Eigen::Vector3d origin_enu_ = Eigen::Vector3d::Zero();  ///< street frame origin (ground height in z)
   double turn_start_m_ = 0;  ///< path length where the arc begins (infinite: no turn)
   double sway_freq_hz_[6] = {}, sway_phase_[6] = {};
 };
