@@ -1,11 +1,15 @@
 // The given LoD2 model against the true world: simpler, heights off by <= 0.5 m, buildings missing.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 
 #include "skydome/core/error.hpp"
+#include "skydome/lidar/point_cloud_reader.hpp"
+#include "skydome/lidar/source_to_enu.hpp"
 #include "skydome/simulation/given_geometry.hpp"
+#include "skydome/simulation/given_geometry_files.hpp"
 
 namespace skydome {
 namespace {
@@ -98,6 +102,30 @@ TEST(GivenGeometry, BadOptionsAreInputErrors) {
   o = {};
   o.dropped_buildings = -1;
   EXPECT_THROW(DeriveCityModel(Scene(), o), InputError);
+}
+
+TEST(GivenGeometry, FilesForTheManifestReadBack) {
+  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_given_geometry_files";
+  std::filesystem::remove_all(dir);
+  const GivenCityModel m = DeriveCityModel(Scene());
+  PointCloud lidar;
+  lidar.xyz = {{1, 2, 0}, {3, -4, 5.5}};
+  lidar.las_class = {2, 6};
+  const EnuFrame frame(Geodetic{48.8443, 2.4237, 35.0});
+  const auto files = WriteGivenGeometryFiles(dir.string(), m, lidar, frame);
+  ASSERT_EQ(files.size(), 4u);
+  for (const auto& f : files) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / f.file)) << f.file;
+    EXPECT_FALSE(std::filesystem::exists(dir / (f.file + ".partial"))) << f.file;
+    if (f.type == "point_cloud") {
+      EXPECT_EQ(ReadPointCloud((dir / f.file).string()).las_class, lidar.las_class) << f.file;
+    } else {
+      const TriangleMesh mesh = LoadMeshEnu((dir / f.file).string(), Crs::Parse(f.crs), 0.0, frame);
+      EXPECT_EQ(mesh.triangle_count(), TriangulateCityModel(m).triangle_count()) << f.file;
+    }
+  }
+  EXPECT_EQ(files[0].crs, "lambert93");
+  EXPECT_TRUE(files[0].primary && files[1].primary);
 }
 
 }  // namespace
