@@ -10,6 +10,9 @@
 #include "skydome/lidar/source_to_enu.hpp"
 #include "skydome/simulation/given_geometry.hpp"
 #include "skydome/simulation/given_geometry_files.hpp"
+#include "skydome/core/camera.hpp"
+#include "skydome/lidar/ray_caster.hpp"
+#include "skydome/simulation/rig.hpp"
 
 namespace skydome {
 namespace {
@@ -126,6 +129,51 @@ TEST(GivenGeometry, FilesForTheManifestReadBack) {
   }
   EXPECT_EQ(files[0].crs, "lambert93");
   EXPECT_TRUE(files[0].primary && files[1].primary);
+}
+
+// A sky mask from the given geometry (LoD2 model, given pose) against the truth (true world, true
+// pose) for a camera looking up: close, but not the same (trees, cables, crane, balconies, height
+// and pose errors, missing buildings).
+TEST(GivenGeometry, MaskFromTheGivenGeometryIsNotTriviallyPerfect) {
+  const StreetScene& s = Scene();
+  const RayScene truth = MakeRayScene(s);
+  RayScene given;
+  given.AddMesh(TriangulateCityModel(DeriveCityModel(s)), GeometryClass::kBuilding);
+  given.Commit();
+  RigOptions ro;
+  ro.width_px = 320;
+  ro.height_px = 240;
+  const auto rig = MakeRig(ro);
+  const auto shots = PlanShots(Trajectory::AlongStreet(s, {}), rig, {});
+  std::size_t differ = 0, sky = 0, total = 0;
+  for (const auto& shot : shots) {
+    if (rig[shot.camera].name != "up_left" && rig[shot.camera].name != "up_right") continue;
+    const Camera cam = Camera::Create(rig[shot.camera].intrinsics, "up");
+    std::vector<Eigen::Vector3d> dirs;
+    std::vector<std::uint8_t> valid;
+    cam.UnprojectImage(dirs, valid);
+    std::vector<Ray> a(dirs.size()), b(dirs.size());
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      a[i].origin_enu = shot.true_pose.C_world;
+      a[i].direction = shot.true_pose.WorldFromCameraDirection(dirs[i]).cast<float>();
+      b[i].origin_enu = shot.given_pose.C_world;
+      b[i].direction = shot.given_pose.WorldFromCameraDirection(dirs[i]).cast<float>();
+    }
+    std::vector<std::uint8_t> oa(a.size()), ob(b.size());
+    RayCaster(truth).Occluded(a, oa);
+    RayCaster(given).Occluded(b, ob);
+    for (std::size_t i = 0; i < oa.size(); ++i) {
+      differ += oa[i] != ob[i];
+      sky += !oa[i];
+      ++total;
+    }
+  }
+  ASSERT_GT(total, 0u);
+  const double rate = static_cast<double>(differ) / total;
+  std::printf("given-geometry mask: %.2f %% of the pixels differ from the truth (sky %.1f %%)\n", 100 * rate,
+              100.0 * sky / total);
+  EXPECT_GT(rate, 0.005);
+  EXPECT_LT(rate, 0.3);
 }
 
 }  // namespace
