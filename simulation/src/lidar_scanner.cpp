@@ -84,10 +84,17 @@ class PulseSource {
   VehicleState vehicle_;
 };
 
+RayCasterOptions CasterOptions(const LidarOptions& o) {
+  RayCasterOptions c;
+  c.threads = o.threads;
+  c.coherent = false;  // beams fan out
+  return c;
+}
+
 class Scanner {
  public:
   Scanner(const StreetScene& scene, const RayScene& world, const LidarOptions& o, const Trajectory& t)
-      : scene_(scene), caster_(world), o_(o) {
+      : scene_(scene), caster_(world, CasterOptions(o)), o_(o) {
     pivot_ = t.At(0).position_enu;
     misregister_ = Eigen::AngleAxisd(o.misregistration_yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
@@ -189,6 +196,7 @@ void LidarOptions::Check() const {
   Require(leaf_return_probability >= 0 && leaf_return_probability <= 1, "'leaf_return_probability': must be in [0, 1]");
   Require(max_pass_through >= 1, "'max_pass_through': must be >= 1");
   Require(start_time_s >= 0, "'start_time_s': must be >= 0");
+  Require(threads >= 0, "'threads': must be >= 0");
 }
 
 LidarOptions LidarOptions::Light() {

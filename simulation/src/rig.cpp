@@ -45,6 +45,35 @@ void RigOptions::Check() const {
     throw InputError("rig option 'equirectangular_height_px': must be >= 8");
 }
 
+RigOptions RigOptions::Small() {
+  RigOptions o;
+  o.width_px = 640;
+  o.height_px = 480;
+  return o;
+}
+
+RigOptions RigOptions::Full() {
+  RigOptions o;
+  o.width_px = 2048;
+  o.height_px = 1536;
+  o.equirectangular = true;
+  o.equirectangular_height_px = 1024;
+  return o;
+}
+
+ShotOptions ShotOptions::Small() {
+  ShotOptions o;
+  o.max_epochs = 1;
+  return o;
+}
+
+ShotOptions ShotOptions::Full() {
+  ShotOptions o;
+  o.max_epochs = 2;
+  o.interval_s = 3.0;
+  return o;
+}
+
 Eigen::Quaterniond MountRotation(double yaw_right_deg, double elevation_deg) {
   const double psi = yaw_right_deg * kDeg, e = elevation_deg * kDeg;
   const Eigen::Vector3d h(std::cos(psi), -std::sin(psi), 0.0);  // horizontal view, vehicle frame

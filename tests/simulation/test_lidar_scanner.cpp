@@ -297,6 +297,11 @@ TEST(LidarScanner, SameSeedGivesBitIdenticalFiles) {
   WritePly(TempPath("b.ply"), b.cloud);
   EXPECT_EQ(Bytes(TempPath("a.las")), Bytes(TempPath("b.las")));
   EXPECT_EQ(Bytes(TempPath("a.ply")), Bytes(TempPath("b.ply")));
+  lo.threads = 1;  // one thread: the same points
+  const LidarScan one = ScanStreet(r.scene, r.world, r.trajectory, lo);
+  EXPECT_EQ(one.cloud.xyz, a.cloud.xyz);
+  EXPECT_EQ(one.cloud.las_class, a.cloud.las_class);
+  lo.threads = 0;
   lo.seed += 1;
   const LidarScan c = ScanStreet(r.scene, r.world, r.trajectory, lo);
   EXPECT_NE(c.cloud.xyz, a.cloud.xyz);

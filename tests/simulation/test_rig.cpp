@@ -110,6 +110,21 @@ TEST(Rig, CameraInsideAWallIsAnInputError) {
   EXPECT_THROW(CheckCamerasOutsideBuildings(scene, rig, PlanShots(t, rig, {})), InputError);
 }
 
+TEST(Rig, SizesSmallAndFull) {
+  const StreetScene scene = BuildStreetScene({});
+  const Trajectory t = Trajectory::AlongStreet(scene, {});
+  const auto small = PlanShots(t, MakeRig(RigOptions::Small()), ShotOptions::Small());
+  EXPECT_EQ(small.size(), 6u);
+  const auto full_rig = MakeRig(RigOptions::Full());
+  const auto full = PlanShots(t, full_rig, ShotOptions::Full());
+  EXPECT_GE(full.size(), 12u);
+  for (const auto& c : full_rig) {
+    const double mp = 1e-6 * c.intrinsics.width_px * c.intrinsics.height_px;
+    EXPECT_GE(mp, 2.0) << c.name;
+    EXPECT_LE(mp, 5.0) << c.name;
+  }
+}
+
 TEST(Rig, BadOptionsAreInputErrors) {
   RigOptions o;
   o.width_px = 0;

@@ -47,6 +47,7 @@ struct LidarOptions {
   double start_time_s = 0.0;
   double end_time_s = -1.0;          ///< < 0: the end of the trajectory
   bool keep_sensor_positions = false;  ///< fill LidarScan::sensor_enu (memory)
+  int threads = 0;                   ///< ray-casting threads, 0 = all; the result never depends on it
   std::uint64_t seed = 13;
   /// Throws InputError naming the field.
   void Check() const;

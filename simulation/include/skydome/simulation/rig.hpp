@@ -38,6 +38,9 @@ struct RigOptions {
   int equirectangular_height_px = 512;
   /// Throws InputError naming the field.
   void Check() const;
+  /// The `small` size: 640 x 480. The `full` size: 2048 x 1536 (3.1 MP) and the 360° camera (2048 x 1024).
+  static RigOptions Small();
+  static RigOptions Full();
 };
 
 /// The rotation of a camera looking at `yaw_right_deg` (0 forward, + to the right) and
@@ -67,6 +70,9 @@ struct ShotOptions {
   PoseErrorOptions pose_errors;
   std::uint64_t seed = 9;
   void Check() const;
+  /// The `small` size: one firing (6 images). The `full` size: two firings (a dozen images).
+  static ShotOptions Small();
+  static ShotOptions Full();
 };
 
 /// All cameras fire at t = 0.5 interval, 1.5 interval, ... Throws InputError for bad options.
