@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_caster.hpp"
@@ -178,10 +179,15 @@ class Scanner {
 
 void LidarOptions::Check() const {
   const MultiBeamOptions& m = multi_beam;
-  for (double v : {m.min_elevation_deg, m.max_elevation_deg, m.rotation_hz, m.azimuth_step_deg, profiler.line_rate_hz,
-                   profiler.angle_step_deg, max_range_m, min_range_m, range_noise_m, leaf_return_probability,
-                   misregistration_yaw_deg, start_time_s, end_time_s})
-    Require(std::isfinite(v), "(a number): is not finite");
+  const std::pair<const char*, double> numbers[] = {
+      {"multi_beam.min_elevation_deg", m.min_elevation_deg}, {"multi_beam.max_elevation_deg", m.max_elevation_deg},
+      {"multi_beam.rotation_hz", m.rotation_hz},             {"multi_beam.azimuth_step_deg", m.azimuth_step_deg},
+      {"profiler.line_rate_hz", profiler.line_rate_hz},      {"profiler.angle_step_deg", profiler.angle_step_deg},
+      {"max_range_m", max_range_m},                          {"min_range_m", min_range_m},
+      {"range_noise_m", range_noise_m},                      {"leaf_return_probability", leaf_return_probability},
+      {"misregistration_yaw_deg", misregistration_yaw_deg}, {"start_time_s", start_time_s},
+      {"end_time_s", end_time_s}};
+  for (const auto& [name, value] : numbers) Require(std::isfinite(value), std::string("'") + name + "': is not finite");
   Require(m.position_vehicle_m.allFinite() && profiler.position_vehicle_m.allFinite() && misregistration_m.allFinite(),
           "(a position): is not finite");
   Require(m.beams >= 1 && m.beams <= 256, "'multi_beam.beams': must be in [1, 256]");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 #include "street_parts.hpp"
@@ -70,14 +71,36 @@ void ToEnu(StreetScene& scene) {
 }  // namespace
 
 void StreetSceneOptions::Check() const {
-  const double numbers[] = {street_width_m, sidewalk_width_m, street_length_m, street_heading_deg,
-                            min_building_height_m, max_building_height_m, min_building_width_m, max_building_width_m,
-                            min_building_depth_m, max_building_depth_m, setback_probability, max_setback_m,
-                            alley_probability, cross_street_width_m, floor_height_m, bay_width_m, window_fraction,
-                            window_recess_m, min_wall_albedo, max_wall_albedo, bright_wall_probability,
-                            gabled_roof_probability, balcony_probability, chimney_probability, crown_radius_m,
-                            leaf_size_m, leaves_per_m3};
-  for (double v : numbers) Finite(v, "(a number)");
+  const std::pair<const char*, double> numbers[] = {
+      {"street_width_m", street_width_m},
+      {"sidewalk_width_m", sidewalk_width_m},
+      {"street_length_m", street_length_m},
+      {"street_heading_deg", street_heading_deg},
+      {"min_building_height_m", min_building_height_m},
+      {"max_building_height_m", max_building_height_m},
+      {"min_building_width_m", min_building_width_m},
+      {"max_building_width_m", max_building_width_m},
+      {"min_building_depth_m", min_building_depth_m},
+      {"max_building_depth_m", max_building_depth_m},
+      {"setback_probability", setback_probability},
+      {"max_setback_m", max_setback_m},
+      {"alley_probability", alley_probability},
+      {"cross_street_width_m", cross_street_width_m},
+      {"floor_height_m", floor_height_m},
+      {"bay_width_m", bay_width_m},
+      {"window_fraction", window_fraction},
+      {"window_recess_m", window_recess_m},
+      {"min_wall_albedo", min_wall_albedo},
+      {"max_wall_albedo", max_wall_albedo},
+      {"bright_wall_probability", bright_wall_probability},
+      {"gabled_roof_probability", gabled_roof_probability},
+      {"balcony_probability", balcony_probability},
+      {"chimney_probability", chimney_probability},
+      {"crown_radius_m", crown_radius_m},
+      {"leaf_size_m", leaf_size_m},
+      {"leaves_per_m3", leaves_per_m3},
+  };
+  for (const auto& [name, value] : numbers) Finite(value, name);
   Require(street_width_m > 0, "street_width_m", "must be > 0 (got " + std::to_string(street_width_m) + ")");
   Require(sidewalk_width_m >= 0 && street_width_m - 2 * sidewalk_width_m >= 3.0, "sidewalk_width_m",
           "must leave a road of at least 3 m between the sidewalks");
@@ -96,9 +119,12 @@ void StreetSceneOptions::Check() const {
   Require(window_recess_m >= 0 && window_recess_m < 1, "window_recess_m", "must be in [0, 1) m");
   Require(min_wall_albedo >= 0 && max_wall_albedo <= 1 && min_wall_albedo <= max_wall_albedo, "min/max_wall_albedo",
           "need 0 <= min <= max <= 1");
-  for (double p : {setback_probability, alley_probability, window_fraction, bright_wall_probability,
-                   gabled_roof_probability, balcony_probability, chimney_probability})
-    Require(p >= 0 && p <= 1, "(a probability or fraction)", "must be in [0, 1]");
+  const std::pair<const char*, double> shares[] = {
+      {"setback_probability", setback_probability},         {"alley_probability", alley_probability},
+      {"window_fraction", window_fraction},                 {"bright_wall_probability", bright_wall_probability},
+      {"gabled_roof_probability", gabled_roof_probability}, {"balcony_probability", balcony_probability},
+      {"chimney_probability", chimney_probability}};
+  for (const auto& [name, p] : shares) Require(p >= 0 && p <= 1, name, "must be in [0, 1]");
   Require(trees >= 0 && cars >= 0 && lamp_posts >= 0 && cables >= 0 && leaves_per_m3 >= 0, "trees/cars/lamp_posts/cables",
           "counts must be >= 0");
   Require(crown_radius_m > 0 && leaf_size_m > 0, "crown_radius_m/leaf_size_m", "must be > 0");

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 #include "street_random.hpp"
@@ -21,8 +22,11 @@ void Require(bool ok, const std::string& what) {
 }  // namespace
 
 void TrajectoryOptions::Check() const {
-  for (double v : {speed_mps, start_along_m, length_m, lane_offset_m, turn_radius_m, sway_sigma_deg})
-    Require(std::isfinite(v), "trajectory options: a value is not finite");
+  const std::pair<const char*, double> numbers[] = {{"speed_mps", speed_mps},         {"start_along_m", start_along_m},
+                                                    {"length_m", length_m},           {"lane_offset_m", lane_offset_m},
+                                                    {"turn_radius_m", turn_radius_m}, {"sway_sigma_deg", sway_sigma_deg}};
+  for (const auto& [name, value] : numbers)
+    Require(std::isfinite(value), std::string("trajectory option '") + name + "': is not finite");
   Require(speed_mps > 0, "trajectory option 'speed_mps': must be > 0");
   Require(length_m > 0, "trajectory option 'length_m': must be > 0");
   Require(turn_radius_m >= 3, "trajectory option 'turn_radius_m': must be >= 3 m");
@@ -118,8 +122,12 @@ VehicleState Trajectory::At(double time_s) const {
 }
 
 void PoseErrorOptions::Check() const {
-  for (double v : {attitude_sigma_deg, position_sigma_m, correlation_time_s, white_fraction})
-    Require(std::isfinite(v), "pose error options: a value is not finite");
+  const std::pair<const char*, double> numbers[] = {{"attitude_sigma_deg", attitude_sigma_deg},
+                                                    {"position_sigma_m", position_sigma_m},
+                                                    {"correlation_time_s", correlation_time_s},
+                                                    {"white_fraction", white_fraction}};
+  for (const auto& [name, value] : numbers)
+    Require(std::isfinite(value), std::string("pose error option '") + name + "': is not finite");
   Require(attitude_sigma_deg >= 0, "pose error option 'attitude_sigma_deg': must be >= 0");
   Require(position_sigma_m >= 0, "pose error option 'position_sigma_m': must be >= 0");
   Require(correlation_time_s > 0, "pose error option 'correlation_time_s': must be > 0");

@@ -320,7 +320,12 @@ TEST(LidarScanner, BadOptionsAreInputErrors) {
   EXPECT_THROW(ScanStreet(r.scene, r.world, r.trajectory, lo), InputError);
   lo = {};
   lo.range_noise_m = std::nan("");
-  EXPECT_THROW(ScanStreet(r.scene, r.world, r.trajectory, lo), InputError);
+  try {
+    ScanStreet(r.scene, r.world, r.trajectory, lo);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("range_noise_m"), std::string::npos);
+  }
 }
 
 // A top view of the accumulated cloud, coloured by class, for a person to look at.

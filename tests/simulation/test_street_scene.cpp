@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <set>
@@ -162,6 +163,7 @@ TEST(StreetScene, TreeCrownsLetTheSkyThrough) {
       weight += r;
     }
     EXPECT_NEAR(measured, expected / weight, 0.12);
+    std::printf("crown R %.2f m: %.3f of the rays escape (Beer-Lambert %.3f)\n", R, measured, expected / weight);
   }
 }
 
@@ -186,7 +188,12 @@ TEST(StreetScene, BadOptionsAreInputErrors) {
   EXPECT_THROW(BuildStreetScene(o), InputError);
   o = {};
   o.street_length_m = std::nan("");
-  EXPECT_THROW(BuildStreetScene(o), InputError);
+  try {
+    BuildStreetScene(o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("street_length_m"), std::string::npos);
+  }
   o = {};
   o.window_fraction = 1.5;
   EXPECT_THROW(BuildStreetScene(o), InputError);
