@@ -12,21 +12,25 @@ Eigen::Vector3d InCrs(const EnuFrame& frame, const Crs& crs, const Eigen::Vector
   if (crs.kind == Crs::Kind::kEnu) return enu;
   if (crs.kind == Crs::Kind::kEcef) return frame.EcefFromEnu(enu);
   const Geodetic g = frame.GeodeticFromEnu(enu);
-  const Eigen::Vector2d en = crs.kind == Crs::Kind::kLambert93 ? Lambert93FromGeodetic(g.lat_deg, g.lon_deg)
-                                                              : UtmFromGeodetic(crs.utm_zone, crs.utm_north, g.lat_deg, g.lon_deg);
+  const Eigen::Vector2d en = crs.kind == Crs::Kind::kLambert93
+                                 ? Lambert93FromGeodetic(g.lat_deg, g.lon_deg)
+                                 : UtmFromGeodetic(crs.utm_zone, crs.utm_north, g.lat_deg, g.lon_deg);
   return {en.x(), en.y(), g.height_m};
 }
 
 const char* SurfaceElement(SurfaceKind kind) {
   switch (kind) {
-    case SurfaceKind::kRoof: return "bldg:RoofSurface";
-    case SurfaceKind::kGround: return "bldg:GroundSurface";
-    default: return "bldg:WallSurface";
+    case SurfaceKind::kRoof:
+      return "bldg:RoofSurface";
+    case SurfaceKind::kGround:
+      return "bldg:GroundSurface";
+    default:
+      return "bldg:WallSurface";
   }
 }
 
-void Polygon(std::ofstream& out, const Lod2Polygon& p, const EnuFrame& frame, const Crs& crs,
-             const std::string& srs, const std::string& id) {
+void Polygon(std::ofstream& out, const Lod2Polygon& p, const EnuFrame& frame, const Crs& crs, const std::string& srs,
+             const std::string& id) {
   out << "      <bldg:boundedBy>\n        <" << SurfaceElement(p.kind) << " gml:id=\"" << id << "\">\n"
       << "          <bldg:lod2MultiSurface>\n            <gml:MultiSurface" << srs << " srsDimension=\"3\">\n"
       << "              <gml:surfaceMember>\n                <gml:Polygon>\n                  <gml:exterior>\n"
@@ -46,11 +50,16 @@ void Polygon(std::ofstream& out, const Lod2Polygon& p, const EnuFrame& frame, co
 
 std::string SrsNameFor(const Crs& crs) {
   switch (crs.kind) {
-    case Crs::Kind::kLambert93: return "EPSG:2154";
-    case Crs::Kind::kUtm: return "EPSG:" + std::to_string((crs.utm_north ? 32600 : 32700) + crs.utm_zone);
-    case Crs::Kind::kEcef: return "EPSG:4978";
-    case Crs::Kind::kEnu: return "";
-    case Crs::Kind::kWgs84: break;
+    case Crs::Kind::kLambert93:
+      return "EPSG:2154";
+    case Crs::Kind::kUtm:
+      return "EPSG:" + std::to_string((crs.utm_north ? 32600 : 32700) + crs.utm_zone);
+    case Crs::Kind::kEcef:
+      return "EPSG:4978";
+    case Crs::Kind::kEnu:
+      return "";
+    case Crs::Kind::kWgs84:
+      break;
   }
   throw InputError("CityGML output: crs '" + crs.ToString() + "' is not supported (use lambert93, utm, ecef or enu)");
 }

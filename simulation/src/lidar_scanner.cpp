@@ -60,8 +60,10 @@ class PulseSource {
     Eigen::Vector3d d_vehicle, at_vehicle;
     if (kind_ == LidarSource::kMultiBeam) {
       const MultiBeamOptions& m = o_.multi_beam;
-      const double e = (m.beams == 1 ? m.max_elevation_deg
-                                     : m.min_elevation_deg + (m.max_elevation_deg - m.min_elevation_deg) * beam / (m.beams - 1)) * kDeg;
+      const double e =
+          (m.beams == 1 ? m.max_elevation_deg
+                        : m.min_elevation_deg + (m.max_elevation_deg - m.min_elevation_deg) * beam / (m.beams - 1)) *
+          kDeg;
       d_vehicle = {std::cos(e) * std::cos(turn_angle), std::cos(e) * std::sin(turn_angle), std::sin(e)};
       at_vehicle = m.position_vehicle_m;
       p.scan_angle_deg = static_cast<float>(e / kDeg);
@@ -179,17 +181,22 @@ class Scanner {
 
 void LidarOptions::Check() const {
   const MultiBeamOptions& m = multi_beam;
-  const std::pair<const char*, double> numbers[] = {
-      {"multi_beam.min_elevation_deg", m.min_elevation_deg}, {"multi_beam.max_elevation_deg", m.max_elevation_deg},
-      {"multi_beam.rotation_hz", m.rotation_hz},             {"multi_beam.azimuth_step_deg", m.azimuth_step_deg},
-      {"profiler.line_rate_hz", profiler.line_rate_hz},      {"profiler.angle_step_deg", profiler.angle_step_deg},
-      {"max_range_m", max_range_m},                          {"min_range_m", min_range_m},
-      {"range_noise_m", range_noise_m},                      {"leaf_return_probability", leaf_return_probability},
-      {"misregistration_yaw_deg", misregistration_yaw_deg}, {"start_time_s", start_time_s},
-      {"end_time_s", end_time_s}};
+  const std::pair<const char*, double> numbers[] = {{"multi_beam.min_elevation_deg", m.min_elevation_deg},
+                                                    {"multi_beam.max_elevation_deg", m.max_elevation_deg},
+                                                    {"multi_beam.rotation_hz", m.rotation_hz},
+                                                    {"multi_beam.azimuth_step_deg", m.azimuth_step_deg},
+                                                    {"profiler.line_rate_hz", profiler.line_rate_hz},
+                                                    {"profiler.angle_step_deg", profiler.angle_step_deg},
+                                                    {"max_range_m", max_range_m},
+                                                    {"min_range_m", min_range_m},
+                                                    {"range_noise_m", range_noise_m},
+                                                    {"leaf_return_probability", leaf_return_probability},
+                                                    {"misregistration_yaw_deg", misregistration_yaw_deg},
+                                                    {"start_time_s", start_time_s},
+                                                    {"end_time_s", end_time_s}};
   for (const auto& [name, value] : numbers) Require(std::isfinite(value), std::string("'") + name + "': is not finite");
   Require(m.position_vehicle_m.allFinite() && profiler.position_vehicle_m.allFinite() && misregistration_m.allFinite(),
-          "(a position): is not finite");
+          "'multi_beam.position_vehicle_m', 'profiler.position_vehicle_m' or 'misregistration_m': not finite");
   Require(m.beams >= 1 && m.beams <= 256, "'multi_beam.beams': must be in [1, 256]");
   Require(m.min_elevation_deg >= -90 && m.max_elevation_deg <= 90 && m.min_elevation_deg <= m.max_elevation_deg,
           "'multi_beam.min/max_elevation_deg': need -90 <= min <= max <= 90");

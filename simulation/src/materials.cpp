@@ -40,17 +40,28 @@ bool ReturnsLidar(MaterialKind kind) { return kind != MaterialKind::kWindow; }
 
 std::string ToString(MaterialKind kind) {
   switch (kind) {
-    case MaterialKind::kWall: return "wall";
-    case MaterialKind::kWindow: return "window";
-    case MaterialKind::kRoof: return "roof";
-    case MaterialKind::kRoad: return "road";
-    case MaterialKind::kSidewalk: return "sidewalk";
-    case MaterialKind::kCar: return "car";
-    case MaterialKind::kPole: return "pole";
-    case MaterialKind::kCable: return "cable";
-    case MaterialKind::kCrane: return "crane";
-    case MaterialKind::kTrunk: return "trunk";
-    case MaterialKind::kLeaf: return "leaf";
+    case MaterialKind::kWall:
+      return "wall";
+    case MaterialKind::kWindow:
+      return "window";
+    case MaterialKind::kRoof:
+      return "roof";
+    case MaterialKind::kRoad:
+      return "road";
+    case MaterialKind::kSidewalk:
+      return "sidewalk";
+    case MaterialKind::kCar:
+      return "car";
+    case MaterialKind::kPole:
+      return "pole";
+    case MaterialKind::kCable:
+      return "cable";
+    case MaterialKind::kCrane:
+      return "crane";
+    case MaterialKind::kTrunk:
+      return "trunk";
+    case MaterialKind::kLeaf:
+      return "leaf";
   }
   return "unknown";
 }

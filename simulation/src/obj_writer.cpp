@@ -54,7 +54,8 @@ void WriteMeshObj(const std::string& path, const TriangleMesh& mesh) {
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
     by_object[t < mesh.object_index.size() ? mesh.object_index[t] : 0].push_back(t);
   for (const auto& [object, triangles] : by_object) {
-    out << "o " << (object < mesh.object_ids.size() ? mesh.object_ids[object] : "object_" + std::to_string(object)) << "\n";
+    out << "o " << (object < mesh.object_ids.size() ? mesh.object_ids[object] : "object_" + std::to_string(object))
+        << "\n";
     for (auto t : triangles) {
       const auto& tri = mesh.triangles[t];
       out << "f " << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1 << "\n";

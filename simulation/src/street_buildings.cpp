@@ -38,8 +38,8 @@ void WallRect(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, doubl
 }
 
 /// A facade cell with a recessed window: four wall strips, the glass, four reveals.
-void WindowCell(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, double z0, double z1,
-                double recess_m, const Materials& mat, std::uint32_t obj) {
+void WindowCell(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, double z0, double z1, double recess_m,
+                const Materials& mat, std::uint32_t obj) {
   const double margin = 0.22 * (s1 - s0);
   const double sill = std::min(0.9, 0.3 * (z1 - z0)), lintel = std::min(0.45, 0.15 * (z1 - z0));
   const double ws0 = s0 + margin, ws1 = s1 - margin, wz0 = z0 + sill, wz1 = z1 - lintel;
@@ -56,8 +56,8 @@ void WindowCell(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, dou
 }
 
 /// The wall's cell grid: whole floors and bays; windows arranged in columns, as facades are.
-void Facade(StreetMeshBuilder& bld, const Wall& w, double height_m, double window_share,
-            const StreetSceneOptions& o, const Materials& mat, std::uint32_t obj, street_random::Rng& rng) {
+void Facade(StreetMeshBuilder& bld, const Wall& w, double height_m, double window_share, const StreetSceneOptions& o,
+            const Materials& mat, std::uint32_t obj, street_random::Rng& rng) {
   const int bays = std::max(1, static_cast<int>(std::lround(w.length / o.bay_width_m)));
   const int floors = std::max(1, static_cast<int>(std::lround(height_m / o.floor_height_m)));
   const double bay = w.length / bays, floor = height_m / floors;
@@ -80,8 +80,7 @@ double RoofZ(const Building& b, const BuildingBox& box, double x) {
   return b.eave_height_m + (b.ridge_height_m - b.eave_height_m) * (1.0 - std::abs(x - xm) / half);
 }
 
-void Roof(StreetMeshBuilder& bld, const Building& b, const BuildingBox& x, const Materials& mat,
-          std::uint32_t obj) {
+void Roof(StreetMeshBuilder& bld, const Building& b, const BuildingBox& x, const Materials& mat, std::uint32_t obj) {
   const double h = b.eave_height_m, r = b.ridge_height_m, xm = 0.5 * (x.x0 + x.x1);
   if (!b.gabled) {
     bld.Quad({x.x0, x.y0, h}, {x.x1, x.y0, h}, {x.x1, x.y1, h}, {x.x0, x.y1, h}, mat.roof, obj);
@@ -140,12 +139,13 @@ BuildingBox StreetBox(const Building& b) {
   return box;
 }
 
-void AddBuildingMesh(StreetMeshBuilder& bld, const Building& b, const StreetSceneOptions& o,
-                     street_random::Rng& rng) {
+void AddBuildingMesh(StreetMeshBuilder& bld, const Building& b, const StreetSceneOptions& o, street_random::Rng& rng) {
   const std::uint32_t obj = bld.Object(b.id);
   const bool bright = rng.Bernoulli(o.bright_wall_probability);
-  const float grey = static_cast<float>(bright ? rng.Uniform(0.8, 0.9) : rng.Uniform(o.min_wall_albedo, o.max_wall_albedo));
-  const Eigen::Vector3f tint(static_cast<float>(rng.Uniform(0.95, 1.08)), 1.0f, static_cast<float>(rng.Uniform(0.85, 1.0)));
+  const float grey =
+      static_cast<float>(bright ? rng.Uniform(0.8, 0.9) : rng.Uniform(o.min_wall_albedo, o.max_wall_albedo));
+  const Eigen::Vector3f tint(static_cast<float>(rng.Uniform(0.95, 1.08)), 1.0f,
+                             static_cast<float>(rng.Uniform(0.85, 1.0)));
   Materials mat;
   mat.wall = bld.Material(b.id + "_wall", MaterialKind::kWall, (grey * tint).cwiseMin(0.95f));
   mat.window = bld.Material(b.id + "_window", MaterialKind::kWindow, Eigen::Vector3f::Constant(0.08f), true);

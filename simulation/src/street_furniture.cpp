@@ -80,8 +80,8 @@ void AddTrees(StreetMeshBuilder& bld, StreetScene& scene, street_random::Rng& rn
     t.crown_centre_enu = Vector3d(side * trunk_x, y, t.trunk_height_m + 0.85 * t.crown_radius_m);
     const std::uint32_t obj = bld.Object(Numbered("tree", i));
     bld.Prism(t.trunk_enu, 0.17, 0.0, t.crown_centre_enu.z(), 7, bark, obj);
-    const int leaves = static_cast<int>(std::lround(o.leaves_per_m3 * 4.0 / 3.0 * std::numbers::pi *
-                                                    std::pow(t.crown_radius_m, 3)));
+    const int leaves =
+        static_cast<int>(std::lround(o.leaves_per_m3 * 4.0 / 3.0 * std::numbers::pi * std::pow(t.crown_radius_m, 3)));
     for (int k = 0; k < leaves;) {
       const Vector3d d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
       if (d.squaredNorm() > 1.0) continue;
@@ -95,11 +95,13 @@ void AddTrees(StreetMeshBuilder& bld, StreetScene& scene, street_random::Rng& rn
 void AddCars(StreetMeshBuilder& bld, const StreetSceneOptions& o, street_random::Rng& rng) {
   const double r = RoadHalf(o);
   std::vector<double> sides;
-  if (r >= 4.5) sides = {-1.0, 1.0};
-  else if (r >= 3.0) sides = {-1.0};
+  if (r >= 4.5)
+    sides = {-1.0, 1.0};
+  else if (r >= 3.0)
+    sides = {-1.0};
   if (sides.empty() || o.cars <= 0) return;
-  const Eigen::Vector3f palette[] = {{0.6f, 0.05f, 0.04f}, {0.05f, 0.08f, 0.3f}, {0.7f, 0.7f, 0.72f},
-                                     {0.03f, 0.03f, 0.03f}, {0.4f, 0.4f, 0.42f}, {0.8f, 0.8f, 0.78f}};
+  const Eigen::Vector3f palette[] = {{0.6f, 0.05f, 0.04f},  {0.05f, 0.08f, 0.3f}, {0.7f, 0.7f, 0.72f},
+                                     {0.03f, 0.03f, 0.03f}, {0.4f, 0.4f, 0.42f},  {0.8f, 0.8f, 0.78f}};
   std::vector<std::uint16_t> paint;
   for (int p = 0; p < 6; ++p) paint.push_back(bld.Material(Numbered("car_paint", p), MaterialKind::kCar, palette[p]));
   const std::uint16_t tyre = bld.Material("car_tyre", MaterialKind::kCar, Eigen::Vector3f::Constant(0.04f));
@@ -118,7 +120,8 @@ void AddCars(StreetMeshBuilder& bld, const StreetSceneOptions& o, street_random:
     bld.Box({x - 0.9, y - 2.2, 0.32}, {x + 0.9, y + 2.2, 1.0}, m, obj);
     bld.Box({x - 0.8, y - 1.3, 1.0}, {x + 0.8, y + 0.9, 1.48}, m, obj);
     for (const double wx : {-0.8, 0.8})
-      for (const double wy : {-1.4, 1.4}) bld.Box({x + wx - 0.12, y + wy - 0.32, 0}, {x + wx + 0.12, y + wy + 0.32, 0.64}, tyre, obj, false);
+      for (const double wy : {-1.4, 1.4})
+        bld.Box({x + wx - 0.12, y + wy - 0.32, 0}, {x + wx + 0.12, y + wy + 0.32, 0.64}, tyre, obj, false);
     ++i;
   }
 }
@@ -144,7 +147,8 @@ void AddCables(StreetMeshBuilder& bld, const StreetSceneOptions& o, street_rando
   const double half = 0.5 * o.street_width_m, sag = 0.35;
   for (int i = 0; i < o.cables; ++i) {
     double y = 0;
-    do y = rng.Uniform(-0.4, 0.4) * o.street_length_m; while (InCrossStreet(o, y, 2.0));
+    do y = rng.Uniform(-0.4, 0.4) * o.street_length_m;
+    while (InCrossStreet(o, y, 2.0));
     const double z = rng.Uniform(6.5, 9.0);
     const std::uint32_t obj = bld.Object(Numbered("cable", i));
     const int segments = 6;

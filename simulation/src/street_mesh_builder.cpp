@@ -5,8 +5,8 @@
 
 namespace skydome {
 
-std::uint16_t StreetMeshBuilder::Material(const std::string& name, MaterialKind kind,
-                                          const Eigen::Vector3f& albedo_rgb, bool specular) {
+std::uint16_t StreetMeshBuilder::Material(const std::string& name, MaterialKind kind, const Eigen::Vector3f& albedo_rgb,
+                                          bool specular) {
   scene_.materials.push_back(MaterialInfo{name, kind, albedo_rgb, specular});
   return static_cast<std::uint16_t>(scene_.materials.size() - 1);
 }
@@ -29,7 +29,7 @@ void StreetMeshBuilder::AddTriangle(std::uint32_t i0, std::uint32_t i1, std::uin
   const MaterialKind kind = scene_.materials[material].kind;
   const GeometryClass cls = ClassOf(kind);
   m.geometry_class.push_back(cls);
-  m.surface.push_back(kind == MaterialKind::kRoof          ? SurfaceKind::kRoof
+  m.surface.push_back(kind == MaterialKind::kRoof       ? SurfaceKind::kRoof
                       : cls == GeometryClass::kBuilding ? SurfaceKind::kWall
                       : cls == GeometryClass::kGround   ? SurfaceKind::kGround
                                                         : SurfaceKind::kOther);
@@ -61,8 +61,8 @@ void StreetMeshBuilder::Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi
   Quad(P(1, 0, 0), P(1, 1, 0), P(1, 1, 1), P(1, 0, 1), material, object);  // +x
 }
 
-void StreetMeshBuilder::Beam(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double width_m,
-                             std::uint16_t material, std::uint32_t object) {
+void StreetMeshBuilder::Beam(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double width_m, std::uint16_t material,
+                             std::uint32_t object) {
   const Eigen::Vector3d axis = (b - a).normalized();
   const Eigen::Vector3d helper = std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d s = axis.cross(helper).normalized() * (0.5 * width_m);

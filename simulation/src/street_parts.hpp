@@ -1,8 +1,8 @@
 #pragma once
 // The parts of BuildStreetScene, each in the street frame (x = across, y = along, z = up).
+#include "skydome/simulation/street_scene.hpp"
 #include "street_mesh_builder.hpp"
 #include "street_random.hpp"
-#include "skydome/simulation/street_scene.hpp"
 
 namespace skydome {
 

@@ -31,14 +31,21 @@ void LayOutSide(StreetScene& scene, int side, street_random::Rng& rng) {
   while (y < half_length - 0.6 * o.min_building_width_m) {
     double width = rng.Uniform(o.min_building_width_m, o.max_building_width_m);
     if (o.crossroads && y < cross && y + width > -cross) {  // stop at the cross street's edge
-      if (y >= -cross) { y = cross; continue; }
+      if (y >= -cross) {
+        y = cross;
+        continue;
+      }
       width = -cross - y;
-      if (width < 0.6 * o.min_building_width_m) { y = cross; continue; }
+      if (width < 0.6 * o.min_building_width_m) {
+        y = cross;
+        continue;
+      }
     }
     width = std::min(width, half_length - y);
     Building b;
     b.side = side;
-    b.face_across_m = 0.5 * o.street_width_m + (rng.Bernoulli(o.setback_probability) ? rng.Uniform(0.5, o.max_setback_m) : 0.0);
+    b.face_across_m =
+        0.5 * o.street_width_m + (rng.Bernoulli(o.setback_probability) ? rng.Uniform(0.5, o.max_setback_m) : 0.0);
     b.along_min_m = y;
     b.along_max_m = y + width;
     b.depth_m = rng.Uniform(o.min_building_depth_m, o.max_building_depth_m);
@@ -105,7 +112,8 @@ void StreetSceneOptions::Check() const {
   Require(sidewalk_width_m >= 0 && street_width_m - 2 * sidewalk_width_m >= 3.0, "sidewalk_width_m",
           "must leave a road of at least 3 m between the sidewalks");
   Require(street_length_m >= 20, "street_length_m", "must be >= 20 m");
-  Require(min_building_height_m > 0, "min_building_height_m", "must be > 0 (got " + std::to_string(min_building_height_m) + ")");
+  Require(min_building_height_m > 0, "min_building_height_m",
+          "must be > 0 (got " + std::to_string(min_building_height_m) + ")");
   Require(max_building_height_m >= min_building_height_m, "max_building_height_m", "must be >= min_building_height_m");
   Require(max_building_height_m <= 300, "max_building_height_m", "must be <= 300 m");
   Require(min_building_width_m >= 4 && max_building_width_m >= min_building_width_m, "min/max_building_width_m",
@@ -115,18 +123,21 @@ void StreetSceneOptions::Check() const {
   Require(max_setback_m >= 0.5, "max_setback_m", "must be >= 0.5 m");
   Require(cross_street_width_m > 2 * sidewalk_width_m + 3.0 || !crossroads, "cross_street_width_m",
           "must leave a road of at least 3 m");
-  Require(floor_height_m >= 2.2 && bay_width_m >= 1.0, "floor_height_m/bay_width_m", "need floors >= 2.2 m, bays >= 1 m");
+  Require(floor_height_m >= 2.2 && bay_width_m >= 1.0, "floor_height_m/bay_width_m",
+          "need floors >= 2.2 m, bays >= 1 m");
   Require(window_recess_m >= 0 && window_recess_m < 1, "window_recess_m", "must be in [0, 1) m");
   Require(min_wall_albedo >= 0 && max_wall_albedo <= 1 && min_wall_albedo <= max_wall_albedo, "min/max_wall_albedo",
           "need 0 <= min <= max <= 1");
-  const std::pair<const char*, double> shares[] = {
-      {"setback_probability", setback_probability},         {"alley_probability", alley_probability},
-      {"window_fraction", window_fraction},                 {"bright_wall_probability", bright_wall_probability},
-      {"gabled_roof_probability", gabled_roof_probability}, {"balcony_probability", balcony_probability},
-      {"chimney_probability", chimney_probability}};
+  const std::pair<const char*, double> shares[] = {{"setback_probability", setback_probability},
+                                                   {"alley_probability", alley_probability},
+                                                   {"window_fraction", window_fraction},
+                                                   {"bright_wall_probability", bright_wall_probability},
+                                                   {"gabled_roof_probability", gabled_roof_probability},
+                                                   {"balcony_probability", balcony_probability},
+                                                   {"chimney_probability", chimney_probability}};
   for (const auto& [name, p] : shares) Require(p >= 0 && p <= 1, name, "must be in [0, 1]");
-  Require(trees >= 0 && cars >= 0 && lamp_posts >= 0 && cables >= 0 && leaves_per_m3 >= 0, "trees/cars/lamp_posts/cables",
-          "counts must be >= 0");
+  Require(trees >= 0 && cars >= 0 && lamp_posts >= 0 && cables >= 0 && leaves_per_m3 >= 0,
+          "trees/cars/lamp_posts/cables", "counts must be >= 0");
   Require(crown_radius_m > 0 && leaf_size_m > 0, "crown_radius_m/leaf_size_m", "must be > 0");
 }
 

@@ -17,8 +17,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 struct Raster {
   Eigen::Vector2d origin;  // ENU of cell (0, 0)'s corner
   double cell = 1;
-  cv::Mat occupied;        // CV_8U, 255 where a building covers the cell
-  cv::Mat clearance;       // CV_32F, metres to the nearest building cell
+  cv::Mat occupied;   // CV_8U, 255 where a building covers the cell
+  cv::Mat clearance;  // CV_32F, metres to the nearest building cell
 
   bool Cell(const Eigen::Vector2d& p, int& col, int& row) const {
     col = static_cast<int>(std::floor((p.x() - origin.x()) / cell));
@@ -95,7 +95,8 @@ bool FlankedBothSides(const Raster& r, const Eigen::Vector2d& p, const Eigen::Ve
 /// its middle (a model's terrain is not flat; one plane is the simplification of this world).
 double GroundNear(const TriangleMesh& city, const CityPath& path) {
   const double h = path.heading_deg * kDeg;
-  const Eigen::Vector2d mid = path.start_enu.head<2>() + 0.5 * path.length_m * Eigen::Vector2d(std::sin(h), std::cos(h));
+  const Eigen::Vector2d mid =
+      path.start_enu.head<2>() + 0.5 * path.length_m * Eigen::Vector2d(std::sin(h), std::cos(h));
   std::vector<double> lowest(std::max<std::size_t>(1, city.object_ids.size()), std::numeric_limits<double>::infinity());
   std::vector<bool> near(lowest.size(), false);
   for (std::size_t t = 0; t < city.triangle_count(); ++t) {
@@ -119,7 +120,8 @@ double GroundNear(const TriangleMesh& city, const CityPath& path) {
 void CityPathOptions::Check() const {
   for (double v : {cell_m, min_clearance_m, max_clearance_m, max_length_m, min_length_m, search_radius_m})
     if (!std::isfinite(v) || v <= 0) throw InputError("city path options: every value must be finite and > 0");
-  if (max_clearance_m <= min_clearance_m) throw InputError("city path option 'max_clearance_m': must exceed min_clearance_m");
+  if (max_clearance_m <= min_clearance_m)
+    throw InputError("city path option 'max_clearance_m': must exceed min_clearance_m");
   if (search_radius_m / cell_m > 5000) throw InputError("city path option 'cell_m': too small for the search radius");
 }
 
@@ -160,7 +162,8 @@ CityPath FindCityPath(const TriangleMesh& city, const CityPathOptions& o) {
     }
   }
   if (best.length_m < o.min_length_m)
-    throw InputError("city model: no open street of " + std::to_string(o.min_length_m) + " m between buildings near the origin");
+    throw InputError("city model: no open street of " + std::to_string(o.min_length_m) +
+                     " m between buildings near the origin");
   best.start_enu.z() = GroundNear(city, best);
   return best;
 }
@@ -172,7 +175,8 @@ StreetScene SceneFromCityMesh(const TriangleMesh& city, double ground_z_m) {
   StreetMeshBuilder builder(scene);
   const std::uint16_t wall = builder.Material("city_wall", MaterialKind::kWall, Eigen::Vector3f::Constant(0.4f));
   const std::uint16_t roof = builder.Material("city_roof", MaterialKind::kRoof, Eigen::Vector3f(0.35f, 0.2f, 0.15f));
-  const std::uint16_t ground = builder.Material("city_ground", MaterialKind::kSidewalk, Eigen::Vector3f::Constant(0.2f));
+  const std::uint16_t ground =
+      builder.Material("city_ground", MaterialKind::kSidewalk, Eigen::Vector3f::Constant(0.2f));
   std::vector<std::uint32_t> objects;
   for (const auto& id : city.object_ids) objects.push_back(builder.Object(id));
   if (objects.empty()) objects.push_back(builder.Object("city"));
@@ -184,11 +188,13 @@ StreetScene SceneFromCityMesh(const TriangleMesh& city, double ground_z_m) {
     const bool is_roof = !city.surface.empty() && city.surface[t] == SurfaceKind::kRoof;
     if (!city.surface.empty() && city.surface[t] == SurfaceKind::kGround) continue;  // under the ground plane
     const std::uint32_t object = t < city.object_index.size() ? objects.at(city.object_index[t]) : objects[0];
-    builder.Triangle(city.vertices[tri[0]], city.vertices[tri[1]], city.vertices[tri[2]], is_roof ? roof : wall, object);
+    builder.Triangle(city.vertices[tri[0]], city.vertices[tri[1]], city.vertices[tri[2]], is_roof ? roof : wall,
+                     object);
   }
   if (box.isEmpty()) throw InputError("city model: no building triangles");
   const std::uint32_t g = builder.Object("ground");
-  const Eigen::Vector3d lo = box.min() - Eigen::Vector3d::Constant(100), hi = box.max() + Eigen::Vector3d::Constant(100);
+  const Eigen::Vector3d lo = box.min() - Eigen::Vector3d::Constant(100),
+                        hi = box.max() + Eigen::Vector3d::Constant(100);
   builder.Quad({lo.x(), lo.y(), ground_z_m}, {hi.x(), lo.y(), ground_z_m}, {hi.x(), hi.y(), ground_z_m},
                {lo.x(), hi.y(), ground_z_m}, ground, g);
   return scene;

@@ -22,9 +22,9 @@ void Require(bool ok, const std::string& what) {
 }  // namespace
 
 void TrajectoryOptions::Check() const {
-  const std::pair<const char*, double> numbers[] = {{"speed_mps", speed_mps},         {"start_along_m", start_along_m},
-                                                    {"length_m", length_m},           {"lane_offset_m", lane_offset_m},
-                                                    {"turn_radius_m", turn_radius_m}, {"sway_sigma_deg", sway_sigma_deg}};
+  const std::pair<const char*, double> numbers[] = {
+      {"speed_mps", speed_mps},         {"start_along_m", start_along_m}, {"length_m", length_m},
+      {"lane_offset_m", lane_offset_m}, {"turn_radius_m", turn_radius_m}, {"sway_sigma_deg", sway_sigma_deg}};
   for (const auto& [name, value] : numbers)
     Require(std::isfinite(value), std::string("trajectory option '") + name + "': is not finite");
   Require(speed_mps > 0, "trajectory option 'speed_mps': must be > 0");
@@ -59,7 +59,8 @@ Trajectory Trajectory::AlongStreet(const StreetScene& scene, const TrajectoryOpt
   return t;
 }
 
-Trajectory Trajectory::Straight(const Eigen::Vector3d& start_enu, double heading_deg, const TrajectoryOptions& options) {
+Trajectory Trajectory::Straight(const Eigen::Vector3d& start_enu, double heading_deg,
+                                const TrajectoryOptions& options) {
   options.Check();
   Require(start_enu.allFinite() && std::isfinite(heading_deg), "straight trajectory: start or heading not finite");
   Trajectory t;
@@ -166,7 +167,8 @@ Pose ApplyPoseError(const Pose& pose, const PoseError& error) {
   const double angle = error.rotation_rad.norm();
   if (angle > 0) {
     out.R_world_from_camera =
-        (Eigen::Quaterniond(Eigen::AngleAxisd(angle, error.rotation_rad / angle)) * pose.R_world_from_camera).normalized();
+        (Eigen::Quaterniond(Eigen::AngleAxisd(angle, error.rotation_rad / angle)) * pose.R_world_from_camera)
+            .normalized();
   }
   out.C_world += error.position_m;
   return out;

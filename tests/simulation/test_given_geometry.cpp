@@ -5,13 +5,13 @@
 #include <map>
 #include <set>
 
+#include "skydome/core/camera.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/point_cloud_reader.hpp"
+#include "skydome/lidar/ray_caster.hpp"
 #include "skydome/lidar/source_to_enu.hpp"
 #include "skydome/simulation/given_geometry.hpp"
 #include "skydome/simulation/given_geometry_files.hpp"
-#include "skydome/core/camera.hpp"
-#include "skydome/lidar/ray_caster.hpp"
 #include "skydome/simulation/rig.hpp"
 
 namespace skydome {

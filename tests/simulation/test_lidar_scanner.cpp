@@ -9,9 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -75,10 +75,13 @@ const ScanRun& Street() {
 
 Eigen::Vector3d Unregistered(const Trajectory& t, const LidarOptions& o, const Eigen::Vector3d& p) {
   const Eigen::Vector3d pivot = t.At(0).position_enu;
-  const Eigen::Matrix3d rot = Eigen::AngleAxisd(o.misregistration_yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d rot =
+      Eigen::AngleAxisd(o.misregistration_yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return rot.transpose() * (p - o.misregistration_m - pivot) + pivot;
 }
-Eigen::Vector3d Unregistered(const ScanRun& r, const Eigen::Vector3d& p) { return Unregistered(r.trajectory, r.options, p); }
+Eigen::Vector3d Unregistered(const ScanRun& r, const Eigen::Vector3d& p) {
+  return Unregistered(r.trajectory, r.options, p);
+}
 
 TEST(LidarScanner, ManyPointsFromBothScannersAndTheRightClasses) {
   const LidarScan& s = Street().scan;
@@ -201,7 +204,8 @@ TEST(LidarScanner, MultiBeamNeverReachesTheRooflinesTheProfilerDoes) {
   for (std::size_t i = 0; i < r.scan.cloud.size(); ++i)
     if (r.scan.source[i] == LidarSource::kMultiBeam) sensor_z = std::max(sensor_z, r.scan.sensor_enu[i].z());
   EXPECT_NEAR(sensor_z, 2.3, 0.05);
-  const double start_y = r.trajectory.At(0).position_enu.y(), end_y = r.trajectory.At(r.trajectory.duration_s()).position_enu.y();
+  const double start_y = r.trajectory.At(0).position_enu.y(),
+               end_y = r.trajectory.At(r.trajectory.duration_s()).position_enu.y();
   int tall = 0, seen_by_profiler = 0;
   for (const Building& b : r.scene.buildings) {
     const double bound = Bound(r, b, sensor_z);
@@ -246,7 +250,8 @@ TEST(LidarScanner, LasReadsBackByTheReaderAndByTheSpecOffsets) {
   const PointCloud read = ReadPointCloud(path);
   ASSERT_EQ(read.size(), s.cloud.size());
   EXPECT_EQ(read.las_class, s.cloud.las_class);
-  for (std::size_t i = 0; i < read.size(); i += 101) EXPECT_LT((read.xyz[i] - s.cloud.xyz[i]).cwiseAbs().maxCoeff(), 0.0006);
+  for (std::size_t i = 0; i < read.size(); i += 101)
+    EXPECT_LT((read.xyz[i] - s.cloud.xyz[i]).cwiseAbs().maxCoeff(), 0.0006);
   // LAS 1.4 header (ASPRS R15): version at 24, header size 94, point offset 96, format 104,
   // record length 105, bounds 179..226, point count (uint64) 247; format 6: class at byte 16.
   const std::string b = Bytes(path);
@@ -290,7 +295,8 @@ TEST(LidarScanner, SameSeedGivesBitIdenticalFiles) {
   const ScanRun& r = Canyon();
   LidarOptions lo = r.options;
   lo.end_time_s = 0.5;
-  const LidarScan a = ScanStreet(r.scene, r.world, r.trajectory, lo), b = ScanStreet(r.scene, r.world, r.trajectory, lo);
+  const LidarScan a = ScanStreet(r.scene, r.world, r.trajectory, lo),
+                  b = ScanStreet(r.scene, r.world, r.trajectory, lo);
   WriteLas(TempPath("a.las"), a.cloud);
   WriteLas(TempPath("b.las"), b.cloud);
   WritePly(TempPath("a.ply"), a.cloud);
@@ -367,8 +373,10 @@ TEST(LidarScanner, SideViewPreview) {
     const bool multi = r.scan.source[i] == LidarSource::kMultiBeam;
     (multi ? multi_high : profiler_high) += p.z() > 20.0;
     cv::Vec3b& v = img.at<cv::Vec3b>(y, x);
-    if (multi) v = cv::Vec3b(235, 235, 235);
-    else if (v[0] != 235) v = cv::Vec3b(0, 140, 255);
+    if (multi)
+      v = cv::Vec3b(235, 235, 235);
+    else if (v[0] != 235)
+      v = cv::Vec3b(0, 140, 255);
   }
   EXPECT_EQ(multi_high, 0u);
   EXPECT_GT(profiler_high, 100u);

@@ -83,7 +83,8 @@ TEST(Rig, ShotsCarryGivenPosesNearTheTruth) {
     // All cameras of one epoch share the vehicle's error: the same rotation error between cameras.
     const auto& first = shots[s.epoch * rig.size()];
     const Eigen::Quaterniond d = s.given_pose.R_world_from_camera * s.true_pose.R_world_from_camera.conjugate();
-    const Eigen::Quaterniond d0 = first.given_pose.R_world_from_camera * first.true_pose.R_world_from_camera.conjugate();
+    const Eigen::Quaterniond d0 =
+        first.given_pose.R_world_from_camera * first.true_pose.R_world_from_camera.conjugate();
     EXPECT_LT(d.angularDistance(d0), 1e-9);
   }
   EXPECT_NO_THROW(CheckCamerasOutsideBuildings(scene, rig, shots));
@@ -143,15 +144,29 @@ TEST(Rig, BadOptionsAreInputErrors) {
 cv::Vec3b Colour(const StreetScene& s, const Hit& h) {
   if (!h.hit()) return {235, 190, 120};  // BGR sky
   const MaterialInfo& m = s.materials[s.triangle_material[h.primitive_id]];
-  const float shade = 0.55f + 0.45f * std::abs(h.normal_enu.z() * 0.3f + h.normal_enu.x() * 0.6f + h.normal_enu.y() * 0.2f);
+  const float shade =
+      0.55f + 0.45f * std::abs(h.normal_enu.z() * 0.3f + h.normal_enu.x() * 0.6f + h.normal_enu.y() * 0.2f);
   cv::Vec3f c;
   switch (m.kind) {
-    case MaterialKind::kWindow: c = {200, 200, 60}; break;
-    case MaterialKind::kWall: c = cv::Vec3f(200, 205, 215) * (0.5f + m.albedo_rgb.x()); break;
-    case MaterialKind::kRoof: c = {60, 70, 170}; break;
-    case MaterialKind::kRoad: case MaterialKind::kSidewalk: c = {70, 70, 70}; break;
-    case MaterialKind::kLeaf: case MaterialKind::kTrunk: c = {40, 150, 40}; break;
-    default: c = {0, 140, 255};
+    case MaterialKind::kWindow:
+      c = {200, 200, 60};
+      break;
+    case MaterialKind::kWall:
+      c = cv::Vec3f(200, 205, 215) * (0.5f + m.albedo_rgb.x());
+      break;
+    case MaterialKind::kRoof:
+      c = {60, 70, 170};
+      break;
+    case MaterialKind::kRoad:
+    case MaterialKind::kSidewalk:
+      c = {70, 70, 70};
+      break;
+    case MaterialKind::kLeaf:
+    case MaterialKind::kTrunk:
+      c = {40, 150, 40};
+      break;
+    default:
+      c = {0, 140, 255};
   }
   c *= shade;
   return {cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]), cv::saturate_cast<uchar>(c[2])};
@@ -181,7 +196,8 @@ TEST(Rig, TheStreetSeenThroughTheRigLooksLikeAStreet) {
     std::vector<Ray> batch(dirs.size());
     for (std::size_t i = 0; i < dirs.size(); ++i) {
       batch[i].origin_enu = s.true_pose.C_world;
-      batch[i].direction = valid[i] ? Eigen::Vector3f(s.true_pose.WorldFromCameraDirection(dirs[i]).cast<float>()) : Eigen::Vector3f::UnitZ();
+      batch[i].direction = valid[i] ? Eigen::Vector3f(s.true_pose.WorldFromCameraDirection(dirs[i]).cast<float>())
+                                    : Eigen::Vector3f::UnitZ();
       if (!valid[i]) batch[i].t_far = 0, batch[i].t_near = 1;
     }
     std::vector<Hit> hits(batch.size());
@@ -189,7 +205,8 @@ TEST(Rig, TheStreetSeenThroughTheRigLooksLikeAStreet) {
     cv::Mat img(cam.height_px(), cam.width_px(), CV_8UC3);
     std::size_t sky = 0, building = 0, ground = 0;
     for (std::size_t i = 0; i < hits.size(); ++i) {
-      img.at<cv::Vec3b>(static_cast<int>(i / cam.width_px()), static_cast<int>(i % cam.width_px())) = Colour(scene, hits[i]);
+      img.at<cv::Vec3b>(static_cast<int>(i / cam.width_px()), static_cast<int>(i % cam.width_px())) =
+          Colour(scene, hits[i]);
       sky += !hits[i].hit();
       building += hits[i].cls == GeometryClass::kBuilding;
       ground += hits[i].cls == GeometryClass::kGround;
@@ -197,7 +214,8 @@ TEST(Rig, TheStreetSeenThroughTheRigLooksLikeAStreet) {
     const double n = static_cast<double>(hits.size());
     cv::imwrite((std::filesystem::path(SKYDOME_BINARY_DIR) / ("street_" + rig[c].name + ".png")).string(), img);
     EXPECT_GT(building / n, 0.05) << rig[c].name;
-    if (rig[c].name == "up_left" || rig[c].name == "up_right" || rig[c].name == "pano") EXPECT_GT(sky / n, 0.03) << rig[c].name;
+    if (rig[c].name == "up_left" || rig[c].name == "up_right" || rig[c].name == "pano")
+      EXPECT_GT(sky / n, 0.03) << rig[c].name;
     if (rig[c].name == "front" || rig[c].name == "back") EXPECT_GT(ground / n, 0.1) << rig[c].name;
     std::printf("%-8s sky %.3f building %.3f ground %.3f\n", rig[c].name.c_str(), sky / n, building / n, ground / n);
   }

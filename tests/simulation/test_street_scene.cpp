@@ -55,7 +55,8 @@ TEST(StreetScene, StreetFreeOfBuildings) {
   // No building triangle (balconies included) reaches over the road.
   for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t) {
     if (s.mesh.geometry_class[t] != GeometryClass::kBuilding) continue;
-    for (auto i : s.mesh.triangles[t]) ASSERT_GT(std::abs(s.StreetFromEnu(s.mesh.vertices[i]).x()), s.road_half_width_m());
+    for (auto i : s.mesh.triangles[t])
+      ASSERT_GT(std::abs(s.StreetFromEnu(s.mesh.vertices[i]).x()), s.road_half_width_m());
   }
 }
 
@@ -107,7 +108,8 @@ TEST(StreetScene, CrossroadsLeaveTheCrossStreetOpen) {
   o.crossroads = true;
   const StreetScene s = BuildStreetScene(o);
   for (const Building& b : s.buildings) {
-    EXPECT_TRUE(b.along_max_m <= -0.5 * o.cross_street_width_m + 1e-9 || b.along_min_m >= 0.5 * o.cross_street_width_m - 1e-9)
+    EXPECT_TRUE(b.along_max_m <= -0.5 * o.cross_street_width_m + 1e-9 ||
+                b.along_min_m >= 0.5 * o.cross_street_width_m - 1e-9)
         << b.id;
   }
 }

@@ -25,7 +25,8 @@ double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
   return (a + t * ab - p).norm();
 }
 
-bool InTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+bool InTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                const Eigen::Vector2d& c) {
   auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   const double d1 = cross(b - a, p - a), d2 = cross(c - b, p - b), d3 = cross(a - c, p - c);
   return !((d1 < 0 || d2 < 0 || d3 < 0) && (d1 > 0 || d2 > 0 || d3 > 0));
@@ -39,7 +40,8 @@ double PathClearance(const TriangleMesh& m, const CityPath& path) {
     const Eigen::Vector2d p = path.start_enu.head<2>() + s * dir;
     for (std::size_t t = 0; t < m.triangle_count(); ++t) {
       const auto& tri = m.triangles[t];
-      const Eigen::Vector2d a = m.vertices[tri[0]].head<2>(), b = m.vertices[tri[1]].head<2>(), c = m.vertices[tri[2]].head<2>();
+      const Eigen::Vector2d a = m.vertices[tri[0]].head<2>(), b = m.vertices[tri[1]].head<2>(),
+                            c = m.vertices[tri[2]].head<2>();
       if (InTriangle(p, a, b, c) && std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) > 1e-9) return 0;
       best = std::min({best, SegmentDistance(p, a, b), SegmentDistance(p, b, c), SegmentDistance(p, c, a)});
     }

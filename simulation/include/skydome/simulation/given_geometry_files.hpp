@@ -11,9 +11,9 @@
 namespace skydome {
 
 struct GivenGeometryFile {
-  std::string type;  ///< "mesh" or "point_cloud" (the manifest's geometry type)
-  std::string file;  ///< relative to the output folder
-  std::string crs;   ///< the manifest's crs text ("lambert93", "utm:31N", "enu")
+  std::string type;      ///< "mesh" or "point_cloud" (the manifest's geometry type)
+  std::string file;      ///< relative to the output folder
+  std::string crs;       ///< the manifest's crs text ("lambert93", "utm:31N", "enu")
   bool primary = false;  ///< the manifest lists the primary ones; the others hold the same data
 };
 

@@ -18,16 +18,16 @@
 namespace skydome {
 
 struct MultiBeamOptions {
-  int beams = 16;                   ///< evenly spread over [min, max] elevation
+  int beams = 16;  ///< evenly spread over [min, max] elevation
   double min_elevation_deg = -15.0;
   double max_elevation_deg = 15.0;
   double rotation_hz = 10.0;
-  double azimuth_step_deg = 0.2;    ///< between firings
+  double azimuth_step_deg = 0.2;                      ///< between firings
   Eigen::Vector3d position_vehicle_m{0.4, 0.0, 2.3};  ///< level, on the roof
 };
 
 struct ProfilerOptions {
-  double line_rate_hz = 100.0;      ///< full circles per second, in the plane across the vehicle
+  double line_rate_hz = 100.0;  ///< full circles per second, in the plane across the vehicle
   double angle_step_deg = 0.25;
   Eigen::Vector3d position_vehicle_m{-1.2, 0.0, 2.6};
 };
@@ -38,16 +38,16 @@ struct LidarOptions {
   bool use_profiler = true;
   ProfilerOptions profiler;
   double max_range_m = 120.0;
-  double min_range_m = 1.0;          ///< returns closer than this (the van itself) are not kept
-  double range_noise_m = 0.01;       ///< standard deviation along the beam
+  double min_range_m = 1.0;     ///< returns closer than this (the van itself) are not kept
+  double range_noise_m = 0.01;  ///< standard deviation along the beam
   double leaf_return_probability = 0.5;
-  int max_pass_through = 6;          ///< leaves a pulse may pass before it is lost
+  int max_pass_through = 6;                               ///< leaves a pulse may pass before it is lost
   Eigen::Vector3d misregistration_m{0.03, -0.02, 0.015};  ///< added to every point
-  double misregistration_yaw_deg = 0.02;                   ///< about the trajectory's start
+  double misregistration_yaw_deg = 0.02;                  ///< about the trajectory's start
   double start_time_s = 0.0;
-  double end_time_s = -1.0;          ///< < 0: the end of the trajectory
+  double end_time_s = -1.0;            ///< < 0: the end of the trajectory
   bool keep_sensor_positions = false;  ///< fill LidarScan::sensor_enu (memory)
-  int threads = 0;                   ///< ray-casting threads, 0 = all; the result never depends on it
+  int threads = 0;                     ///< ray-casting threads, 0 = all; the result never depends on it
   std::uint64_t seed = 13;
   /// Throws InputError naming the field.
   void Check() const;
@@ -63,7 +63,7 @@ struct LidarScan {
   /// return 1 of 1.
   PointCloud cloud;
   std::vector<LidarSource> source;
-  std::vector<MaterialKind> material;     ///< what each return came from (truth)
+  std::vector<MaterialKind> material;       ///< what each return came from (truth)
   std::vector<Eigen::Vector3d> sensor_enu;  ///< true sensor centre per point (keep_sensor_positions)
   std::size_t pulses = 0;
   std::size_t lost = 0;         ///< no return: sky, beyond range, glass, or through the leaves

@@ -17,11 +17,11 @@ enum class MaterialKind : std::uint8_t {
   kRoad,      ///< asphalt
   kSidewalk,  ///< pavement and the ground around the blocks
   kCar,
-  kPole,      ///< lamp posts
-  kCable,     ///< overhead cables across the street
-  kCrane,     ///< a construction crane behind the block
-  kTrunk,     ///< tree trunks
-  kLeaf,      ///< the small quads of a tree crown
+  kPole,   ///< lamp posts
+  kCable,  ///< overhead cables across the street
+  kCrane,  ///< a construction crane behind the block
+  kTrunk,  ///< tree trunks
+  kLeaf,   ///< the small quads of a tree crown
 };
 
 struct MaterialInfo {

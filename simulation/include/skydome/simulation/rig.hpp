@@ -27,7 +27,7 @@ struct RigCamera {
 };
 
 struct RigOptions {
-  int width_px = 1024;           ///< perspective cameras
+  int width_px = 1024;  ///< perspective cameras
   int height_px = 768;
   double horizontal_fov_deg = 90.0;
   double k1 = -0.06, k2 = 0.01;  ///< mild barrel distortion (OpenCV k1 k2, p1 = p2 = k3 = 0)
@@ -58,13 +58,13 @@ struct ImageShot {
   std::size_t epoch = 0;   ///< index of the firing (all cameras fire together)
   double time_s = 0;       ///< from the start of the trajectory
   Pose true_pose;
-  Pose given_pose;         ///< with the INS-like error of its epoch
+  Pose given_pose;  ///< with the INS-like error of its epoch
   double exposure_s = 0;
 };
 
 struct ShotOptions {
-  double interval_s = 1.5;       ///< between firings
-  int max_epochs = 0;            ///< 0: as many as fit the trajectory
+  double interval_s = 1.5;  ///< between firings
+  int max_epochs = 0;       ///< 0: as many as fit the trajectory
   double base_exposure_s = 0.002;
   double exposure_jitter = 0.15;  ///< per image, log-normal standard deviation
   PoseErrorOptions pose_errors;

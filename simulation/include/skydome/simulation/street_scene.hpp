@@ -26,32 +26,32 @@ struct StreetSceneOptions {
   double street_heading_deg = 0.0;     ///< azimuth of the street's `along` axis (0 = north)
   double min_building_height_m = 5.0;  ///< eave heights are uniform in [min, max]
   double max_building_height_m = 40.0;
-  double min_building_width_m = 9.0;   ///< along the street
+  double min_building_width_m = 9.0;  ///< along the street
   double max_building_width_m = 24.0;
   double min_building_depth_m = 10.0;  ///< across the street
   double max_building_depth_m = 16.0;
-  double setback_probability = 0.3;    ///< share of buildings set back from the building line
+  double setback_probability = 0.3;  ///< share of buildings set back from the building line
   double max_setback_m = 3.0;
-  double alley_probability = 0.12;     ///< chance of a 3-7 m gap after a building
-  bool crossroads = false;             ///< a cross street at along = 0
+  double alley_probability = 0.12;  ///< chance of a 3-7 m gap after a building
+  bool crossroads = false;          ///< a cross street at along = 0
   double cross_street_width_m = 16.0;
   double floor_height_m = 3.1;
-  double bay_width_m = 2.7;            ///< window spacing along a facade
-  double window_fraction = 0.65;       ///< mean share of facade cells with a window
-  double window_recess_m = 0.18;       ///< glass set back into the wall (a recess LoD2 lacks)
-  double min_wall_albedo = 0.2;        ///< grey-ish walls: albedo uniform in [min, max]
+  double bay_width_m = 2.7;       ///< window spacing along a facade
+  double window_fraction = 0.65;  ///< mean share of facade cells with a window
+  double window_recess_m = 0.18;  ///< glass set back into the wall (a recess LoD2 lacks)
+  double min_wall_albedo = 0.2;   ///< grey-ish walls: albedo uniform in [min, max]
   double max_wall_albedo = 0.6;
   double bright_wall_probability = 0.2;  ///< share of bright walls (albedo 0.8-0.9, white render)
   double gabled_roof_probability = 0.4;
-  double balcony_probability = 0.35;   ///< share of buildings with balconies on the street facade
+  double balcony_probability = 0.35;  ///< share of buildings with balconies on the street facade
   double chimney_probability = 0.6;
-  int trees = 12;                      ///< street trees along the sidewalks
-  double crown_radius_m = 2.8;         ///< clipped to leave 0.5 m to the facades
-  double leaves_per_m3 = 5.0;          ///< leaf quads per cubic metre of crown (optical depth ~1)
+  int trees = 12;               ///< street trees along the sidewalks
+  double crown_radius_m = 2.8;  ///< clipped to leave 0.5 m to the facades
+  double leaves_per_m3 = 5.0;   ///< leaf quads per cubic metre of crown (optical depth ~1)
   double leaf_size_m = 0.28;
-  int cars = 10;                       ///< parked along the curbs
+  int cars = 10;  ///< parked along the curbs
   int lamp_posts = 8;
-  int cables = 3;                      ///< overhead cables across the street
+  int cables = 3;  ///< overhead cables across the street
   bool crane = true;
   std::uint64_t seed = 1;
 
@@ -77,7 +77,7 @@ struct Building {
   double depth_m = 0;
   bool balconies = false;
   int chimneys = 0;
-  int roof_boxes = 0;         ///< roof furniture on a flat roof
+  int roof_boxes = 0;  ///< roof furniture on a flat roof
 };
 
 struct Tree {
@@ -106,9 +106,7 @@ struct StreetScene {
   Eigen::Vector2d StreetFromEnu(const Eigen::Vector3d& p_enu) const;
   /// Index of the building whose solid (footprint, z in [0, roof]) contains p, or -1.
   int BuildingContaining(const Eigen::Vector3d& p_enu) const;
-  MaterialKind KindOfTriangle(std::size_t triangle) const {
-    return materials[triangle_material[triangle]].kind;
-  }
+  MaterialKind KindOfTriangle(std::size_t triangle) const { return materials[triangle_material[triangle]].kind; }
 };
 
 /// Builds the world. Deterministic: the same options (seed included) give the same scene, bit for

@@ -13,24 +13,24 @@ struct CityPathOptions {
   double min_clearance_m = 4.0;   ///< distance the path keeps from every building
   double max_clearance_m = 25.0;  ///< beyond it the ground is open, not a street
   double max_length_m = 120.0;
-  double min_length_m = 20.0;     ///< shorter runs are no street: InputError
-  double search_radius_m = 200.0; ///< around the ENU origin
+  double min_length_m = 20.0;      ///< shorter runs are no street: InputError
+  double search_radius_m = 200.0;  ///< around the ENU origin
   void Check() const;
 };
 
 /// A straight run of open ground between buildings.
 struct CityPath {
   Eigen::Vector3d start_enu = Eigen::Vector3d::Zero();  ///< z: the ground height there
-  double heading_deg = 0;  ///< azimuth, clockwise from north
+  double heading_deg = 0;                               ///< azimuth, clockwise from north
   double length_m = 0;
   double mean_clearance_m = 0;
 };
 
 /// The longest straight path (sampled every 5 degrees through points 4 m apart) that keeps
 /// min_clearance_m from buildings, stays within max_clearance_m of one, and has buildings on both
-/// sides of its middle (within max_clearance_m + 5 m), within the search radius. Ground height: the median of the lowest heights of the buildings within 50 m of
-/// the path's middle.
-/// Throws InputError when the mesh has no building near the origin or no such path exists.
+/// sides of its middle (within max_clearance_m + 5 m), within the search radius. Ground height: the median of the
+/// lowest heights of the buildings within 50 m of the path's middle. Throws InputError when the mesh has no building
+/// near the origin or no such path exists.
 CityPath FindCityPath(const TriangleMesh& city_enu, const CityPathOptions& options = {});
 
 /// The city mesh as a StreetScene: its building triangles (walls, roofs by SurfaceKind; no

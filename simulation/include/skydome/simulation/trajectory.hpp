@@ -15,13 +15,13 @@
 namespace skydome {
 
 struct TrajectoryOptions {
-  double speed_mps = 8.0;          ///< constant speed along the path
-  double start_along_m = -30.0;    ///< where the path starts along the street
-  double length_m = 60.0;          ///< path length
-  double lane_offset_m = 0.0;      ///< across the street, + to the right of its centre line
-  bool turn_at_crossroads = false; ///< turn right into the cross street (needs crossroads)
+  double speed_mps = 8.0;           ///< constant speed along the path
+  double start_along_m = -30.0;     ///< where the path starts along the street
+  double length_m = 60.0;           ///< path length
+  double lane_offset_m = 0.0;       ///< across the street, + to the right of its centre line
+  bool turn_at_crossroads = false;  ///< turn right into the cross street (needs crossroads)
   double turn_radius_m = 9.0;
-  double sway_sigma_deg = 0.3;     ///< standard deviation of the body's true roll and pitch (smooth)
+  double sway_sigma_deg = 0.3;  ///< standard deviation of the body's true roll and pitch (smooth)
   std::uint64_t seed = 3;
   /// Throws InputError naming the field.
   void Check() const;
@@ -60,7 +60,7 @@ class Trajectory {
   Eigen::Vector2d along_enu_, across_enu_;
   double heading_offset_deg_ = 0;
   Eigen::Vector3d origin_enu_ = Eigen::Vector3d::Zero();  ///< street frame origin (ground height in z)
-  double turn_start_m_ = 0;  ///< path length where the arc begins (infinite: no turn)
+  double turn_start_m_ = 0;                               ///< path length where the arc begins (infinite: no turn)
   double sway_freq_hz_[6] = {}, sway_phase_[6] = {};
 };
 
