@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_caster.hpp"
 #include "skydome/lidar/source_to_enu.hpp"
 #include "skydome/simulation/given_geometry.hpp"
+#include "skydome/simulation/lidar_scanner.hpp"
 #include "skydome/simulation/street_scene_city.hpp"
 #include "skydome/simulation/trajectory.hpp"
 
@@ -91,6 +93,15 @@ TEST(CityPath, DrivesThroughBerlin) {
     EXPECT_GT(h.distance_m, 4.0 - 1.5);
   }
   EXPECT_LT(std::min(hits[0].distance_m, hits[1].distance_m), 30.0);  // a street, not a square
+  // The lidar scans the real model as it scans the procedural street: ground and buildings.
+  LidarOptions lo = LidarOptions::Light();
+  lo.end_time_s = 1.0;
+  const LidarScan scan = ScanStreet(world, rays, t, lo);
+  std::map<std::uint8_t, std::size_t> codes;
+  for (auto c : scan.cloud.las_class) ++codes[c];
+  EXPECT_GT(codes[2], 1000u);
+  EXPECT_GT(codes[6], 1000u);
+  EXPECT_EQ(codes.size(), 2u);
 }
 
 TEST(CityPath, NoBuildingNearTheOriginIsAnInputError) {
