@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_caster.hpp"
@@ -59,8 +60,10 @@ class PulseSource {
     Eigen::Vector3d d_vehicle, at_vehicle;
     if (kind_ == LidarSource::kMultiBeam) {
       const MultiBeamOptions& m = o_.multi_beam;
-      const double e = (m.beams == 1 ? m.max_elevation_deg
-                                     : m.min_elevation_deg + (m.max_elevation_deg - m.min_elevation_deg) * beam / (m.beams - 1)) * kDeg;
+      const double e =
+          (m.beams == 1 ? m.max_elevation_deg
+                        : m.min_elevation_deg + (m.max_elevation_deg - m.min_elevation_deg) * beam / (m.beams - 1)) *
+          kDeg;
       d_vehicle = {std::cos(e) * std::cos(turn_angle), std::cos(e) * std::sin(turn_angle), std::sin(e)};
       at_vehicle = m.position_vehicle_m;
       p.scan_angle_deg = static_cast<float>(e / kDeg);
@@ -84,10 +87,17 @@ class PulseSource {
   VehicleState vehicle_;
 };
 
+RayCasterOptions CasterOptions(const LidarOptions& o) {
+  RayCasterOptions c;
+  c.threads = o.threads;
+  c.coherent = false;  // beams fan out
+  return c;
+}
+
 class Scanner {
  public:
   Scanner(const StreetScene& scene, const RayScene& world, const LidarOptions& o, const Trajectory& t)
-      : scene_(scene), caster_(world), o_(o) {
+      : scene_(scene), caster_(world, CasterOptions(o)), o_(o) {
     pivot_ = t.At(0).position_enu;
     misregister_ = Eigen::AngleAxisd(o.misregistration_yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
@@ -171,12 +181,22 @@ class Scanner {
 
 void LidarOptions::Check() const {
   const MultiBeamOptions& m = multi_beam;
-  for (double v : {m.min_elevation_deg, m.max_elevation_deg, m.rotation_hz, m.azimuth_step_deg, profiler.line_rate_hz,
-                   profiler.angle_step_deg, max_range_m, min_range_m, range_noise_m, leaf_return_probability,
-                   misregistration_yaw_deg, start_time_s, end_time_s})
-    Require(std::isfinite(v), "(a number): is not finite");
+  const std::pair<const char*, double> numbers[] = {{"multi_beam.min_elevation_deg", m.min_elevation_deg},
+                                                    {"multi_beam.max_elevation_deg", m.max_elevation_deg},
+                                                    {"multi_beam.rotation_hz", m.rotation_hz},
+                                                    {"multi_beam.azimuth_step_deg", m.azimuth_step_deg},
+                                                    {"profiler.line_rate_hz", profiler.line_rate_hz},
+                                                    {"profiler.angle_step_deg", profiler.angle_step_deg},
+                                                    {"max_range_m", max_range_m},
+                                                    {"min_range_m", min_range_m},
+                                                    {"range_noise_m", range_noise_m},
+                                                    {"leaf_return_probability", leaf_return_probability},
+                                                    {"misregistration_yaw_deg", misregistration_yaw_deg},
+                                                    {"start_time_s", start_time_s},
+                                                    {"end_time_s", end_time_s}};
+  for (const auto& [name, value] : numbers) Require(std::isfinite(value), std::string("'") + name + "': is not finite");
   Require(m.position_vehicle_m.allFinite() && profiler.position_vehicle_m.allFinite() && misregistration_m.allFinite(),
-          "(a position): is not finite");
+          "'multi_beam.position_vehicle_m', 'profiler.position_vehicle_m' or 'misregistration_m': not finite");
   Require(m.beams >= 1 && m.beams <= 256, "'multi_beam.beams': must be in [1, 256]");
   Require(m.min_elevation_deg >= -90 && m.max_elevation_deg <= 90 && m.min_elevation_deg <= m.max_elevation_deg,
           "'multi_beam.min/max_elevation_deg': need -90 <= min <= max <= 90");
@@ -189,6 +209,7 @@ void LidarOptions::Check() const {
   Require(leaf_return_probability >= 0 && leaf_return_probability <= 1, "'leaf_return_probability': must be in [0, 1]");
   Require(max_pass_through >= 1, "'max_pass_through': must be >= 1");
   Require(start_time_s >= 0, "'start_time_s': must be >= 0");
+  Require(threads >= 0, "'threads': must be >= 0");
 }
 
 LidarOptions LidarOptions::Light() {
