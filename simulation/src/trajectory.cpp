@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 #include "street_random.hpp"
@@ -21,8 +22,11 @@ void Require(bool ok, const std::string& what) {
 }  // namespace
 
 void TrajectoryOptions::Check() const {
-  for (double v : {speed_mps, start_along_m, length_m, lane_offset_m, turn_radius_m, sway_sigma_deg})
-    Require(std::isfinite(v), "trajectory options: a value is not finite");
+  const std::pair<const char*, double> numbers[] = {
+      {"speed_mps", speed_mps},         {"start_along_m", start_along_m}, {"length_m", length_m},
+      {"lane_offset_m", lane_offset_m}, {"turn_radius_m", turn_radius_m}, {"sway_sigma_deg", sway_sigma_deg}};
+  for (const auto& [name, value] : numbers)
+    Require(std::isfinite(value), std::string("trajectory option '") + name + "': is not finite");
   Require(speed_mps > 0, "trajectory option 'speed_mps': must be > 0");
   Require(length_m > 0, "trajectory option 'length_m': must be > 0");
   Require(turn_radius_m >= 3, "trajectory option 'turn_radius_m': must be >= 3 m");
@@ -51,12 +55,35 @@ Trajectory Trajectory::AlongStreet(const StreetScene& scene, const TrajectoryOpt
                 options.start_along_m + options.length_m <= 0.5 * so.street_length_m + 60,
             "trajectory options 'start_along_m'/'length_m': the path leaves the modelled street");
   }
-  street_random::Rng rng(options.seed);
-  for (int k = 0; k < 6; ++k) {
-    t.sway_freq_hz_[k] = rng.Uniform(0.15, 0.8);
-    t.sway_phase_[k] = rng.Uniform(0, 2 * std::numbers::pi);
-  }
+  t.InitSway();
   return t;
+}
+
+Trajectory Trajectory::Straight(const Eigen::Vector3d& start_enu, double heading_deg,
+                                const TrajectoryOptions& options) {
+  options.Check();
+  Require(start_enu.allFinite() && std::isfinite(heading_deg), "straight trajectory: start or heading not finite");
+  Trajectory t;
+  t.options_ = options;
+  t.options_.start_along_m = 0;
+  t.options_.lane_offset_m = 0;
+  t.options_.turn_at_crossroads = false;
+  const double h = heading_deg * kDeg;
+  t.along_enu_ = Eigen::Vector2d(std::sin(h), std::cos(h));
+  t.across_enu_ = Eigen::Vector2d(std::cos(h), -std::sin(h));
+  t.heading_offset_deg_ = heading_deg;
+  t.origin_enu_ = start_enu;
+  t.turn_start_m_ = std::numeric_limits<double>::infinity();
+  t.InitSway();
+  return t;
+}
+
+void Trajectory::InitSway() {
+  street_random::Rng rng(options_.seed);
+  for (int k = 0; k < 6; ++k) {
+    sway_freq_hz_[k] = rng.Uniform(0.15, 0.8);
+    sway_phase_[k] = rng.Uniform(0, 2 * std::numbers::pi);
+  }
 }
 
 Eigen::Vector2d Trajectory::StreetPoint(double s, double& heading_street_rad) const {
@@ -80,8 +107,8 @@ VehicleState Trajectory::At(double time_s) const {
   v.time_s = std::clamp(time_s, 0.0, duration_s());
   double heading_rad = 0;
   const Eigen::Vector2d st = StreetPoint(v.time_s * options_.speed_mps, heading_rad);
-  const Eigen::Vector2d p = st.x() * across_enu_ + st.y() * along_enu_;
-  v.position_enu = Eigen::Vector3d(p.x(), p.y(), 0.0);
+  const Eigen::Vector2d p = origin_enu_.head<2>() + st.x() * across_enu_ + st.y() * along_enu_;
+  v.position_enu = Eigen::Vector3d(p.x(), p.y(), origin_enu_.z());
   v.heading_deg = heading_offset_deg_ + heading_rad / kDeg;
   // Three sines per angle of amplitude sigma sqrt(2/3): variance sigma^2, smooth.
   const double a = options_.sway_sigma_deg * std::sqrt(2.0 / 3.0);
@@ -96,8 +123,12 @@ VehicleState Trajectory::At(double time_s) const {
 }
 
 void PoseErrorOptions::Check() const {
-  for (double v : {attitude_sigma_deg, position_sigma_m, correlation_time_s, white_fraction})
-    Require(std::isfinite(v), "pose error options: a value is not finite");
+  const std::pair<const char*, double> numbers[] = {{"attitude_sigma_deg", attitude_sigma_deg},
+                                                    {"position_sigma_m", position_sigma_m},
+                                                    {"correlation_time_s", correlation_time_s},
+                                                    {"white_fraction", white_fraction}};
+  for (const auto& [name, value] : numbers)
+    Require(std::isfinite(value), std::string("pose error option '") + name + "': is not finite");
   Require(attitude_sigma_deg >= 0, "pose error option 'attitude_sigma_deg': must be >= 0");
   Require(position_sigma_m >= 0, "pose error option 'position_sigma_m': must be >= 0");
   Require(correlation_time_s > 0, "pose error option 'correlation_time_s': must be > 0");
@@ -136,7 +167,8 @@ Pose ApplyPoseError(const Pose& pose, const PoseError& error) {
   const double angle = error.rotation_rad.norm();
   if (angle > 0) {
     out.R_world_from_camera =
-        (Eigen::Quaterniond(Eigen::AngleAxisd(angle, error.rotation_rad / angle)) * pose.R_world_from_camera).normalized();
+        (Eigen::Quaterniond(Eigen::AngleAxisd(angle, error.rotation_rad / angle)) * pose.R_world_from_camera)
+            .normalized();
   }
   out.C_world += error.position_m;
   return out;

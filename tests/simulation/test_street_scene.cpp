@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <set>
@@ -54,7 +55,8 @@ TEST(StreetScene, StreetFreeOfBuildings) {
   // No building triangle (balconies included) reaches over the road.
   for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t) {
     if (s.mesh.geometry_class[t] != GeometryClass::kBuilding) continue;
-    for (auto i : s.mesh.triangles[t]) ASSERT_GT(std::abs(s.StreetFromEnu(s.mesh.vertices[i]).x()), s.road_half_width_m());
+    for (auto i : s.mesh.triangles[t])
+      ASSERT_GT(std::abs(s.StreetFromEnu(s.mesh.vertices[i]).x()), s.road_half_width_m());
   }
 }
 
@@ -106,7 +108,8 @@ TEST(StreetScene, CrossroadsLeaveTheCrossStreetOpen) {
   o.crossroads = true;
   const StreetScene s = BuildStreetScene(o);
   for (const Building& b : s.buildings) {
-    EXPECT_TRUE(b.along_max_m <= -0.5 * o.cross_street_width_m + 1e-9 || b.along_min_m >= 0.5 * o.cross_street_width_m - 1e-9)
+    EXPECT_TRUE(b.along_max_m <= -0.5 * o.cross_street_width_m + 1e-9 ||
+                b.along_min_m >= 0.5 * o.cross_street_width_m - 1e-9)
         << b.id;
   }
 }
@@ -162,6 +165,7 @@ TEST(StreetScene, TreeCrownsLetTheSkyThrough) {
       weight += r;
     }
     EXPECT_NEAR(measured, expected / weight, 0.12);
+    std::printf("crown R %.2f m: %.3f of the rays escape (Beer-Lambert %.3f)\n", R, measured, expected / weight);
   }
 }
 
@@ -186,7 +190,12 @@ TEST(StreetScene, BadOptionsAreInputErrors) {
   EXPECT_THROW(BuildStreetScene(o), InputError);
   o = {};
   o.street_length_m = std::nan("");
-  EXPECT_THROW(BuildStreetScene(o), InputError);
+  try {
+    BuildStreetScene(o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("street_length_m"), std::string::npos);
+  }
   o = {};
   o.window_fraction = 1.5;
   EXPECT_THROW(BuildStreetScene(o), InputError);
