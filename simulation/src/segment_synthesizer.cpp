@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "skydome/core/camera.hpp"
@@ -15,11 +16,14 @@
 #include "skydome/simulation/citygml_writer.hpp"
 #include "skydome/simulation/obj_writer.hpp"
 #include "skydome/simulation/ply_writer.hpp"
+#include "skydome/simulation/render_sky.hpp"
 #include "skydome/simulation/renderer.hpp"
+#include "skydome/simulation/street_scene_city.hpp"
 #include "skydome/simulation/sensor_io.hpp"
 #include "skydome/simulation/truth_files.hpp"
 #include "synth_city.hpp"
 #include "synth_output.hpp"
+#include "synth_sky.hpp"
 
 namespace skydome {
 namespace {
@@ -27,9 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using synth::AddSeconds;
-
-/// Buildings of a --city model count when a vertex lies this close to the street's centre line.
-constexpr double kCityNearRadius_m = 60.0;
 
 json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 json Arr(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
@@ -74,38 +75,47 @@ Eigen::Vector3d CrsFromEnu(const EnuFrame& frame, const Crs& crs, const Eigen::V
   return {en.x(), en.y(), g.height_m};
 }
 
-/// --sky-exr: a float EXR on the contract's dome grid, finite and >= 0.
-void CheckSkyExr(const fs::path& path) {
-  if (!fs::is_regular_file(path)) throw InputError("--sky-exr " + path.string() + ": no such file");
-  const RawImage raw = ReadImage(path);
-  const LinearImage& im = raw.stored;
-  if (im.height_px < 2 || im.width_px != 2 * im.height_px) {
-    throw InputError("--sky-exr " + path.string() + ": " + std::to_string(im.width_px) + " x " +
-                     std::to_string(im.height_px) + " is not the contract's dome grid (W = 2 H)");
-  }
-  for (const float v : im.rgb) {
-    if (!std::isfinite(v) || v < 0) throw InputError("--sky-exr " + path.string() + ": a negative or non-finite value");
-  }
-  // The true sky (true_sky.hpp) is tabulated from its atmosphere and has no constructor from a
-  // given dome yet: refuse rather than render a sky other than the one the user gave.
-  throw InputError("--sky-exr " + path.string() +
-                   ": a given sky is not supported by this build yet (the renderer's true sky cannot be "
-                   "set from a dome); leave --sky-exr out to use the simulated atmosphere");
-}
-
 struct World {
   StreetScene scene;
+  Trajectory trajectory;
   std::optional<synth::UserCity> city;
 };
 
+/// The procedural street, or the user's city model with a straight drive along its widest street.
 World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
-  World w{BuildStreetScene(o.street), std::nullopt};
-  if (!o.city_file.empty()) {
-    const double half = 0.5 * o.street.street_length_m;
-    w.city = synth::LoadUserCity(o.city_file, frame, w.scene, half, kCityNearRadius_m);
-    synth::ReplaceBuildings(w.scene, w.city->mesh_enu);
+  if (o.city_file.empty()) {
+    StreetScene scene = BuildStreetScene(o.street);
+    Trajectory trajectory = Trajectory::AlongStreet(scene, o.trajectory);
+    return {std::move(scene), std::move(trajectory), std::nullopt};
   }
-  return w;
+  synth::UserCity city = synth::LoadUserCity(o.city_file, frame);
+  CityPathOptions path_options;
+  path_options.max_length_m = std::max(o.trajectory.length_m, path_options.min_length_m);
+  CityPath path;
+  try {
+    path = FindCityPath(city.mesh_enu, path_options);
+  } catch (const InputError& e) {
+    throw InputError("--city " + o.city_file.string() + ": " + e.what());
+  }
+  TrajectoryOptions t = o.trajectory;
+  t.length_m = std::min(t.length_m, path.length_m);
+  StreetScene scene = SceneFromCityMesh(city.mesh_enu, path.start_enu.z());
+  Trajectory trajectory = Trajectory::Straight(path.start_enu, path.heading_deg, t);
+  return {std::move(scene), std::move(trajectory), std::move(city)};
+}
+
+/// The renderer's sky: the true sky, or the given dome lit by the true sky's sun, its direct
+/// irradiance scaled by the ratio of the domes' horizontal irradiances (green), which keeps the
+/// true sky's balance of sun and sky in the given dome's units.
+std::shared_ptr<const RenderSky> MakeRenderSky(const SynthOptions& o, const TrueSky& sky) {
+  if (o.sky_exr.empty()) return std::make_shared<TrueSkyLight>(sky);
+  Dome given = synth::ReadSkyExr(o.sky_exr);
+  const double e_given = synth::HorizontalIrradiance(given).y();
+  const double e_true = synth::HorizontalIrradiance(sky.dome()).y();
+  const double scale = e_true > 0 ? e_given / e_true : 0.0;
+  const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
+  const Eigen::Vector3d direct = sun.z() > 0 ? Eigen::Vector3d(scale * sky.DirectIrradianceRgb()) : Eigen::Vector3d::Zero();
+  return std::make_shared<synth::GivenDomeSky>(std::move(given), sun, direct, o.sky.sun_disk);
 }
 
 json CameraJson(const RigCamera& cam, const SensorOptions& sensor) {
@@ -127,14 +137,14 @@ json CameraJson(const RigCamera& cam, const SensorOptions& sensor) {
 }
 
 /// The sun as the sensor sees it for one image.
-SensorContext MakeContext(const SynthOptions& o, const TrueSky& sky, const Camera& camera, const Pose& pose,
+SensorContext MakeContext(const SynthOptions& o, const RenderSky& sky, const Camera& camera, const Pose& pose,
                           std::size_t index) {
   SensorContext ctx;
-  const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
+  const Eigen::Vector3d sun = sky.SunDirection().normalized();
   ctx.sun_direction_camera = pose.CameraFromWorldDirection(sun);
   if (const auto px = camera.Project(ctx.sun_direction_camera)) ctx.sun_px = *px;
   if (sun.z() > 0) {
-    const Eigen::Vector3d e = sky.DirectIrradianceRgb();
+    const Eigen::Vector3d e = sky.SunIrradiance();
     ctx.sun_irradiance = {e.x(), e.y(), e.z()};
   }
   ctx.seed = o.seed;
@@ -247,20 +257,20 @@ class Synthesizer {
   Synthesizer(const SynthOptions& o, const fs::path& dir) : o_(o), dir_(dir), frame_(o.origin) {}
 
   SynthSummary Run() {
-    World world = BuildWorld(o_, frame_);
-    const Trajectory trajectory = Trajectory::AlongStreet(world.scene, o_.trajectory);
+    const World world = BuildWorld(o_, frame_);
+    const Trajectory& trajectory = world.trajectory;
     const std::vector<RigCamera> rig = MakeRig(o_.rig);
     const std::vector<ImageShot> shots = PlanShots(trajectory, rig, o_.shots);
     CheckCamerasOutsideBuildings(world.scene, rig, shots);
-    if (!o_.sky_exr.empty()) CheckSkyExr(o_.sky_exr);
 
     // The truth dome is the sky seen from the segment's centre, at the cameras' height.
     observer_ = trajectory.At(0.5 * trajectory.duration_s()).position_enu;
-    observer_.z() = o_.rig.mount_height_m;
+    observer_.z() += o_.rig.mount_height_m;
     TrueSkyOptions sky_options = o_.sky;
     sky_options.threads = o_.threads;
     sky_options.atmosphere.ground_altitude_m = std::max(0.0, o_.origin.height_m);
     const TrueSky sky = TrueSky::ForSiteAndTime(sky_options, o_.origin, o_.time, observer_);
+    const std::shared_ptr<const RenderSky> render_sky = MakeRenderSky(o_, sky);
     crs_ = ChooseCrs(o_.origin);
 
     summary_.crs = world.city ? world.city->crs.ToString() : crs_.ToString();
@@ -269,17 +279,18 @@ class Synthesizer {
     summary_.sun_azimuth_deg = sun.azimuth_rad * 180.0 / M_PI;
     summary_.relative_to_truth = RelativeToRadiance(o_.sensor);
 
-    json images = RenderImages(world.scene, sky, rig, shots);
+    json images = RenderImages(world.scene, render_sky, rig, shots);
     json geometry = WriteGeometry(world, trajectory);
     WriteManifest(rig, images, geometry);
-    WriteTruth(sky, images);
+    const auto* given = dynamic_cast<const synth::GivenDomeSky*>(render_sky.get());
+    WriteTruth(sky, given ? given->dome() : sky.dome(), images);
     return summary_;
   }
 
  private:
-  json RenderImages(const StreetScene& scene, const TrueSky& sky, const std::vector<RigCamera>& rig,
-                    const std::vector<ImageShot>& shots) {
-    const StreetRenderer renderer(scene, sky);
+  json RenderImages(const StreetScene& scene, const std::shared_ptr<const RenderSky>& sky,
+                    const std::vector<RigCamera>& rig, const std::vector<ImageShot>& shots) {
+    const StreetRenderer renderer(scene.mesh, scene.triangle_material, scene.materials, sky);
     RenderOptions ro;
     ro.samples_per_pixel = o_.samples_per_pixel;
     ro.bounces = o_.bounces;
@@ -292,10 +303,10 @@ class Synthesizer {
       const RigCamera& rc = rig[shot.camera];
       const Camera camera = Camera::Create(rc.intrinsics, "cameras." + rc.name);
       const RenderedImage r = renderer.Render(camera, shot.true_pose, ro, i);
-      const LinearRadianceImage linear{r.width_px, r.height_px, r.radiance_rgb};
+      const LinearRadianceImage linear = AsLinearRadiance(r);
       const double exposure_s =
           ChooseExposure(linear, o_.gain, o_.sensor, o_.exposure_quantile, o_.exposure_target_dn);
-      const SensorOutput s = Expose(linear, exposure_s, o_.gain, MakeContext(o_, sky, camera, shot.true_pose, i), o_.sensor);
+      const SensorOutput s = Expose(linear, exposure_s, o_.gain, MakeContext(o_, *sky, camera, shot.true_pose, i), o_.sensor);
 
       char stem[96];
       std::snprintf(stem, sizeof stem, "%s_%03zu", rc.name.c_str(), shot.epoch);
@@ -363,8 +374,10 @@ class Synthesizer {
       fs::copy_file(o_.city_file, dir_ / name);
       geometry.push_back({{"type", "mesh"}, {"file", name}, {"crs", world.city->crs.ToString()},
                           {"height_offset", 0.0}});
-      summary_.city_buildings = world.city->buildings_near;
-      city_truth_ = {{"source", o_.city_file.string()}, {"buildings_near", world.city->buildings_near}};
+      summary_.city_buildings = world.city->mesh_enu.object_ids.size();
+      city_truth_ = {{"source", o_.city_file.string()},
+                     {"objects", world.city->mesh_enu.object_ids.size()},
+                     {"note", "the given model is the true world's buildings (no LoD2 errors)"}};
     } else {
       const GivenCityModel model = DeriveCityModel(world.scene, o_.given);
       WriteCityGml((dir_ / "city/block.gml").string(), model, frame_, crs_);
@@ -391,8 +404,7 @@ class Synthesizer {
     WriteJson(dir_ / "segment.json", manifest);
   }
 
-  void WriteTruth(const TrueSky& sky, const json& images) {
-    const Dome& dome = sky.dome();
+  void WriteTruth(const TrueSky& sky, const Dome& dome, const json& images) {
     LinearImage im(dome.grid.width_px, dome.grid.height_px);
     im.rgb = dome.rgb;
     const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
@@ -405,8 +417,7 @@ class Synthesizer {
                         {"originLatLonHeight", Eigen::Vector3d(o_.origin.lat_deg, o_.origin.lon_deg, o_.origin.height_m)},
                         {"observerEnu", observer_},
                         {"relativeToTruth", Eigen::Vector3d(f[0], f[1], f[2])},
-                        {"skyModel", std::string("skydome true sky: single-scattering atmosphere") +
-                                         (o_.sky.clouds ? " + cloud layer" : "") + ", sun disk left out"},
+                        {"skyModel", SkyModelText()},
                         {"units", std::string("true-sky radiance (camera RGB of W m-2 sr-1 nm-1); "
                                               "= contract relative radiance * relativeToTruth")}};
     fs::create_directories(dir_ / "truth");
@@ -425,6 +436,7 @@ class Synthesizer {
                            "clouds at a finite height show parallax from the other camera positions"},
                   {"sun_disk", "left out of the dome; its direct irradiance is direct_irradiance_rgb"},
                   {"units", "true-sky radiance; relative radiance (CONTRACT.md) * relative_to_truth = truth"}}},
+        {"sky_model", SkyModelText()},
         {"sun", {{"zenith_deg", summary_.sun_zenith_deg}, {"azimuth_deg", summary_.sun_azimuth_deg},
                  {"direction_enu", Vec(sun)}, {"direct_irradiance_rgb", Vec(direct)}}},
         {"relative_to_truth", Arr(f)},
@@ -438,6 +450,12 @@ class Synthesizer {
         {"images", image_truth_},
         {"image_count", images.size()}};
     WriteJson(dir_ / "truth/truth.json", truth);
+  }
+
+  std::string SkyModelText() const {
+    if (!o_.sky_exr.empty()) return "given lat-long sky " + o_.sky_exr.filename().string() + ", as given";
+    return std::string("skydome true sky: single-scattering atmosphere") + (o_.sky.clouds ? " + cloud layer" : "") +
+           ", sun disk left out";
   }
 
   static double PreviewWhite(const Dome& dome) {
