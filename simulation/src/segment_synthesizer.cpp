@@ -107,15 +107,15 @@ World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
 /// The renderer's sky: the true sky, or the given dome lit by the true sky's sun, its direct
 /// irradiance scaled by the ratio of the domes' horizontal irradiances (green), which keeps the
 /// true sky's balance of sun and sky in the given dome's units.
-std::shared_ptr<const RenderSky> MakeRenderSky(const SynthOptions& o, const TrueSky& sky) {
-  if (o.sky_exr.empty()) return std::make_shared<TrueSkyLight>(sky);
-  Dome given = synth::ReadSkyExr(o.sky_exr);
-  const double e_given = synth::HorizontalIrradiance(given).y();
+std::shared_ptr<const RenderSky> MakeRenderSky(const SynthOptions& o, const TrueSky& sky,
+                                               std::optional<Dome> given) {
+  if (!given) return std::make_shared<TrueSkyLight>(sky);
+  const double e_given = synth::HorizontalIrradiance(*given).y();
   const double e_true = synth::HorizontalIrradiance(sky.dome()).y();
   const double scale = e_true > 0 ? e_given / e_true : 0.0;
   const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
   const Eigen::Vector3d direct = sun.z() > 0 ? Eigen::Vector3d(scale * sky.DirectIrradianceRgb()) : Eigen::Vector3d::Zero();
-  return std::make_shared<synth::GivenDomeSky>(std::move(given), sun, direct, o.sky.sun_disk);
+  return std::make_shared<synth::GivenDomeSky>(std::move(*given), sun, direct, o.sky.sun_disk);
 }
 
 json CameraJson(const RigCamera& cam, const SensorOptions& sensor) {
@@ -257,6 +257,8 @@ class Synthesizer {
   Synthesizer(const SynthOptions& o, const fs::path& dir) : o_(o), dir_(dir), frame_(o.origin) {}
 
   SynthSummary Run() {
+    std::optional<Dome> given_sky;  // read first: a bad file fails before any work
+    if (!o_.sky_exr.empty()) given_sky = synth::ReadSkyExr(o_.sky_exr);
     const World world = BuildWorld(o_, frame_);
     const Trajectory& trajectory = world.trajectory;
     const std::vector<RigCamera> rig = MakeRig(o_.rig);
@@ -270,7 +272,7 @@ class Synthesizer {
     sky_options.threads = o_.threads;
     sky_options.atmosphere.ground_altitude_m = std::max(0.0, o_.origin.height_m);
     const TrueSky sky = TrueSky::ForSiteAndTime(sky_options, o_.origin, o_.time, observer_);
-    const std::shared_ptr<const RenderSky> render_sky = MakeRenderSky(o_, sky);
+    const std::shared_ptr<const RenderSky> render_sky = MakeRenderSky(o_, sky, std::move(given_sky));
     crs_ = ChooseCrs(o_.origin);
 
     summary_.crs = world.city ? world.city->crs.ToString() : crs_.ToString();

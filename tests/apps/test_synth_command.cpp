@@ -8,6 +8,8 @@
 #include <string>
 
 #include "apps/cli_run.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/core/segment_manifest.hpp"
 #include "support/scratch.hpp"
 
 namespace {
@@ -109,6 +111,33 @@ TEST(SynthCommand, SameSeedSameBytesWhateverTheThreads) {
   for (const auto& e : fs::directory_iterator(out)) {
     EXPECT_NE(e.path().filename().string().rfind(".partial", 0), 0u) << "staging folder left: " << e.path();
   }
+  fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SynthCommand, GivenCityAndGivenSky) {
+  const fs::path gml = kFixture / "city" / "block.gml";
+  const fs::path dome = kFixture / "truth" / "dome.exr";
+  if (!fs::exists(gml)) GTEST_SKIP() << "fixture not made";
+  const fs::path out = skydome::test::ScratchDir() / "given";
+  fs::remove_all(out);
+  const CliRun run = RunCli("synth --out " + out.string() + " --seed 2 --city " + gml.string() + " --sky-exr " +
+                            dome.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // The manifest lists a copy of the given model; the truth dome is the given sky as it was.
+  EXPECT_EQ(Slurp(out / "city" / "given.gml"), Slurp(gml));
+  const std::string manifest = Slurp(out / "segment.json");
+  EXPECT_TRUE(Has(manifest, "\"file\": \"city/given.gml\"")) << manifest;
+  const skydome::RawImage given = skydome::ReadImage(dome);
+  const skydome::RawImage truth = skydome::ReadImage(out / "truth" / "dome.exr");
+  ASSERT_EQ(truth.stored.width_px, given.stored.width_px);
+  EXPECT_TRUE(truth.stored.rgb == given.stored.rgb);  // its lower hemisphere was zero already
+  EXPECT_TRUE(fs::exists(out / "truth" / "labels" / "images" / "front_000.png"));
+  const skydome::SegmentManifest m = skydome::LoadSegmentManifest(out / "segment.json");
+  EXPECT_EQ(m.images.size(), 6u);
   fs::remove_all(out);
 }
 
