@@ -34,17 +34,18 @@ void Run(const SynthArgs& a) {
   if (a.threads < 0) throw InputError("--threads must be >= 0");
   options.threads = a.threads;
   const SynthSummary s = SynthesizeSegment(options, a.out);
-  std::cout << "wrote " << a.out << "/segment.json: " << s.images << " images, " << s.lidar_points
-            << " lidar points (" << s.crs << "), " << s.city_buildings << " buildings in the city model; sun zenith "
-            << s.sun_zenith_deg << " deg, azimuth " << s.sun_azimuth_deg << " deg; truth in " << a.out << "/truth\n";
+  std::cout << "wrote " << a.out << "/segment.json: " << s.images << " images, " << s.lidar_points << " lidar points ("
+            << s.crs << "), " << s.city_buildings << " buildings in the city model; sun zenith " << s.sun_zenith_deg
+            << " deg, azimuth " << s.sun_azimuth_deg << " deg; truth in " << a.out << "/truth\n";
 }
 
 }  // namespace
 
 void AddSynthCommand(CLI::App& app) {
   auto args = std::make_shared<SynthArgs>();
-  CLI::App* cmd = app.add_subcommand("synth", "Write a synthetic segment (images, calibration, lidar, city model) "
-                                              "and its ground truth (DIR/truth)");
+  CLI::App* cmd = app.add_subcommand("synth",
+                                     "Write a synthetic segment (images, calibration, lidar, city model) "
+                                     "and its ground truth (DIR/truth)");
   cmd->add_option("--out", args->out, "Output folder (created; made whole or not at all)")->required();
   cmd->add_option("--preset", args->preset,
                   "clear, cloudy, overcast, low-sun, high-sun, canyon or worn-sensor (default clear)");

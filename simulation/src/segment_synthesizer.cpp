@@ -2,7 +2,6 @@
 // exposed, the lidar scanned, the city model derived, and every file written with its truth.
 #include "skydome/simulation/segment_synthesizer.hpp"
 
-
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -18,8 +17,8 @@
 #include "skydome/simulation/ply_writer.hpp"
 #include "skydome/simulation/render_sky.hpp"
 #include "skydome/simulation/renderer.hpp"
-#include "skydome/simulation/street_scene_city.hpp"
 #include "skydome/simulation/sensor_io.hpp"
+#include "skydome/simulation/street_scene_city.hpp"
 #include "skydome/simulation/truth_files.hpp"
 #include "synth_city.hpp"
 #include "synth_crs.hpp"
@@ -73,14 +72,14 @@ World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
 /// The renderer's sky: the true sky, or the given dome lit by the true sky's sun, its direct
 /// irradiance scaled by the ratio of the domes' horizontal irradiances (green), which keeps the
 /// true sky's balance of sun and sky in the given dome's units.
-std::shared_ptr<const RenderSky> MakeRenderSky(const SynthOptions& o, const TrueSky& sky,
-                                               std::optional<Dome> given) {
+std::shared_ptr<const RenderSky> MakeRenderSky(const SynthOptions& o, const TrueSky& sky, std::optional<Dome> given) {
   if (!given) return std::make_shared<TrueSkyLight>(sky);
   const double e_given = synth::HorizontalIrradiance(*given).y();
   const double e_true = synth::HorizontalIrradiance(sky.dome()).y();
   const double scale = e_true > 0 ? e_given / e_true : 0.0;
   const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
-  const Eigen::Vector3d direct = sun.z() > 0 ? Eigen::Vector3d(scale * sky.DirectIrradianceRgb()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d direct =
+      sun.z() > 0 ? Eigen::Vector3d(scale * sky.DirectIrradianceRgb()) : Eigen::Vector3d::Zero();
   return std::make_shared<synth::GivenDomeSky>(std::move(*given), sun, direct, o.sky.sun_disk);
 }
 
@@ -108,9 +107,7 @@ std::vector<std::uint8_t> LabelBytes(const RenderedImage& r, bool contract_sky) 
   return out;
 }
 
-std::vector<float> DnAsFloat(const SensorOutput& s) {
-  return std::vector<float>(s.dn.begin(), s.dn.end());
-}
+std::vector<float> DnAsFloat(const SensorOutput& s) { return std::vector<float>(s.dn.begin(), s.dn.end()); }
 
 class Synthesizer {
  public:
@@ -135,7 +132,7 @@ class Synthesizer {
     const std::shared_ptr<const RenderSky> render_sky = MakeRenderSky(o_, sky, std::move(given_sky));
     crs_ = synth::ChooseCrs(o_.origin);
 
-    summary_.crs = world.city ? world.city->crs.ToString() : crs_.ToString();
+    summary_.crs = crs_.ToString();
     const ZenithAzimuth sun = ZenithAzimuthFromEnu(sky.sun_direction_enu());
     summary_.sun_zenith_deg = sun.zenith_rad * 180.0 / M_PI;
     summary_.sun_azimuth_deg = sun.azimuth_rad * 180.0 / M_PI;
@@ -166,9 +163,9 @@ class Synthesizer {
       const Camera camera = Camera::Create(rc.intrinsics, "cameras." + rc.name);
       const RenderedImage r = renderer.Render(camera, shot.true_pose, ro, i);
       const LinearRadianceImage linear = AsLinearRadiance(r);
-      const double exposure_s =
-          ChooseExposure(linear, o_.gain, o_.sensor, o_.exposure_quantile, o_.exposure_target_dn);
-      const SensorOutput s = Expose(linear, exposure_s, o_.gain, MakeContext(o_, *sky, camera, shot.true_pose, i), o_.sensor);
+      const double exposure_s = ChooseExposure(linear, o_.gain, o_.sensor, o_.exposure_quantile, o_.exposure_target_dn);
+      const SensorOutput s =
+          Expose(linear, exposure_s, o_.gain, MakeContext(o_, *sky, camera, shot.true_pose, i), o_.sensor);
 
       char stem[96];
       std::snprintf(stem, sizeof stem, "%s_%03zu", rc.name.c_str(), shot.epoch);
@@ -224,18 +221,21 @@ class Synthesizer {
     WriteLas((dir_ / "lidar/segment.las").string(), scan.cloud, las);
     WritePly((dir_ / "lidar/segment.ply").string(), scan.cloud);
     summary_.lidar_points = scan.cloud.size();
-    lidar_stats_ = {{"points", scan.cloud.size()}, {"pulses", scan.pulses}, {"lost", scan.lost},
-                    {"glass", scan.glass},         {"leaf_passes", scan.leaf_passes}};
+    lidar_stats_ = {{"points", scan.cloud.size()},
+                    {"pulses", scan.pulses},
+                    {"lost", scan.lost},
+                    {"glass", scan.glass},
+                    {"leaf_passes", scan.leaf_passes}};
 
     json geometry = json::array();
-    geometry.push_back({{"type", "point_cloud"}, {"file", "lidar/segment.las"}, {"crs", crs_.ToString()},
-                        {"height_offset", 0.0}});
+    geometry.push_back(
+        {{"type", "point_cloud"}, {"file", "lidar/segment.las"}, {"crs", crs_.ToString()}, {"height_offset", 0.0}});
     fs::create_directories(dir_ / "city");
     if (world.city) {
       const std::string name = "city/given" + o_.city_file.extension().string();
       fs::copy_file(o_.city_file, dir_ / name);
-      geometry.push_back({{"type", "mesh"}, {"file", name}, {"crs", world.city->crs.ToString()},
-                          {"height_offset", 0.0}});
+      geometry.push_back(
+          {{"type", "mesh"}, {"file", name}, {"crs", world.city->crs.ToString()}, {"height_offset", 0.0}});
       summary_.city_buildings = world.city->mesh_enu.object_ids.size();
       city_truth_ = {{"source", o_.city_file.string()},
                      {"objects", world.city->mesh_enu.object_ids.size()},
@@ -244,8 +244,8 @@ class Synthesizer {
       const GivenCityModel model = DeriveCityModel(world.scene, o_.given);
       WriteCityGml((dir_ / "city/block.gml").string(), model, frame_, crs_);
       WriteCityModelObj((dir_ / "city/block.obj").string(), model);
-      geometry.push_back({{"type", "mesh"}, {"file", "city/block.gml"}, {"crs", crs_.ToString()},
-                          {"height_offset", 0.0}});
+      geometry.push_back(
+          {{"type", "mesh"}, {"file", "city/block.gml"}, {"crs", crs_.ToString()}, {"height_offset", 0.0}});
       summary_.city_buildings = model.buildings.size();
       city_truth_ = {{"buildings", model.buildings.size()}, {"dropped_ids", model.dropped_ids}};
     }
@@ -271,46 +271,53 @@ class Synthesizer {
     im.rgb = dome.rgb;
     const Eigen::Vector3d sun = sky.sun_direction_enu().normalized();
     const auto& f = summary_.relative_to_truth;
-    ExrAttributes attrs{{"envmap", ExrEnvmap::kLatLong},
-                        {"sunDirectionEnu", sun},
-                        {"sunZenithDeg", summary_.sun_zenith_deg},
-                        {"sunAzimuthDeg", summary_.sun_azimuth_deg},
-                        {"timeUtc", o_.time.ToIso8601()},
-                        {"originLatLonHeight", Eigen::Vector3d(o_.origin.lat_deg, o_.origin.lon_deg, o_.origin.height_m)},
-                        {"observerEnu", observer_},
-                        {"relativeToTruth", Eigen::Vector3d(f[0], f[1], f[2])},
-                        {"skyModel", SkyModelText()},
-                        {"units", std::string("true-sky radiance (camera RGB of W m-2 sr-1 nm-1); "
-                                              "= contract relative radiance * relativeToTruth")}};
+    ExrAttributes attrs{
+        {"envmap", ExrEnvmap::kLatLong},
+        {"sunDirectionEnu", sun},
+        {"sunZenithDeg", summary_.sun_zenith_deg},
+        {"sunAzimuthDeg", summary_.sun_azimuth_deg},
+        {"timeUtc", o_.time.ToIso8601()},
+        {"originLatLonHeight", Eigen::Vector3d(o_.origin.lat_deg, o_.origin.lon_deg, o_.origin.height_m)},
+        {"observerEnu", observer_},
+        {"relativeToTruth", Eigen::Vector3d(f[0], f[1], f[2])},
+        {"skyModel", SkyModelText()},
+        {"units", std::string("true-sky radiance (camera RGB of W m-2 sr-1 nm-1); "
+                              "= contract relative radiance * relativeToTruth")}};
     fs::create_directories(dir_ / "truth");
     WriteExr(dir_ / "truth/dome.exr", im, attrs);
     WritePreviewPng(dir_ / "truth/previews/dome.png", im.width_px, im.height_px, im.rgb, PreviewWhite(dome));
 
     const Eigen::Vector3d direct = sky.DirectIrradianceRgb();
-    const json truth = {
-        {"version", 1},
-        {"generator", "skydome synth"},
-        {"options", OptionsJson(o_)},
-        {"dome", {{"file", "dome.exr"},
-                  {"grid", {dome.grid.width_px, dome.grid.height_px}},
-                  {"observer_enu", Vec(observer_)},
-                  {"note", "the sky seen from the segment's centre (observer_enu, at the cameras' height); "
+    const json truth = {{"version", 1},
+                        {"generator", "skydome synth"},
+                        {"options", OptionsJson(o_)},
+                        {"dome",
+                         {{"file", "dome.exr"},
+                          {"grid", {dome.grid.width_px, dome.grid.height_px}},
+                          {"observer_enu", Vec(observer_)},
+                          {"note",
+                           "the sky seen from the segment's centre (observer_enu, at the cameras' height); "
                            "clouds at a finite height show parallax from the other camera positions"},
-                  {"sun_disk", "left out of the dome; its direct irradiance is direct_irradiance_rgb"},
-                  {"units", "true-sky radiance; relative radiance (CONTRACT.md) * relative_to_truth = truth"}}},
-        {"sky_model", SkyModelText()},
-        {"sun", {{"zenith_deg", summary_.sun_zenith_deg}, {"azimuth_deg", summary_.sun_azimuth_deg},
-                 {"direction_enu", Vec(sun)}, {"direct_irradiance_rgb", Vec(direct)}}},
-        {"relative_to_truth", Arr(f)},
-        {"crs", crs_.ToString()},
-        {"lidar", lidar_stats_},
-        {"city_model", city_truth_},
-        {"labels", {{"legend", LabelLegend()},
-                    {"labels", "truth/labels/<image path>.png: 8-bit TruthLabel values"},
-                    {"labels_sky", "truth/labels_sky/<image path>.png: 255 where the contract takes it as sky "
-                                   "(sky, cloud, sun), 0 elsewhere"}}},
-        {"images", image_truth_},
-        {"image_count", images.size()}};
+                          {"sun_disk", "left out of the dome; its direct irradiance is direct_irradiance_rgb"},
+                          {"units", "true-sky radiance; relative radiance (CONTRACT.md) * relative_to_truth = truth"}}},
+                        {"sky_model", SkyModelText()},
+                        {"sun",
+                         {{"zenith_deg", summary_.sun_zenith_deg},
+                          {"azimuth_deg", summary_.sun_azimuth_deg},
+                          {"direction_enu", Vec(sun)},
+                          {"direct_irradiance_rgb", Vec(direct)}}},
+                        {"relative_to_truth", Arr(f)},
+                        {"crs", crs_.ToString()},
+                        {"lidar", lidar_stats_},
+                        {"city_model", city_truth_},
+                        {"labels",
+                         {{"legend", LabelLegend()},
+                          {"labels", "truth/labels/<image path>.png: 8-bit TruthLabel values"},
+                          {"labels_sky",
+                           "truth/labels_sky/<image path>.png: 255 where the contract takes it as sky "
+                           "(sky, cloud, sun), 0 elsewhere"}}},
+                        {"images", image_truth_},
+                        {"image_count", images.size()}};
     WriteJson(dir_ / "truth/truth.json", truth);
   }
 

@@ -102,7 +102,7 @@ SynthOptions SynthOptions::FromPreset(const std::string& preset, SynthSize size,
   o.seed = seed;
   o.name = "synth-" + preset + "-" + ToString(size);
   o.time = ParseIso8601("2011-07-19T09:12:31Z");  // sun ~40 deg up, in the east-south-east
-  o.street.street_heading_deg = 20.0;  // not along a grid axis: catches swapped axes
+  o.street.street_heading_deg = 20.0;             // not along a grid axis: catches swapped axes
   // The true sky's units (camera RGB of W m-2 sr-1 nm-1) are ~0.05 for a blue sky: a response
   // 2000 times the sensor model's generic one gives the milliseconds of a real street camera.
   for (auto& k : o.sensor.radiance_to_electrons) k *= kResponseScale;

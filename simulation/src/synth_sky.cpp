@@ -50,7 +50,9 @@ Eigen::Vector3d HorizontalIrradiance(const Dome& dome) {
 
 GivenDomeSky::GivenDomeSky(Dome dome, const Eigen::Vector3d& sun_direction_enu, const Eigen::Vector3d& sun_irradiance,
                            const SunDisk& disk)
-    : dome_(std::move(dome)), sun_direction_(sun_direction_enu.normalized()), sun_irradiance_(sun_irradiance),
+    : dome_(std::move(dome)),
+      sun_direction_(sun_direction_enu.normalized()),
+      sun_irradiance_(sun_irradiance),
       disk_(disk) {
   disk_.Validate();
   if (!sun_irradiance_.allFinite() || sun_irradiance_.minCoeff() < 0) {

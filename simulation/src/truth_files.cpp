@@ -30,8 +30,7 @@ double Srgb(double linear) {
 
 void WriteLabelPng(const std::filesystem::path& path, int width_px, int height_px,
                    const std::vector<std::uint8_t>& values) {
-  if (width_px < 1 || height_px < 1 ||
-      values.size() != static_cast<std::size_t>(width_px) * height_px) {
+  if (width_px < 1 || height_px < 1 || values.size() != static_cast<std::size_t>(width_px) * height_px) {
     throw InputError(path.string() + ": label map size does not match " + std::to_string(width_px) + " x " +
                      std::to_string(height_px));
   }
@@ -39,8 +38,8 @@ void WriteLabelPng(const std::filesystem::path& path, int width_px, int height_p
   Write(path, mat);
 }
 
-void WritePreviewPng(const std::filesystem::path& path, int width_px, int height_px,
-                     const std::vector<float>& rgb, double white) {
+void WritePreviewPng(const std::filesystem::path& path, int width_px, int height_px, const std::vector<float>& rgb,
+                     double white) {
   if (width_px < 1 || height_px < 1 || rgb.size() != 3 * static_cast<std::size_t>(width_px) * height_px) {
     throw InputError(path.string() + ": preview size does not match");
   }

@@ -86,7 +86,8 @@ TEST(SynthCommand, AnExistingFolderIsLeftAsItWasOnError) {
 TEST(SynthCommand, HelpNamesTheContractOptions) {
   const CliRun run = RunCli("synth --help");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* option : {"--out", "--preset", "--size", "--seed", "--time", "--lat", "--lon", "--city", "--sky-exr"}) {
+  for (const char* option :
+       {"--out", "--preset", "--size", "--seed", "--time", "--lat", "--lon", "--city", "--sky-exr"}) {
     EXPECT_TRUE(Has(run.output, option)) << option;
   }
 }
@@ -124,8 +125,8 @@ TEST(SynthCommand, GivenCityAndGivenSky) {
   if (!fs::exists(gml)) GTEST_SKIP() << "fixture not made";
   const fs::path out = skydome::test::ScratchDir() / "given";
   fs::remove_all(out);
-  const CliRun run = RunCli("synth --out " + out.string() + " --seed 2 --city " + gml.string() + " --sky-exr " +
-                            dome.string());
+  const CliRun run =
+      RunCli("synth --out " + out.string() + " --seed 2 --city " + gml.string() + " --sky-exr " + dome.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   // The manifest lists a copy of the given model; the truth dome is the given sky as it was.
   EXPECT_EQ(Slurp(out / "city" / "given.gml"), Slurp(gml));

@@ -36,7 +36,7 @@ const std::vector<std::string>& SynthPresetNames();
 struct SynthOptions {
   std::string preset = "clear";
   SynthSize size = SynthSize::kSmall;
-  std::uint64_t seed = 1;  ///< every random choice derives from it: the same seed, the same files
+  std::uint64_t seed = 1;            ///< every random choice derives from it: the same seed, the same files
   std::string name = "synth-clear";  ///< the manifest's `name`
 
   Geodetic origin{48.8443, 2.4237, 35.0};  ///< ENU origin: the street's centre on the ground
@@ -65,8 +65,7 @@ struct SynthOptions {
 
   /// The options of a preset at a size and seed. Throws InputError naming the preset and listing
   /// the valid ones for an unknown name.
-  static SynthOptions FromPreset(const std::string& preset, SynthSize size = SynthSize::kSmall,
-                                 std::uint64_t seed = 1);
+  static SynthOptions FromPreset(const std::string& preset, SynthSize size = SynthSize::kSmall, std::uint64_t seed = 1);
 
   /// Overrides the site; throws InputError for |lat| > 90, |lon| > 180 or non-finite numbers.
   void SetSite(double lat_deg, double lon_deg);

@@ -13,7 +13,7 @@ void WriteLabelPng(const std::filesystem::path& path, int width_px, int height_p
 
 /// An 8-bit RGB PNG of linear `rgb` (interleaved, row-major): value / white, clipped to 1, sRGB
 /// gamma. For looking at, not for measuring.
-void WritePreviewPng(const std::filesystem::path& path, int width_px, int height_px,
-                     const std::vector<float>& rgb, double white);
+void WritePreviewPng(const std::filesystem::path& path, int width_px, int height_px, const std::vector<float>& rgb,
+                     double white);
 
 }  // namespace skydome
