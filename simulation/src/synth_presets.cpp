@@ -7,11 +7,14 @@
 #include <sstream>
 
 #include "skydome/core/error.hpp"
+#include "skydome/core/solar_position.hpp"
 
 namespace skydome {
 namespace {
 
 constexpr double kResponseScale = 2000.0;
+/// Lowest sun accepted: a sun just under the horizon still gives a twilight sky.
+constexpr double kMinSunElevation_deg = -2.0;
 
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;
@@ -160,6 +163,15 @@ void SynthOptions::Check() const {
     throw InputError("SynthOptions.exposure_target_dn must be > 0");
   }
   if (!(gain > 0) || !std::isfinite(gain)) throw InputError("SynthOptions.gain must be > 0");
+  // Night has no sky to reconstruct, and auto-exposure of a black sky is meaningless.
+  const SolarPosition sun = ComputeSolarPosition(time, origin);
+  if (sun.elevation_deg < kMinSunElevation_deg) {
+    std::ostringstream m;
+    m << "time " << time.ToIso8601() << ": the sun is " << sun.elevation_deg << " deg above the horizon at lat "
+      << origin.lat_deg << ", lon " << origin.lon_deg << "; synth needs it at " << kMinSunElevation_deg
+      << " deg or more (daylight)";
+    throw InputError(m.str());
+  }
 }
 
 }  // namespace skydome

@@ -106,6 +106,15 @@ TEST(SynthPresets, SiteIsChecked) {
   EXPECT_THROW(o.Check(), InputError);
 }
 
+TEST(SynthPresets, NightIsRefused) {
+  SynthOptions o = SynthOptions::FromPreset("clear");
+  // Paris at 23:00 UTC in July: the sun is ~15 deg below the horizon (solar midnight ~23:50 UTC).
+  o.time = skydome::ParseIso8601("2011-07-19T23:00:00Z");
+  EXPECT_THROW(o.Check(), InputError);
+  // The low-sun preset's evening sun is still up.
+  EXPECT_NO_THROW(SynthOptions::FromPreset("low-sun").Check());
+}
+
 TEST(SynthPresets, CheckRejectsBadNumbers) {
   SynthOptions o = SynthOptions::FromPreset("clear");
   o.exposure_quantile = 1.0;
