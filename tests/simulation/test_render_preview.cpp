@@ -2,7 +2,7 @@
 // paper's figure 4 shows a street from a mobile-mapping van: checks what any street image must
 // hold (sky above, facades lit and shadowed, glass brighter than its dark interior where it
 // mirrors the sky) and prints the speed. With SKYDOME_RENDER_PREVIEW_DIR set, writes a tone-mapped
-// montage (render_street.png) and the truth labels (render_labels.png) there.
+// image of the left camera (render_street.png) and the truth labels (render_labels.png) there.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,21 +55,22 @@ cv::Vec3b LabelColour(TruthLabel l) {  // BGR
   }
 }
 
-// A montage of the images (exposure: the median pixel at 0.18) and of their labels.
+// The first image (exposure: the median pixel of all at 0.18) and its labels.
 void WritePreview(const std::vector<RenderedImage>& images, const std::string& dir) {
   std::vector<double> green;
   for (const RenderedImage& im : images)
     for (std::size_t i = 0; i < im.label.size(); ++i) green.push_back(Green(im, i));
   std::nth_element(green.begin(), green.begin() + green.size() / 2, green.end());
   const double exposure = 0.18 / std::max(1e-12, green[green.size() / 2]);
-  cv::Mat montage(240, 640, CV_8UC3), labels(240, 640, CV_8UC3);
-  for (int k = 0; k < 2; ++k) {
+  // One camera (the left one): the PNG stays under 200 kB at 4 spp's grain.
+  cv::Mat montage(240, 320, CV_8UC3), labels(240, 320, CV_8UC3);
+  for (int k = 0; k < 1; ++k) {
     ToneMap(images[k], exposure, montage, 320 * k);
     for (int y = 0; y < 240; ++y)
       for (int x = 0; x < 320; ++x) labels.at<cv::Vec3b>(y, x + 320 * k) = LabelColour(images[k].label[y * 320 + x]);
   }
-  EXPECT_TRUE(cv::imwrite(dir + "/render_street.png", montage));
-  EXPECT_TRUE(cv::imwrite(dir + "/render_labels.png", labels));
+  EXPECT_TRUE(cv::imwrite(dir + "/render_street.png", montage, {cv::IMWRITE_PNG_COMPRESSION, 9}));
+  EXPECT_TRUE(cv::imwrite(dir + "/render_labels.png", labels, {cv::IMWRITE_PNG_COMPRESSION, 9}));
 }
 
 TEST(RenderPreview, StreetFromTheVan) {

@@ -424,6 +424,38 @@ TEST(Renderer, BitIdenticalForThreadsAndSeeds) {
   EXPECT_EQ(r.Render(cam, pose, o, 6).label, one.label);  // labels are not sampled
 }
 
+TEST(Renderer, EquirectangularCameraSeesSkyAboveAndGroundBelow) {
+  // The 360 camera: its pole rows half outside the domain (the jitter leaves [0, H-1]); those
+  // samples are dropped, the rest give a full pixel.
+  const Street& s = TheStreet();
+  const StreetRenderer r(s.scene, s.sky);
+  RigOptions ro;
+  ro.equirectangular = true;
+  ro.equirectangular_height_px = 32;
+  const auto rig = MakeRig(ro);
+  const RigCamera& pano = rig.back();
+  ASSERT_EQ(pano.intrinsics.model, CameraModel::kEquirectangular);
+  const Camera cam = Camera::Create(pano.intrinsics, pano.name);
+  const Pose pose = CameraPose(Trajectory::AlongStreet(s.scene, {}).At(1.0).AsPose(), pano);
+  RenderOptions o;
+  o.samples_per_pixel = 2;
+  const RenderedImage im = r.Render(cam, pose, o, 0);
+  const int w = im.width_px, h = im.height_px;
+  ASSERT_EQ(w, 64);
+  // Row 0's samples spread up to 2.8 deg from the zenith, where a cable may pass: mostly sky.
+  int sky_top = 0, ground_bottom = 0;
+  double top_fraction = 0;
+  for (int x = 0; x < w; ++x) {
+    sky_top += IsSkyInContract(im.label[x]);
+    top_fraction += im.sky_fraction[x] / double(w);
+    ground_bottom += im.label[std::size_t(h - 1) * w + x] == TruthLabel::kGround;
+  }
+  EXPECT_EQ(sky_top, w);
+  EXPECT_GT(top_fraction, 0.7);
+  EXPECT_EQ(ground_bottom, w);
+  for (float v : im.radiance_rgb) ASSERT_TRUE(std::isfinite(v) && v >= 0);
+}
+
 TEST(Renderer, LabelsMapOntoTheContractsSky) {
   const std::vector<std::pair<TruthLabel, bool>> table = {
       {TruthLabel::kNone, false},   {TruthLabel::kSky, true},      {TruthLabel::kCloud, true},
