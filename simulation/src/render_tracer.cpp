@@ -31,12 +31,14 @@ struct Path {
   std::uint8_t bounce;  ///< reflections before this ray
   PathKind kind;
   CounterRng rng;
+  bool indirect = false;  ///< below a sky ray of the first surface: the part the filter smooths
 };
 
 /// A ray whose value counts when nothing blocks it: a shadow ray or a last sky ray.
 struct Query {
   Eigen::Vector3f value;
   std::uint32_t pixel;
+  bool indirect;
 };
 
 /// Runs a ray cast without letting this thread pick up another tile while it waits (that tile
@@ -54,7 +56,8 @@ std::uint32_t ChildId(std::uint32_t parent, std::uint32_t child) {
 /// A tile's working memory, kept per thread between tiles (allocating it afresh for every tile
 /// costs more in page faults than the tracing).
 struct TileBuffers {
-  std::vector<Eigen::Vector3d> sum;
+  std::vector<Eigen::Vector3d> sum, indirect;
+  std::vector<int> centre_material, consistent;
   std::vector<int> valid, escaped;
   std::vector<double> rotation;
   std::vector<Ray> rays, next_rays, query_rays, label_rays;
@@ -69,7 +72,8 @@ class TileTracer {
  public:
   TileTracer(const Frame& frame, int x0, int y0, int x1, int y1, TileBuffers& b)
       : f_(frame), o_(frame.options), x0_(x0), y0_(y0), w_(x1 - x0), h_(y1 - y0),
-        sum_(b.sum), valid_(b.valid), escaped_(b.escaped), rotation_(b.rotation), rays_(b.rays),
+        sum_(b.sum), indirect_(b.indirect), centre_material_(b.centre_material),
+        consistent_(b.consistent), valid_(b.valid), escaped_(b.escaped), rotation_(b.rotation), rays_(b.rays),
         next_rays_(b.next_rays), query_rays_(b.query_rays), label_rays_(b.label_rays),
         paths_(b.paths), next_paths_(b.next_paths), queries_(b.queries), hits_(b.hits),
         occluded_(b.occluded), label_pixels_(b.label_pixels) {
@@ -77,15 +81,18 @@ class TileTracer {
     rays_.clear();
     paths_.clear();
     sum_.assign(n, Eigen::Vector3d::Zero());
+    indirect_.assign(n, Eigen::Vector3d::Zero());
+    centre_material_.assign(n, -1);
+    consistent_.assign(n, 0);
     valid_.assign(n, 0);
     escaped_.assign(n, 0);
     rotation_.resize(n);
   }
 
   void Run(RenderedImage& out) {
+    Labels(out);
     CameraSamples();
     for (int depth = 0; !rays_.empty(); ++depth) Step(depth == 0);
-    Labels(out);
     Write(out);
   }
 
@@ -138,33 +145,43 @@ class TileTracer {
       const Eigen::Vector3d d = rays_[i].direction.cast<double>().normalized();
       if (!hits_[i].hit()) {
         if (path.kind == PathKind::kCamera && d.z() >= 0) ++escaped_[path.pixel];
-        sum_[path.pixel] += path.throughput.cast<double>().cwiseProduct(Escape(d, path.kind));
+        Add(path.pixel, path.throughput.cast<double>().cwiseProduct(Escape(d, path.kind)), path.indirect);
         continue;
       }
+      if (camera_rays && MaterialOf(hits_[i]) == centre_material_[path.pixel]) ++consistent_[path.pixel];
       Shade(rays_[i], d, hits_[i], path);
     }
     occluded_.resize(query_rays_.size());
     Isolated([&] { f_.secondary_caster->Occluded(query_rays_, occluded_); });
     for (std::size_t i = 0; i < queries_.size(); ++i) {
-      if (!occluded_[i]) sum_[queries_[i].pixel] += queries_[i].value.cast<double>();
+      if (!occluded_[i]) Add(queries_[i].pixel, queries_[i].value.cast<double>(), queries_[i].indirect);
     }
     rays_.swap(next_rays_);
     paths_.swap(next_paths_);
   }
 
+  int MaterialOf(const Hit& hit) const { return f_.surfaces->triangle_material[hit.primitive_id]; }
+
+  void Add(std::uint32_t pixel, const Eigen::Vector3d& value, bool indirect) {
+    sum_[pixel] += value;
+    if (indirect) indirect_[pixel] += value;
+  }
+
   void AddQuery(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, const Eigen::Vector3d& value,
-                std::uint32_t pixel) {
+                std::uint32_t pixel, bool indirect) {
     if (!(value.array() > 0).any()) return;
     Ray r;
     r.origin_enu = origin;
     r.direction = dir.cast<float>();
     query_rays_.push_back(r);
-    queries_.push_back({value.cast<float>(), pixel});
+    queries_.push_back({value.cast<float>(), pixel, indirect});
   }
 
   /// A reflected ray: traced on while reflections remain, else a last look at the sky.
   void Spawn(const Path& parent, std::uint32_t child, const Eigen::Vector3d& origin,
              const Eigen::Vector3d& dir, const Eigen::Vector3f& throughput, PathKind kind) {
+    // What a camera path's first surface gets through its sky rays is the smooth, noisy part.
+    const bool indirect = parent.indirect || (parent.bounce == 0 && kind == PathKind::kDiffuse);
     if (parent.bounce < o_.bounces) {
       Ray r;
       r.origin_enu = origin;
@@ -172,9 +189,11 @@ class TileTracer {
       next_rays_.push_back(r);
       const std::uint32_t id = ChildId(parent.id, child);
       next_paths_.push_back({throughput, parent.pixel, id, std::uint8_t(parent.bounce + 1), kind,
-                             CounterRng(o_.seed, f_.image_index, GlobalPixel(parent.pixel), id)});
+                             CounterRng(o_.seed, f_.image_index, GlobalPixel(parent.pixel), id),
+                             indirect});
     } else {
-      AddQuery(origin, dir, throughput.cast<double>().cwiseProduct(Escape(dir, kind)), parent.pixel);
+      AddQuery(origin, dir, throughput.cast<double>().cwiseProduct(Escape(dir, kind)), parent.pixel,
+               indirect);
     }
   }
 
@@ -207,7 +226,7 @@ class TileTracer {
     if (to_sun.dot(n) <= 0) return;
     const Eigen::Vector3d value =
         throughput.cast<double>().cwiseProduct(f_.sun_irradiance) * (cos_sun / std::numbers::pi);
-    AddQuery(x, to_sun, value, path.pixel);
+    AddQuery(x, to_sun, value, path.pixel, path.indirect);
   }
 
   /// The sky (and, through bounces, the other surfaces): cosine-weighted rays, so each carries
@@ -247,7 +266,14 @@ class TileTracer {
       TruthLabel label;
       if (hits[i].hit()) {
         const auto& s = *f_.surfaces;
-        label = LabelOf(s.materials[s.triangle_material[hits[i].primitive_id]].kind);
+        const int m = MaterialOf(hits[i]);
+        label = LabelOf(s.materials[m].kind);
+        centre_material_[pixel[i]] = m;
+        if (f_.aux != nullptr) {
+          const std::size_t g = GlobalPixel(pixel[i]);
+          f_.aux->normal[g] = hits[i].normal_enu;
+          f_.aux->depth_m[g] = hits[i].distance_m;
+        }
       } else {
         label = EscapeLabel(f_, rays[i].direction.cast<double>().normalized());
       }
@@ -261,13 +287,20 @@ class TileTracer {
       const double inv = valid_[p] > 0 ? 1.0 / valid_[p] : 0.0;
       for (int c = 0; c < 3; ++c) out.radiance_rgb[3 * g + c] = float(sum_[p][c] * inv);
       out.sky_fraction[g] = float(escaped_[p] * inv);
+      if (f_.aux != nullptr) {
+        // Only pixels whose every sample met the centre's material take part in the filter.
+        const bool uniform = centre_material_[p] >= 0 && valid_[p] > 0 && consistent_[p] == valid_[p];
+        f_.aux->material[g] = uniform ? centre_material_[p] : -1;
+        for (int c = 0; c < 3; ++c) f_.aux->indirect_rgb[3 * g + c] = float(indirect_[p][c] * inv);
+      }
     }
   }
 
   const Frame& f_;
   const RenderOptions& o_;
   int x0_, y0_, w_, h_;
-  std::vector<Eigen::Vector3d>& sum_;
+  std::vector<Eigen::Vector3d>&sum_, &indirect_;
+  std::vector<int>&centre_material_, &consistent_;
   std::vector<int>&valid_, &escaped_;
   std::vector<double>& rotation_;
   std::vector<Ray>&rays_, &next_rays_, &query_rays_, &label_rays_;

@@ -21,6 +21,19 @@ struct SurfaceTable {
   std::vector<MaterialInfo> materials;
 };
 
+/// Per pixel, what the filter of the indirect light needs (filled by the tiles).
+struct AuxImage {
+  std::vector<float> indirect_rgb;      ///< the part of radiance_rgb that came through sky rays
+  std::vector<int> material;            ///< the centre's material where every sample met it, else -1
+  std::vector<Eigen::Vector3f> normal;  ///< the centre hit's geometric normal
+  std::vector<float> depth_m;           ///< the centre hit's distance
+  explicit AuxImage(std::size_t n) : indirect_rgb(3 * n, 0.0f), material(n, -1), normal(n), depth_m(n, 0.0f) {}
+};
+
+/// Replaces each filterable pixel's indirect light by its mean over the pixels within `radius_px`
+/// that share its material and plane (normals within ~18 deg, distances within 5 % + 0.1 m).
+void FilterIndirect(const AuxImage& aux, int radius_px, int threads, RenderedImage& image);
+
 /// What every tile of one image shares.
 struct Frame {
   const Camera* camera = nullptr;
@@ -35,6 +48,7 @@ struct Frame {
   Eigen::Vector3d sun_direction = Eigen::Vector3d::UnitZ();
   double sun_radius_rad = 0;
   Eigen::Vector3d far_ground_radiance = Eigen::Vector3d::Zero();
+  AuxImage* aux = nullptr;  ///< null: no filter
 };
 
 /// The label of an escaping direction: kGround below the horizon, kSun inside the disk, kCloud

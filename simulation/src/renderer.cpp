@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "render_tracer.hpp"
@@ -114,6 +115,8 @@ void RenderOptions::Check() const {
   Require(InUnit(window_normal_reflectance), "window_normal_reflectance", "must be in [0, 1]");
   Require(InUnit(far_ground_albedo), "far_ground_albedo", "must be in [0, 1]");
   Require(tile_px >= 1 && tile_px <= 1024, "tile_px", "must be in [1, 1024]");
+  Require(indirect_filter_px >= 0 && indirect_filter_px <= 16, "indirect_filter_px",
+          "must be in [0, 16]");
 }
 
 LinearRadianceImage AsLinearRadiance(const RenderedImage& image) {
@@ -207,6 +210,9 @@ RenderedImage StreetRenderer::Render(const Camera& camera, const Pose& true_pose
     out.sun_in_view = camera.InImage(*px) && frame.sun_direction.z() >= 0;
   }
 
+  std::optional<render::AuxImage> aux;
+  if (options.indirect_filter_px > 0) frame.aux = &aux.emplace(n);
+
   const int tile = options.tile_px;
   const int tiles_x = (out.width_px + tile - 1) / tile;
   const int tiles_y = (out.height_px + tile - 1) / tile;
@@ -228,6 +234,7 @@ RenderedImage StreetRenderer::Render(const Camera& camera, const Pose& true_pose
   } else {
     run();
   }
+  if (aux) render::FilterIndirect(*aux, options.indirect_filter_px, options.threads, out);
   return out;
 }
 

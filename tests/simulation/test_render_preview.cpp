@@ -86,6 +86,7 @@ TEST(RenderPreview, StreetFromTheVan) {
   const Trajectory traj = Trajectory::AlongStreet(scene, {});
   RenderOptions o;  // 4 spp, one bounce
   if (const char* spp = std::getenv("SKYDOME_RENDER_PREVIEW_SPP")) o.samples_per_pixel = std::atoi(spp);
+  if (const char* k = std::getenv("SKYDOME_RENDER_PREVIEW_SKY_RAYS")) o.sky_rays = std::atoi(k);
   std::vector<RenderedImage> images;
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -95,7 +96,8 @@ TEST(RenderPreview, StreetFromTheVan) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  std::cout << "rendered 2 x 320x240 at 4 spp in " << seconds << " s wall, " << cpu_s
+  std::cout << "rendered 2 x 320x240 at " << o.samples_per_pixel << " spp, " << o.sky_rays
+            << " sky rays in " << seconds << " s wall, " << cpu_s
             << " s CPU: " << 2 * 320 * 240 / seconds / 1e6 << " Mpixel/s, "
             << 2 * 320 * 240 / cpu_s / 1e6 << " Mpixel/s per CPU core\n";
 

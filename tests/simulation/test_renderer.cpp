@@ -158,7 +158,9 @@ TEST(Renderer, PlaneInTheSunAndInTheShadowOfAPlate) {
   const Camera cam = Pinhole(8, 8, 4);
   RenderOptions o;
   o.samples_per_pixel = 1024;
+  for (int filter : {0, 2})  // the unbiased estimate, and with the filter of the indirect light
   for (const Eigen::Vector3d& target : {shadow_centre, sunny}) {
+    o.indirect_filter_px = filter;
     const Eigen::Vector3d eye(target.x(), -12, 6);
     const Pose pose = LookAlong(eye, target - eye);
     const RenderedImage im = r.Render(cam, pose, o, 0);
@@ -176,7 +178,7 @@ TEST(Renderer, PlaneInTheSunAndInTheShadowOfAPlate) {
     const double tol = 5 * a / (2 * std::sqrt(16.0 * 2048.0));
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(rendered[c] / 16, expected[c] / 16, tol * sky_l[c] + 1e-6 * expected[c] / 16)
-          << "target y " << target.transpose() << " channel " << c;
+          << "target " << target.transpose() << " channel " << c << " filter " << filter;
     }
   }
 }
@@ -206,6 +208,39 @@ TEST(Renderer, ShadowRatioMatchesTheClosedForm) {
   const double f_away = RectangleViewFactor(away, -3, 3, -3, 3, 2.0);
   const double expected = (a / kPi * 2.0 + a * 0.1 * (1 - f_away)) / (a * 0.1 * (1 - f_below));
   EXPECT_NEAR(mean(away) / mean(below), expected, 0.03 * expected);
+}
+
+TEST(Renderer, IndirectFilterLowersTheNoiseNotTheMean) {
+  // Ground under a black plate with the sun overhead: the pixels in its shadow hold only sky
+  // light through the sky rays, a Bernoulli per ray. The filter averages it over the same
+  // surface: the mean stays, the pixel-to-pixel spread falls (a 5 x 5 window: up to 5 times).
+  World w;
+  w.Quad({-500, -500, 0}, {1000, 0, 0}, {0, 1000, 0}, w.Material(MaterialKind::kRoad, 0.5f));
+  w.Box({-4, -4, 1.975}, {4, 4, 2.025}, w.Material(MaterialKind::kWall, 0.0f));
+  const StreetRenderer r = w.Renderer(std::make_shared<UniformSky>(
+      Eigen::Vector3d::Ones(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Constant(5.0)));
+  const Camera cam = Pinhole(32, 32, 6);
+  const Pose pose = LookAlong({0, -4, 1.5}, {0, 4, -1.5});
+  const auto stats = [&](int radius) {
+    RenderOptions o;
+    o.indirect_filter_px = radius;
+    const RenderedImage im = r.Render(cam, pose, o, 3);
+    double s = 0, s2 = 0;
+    for (int y = 4; y < 28; ++y)
+      for (int x = 4; x < 28; ++x) {
+        const double v = Radiance(im, x, y).y();
+        s += v, s2 += v * v;
+      }
+    const double n = 24 * 24, mean = s / n;
+    return std::pair<double, double>(mean, std::sqrt(std::max(0.0, s2 / n - mean * mean)));
+  };
+  const auto [mean_raw, sd_raw] = stats(0);
+  const auto [mean_filtered, sd_filtered] = stats(2);
+  EXPECT_GT(sd_raw, 0.01);  // there is noise to remove
+  EXPECT_LT(sd_filtered, 0.5 * sd_raw);
+  // 576 pixels of sd_raw each: the raw mean is known to sd_raw / 24; the view factor varies a
+  // little over the patch, which the filter's window may shift at most slightly.
+  EXPECT_NEAR(mean_filtered, mean_raw, 4 * sd_raw / 24 + 0.002);
 }
 
 TEST(Renderer, WindowIsASchlickMirrorOverADarkInterior) {

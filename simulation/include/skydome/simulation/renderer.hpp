@@ -60,7 +60,7 @@ struct RenderOptions {
   int threads = 0;  ///< 0: TBB's default. The image does not depend on it.
   /// Cosine-weighted sky rays per sample at the first surface a camera ray meets (deeper surfaces
   /// get one), stratified over the pixel's samples. >= 1.
-  int sky_rays = 4;
+  int sky_rays = 2;
   /// A direction whose slant cloud optical depth exceeds this is labelled kCloud (else kSky).
   double cloud_optical_depth_threshold = 0.1;
   /// Window glass: Schlick's Fresnel reflectance at normal incidence (1 at grazing), in [0, 1];
@@ -72,6 +72,11 @@ struct RenderOptions {
   double far_ground_albedo = 0.15;
   /// Side of the square tiles of pixels traced together (one batch, one task), >= 1.
   int tile_px = 16;
+  /// Radius of the filter of the indirect light (what a surface gets through its sky rays: sky
+  /// and bounce light, the noisy, slowly varying part), over the pixels of the same surface
+  /// (material, plane, distance); 0 switches it off (the unbiased estimate). The sun's light and
+  /// shadows, the sky seen directly and the windows' mirror images are never filtered. In [0, 16].
+  int indirect_filter_px = 2;
 
   /// Throws InputError naming the field.
   void Check() const;
