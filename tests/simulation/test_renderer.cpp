@@ -158,27 +158,28 @@ TEST(Renderer, PlaneInTheSunAndInTheShadowOfAPlate) {
   const Camera cam = Pinhole(8, 8, 4);
   RenderOptions o;
   o.samples_per_pixel = 1024;
-  for (int filter : {0, 2})  // the unbiased estimate, and with the filter of the indirect light
-  for (const Eigen::Vector3d& target : {shadow_centre, sunny}) {
-    o.indirect_filter_px = filter;
-    const Eigen::Vector3d eye(target.x(), -12, 6);
-    const Pose pose = LookAlong(eye, target - eye);
-    const RenderedImage im = r.Render(cam, pose, o, 0);
-    Eigen::Vector3d rendered = Eigen::Vector3d::Zero(), expected = Eigen::Vector3d::Zero();
-    for (int y = 2; y < 6; ++y)
-      for (int x = 2; x < 6; ++x) {
-        const Eigen::Vector3d p = GroundPoint(cam, pose, x, y);
-        const double f = RectangleViewFactor(p, -half, half, -half, half, h);
-        const bool lit = std::abs(p.y() - shadow_centre.y()) > half || std::abs(p.x()) > half;
-        expected += a * sky_l * (1 - f) + (lit ? Eigen::Vector3d(a / kPi * e * sun.z()) : Eigen::Vector3d::Zero());
-        rendered += Radiance(im, x, y);
+  for (int filter : {0, 2}) {  // the unbiased estimate, and with the filter of the indirect light
+    for (const Eigen::Vector3d& target : {shadow_centre, sunny}) {
+      o.indirect_filter_px = filter;
+      const Eigen::Vector3d eye(target.x(), -12, 6);
+      const Pose pose = LookAlong(eye, target - eye);
+      const RenderedImage im = r.Render(cam, pose, o, 0);
+      Eigen::Vector3d rendered = Eigen::Vector3d::Zero(), expected = Eigen::Vector3d::Zero();
+      for (int y = 2; y < 6; ++y)
+        for (int x = 2; x < 6; ++x) {
+          const Eigen::Vector3d p = GroundPoint(cam, pose, x, y);
+          const double f = RectangleViewFactor(p, -half, half, -half, half, h);
+          const bool lit = std::abs(p.y() - shadow_centre.y()) > half || std::abs(p.x()) > half;
+          expected += a * sky_l * (1 - f) + (lit ? Eigen::Vector3d(a / kPi * e * sun.z()) : Eigen::Vector3d::Zero());
+          rendered += Radiance(im, x, y);
+        }
+      // MC error: 2 * 1024 cosine-weighted sky rays a pixel, each a Bernoulli visibility (standard
+      // deviation <= 1/2 of a L), over 16 pixels: sigma <= a L / (2 sqrt(32768)) = 0.0028 a L. 5 sigma:
+      const double tol = 5 * a / (2 * std::sqrt(16.0 * 2048.0));
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(rendered[c] / 16, expected[c] / 16, tol * sky_l[c] + 1e-6 * expected[c] / 16)
+            << "target " << target.transpose() << " channel " << c << " filter " << filter;
       }
-    // MC error: 2 * 1024 cosine-weighted sky rays a pixel, each a Bernoulli visibility (standard
-    // deviation <= 1/2 of a L), over 16 pixels: sigma <= a L / (2 sqrt(32768)) = 0.0028 a L. 5 sigma:
-    const double tol = 5 * a / (2 * std::sqrt(16.0 * 2048.0));
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(rendered[c] / 16, expected[c] / 16, tol * sky_l[c] + 1e-6 * expected[c] / 16)
-          << "target " << target.transpose() << " channel " << c << " filter " << filter;
     }
   }
 }
