@@ -19,6 +19,7 @@
 #include "skydome/simulation/renderer.hpp"
 #include "skydome/simulation/rig.hpp"
 #include "skydome/simulation/street_scene.hpp"
+#include "skydome/simulation/clouds.hpp"
 #include "skydome/simulation/trajectory.hpp"
 #include "skydome/simulation/true_sky.hpp"
 #include "skydome/sky/dome_grid.hpp"
@@ -430,6 +431,42 @@ TEST(Renderer, TruthLabelsAgreeWithASeparateRayCast) {
   for (TruthLabel l : {TruthLabel::kSky, TruthLabel::kBuilding, TruthLabel::kWindow, TruthLabel::kGround}) {
     EXPECT_GT(seen[int(l)], 100) << ToString(l);
   }
+}
+
+TEST(Renderer, CloudLabelsFollowTheTrueSkysOpticalDepth) {
+  // Half-covered sky, a camera looking up: where the label says cloud, the true sky model (not
+  // its table) finds a slant optical depth above 0.1 along the pixel's ray, and vice versa, but
+  // for pixels at cloud edges, where the table's nearest dome pixel (0.7 deg) may differ.
+  const Street& s = TheStreet();
+  TrueSkyOptions so;
+  so.grid = DomeGrid::FromHeight(128);
+  so.atmosphere.view_steps = 16;
+  so.atmosphere.sun_steps = 8;
+  so.clouds = CloudParams{};
+  const TrueSky sky(so, EnuFromZenithAzimuth(55 * kDeg, 135 * kDeg), Eigen::Vector3d(0, 0, 2));
+  const StreetRenderer r(s.scene, sky);
+  RigOptions ro;
+  ro.width_px = 64;
+  ro.height_px = 48;
+  const auto rig = MakeRig(ro);
+  const Camera cam = Camera::Create(rig[4].intrinsics, rig[4].name);
+  const Pose pose = CameraPose(Trajectory::AlongStreet(s.scene, {}).At(1.0).AsPose(), rig[4]);
+  RenderOptions o;
+  o.samples_per_pixel = 1;
+  const RenderedImage im = r.Render(cam, pose, o, 0);
+  int cloud = 0, clear = 0, agree = 0;
+  for (int y = 0; y < im.height_px; ++y)
+    for (int x = 0; x < im.width_px; ++x) {
+      const TruthLabel l = im.label[std::size_t(y) * im.width_px + x];
+      if (l != TruthLabel::kSky && l != TruthLabel::kCloud) continue;
+      const Eigen::Vector3d d = pose.WorldFromCameraDirection(*cam.Unproject(Eigen::Vector2d(x, y)));
+      const bool thick = sky.model().Evaluate(sky.observer_enu_m(), d.normalized()).cloud_optical_depth > 0.1;
+      (l == TruthLabel::kCloud ? cloud : clear) += 1;
+      agree += thick == (l == TruthLabel::kCloud);
+    }
+  EXPECT_GT(cloud, 50);
+  EXPECT_GT(clear, 50);
+  EXPECT_GE(agree, 0.9 * (cloud + clear));
 }
 
 TEST(Renderer, BitIdenticalForThreadsAndSeeds) {
