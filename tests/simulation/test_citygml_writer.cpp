@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "skydome/core/error.hpp"
+#include "support/scratch.hpp"
 #include "skydome/lidar/mesh_reader.hpp"
 #include "skydome/lidar/source_to_enu.hpp"
 #include "skydome/simulation/citygml_writer.hpp"
@@ -23,9 +24,7 @@ const GivenCityModel& Model() {
   return m;
 }
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::path(SKYDOME_BINARY_DIR) / ("test_citygml_writer_" + name)).string();
-}
+std::string TempPath(const std::string& name) { return test::ScratchPath(name); }
 
 double Area(const TriangleMesh& m, std::size_t t) {
   const auto& a = m.vertices[m.triangles[t][0]];

@@ -7,6 +7,7 @@
 
 #include "skydome/core/camera.hpp"
 #include "skydome/core/error.hpp"
+#include "support/scratch.hpp"
 #include "skydome/lidar/point_cloud_reader.hpp"
 #include "skydome/lidar/ray_caster.hpp"
 #include "skydome/lidar/source_to_enu.hpp"
@@ -108,7 +109,7 @@ TEST(GivenGeometry, BadOptionsAreInputErrors) {
 }
 
 TEST(GivenGeometry, FilesForTheManifestReadBack) {
-  const auto dir = std::filesystem::path(SKYDOME_BINARY_DIR) / "test_given_geometry_files";
+  const auto dir = test::ScratchDir() / "given_files";
   std::filesystem::remove_all(dir);
   const GivenCityModel m = DeriveCityModel(Scene());
   PointCloud lidar;

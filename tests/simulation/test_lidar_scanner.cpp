@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "skydome/core/error.hpp"
+#include "support/scratch.hpp"
 #include "skydome/lidar/las_writer.hpp"
 #include "skydome/lidar/point_cloud_reader.hpp"
 #include "skydome/lidar/ray_caster.hpp"
@@ -27,7 +28,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string TempPath(const std::string& name) {
+std::string TempPath(const std::string& name) { return test::ScratchPath(name); }
+// Previews for a person to look at, under a fixed name in the build folder (one test writes each).
+std::string PreviewPath(const std::string& name) {
   return (std::filesystem::path(SKYDOME_BINARY_DIR) / ("test_lidar_scanner_" + name)).string();
 }
 
@@ -353,7 +356,7 @@ TEST(LidarScanner, TopViewPreview) {
     ++drawn;
   }
   EXPECT_GT(drawn, r.scan.cloud.size() / 2);
-  EXPECT_TRUE(cv::imwrite(TempPath("top.png"), img));
+  EXPECT_TRUE(cv::imwrite(PreviewPath("top.png"), img));
 }
 
 // The right-hand facades of the canyon seen from the street (along, height): multi-beam points
@@ -380,7 +383,7 @@ TEST(LidarScanner, SideViewPreview) {
   }
   EXPECT_EQ(multi_high, 0u);
   EXPECT_GT(profiler_high, 100u);
-  EXPECT_TRUE(cv::imwrite(TempPath("side.png"), img));
+  EXPECT_TRUE(cv::imwrite(PreviewPath("side.png"), img));
 }
 
 }  // namespace

@@ -5,15 +5,14 @@
 #include <set>
 
 #include "skydome/core/error.hpp"
+#include "support/scratch.hpp"
 #include "skydome/lidar/mesh_reader.hpp"
 #include "skydome/simulation/obj_writer.hpp"
 
 namespace skydome {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::path(SKYDOME_BINARY_DIR) / ("test_obj_writer_" + name)).string();
-}
+std::string TempPath(const std::string& name) { return test::ScratchPath(name); }
 
 TEST(ObjWriter, CityModelReadsBackWithItsBuildings) {
   const GivenCityModel model = DeriveCityModel(BuildStreetScene({}));
