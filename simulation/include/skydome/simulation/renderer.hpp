@@ -85,7 +85,8 @@ struct RenderOptions {
 struct RenderedImage {
   int width_px = 0, height_px = 0;
   /// Interleaved RGB, row-major, in the sky's units (the true sky's linear camera RGB): the mean
-  /// radiance over the pixel's samples. 0 for a pixel without a ray.
+  /// radiance over the pixel's samples (its indirect part averaged over the neighbours of the
+  /// same surface, see RenderOptions::indirect_filter_px). 0 for a pixel without a ray.
   std::vector<float> radiance_rgb;
   /// What the pixel centre's primary ray sees (window = the glass itself; a mirrored sky is kWindow).
   std::vector<TruthLabel> label;
