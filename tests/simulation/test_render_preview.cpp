@@ -2,7 +2,8 @@
 // paper's figure 4 shows a street from a mobile-mapping van: checks what any street image must
 // hold (sky above, facades lit and shadowed, glass brighter than its dark interior where it
 // mirrors the sky) and prints the speed. With SKYDOME_RENDER_PREVIEW_DIR set, writes a tone-mapped
-// image of the left camera (render_street.png) and the truth labels (render_labels.png) there.
+// image of the left camera (render_street.png) and the truth labels (render_labels.png) there;
+// SKYDOME_RENDER_PREVIEW_CAMERA (a rig index) and _SPP, _SKY_RAYS change what is drawn.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -90,7 +91,9 @@ TEST(RenderPreview, StreetFromTheVan) {
   std::vector<RenderedImage> images;
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  for (std::size_t c : {std::size_t(2), std::size_t(3)}) {  // left, right
+  std::vector<std::size_t> cameras = {2, 3};  // left, right
+  if (const char* c = std::getenv("SKYDOME_RENDER_PREVIEW_CAMERA")) cameras = {std::size_t(std::atoi(c)), 3};
+  for (std::size_t c : cameras) {
     const Camera cam = Camera::Create(rig[c].intrinsics, rig[c].name);
     images.push_back(renderer.Render(cam, CameraPose(traj.At(3.0).AsPose(), rig[c]), o, c));
   }
