@@ -7,5 +7,6 @@ namespace skydome::cli {
 
 void AddSunCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
+void AddSkyCommand(CLI::App& app);
 
 }  // namespace skydome::cli

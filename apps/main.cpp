@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   skydome::cli::AddSunCommand(app);
   skydome::cli::AddInfoCommand(app);
+  skydome::cli::AddSkyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
