@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "skydome/core/error.hpp"
@@ -41,7 +42,6 @@ GaussRule GaussLegendre(int n) {
         p0 = p1;
         p1 = p2;
       }
-      if (n == 1) p0 = 1;
       derivative = n * (x * p1 - p0) / (x * x - 1);
       const double step = p1 / derivative;
       x -= step;
@@ -121,20 +121,33 @@ Eigen::Vector3d IrradianceOnPlane(const SkyModel& model, const Eigen::Vector3d& 
   model.Validate();
   const GaussRule zenith_rule = GaussLegendre(options.zenith_nodes);
   const GaussRule azimuth_rule = GaussLegendre(options.azimuth_nodes);
+  // A tilted plane sees whole rings up to (or none below) theta* = atan(|nz| / nh) and arcs
+  // beyond it: the zenith integral is split there so that no interval holds that kink.
+  const double nh = std::hypot(n.x(), n.y());
+  const double split = nh > 0 ? std::atan2(std::abs(n.z()), nh) : 0.0;
+  std::vector<std::pair<double, double>> pieces;
+  if (split > 0 && split < kPi / 2) {
+    pieces = {{0.0, split}, {split, kPi / 2}};
+  } else {
+    pieces = {{0.0, kPi / 2}};
+  }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int i = 0; i < options.zenith_nodes; ++i) {
-    const double theta = kPi / 4 * (zenith_rule.nodes[i] + 1);
-    const double theta_weight = kPi / 4 * zenith_rule.weights[i] * std::sin(theta);
-    const Arc arc = VisibleArc(n, theta);
-    if (arc.length_rad <= 0) continue;
-    Eigen::Vector3d ring = Eigen::Vector3d::Zero();
-    for (int j = 0; j < options.azimuth_nodes; ++j) {
-      const double phi = arc.start_rad + arc.length_rad / 2 * (azimuth_rule.nodes[j] + 1);
-      const Eigen::Vector3d w = EnuFromZenithAzimuth(theta, phi);
-      const double cosine = std::max(0.0, n.dot(w));
-      ring += model.RadianceRgb(w, sun_dir_enu) * (cosine * azimuth_rule.weights[j]);
+  for (const auto& [lo, hi] : pieces) {
+    const double half = (hi - lo) / 2;
+    for (int i = 0; i < options.zenith_nodes; ++i) {
+      const double theta = lo + half * (zenith_rule.nodes[i] + 1);
+      const double theta_weight = half * zenith_rule.weights[i] * std::sin(theta);
+      const Arc arc = VisibleArc(n, theta);
+      if (arc.length_rad <= 0) continue;
+      Eigen::Vector3d ring = Eigen::Vector3d::Zero();
+      for (int j = 0; j < options.azimuth_nodes; ++j) {
+        const double phi = arc.start_rad + arc.length_rad / 2 * (azimuth_rule.nodes[j] + 1);
+        const Eigen::Vector3d w = EnuFromZenithAzimuth(theta, phi);
+        const double cosine = std::max(0.0, n.dot(w));
+        ring += model.RadianceRgb(w, sun_dir_enu) * (cosine * azimuth_rule.weights[j]);
+      }
+      sum += ring * (arc.length_rad / 2 * theta_weight);
     }
-    sum += ring * (arc.length_rad / 2 * theta_weight);
   }
   return sum;
 }

@@ -1,6 +1,8 @@
 // Evaluation, validation and description of the sky models.
 #include "skydome/sky/sky_model.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -68,11 +70,11 @@ SkyModel SkyModel::Cie(int type, const Eigen::Vector3d& zenith_rgb) {
 }
 
 SkyModel SkyModel::Perez(const PerezCoefficients<double>& k, const Eigen::Vector3d& zenith_rgb) {
-  return Perez(std::array<PerezCoefficients<double>, 3>{k, k, k}, zenith_rgb);
+  return PerezRgb({k, k, k}, zenith_rgb);
 }
 
-SkyModel SkyModel::Perez(const std::array<PerezCoefficients<double>, 3>& k_rgb,
-                         const Eigen::Vector3d& zenith_rgb) {
+SkyModel SkyModel::PerezRgb(const std::array<PerezCoefficients<double>, 3>& k_rgb,
+                            const Eigen::Vector3d& zenith_rgb) {
   SkyModel m;
   m.kind = Kind::kPerez;
   m.coefficients = k_rgb;

@@ -165,7 +165,8 @@ TEST(CieStandardSkies, ClearSkiesPeakAtTheSunAndDipNinetyDegreesAway) {
   const SkyModel m = SkyModel::Cie(12);
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kDeg, 90 * kDeg);
   const double at_sun = m.RadianceRgb(sun, sun).x();
-  EXPECT_GT(at_sun, 10.0);
+  // By hand from ISO 15469: f(0) phi(40) / (f(40) phi(0)) = 11.360 x 0.34144 / (2.4062 x 0.27385).
+  EXPECT_NEAR(at_sun, 5.888, 0.002);
   // The darkest region lies on the solar meridian opposite the sun, about 90 deg from it.
   const double dark = m.RadianceRgb(EnuFromZenithAzimuth(50 * kDeg, 270 * kDeg), sun).x();
   EXPECT_LT(dark, 1.0);

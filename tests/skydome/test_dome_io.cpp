@@ -62,7 +62,7 @@ TEST(DomeIo, RoundTripKeepsValuesAndWritesLatLongEnvmap) {
 }
 
 TEST(DomeIo, RenderedSkyIsTheModelAtPixelCentresAndZeroBelow) {
-  const SkyModel m = SkyModel::Perez({-1.0, -0.32, 10.0, -3.0, 0.45});
+  const SkyModel m = SkyModel::Perez(PerezCoefficients<double>{-1.0, -0.32, 10.0, -3.0, 0.45});
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kDeg, 90 * kDeg);
   for (int h : {64, 65}) {
     const Dome dome = RenderModelDome(m, sun, h);

@@ -77,7 +77,7 @@ TEST(SkyModel, DirectionsNeedNotBeUnit) {
 
 TEST(SkyModel, ChannelsKeepTheirOwnCoefficients) {
   const PerezCoefficients<double> overcast{4.0, -0.7, 0.0, -1.0, 0.0};
-  const SkyModel m = SkyModel::Perez({kClear, overcast, kClear});
+  const SkyModel m = SkyModel::PerezRgb({kClear, overcast, kClear});
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kDeg, 0);
   const Eigen::Vector3d near_sun = EnuFromZenithAzimuth(45 * kDeg, 0);
   const Eigen::Vector3d v = m.RadianceRgb(near_sun, sun);
@@ -88,8 +88,9 @@ TEST(SkyModel, ChannelsKeepTheirOwnCoefficients) {
 }
 
 TEST(SkyModel, HorizonGuardKeepsAnyBFinite) {
+  // No indicatrix (c = e = 0), so only the gradation varies.
   // b > 0 would blow up as exp(b / cos Z) at the horizon; the guard caps cos Z at 0.01.
-  const SkyModel m = SkyModel::Perez({0.5, 0.05, 1.0, -2.0, 0.1});
+  const SkyModel m = SkyModel::Perez({0.5, 0.05, 0.0, -2.0, 0.0});
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(30 * kDeg, 0);
   const double horizon = m.RadianceRgb({0, 1, 0}, sun).x();
   const double guard_row = m.RadianceRgb(EnuFromZenithAzimuth(std::acos(kPerezMinCosZenith), 0), sun).x();
@@ -103,7 +104,7 @@ TEST(SkyModel, ValidationNamesTheParameter) {
   ExpectInputErrorMentioning([&] { SkyModel::Perez({-1, nan, 10, -3, 0.45}); }, "coefficient b");
   ExpectInputErrorMentioning([&] { SkyModel::Perez({-1, -0.3, 10, -3, inf}); }, "coefficient e");
   ExpectInputErrorMentioning(
-      [&] { SkyModel::Perez({kClear, kClear, {nan, -0.3, 1, -3, 0}}); }, "channel B");
+      [&] { SkyModel::PerezRgb({kClear, kClear, {nan, -0.3, 1, -3, 0}}); }, "channel B");
   ExpectInputErrorMentioning([&] { SkyModel::Uniform({1, nan, 1}); }, "zenith radiance of channel G");
   ExpectInputErrorMentioning([&] { SkyModel::Uniform({1, -1, 1}); }, "negative");
   ExpectInputErrorMentioning([&] { SkyModel::Cie(0); }, "1, 2, ..., 15");

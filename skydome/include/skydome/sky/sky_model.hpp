@@ -29,8 +29,9 @@ struct SkyModel {
   /// The same coefficients in R, G and B.
   static SkyModel Perez(const PerezCoefficients<double>& k,
                         const Eigen::Vector3d& zenith_rgb = Eigen::Vector3d::Ones());
-  static SkyModel Perez(const std::array<PerezCoefficients<double>, 3>& k_rgb,
-                        const Eigen::Vector3d& zenith_rgb = Eigen::Vector3d::Ones());
+  /// Coefficients per channel R, G, B.
+  static SkyModel PerezRgb(const std::array<PerezCoefficients<double>, 3>& k_rgb,
+                           const Eigen::Vector3d& zenith_rgb = Eigen::Vector3d::Ones());
 
   /// Throws InputError naming the parameter: a non-finite coefficient or zenith radiance, a
   /// negative zenith radiance, a CIE type outside 1..15, or CIE coefficients that are not the
