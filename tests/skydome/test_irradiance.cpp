@@ -51,9 +51,9 @@ TEST(Irradiance, UniformDomeGivesPiLAndHalfPiL) {
   const double radiance = 2.5;
   for (int h : {256, 257}) {  // without and with a horizon row
     const FacadeIrradiance f = ComputeFacadeIrradiance(DomeOf(h, [&](double) { return radiance; }));
-    EXPECT_NEAR(f.horizontal.x(), kPi * radiance, 1e-3 * kPi * radiance) << h;
+    EXPECT_NEAR(f.horizontal.x(), kPi * radiance, 1e-4 * kPi * radiance) << h;
     for (const Eigen::Vector3d& v : {f.north, f.east, f.south, f.west}) {
-      EXPECT_NEAR(v.y(), kPi * radiance / 2, 1e-3 * kPi * radiance / 2) << h;
+      EXPECT_NEAR(v.y(), kPi * radiance / 2, 1e-4 * kPi * radiance / 2) << h;
     }
   }
 }
@@ -61,17 +61,17 @@ TEST(Irradiance, UniformDomeGivesPiLAndHalfPiL) {
 TEST(Irradiance, CosineSkyGivesTwoPiOverThree) {
   // L = cos theta: horizontal 2 pi int cos^2 sin = 2 pi / 3; vertical 2 int cos sin^2 = 2 / 3.
   const FacadeIrradiance f = ComputeFacadeIrradiance(DomeOf(256, [](double up) { return up; }));
-  EXPECT_NEAR(f.horizontal.x(), 2 * kPi / 3, 1e-3 * 2 * kPi / 3);
-  EXPECT_NEAR(f.east.x(), 2.0 / 3, 1e-3 * 2.0 / 3);
-  EXPECT_NEAR(f.south.z(), 2.0 / 3, 1e-3 * 2.0 / 3);
+  EXPECT_NEAR(f.horizontal.x(), 2 * kPi / 3, 1e-4 * 2 * kPi / 3);
+  EXPECT_NEAR(f.east.x(), 2.0 / 3, 1e-4 * 2.0 / 3);
+  EXPECT_NEAR(f.south.z(), 2.0 / 3, 1e-4 * 2.0 / 3);
 }
 
 TEST(Irradiance, MoonSpencerDomeMatchesItsClosedForms) {
   // L = (1 + 2 cos theta) / 3: horizontal 7 pi / 9, vertical pi / 6 + 4 / 9.
   const FacadeIrradiance f =
       ComputeFacadeIrradiance(DomeOf(256, [](double up) { return (1 + 2 * up) / 3; }));
-  EXPECT_NEAR(f.horizontal.x(), 7 * kPi / 9, 1e-3 * 7 * kPi / 9);
-  EXPECT_NEAR(f.west.x(), kPi / 6 + 4.0 / 9, 1e-3 * (kPi / 6 + 4.0 / 9));
+  EXPECT_NEAR(f.horizontal.x(), 7 * kPi / 9, 1e-4 * 7 * kPi / 9);
+  EXPECT_NEAR(f.west.x(), kPi / 6 + 4.0 / 9, 1e-4 * (kPi / 6 + 4.0 / 9));
 }
 
 TEST(Irradiance, ModelQuadratureOfUniformIsExact) {
@@ -112,14 +112,14 @@ TEST(Irradiance, DomeAgreesWithModelQuadratureForAClearSky) {
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(50 * kDeg, 90 * kDeg);
   const FacadeIrradiance from_model =
       ComputeFacadeIrradiance(m, sun, {.zenith_nodes = 256, .azimuth_nodes = 512});
-  const FacadeIrradiance from_dome = ComputeFacadeIrradiance(RenderModelDome(m, sun, 512));
+  const FacadeIrradiance from_dome = ComputeFacadeIrradiance(RenderModelDome(m, sun, 256));
   auto close = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return std::abs(a.x() - b.x()) / b.x();
   };
-  EXPECT_LT(close(from_dome.horizontal, from_model.horizontal), 3e-3);
-  EXPECT_LT(close(from_dome.east, from_model.east), 3e-3);
-  EXPECT_LT(close(from_dome.west, from_model.west), 3e-3);
-  EXPECT_LT(close(from_dome.north, from_model.north), 3e-3);
+  EXPECT_LT(close(from_dome.horizontal, from_model.horizontal), 1e-4);
+  EXPECT_LT(close(from_dome.east, from_model.east), 1e-4);
+  EXPECT_LT(close(from_dome.west, from_model.west), 1e-4);
+  EXPECT_LT(close(from_dome.north, from_model.north), 1e-4);
   // The sun is in the east.
   EXPECT_GT(from_model.east.x(), 2 * from_model.west.x());
   EXPECT_GT(from_dome.east.x(), 2 * from_dome.west.x());
