@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -122,6 +123,23 @@ DomeAttributes Header(const SkyModel& model, const SkyArgs& args, const Eigen::V
   return h;
 }
 
+// A user's Perez coefficients can make the sky negative somewhere (a negative c or a below -1):
+// that is no sky, and a dome file must not carry it.
+void RefuseNegativeSky(const Dome& dome, const SkyModel& model) {
+  for (int y = 0; y < dome.grid.height_px; ++y) {
+    for (int x = 0; x < dome.grid.width_px; ++x) {
+      if (dome.At(x, y).minCoeff() >= 0) continue;
+      const ZenithAzimuth za = ZenithAzimuthFromEnu(dome.grid.DirectionEnu(x, y));
+      std::ostringstream message;
+      message << "--params: the sky " << model.Describe() << " is negative ("
+              << dome.At(x, y).x() << ") at zenith " << za.zenith_rad * 180 / std::numbers::pi
+              << " deg, azimuth " << za.azimuth_rad * 180 / std::numbers::pi
+              << " deg (pixel " << x << ", " << y << ")";
+      throw InputError(message.str());
+    }
+  }
+}
+
 void Run(const SkyArgs& args) {
   CheckRange(args.sun_zenith_deg, 0.0, 90.0, "--sun-zenith");
   CheckRange(args.sun_azimuth_deg, 0.0, 360.0, "--sun-azimuth");
@@ -131,6 +149,7 @@ void Run(const SkyArgs& args) {
   const SkyModel model = ModelFromArgs(args);
   const Eigen::Vector3d sun = SunDirectionEnu(args.sun_zenith_deg, args.sun_azimuth_deg);
   const Dome dome = RenderModelDome(model, sun, args.height_px);
+  RefuseNegativeSky(dome, model);
   WriteDomeExr(args.output, dome, Header(model, args, sun));
   std::cout << "wrote " << args.output << " (" << dome.grid.width_px << " x "
             << dome.grid.height_px << "): " << model.Describe() << ", sun zenith "

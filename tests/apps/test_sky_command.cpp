@@ -118,6 +118,9 @@ TEST(SkyCommand, BadInputExitsWithTwoAndWritesNothing) {
   ExpectRefused("sky --model cie:3 --sun-zenith 95 --sun-azimuth 0", "--sun-zenith", out);
   ExpectRefused("sky --model cie:3 --sun-zenith 30 --sun-azimuth 400", "--sun-azimuth", out);
   ExpectRefused("sky --model cie:3 --sun-zenith 30 --sun-azimuth 0 --height 1", "--height", out);
+  // 1 - 1.2 exp(-3 gamma) < 0 within 3.5 deg of the sun, though 0.75 at the zenith.
+  ExpectRefused("sky --model perez --params 0,-1,-1.2,-3,0 --sun-zenith 30 --sun-azimuth 0",
+                "negative", out);
   const CliRun missing = RunCli("sky --model cie:1 --sun-zenith 30 --sun-azimuth 0");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_TRUE(Has(missing.output, "output")) << missing.output;
