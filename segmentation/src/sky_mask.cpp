@@ -72,6 +72,7 @@ std::array<float, 3> RadianceAt(const LinearImage& image, std::size_t i) {
 // Eq. 2 on the whole image: one cvtColor call (the one-pixel test uses the same encoding).
 std::vector<std::uint8_t> BlueSkyPixels(const LinearImage& image, const BlueSkyOptions& options) {
   const std::size_t n = image.PixelCount();
+  if (n == 0) return {};
   cv::Mat encoded(image.height_px, image.width_px, CV_32FC3);
   auto* out = encoded.ptr<float>();
   for (std::size_t i = 0; i < n; ++i) {

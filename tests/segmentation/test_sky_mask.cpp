@@ -1,0 +1,240 @@
+// The whole colour mask: labels by hand on a small scene, masks written as PNG and read back with
+// OpenCV, determinism across thread counts, bad inputs, and the real HDR photo MtTamWest.exr.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "skydome/core/error.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/segmentation/horizon.hpp"
+#include "skydome/segmentation/sky_mask.hpp"
+#include "support/scratch.hpp"
+
+namespace skydome {
+namespace {
+
+void Fill(LinearImage& image, int x0, int y0, int x1, int y1, float r, float g, float b) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      image.At(x, y, 0) = r;
+      image.At(x, y, 1) = g;
+      image.At(x, y, 2) = b;
+    }
+}
+
+// 8-bit values: blue sky on top, a white cloud, brick walls below with a 3x3 window reflection
+// of sky colour, and a dark shadow.
+LinearImage StreetScene() {
+  LinearImage image(120, 90);
+  Fill(image, 0, 0, 120, 40, 50.f, 100.f, 220.f);   // blue sky
+  Fill(image, 70, 5, 110, 25, 230.f, 230.f, 230.f);  // cloud (grey)
+  Fill(image, 0, 40, 120, 90, 150.f, 80.f, 50.f);    // brick
+  Fill(image, 30, 60, 33, 63, 60.f, 110.f, 200.f);   // window reflecting the sky
+  Fill(image, 80, 70, 100, 80, 2.f, 2.f, 3.f);       // shadow
+  return image;
+}
+
+TEST(SkyMask, StreetSceneLabels) {
+  const LinearImage image = StreetScene();
+  const SkyMask mask = ComputeColourSkyMask(image, MaskInputs{});
+  EXPECT_EQ(mask.LabelAt(10, 10), MaskLabel::kBlueSky);
+  EXPECT_EQ(mask.LabelAt(90, 15), MaskLabel::kCloud);
+  EXPECT_EQ(mask.LabelAt(10, 50), MaskLabel::kNotSky);
+  EXPECT_EQ(mask.ReasonAt(10, 50), MaskReason::kColour);
+  EXPECT_EQ(mask.ReasonAt(31, 61), MaskReason::kMorphology);
+  EXPECT_EQ(mask.ReasonAt(90, 75), MaskReason::kDark);
+  EXPECT_EQ(mask.label_counts[2], static_cast<std::size_t>(120 * 40 - 40 * 20));
+  EXPECT_EQ(mask.label_counts[1], static_cast<std::size_t>(40 * 20));
+  EXPECT_EQ(mask.reason_counts[static_cast<int>(MaskReason::kMorphology)], 9u);
+  EXPECT_EQ(mask.reason_counts[static_cast<int>(MaskReason::kDark)], 200u);
+  std::size_t total = 0;
+  for (auto c : mask.reason_counts) total += c;
+  EXPECT_EQ(total, image.PixelCount());
+}
+
+TEST(SkyMask, CMinReadsStoredValuesThroughExposureAndFlatField) {
+  // A dim blue pixel whose radiance is large (short exposure) but whose DN is small: dark.
+  LinearImage image(1, 2);
+  image.rgb = {500.f, 1000.f, 2000.f, 500.f, 1000.f, 2000.f};
+  ExposureSettings settings;
+  settings.exposure_s = 0.002;  // DN = radiance * 0.002: (1, 2, 4) < c_min = 5.1
+  FlatField flat;
+  flat.width_px = 1;
+  flat.height_px = 2;
+  flat.rgb = {1.f, 1.f, 1.f, 2.f, 2.f, 2.f};  // not a real flat-field (> 1), doubles the DN
+  SkyMaskOptions options;
+  options.morphology.min_component_fraction = 0.0;
+  options.morphology.opening_radius_px = 0;
+  options.sky.c_min_fraction = 6.0 / 255.0;  // c_min 6: first pixel 4 DN, second 8 DN
+  const SkyMask mask =
+      ComputeColourSkyMask(image, MaskInputsFor(255.0, settings, &flat), options);
+  EXPECT_EQ(mask.ReasonAt(0, 0), MaskReason::kDark);
+  EXPECT_EQ(mask.LabelAt(0, 1), MaskLabel::kBlueSky);
+}
+
+TEST(SkyMask, GreyToleranceComesFromFullScaleAndScales) {
+  // R exceeds B by 0.5 DN at 12 bits (radiance 0.25 at unit-2 scale): within 0.4 % of 4095 = 16 DN.
+  LinearImage image(1, 1);
+  image.rgb = {1000.25f, 1000.f, 1000.f};
+  MaskInputs inputs = MaskInputsFor(4095.0, ExposureSettings{}, nullptr);
+  SkyMaskOptions options;
+  options.morphology.opening_radius_px = 0;
+  EXPECT_EQ(ComputeColourSkyMask(image, inputs, options).LabelAt(0, 0), MaskLabel::kCloud);
+  options.sky.grey_noise_fraction = 0.0;
+  EXPECT_EQ(ComputeColourSkyMask(image, inputs, options).ReasonAt(0, 0), MaskReason::kColour);
+}
+
+TEST(SkyMask, PngReadsBackWithTheSameValues) {
+  const SkyMask mask = ComputeColourSkyMask(StreetScene(), MaskInputs{});
+  const std::string path = test::ScratchPath("masks/images/street.png");
+  WriteMaskPng(path, mask);
+  const cv::Mat back = cv::imread(path, cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(back.empty());
+  EXPECT_EQ(back.type(), CV_8UC1);
+  ASSERT_EQ(back.cols, 120);
+  ASSERT_EQ(back.rows, 90);
+  for (int y = 0; y < back.rows; ++y)
+    for (int x = 0; x < back.cols; ++x)
+      ASSERT_EQ(back.at<std::uint8_t>(y, x), mask.labels[y * 120 + x]);
+  // No temporary file left beside it.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::ScratchDir() / "masks/images")) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  WriteMaskPreviewPng(test::ScratchPath("street_preview.png"), mask, nullptr);
+  const cv::Mat preview = cv::imread(test::ScratchPath("street_preview.png"), cv::IMREAD_COLOR);
+  ASSERT_EQ(preview.cols, 120);
+  EXPECT_EQ(preview.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 110, 40));  // blue sky, BGR
+}
+
+TEST(SkyMask, SameMaskWhateverTheThreadCount) {
+  LinearImage image(301, 207);
+  for (std::size_t i = 0; i < image.rgb.size(); ++i) {
+    image.rgb[i] = static_cast<float>((i * 2654435761u) % 256);  // a deterministic jumble
+  }
+  for (std::size_t i = 0; i < image.PixelCount(); i += 97) image.saturated[i] = kSaturatedG;
+  Fill(image, 0, 0, 301, 80, 50.f, 100.f, 220.f);  // and a sky the morphology keeps
+  SkyMaskOptions raw_options;  // without morphology the jumble keeps its scattered sky pixels
+  raw_options.morphology.opening_radius_px = 0;
+  raw_options.morphology.min_component_fraction = 0.0;
+  for (const SkyMaskOptions& options : {SkyMaskOptions{}, raw_options}) {
+    SkyMask one, many;
+    {
+      tbb::global_control control(tbb::global_control::max_allowed_parallelism, 1);
+      one = ComputeColourSkyMask(image, MaskInputs{}, options);
+    }
+    {
+      tbb::global_control control(tbb::global_control::max_allowed_parallelism, 8);
+      many = ComputeColourSkyMask(image, MaskInputs{}, options);
+    }
+    EXPECT_EQ(one.labels, many.labels);
+    EXPECT_EQ(one.reasons, many.reasons);
+    EXPECT_GT(one.SkyCount(), 5000u);  // the sky band between blooms of the clipped pixels
+    const SkyMask again = ComputeColourSkyMask(image, MaskInputs{}, options);
+    EXPECT_EQ(again.labels, one.labels);
+  }
+}
+
+TEST(SkyMask, BadInputsAreNamed) {
+  LinearImage image = StreetScene();
+  image.rgb[3 * (2 * 120 + 7) + 1] = std::nanf("");
+  try {
+    ComputeColourSkyMask(image, MaskInputs{});
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(7, 2)"), std::string::npos) << e.what();
+  }
+  image = StreetScene();
+  MaskInputs inputs;
+  inputs.full_scale_dn = 0.0;
+  EXPECT_THROW(ComputeColourSkyMask(image, inputs), InputError);
+  inputs = {};
+  inputs.dn_per_radiance[2] = -1.0;
+  EXPECT_THROW(ComputeColourSkyMask(image, inputs), InputError);
+  inputs = {};
+  const std::vector<float> flat(5, 1.0f);
+  inputs.flat_field_rgb = flat;
+  EXPECT_THROW(ComputeColourSkyMask(image, inputs), InputError);
+  SkyMaskOptions options;
+  options.bloom_radius_px = -2;
+  EXPECT_THROW(ComputeColourSkyMask(image, MaskInputs{}, options), InputError);
+  options = {};
+  options.horizon_deg = std::nan("");
+  EXPECT_THROW(ComputeColourSkyMask(image, MaskInputs{}, options), InputError);
+  image.saturated.resize(3);
+  EXPECT_THROW(ComputeColourSkyMask(image, MaskInputs{}), InputError);
+  EXPECT_THROW(WriteMaskPng(test::ScratchPath("empty.png"), SkyMask{}), ProcessingError);
+  // Negative radiance (HDR merge noise) reads as 0: dark, no throw.
+  LinearImage negative(1, 1);
+  negative.rgb = {-1.f, -1.f, -1.f};
+  EXPECT_EQ(ComputeColourSkyMask(negative, MaskInputs{}).ReasonAt(0, 0), MaskReason::kDark);
+  const SkyMask empty = ComputeColourSkyMask(LinearImage(0, 0), MaskInputs{});
+  EXPECT_EQ(empty.SkyCount(), 0u);
+}
+
+// MtTamWest.exr (1214 x 732, float, no clipping flagged): clear sky over the top quarter, a
+// marine cloud layer near row 220, hills and rock below. Full scale 4: near its brightest values
+// (max 4.9, 99.9th percentile 3.2), c_min = 0.08.
+class MtTam : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    raw_ = new RawImage(ReadImage(std::string(SKYDOME_SHARED_DATA_DIR) + "/hdr/MtTamWest.exr"));
+    inputs_.full_scale_dn = 4.0;
+    mask_ = new SkyMask(ComputeColourSkyMask(raw_->stored, inputs_));
+  }
+  static void TearDownTestSuite() {
+    delete mask_;
+    delete raw_;
+  }
+  // Share of sky in a box given as fractions of the image.
+  static double SkyShare(double x0, double y0, double x1, double y1, bool blue_only = false) {
+    const int w = mask_->width_px, h = mask_->height_px;
+    std::size_t sky = 0, all = 0;
+    for (int y = static_cast<int>(y0 * h); y < static_cast<int>(y1 * h); ++y)
+      for (int x = static_cast<int>(x0 * w); x < static_cast<int>(x1 * w); ++x) {
+        const MaskLabel label = mask_->LabelAt(x, y);
+        sky += blue_only ? label == MaskLabel::kBlueSky : IsSky(label);
+        ++all;
+      }
+    return static_cast<double>(sky) / all;
+  }
+  static inline RawImage* raw_ = nullptr;
+  static inline SkyMask* mask_ = nullptr;
+  static inline MaskInputs inputs_;
+};
+
+TEST_F(MtTam, UpperSkyIsSkyTerrainIsNot) {
+  ASSERT_EQ(mask_->width_px, 1214);
+  ASSERT_EQ(mask_->height_px, 732);
+  // Clear sky: right of the rock, above the cloud layer.
+  EXPECT_GT(SkyShare(0.30, 0.02, 0.95, 0.22), 0.97);
+  EXPECT_GT(SkyShare(0.30, 0.02, 0.95, 0.15, true), 0.90);  // and blue, by eq. 2
+  // Foreground hills and rock.
+  EXPECT_LT(SkyShare(0.0, 0.60, 1.0, 0.98), 0.02);
+  // The dark rock on the left, its top near row 0.25.
+  EXPECT_LT(SkyShare(0.03, 0.35, 0.20, 0.55), 0.02);
+  // The top of the whole image is mostly sky.
+  EXPECT_GT(SkyShare(0.0, 0.0, 1.0, 0.2), 0.85);
+}
+
+TEST_F(MtTam, PreviewAndPngWritten) {
+  const std::string path = test::ScratchPath("colour_mask_mttam.png");
+  WriteMaskPreviewPng(path, *mask_, &raw_->stored, 1000);
+  const cv::Mat preview = cv::imread(path, cv::IMREAD_COLOR);
+  ASSERT_FALSE(preview.empty());
+  EXPECT_EQ(preview.cols, 1000);
+  std::printf("preview: %s\n", path.c_str());
+  for (int r = 0; r < kMaskReasonCount; ++r) {
+    std::printf("  %-14s %zu\n", ToString(static_cast<MaskReason>(r)).c_str(),
+                mask_->reason_counts[r]);
+  }
+  std::printf("  cloud %zu blue %zu\n", mask_->label_counts[1], mask_->label_counts[2]);
+}
+
+}  // namespace
+}  // namespace skydome
