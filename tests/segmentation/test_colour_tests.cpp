@@ -154,7 +154,8 @@ TEST(SkyTest, CMinScalesWithBitDepth) {
   EXPECT_DOUBLE_EQ(FullScaleDn(12, 4000.0), 4000.0);
   EXPECT_DOUBLE_EQ(FullScaleDn(0, std::nullopt), 1.0);
   EXPECT_DOUBLE_EQ(FullScaleDn(32, std::nullopt), 1.0);
-  const SkyColourOptions options;  // c_min = 2 % of full scale: 5.1 (8 bit), 81.9 (12 bit)
+  SkyColourOptions options;
+  options.c_min_fraction = 0.02;  // c_min = 2 % of full scale: 5.1 (8 bit), 81.9 (12 bit)
   const std::array<float, 3> blue{0.2f, 0.4f, 0.9f};
   const double c_min_8 = options.c_min_fraction * FullScaleDn(8, std::nullopt);
   const double c_min_12 = options.c_min_fraction * FullScaleDn(12, std::nullopt);

@@ -178,8 +178,8 @@ TEST(SkyMask, BadInputsAreNamed) {
 }
 
 // MtTamWest.exr (1214 x 732, float, no clipping flagged): clear sky over the top quarter, a
-// marine cloud layer near row 220, hills and rock below. Full scale 4: near its brightest values
-// (max 4.9, 99.9th percentile 3.2), c_min = 0.08.
+// marine cloud layer near row 210, hills and rock below. Full scale 4: near its brightest values
+// (max 4.9, 99.9th percentile 3.2), c_min = 0.16.
 class MtTam : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -214,6 +214,9 @@ TEST_F(MtTam, UpperSkyIsSkyTerrainIsNot) {
   // Clear sky: right of the rock, above the cloud layer.
   EXPECT_GT(SkyShare(0.30, 0.02, 0.95, 0.22), 0.97);
   EXPECT_GT(SkyShare(0.30, 0.02, 0.95, 0.15, true), 0.90);  // and blue, by eq. 2
+  // The marine cloud layer: sky by eq. 1, mostly not blue by eq. 2 (display-encoded).
+  EXPECT_GT(SkyShare(0.50, 0.27, 0.95, 0.31), 0.95);
+  EXPECT_LT(SkyShare(0.50, 0.27, 0.95, 0.31, true), 0.6);
   // Foreground hills and rock.
   EXPECT_LT(SkyShare(0.0, 0.60, 1.0, 0.98), 0.02);
   // The dark rock on the left, its top near row 0.25.
@@ -224,10 +227,11 @@ TEST_F(MtTam, UpperSkyIsSkyTerrainIsNot) {
 
 TEST_F(MtTam, PreviewAndPngWritten) {
   const std::string path = test::ScratchPath("colour_mask_mttam.png");
-  WriteMaskPreviewPng(path, *mask_, &raw_->stored, 1000);
+  WriteMaskPreviewPng(path, *mask_, &raw_->stored, 800);
   const cv::Mat preview = cv::imread(path, cv::IMREAD_COLOR);
   ASSERT_FALSE(preview.empty());
-  EXPECT_EQ(preview.cols, 1000);
+  EXPECT_EQ(preview.cols, 800);
+  EXPECT_EQ(preview.rows, 241);  // 2428 x 732 scaled by 800 / 2428
   std::printf("preview: %s\n", path.c_str());
   for (int r = 0; r < kMaskReasonCount; ++r) {
     std::printf("  %-14s %zu\n", ToString(static_cast<MaskReason>(r)).c_str(),

@@ -19,7 +19,7 @@ struct SkyColourOptions {
   double c_b = 0.2;
   /// c_min = c_min_fraction * full scale (2^bit_depth - 1 or the camera's saturation): max of the
   /// stored values must be above it.
-  double c_min_fraction = 0.02;
+  double c_min_fraction = 0.04;
   /// Grey rule: where max - min of a pixel is within this fraction of full scale (one noise step at
   /// the sensor, per channel, converted to radiance) eq. 1's ratio is 0/0 or noise; such a pixel
   /// passes the ratio test (white and grey clouds are grey) and is sky iff it passes c_min.
