@@ -39,7 +39,7 @@ void WritePng(const fs::path& path, const cv::Mat& image) {
   bool written = false;
   try {
     written = cv::imwrite(temporary.string(), image);
-  } catch (const cv::Exception& e) {
+  } catch (const cv::Exception&) {
     written = false;
   }
   if (!written) {

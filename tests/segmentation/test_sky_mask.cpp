@@ -75,6 +75,30 @@ TEST(SkyMask, CMinReadsStoredValuesThroughExposureAndFlatField) {
   EXPECT_EQ(mask.LabelAt(0, 1), MaskLabel::kBlueSky);
 }
 
+TEST(SkyMask, WhiteBalanceIsDividedOutAndCMinFollowsTheBitDepth) {
+  // The camera applied gains (2, 1, 1.5): a white cloud stores (200, 100, 150) at 8 bits, and its
+  // radiance is R = G = B = 100: grey, so cloud. Its DN maximum (200) is what c_min sees.
+  ExposureSettings settings;
+  settings.white_balance = {2.0, 1.0, 1.5};
+  LinearImage image(2, 1);
+  image.rgb = {100.f, 100.f, 100.f, 4.f, 4.f, 4.f};  // the second: DN (8, 4, 6)
+  SkyMaskOptions options;
+  options.morphology.opening_radius_px = 0;
+  options.morphology.min_component_fraction = 0.0;
+  options.sky.c_min_fraction = 0.02;  // 5.1 DN at 8 bits, 81.9 at 12
+  const SkyMask eight =
+      ComputeColourSkyMask(image, MaskInputsFor(FullScaleDn(8, std::nullopt), settings, nullptr),
+                           options);
+  EXPECT_EQ(eight.LabelAt(0, 0), MaskLabel::kCloud);
+  EXPECT_EQ(eight.LabelAt(1, 0), MaskLabel::kCloud);  // 8 DN > 5.1
+  // The same numbers from a 12-bit camera are 16 times darker relative to full scale.
+  const SkyMask twelve =
+      ComputeColourSkyMask(image, MaskInputsFor(FullScaleDn(12, std::nullopt), settings, nullptr),
+                           options);
+  EXPECT_EQ(twelve.LabelAt(0, 0), MaskLabel::kCloud);  // 200 DN > 81.9
+  EXPECT_EQ(twelve.ReasonAt(1, 0), MaskReason::kDark);  // 8 DN < 81.9
+}
+
 TEST(SkyMask, GreyToleranceComesFromFullScaleAndScales) {
   // R exceeds B by 0.5 DN at 12 bits (radiance 0.25 at unit-2 scale): within 0.4 % of 4095 = 16 DN.
   LinearImage image(1, 1);
