@@ -136,6 +136,15 @@ TEST(SkyMask, PngReadsBackWithTheSameValues) {
   EXPECT_EQ(preview.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 110, 40));  // blue sky, BGR
 }
 
+TEST(SkyMask, UnwritablePathIsAProcessingErrorAndLeavesNothing) {
+  const SkyMask mask = ComputeColourSkyMask(StreetScene(), MaskInputs{});
+  const std::string blocker = test::WriteScratch("not_a_folder", "x");
+  const std::filesystem::path path = std::filesystem::path(blocker) / "mask.png";
+  EXPECT_THROW(WriteMaskPng(path, mask), ProcessingError);
+  EXPECT_THROW(WriteMaskPreviewPng(path, mask), ProcessingError);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 TEST(SkyMask, SameMaskWhateverTheThreadCount) {
   LinearImage image(301, 207);
   for (std::size_t i = 0; i < image.rgb.size(); ++i) {
