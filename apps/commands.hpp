@@ -7,6 +7,7 @@ namespace skydome::cli {
 
 void AddSunCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
+void AddSkyCommand(CLI::App& app);
 void AddSynthCommand(CLI::App& app);
 
 }  // namespace skydome::cli

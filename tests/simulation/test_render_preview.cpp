@@ -2,7 +2,8 @@
 // paper's figure 4 shows a street from a mobile-mapping van: checks what any street image must
 // hold (sky above, facades lit and shadowed, glass brighter than its dark interior where it
 // mirrors the sky) and prints the speed. With SKYDOME_RENDER_PREVIEW_DIR set, writes a tone-mapped
-// montage (render_street.png) and the truth labels (render_labels.png) there.
+// image of the left camera (render_street.png) and the truth labels (render_labels.png) there;
+// SKYDOME_RENDER_PREVIEW_CAMERA (a rig index) and _SPP, _SKY_RAYS change what is drawn.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,21 +56,22 @@ cv::Vec3b LabelColour(TruthLabel l) {  // BGR
   }
 }
 
-// A montage of the images (exposure: the median pixel at 0.18) and of their labels.
+// The first image (exposure: the median pixel of all at 0.18) and its labels.
 void WritePreview(const std::vector<RenderedImage>& images, const std::string& dir) {
   std::vector<double> green;
   for (const RenderedImage& im : images)
     for (std::size_t i = 0; i < im.label.size(); ++i) green.push_back(Green(im, i));
   std::nth_element(green.begin(), green.begin() + green.size() / 2, green.end());
   const double exposure = 0.18 / std::max(1e-12, green[green.size() / 2]);
-  cv::Mat montage(240, 640, CV_8UC3), labels(240, 640, CV_8UC3);
-  for (int k = 0; k < 2; ++k) {
+  // One camera (the left one): the PNG stays under 200 kB at 4 spp's grain.
+  cv::Mat montage(240, 320, CV_8UC3), labels(240, 320, CV_8UC3);
+  for (int k = 0; k < 1; ++k) {
     ToneMap(images[k], exposure, montage, 320 * k);
     for (int y = 0; y < 240; ++y)
       for (int x = 0; x < 320; ++x) labels.at<cv::Vec3b>(y, x + 320 * k) = LabelColour(images[k].label[y * 320 + x]);
   }
-  EXPECT_TRUE(cv::imwrite(dir + "/render_street.png", montage));
-  EXPECT_TRUE(cv::imwrite(dir + "/render_labels.png", labels));
+  EXPECT_TRUE(cv::imwrite(dir + "/render_street.png", montage, {cv::IMWRITE_PNG_COMPRESSION, 9}));
+  EXPECT_TRUE(cv::imwrite(dir + "/render_labels.png", labels, {cv::IMWRITE_PNG_COMPRESSION, 9}));
 }
 
 TEST(RenderPreview, StreetFromTheVan) {
@@ -85,16 +87,20 @@ TEST(RenderPreview, StreetFromTheVan) {
   const Trajectory traj = Trajectory::AlongStreet(scene, {});
   RenderOptions o;  // 4 spp, one bounce
   if (const char* spp = std::getenv("SKYDOME_RENDER_PREVIEW_SPP")) o.samples_per_pixel = std::atoi(spp);
+  if (const char* k = std::getenv("SKYDOME_RENDER_PREVIEW_SKY_RAYS")) o.sky_rays = std::atoi(k);
   std::vector<RenderedImage> images;
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  for (std::size_t c : {std::size_t(2), std::size_t(3)}) {  // left, right
+  std::vector<std::size_t> cameras = {2, 3};  // left, right
+  if (const char* c = std::getenv("SKYDOME_RENDER_PREVIEW_CAMERA")) cameras = {std::size_t(std::atoi(c)), 3};
+  for (std::size_t c : cameras) {
     const Camera cam = Camera::Create(rig[c].intrinsics, rig[c].name);
     images.push_back(renderer.Render(cam, CameraPose(traj.At(3.0).AsPose(), rig[c]), o, c));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  std::cout << "rendered 2 x 320x240 at 4 spp in " << seconds << " s wall, " << cpu_s
+  std::cout << "rendered 2 x 320x240 at " << o.samples_per_pixel << " spp, " << o.sky_rays
+            << " sky rays in " << seconds << " s wall, " << cpu_s
             << " s CPU: " << 2 * 320 * 240 / seconds / 1e6 << " Mpixel/s, "
             << 2 * 320 * 240 / cpu_s / 1e6 << " Mpixel/s per CPU core\n";
 

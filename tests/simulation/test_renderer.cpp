@@ -19,6 +19,7 @@
 #include "skydome/simulation/renderer.hpp"
 #include "skydome/simulation/rig.hpp"
 #include "skydome/simulation/street_scene.hpp"
+#include "skydome/simulation/clouds.hpp"
 #include "skydome/simulation/trajectory.hpp"
 #include "skydome/simulation/true_sky.hpp"
 #include "skydome/sky/dome_grid.hpp"
@@ -158,25 +159,28 @@ TEST(Renderer, PlaneInTheSunAndInTheShadowOfAPlate) {
   const Camera cam = Pinhole(8, 8, 4);
   RenderOptions o;
   o.samples_per_pixel = 1024;
-  for (const Eigen::Vector3d& target : {shadow_centre, sunny}) {
-    const Eigen::Vector3d eye(target.x(), -12, 6);
-    const Pose pose = LookAlong(eye, target - eye);
-    const RenderedImage im = r.Render(cam, pose, o, 0);
-    Eigen::Vector3d rendered = Eigen::Vector3d::Zero(), expected = Eigen::Vector3d::Zero();
-    for (int y = 2; y < 6; ++y)
-      for (int x = 2; x < 6; ++x) {
-        const Eigen::Vector3d p = GroundPoint(cam, pose, x, y);
-        const double f = RectangleViewFactor(p, -half, half, -half, half, h);
-        const bool lit = std::abs(p.y() - shadow_centre.y()) > half || std::abs(p.x()) > half;
-        expected += a * sky_l * (1 - f) + (lit ? Eigen::Vector3d(a / kPi * e * sun.z()) : Eigen::Vector3d::Zero());
-        rendered += Radiance(im, x, y);
+  for (int filter : {0, 2}) {  // the unbiased estimate, and with the filter of the indirect light
+    for (const Eigen::Vector3d& target : {shadow_centre, sunny}) {
+      o.indirect_filter_px = filter;
+      const Eigen::Vector3d eye(target.x(), -12, 6);
+      const Pose pose = LookAlong(eye, target - eye);
+      const RenderedImage im = r.Render(cam, pose, o, 0);
+      Eigen::Vector3d rendered = Eigen::Vector3d::Zero(), expected = Eigen::Vector3d::Zero();
+      for (int y = 2; y < 6; ++y)
+        for (int x = 2; x < 6; ++x) {
+          const Eigen::Vector3d p = GroundPoint(cam, pose, x, y);
+          const double f = RectangleViewFactor(p, -half, half, -half, half, h);
+          const bool lit = std::abs(p.y() - shadow_centre.y()) > half || std::abs(p.x()) > half;
+          expected += a * sky_l * (1 - f) + (lit ? Eigen::Vector3d(a / kPi * e * sun.z()) : Eigen::Vector3d::Zero());
+          rendered += Radiance(im, x, y);
+        }
+      // MC error: 2 * 1024 cosine-weighted sky rays a pixel, each a Bernoulli visibility (standard
+      // deviation <= 1/2 of a L), over 16 pixels: sigma <= a L / (2 sqrt(32768)) = 0.0028 a L. 5 sigma:
+      const double tol = 5 * a / (2 * std::sqrt(16.0 * 2048.0));
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(rendered[c] / 16, expected[c] / 16, tol * sky_l[c] + 1e-6 * expected[c] / 16)
+            << "target " << target.transpose() << " channel " << c << " filter " << filter;
       }
-    // MC error: 2 * 1024 cosine-weighted sky rays a pixel, each a Bernoulli visibility (standard
-    // deviation <= 1/2 of a L), over 16 pixels: sigma <= a L / (2 sqrt(32768)) = 0.0028 a L. 5 sigma:
-    const double tol = 5 * a / (2 * std::sqrt(16.0 * 2048.0));
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(rendered[c] / 16, expected[c] / 16, tol * sky_l[c] + 1e-6 * expected[c] / 16)
-          << "target y " << target.transpose() << " channel " << c;
     }
   }
 }
@@ -206,6 +210,39 @@ TEST(Renderer, ShadowRatioMatchesTheClosedForm) {
   const double f_away = RectangleViewFactor(away, -3, 3, -3, 3, 2.0);
   const double expected = (a / kPi * 2.0 + a * 0.1 * (1 - f_away)) / (a * 0.1 * (1 - f_below));
   EXPECT_NEAR(mean(away) / mean(below), expected, 0.03 * expected);
+}
+
+TEST(Renderer, IndirectFilterLowersTheNoiseNotTheMean) {
+  // Ground under a black plate with the sun overhead: the pixels in its shadow hold only sky
+  // light through the sky rays, a Bernoulli per ray. The filter averages it over the same
+  // surface: the mean stays, the pixel-to-pixel spread falls (a 5 x 5 window: up to 5 times).
+  World w;
+  w.Quad({-500, -500, 0}, {1000, 0, 0}, {0, 1000, 0}, w.Material(MaterialKind::kRoad, 0.5f));
+  w.Box({-4, -4, 1.975}, {4, 4, 2.025}, w.Material(MaterialKind::kWall, 0.0f));
+  const StreetRenderer r = w.Renderer(std::make_shared<UniformSky>(
+      Eigen::Vector3d::Ones(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Constant(5.0)));
+  const Camera cam = Pinhole(32, 32, 6);
+  const Pose pose = LookAlong({0, -4, 1.5}, {0, 4, -1.5});
+  const auto stats = [&](int radius) {
+    RenderOptions o;
+    o.indirect_filter_px = radius;
+    const RenderedImage im = r.Render(cam, pose, o, 3);
+    double s = 0, s2 = 0;
+    for (int y = 4; y < 28; ++y)
+      for (int x = 4; x < 28; ++x) {
+        const double v = Radiance(im, x, y).y();
+        s += v, s2 += v * v;
+      }
+    const double n = 24 * 24, mean = s / n;
+    return std::pair<double, double>(mean, std::sqrt(std::max(0.0, s2 / n - mean * mean)));
+  };
+  const auto [mean_raw, sd_raw] = stats(0);
+  const auto [mean_filtered, sd_filtered] = stats(2);
+  EXPECT_GT(sd_raw, 0.01);  // there is noise to remove
+  EXPECT_LT(sd_filtered, 0.5 * sd_raw);
+  // 576 pixels of sd_raw each: the raw mean is known to sd_raw / 24; the view factor varies a
+  // little over the patch, which the filter's window may shift at most slightly.
+  EXPECT_NEAR(mean_filtered, mean_raw, 4 * sd_raw / 24 + 0.002);
 }
 
 TEST(Renderer, WindowIsASchlickMirrorOverADarkInterior) {
@@ -396,6 +433,42 @@ TEST(Renderer, TruthLabelsAgreeWithASeparateRayCast) {
   }
 }
 
+TEST(Renderer, CloudLabelsFollowTheTrueSkysOpticalDepth) {
+  // Half-covered sky, a camera looking up: where the label says cloud, the true sky model (not
+  // its table) finds a slant optical depth above 0.1 along the pixel's ray, and vice versa, but
+  // for pixels at cloud edges, where the table's nearest dome pixel (0.7 deg) may differ.
+  const Street& s = TheStreet();
+  TrueSkyOptions so;
+  so.grid = DomeGrid::FromHeight(128);
+  so.atmosphere.view_steps = 16;
+  so.atmosphere.sun_steps = 8;
+  so.clouds = CloudParams{};
+  const TrueSky sky(so, EnuFromZenithAzimuth(55 * kDeg, 135 * kDeg), Eigen::Vector3d(0, 0, 2));
+  const StreetRenderer r(s.scene, sky);
+  RigOptions ro;
+  ro.width_px = 64;
+  ro.height_px = 48;
+  const auto rig = MakeRig(ro);
+  const Camera cam = Camera::Create(rig[4].intrinsics, rig[4].name);
+  const Pose pose = CameraPose(Trajectory::AlongStreet(s.scene, {}).At(1.0).AsPose(), rig[4]);
+  RenderOptions o;
+  o.samples_per_pixel = 1;
+  const RenderedImage im = r.Render(cam, pose, o, 0);
+  int cloud = 0, clear = 0, agree = 0;
+  for (int y = 0; y < im.height_px; ++y)
+    for (int x = 0; x < im.width_px; ++x) {
+      const TruthLabel l = im.label[std::size_t(y) * im.width_px + x];
+      if (l != TruthLabel::kSky && l != TruthLabel::kCloud) continue;
+      const Eigen::Vector3d d = pose.WorldFromCameraDirection(*cam.Unproject(Eigen::Vector2d(x, y)));
+      const bool thick = sky.model().Evaluate(sky.observer_enu_m(), d.normalized()).cloud_optical_depth > 0.1;
+      (l == TruthLabel::kCloud ? cloud : clear) += 1;
+      agree += thick == (l == TruthLabel::kCloud);
+    }
+  EXPECT_GT(cloud, 50);
+  EXPECT_GT(clear, 50);
+  EXPECT_GE(agree, 0.9 * (cloud + clear));
+}
+
 TEST(Renderer, BitIdenticalForThreadsAndSeeds) {
   const Street& s = TheStreet();
   const StreetRenderer r(s.scene, s.sky);
@@ -422,6 +495,38 @@ TEST(Renderer, BitIdenticalForThreadsAndSeeds) {
   o.seed = 1;
   EXPECT_NE(r.Render(cam, pose, o, 6).radiance_rgb, one.radiance_rgb);
   EXPECT_EQ(r.Render(cam, pose, o, 6).label, one.label);  // labels are not sampled
+}
+
+TEST(Renderer, EquirectangularCameraSeesSkyAboveAndGroundBelow) {
+  // The 360 camera: its pole rows half outside the domain (the jitter leaves [0, H-1]); those
+  // samples are dropped, the rest give a full pixel.
+  const Street& s = TheStreet();
+  const StreetRenderer r(s.scene, s.sky);
+  RigOptions ro;
+  ro.equirectangular = true;
+  ro.equirectangular_height_px = 32;
+  const auto rig = MakeRig(ro);
+  const RigCamera& pano = rig.back();
+  ASSERT_EQ(pano.intrinsics.model, CameraModel::kEquirectangular);
+  const Camera cam = Camera::Create(pano.intrinsics, pano.name);
+  const Pose pose = CameraPose(Trajectory::AlongStreet(s.scene, {}).At(1.0).AsPose(), pano);
+  RenderOptions o;
+  o.samples_per_pixel = 2;
+  const RenderedImage im = r.Render(cam, pose, o, 0);
+  const int w = im.width_px, h = im.height_px;
+  ASSERT_EQ(w, 64);
+  // Row 0's samples spread up to 2.8 deg from the zenith, where a cable may pass: mostly sky.
+  int sky_top = 0, ground_bottom = 0;
+  double top_fraction = 0;
+  for (int x = 0; x < w; ++x) {
+    sky_top += IsSkyInContract(im.label[x]);
+    top_fraction += im.sky_fraction[x] / double(w);
+    ground_bottom += im.label[std::size_t(h - 1) * w + x] == TruthLabel::kGround;
+  }
+  EXPECT_EQ(sky_top, w);
+  EXPECT_GT(top_fraction, 0.7);
+  EXPECT_EQ(ground_bottom, w);
+  for (float v : im.radiance_rgb) ASSERT_TRUE(std::isfinite(v) && v >= 0);
 }
 
 TEST(Renderer, LabelsMapOntoTheContractsSky) {
