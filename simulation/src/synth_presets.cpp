@@ -48,7 +48,7 @@ void ApplySize(SynthOptions& o) {
     o.trajectory.start_along_m = -30.0;
     o.trajectory.length_m = 60.0;
     o.sky.grid = DomeGrid::FromHeight(512);
-    o.samples_per_pixel = 8;
+    o.samples_per_pixel = 4;
   }
 }
 
