@@ -1,0 +1,103 @@
+#pragma once
+// The fit of the Perez sky model (perez.hpp) to sky samples with Ceres (paper section 3.2): per
+// channel by default, robust loss, a parametrisation that keeps the sky physical, several starts
+// and the parameter covariance. docs/perez_fit.md explains the choices. Ceres stays in the .cpp.
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "skydome/sky/perez.hpp"
+#include "skydome/sky/sky_sample.hpp"
+
+namespace skydome {
+
+enum class PerezFitLoss { kL2, kHuber, kCauchy };
+
+/// A named starting shape; its Lz start is the closed-form scale of that shape.
+struct PerezStart {
+  std::string name;
+  PerezCoefficients<double> k;
+};
+
+/// The 15 CIE standard skies (ISO 15469 / CIE S 011) as Perez starts (their exp(d pi/2) term only
+/// rescales the indicatrix, see docs/perez_fit.md), then "default-clear". The coefficients are
+/// typed here until cie_standard_skies.hpp is merged.
+std::vector<PerezStart> DefaultPerezStarts();
+
+struct PerezFitOptions {
+  /// Robust loss on the relative residuals. Default Cauchy.
+  PerezFitLoss loss = PerezFitLoss::kCauchy;
+  /// Scale of the loss in relative radiance: residuals well under it count as L2. Default 0.05
+  /// (5 %): the noise of a calibrated sky pixel is a few percent, a cloud is tens of percent.
+  double loss_scale = 0.05;
+  /// Levenberg-Marquardt iterations per start. Default 200.
+  int max_iterations = 200;
+  /// Starts; empty means DefaultPerezStarts(). The lowest final cost wins, ties to the first.
+  std::vector<PerezStart> starts;
+  /// Default false: one Perez sky per channel (Lz and a..e each), as the issue asks. True: one
+  /// shape a..e shared by the three channels, an Lz per channel.
+  bool shared_shape = false;
+  /// Compute the covariance with ceres::Covariance. Default true.
+  bool compute_covariance = true;
+  /// Leave out the samples flagged unreliable. Default true.
+  bool reliable_only = true;
+  /// Fits (channel x start) run on this many TBB threads, each Ceres solve single-threaded, so the
+  /// result does not depend on it. Default 1.
+  int num_threads = 1;
+  /// Weight of the positivity penalty on the indicatrix. Default 1e3.
+  double positivity_weight = 1e3;
+};
+
+/// The fit of one channel. The covariance is in the order (Lz, a, b, c, d, e).
+struct PerezChannelFit {
+  double lz = 0;
+  PerezCoefficients<double> k{0, -1, 0, -1, 0};
+  double final_cost = 0;  ///< Ceres' cost, 1/2 sum of robustified squared residuals.
+  int iterations = 0;
+  bool converged = false;
+  bool covariance_ok = false;
+  /// sigma^2 (J^T J)^-1 mapped to (Lz, a..e), sigma^2 = sum r^2 / (n - p); zero if not ok.
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  std::string start_name;
+  /// Weighted RMS of (model - observed) / observed.
+  double rms_relative = 0;
+  int sample_count = 0;
+
+  /// The standard deviations sqrt(diag(covariance)), order (Lz, a, b, c, d, e).
+  Eigen::Matrix<double, 6, 1> StandardDeviations() const;
+};
+
+struct PerezFitResult {
+  std::array<PerezChannelFit, 3> channels;
+  Eigen::Vector3d sun_dir_enu = Eigen::Vector3d::UnitZ();
+  bool shared_shape = false;
+
+  /// The fitted sky's RGB radiance in an ENU direction (the horizon guard of perez.hpp applies;
+  /// zero below the horizon).
+  Eigen::Vector3d RadianceEnu(const Eigen::Vector3d& dir_enu) const;
+  /// A human-readable summary: per channel the parameters, their standard deviations, cost,
+  /// iterations, convergence, start, RMS.
+  std::string Report() const;
+};
+
+/// Fits the Perez model to the samples above the horizon (up >= 0). Residuals are relative:
+/// (model - y) / max(y, 1e-3 median y), times sqrt(weight / mean weight). Throws InputError on
+/// fewer than 6 usable samples, a non-finite sample or sun direction, a weight <= 0 or bad options.
+PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::Vector3d& sun_dir_enu,
+                           const PerezFitOptions& options = {});
+
+/// Fitted parametrisation x = (log Lz, a, log(-b), c, log(-d), e) to (Lz, a, b, c, d, e), and back.
+Eigen::Matrix<double, 6, 1> PerezParametersFromFitted(const Eigen::Matrix<double, 6, 1>& x);
+Eigen::Matrix<double, 6, 1> PerezFittedFromParameters(const Eigen::Matrix<double, 6, 1>& p);
+
+/// The residual's model value Lz f / f(0, theta_sun) and its derivative with respect to the fitted
+/// parametrisation x, by Ceres' automatic differentiation: exactly what the solver sees.
+struct PerezModelDerivative {
+  double value = 0;
+  Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+};
+PerezModelDerivative PerezModelAutoDiff(const Eigen::Matrix<double, 6, 1>& x, double cos_zenith,
+                                        double gamma_rad, double sun_zenith_rad);
+
+}  // namespace skydome

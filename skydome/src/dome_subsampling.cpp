@@ -1,0 +1,92 @@
+// Equal-area cells over the upper hemisphere and a capped, hash-ordered pick per cell.
+#include "skydome/sky/dome_subsampling.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "skydome/core/error.hpp"
+#include "sky_sample_checks.hpp"
+
+namespace skydome {
+namespace {
+
+void CheckOptions(const DomeSubsamplingOptions& o) {
+  if (o.zenith_bands < 1 || o.azimuth_sectors < 1 || o.max_per_cell < 1) {
+    throw InputError("DomeSubsamplingOptions: zenith_bands, azimuth_sectors and max_per_cell must be >= 1");
+  }
+}
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Content hash: the same sample gets the same rank whatever its position in the input.
+std::uint64_t SampleHash(const SkySample& s, std::uint64_t seed) {
+  std::uint64_t h = SplitMix64(seed);
+  for (int i = 0; i < 3; ++i) h = SplitMix64(h ^ std::bit_cast<std::uint64_t>(s.dir_enu[i]));
+  return SplitMix64(h ^ s.source_id);
+}
+
+}  // namespace
+
+int DomeCellIndex(const Eigen::Vector3d& dir_enu, const DomeSubsamplingOptions& options) {
+  CheckOptions(options);
+  if (!dir_enu.allFinite() || dir_enu.squaredNorm() == 0) {
+    throw InputError("DomeCellIndex: the direction must be finite and non-zero");
+  }
+  const Eigen::Vector3d d = dir_enu.normalized();
+  if (d.z() < 0) return -1;
+  const int band = std::min(static_cast<int>((1.0 - d.z()) * options.zenith_bands), options.zenith_bands - 1);
+  double azimuth = std::atan2(d.x(), d.y());
+  if (azimuth < 0) azimuth += 2 * std::numbers::pi;
+  const int sector = std::min(static_cast<int>(azimuth / (2 * std::numbers::pi) * options.azimuth_sectors),
+                              options.azimuth_sectors - 1);
+  return band * options.azimuth_sectors + sector;
+}
+
+double DomeCellSolidAngleSr(const DomeSubsamplingOptions& options) {
+  CheckOptions(options);
+  return 2 * std::numbers::pi / (static_cast<double>(options.zenith_bands) * options.azimuth_sectors);
+}
+
+std::vector<SkySample> SubsampleEvenlyOverDome(const std::vector<SkySample>& samples,
+                                               const DomeSubsamplingOptions& options) {
+  CheckOptions(options);
+  // (cell, hash, index): sorted, the first max_per_cell of each cell are kept.
+  struct Key {
+    int cell;
+    std::uint64_t hash;
+    std::size_t index;
+  };
+  std::vector<Key> keys;
+  keys.reserve(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    detail::CheckSkySample(samples[i], i, "SubsampleEvenlyOverDome");
+    const int cell = DomeCellIndex(samples[i].dir_enu, options);
+    if (cell >= 0) keys.push_back({cell, SampleHash(samples[i], options.seed), i});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& l, const Key& r) {
+    return std::tie(l.cell, l.hash, l.index) < std::tie(r.cell, r.hash, r.index);
+  });
+  std::vector<std::size_t> kept;
+  int run = 0;
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    run = (j > 0 && keys[j].cell == keys[j - 1].cell) ? run + 1 : 0;
+    if (run < options.max_per_cell) kept.push_back(keys[j].index);
+  }
+  std::sort(kept.begin(), kept.end());
+  std::vector<SkySample> out;
+  out.reserve(kept.size());
+  for (std::size_t i : kept) out.push_back(samples[i]);
+  return out;
+}
+
+}  // namespace skydome

@@ -1,0 +1,401 @@
+// The Ceres fit of the Perez model: problem set-up, multi-start solve, covariance, report.
+#include "skydome/sky/perez_fit.hpp"
+
+#include <ceres/ceres.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "skydome/core/error.hpp"
+#include "sky_sample_checks.hpp"
+
+namespace skydome {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Box bounds of the fitted shape block (a, log(-b), c, log(-d), e). a >= -1 keeps the gradation
+// 1 + a exp(b / cos theta) > 0 (exp(b / cos theta) < 1 for b < 0); the others only keep the
+// solver out of overflow.
+constexpr double kLower[5] = {-1.0, -9.2, -100.0, -9.2, -100.0};  // -9.2: |b|, |d| >= 1e-4
+constexpr double kUpper[5] = {100.0, 4.6, 100.0, 4.6, 100.0};     // 4.6: |b|, |d| <= 100
+// The indicatrix must stay above this on the sky's gamma range (penalty, see docs/perez_fit.md).
+constexpr double kMinIndicatrix = 1e-3;
+constexpr int kPenaltyGammaCount = 181;
+
+template <typename T>
+PerezCoefficients<T> CoefficientsFromShape(const T* shape) {
+  using std::exp;
+  return {shape[0], -exp(shape[1]), shape[2], -exp(shape[3]), shape[4]};
+}
+
+struct SampleResidual {
+  double cos_zenith, gamma_rad, sun_zenith_rad, observed, factor;  // factor = sqrt(w) / scale
+  template <typename T>
+  bool operator()(const T* shape, const T* log_lz, T* residual) const {
+    using std::exp;
+    const T model = exp(log_lz[0]) *
+                    PerezRelativeToZenith(CoefficientsFromShape(shape), cos_zenith, gamma_rad, sun_zenith_rad);
+    residual[0] = (model - T(observed)) * T(factor);
+    return true;
+  }
+};
+
+// A one-sided linear penalty: zero (and zero gradient) while the indicatrix is above the floor.
+struct IndicatrixPenalty {
+  double gamma_rad, weight;
+  template <typename T>
+  bool operator()(const T* shape, T* residual) const {
+    const T indicatrix = PerezIndicatrix(CoefficientsFromShape(shape), gamma_rad);
+    residual[0] = indicatrix < T(kMinIndicatrix) ? T(weight) * (T(kMinIndicatrix) - indicatrix) : T(0.0);
+    return true;
+  }
+};
+
+struct Prepared {
+  struct Row {
+    double cos_zenith, gamma_rad, weight;
+    Eigen::Vector3d observed, scale;
+  };
+  std::vector<Row> rows;
+  double sun_zenith_rad = 0;
+  double gamma_max_rad = kPi;
+};
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& sun_dir_enu, bool reliable_only) {
+  if (!sun_dir_enu.allFinite() || sun_dir_enu.squaredNorm() == 0) {
+    throw InputError("FitPerezSky: the sun direction must be finite and non-zero");
+  }
+  const Eigen::Vector3d sun = sun_dir_enu.normalized();
+  Prepared p;
+  p.sun_zenith_rad = std::atan2(std::hypot(sun.x(), sun.y()), sun.z());
+  p.gamma_max_rad = std::min(kPi, kPi / 2 + p.sun_zenith_rad);
+  double weight_sum = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const SkySample& s = samples[i];
+    detail::CheckSkySample(s, i, "FitPerezSky");
+    if (!detail::IsUpperHemisphere(s) || (reliable_only && !s.reliable)) continue;
+    const Eigen::Vector3d d = s.dir_enu.normalized();
+    // atan2 of |cross| and dot keeps gamma precise near the sun, where acos would not.
+    p.rows.push_back({d.z(), std::atan2(d.cross(sun).norm(), d.dot(sun)), s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero()});
+    weight_sum += s.weight;
+  }
+  if (p.rows.size() < 6) throw InputError("FitPerezSky: fewer than 6 usable samples (reliable, above the horizon)");
+  Eigen::Vector3d floor;
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> positive;
+    for (const auto& r : p.rows) {
+      if (r.observed[c] > 0) positive.push_back(r.observed[c]);
+    }
+    if (positive.empty()) throw InputError("FitPerezSky: channel " + std::to_string(c) + " is zero everywhere");
+    floor[c] = 1e-3 * Median(positive);
+  }
+  const double mean_weight = weight_sum / static_cast<double>(p.rows.size());
+  for (auto& r : p.rows) {
+    r.weight /= mean_weight;
+    r.scale = r.observed.cwiseMax(floor);
+  }
+  return p;
+}
+
+// The parameter blocks of one problem: the shape and one log Lz per fitted channel.
+struct Blocks {
+  std::array<double, 5> shape{};
+  std::array<double, 3> log_lz{};
+};
+
+std::unique_ptr<ceres::LossFunction> MakeLoss(const PerezFitOptions& o) {
+  switch (o.loss) {
+    case PerezFitLoss::kHuber: return std::make_unique<ceres::HuberLoss>(o.loss_scale);
+    case PerezFitLoss::kCauchy: return std::make_unique<ceres::CauchyLoss>(o.loss_scale);
+    case PerezFitLoss::kL2: break;
+  }
+  return nullptr;
+}
+
+// Builds the problem over `channels` (one channel, or all three for a shared shape).
+void BuildProblem(const Prepared& p, const std::vector<int>& channels, const PerezFitOptions& o,
+                  ceres::LossFunction* loss, Blocks& b, ceres::Problem& problem) {
+  for (int c : channels) {
+    for (const auto& r : p.rows) {
+      auto* cost = new ceres::AutoDiffCostFunction<SampleResidual, 1, 5, 1>(new SampleResidual{
+          r.cos_zenith, r.gamma_rad, p.sun_zenith_rad, r.observed[c], std::sqrt(r.weight) / r.scale[c]});
+      problem.AddResidualBlock(cost, loss, b.shape.data(), &b.log_lz[c]);
+    }
+  }
+  for (int j = 0; j < kPenaltyGammaCount; ++j) {
+    const double gamma = p.gamma_max_rad * j / (kPenaltyGammaCount - 1);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IndicatrixPenalty, 1, 5>(
+                                 new IndicatrixPenalty{gamma, o.positivity_weight}),
+                             nullptr, b.shape.data());
+  }
+  for (int i = 0; i < 5; ++i) {
+    problem.SetParameterLowerBound(b.shape.data(), i, kLower[i]);
+    problem.SetParameterUpperBound(b.shape.data(), i, kUpper[i]);
+  }
+}
+
+ceres::Problem::Options ProblemOptions() {
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  return po;
+}
+
+// Closed-form Lz of a fixed shape for the relative residuals: min sum w ((s m - y) / scale)^2.
+double StartLogLz(const Prepared& p, const PerezCoefficients<double>& k, int c) {
+  double num = 0, den = 0;
+  for (const auto& r : p.rows) {
+    const double m = PerezRelativeToZenith(k, r.cos_zenith, r.gamma_rad, p.sun_zenith_rad) / r.scale[c];
+    num += r.weight * m * r.observed[c] / r.scale[c];
+    den += r.weight * m * m;
+  }
+  const double s = den > 0 ? num / den : 0;
+  if (s > 0 && std::isfinite(s)) return std::log(s);
+  std::vector<double> scales;
+  for (const auto& r : p.rows) scales.push_back(r.scale[c]);
+  return std::log(Median(scales));
+}
+
+Blocks StartBlocks(const Prepared& p, const PerezStart& start, const std::vector<int>& channels) {
+  Blocks b;
+  const auto& k = start.k;
+  if (!(k.b < 0) || !(k.d < 0) || !std::isfinite(k.a + k.c + k.e)) {
+    throw InputError("FitPerezSky: start '" + start.name + "' must have finite coefficients, b < 0 and d < 0");
+  }
+  b.shape = {k.a, std::log(-k.b), k.c, std::log(-k.d), k.e};
+  for (int i = 0; i < 5; ++i) b.shape[i] = std::clamp(b.shape[i], kLower[i], kUpper[i]);
+  const PerezCoefficients<double> clamped = CoefficientsFromShape(b.shape.data());
+  for (int c : channels) b.log_lz[c] = StartLogLz(p, clamped, c);
+  return b;
+}
+
+struct Solved {
+  Blocks blocks;
+  double cost = 0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+Solved Solve(const Prepared& p, const std::vector<int>& channels, const PerezStart& start,
+             const PerezFitOptions& o) {
+  Solved out;
+  out.blocks = StartBlocks(p, start, channels);
+  const auto loss = MakeLoss(o);
+  ceres::Problem problem(ProblemOptions());
+  BuildProblem(p, channels, o, loss.get(), out.blocks, problem);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.num_threads = 1;  // determinism: parallelism is over the starts, never inside a solve
+  so.function_tolerance = 1e-15;
+  so.gradient_tolerance = 1e-15;
+  so.parameter_tolerance = 1e-14;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  out.cost = summary.final_cost;
+  out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  if (!std::isfinite(out.cost)) out.cost = std::numeric_limits<double>::infinity();
+  return out;
+}
+
+// sigma^2 (J^T J)^-1 in the fitted parametrisation of (log Lz_c, shape), mapped to (Lz, a..e).
+bool Covariance(const Prepared& p, const std::vector<int>& channels, const PerezFitOptions& o, Blocks b, int c,
+                Eigen::Matrix<double, 6, 6>& out) {
+  const auto loss = MakeLoss(o);
+  ceres::Problem problem(ProblemOptions());
+  BuildProblem(p, channels, o, loss.get(), b, problem);
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = 0;
+  co.min_reciprocal_condition_number = 1e-14;
+  co.num_threads = 1;
+  ceres::Covariance covariance(co);
+  std::vector<std::pair<const double*, const double*>> pairs = {
+      {&b.log_lz[c], &b.log_lz[c]}, {&b.log_lz[c], b.shape.data()}, {b.shape.data(), b.shape.data()}};
+  if (!covariance.Compute(pairs, &problem)) return false;
+  Eigen::Matrix<double, 6, 6, Eigen::RowMajor> x_cov;
+  if (!covariance.GetCovarianceMatrix({&b.log_lz[c], b.shape.data()}, x_cov.data())) return false;
+  // Residual variance from the plain data residuals, n - p degrees of freedom.
+  const PerezCoefficients<double> k = CoefficientsFromShape(b.shape.data());
+  double rr = 0;
+  for (int ch : channels) {
+    for (const auto& r : p.rows) {
+      const double m = std::exp(b.log_lz[ch]) * PerezRelativeToZenith(k, r.cos_zenith, r.gamma_rad, p.sun_zenith_rad);
+      rr += r.weight * std::pow((m - r.observed[ch]) / r.scale[ch], 2);
+    }
+  }
+  const double dof = double(p.rows.size() * channels.size()) - double(5 + channels.size());
+  if (!(dof > 0)) return false;
+  Eigen::Matrix<double, 6, 1> x;
+  x << b.log_lz[c], b.shape[0], b.shape[1], b.shape[2], b.shape[3], b.shape[4];
+  const Eigen::Matrix<double, 6, 1> q = PerezParametersFromFitted(x);
+  const Eigen::Matrix<double, 6, 1> jacobian_diag(q[0], 1.0, q[2], 1.0, q[4], 1.0);  // d q / d x
+  out = (rr / dof) * jacobian_diag.asDiagonal() * Eigen::Matrix<double, 6, 6>(x_cov) * jacobian_diag.asDiagonal();
+  return out.allFinite();
+}
+
+double RmsRelative(const Prepared& p, const PerezChannelFit& f, int c) {
+  double rr = 0, w = 0;
+  for (const auto& r : p.rows) {
+    const double m = f.lz * PerezRelativeToZenith(f.k, r.cos_zenith, r.gamma_rad, p.sun_zenith_rad);
+    rr += r.weight * std::pow((m - r.observed[c]) / r.scale[c], 2);
+    w += r.weight;
+  }
+  return std::sqrt(rr / w);
+}
+
+void CheckOptions(const PerezFitOptions& o) {
+  if (!(o.loss_scale > 0) || !std::isfinite(o.loss_scale) || o.max_iterations < 1 || o.num_threads < 1 ||
+      !(o.positivity_weight > 0)) {
+    throw InputError("PerezFitOptions: loss_scale and positivity_weight must be > 0, max_iterations and "
+                     "num_threads >= 1");
+  }
+}
+
+}  // namespace
+
+std::vector<PerezStart> DefaultPerezStarts() {
+  // ISO 15469:2004 / CIE S 011/E:2003, table of the gradation and indicatrix groups.
+  return {
+      {"cie-1", {4.0, -0.70, 0.0, -1.0, 0.00}},   {"cie-2", {4.0, -0.70, 2.0, -1.5, 0.15}},
+      {"cie-3", {1.1, -0.80, 0.0, -1.0, 0.00}},   {"cie-4", {1.1, -0.80, 2.0, -1.5, 0.15}},
+      {"cie-5", {0.0, -1.00, 0.0, -1.0, 0.00}},   {"cie-6", {0.0, -1.00, 2.0, -1.5, 0.15}},
+      {"cie-7", {0.0, -1.00, 5.0, -2.5, 0.30}},   {"cie-8", {0.0, -1.00, 10.0, -3.0, 0.45}},
+      {"cie-9", {-1.0, -0.55, 2.0, -1.5, 0.15}},  {"cie-10", {-1.0, -0.55, 5.0, -2.5, 0.30}},
+      {"cie-11", {-1.0, -0.55, 10.0, -3.0, 0.45}}, {"cie-12", {-1.0, -0.32, 10.0, -3.0, 0.45}},
+      {"cie-13", {-1.0, -0.32, 16.0, -3.0, 0.30}}, {"cie-14", {-1.0, -0.15, 16.0, -3.0, 0.30}},
+      {"cie-15", {-1.0, -0.15, 24.0, -2.8, 0.15}},
+      // A clear sky away from the bound a = -1, so a start sits in the interior.
+      {"default-clear", {-0.8, -0.35, 8.0, -2.5, 0.4}},
+  };
+}
+
+Eigen::Matrix<double, 6, 1> PerezParametersFromFitted(const Eigen::Matrix<double, 6, 1>& x) {
+  Eigen::Matrix<double, 6, 1> p;
+  p << std::exp(x[0]), x[1], -std::exp(x[2]), x[3], -std::exp(x[4]), x[5];
+  return p;
+}
+
+Eigen::Matrix<double, 6, 1> PerezFittedFromParameters(const Eigen::Matrix<double, 6, 1>& p) {
+  if (!(p[0] > 0) || !(p[2] < 0) || !(p[4] < 0)) {
+    throw InputError("PerezFittedFromParameters: needs Lz > 0, b < 0 and d < 0");
+  }
+  Eigen::Matrix<double, 6, 1> x;
+  x << std::log(p[0]), p[1], std::log(-p[2]), p[3], std::log(-p[4]), p[5];
+  return x;
+}
+
+PerezModelDerivative PerezModelAutoDiff(const Eigen::Matrix<double, 6, 1>& x, double cos_zenith, double gamma_rad,
+                                        double sun_zenith_rad) {
+  using Jet = ceres::Jet<double, 6>;
+  Jet log_lz(x[0], 0);
+  Jet shape[5];
+  for (int i = 0; i < 5; ++i) shape[i] = Jet(x[i + 1], i + 1);
+  const SampleResidual r{cos_zenith, gamma_rad, sun_zenith_rad, 0.0, 1.0};
+  Jet value;
+  r(shape, &log_lz, &value);
+  PerezModelDerivative d;
+  d.value = value.a;
+  d.gradient = value.v;
+  return d;
+}
+
+Eigen::Matrix<double, 6, 1> PerezChannelFit::StandardDeviations() const {
+  return covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+}
+
+PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::Vector3d& sun_dir_enu,
+                           const PerezFitOptions& options) {
+  CheckOptions(options);
+  const Prepared p = Prepare(samples, sun_dir_enu, options.reliable_only);
+  const std::vector<PerezStart> starts = options.starts.empty() ? DefaultPerezStarts() : options.starts;
+  // The jobs: (channel group, start); a shared shape has one group of three channels.
+  std::vector<std::vector<int>> groups;
+  if (options.shared_shape) {
+    groups = {{0, 1, 2}};
+  } else {
+    groups = {{0}, {1}, {2}};
+  }
+  const std::size_t job_count = groups.size() * starts.size();
+  std::vector<Solved> solved(job_count);
+  tbb::task_arena arena(options.num_threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
+      solved[j] = Solve(p, groups[j / starts.size()], starts[j % starts.size()], options);
+    });
+  });
+  PerezFitResult result;
+  result.sun_dir_enu = sun_dir_enu.normalized();
+  result.shared_shape = options.shared_shape;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::size_t best = g * starts.size();
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      if (solved[g * starts.size() + s].cost < solved[best].cost) best = g * starts.size() + s;
+    }
+    const Solved& w = solved[best];
+    for (int c : groups[g]) {
+      PerezChannelFit& f = result.channels[c];
+      f.lz = std::exp(w.blocks.log_lz[c]);
+      f.k = CoefficientsFromShape(w.blocks.shape.data());
+      f.final_cost = w.cost;
+      f.iterations = w.iterations;
+      f.converged = w.converged;
+      f.start_name = starts[best % starts.size()].name;
+      f.sample_count = static_cast<int>(p.rows.size());
+      f.rms_relative = RmsRelative(p, f, c);
+      if (options.compute_covariance) f.covariance_ok = Covariance(p, groups[g], options, w.blocks, c, f.covariance);
+      if (!f.covariance_ok) f.covariance.setZero();
+    }
+  }
+  return result;
+}
+
+Eigen::Vector3d PerezFitResult::RadianceEnu(const Eigen::Vector3d& dir_enu) const {
+  if (!dir_enu.allFinite() || dir_enu.squaredNorm() == 0) {
+    throw InputError("PerezFitResult::RadianceEnu: the direction must be finite and non-zero");
+  }
+  const Eigen::Vector3d d = dir_enu.normalized();
+  if (d.z() < 0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& sun = sun_dir_enu;
+  const double gamma = std::atan2(d.cross(sun).norm(), d.dot(sun));
+  const double sun_zenith = std::atan2(std::hypot(sun.x(), sun.y()), sun.z());
+  Eigen::Vector3d out;
+  for (int c = 0; c < 3; ++c) {
+    out[c] = channels[c].lz * PerezRelativeToZenith(channels[c].k, d.z(), gamma, sun_zenith);
+  }
+  return out;
+}
+
+std::string PerezFitResult::Report() const {
+  std::string out = std::string("Perez fit (") + (shared_shape ? "shared shape" : "per channel") + ")\n";
+  const char* names[3] = {"R", "G", "B"};
+  char line[512];
+  for (int c = 0; c < 3; ++c) {
+    const PerezChannelFit& f = channels[c];
+    const Eigen::Matrix<double, 6, 1> sd = f.StandardDeviations();
+    std::snprintf(line, sizeof line,
+                  "  %s: Lz %.6g +- %.2g, a %.5f +- %.2g, b %.5f +- %.2g, c %.5f +- %.2g, d %.5f +- %.2g, "
+                  "e %.5f +- %.2g%s\n     n %d, cost %.4g, %d iterations, %s, start %s, RMS %.3g %%\n",
+                  names[c], f.lz, sd[0], f.k.a, sd[1], f.k.b, sd[2], f.k.c, sd[3], f.k.d, sd[4], f.k.e, sd[5],
+                  f.covariance_ok ? "" : " (covariance not available: rank deficient)", f.sample_count,
+                  f.final_cost, f.iterations, f.converged ? "converged" : "NOT converged", f.start_name.c_str(),
+                  100 * f.rms_relative);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace skydome
