@@ -88,7 +88,8 @@ Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& s
     if (!detail::IsUpperHemisphere(s) || (reliable_only && !s.reliable)) continue;
     const Eigen::Vector3d d = s.dir_enu.normalized();
     // atan2 of |cross| and dot keeps gamma precise near the sun, where acos would not.
-    p.rows.push_back({d.z(), std::atan2(d.cross(sun).norm(), d.dot(sun)), s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero()});
+    const double gamma = std::atan2(d.cross(sun).norm(), d.dot(sun));
+    p.rows.push_back({d.z(), gamma, s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero()});
     weight_sum += s.weight;
   }
   if (p.rows.size() < 6) throw InputError("FitPerezSky: fewer than 6 usable samples (reliable, above the horizon)");
@@ -187,16 +188,16 @@ struct Solved {
   bool converged = false;
 };
 
-Solved Solve(const Prepared& p, const std::vector<int>& channels, const PerezStart& start,
+Solved Solve(const Prepared& p, const std::vector<int>& channels, const Blocks& start, int max_iterations,
              const PerezFitOptions& o) {
   Solved out;
-  out.blocks = StartBlocks(p, start, channels);
+  out.blocks = start;
   const auto loss = MakeLoss(o);
   ceres::Problem problem(ProblemOptions());
   BuildProblem(p, channels, o, loss.get(), out.blocks, problem);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = o.max_iterations;
+  so.max_num_iterations = max_iterations;
   so.num_threads = 1;  // determinism: parallelism is over the starts, never inside a solve
   so.function_tolerance = 1e-15;
   so.gradient_tolerance = 1e-15;
@@ -259,9 +260,9 @@ double RmsRelative(const Prepared& p, const PerezChannelFit& f, int c) {
 
 void CheckOptions(const PerezFitOptions& o) {
   if (!(o.loss_scale > 0) || !std::isfinite(o.loss_scale) || o.max_iterations < 1 || o.num_threads < 1 ||
-      !(o.positivity_weight > 0)) {
-    throw InputError("PerezFitOptions: loss_scale and positivity_weight must be > 0, max_iterations and "
-                     "num_threads >= 1");
+      !(o.positivity_weight > 0) || o.screen_iterations < 1 || o.finalists < 1) {
+    throw InputError("PerezFitOptions: loss_scale and positivity_weight must be > 0, max_iterations, "
+                     "screen_iterations, finalists and num_threads >= 1");
   }
 }
 
@@ -329,21 +330,41 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
   } else {
     groups = {{0}, {1}, {2}};
   }
-  const std::size_t job_count = groups.size() * starts.size();
-  std::vector<Solved> solved(job_count);
+  const std::size_t n_starts = starts.size();
+  const std::size_t job_count = groups.size() * n_starts;
+  std::vector<Solved> screened(job_count), solved(job_count);
   tbb::task_arena arena(options.num_threads);
+  // Stage 1: every start for a few iterations; stage 2: the best `finalists` of each group to the
+  // end. Picks are by cost in start order, so they do not depend on the thread count.
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
-      solved[j] = Solve(p, groups[j / starts.size()], starts[j % starts.size()], options);
+      const auto& group = groups[j / n_starts];
+      screened[j] = Solve(p, group, StartBlocks(p, starts[j % n_starts], group),
+                          std::min(options.screen_iterations, options.max_iterations), options);
+    });
+  });
+  std::vector<bool> finalist(job_count, false);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::vector<std::size_t> order(n_starts);
+    for (std::size_t s = 0; s < n_starts; ++s) order[s] = g * n_starts + s;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t l, std::size_t r) { return screened[l].cost < screened[r].cost; });
+    for (std::size_t s = 0; s < std::min<std::size_t>(options.finalists, n_starts); ++s) finalist[order[s]] = true;
+  }
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
+      if (!finalist[j]) return;
+      solved[j] = Solve(p, groups[j / n_starts], screened[j].blocks, options.max_iterations, options);
+      solved[j].iterations += screened[j].iterations;
     });
   });
   PerezFitResult result;
   result.sun_dir_enu = sun_dir_enu.normalized();
   result.shared_shape = options.shared_shape;
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    std::size_t best = g * starts.size();
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      if (solved[g * starts.size() + s].cost < solved[best].cost) best = g * starts.size() + s;
+    std::size_t best = job_count;
+    for (std::size_t j = g * n_starts; j < (g + 1) * n_starts; ++j) {
+      if (finalist[j] && (best == job_count || solved[j].cost < solved[best].cost)) best = j;
     }
     const Solved& w = solved[best];
     for (int c : groups[g]) {

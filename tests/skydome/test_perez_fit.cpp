@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <functional>
 #include <limits>
@@ -162,6 +163,7 @@ TEST(PerezFit, NonPerezSkyFitsWithinTheBoundOfTheTrueShape) {
   o.loss = PerezFitLoss::kL2;
   o.starts = DefaultPerezStarts();
   o.starts.push_back({"truth", {truth.a, truth.b, truth.c, truth.d, truth.e}});
+  o.finalists = static_cast<int>(o.starts.size());  // every start, the truth's too, runs to the end
   const PerezFitResult fit = FitPerezSky(samples, sun, o);
   EXPECT_LE(fit.channels[0].rms_relative, bound * (1 + 1e-6));
   EXPECT_GT(fit.channels[0].rms_relative, 0.5 * bound);  // an odd-in-east term no Perez sky can mimic
@@ -197,6 +199,7 @@ TEST(PerezFit, CovarianceIsHonestUnderOnePercentNoise) {
     }
   }
   const double f2 = double(within2) / total, f3 = double(within3) / total;
+  std::printf("within 2 sigma: %.3f, within 3 sigma: %.3f\n", f2, f3);
   // 360 correlated draws: the 95 % and 99.7 % of a Gaussian, with room for the correlation.
   EXPECT_GT(f2, 0.85);
   EXPECT_LT(f2, 0.995);
@@ -219,6 +222,7 @@ TEST(PerezFit, RobustLossIgnoresCloudsThatMoveAPlainFit) {
   plain.loss = PerezFitLoss::kL2;
   const double robust_error = RadianceRmsRelative(FitPerezSky(samples, sun, robust), 0, truth_fn);
   const double plain_error = RadianceRmsRelative(FitPerezSky(samples, sun, plain), 0, truth_fn);
+  std::printf("radiance RMS: robust %.4f, plain %.4f\n", robust_error, plain_error);
   EXPECT_LT(robust_error, 0.01) << plain_error;
   EXPECT_GT(plain_error, 5 * robust_error) << robust_error;
   EXPECT_GT(plain_error, 0.01);

@@ -35,6 +35,10 @@ struct PerezFitOptions {
   int max_iterations = 200;
   /// Starts; empty means DefaultPerezStarts(). The lowest final cost wins, ties to the first.
   std::vector<PerezStart> starts;
+  /// Every start first runs this many iterations; the `finalists` lowest costs then run to the
+  /// end (max_iterations). Defaults 8 and 3: most of the 16 starts cost only 8 iterations.
+  int screen_iterations = 8;
+  int finalists = 3;
   /// Default false: one Perez sky per channel (Lz and a..e each), as the issue asks. True: one
   /// shape a..e shared by the three channels, an Lz per channel.
   bool shared_shape = false;
