@@ -73,7 +73,8 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& sun_dir_enu, bool reliable_only) {
+Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& sun_dir_enu,
+                 bool reliable_only) {
   if (!sun_dir_enu.allFinite() || sun_dir_enu.squaredNorm() == 0) {
     throw InputError("FitPerezSky: the sun direction must be finite and non-zero");
   }
@@ -92,7 +93,8 @@ Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& s
     p.rows.push_back({d.z(), gamma, s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero()});
     weight_sum += s.weight;
   }
-  if (p.rows.size() < 6) throw InputError("FitPerezSky: fewer than 6 usable samples (reliable, above the horizon)");
+  if (p.rows.size() < 6)
+    throw InputError("FitPerezSky: fewer than 6 usable samples (reliable, above the horizon)");
   Eigen::Vector3d floor;
   for (int c = 0; c < 3; ++c) {
     std::vector<double> positive;
@@ -234,7 +236,8 @@ bool Covariance(const Prepared& p, const std::vector<int>& channels, const Perez
   double rr = 0;
   for (int ch : channels) {
     for (const auto& r : p.rows) {
-      const double m = std::exp(b.log_lz[ch]) * PerezRelativeToZenith(k, r.cos_zenith, r.gamma_rad, p.sun_zenith_rad);
+      const double m =
+          std::exp(b.log_lz[ch]) * PerezRelativeToZenith(k, r.cos_zenith, r.gamma_rad, p.sun_zenith_rad);
       rr += r.weight * std::pow((m - r.observed[ch]) / r.scale[ch], 2);
     }
   }
@@ -244,7 +247,8 @@ bool Covariance(const Prepared& p, const std::vector<int>& channels, const Perez
   x << b.log_lz[c], b.shape[0], b.shape[1], b.shape[2], b.shape[3], b.shape[4];
   const Eigen::Matrix<double, 6, 1> q = PerezParametersFromFitted(x);
   const Eigen::Matrix<double, 6, 1> jacobian_diag(q[0], 1.0, q[2], 1.0, q[4], 1.0);  // d q / d x
-  out = (rr / dof) * jacobian_diag.asDiagonal() * Eigen::Matrix<double, 6, 6>(x_cov) * jacobian_diag.asDiagonal();
+  out =
+      (rr / dof) * jacobian_diag.asDiagonal() * Eigen::Matrix<double, 6, 6>(x_cov) * jacobian_diag.asDiagonal();
   return out.allFinite();
 }
 
@@ -299,8 +303,8 @@ Eigen::Matrix<double, 6, 1> PerezFittedFromParameters(const Eigen::Matrix<double
   return x;
 }
 
-PerezModelDerivative PerezModelAutoDiff(const Eigen::Matrix<double, 6, 1>& x, double cos_zenith, double gamma_rad,
-                                        double sun_zenith_rad) {
+PerezModelDerivative PerezModelAutoDiff(const Eigen::Matrix<double, 6, 1>& x, double cos_zenith,
+                                        double gamma_rad, double sun_zenith_rad) {
   using Jet = ceres::Jet<double, 6>;
   Jet log_lz(x[0], 0);
   Jet shape[5];
@@ -349,7 +353,8 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
     for (std::size_t s = 0; s < n_starts; ++s) order[s] = g * n_starts + s;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t l, std::size_t r) { return screened[l].cost < screened[r].cost; });
-    for (std::size_t s = 0; s < std::min<std::size_t>(options.finalists, n_starts); ++s) finalist[order[s]] = true;
+    for (std::size_t s = 0; s < std::min<std::size_t>(options.finalists, n_starts); ++s)
+      finalist[order[s]] = true;
   }
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
@@ -377,7 +382,8 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
       f.start_name = starts[best % starts.size()].name;
       f.sample_count = static_cast<int>(p.rows.size());
       f.rms_relative = RmsRelative(p, f, c);
-      if (options.compute_covariance) f.covariance_ok = Covariance(p, groups[g], options, w.blocks, c, f.covariance);
+      if (options.compute_covariance)
+        f.covariance_ok = Covariance(p, groups[g], options, w.blocks, c, f.covariance);
       if (!f.covariance_ok) f.covariance.setZero();
     }
   }

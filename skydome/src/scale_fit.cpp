@@ -20,7 +20,8 @@ ScaleFitResult FitSkyScale(const std::vector<SkySample>& samples, const Relative
     detail::CheckSkySample(s, i, "FitSkyScale");
     if (!detail::IsUpperHemisphere(s) || (options.reliable_only && !s.reliable)) continue;
     const double mi = shape(s.dir_enu);
-    if (!std::isfinite(mi)) throw InputError("FitSkyScale: the shape is not finite at sample " + std::to_string(i));
+    if (!std::isfinite(mi))
+      throw InputError("FitSkyScale: the shape is not finite at sample " + std::to_string(i));
     m.push_back(mi);
     w.push_back(s.weight);
     y.push_back(s.rgb.cast<double>());

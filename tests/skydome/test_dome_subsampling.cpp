@@ -55,7 +55,8 @@ struct Sky {
 
 double Perez(const Sky& s, const Eigen::Vector3d& dir, const Eigen::Vector3d& sun) {
   const auto f = [&](double cz, double g) {
-    return (1 + s.a * std::exp(s.b / std::max(cz, 0.01))) * (1 + s.c * std::exp(s.d * g) + s.e * std::pow(std::cos(g), 2));
+    return (1 + s.a * std::exp(s.b / std::max(cz, 0.01))) *
+           (1 + s.c * std::exp(s.d * g) + s.e * std::pow(std::cos(g), 2));
   };
   return f(dir.z(), std::acos(std::clamp(dir.dot(sun), -1.0, 1.0))) / f(1, std::acos(sun.z()));
 }
@@ -76,7 +77,9 @@ std::vector<SkySample> Samples(int uniform, int dense, unsigned seed, double bia
   std::vector<SkySample> out;
   for (int i = 0; i < uniform + dense; ++i) {
     const bool corner = i >= uniform;
-    const Eigen::Vector3d d = corner ? Dir(kPatchCos[0] + 0.1875 * u(rng), kPatchAz[0] + (kPatchAz[1] - kPatchAz[0]) * u(rng)) : Dir(u(rng), 2 * kPi * u(rng));
+    const Eigen::Vector3d d =
+        corner ? Dir(kPatchCos[0] + 0.1875 * u(rng), kPatchAz[0] + (kPatchAz[1] - kPatchAz[0]) * u(rng))
+               : Dir(u(rng), 2 * kPi * u(rng));
     SkySample s;
     s.dir_enu = d;
     s.source_id = corner ? 1 : 0;
@@ -101,7 +104,9 @@ TEST(DomeSubsampling, CapsADenseCornerAndKeepsTheChoiceIndependentOfOrder) {
   std::mt19937 rng(3);
   std::shuffle(samples.begin(), samples.end(), rng);
   auto kept2 = SubsampleEvenlyOverDome(samples, o);
-  const auto key = [](const SkySample& s) { return std::make_tuple(s.dir_enu.x(), s.dir_enu.y(), s.dir_enu.z()); };
+  const auto key = [](const SkySample& s) {
+    return std::make_tuple(s.dir_enu.x(), s.dir_enu.y(), s.dir_enu.z());
+  };
   const auto less = [&](const SkySample& l, const SkySample& r) { return key(l) < key(r); };
   auto a = kept;
   std::sort(a.begin(), a.end(), less);

@@ -69,7 +69,8 @@ std::array<double, 6> Params(const PerezChannelFit& f) { return {f.lz, f.k.a, f.
 std::array<double, 6> Params(const Sky& s) { return {s.lz, s.a, s.b, s.c, s.d, s.e}; }
 
 // The relative RMS, over a dense set of sky directions, of fitted against true radiance.
-double RadianceRmsRelative(const PerezFitResult& fit, int c, const std::function<double(const Eigen::Vector3d&)>& truth) {
+double RadianceRmsRelative(const PerezFitResult& fit, int c,
+                           const std::function<double(const Eigen::Vector3d&)>& truth) {
   double sum = 0;
   const auto dirs = HemisphereDirections(2000);
   for (const auto& d : dirs) sum += std::pow(fit.RadianceEnu(d)[c] / truth(d) - 1, 2);
@@ -88,7 +89,8 @@ TEST(PerezFit, RecoversKnownSkiesToOneInTenThousand) {
     for (int c = 0; c < 3; ++c) {
       const auto got = Params(fit.channels[c]), want = Params(skies[c]);
       for (int i = 0; i < 6; ++i) {
-        EXPECT_NEAR(got[i], want[i], 1e-4 * std::abs(want[i])) << "sun " << sun_zenith << " channel " << c << " i " << i;
+        EXPECT_NEAR(got[i], want[i], 1e-4 * std::abs(want[i]))
+            << "sun " << sun_zenith << " channel " << c << " i " << i;
       }
       EXPECT_LT(fit.channels[c].rms_relative, 1e-6);
     }
