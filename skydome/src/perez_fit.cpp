@@ -14,6 +14,7 @@
 #include <string>
 
 #include "skydome/core/error.hpp"
+#include "skydome/sky/cie_standard_skies.hpp"
 #include "sky_sample_checks.hpp"
 
 namespace skydome {
@@ -273,19 +274,14 @@ void CheckOptions(const PerezFitOptions& o) {
 }  // namespace
 
 std::vector<PerezStart> DefaultPerezStarts() {
-  // ISO 15469:2004 / CIE S 011/E:2003, table of the gradation and indicatrix groups.
-  return {
-      {"cie-1", {4.0, -0.70, 0.0, -1.0, 0.00}},   {"cie-2", {4.0, -0.70, 2.0, -1.5, 0.15}},
-      {"cie-3", {1.1, -0.80, 0.0, -1.0, 0.00}},   {"cie-4", {1.1, -0.80, 2.0, -1.5, 0.15}},
-      {"cie-5", {0.0, -1.00, 0.0, -1.0, 0.00}},   {"cie-6", {0.0, -1.00, 2.0, -1.5, 0.15}},
-      {"cie-7", {0.0, -1.00, 5.0, -2.5, 0.30}},   {"cie-8", {0.0, -1.00, 10.0, -3.0, 0.45}},
-      {"cie-9", {-1.0, -0.55, 2.0, -1.5, 0.15}},  {"cie-10", {-1.0, -0.55, 5.0, -2.5, 0.30}},
-      {"cie-11", {-1.0, -0.55, 10.0, -3.0, 0.45}}, {"cie-12", {-1.0, -0.32, 10.0, -3.0, 0.45}},
-      {"cie-13", {-1.0, -0.32, 16.0, -3.0, 0.30}}, {"cie-14", {-1.0, -0.15, 16.0, -3.0, 0.30}},
-      {"cie-15", {-1.0, -0.15, 24.0, -2.8, 0.15}},
-      // A clear sky away from the bound a = -1, so a start sits in the interior.
-      {"default-clear", {-0.8, -0.35, 8.0, -2.5, 0.4}},
-  };
+  // The 15 CIE standard skies as Perez shapes (cie_standard_skies.hpp), then a clear sky away
+  // from the bound a = -1, so that one start sits in the interior.
+  std::vector<PerezStart> starts;
+  for (int type = 1; type <= kCieSkyTypeCount; ++type) {
+    starts.push_back({"cie-" + std::to_string(type), CiePerezCoefficients(type)});
+  }
+  starts.push_back({"default-clear", {-0.8, -0.35, 8.0, -2.5, 0.4}});
+  return starts;
 }
 
 Eigen::Matrix<double, 6, 1> PerezParametersFromFitted(const Eigen::Matrix<double, 6, 1>& x) {

@@ -20,9 +20,8 @@ struct PerezStart {
   PerezCoefficients<double> k;
 };
 
-/// The 15 CIE standard skies (ISO 15469 / CIE S 011) as Perez starts (their exp(d pi/2) term only
-/// rescales the indicatrix, see docs/perez_fit.md), then "default-clear". The coefficients are
-/// typed here until cie_standard_skies.hpp is merged.
+/// The 15 CIE standard skies (ISO 15469 / CIE S 011) as Perez starts, exactly
+/// (CiePerezCoefficients: their exp(d pi/2) term folded into c and e), then "default-clear".
 std::vector<PerezStart> DefaultPerezStarts();
 
 struct PerezFitOptions {
