@@ -18,34 +18,16 @@
 
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_io.hpp"
+#include "support/scratch.hpp"
 
 namespace skydome {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ImageIo : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() /
-              ("skydome_image_io_" + std::to_string(::getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  fs::path Path(const std::string& name) const { return folder_ / name; }
-  fs::path folder_;
-};
+class ImageIo : public test::ScratchFolderTest {};
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::MessageOf;
 
 /// Writes an EXR with OpenEXR's own API, channels of FLOAT or HALF from interleaved values.
 void WriteExrByHand(const fs::path& path, int width, int height,
