@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "skydome/sky/perez_fit.hpp"
+#include "skydome/sky/sky_radiance_function.hpp"
 #include "skydome/sky/sky_sample.hpp"
 
 namespace skydome {
 
-/// The model sky's RGB radiance in an ENU direction.
-using SkyModelRgb = std::function<Eigen::Vector3d(const Eigen::Vector3d& dir_enu)>;
 
 struct VeilOffset {
   std::uint32_t source_id = 0;

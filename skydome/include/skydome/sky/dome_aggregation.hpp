@@ -1,0 +1,81 @@
+#pragma once
+// Aggregation of observed sky samples into the dome grid (paper section 3.1 and 3.3): each sample
+// is splatted bilinearly into the four grid pixels around its direction, overlapping observations
+// are averaged with their weights, the summed weight is the coverage map of the contract, and the
+// directions nobody saw are filled from a sky model with no visible seam where the observed sky
+// ends. docs/dome_aggregation.md.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "skydome/sky/dome_grid.hpp"
+#include "skydome/sky/sky_radiance_function.hpp"
+#include "skydome/sky/sky_sample.hpp"
+
+namespace skydome {
+
+/// Sums of weight and weight x radiance per dome pixel, in double. Adding the same samples in
+/// the same order gives the same bits; partial accumulators (one per image or per thread) merged
+/// in a fixed order give a result that does not depend on the thread count.
+class DomeAccumulator {
+ public:
+  /// Throws InputError on a bad grid.
+  explicit DomeAccumulator(const DomeGrid& grid);
+
+  /// Splats rgb * weight and weight bilinearly into the four pixels around the sample's
+  /// LatLongMap position (wrapping in longitude: columns 0 and W-1 are the same meridian). A
+  /// sample below the horizon (up < 0) is ignored. Throws InputError on a zero or non-finite
+  /// direction, a non-finite or negative radiance, or a weight that is not finite and > 0.
+  void Add(const SkySample& sample);
+  void Add(std::span<const SkySample> samples);
+
+  /// Adds `other`'s sums to this one's. Throws InputError if the grids differ.
+  void Merge(const DomeAccumulator& other);
+
+  const DomeGrid& grid() const { return grid_; }
+  /// Summed weight of pixel (x, y), row-major index y W + x.
+  double WeightAt(int x, int y) const;
+  /// Number of samples added (those above the horizon).
+  std::size_t sample_count() const { return sample_count_; }
+
+  /// The weighted mean radiance where the summed weight is > 0, zero elsewhere.
+  Dome Mean() const;
+  /// The contract's coverage map: the summed weight per pixel, row-major, W H values.
+  std::vector<float> Coverage() const;
+
+ private:
+  DomeGrid grid_;
+  std::vector<double> weight_;        // W H
+  std::vector<double> weighted_rgb_;  // 3 W H
+  std::size_t sample_count_ = 0;
+};
+
+struct HoleFillingOptions {
+  /// A pixel counts as observed when its summed weight exceeds this share of the median summed
+  /// weight of the observed pixels (so one stray splat corner does not count). Default 0.05.
+  double min_relative_coverage = 0.05;
+  /// Angular width (degrees) of the band around the observed sky over which the filled model is
+  /// pulled towards the observations (and, inside the observed area, over which observation and
+  /// model are blended), so that no step shows at the edge. Default 5 deg.
+  double blend_width_deg = 5.0;
+  void Check() const;
+};
+
+struct AggregatedDome {
+  /// Observed where covered, the model elsewhere, blended at the edges; lower hemisphere zero.
+  Dome dome;
+  /// The summed weight per pixel (the contract's coverage.exr), row-major.
+  std::vector<float> coverage;
+  /// Upper-hemisphere pixels that count as observed, and those filled from the model.
+  std::size_t observed_pixels = 0;
+  std::size_t filled_pixels = 0;
+};
+
+/// The aggregated dome: the accumulator's mean where observed, `model` in the holes, with no
+/// visible seam at the edge of the observed sky (docs/dome_aggregation.md says how). With no
+/// observed pixel at all the dome is the model. Throws InputError on bad options or a model
+/// value that is not finite or negative.
+AggregatedDome FillHolesFromModel(const DomeAccumulator& accumulator, const SkyModelRgb& model,
+                                  const HoleFillingOptions& options = {});
+
+}  // namespace skydome
