@@ -1,6 +1,8 @@
 # Shared rendered segments (ctest fixtures): made once, read by the tests that name them.
 set(SKYDOME_FIXTURES_simulation_test_segment_synthesizer synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_synth_command synth_clear_small)
+set(SKYDOME_FIXTURES_apps_test_run_command synth_clear_small run_clear_small)
+set(SKYDOME_FIXTURES_fusion_test_reconstruction synth_clear_small)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
@@ -28,4 +30,16 @@ if(SKYDOME_BUILD_APPS AND TARGET skydome_simulation)
   add_test(NAME fixture.synth_clear_small
     COMMAND $<TARGET_FILE:skydome_cli> synth --out "${synth_fixture_dir}" --preset clear --size small --seed 1)
   set_tests_properties(fixture.synth_clear_small PROPERTIES FIXTURES_SETUP synth_clear_small)
+  # `skydome run` on it, with 1 and 2 threads (tests/apps/test_run_command.cpp compares them).
+  foreach(run_threads 1 2)
+    set(run_name run_clear_small)
+    if(run_threads EQUAL 2)
+      set(run_name run_clear_small_t2)
+    endif()
+    add_test(NAME fixture.${run_name}
+      COMMAND $<TARGET_FILE:skydome_cli> run "${synth_fixture_dir}/segment.json"
+              -o "${CMAKE_BINARY_DIR}/fixtures/${run_name}" --threads ${run_threads})
+    set_tests_properties(fixture.${run_name} PROPERTIES
+      FIXTURES_SETUP run_clear_small FIXTURES_REQUIRED synth_clear_small)
+  endforeach()
 endif()

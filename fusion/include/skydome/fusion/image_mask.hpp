@@ -1,0 +1,50 @@
+#pragma once
+// The sky labels of one image of a segment: the one place where the label source is chosen, so
+// that the geometry-fused masks (next issue) slot in here. Today: the colour mask.
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "skydome/core/image_io.hpp"
+#include "skydome/core/linear_image.hpp"
+#include "skydome/core/radiometry.hpp"
+#include "skydome/core/segment_manifest.hpp"
+#include "skydome/fusion/reconstruct_options.hpp"
+#include "skydome/segmentation/sky_mask.hpp"
+
+namespace skydome {
+
+/// Everything known about one image when its mask is made. Pointers and spans refer to the
+/// caller's data and must outlive the call.
+struct ImageContext {
+  std::size_t index = 0;  ///< in the manifest's images
+  const ImageEntry* image = nullptr;
+  const CameraSpec* camera = nullptr;
+  const LinearImage* radiance = nullptr;  ///< relative radiance with saturation flags
+  StoredType stored_type = StoredType::kUint16;
+  const FlatField* flat_field = nullptr;  ///< nullptr: none
+  /// Unit ray per pixel in ENU (row-major), NaN where the camera has none, and its flag.
+  std::span<const Eigen::Vector3f> rays_world;
+  std::span<const std::uint8_t> ray_valid;
+  std::span<const float> elevation_deg;  ///< per pixel, NaN where no ray
+};
+
+struct MaskSettings {
+  MaskSource source = MaskSource::kColour;
+  /// The colour tests' options (segmentation/: defaults provisional, docs/colour_masks.md).
+  SkyMaskOptions colour;
+};
+
+struct ImageMask {
+  SkyMask mask;
+  MaskSource used = MaskSource::kColour;
+  std::vector<std::string> warnings;
+};
+
+/// The labels of `context`'s image. kFused falls back to the colour mask with the warning
+/// "geometry masks not available yet". Throws InputError on a context whose sizes disagree.
+ImageMask ComputeImageMask(const ImageContext& context, const MaskSettings& settings);
+
+}  // namespace skydome

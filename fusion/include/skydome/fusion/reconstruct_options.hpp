@@ -1,0 +1,68 @@
+#pragma once
+// The knobs of one segment's reconstruction (`skydome run`), as presets and as a plain struct.
+// docs/pipeline.md lists what each preset sets; the preset values are provisional (a later issue
+// measures the trade between speed and accuracy).
+#include <string>
+#include <vector>
+
+namespace skydome {
+
+/// Where the per-image sky labels come from (CONTRACT.md `--masks`).
+enum class MaskSource {
+  kColour,  ///< the paper's colour tests alone (segmentation/)
+  kFused,   ///< colour and geometry; not built yet: falls back to kColour with a warning
+};
+
+/// "colour", "fused".
+std::string ToString(MaskSource source);
+/// The inverse; throws InputError naming `--masks` and listing the valid values for any other.
+MaskSource ParseMaskSource(const std::string& text);
+
+enum class Preset { kFast, kBalanced, kAccurate };
+
+/// "fast", "balanced", "accurate".
+std::string ToString(Preset preset);
+/// The inverse; throws InputError naming `--preset` and listing the valid values for any other.
+Preset ParsePreset(const std::string& text);
+
+struct ReconstructOptions {
+  /// The preset these values came from (reported). Default balanced.
+  Preset preset = Preset::kBalanced;
+  /// Worker threads for the per-image stage and the fit; 0 (default): all cores. The outputs do
+  /// not depend on it.
+  int threads = 0;
+  MaskSource masks = MaskSource::kColour;
+  /// Height of the dome grid, px (width 2 x height). balanced 256 (fast 128, accurate 512).
+  int dome_height_px = 256;
+  /// Every pixel_stride_px-th pixel in x and y becomes a sky sample (its weight is the solid angle
+  /// of the stride x stride block). balanced 1 (fast 2, accurate 1). Masks are always full size.
+  int pixel_stride_px = 1;
+  /// Even subsampling of the fit's samples over the dome: at most this many per equal-area cell
+  /// (512 cells). balanced 8 (fast 4, accurate 16).
+  int fit_max_per_cell = 8;
+  /// Perez starts: all 16 (the CIE skies and a clear one) when true, else only "default-clear"
+  /// and the CIE clear skies 11-13. balanced true (fast false, accurate true).
+  bool fit_all_starts = true;
+  /// The Perez fit is made only with at least this many blue-sky samples of reliable images
+  /// after subsampling (the model has 6 parameters per channel). Default 60.
+  int min_fit_samples = 60;
+  /// ... in at least this many distinct subsampling cells (of 512): the fit needs samples spread
+  /// over the dome. Default 12.
+  int min_fit_cells = 12;
+  /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
+  /// as overcast). Default 0.1.
+  double min_blue_share = 0.1;
+  /// The veil offset of an affected image is estimated and applied only with at least this many
+  /// blue-sky samples in it (the mean of a few pixels is noise). Default 50.
+  int min_veil_samples = 50;
+  /// Hole filling: width of the blend at the edge of the observed sky, deg. Default 5.
+  double blend_width_deg = 5.0;
+
+  /// The options of a preset (threads and masks at their defaults).
+  static ReconstructOptions FromPreset(Preset preset);
+
+  /// Throws InputError naming the field (as its command-line option where it has one).
+  void Check() const;
+};
+
+}  // namespace skydome

@@ -1,0 +1,110 @@
+#pragma once
+// What `skydome run` tells about a segment (OUT/report.json): a plain record, serialised by
+// ReportJson (reconstruction.hpp). docs/pipeline.md lists the keys.
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace skydome {
+
+/// The sun by SPA at the segment's origin and time.
+struct SunReport {
+  std::string time_utc;
+  double zenith_deg = 0;
+  double azimuth_deg = 0;
+  Eigen::Vector3d direction_enu = Eigen::Vector3d::UnitZ();
+};
+
+/// One channel of the chosen model: its parameters (named) and their standard deviations.
+struct ModelChannelReport {
+  std::vector<std::string> names;   ///< e.g. Lz, a, b, c, d, e
+  std::vector<double> values;
+  std::vector<double> standard_deviations;  ///< same order; 0 where unknown
+  /// Row-major covariance of `values` (names.size()^2), empty when not computed.
+  std::vector<double> covariance;
+  bool covariance_ok = false;
+  double rms_relative = 0;  ///< weighted RMS of (model - observed) / observed on the fit samples
+  int sample_count = 0;
+  int iterations = 0;
+  bool converged = false;
+  double final_cost = 0;
+  std::string start_name;
+};
+
+struct ModelReport {
+  /// "perez", "cie_overcast" (Moon and Spencer's (1 + 2 cos theta) / 3), "uniform".
+  std::string name;
+  std::string description;
+  /// Why this model (and not Perez, when not): one line.
+  std::string reason;
+  std::array<ModelChannelReport, 3> channels;  ///< R, G, B
+  int fit_samples = 0;   ///< samples the model was fitted on (after subsampling)
+  int fit_cells = 0;     ///< distinct subsampling cells they fall in
+  double blue_share = 0;  ///< blue-sky pixels / sky pixels over all images
+  std::string fit_text;   ///< the fit's own human-readable report (PerezFitResult::Report)
+};
+
+struct VeilReport {
+  bool applied = false;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();          ///< relative radiance, R G B
+  Eigen::Vector3d standard_error = Eigen::Vector3d::Zero();  ///< same units
+  int sample_count = 0;
+  std::string note;  ///< why not applied, when not
+};
+
+struct ImageReport {
+  std::string file;    ///< as the manifest writes it
+  std::string camera;
+  std::string mask_file;  ///< relative to OUT, e.g. masks/images/left_000.png; empty if skipped
+  bool processed = false;  ///< false: skipped (unreadable), see warnings
+  /// Sun not in the camera's front hemisphere (angle to the optical axis > 90 deg). For an
+  /// equirectangular camera reliability is per direction and this is false.
+  bool reliable = false;
+  /// Gets the veil correction (the sun in front; every equirectangular image).
+  bool affected = false;
+  double sun_angle_to_axis_deg = 0;
+  std::string time_utc;  ///< the image's own time (or the segment's)
+  Eigen::Vector3d sun_direction_enu = Eigen::Vector3d::UnitZ();
+  int width_px = 0;
+  int height_px = 0;
+  long long sky_pixels = 0;
+  long long blue_sky_pixels = 0;
+  long long cloud_pixels = 0;
+  long long overexposed_pixels = 0;
+  long long below_horizon_pixels = 0;
+  long long samples = 0;  ///< sky samples taken (every pixel_stride-th sky pixel)
+  VeilReport veil;
+  std::vector<std::string> warnings;
+};
+
+struct StageTiming {
+  std::string stage;
+  double ms = 0;
+};
+
+struct ReconstructionReport {
+  std::string version;  ///< skydome's version
+  std::string segment;  ///< the manifest's name
+  std::string manifest; ///< its path
+  std::string preset;
+  int threads = 0;  ///< threads used (0 given resolves to the cores' count)
+  std::string masks_requested;
+  std::string masks_used;
+  int dome_width_px = 0;
+  int dome_height_px = 0;
+  int pixel_stride_px = 1;
+  /// "ok" or "failed"; with "failed", `failure` says why and no dome is written.
+  std::string status = "ok";
+  std::string failure;
+  SunReport sun;
+  ModelReport model;
+  std::vector<ImageReport> images;
+  long long observed_dome_pixels = 0;  ///< upper-hemisphere pixels observed (not filled)
+  long long filled_dome_pixels = 0;    ///< filled from the model
+  std::vector<StageTiming> timings;
+  std::vector<std::string> warnings;  ///< the manifest's and the run's
+  std::vector<std::string> outputs;   ///< files written, relative to OUT
+};
+
+}  // namespace skydome

@@ -1,0 +1,35 @@
+#pragma once
+// The choice of the sky model a segment's domes are filled and corrected with: Perez fitted on
+// the blue sky of the reliable images when there is enough of it, else the CIE overcast sky
+// (Moon and Spencer) scaled on all sky samples, else the uniform sky. One small function, so that
+// the full model selection (a later issue) replaces it in one place.
+#include <Eigen/Core>
+#include <vector>
+
+#include "skydome/fusion/reconstruct_options.hpp"
+#include "skydome/fusion/reconstruction_report.hpp"
+#include "skydome/sky/sky_radiance_function.hpp"
+#include "skydome/sky/sky_sample.hpp"
+
+namespace skydome {
+
+/// What the choice is made from.
+struct ModelChoiceInputs {
+  /// Blue-sky samples of the reliable images (or directions), already evenly subsampled.
+  std::vector<SkySample> blue_fit_samples;
+  /// All sky samples (every label), evenly subsampled.
+  std::vector<SkySample> sky_fit_samples;
+  long long sky_pixels = 0;
+  long long blue_sky_pixels = 0;
+  Eigen::Vector3d sun_dir_enu = Eigen::Vector3d::UnitZ();
+};
+
+struct ChosenSkyModel {
+  SkyModelRgb radiance;  ///< RGB radiance towards an ENU direction, zero below the horizon
+  ModelReport report;
+};
+
+/// Throws ProcessingError when no model can be fitted at all (no sky sample).
+ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
+
+}  // namespace skydome

@@ -1,0 +1,207 @@
+// The per-image work of a run (image_stage.hpp).
+#include "image_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "skydome/core/error.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/core/segment_images.hpp"
+#include "skydome/core/solar_position.hpp"
+#include "skydome/fusion/image_sky_samples.hpp"
+#include "skydome/segmentation/horizon.hpp"
+#include "skydome/segmentation/mask_labels.hpp"
+#include "skydome/sky/veil_correction.hpp"
+
+namespace skydome::fusion_internal {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+struct ImageWorld {
+  LinearImage radiance;
+  StoredType stored_type = StoredType::kUint16;
+  std::vector<Eigen::Vector3f> rays_world;
+};
+
+const CameraData& CameraOf(const CameraTable& cameras, const ImageEntry& image) {
+  return *cameras.at(image.camera);
+}
+
+// Throws InputError (the image is then skipped) when the file cannot be read.
+ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& spec, const CameraData& cam) {
+  ImageWorld w;
+  w.stored_type = ReadImageInfo(image.path).stored_type;
+  w.radiance = ReadRelativeRadiance(image, spec,
+                                    cam.flat_field ? &*cam.flat_field : nullptr);
+  const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
+  w.rays_world.resize(cam.rays_camera.size());
+  for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
+    w.rays_world[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i])
+                                   : Eigen::Vector3f::Constant(std::nanf(""));
+  }
+  return w;
+}
+
+ImageSampling SamplingOf(std::size_t index, const ImageReport& report,
+                         const ImageStageSettings& settings, const CameraSpec& spec) {
+  ImageSampling s;
+  s.source_id = static_cast<std::uint32_t>(index);
+  s.stride_px = settings.stride_px;
+  s.sun_dir_enu = report.sun_direction_enu;
+  s.per_direction_reliability = spec.intrinsics.model == CameraModel::kEquirectangular;
+  s.image_reliable = report.reliable;
+  return s;
+}
+
+void CountLabels(const SkyMask& mask, const LinearImage& radiance, ImageReport& r) {
+  r.blue_sky_pixels = static_cast<long long>(mask.label_counts[static_cast<int>(MaskLabel::kBlueSky)]);
+  r.cloud_pixels = static_cast<long long>(mask.label_counts[static_cast<int>(MaskLabel::kCloud)]);
+  r.sky_pixels = r.blue_sky_pixels + r.cloud_pixels;
+  r.below_horizon_pixels =
+      static_cast<long long>(mask.reason_counts[static_cast<int>(MaskReason::kBelowHorizon)]);
+  long long over = 0;
+  for (std::uint8_t s : radiance.saturated) over += s != 0;
+  r.overexposed_pixels = over;
+}
+
+// The sun at the image's own time, its angle to the optical axis, and the reliability rule
+// (paper section 3.3: reliable images do not have the sun in the hemisphere in front).
+void SunFacts(const SegmentManifest& manifest, const ImageEntry& image, const CameraSpec& spec,
+              ImageReport& r) {
+  const SolarPosition sun = ComputeSolarPosition(image.time, manifest.origin);
+  r.time_utc = image.time.ToIso8601();
+  r.sun_direction_enu = SunDirectionEnu(sun);
+  const Eigen::Vector3d axis = image.pose.WorldFromCameraDirection(Eigen::Vector3d::UnitZ());
+  const double cos_angle = std::clamp(axis.normalized().dot(r.sun_direction_enu), -1.0, 1.0);
+  r.sun_angle_to_axis_deg = std::acos(cos_angle) * kRadToDeg;
+  if (spec.intrinsics.model == CameraModel::kEquirectangular) {
+    r.reliable = false;  // per direction; the whole image sees the sun
+    r.affected = true;
+  } else {
+    r.reliable = r.sun_angle_to_axis_deg > 90.0;
+    r.affected = !r.reliable;
+  }
+}
+
+}  // namespace
+
+CameraTable PrepareCameras(const SegmentManifest& manifest) {
+  CameraTable table;
+  for (const auto& [name, spec] : manifest.cameras) {
+    auto data = std::make_unique<CameraData>(Camera::Create(spec.intrinsics, "cameras." + name));
+    data->camera.UnprojectImage(data->rays_camera, data->valid);
+    data->solid_angle_sr = PixelSolidAnglesSr(data->rays_camera, spec.intrinsics.width_px,
+                                              spec.intrinsics.height_px, data->valid);
+    if (!spec.flat_field.empty()) {
+      data->flat_field = LoadFlatField(spec.flat_field);
+      if (data->flat_field->width_px != spec.intrinsics.width_px ||
+          data->flat_field->height_px != spec.intrinsics.height_px) {
+        throw InputError("cameras." + name + ".flat_field: " + spec.flat_field.string() + " is " +
+                         std::to_string(data->flat_field->width_px) + " x " +
+                         std::to_string(data->flat_field->height_px) + " but the camera is " +
+                         std::to_string(spec.intrinsics.width_px) + " x " +
+                         std::to_string(spec.intrinsics.height_px));
+      }
+    }
+    table.emplace(name, std::move(data));
+  }
+  return table;
+}
+
+ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
+                         const CameraTable& cameras, const ImageStageSettings& settings) {
+  const ImageEntry& image = manifest.images[index];
+  const CameraSpec& spec = manifest.cameras.at(image.camera);
+  const CameraData& cam = CameraOf(cameras, image);
+  ImageResult result;
+  ImageReport& r = result.report;
+  r.file = image.file;
+  r.camera = image.camera;
+  r.width_px = spec.intrinsics.width_px;
+  r.height_px = spec.intrinsics.height_px;
+  SunFacts(manifest, image, spec, r);
+
+  ImageWorld world;
+  try {
+    world = ReadImageWorld(image, spec, cam);
+  } catch (const InputError& e) {
+    r.warnings.push_back(std::string("skipped: cannot be read: ") + e.what());
+    return result;
+  }
+  r.processed = true;
+  const std::vector<float> elevation = ElevationsDeg(world.rays_world, cam.valid);
+  ImageContext context;
+  context.index = index;
+  context.image = &image;
+  context.camera = &spec;
+  context.radiance = &world.radiance;
+  context.stored_type = world.stored_type;
+  context.flat_field = cam.flat_field ? &*cam.flat_field : nullptr;
+  context.rays_world = world.rays_world;
+  context.ray_valid = cam.valid;
+  context.elevation_deg = elevation;
+  ImageMask mask = ComputeImageMask(context, settings.mask);
+  for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));
+  CountLabels(mask.mask, world.radiance, r);
+  result.labels = std::move(mask.mask.labels);
+
+  const ImageSampling sampling = SamplingOf(index, r, settings, spec);
+  const std::vector<SkySample> samples =
+      ImageSkySamples(world.radiance, result.labels, world.rays_world, cam.solid_angle_sr, sampling);
+  r.samples = static_cast<long long>(samples.size());
+  result.raw.emplace(settings.grid);
+  result.raw->Add(samples);
+
+  ImageSampling blue_sampling = sampling;
+  blue_sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
+  std::vector<SkySample> blue_reliable = ImageSkySamples(
+      world.radiance, result.labels, world.rays_world, cam.solid_angle_sr, blue_sampling);
+  std::erase_if(blue_reliable, [](const SkySample& s) { return !s.reliable; });
+  result.blue_fit = SubsampleEvenlyOverDome(blue_reliable, settings.subsampling);
+  result.sky_fit = SubsampleEvenlyOverDome(samples, settings.subsampling);
+  return result;
+}
+
+VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
+                            const CameraTable& cameras, const ImageStageSettings& settings,
+                            const ImageResult& phase_one, const SkyModelRgb& model) {
+  const ImageEntry& image = manifest.images[index];
+  const CameraSpec& spec = manifest.cameras.at(image.camera);
+  const CameraData& cam = CameraOf(cameras, image);
+  VeilResult result;
+  ImageWorld world;
+  try {
+    world = ReadImageWorld(image, spec, cam);
+  } catch (const InputError& e) {
+    throw ProcessingError(image.file + ": read in the first pass, not in the veil pass (was it "
+                          "changed during the run?): " + e.what());
+  }
+  ImageSampling sampling = SamplingOf(index, phase_one.report, settings, spec);
+  sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
+  const std::vector<SkySample> blue = ImageSkySamples(world.radiance, phase_one.labels,
+                                                      world.rays_world, cam.solid_angle_sr, sampling);
+  const VeilCorrectionResult veil = CorrectVeil(blue, model, {sampling.source_id});
+  const int n = veil.offsets.empty() ? 0 : veil.offsets.front().sample_count;
+  result.veil.sample_count = n;
+  if (n >= settings.min_veil_samples) {
+    const VeilOffset& offset = veil.offsets.front();
+    result.veil.applied = true;
+    result.veil.offset = offset.offset;
+    result.veil.standard_error = offset.standard_error;
+    sampling.shift = -offset.offset.cast<float>();
+  } else {
+    result.veil.note = "not applied: " + std::to_string(n) +
+                       " blue-sky samples above the horizon in this image (need " +
+                       std::to_string(settings.min_veil_samples) + ")";
+  }
+  sampling.only_label = 0;
+  const std::vector<SkySample> shifted = ImageSkySamples(world.radiance, phase_one.labels,
+                                                         world.rays_world, cam.solid_angle_sr, sampling);
+  result.corrected.emplace(settings.grid);
+  result.corrected->Add(shifted);
+  return result;
+}
+
+}  // namespace skydome::fusion_internal

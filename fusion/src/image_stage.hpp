@@ -1,0 +1,71 @@
+#pragma once
+// Internal to reconstruction.cpp: the per-image work of a run. Phase one (every image): radiance,
+// world rays, labels, counts, the fit's subsampled samples and the raw dome accumulation. Phase
+// two (images affected by the sun, after the model): the veil offset and the corrected
+// accumulation. The labels are kept between the phases; the radiance is read again.
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/core/radiometry.hpp"
+#include "skydome/core/segment_manifest.hpp"
+#include "skydome/fusion/image_mask.hpp"
+#include "skydome/fusion/reconstruction_report.hpp"
+#include "skydome/sky/dome_aggregation.hpp"
+#include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/sky_radiance_function.hpp"
+
+namespace skydome::fusion_internal {
+
+/// A camera's rays in its own frame and pixel solid angles (both independent of the pose), and
+/// its flat-field: computed once per camera.
+struct CameraData {
+  explicit CameraData(Camera c) : camera(std::move(c)) {}
+  Camera camera;
+  std::vector<Eigen::Vector3f> rays_camera;
+  std::vector<std::uint8_t> valid;
+  std::vector<float> solid_angle_sr;
+  std::optional<FlatField> flat_field;
+};
+using CameraTable = std::map<std::string, std::unique_ptr<CameraData>>;
+
+/// Loads the flat-fields (InputError naming the camera on a bad one) and computes the rays.
+CameraTable PrepareCameras(const SegmentManifest& manifest);
+
+struct ImageStageSettings {
+  MaskSettings mask;
+  int stride_px = 1;
+  DomeGrid grid;
+  DomeSubsamplingOptions subsampling;
+  int min_veil_samples = 50;
+};
+
+struct ImageResult {
+  ImageReport report;
+  std::vector<std::uint8_t> labels;
+  std::vector<SkySample> blue_fit;  ///< blue sky of reliable images/directions, subsampled
+  std::vector<SkySample> sky_fit;   ///< every sky label, subsampled
+  std::optional<DomeAccumulator> raw;
+};
+
+ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
+                         const CameraTable& cameras, const ImageStageSettings& settings);
+
+struct VeilResult {
+  VeilReport veil;
+  std::optional<DomeAccumulator> corrected;  ///< its sky samples, shifted when applied
+  std::string warning;
+};
+
+/// The veil offset of an affected image from its blue-sky samples against `model`, and its sky
+/// samples shifted by it (unshifted when too few blue-sky samples). ProcessingError when the
+/// image, read in phase one, cannot be read again.
+VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
+                            const CameraTable& cameras, const ImageStageSettings& settings,
+                            const ImageResult& phase_one, const SkyModelRgb& model);
+
+}  // namespace skydome::fusion_internal

@@ -1,0 +1,82 @@
+// Presets and the checks of the reconstruction's options.
+#include "skydome/fusion/reconstruct_options.hpp"
+
+#include <cmath>
+
+#include "skydome/core/error.hpp"
+
+namespace skydome {
+
+std::string ToString(MaskSource source) {
+  return source == MaskSource::kColour ? "colour" : "fused";
+}
+
+MaskSource ParseMaskSource(const std::string& text) {
+  if (text == "colour") return MaskSource::kColour;
+  if (text == "fused") return MaskSource::kFused;
+  throw InputError("--masks '" + text + "' is not one of: colour, fused");
+}
+
+std::string ToString(Preset preset) {
+  switch (preset) {
+    case Preset::kFast: return "fast";
+    case Preset::kBalanced: return "balanced";
+    case Preset::kAccurate: return "accurate";
+  }
+  return "balanced";
+}
+
+Preset ParsePreset(const std::string& text) {
+  if (text == "fast") return Preset::kFast;
+  if (text == "balanced") return Preset::kBalanced;
+  if (text == "accurate") return Preset::kAccurate;
+  throw InputError("--preset '" + text + "' is not one of: fast, balanced, accurate");
+}
+
+ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
+  ReconstructOptions o;
+  o.preset = preset;
+  switch (preset) {
+    case Preset::kFast:
+      o.dome_height_px = 128;
+      o.pixel_stride_px = 2;
+      o.fit_max_per_cell = 4;
+      o.fit_all_starts = false;
+      break;
+    case Preset::kBalanced:
+      break;
+    case Preset::kAccurate:
+      o.dome_height_px = 512;
+      o.pixel_stride_px = 1;
+      o.fit_max_per_cell = 16;
+      o.fit_all_starts = true;
+      break;
+  }
+  return o;
+}
+
+void ReconstructOptions::Check() const {
+  if (threads < 0) {
+    throw InputError("--threads " + std::to_string(threads) + " must be >= 0 (0: all cores)");
+  }
+  if (dome_height_px < 8 || dome_height_px > 8192) {
+    throw InputError("--dome-height " + std::to_string(dome_height_px) + " is outside 8..8192");
+  }
+  if (pixel_stride_px < 1 || pixel_stride_px > 64) {
+    throw InputError("pixel_stride_px " + std::to_string(pixel_stride_px) + " is outside 1..64");
+  }
+  if (fit_max_per_cell < 1) throw InputError("fit_max_per_cell must be >= 1");
+  if (min_fit_samples < 6) {
+    throw InputError("min_fit_samples must be >= 6 (the Perez model's parameters per channel)");
+  }
+  if (min_veil_samples < 2) throw InputError("min_veil_samples must be >= 2");
+  if (min_fit_cells < 1) throw InputError("min_fit_cells must be >= 1");
+  if (!std::isfinite(min_blue_share) || min_blue_share < 0 || min_blue_share > 1) {
+    throw InputError("min_blue_share must be in [0, 1]");
+  }
+  if (!std::isfinite(blend_width_deg) || blend_width_deg < 0 || blend_width_deg > 45) {
+    throw InputError("blend_width_deg must be in [0, 45]");
+  }
+}
+
+}  // namespace skydome

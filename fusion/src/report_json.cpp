@@ -1,0 +1,125 @@
+// report.json: the run's report as JSON (docs/pipeline.md lists the keys).
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "skydome/fusion/reconstruction.hpp"
+
+namespace skydome {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// JSON has no NaN or infinity: such a number is written as null.
+json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json Vec(const Eigen::Vector3d& v) { return json::array({Number(v.x()), Number(v.y()), Number(v.z())}); }
+
+json Numbers(const std::vector<double>& values) {
+  json a = json::array();
+  for (double v : values) a.push_back(Number(v));
+  return a;
+}
+
+json ChannelJson(const ModelChannelReport& c) {
+  json parameters = json::object();
+  json sd = json::object();
+  for (std::size_t i = 0; i < c.names.size(); ++i) {
+    parameters[c.names[i]] = Number(c.values.at(i));
+    sd[c.names[i]] = Number(i < c.standard_deviations.size() ? c.standard_deviations[i] : 0.0);
+  }
+  return {{"parameters", parameters},
+          {"standard_deviations", sd},
+          {"covariance", Numbers(c.covariance)},
+          {"covariance_ok", c.covariance_ok},
+          {"rms_relative", Number(c.rms_relative)},
+          {"sample_count", c.sample_count},
+          {"iterations", c.iterations},
+          {"converged", c.converged},
+          {"final_cost", Number(c.final_cost)},
+          {"start", c.start_name}};
+}
+
+json ModelJson(const ModelReport& m) {
+  json channels = json::object();
+  const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) channels[names[c]] = ChannelJson(m.channels[c]);
+  std::vector<std::string> parameter_names = m.channels[0].names;
+  return {{"name", m.name},
+          {"description", m.description},
+          {"reason", m.reason},
+          {"parameter_names", parameter_names},
+          {"channels", channels},
+          {"fit_samples", m.fit_samples},
+          {"fit_cells", m.fit_cells},
+          {"blue_share", Number(m.blue_share)},
+          {"fit_report", m.fit_text}};
+}
+
+json ImageJson(const ImageReport& r) {
+  return {{"file", r.file},
+          {"camera", r.camera},
+          {"processed", r.processed},
+          {"mask", r.mask_file},
+          {"reliable", r.reliable},
+          {"affected", r.affected},
+          {"sun_angle_to_axis_deg", Number(r.sun_angle_to_axis_deg)},
+          {"time_utc", r.time_utc},
+          {"sun_direction_enu", Vec(r.sun_direction_enu)},
+          {"width", r.width_px},
+          {"height", r.height_px},
+          {"sky_pixels", r.sky_pixels},
+          {"blue_sky_pixels", r.blue_sky_pixels},
+          {"cloud_pixels", r.cloud_pixels},
+          {"overexposed_pixels", r.overexposed_pixels},
+          {"below_horizon_pixels", r.below_horizon_pixels},
+          {"samples", r.samples},
+          {"veil",
+           {{"applied", r.veil.applied},
+            {"offset", Vec(r.veil.offset)},
+            {"standard_error", Vec(r.veil.standard_error)},
+            {"sample_count", r.veil.sample_count},
+            {"note", r.veil.note}}},
+          {"warnings", r.warnings}};
+}
+
+}  // namespace
+
+std::string ReportJson(const ReconstructionReport& r) {
+  json images = json::array();
+  for (const ImageReport& image : r.images) images.push_back(ImageJson(image));
+  json timings = json::object();
+  double total = 0;
+  for (const StageTiming& t : r.timings) {
+    timings[t.stage] = Number(t.ms);
+    total += t.ms;
+  }
+  timings["total"] = Number(total);
+  json root = {{"version", r.version},
+               {"status", r.status},
+               {"failure", r.failure},
+               {"segment", r.segment},
+               {"manifest", r.manifest},
+               {"preset", r.preset},
+               {"threads", r.threads},
+               {"masks", {{"requested", r.masks_requested}, {"used", r.masks_used}}},
+               {"dome", {{"width", r.dome_width_px},
+                         {"height", r.dome_height_px},
+                         {"observed_pixels", r.observed_dome_pixels},
+                         {"filled_pixels", r.filled_dome_pixels}}},
+               {"pixel_stride", r.pixel_stride_px},
+               {"sun",
+                {{"time_utc", r.sun.time_utc},
+                 {"zenith_deg", Number(r.sun.zenith_deg)},
+                 {"azimuth_deg", Number(r.sun.azimuth_deg)},
+                 {"direction_enu", Vec(r.sun.direction_enu)},
+                 {"algorithm", "NREL SPA at the manifest's origin and time"}}},
+               {"units", "relative radiance: DN / (white_balance * exposure_s * gain * flat_field)"},
+               {"model", r.model.name.empty() ? json(nullptr) : ModelJson(r.model)},
+               {"images", images},
+               {"timings_ms", timings},
+               {"warnings", r.warnings},
+               {"outputs", r.outputs}};
+  return root.dump(2) + "\n";
+}
+
+}  // namespace skydome

@@ -1,0 +1,166 @@
+// Perez on enough blue sky, else the CIE overcast sky by its scale, else uniform.
+#include "skydome/fusion/sky_model_choice.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "skydome/core/error.hpp"
+#include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/perez_fit.hpp"
+#include "skydome/sky/scale_fit.hpp"
+
+namespace skydome {
+namespace {
+
+int DistinctCells(const std::vector<SkySample>& samples) {
+  const DomeSubsamplingOptions cells;
+  std::set<int> seen;
+  for (const SkySample& s : samples) {
+    const int cell = DomeCellIndex(s.dir_enu, cells);
+    if (cell >= 0) seen.insert(cell);
+  }
+  return static_cast<int>(seen.size());
+}
+
+std::vector<PerezStart> StartsFor(const ReconstructOptions& options) {
+  if (options.fit_all_starts) return {};  // the fit's defaults: all 16
+  std::vector<PerezStart> starts;
+  for (const PerezStart& s : DefaultPerezStarts()) {
+    if (s.name == "default-clear" || s.name == "cie-11" || s.name == "cie-12" ||
+        s.name == "cie-13") {
+      starts.push_back(s);
+    }
+  }
+  return starts;
+}
+
+bool FitIsUsable(const PerezFitResult& fit) {
+  for (const PerezChannelFit& c : fit.channels) {
+    const PerezCoefficients<double>& k = c.k;
+    if (!std::isfinite(c.lz) || !(c.lz > 0) || !std::isfinite(k.a) || !std::isfinite(k.b) ||
+        !std::isfinite(k.c) || !std::isfinite(k.d) || !std::isfinite(k.e)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+ChosenSkyModel PerezModel(const PerezFitResult& fit, ModelReport report) {
+  report.name = "perez";
+  report.description = "Perez all-weather sky, one per channel (Lz a b c d e), fitted on blue sky";
+  report.fit_text = fit.Report();
+  for (int c = 0; c < 3; ++c) {
+    const PerezChannelFit& f = fit.channels[c];
+    ModelChannelReport& out = report.channels[c];
+    out.names = {"Lz", "a", "b", "c", "d", "e"};
+    out.values = {f.lz, f.k.a, f.k.b, f.k.c, f.k.d, f.k.e};
+    const Eigen::Matrix<double, 6, 1> sd = f.StandardDeviations();
+    out.standard_deviations.assign(sd.data(), sd.data() + 6);
+    out.covariance_ok = f.covariance_ok;
+    if (f.covariance_ok) {
+      for (int r = 0; r < 6; ++r) {
+        for (int k = 0; k < 6; ++k) out.covariance.push_back(f.covariance(r, k));
+      }
+    }
+    out.rms_relative = f.rms_relative;
+    out.sample_count = f.sample_count;
+    out.iterations = f.iterations;
+    out.converged = f.converged;
+    out.final_cost = f.final_cost;
+    out.start_name = f.start_name;
+  }
+  return {[fit](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); }, std::move(report)};
+}
+
+ChosenSkyModel ScaledModel(const ScaleFitResult& fit, bool overcast, ModelReport report) {
+  report.name = overcast ? "cie_overcast" : "uniform";
+  report.description = overcast
+                           ? "CIE traditional overcast sky (Moon and Spencer), L = Lz (1 + 2 cos "
+                             "theta) / 3, scale fitted per channel"
+                           : "uniform sky, scale (weighted mean) per channel";
+  for (int c = 0; c < 3; ++c) {
+    ModelChannelReport& out = report.channels[c];
+    out.names = {"Lz"};
+    out.values = {fit.scale[c]};
+    out.standard_deviations = {fit.standard_error[c]};
+    out.covariance = {fit.standard_error[c] * fit.standard_error[c]};
+    out.covariance_ok = true;
+    out.rms_relative = fit.rms_relative[c];
+    out.sample_count = fit.sample_count;
+    out.converged = true;
+    out.start_name = "closed form";
+  }
+  const Eigen::Vector3d scale = fit.scale;
+  SkyModelRgb radiance = [scale, overcast](const Eigen::Vector3d& d) -> Eigen::Vector3d {
+    if (d.z() < 0) return Eigen::Vector3d::Zero();
+    return overcast ? Eigen::Vector3d(scale * CieOvercastRelative(d)) : scale;
+  };
+  return {std::move(radiance), std::move(report)};
+}
+
+bool ScaleIsUsable(const ScaleFitResult& fit) {
+  return fit.scale.allFinite() && (fit.scale.array() > 0).all() && fit.standard_error.allFinite();
+}
+
+}  // namespace
+
+ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOptions& options) {
+  if (in.sky_fit_samples.empty()) throw ProcessingError("no sky sample in any image: no sky model");
+  ModelReport report;
+  report.blue_share =
+      in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
+  report.fit_samples = static_cast<int>(in.blue_fit_samples.size());
+  report.fit_cells = DistinctCells(in.blue_fit_samples);
+
+  std::ostringstream why;
+  const bool enough = report.fit_samples >= options.min_fit_samples &&
+                      report.fit_cells >= options.min_fit_cells &&
+                      report.blue_share >= options.min_blue_share;
+  if (enough) {
+    PerezFitOptions fit_options;
+    fit_options.starts = StartsFor(options);
+    fit_options.num_threads = std::max(1, options.threads);
+    try {
+      const PerezFitResult fit = FitPerezSky(in.blue_fit_samples, in.sun_dir_enu, fit_options);
+      if (FitIsUsable(fit)) {
+        report.reason = "Perez fitted on " + std::to_string(report.fit_samples) +
+                        " blue-sky samples of reliable images in " +
+                        std::to_string(report.fit_cells) + " dome cells";
+        return PerezModel(fit, std::move(report));
+      }
+      why << "no Perez fit: the fit gave non-finite parameters";
+    } catch (const InputError& e) {
+      why << "no Perez fit: " << e.what();
+    }
+  } else {
+    why << "no Perez fit: " << report.fit_samples << " blue-sky samples of reliable images (need "
+        << options.min_fit_samples << "), in " << report.fit_cells << " dome cells (need "
+        << options.min_fit_cells << "), blue sky " << 100.0 * report.blue_share
+        << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %)";
+  }
+
+  // The overcast fallback, on every sky label; the reliable samples alone when there are any.
+  ScaleFitOptions scale_options;
+  scale_options.reliable_only = false;
+  for (const SkySample& s : in.sky_fit_samples) scale_options.reliable_only |= s.reliable;
+  report.fit_samples = static_cast<int>(in.sky_fit_samples.size());
+  report.fit_cells = DistinctCells(in.sky_fit_samples);
+  try {
+    const ScaleFitResult overcast = FitCieOvercastSkyScale(in.sky_fit_samples, scale_options);
+    if (ScaleIsUsable(overcast)) {
+      report.reason = why.str() + "; CIE overcast sky scaled on " +
+                      std::to_string(overcast.sample_count) + " sky samples";
+      return ScaledModel(overcast, true, std::move(report));
+    }
+    why << "; the CIE overcast scale is degenerate";
+  } catch (const InputError& e) {
+    why << "; no CIE overcast scale: " << e.what();
+  }
+  scale_options.reliable_only = false;
+  const ScaleFitResult uniform = FitUniformSkyScale(in.sky_fit_samples, scale_options);
+  report.reason = why.str() + "; uniform sky";
+  return ScaledModel(uniform, false, std::move(report));
+}
+
+}  // namespace skydome

@@ -1,0 +1,365 @@
+// `skydome run` as a user runs it, on the synthetic small clear segment (fixture synth_clear_small)
+// and the runs of it made by the fixtures run_clear_small (--threads 1) and run_clear_small_t2
+// (--threads 2): the contract's outputs, their grids and headers, the dome against the truth, the
+// exit codes of bad input, of a segment without sky and of a garbage image.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "apps/cli_run.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/core/solar_position.hpp"
+#include "skydome/core/time.hpp"
+#include "skydome/sky/dome_grid.hpp"
+#include "skydome/sky/dome_io.hpp"
+#include "support/scratch.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using skydome::test::CliRun;
+using skydome::test::Has;
+using skydome::test::RunCli;
+
+const fs::path kSegment = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "clear_small";
+const fs::path kRun = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "run_clear_small";
+const fs::path kRunT2 = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "run_clear_small_t2";
+constexpr double kPi = std::numbers::pi;
+// Measured 0.871 with the provisional colour masks (docs/pipeline.md): walls taken as sky darken
+// the low sky. The bound keeps a margin; it is to come down with the tuned and fused masks.
+constexpr double kCorrectedRmseBound = 0.95;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+json ReadJson(const fs::path& p) { return json::parse(Slurp(p)); }
+
+void RequireRun() {
+  if (!fs::exists(kRun / "report.json")) GTEST_FAIL() << "fixture run_clear_small not made";
+}
+
+TEST(RunCommand, WritesEveryOutputOfTheContract) {
+  RequireRun();
+  for (const char* name : {"dome.exr", "dome_model.exr", "dome_uncorrected.exr", "coverage.exr",
+                           "report.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(kRun / name)) << name;
+  }
+  for (const auto& entry : fs::directory_iterator(kRun)) {
+    EXPECT_NE(entry.path().filename().string().rfind(".partial-", 0), 0u) << entry.path();
+  }
+}
+
+TEST(RunCommand, DomesAreOnTheGridFiniteNonNegativeAndZeroBelowTheHorizon) {
+  RequireRun();
+  for (const char* name : {"dome.exr", "dome_model.exr", "dome_uncorrected.exr"}) {
+    const skydome::Dome dome = skydome::ReadDomeExr(kRun / name);
+    ASSERT_EQ(dome.grid.width_px, 512) << name;
+    ASSERT_EQ(dome.grid.height_px, 256) << name;
+    double upper = 0;
+    for (int y = 0; y < dome.grid.height_px; ++y) {
+      const bool below = dome.grid.LatitudeRad(y) < 0;
+      for (int x = 0; x < dome.grid.width_px; ++x) {
+        const Eigen::Vector3f v = dome.At(x, y);
+        ASSERT_TRUE(v.allFinite()) << name << " " << x << " " << y;
+        ASSERT_GE(v.minCoeff(), 0.0f) << name << " " << x << " " << y;
+        if (below) ASSERT_EQ(v.maxCoeff(), 0.0f) << name << " " << x << " " << y;
+        if (!below) upper += v.sum();
+      }
+    }
+    EXPECT_GT(upper, 0) << name;
+    const skydome::ExrAttributes a = skydome::ReadExrAttributes(kRun / name);
+    EXPECT_EQ(std::get<skydome::ExrEnvmap>(a.at("envmap")), skydome::ExrEnvmap::kLatLong) << name;
+  }
+  int w = 0, h = 0;
+  const std::vector<float> coverage = skydome::ReadExrChannel(kRun / "coverage.exr", "Y", &w, &h);
+  EXPECT_EQ(w, 512);
+  EXPECT_EQ(h, 256);
+  std::size_t covered = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float c = coverage[y * w + x];
+      ASSERT_TRUE(std::isfinite(c) && c >= 0);
+      if (y > (h - 1) / 2) ASSERT_EQ(c, 0.0f);
+      covered += c > 0;
+    }
+  }
+  EXPECT_GT(covered, 1000u);
+}
+
+TEST(RunCommand, HeaderSunIsSpaAtTheSegmentsOriginAndTime) {
+  RequireRun();
+  const json manifest = ReadJson(kSegment / "segment.json");
+  const skydome::Geodetic origin{manifest["origin"]["lat"], manifest["origin"]["lon"],
+                                 manifest["origin"]["height"]};
+  const skydome::SolarPosition sun =
+      skydome::ComputeSolarPosition(skydome::ParseIso8601(manifest["time"].get<std::string>()), origin);
+  const skydome::ExrAttributes a = skydome::ReadExrAttributes(kRun / "dome.exr");
+  EXPECT_NEAR(std::get<double>(a.at("sunZenithDeg")), sun.zenith_deg, 1e-9);
+  EXPECT_NEAR(std::get<double>(a.at("sunAzimuthDeg")), sun.azimuth_deg, 1e-9);
+  // The direction by the contract's convention, written here again: azimuth from north, clockwise.
+  const double z = sun.zenith_deg * kPi / 180, az = sun.azimuth_deg * kPi / 180;
+  const Eigen::Vector3d want(std::sin(z) * std::sin(az), std::sin(z) * std::cos(az), std::cos(z));
+  EXPECT_LT((std::get<Eigen::Vector3d>(a.at("sunDirectionEnu")) - want).norm(), 1e-9);
+  const Eigen::Vector3d llh = std::get<Eigen::Vector3d>(a.at("originLatLonHeight"));
+  EXPECT_EQ(llh.x(), origin.lat_deg);
+  EXPECT_EQ(llh.y(), origin.lon_deg);
+  EXPECT_EQ(llh.z(), origin.height_m);
+  EXPECT_EQ(std::get<std::string>(a.at("timeUtc")), "2011-07-19T09:12:31.000Z");
+  EXPECT_TRUE(Has(std::get<std::string>(a.at("units")), "DN / (white_balance * exposure_s * gain * flat_field)"));
+  const std::string model = std::get<std::string>(a.at("skyModel"));
+  EXPECT_TRUE(model == "perez" || model == "cie_overcast" || model == "uniform") << model;
+  EXPECT_FALSE(std::get<std::vector<float>>(a.at("skyModelParametersR")).empty());
+  EXPECT_FALSE(std::get<std::vector<float>>(a.at("skyModelParametersB")).empty());
+}
+
+// The contract's measure: sqrt(sum w |D f - T|^2 / sum w |T|^2) over the observed directions
+// (coverage > 0) above the horizon and more than 3 deg from the sun, w = cos(latitude).
+double RelativeRmseObserved(const fs::path& dome_file) {
+  const json truth = ReadJson(kSegment / "truth" / "truth.json");
+  const std::vector<double> f = truth["relative_to_truth"].get<std::vector<double>>();
+  const skydome::Dome dome = skydome::ReadDomeExr(dome_file);
+  const skydome::Dome truth_dome = skydome::ReadDomeExr(kSegment / "truth" / "dome.exr");
+  int w = 0, h = 0;
+  const std::vector<float> coverage = skydome::ReadExrChannel(kRun / "coverage.exr", "Y", &w, &h);
+  const std::vector<double> s = truth["sun"]["direction_enu"].get<std::vector<double>>();
+  const Eigen::Vector3d sun(s[0], s[1], s[2]);
+  double num = 0, den = 0;
+  for (int y = 0; y < h; ++y) {
+    const double lat = kPi / 2 - kPi * y / (h - 1);
+    if (lat < 0) continue;
+    for (int x = 0; x < w; ++x) {
+      if (!(coverage[y * w + x] > 0)) continue;
+      const double lon = kPi - 2 * kPi * x / (w - 1);
+      // EXR (sin lon cos lat, sin lat, cos lon cos lat) = (-east, up, north).
+      const Eigen::Vector3d d(-std::sin(lon) * std::cos(lat), std::cos(lon) * std::cos(lat), std::sin(lat));
+      if (std::acos(std::clamp(d.dot(sun.normalized()), -1.0, 1.0)) < 3 * kPi / 180) continue;
+      const double weight = std::cos(lat);
+      for (int c = 0; c < 3; ++c) {
+        const double t = truth_dome.rgb[3 * (y * w + x) + c];
+        const double e = dome.rgb[3 * (y * w + x) + c] * f[c] - t;
+        num += weight * e * e;
+        den += weight * t * t;
+      }
+    }
+  }
+  return std::sqrt(num / den);
+}
+
+TEST(RunCommand, CorrectedDomeIsCloseToTheTruthWhereObserved) {
+  RequireRun();
+  const double corrected = RelativeRmseObserved(kRun / "dome.exr");
+  const double uncorrected = RelativeRmseObserved(kRun / "dome_uncorrected.exr");
+  RecordProperty("rmse_rel_observed_corrected", std::to_string(corrected));
+  RecordProperty("rmse_rel_observed_uncorrected", std::to_string(uncorrected));
+  std::cout << "relative RMSE over observed directions: corrected " << corrected
+            << ", uncorrected " << uncorrected << "\n";
+  EXPECT_LT(corrected, kCorrectedRmseBound);
+}
+
+TEST(RunCommand, MasksHaveTheImageSizesAndTheDocumentedValues) {
+  RequireRun();
+  const json manifest = ReadJson(kSegment / "segment.json");
+  for (const json& image : manifest["images"]) {
+    fs::path mask = kRun / "masks" / image["file"].get<std::string>();
+    mask.replace_extension(".png");
+    ASSERT_TRUE(fs::exists(mask)) << mask;
+    const skydome::RawImage raw = skydome::ReadImage(mask);
+    const json camera = manifest["cameras"][image["camera"].get<std::string>()];
+    EXPECT_EQ(raw.stored.width_px, camera["width"].get<int>());
+    EXPECT_EQ(raw.stored.height_px, camera["height"].get<int>());
+    EXPECT_EQ(raw.stored_type, skydome::StoredType::kUint8);
+    EXPECT_EQ(raw.file_channels, 1);
+    for (std::size_t i = 0; i < raw.stored.PixelCount(); ++i) {
+      const float v = raw.stored.rgb[3 * i];
+      ASSERT_TRUE(v == 0 || v == 1 || v == 2) << mask << " pixel " << i << ": " << v;
+    }
+  }
+}
+
+TEST(RunCommand, ReportHasTheContractsKeys) {
+  RequireRun();
+  const json r = ReadJson(kRun / "report.json");
+  for (const char* key : {"version", "status", "sun", "model", "images", "timings_ms", "preset",
+                          "threads", "warnings", "outputs", "masks", "dome", "units"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  EXPECT_EQ(r["status"], "ok");
+  EXPECT_EQ(r["preset"], "balanced");
+  EXPECT_EQ(r["threads"], 1);
+  for (const char* key : {"zenith_deg", "azimuth_deg", "direction_enu", "time_utc"}) {
+    EXPECT_TRUE(r["sun"].contains(key)) << key;
+  }
+  for (const char* key : {"name", "channels", "reason", "parameter_names"}) {
+    EXPECT_TRUE(r["model"].contains(key)) << key;
+  }
+  for (const char* c : {"R", "G", "B"}) {
+    for (const char* key : {"parameters", "standard_deviations", "covariance", "rms_relative"}) {
+      EXPECT_TRUE(r["model"]["channels"][c].contains(key)) << c << " " << key;
+    }
+  }
+  for (const char* stage : {"manifest", "sun", "images", "fit", "veil", "aggregate", "write"}) {
+    EXPECT_TRUE(r["timings_ms"].contains(stage)) << stage;
+  }
+  const json truth = ReadJson(kSegment / "truth" / "truth.json");
+  ASSERT_EQ(r["images"].size(), truth["images"].size());
+  for (std::size_t i = 0; i < r["images"].size(); ++i) {
+    const json& image = r["images"][i];
+    for (const char* key : {"file", "reliable", "sun_angle_to_axis_deg", "veil", "sky_pixels",
+                            "blue_sky_pixels", "overexposed_pixels", "warnings", "mask"}) {
+      EXPECT_TRUE(image.contains(key)) << key;
+    }
+    for (const char* key : {"offset", "standard_error", "applied"}) {
+      EXPECT_TRUE(image["veil"].contains(key)) << key;
+    }
+    // The synthesiser's own figure of the sun's angle to the axis, from the true pose: the given
+    // pose differs by the INS errors (a fraction of a degree).
+    EXPECT_NEAR(image["sun_angle_to_axis_deg"].get<double>(),
+                truth["images"][i]["sun_angle_to_axis_deg"].get<double>(), 1.0) << i;
+    EXPECT_EQ(image["reliable"].get<bool>(), image["sun_angle_to_axis_deg"].get<double>() > 90) << i;
+    EXPECT_EQ(image["mask"].get<std::string>(),
+              fs::path("masks" / fs::path(image["file"].get<std::string>())).replace_extension(".png").generic_string());
+  }
+}
+
+TEST(RunCommand, OneAndTwoThreadsGiveTheSameBytes) {
+  RequireRun();
+  ASSERT_TRUE(fs::exists(kRunT2 / "dome.exr")) << "fixture run_clear_small_t2 not made";
+  for (const char* name : {"dome.exr", "dome_model.exr", "dome_uncorrected.exr", "coverage.exr"}) {
+    EXPECT_TRUE(Slurp(kRun / name) == Slurp(kRunT2 / name)) << name;
+  }
+  EXPECT_EQ(ReadJson(kRunT2 / "report.json")["threads"], 2);
+}
+
+// A scratch copy of the fixture's segment whose manifest is `edit`ed; images and calibration are
+// linked, not copied.
+fs::path EditedSegment(const std::string& name, const std::function<void(json&)>& edit) {
+  const fs::path dir = skydome::test::ScratchDir() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  for (const char* sub : {"calib", "lidar", "city"}) fs::create_directory_symlink(kSegment / sub, dir / sub);
+  for (const auto& e : fs::directory_iterator(kSegment / "images")) {
+    fs::create_symlink(e.path(), dir / "images" / e.path().filename());
+  }
+  json manifest = ReadJson(kSegment / "segment.json");
+  edit(manifest);
+  std::ofstream(dir / "segment.json") << manifest.dump(2);
+  return dir;
+}
+
+TEST(RunCommand, BadManifestExitsTwoNamingTheKeyAndWritesNothing) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const fs::path seg = EditedSegment("bad_manifest", [](json& m) { m.erase("origin"); });
+  const fs::path out = seg / "out";
+  const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "origin")) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  const fs::path seg2 = EditedSegment("bad_rotation", [](json& m) {
+    m["images"][2]["rotation_wxyz"] = json::array({2.0, 0.0, 0.0, 0.0});
+  });
+  const CliRun run2 = RunCli("run " + (seg2 / "segment.json").string() + " -o " + out.string());
+  EXPECT_EQ(run2.exit_code, 2) << run2.output;
+  EXPECT_TRUE(Has(run2.output, "images[2]") && Has(run2.output, "rotation_wxyz")) << run2.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const fs::path out = skydome::test::ScratchDir() / "bad_options";
+  const std::string seg = (kSegment / "segment.json").string();
+  CliRun run = RunCli("run " + seg + " -o " + out.string() + " --preset quick");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "fast, balanced, accurate")) << run.output;
+  run = RunCli("run " + seg + " -o " + out.string() + " --masks geometry");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "colour, fused")) << run.output;
+  run = RunCli("run " + seg + " -o " + out.string() + " --threads -2");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  run = RunCli("run " + seg);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(RunCommand, NoSkyInAnyImageExitsOneWithAReport) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  // Every camera turned to look straight down (180 deg about east): no ray above the horizon.
+  const fs::path seg = EditedSegment("no_sky", [](json& m) {
+    for (json& image : m["images"]) image["rotation_wxyz"] = json::array({0.0, 1.0, 0.0, 0.0});
+  });
+  const fs::path out = seg / "out";
+  const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() + " --masks colour");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_TRUE(Has(run.output, "no sky pixel")) << run.output;
+  ASSERT_TRUE(fs::exists(out / "report.json"));
+  const json r = ReadJson(out / "report.json");
+  EXPECT_EQ(r["status"], "failed");
+  EXPECT_TRUE(Has(r["failure"].get<std::string>(), "no sky pixel")) << r["failure"];
+  EXPECT_FALSE(fs::exists(out / "dome.exr"));
+  EXPECT_FALSE(fs::exists(out / "coverage.exr"));
+  for (const json& image : r["images"]) EXPECT_EQ(image["sky_pixels"], 0);
+}
+
+TEST(RunCommand, GarbageImageIsSkippedWithAWarning) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const fs::path seg = EditedSegment("garbage", [](json&) {});
+  const json manifest = ReadJson(seg / "segment.json");
+  const std::string bad = manifest["images"][0]["file"];
+  fs::remove(seg / bad);
+  std::ofstream(seg / bad, std::ios::binary) << "this is not a PNG file at all";
+  const fs::path out = seg / "out";
+  const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() +
+                            " --preset fast --masks colour");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const json r = ReadJson(out / "report.json");
+  EXPECT_EQ(r["status"], "ok");
+  EXPECT_FALSE(r["images"][0]["processed"].get<bool>());
+  ASSERT_FALSE(r["images"][0]["warnings"].empty());
+  EXPECT_TRUE(Has(r["images"][0]["warnings"][0].get<std::string>(), "skipped")) << r["images"][0];
+  EXPECT_TRUE(r["images"][1]["processed"].get<bool>());
+  EXPECT_TRUE(fs::exists(out / "dome.exr"));
+  EXPECT_EQ(skydome::ReadDomeExr(out / "dome.exr").grid.height_px, 128);  // the fast preset
+  fs::path mask = out / "masks" / bad;
+  EXPECT_FALSE(fs::exists(mask.replace_extension(".png")));
+}
+
+TEST(RunCommand, AllImagesUnreadableExitsOneWithAReport) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const fs::path seg = EditedSegment("all_garbage", [](json&) {});
+  for (const auto& e : fs::directory_iterator(seg / "images")) {
+    const fs::path p = e.path();
+    fs::remove(p);
+    std::ofstream(p, std::ios::binary) << "garbage";
+  }
+  const fs::path out = seg / "out";
+  const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  const json r = ReadJson(out / "report.json");
+  EXPECT_EQ(r["status"], "failed");
+  EXPECT_TRUE(Has(r["failure"].get<std::string>(), "no image could be read")) << r["failure"];
+}
+
+TEST(RunCommand, FusedFallsBackToColourWithAWarning) {
+  RequireRun();
+  // The fixture lists geometry, so the default is fused (CONTRACT.md), which falls back.
+  const json r = ReadJson(kRun / "report.json");
+  EXPECT_EQ(r["masks"]["requested"], "fused");
+  EXPECT_EQ(r["masks"]["used"], "colour");
+  bool warned = false;
+  for (const json& w : r["warnings"]) warned |= Has(w.get<std::string>(), "geometry masks not available yet");
+  EXPECT_TRUE(warned);
+}
+
+}  // namespace

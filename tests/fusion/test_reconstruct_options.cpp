@@ -1,0 +1,62 @@
+// Presets, --masks and the options' checks.
+#include <gtest/gtest.h>
+
+#include "skydome/core/error.hpp"
+#include "skydome/fusion/reconstruct_options.hpp"
+
+namespace skydome {
+namespace {
+
+std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Presets, NamesRoundTripAndUnknownOnesListTheValidOnes) {
+  for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
+    EXPECT_EQ(ParsePreset(ToString(p)), p);
+  }
+  const std::string message = MessageOf([] { ParsePreset("quick"); });
+  EXPECT_NE(message.find("--preset 'quick'"), std::string::npos) << message;
+  EXPECT_NE(message.find("fast, balanced, accurate"), std::string::npos) << message;
+}
+
+TEST(Presets, DomeHeightsAreTheDocumentedOnes) {
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).dome_height_px, 128);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).dome_height_px, 256);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).dome_height_px, 512);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).pixel_stride_px, 2);
+  EXPECT_EQ(ReconstructOptions{}.preset, Preset::kBalanced);
+  for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
+    EXPECT_NO_THROW(ReconstructOptions::FromPreset(p).Check());
+  }
+}
+
+TEST(MaskSources, ColourAndFusedOnly) {
+  EXPECT_EQ(ParseMaskSource("colour"), MaskSource::kColour);
+  EXPECT_EQ(ParseMaskSource("fused"), MaskSource::kFused);
+  const std::string message = MessageOf([] { ParseMaskSource("color"); });
+  EXPECT_NE(message.find("colour, fused"), std::string::npos) << message;
+}
+
+TEST(ReconstructOptionsCheck, NamesTheBadField) {
+  ReconstructOptions o;
+  o.threads = -1;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--threads"), std::string::npos);
+  o = {};
+  o.dome_height_px = 4;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--dome-height"), std::string::npos);
+  o = {};
+  o.pixel_stride_px = 0;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("pixel_stride_px"), std::string::npos);
+  o = {};
+  o.min_blue_share = 1.5;
+  EXPECT_THROW(o.Check(), InputError);
+}
+
+}  // namespace
+}  // namespace skydome

@@ -1,0 +1,94 @@
+// The model choice: Perez on enough blue sky, the CIE overcast sky's scale otherwise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "skydome/core/error.hpp"
+#include "skydome/fusion/sky_model_choice.hpp"
+#include "skydome/sky/cie_standard_skies.hpp"
+#include "skydome/sky/dome_grid.hpp"
+#include "skydome/sky/sky_model.hpp"
+
+namespace skydome {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Samples of `radiance` on a spiral over the upper hemisphere (zenith 0..85 deg).
+std::vector<SkySample> SpiralSamples(int n, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& radiance) {
+  std::vector<SkySample> samples;
+  for (int i = 0; i < n; ++i) {
+    const double zenith = (85.0 * kPi / 180) * std::sqrt((i + 0.5) / n);
+    const double azimuth = 2.39996323 * i;
+    SkySample s;
+    s.dir_enu = EnuFromZenithAzimuth(zenith, std::fmod(azimuth, 2 * kPi));
+    s.rgb = radiance(s.dir_enu).cast<float>();
+    s.weight = 1.0f;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
+  const SkyModel truth = SkyModel::Cie(12, Eigen::Vector3d(0.3, 0.5, 0.9));
+  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
+  ModelChoiceInputs in;
+  in.blue_fit_samples = SpiralSamples(600, radiance);
+  in.sky_fit_samples = in.blue_fit_samples;
+  in.sky_pixels = 1000;
+  in.blue_sky_pixels = 900;
+  in.sun_dir_enu = sun;
+  ReconstructOptions options;
+  options.fit_all_starts = false;
+  const ChosenSkyModel model = ChooseSkyModel(in, options);
+  EXPECT_EQ(model.report.name, "perez");
+  EXPECT_EQ(model.report.channels[0].names.size(), 6u);
+  EXPECT_EQ(model.report.channels[0].covariance.size(), 36u);
+  for (const Eigen::Vector3d d : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0.3).normalized(),
+                                  Eigen::Vector3d(-0.5, 0.5, 0.5).normalized()}) {
+    const Eigen::Vector3d want = radiance(d), got = model.radiance(d);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 0.01 * want[c]);
+  }
+  EXPECT_EQ(model.radiance(Eigen::Vector3d(0, 1, -0.2)), Eigen::Vector3d::Zero());
+}
+
+TEST(ChooseSkyModel, LittleBlueSkyGivesTheScaledCieOvercastSky) {
+  // Observed: 2, 3, 4 times Moon and Spencer's (1 + 2 cos theta) / 3, written here again.
+  const auto radiance = [](const Eigen::Vector3d& d) -> Eigen::Vector3d {
+    return Eigen::Vector3d(2, 3, 4) * (1 + 2 * d.normalized().z()) / 3;
+  };
+  ModelChoiceInputs in;
+  in.sky_fit_samples = SpiralSamples(300, radiance);
+  in.blue_fit_samples = {in.sky_fit_samples.begin(), in.sky_fit_samples.begin() + 10};
+  in.sky_pixels = 1000;
+  in.blue_sky_pixels = 10;
+  const ChosenSkyModel model = ChooseSkyModel(in, ReconstructOptions{});
+  EXPECT_EQ(model.report.name, "cie_overcast");
+  EXPECT_NE(model.report.reason.find("no Perez fit"), std::string::npos) << model.report.reason;
+  EXPECT_NEAR(model.report.channels[1].values[0], 3.0, 3e-6);  // float samples
+  const Eigen::Vector3d horizon = model.radiance(Eigen::Vector3d(1, 0, 0));
+  EXPECT_NEAR(horizon.z(), 4.0 / 3.0, 3e-6);
+}
+
+TEST(ChooseSkyModel, BlueShareBelowTheThresholdMeansNoPerez) {
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
+  const SkyModel truth = SkyModel::Cie(12);
+  ModelChoiceInputs in;
+  in.blue_fit_samples = SpiralSamples(600, [&](const Eigen::Vector3d& d) { return truth.RadianceRgb(d, sun); });
+  in.sky_fit_samples = in.blue_fit_samples;
+  in.sky_pixels = 1000;
+  in.blue_sky_pixels = 50;  // 5 % < 10 %
+  in.sun_dir_enu = sun;
+  const ChosenSkyModel model = ChooseSkyModel(in, ReconstructOptions{});
+  EXPECT_EQ(model.report.name, "cie_overcast");
+  EXPECT_NE(model.report.reason.find("blue sky 5"), std::string::npos) << model.report.reason;
+}
+
+TEST(ChooseSkyModel, NoSampleIsAProcessingError) {
+  EXPECT_THROW(ChooseSkyModel(ModelChoiceInputs{}, ReconstructOptions{}), ProcessingError);
+}
+
+}  // namespace
+}  // namespace skydome
