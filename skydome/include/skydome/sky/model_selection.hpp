@@ -1,0 +1,76 @@
+#pragma once
+// Model selection (issue 6): the simplest sky the data supports. Candidates, simplest first:
+// uniform, the 15 CIE standard skies (each fitted by its scale), Perez (Ceres, per channel) and
+// Perez plus a per-image veil offset. Each is fitted on a training share of the samples and scored
+// on the held-back rest by a BIC, n ln(mean squared relative residual) + k ln n, so a model with
+// more parameters must earn them on data it was not fitted to. docs/model_selection.md.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "skydome/sky/perez_fit.hpp"
+#include "skydome/sky/sky_model.hpp"
+#include "skydome/sky/sky_sample.hpp"
+#include "skydome/sky/veil_correction.hpp"
+
+namespace skydome {
+
+struct ModelSelectionOptions {
+  /// One sample in `holdout_every` (chosen by a seeded hash of its content, not its position)
+  /// is held back for scoring. Default 4 (25 %). Must be >= 2.
+  int holdout_every = 4;
+  std::uint64_t seed = 0;
+  /// The Perez candidates need at least this many training samples and this share of blue sky
+  /// among all sky samples; below either, the sky is treated as overcast and only the scale
+  /// models compete. Defaults 60 and 0.05.
+  int min_perez_samples = 60;
+  double min_blue_share = 0.05;
+  /// A relative residual is winsorised at this value before squaring, so a cloud among blue-sky
+  /// samples counts as a bounded miss for every candidate alike. Default 0.5.
+  double residual_cap = 0.5;
+  bool try_cie = true;
+  bool try_perez = true;
+  bool try_perez_veil = true;
+  PerezFitOptions perez;
+  void Check() const;
+};
+
+struct CandidateScore {
+  std::string name;  ///< "uniform", "cie:7", "perez", "perez+veil"
+  int parameter_count = 0;
+  int heldout_count = 0;
+  /// Weighted RMS of the winsorised relative residuals on the held-back samples.
+  double heldout_rms_relative = 0;
+  double bic = 0;
+};
+
+struct ModelSelectionResult {
+  /// The chosen sky, refitted on all the samples of its kind (scale models: every sky sample of
+  /// the reliable sources; Perez: the reliable blue-sky samples).
+  SkyModel model;
+  std::string chosen;  ///< name of the chosen candidate
+  /// Why: the scores, or why Perez was not tried (overcast, too few samples).
+  std::string reason;
+  /// Every candidate tried, in the order tried (simplest first).
+  std::vector<CandidateScore> scores;
+  /// The Perez fit when a Perez candidate was chosen (covariance, statistics).
+  std::optional<PerezFitResult> perez;
+  /// True when the chosen model is Perez plus veil: the caller corrects the affected sources.
+  bool veil_chosen = false;
+  /// The data set scored on: "blue sky" or "all sky".
+  std::string scored_on;
+};
+
+/// `sky`: every sky sample (cloud and blue sky); `blue`: the blue-sky subset, both with source
+/// ids and reliability set. Scale models are fitted on reliable `sky` when the sky is overcast and
+/// on reliable `blue` otherwise; Perez on reliable `blue`; the veil offsets on the affected
+/// sources' training samples. All are scored on the same held-back samples (of reliable and
+/// affected sources). Throws InputError if no reliable sample above the horizon is given, on a
+/// non-finite sample or bad options.
+ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky,
+                                    const std::vector<SkySample>& blue,
+                                    const Eigen::Vector3d& sun_dir_enu,
+                                    const ModelSelectionOptions& options = {});
+
+}  // namespace skydome
