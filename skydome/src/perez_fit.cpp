@@ -60,6 +60,7 @@ struct IndicatrixPenalty {
 };
 
 struct Prepared {
+  int horizon_guard_rows = 0;
   struct Row {
     double cos_zenith, gamma_rad, weight;
     Eigen::Vector3d observed, scale;
@@ -92,6 +93,7 @@ Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& s
     // atan2 of |cross| and dot keeps gamma precise near the sun, where acos would not.
     const double gamma = std::atan2(d.cross(sun).norm(), d.dot(sun));
     p.rows.push_back({d.z(), gamma, s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero()});
+    if (d.z() < kPerezMinCosZenith) ++p.horizon_guard_rows;
     weight_sum += s.weight;
   }
   if (p.rows.size() < 6)
@@ -253,6 +255,19 @@ bool Covariance(const Prepared& p, const std::vector<int>& channels, const Perez
   return out.allFinite();
 }
 
+// The guards that acted at the solution (see PerezChannelFit).
+void RecordGuards(const Prepared& p, const Blocks& b, PerezChannelFit& f) {
+  static const char* kNames[5] = {"a", "log(-b)", "c", "log(-d)", "e"};
+  for (int i = 0; i < 5; ++i) {
+    if (b.shape[i] <= kLower[i] + 1e-6 || b.shape[i] >= kUpper[i] - 1e-6) f.parameters_at_bound.push_back(kNames[i]);
+  }
+  const PerezCoefficients<double> k = CoefficientsFromShape(b.shape.data());
+  for (int j = 0; j < kPenaltyGammaCount; ++j) {
+    const double gamma = p.gamma_max_rad * j / (kPenaltyGammaCount - 1);
+    if (PerezIndicatrix(k, gamma) < kMinIndicatrix) ++f.positivity_penalty_points;
+  }
+}
+
 double RmsRelative(const Prepared& p, const PerezChannelFit& f, int c) {
   double rr = 0, w = 0;
   for (const auto& r : p.rows) {
@@ -362,6 +377,7 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
   PerezFitResult result;
   result.sun_dir_enu = sun_dir_enu.normalized();
   result.shared_shape = options.shared_shape;
+  result.horizon_guard_samples = p.horizon_guard_rows;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     std::size_t best = job_count;
     for (std::size_t j = g * n_starts; j < (g + 1) * n_starts; ++j) {
@@ -378,6 +394,7 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
       f.start_name = starts[best % starts.size()].name;
       f.sample_count = static_cast<int>(p.rows.size());
       f.rms_relative = RmsRelative(p, f, c);
+      RecordGuards(p, w.blocks, f);
       if (options.compute_covariance)
         f.covariance_ok = Covariance(p, groups[g], options, w.blocks, c, f.covariance);
       if (!f.covariance_ok) f.covariance.setZero();
@@ -399,6 +416,27 @@ Eigen::Vector3d PerezFitResult::RadianceEnu(const Eigen::Vector3d& dir_enu) cons
   for (int c = 0; c < 3; ++c) {
     out[c] = channels[c].lz * PerezRelativeToZenith(channels[c].k, d.z(), gamma, sun_zenith);
   }
+  return out;
+}
+
+std::vector<std::string> PerezFitResult::Warnings() const {
+  std::vector<std::string> out;
+  const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) {
+    const PerezChannelFit& f = channels[c];
+    const std::string ch = std::string("channel ") + names[c] + ": ";
+    if (!f.converged) out.push_back(ch + "the fit did not converge");
+    if (!f.covariance_ok)
+      out.push_back(ch + "covariance rank deficient: the data do not determine every Perez parameter (ill-posed fit)");
+    for (const std::string& name : f.parameters_at_bound) out.push_back(ch + name + " at its bound");
+    if (f.positivity_penalty_points > 0)
+      out.push_back(ch + "positivity penalty active at " + std::to_string(f.positivity_penalty_points) +
+                    " of 181 indicatrix points");
+    if (shared_shape) break;
+  }
+  if (horizon_guard_samples > 0)
+    out.push_back(std::to_string(horizon_guard_samples) + " samples within the horizon guard (cos zenith < " +
+                  std::to_string(kPerezMinCosZenith) + ")");
   return out;
 }
 

@@ -393,3 +393,52 @@ TEST(PerezFit, BadInputIsRejected) {
 
 }  // namespace
 }  // namespace skydome
+
+namespace skydome {
+namespace {
+
+// Issue 6: a guard that acts is counted and said, never silent.
+TEST(PerezFitGuards, ACleanFitReportsNoGuardAndHorizonSamplesAreCounted) {
+  const Eigen::Vector3d sun = SunEnu(40, 120);
+  const Sky sky{1.0, -0.9, -0.32, 10.0, -3.0, 0.45};  // inside every box (a = -1 would sit on one)
+  std::vector<Eigen::Vector3d> dirs = HemisphereDirections(400);
+  dirs.push_back({1, 0, 0.001});  // 89.94 deg: inside the guard (cos < 0.01)
+  dirs.push_back({0, 1, 0.005});
+  dirs.push_back({0, -1, 0.02});  // 88.9 deg: outside it
+  const PerezFitResult fit = FitPerezSky(Sample({sky, sky, sky}, sun, dirs), sun);
+  // The spiral's lowest point is at z = 1/800: the guard holds it too.
+  const int expected = 2 + static_cast<int>(std::count_if(dirs.begin(), dirs.end() - 3, [](const auto& d) {
+                         return d.z() / d.norm() < 0.01;
+                       }));
+  EXPECT_EQ(fit.horizon_guard_samples, expected);
+  for (const auto& ch : fit.channels) {
+    EXPECT_TRUE(ch.parameters_at_bound.empty());
+    EXPECT_EQ(ch.positivity_penalty_points, 0);
+  }
+  const auto warnings = fit.Warnings();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("horizon guard"), std::string::npos) << warnings[0];
+}
+
+TEST(PerezFitGuards, ASkyDarkerAtTheZenithThanAnyPerezSkyPutsAAtItsBound) {
+  // Horizon 20x the zenith and a flat indicatrix: the gradation needs 1 + a exp(b) ~ 1/20 at the
+  // zenith, i.e. a -> -1 and b -> 0, both at the boxes that keep the sky physical.
+  const Eigen::Vector3d sun = SunEnu(30, 0);
+  std::vector<SkySample> samples;
+  for (const auto& d : HemisphereDirections(300)) {
+    SkySample s;
+    s.dir_enu = d;
+    s.rgb = Eigen::Vector3f::Constant(static_cast<float>(1.0 + 19.0 * std::pow(1 - d.z(), 0.25)));
+    samples.push_back(s);
+  }
+  const PerezFitResult fit = FitPerezSky(samples, sun);
+  const auto& at = fit.channels[0].parameters_at_bound;
+  EXPECT_NE(std::find(at.begin(), at.end(), "a"), at.end()) << fit.Report();
+  bool said = false;
+  for (const auto& w : fit.Warnings()) said |= w.find("a at its bound") != std::string::npos;
+  EXPECT_TRUE(said);
+  for (const auto& d : HemisphereDirections(200)) EXPECT_GE(fit.RadianceEnu(d).minCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace skydome

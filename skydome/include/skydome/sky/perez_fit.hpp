@@ -41,6 +41,13 @@ struct PerezFitOptions {
   /// Default false: one Perez sky per channel (Lz and a..e each), as the issue asks. True: one
   /// shape a..e shared by the three channels, an Lz per channel.
   bool shared_shape = false;
+  /// Samples closer to the horizon than perez.hpp's guard (cos zenith < kPerezMinCosZenith): the
+  /// model there is evaluated at the guard, not at the sample's zenith angle.
+  int horizon_guard_samples = 0;
+  /// Plain-language warnings: a rank-deficient covariance (the fit is ill-posed: some parameter is
+  /// not determined by the data), a parameter at a bound, an active positivity penalty, a channel
+  /// that did not converge, samples at the horizon guard. Empty when none applies.
+  std::vector<std::string> Warnings() const;
   /// Compute the covariance with ceres::Covariance. Default true.
   bool compute_covariance = true;
   /// Leave out the samples flagged unreliable. Default true.
@@ -66,6 +73,11 @@ struct PerezChannelFit {
   /// Weighted RMS of (model - observed) / observed.
   double rms_relative = 0;
   int sample_count = 0;
+  /// Guards that acted, so that a clamp is visible in the report (issue 6): the shape parameters
+  /// that ended within 1e-6 of their box ("a", "log(-b)", "c", "log(-d)", "e"), and the points of
+  /// the positivity grid where the indicatrix sits below its floor (the penalty is active).
+  std::vector<std::string> parameters_at_bound;
+  int positivity_penalty_points = 0;
 
   /// The standard deviations sqrt(diag(covariance)), order (Lz, a, b, c, d, e).
   Eigen::Matrix<double, 6, 1> StandardDeviations() const;
@@ -75,6 +87,13 @@ struct PerezFitResult {
   std::array<PerezChannelFit, 3> channels;
   Eigen::Vector3d sun_dir_enu = Eigen::Vector3d::UnitZ();
   bool shared_shape = false;
+  /// Samples closer to the horizon than perez.hpp's guard (cos zenith < kPerezMinCosZenith): the
+  /// model there is evaluated at the guard, not at the sample's zenith angle.
+  int horizon_guard_samples = 0;
+  /// Plain-language warnings: a rank-deficient covariance (the fit is ill-posed: some parameter is
+  /// not determined by the data), a parameter at a bound, an active positivity penalty, a channel
+  /// that did not converge, samples at the horizon guard. Empty when none applies.
+  std::vector<std::string> Warnings() const;
 
   /// The fitted sky's RGB radiance in an ENU direction (the horizon guard of perez.hpp applies;
   /// zero below the horizon).
