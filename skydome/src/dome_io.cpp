@@ -1,6 +1,9 @@
 // Dome EXR reading and writing on top of core's image I/O, and model skies rendered to the grid.
 #include "skydome/sky/dome_io.hpp"
 
+#include <cstdio>
+#include <numbers>
+
 #include <tbb/parallel_for.h>
 
 #include <cmath>
@@ -83,6 +86,29 @@ Dome ReadDomeExr(const std::filesystem::path& path) {
   return dome;
 }
 
+namespace {
+
+// An unphysical user sky (b > 0 overflowing exp(b / cos theta), a < -1 or a negative indicatrix)
+// must be refused, not written as inf or clamped: the first bad pixel in row-major order is named.
+void CheckRenderedSky(const Dome& dome, const SkyModel& model) {
+  const DomeGrid& g = dome.grid;
+  for (int y = 0; y < g.height_px; ++y) {
+    for (int x = 0; x < g.width_px; ++x) {
+      const Eigen::Vector3f v = dome.At(x, y);
+      if (v.allFinite() && v.minCoeff() >= 0) continue;
+      const ZenithAzimuth za = ZenithAzimuthFromEnu(g.DirectionEnu(x, y));
+      char where[160];
+      std::snprintf(where, sizeof where, "at zenith %.3f deg, azimuth %.3f deg (pixel %d, %d)",
+                    za.zenith_rad * 180 / std::numbers::pi, za.azimuth_rad * 180 / std::numbers::pi, x, y);
+      throw InputError("sky model " + model.Name() + " is " + (v.allFinite() ? "negative " : "not finite ") + where +
+                       ": its coefficients are outside the physical domain (b < 0, d < 0, a >= -1, "
+                       "indicatrix > 0)");
+    }
+  }
+}
+
+}  // namespace
+
 Dome RenderModelDome(const SkyModel& model, const Eigen::Vector3d& sun_dir_enu, int height_px) {
   if (height_px < 2 || height_px > 16384) {
     throw InputError("dome height " + std::to_string(height_px) + " px is outside 2..16384");
@@ -103,6 +129,7 @@ Dome RenderModelDome(const SkyModel& model, const Eigen::Vector3d& sun_dir_enu, 
       dome.Set(x, y, model.RadianceRgb(d, sun_dir_enu).cast<float>());
     }
   });
+  CheckRenderedSky(dome, model);
   return dome;
 }
 
