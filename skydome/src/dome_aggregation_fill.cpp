@@ -1,0 +1,212 @@
+// FillHolesFromModel: the observed mean where the dome was seen, the model in the holes, and a
+// smooth transition across the edge of the observed sky (docs/dome_aggregation.md).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "dome_aggregation_distance.hpp"
+#include "skydome/core/error.hpp"
+#include "skydome/sky/dome_aggregation.hpp"
+
+namespace skydome {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// The upper-hemisphere rows: 0 .. LastSkyRow (the horizon row of an odd H included).
+int LastSkyRow(const DomeGrid& g) { return (g.height_px - 1) / 2; }
+
+// The model at the pixel centres of the sky rows, checked.
+struct ModelOnGrid {
+  std::vector<Eigen::Vector3d> dirs_enu;
+  std::vector<Eigen::Vector3d> rgb;
+};
+
+ModelOnGrid EvaluateModel(const DomeGrid& g, const SkyModelRgb& model) {
+  if (!model) throw InputError("FillHolesFromModel: the sky model is empty");
+  const int last = LastSkyRow(g);
+  ModelOnGrid m;
+  m.dirs_enu.reserve(std::size_t(last + 1) * g.width_px);
+  m.rgb.reserve(m.dirs_enu.capacity());
+  for (int y = 0; y <= last; ++y) {
+    for (int x = 0; x < g.width_px; ++x) {
+      Eigen::Vector3d d = g.DirectionEnu(x, y);
+      if (d.z() < 0) d.z() = 0;  // the horizon row of an odd H: rounding must not zero it
+      const Eigen::Vector3d v = model(d);
+      if (!v.allFinite() || (v.array() < 0).any()) {
+        std::ostringstream msg;
+        msg << "FillHolesFromModel: the sky model gives (" << v.transpose() << ") at pixel (" << x
+            << ", " << y << "), ENU direction (" << d.transpose()
+            << "); model values must be finite and >= 0";
+        throw InputError(msg.str());
+      }
+      m.dirs_enu.push_back(d);
+      m.rgb.push_back(v);
+    }
+  }
+  return m;
+}
+
+// Observed: summed weight above min_relative_coverage x the median of the positive sky weights.
+std::vector<char> ObservedMask(const DomeAccumulator& acc, const HoleFillingOptions& o) {
+  const DomeGrid& g = acc.grid();
+  const int last = LastSkyRow(g);
+  std::vector<double> weights;
+  std::vector<double> positive;
+  weights.reserve(std::size_t(last + 1) * g.width_px);
+  for (int y = 0; y <= last; ++y) {
+    for (int x = 0; x < g.width_px; ++x) {
+      weights.push_back(acc.WeightAt(x, y));
+      if (weights.back() > 0) positive.push_back(weights.back());
+    }
+  }
+  std::vector<char> observed(weights.size(), 0);
+  if (positive.empty()) return observed;
+  const auto mid = positive.begin() + positive.size() / 2;
+  std::nth_element(positive.begin(), mid, positive.end());
+  const double threshold = o.min_relative_coverage * *mid;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    observed[i] = weights[i] > 0 && weights[i] > threshold;
+  }
+  return observed;
+}
+
+// The signed angular distance to the edge of the observed sky: > 0 inside, < 0 in the holes. The
+// pixel centres on either side of the edge are about one pixel apart; taking half a row step off
+// each side puts the edge half-way, so the transition is symmetric about it.
+double SignedEdgeDistance(double angle_rad, bool observed, double row_step_rad) {
+  const double d = angle_rad - 0.5 * std::min(angle_rad, row_step_rad);
+  return observed ? d : -d;
+}
+
+// 0 deep in the holes, 1 deep in the observed sky, C1-smooth in between (smoothstep over
+// [-blend, +blend]).
+double BlendWeight(double signed_rad, double blend_rad) {
+  if (blend_rad <= 0) return signed_rad > 0 ? 1.0 : 0.0;
+  const double u = std::clamp((signed_rad + blend_rad) / (2 * blend_rad), 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+// The observed-to-model relation at an observed edge pixel, from its observed 3 x 3 neighbourhood
+// (so that one noisy pixel does not set the correction of a whole fan of hole pixels).
+struct EdgeCorrection {
+  Eigen::Vector3d observed_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d model_sum = Eigen::Vector3d::Zero();
+  int count = 0;
+};
+
+class Filler {
+ public:
+  Filler(const DomeAccumulator& acc, const ModelOnGrid& model, const std::vector<char>& observed,
+         const HoleFillingOptions& o)
+      : g_(acc.grid()), mean_(acc.Mean()), model_(model), observed_(observed),
+        blend_rad_(o.blend_width_deg * kDegToRad), row_step_rad_(g_.RowStepRad()) {}
+
+  AggregatedDome Run(std::vector<float> coverage) {
+    AggregatedDome out;
+    out.dome = Dome(g_);
+    out.coverage = std::move(coverage);
+    std::vector<char> hole(observed_.size());
+    for (std::size_t i = 0; i < hole.size(); ++i) hole[i] = !observed_[i];
+    const int last = LastSkyRow(g_);
+    const detail::NearestSeeds to_observed =
+        detail::NearestSeedOnSphere(g_, last, model_.dirs_enu, observed_);
+    const detail::NearestSeeds to_hole = detail::NearestSeedOnSphere(g_, last, model_.dirs_enu, hole);
+    for (int y = 0; y <= last; ++y) {
+      for (int x = 0; x < g_.width_px; ++x) {
+        const std::size_t i = std::size_t(y) * g_.width_px + x;
+        if (observed_[i]) {
+          ++out.observed_pixels;
+          out.dome.Set(x, y, ObservedValue(x, y, i, to_hole.angle_rad[i]));
+        } else {
+          ++out.filled_pixels;
+          out.dome.Set(x, y, HoleValue(i, to_observed.seed[i], to_observed.angle_rad[i]));
+        }
+      }
+    }
+    return out;
+  }
+
+ private:
+  Eigen::Vector3f ObservedValue(int x, int y, std::size_t i, double angle_to_hole_rad) const {
+    const double t = BlendWeight(SignedEdgeDistance(angle_to_hole_rad, true, row_step_rad_), blend_rad_);
+    const Eigen::Vector3f observed = mean_.At(x, y);
+    if (t >= 1) return observed;
+    const Eigen::Vector3d& m = model_.rgb[i];
+    return (m + t * (observed.cast<double>() - m)).cast<float>();
+  }
+
+  Eigen::Vector3f HoleValue(std::size_t i, int seed, double angle_to_observed_rad) const {
+    const Eigen::Vector3d& m = model_.rgb[i];
+    if (seed < 0) return m.cast<float>();
+    const double t =
+        BlendWeight(SignedEdgeDistance(angle_to_observed_rad, false, row_step_rad_), blend_rad_);
+    if (t <= 0) return m.cast<float>();
+    const EdgeCorrection e = CorrectionAt(std::size_t(seed));
+    Eigen::Vector3d v;
+    for (int c = 0; c < 3; ++c) {
+      if (e.model_sum[c] > 0) {
+        v[c] = m[c] * (1 + t * (e.observed_sum[c] / e.model_sum[c] - 1));  // the ratio, faded
+      } else {
+        v[c] = m[c] + t * e.observed_sum[c] / e.count;  // a zero model: the difference, faded
+      }
+    }
+    return v.cast<float>();
+  }
+
+  EdgeCorrection CorrectionAt(std::size_t seed) const {
+    const int w = g_.width_px;
+    const int sx = int(seed % std::size_t(w));
+    const int sy = int(seed / std::size_t(w));
+    const int last = LastSkyRow(g_);
+    EdgeCorrection e;
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = sy + dy;
+      if (y < 0 || y > last) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        int x = sx + dx;
+        if (x < 0) x = w - 2;  // columns 0 and W-1 are one meridian
+        if (x >= w) x = 1;
+        const std::size_t j = std::size_t(y) * w + x;
+        if (!observed_[j]) continue;
+        e.observed_sum += mean_.At(x, y).cast<double>();
+        e.model_sum += model_.rgb[j];
+        ++e.count;
+      }
+    }
+    return e;
+  }
+
+  const DomeGrid& g_;
+  Dome mean_;
+  const ModelOnGrid& model_;
+  const std::vector<char>& observed_;
+  double blend_rad_;
+  double row_step_rad_;
+};
+
+}  // namespace
+
+void HoleFillingOptions::Check() const {
+  if (!std::isfinite(min_relative_coverage) || min_relative_coverage < 0) {
+    throw InputError("HoleFillingOptions: min_relative_coverage must be finite and >= 0, got " +
+                     std::to_string(min_relative_coverage));
+  }
+  if (!std::isfinite(blend_width_deg) || blend_width_deg < 0 || blend_width_deg > 90) {
+    throw InputError("HoleFillingOptions: blend_width_deg must be in [0, 90], got " +
+                     std::to_string(blend_width_deg));
+  }
+}
+
+AggregatedDome FillHolesFromModel(const DomeAccumulator& accumulator, const SkyModelRgb& model,
+                                  const HoleFillingOptions& options) {
+  options.Check();
+  const ModelOnGrid model_on_grid = EvaluateModel(accumulator.grid(), model);
+  const std::vector<char> observed = ObservedMask(accumulator, options);
+  Filler filler(accumulator, model_on_grid, observed, options);
+  return filler.Run(accumulator.Coverage());
+}
+
+}  // namespace skydome
