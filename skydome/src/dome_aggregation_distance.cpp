@@ -1,6 +1,8 @@
 // Nearest-seed propagation on the dome grid (see dome_aggregation_distance.hpp).
 #include "dome_aggregation_distance.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <numbers>
 

@@ -125,6 +125,8 @@ class Filler {
           out.dome.Set(x, y, HoleValue(i, to_observed.seed[i], to_observed.angle_rad[i]));
         }
       }
+      // Column W-1 is column 0's meridian: the same bits, whatever rounding did to either.
+      out.dome.Set(g_.width_px - 1, y, out.dome.At(0, y));
     }
     return out;
   }
