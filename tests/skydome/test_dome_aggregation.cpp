@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -465,10 +466,20 @@ void WritePreview(const Dome& dome, double exposure, const std::filesystem::path
   ASSERT_TRUE(cv::imwrite(path.string(), img)) << path;
 }
 
+// A 3x enlarged crop (nearest neighbour), to look at single pixels at the edge.
+void WriteCrop(const std::filesystem::path& from, const cv::Rect& crop,
+               const std::filesystem::path& to) {
+  const cv::Mat img = cv::imread(from.string());
+  ASSERT_FALSE(img.empty()) << from;
+  cv::Mat big;
+  cv::resize(img(crop), big, cv::Size(), 3, 3, cv::INTER_NEAREST);
+  ASSERT_TRUE(cv::imwrite(to.string(), big)) << to;
+}
+
 TEST(FillHolesFromModel, Preview) {
   const char* dir = std::getenv("SKYDOME_AGGREGATION_PREVIEW_DIR");
   if (!dir) GTEST_SKIP() << "set SKYDOME_AGGREGATION_PREVIEW_DIR to write the previews";
-  const DomeGrid g = DomeGrid::FromHeight(256);
+  const DomeGrid g = DomeGrid::FromHeight(512);
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(50 * kDeg, 135 * kDeg);
   const SkyModel clear = SkyModel::Cie(12, {0.6, 0.8, 1.2});
   const SkyModelRgb model = [&](const Eigen::Vector3d& d) { return clear.RadianceRgb(d, sun); };
@@ -476,7 +487,7 @@ TEST(FillHolesFromModel, Preview) {
   // canyon running north-east (a band of sky round the zenith) and a crossroads opening.
   const auto truth = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d {
     const Eigen::Vector3d u = d.normalized();
-    const double texture = 0.1 * std::sin(9 * u.x() + 4 * u.y()) * std::cos(7 * u.y() - 3 * u.z());
+    const double texture = 0.15 * std::sin(9 * u.x() + 4 * u.y()) * std::cos(7 * u.y() - 3 * u.z());
     return (1.15 + texture) * model(d);
   };
   DomeAccumulator acc(g);
@@ -495,13 +506,17 @@ TEST(FillHolesFromModel, Preview) {
   const AggregatedDome out = FillHolesFromModel(acc, model);
   const std::filesystem::path folder(dir);
   std::filesystem::create_directories(folder);
-  const double exposure = 1.0;
+  const double exposure = 0.5;
   WritePreview(acc.Mean(), exposure, folder / "dome_aggregation_observed.png");
   WritePreview(out.dome, exposure, folder / "dome_aggregation_filled.png");
   HoleFillingOptions cut;
   cut.blend_width_deg = 0;
   WritePreview(FillHolesFromModel(acc, model, cut).dome, exposure,
                folder / "dome_aggregation_cut.png");
+  // Round the crossroads opening (azimuth 300 deg, zenith 62 deg: x ~ 341, y ~ 176).
+  const cv::Rect crop(241, 110, 200, 130);
+  WriteCrop(folder / "dome_aggregation_filled.png", crop, folder / "dome_aggregation_filled_crop.png");
+  WriteCrop(folder / "dome_aggregation_cut.png", crop, folder / "dome_aggregation_cut_crop.png");
   EXPECT_GT(out.observed_pixels, 0u);
   EXPECT_GT(out.filled_pixels, 0u);
 }
