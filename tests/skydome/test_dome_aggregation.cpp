@@ -22,6 +22,7 @@
 #include "skydome/core/error.hpp"
 #include "skydome/sky/dome_aggregation.hpp"
 #include "skydome/sky/sky_model.hpp"
+#include "../../skydome/src/dome_aggregation_distance.hpp"
 #include "support/scratch.hpp"
 
 namespace skydome {
@@ -254,6 +255,43 @@ TEST(DomeAccumulator, BadInputsThrowInputErrorWithAMessage) {
   EXPECT_NE(MessageOf([&] { acc.Merge(other); }).find("differs"), std::string::npos);
   EXPECT_THROW(DomeAccumulator(DomeGrid{30, 16}), InputError);
   EXPECT_THROW((void)acc.WeightAt(g.width_px, 0), InputError);
+}
+
+// ---- The angular distance transform, against brute force ----
+
+TEST(NearestSeedOnSphere, MatchesTheBruteForceNearestAngleAcrossSouthAndThePole) {
+  for (int h : {40, 41}) {
+    const DomeGrid g = DomeGrid::FromHeight(h);
+    const int last = LastSkyRow(g), w = g.width_px;
+    std::vector<Eigen::Vector3d> dirs;
+    for (int y = 0; y <= last; ++y) {
+      for (int x = 0; x < w; ++x) dirs.push_back(g.DirectionEnu(x, y));
+    }
+    // Seeds: a few scattered pixels, one just west of south, one beside the zenith, and a blob.
+    std::vector<char> seed(dirs.size(), 0);
+    std::mt19937 rng(3);
+    for (int k = 0; k < 6; ++k) seed[rng() % seed.size()] = 1;
+    seed[std::size_t(last / 2) * w + 1] = 1;
+    seed[std::size_t(1) * w + w / 3] = 1;
+    for (int y = 5; y < 9; ++y) {
+      for (int x = 20; x < 30; ++x) seed[std::size_t(y) * w + x] = 1;
+    }
+    const detail::NearestSeeds got = detail::NearestSeedOnSphere(g, last, dirs, seed);
+    double worst = 0;
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      double best = kPi;
+      for (std::size_t j = 0; j < dirs.size(); ++j) {
+        if (seed[j]) best = std::min(best, AngleBetweenRad(dirs[i], dirs[j]));
+      }
+      ASSERT_GE(got.seed[i], 0);
+      EXPECT_NEAR(got.angle_rad[i], AngleBetweenRad(dirs[i], dirs[std::size_t(got.seed[i])]), 1e-12);
+      worst = std::max(worst, got.angle_rad[i] - best);
+    }
+    // Vector propagation can in principle miss the true nearest seed by a sliver of a pixel; with
+    // these seeds it finds it to rounding.
+    EXPECT_LE(worst, 1e-12) << "H = " << h;
+    std::printf("H = %d: largest excess over the brute-force nearest angle %.3g rad\n", h, worst);
+  }
 }
 
 // ---- Hole filling ----
