@@ -5,3 +5,5 @@ foreach(source ${bench_sources})
   add_executable(bench_${stem} ${source})
   target_link_libraries(bench_${stem} PRIVATE skydome::skydome benchmark::benchmark TBB::tbb)
 endforeach()
+# The CGAL peer of the ray caster (issue 7) needs CGAL itself; nothing else in bench/ does.
+target_link_libraries(bench_bench_ray_peers PRIVATE CGAL::CGAL)
