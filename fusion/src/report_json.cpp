@@ -52,7 +52,8 @@ json ModelJson(const ModelReport& m) {
           {"fit_samples", m.fit_samples},
           {"fit_cells", m.fit_cells},
           {"blue_share", Number(m.blue_share)},
-          {"fit_report", m.fit_text}};
+          {"fit_report", m.fit_text},
+          {"warnings", m.warnings}};
 }
 
 json ImageJson(const ImageReport& r) {

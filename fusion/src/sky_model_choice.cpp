@@ -50,6 +50,7 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, ModelReport report) {
   report.name = "perez";
   report.description = "Perez all-weather sky, one per channel (Lz a b c d e), fitted on blue sky";
   report.fit_text = fit.Report();
+  report.warnings = fit.Warnings();
   for (int c = 0; c < 3; ++c) {
     const PerezChannelFit& f = fit.channels[c];
     ModelChannelReport& out = report.channels[c];

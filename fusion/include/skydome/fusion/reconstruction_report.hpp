@@ -43,6 +43,7 @@ struct ModelReport {
   int fit_cells = 0;     ///< distinct subsampling cells they fall in
   double blue_share = 0;  ///< blue-sky pixels / sky pixels over all images
   std::string fit_text;   ///< the fit's own human-readable report (PerezFitResult::Report)
+  std::vector<std::string> warnings;  ///< the fit's (PerezFitResult::Warnings)
 };
 
 struct VeilReport {
