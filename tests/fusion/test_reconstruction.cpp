@@ -1,0 +1,269 @@
+// Reconstruct on a segment made here from a known sky: float EXR images of a Perez sky (CIE type
+// 12, blue), the images with the sun in front lifted by a known veil. The fit must give the sky
+// back, the veil correction the offsets, the corrected dome the sky where observed; and the
+// results do not depend on the thread count.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/core/error.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/core/solar_position.hpp"
+#include "skydome/core/time.hpp"
+#include "skydome/fusion/reconstruction.hpp"
+#include "skydome/sky/sky_model.hpp"
+#include "support/scratch.hpp"
+
+namespace skydome {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+constexpr double kPi = std::numbers::pi;
+constexpr int kWidth = 160, kHeight = 120;
+constexpr double kFocal = 80;  // 90 deg across
+const Geodetic kOrigin{48.8443, 2.4237, 35.0};
+constexpr const char* kTime = "2011-07-19T09:12:31Z";
+const Eigen::Vector3d kZenithRgb(0.25, 0.45, 1.0);  // blue by eq. 2 everywhere (one shape)
+const Eigen::Vector3d kVeil(0.04, 0.03, 0.02);
+
+Eigen::Vector3d Sun() {
+  return SunDirectionEnu(ComputeSolarPosition(ParseIso8601(kTime), kOrigin));
+}
+
+SkyModel TrueSky() { return SkyModel::Cie(12, kZenithRgb); }
+
+// A camera looking along `view` (ENU), its x axis horizontal to the right.
+Eigen::Quaterniond LookAt(const Eigen::Vector3d& view) {
+  const Eigen::Vector3d z = view.normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = z;
+  return Eigen::Quaterniond(R);
+}
+
+struct Shot {
+  std::string file;
+  Eigen::Vector3d view;
+  bool veiled;
+};
+
+// 8 cameras 20 deg up every 45 deg of azimuth and one looking up; the sun in front means veil.
+std::vector<Shot> Shots() {
+  std::vector<Shot> shots;
+  const Eigen::Vector3d sun = Sun();
+  for (int k = 0; k < 8; ++k) {
+    const double az = k * kPi / 4, el = 20 * kPi / 180;
+    const Eigen::Vector3d v(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+    shots.push_back({"images/ring_" + std::to_string(k) + ".exr", v, v.dot(sun) > 0});
+  }
+  shots.push_back({"images/up.exr", Eigen::Vector3d::UnitZ(), true});
+  return shots;
+}
+
+fs::path MakeSegment(const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  CameraIntrinsics k;
+  k.model = CameraModel::kPinhole;
+  k.width_px = kWidth;
+  k.height_px = kHeight;
+  k.fx_px = k.fy_px = kFocal;
+  k.cx_px = (kWidth - 1) / 2.0;
+  k.cy_px = (kHeight - 1) / 2.0;
+  const Camera camera = Camera::Create(k, "test");
+  const SkyModel sky = TrueSky();
+  const Eigen::Vector3d sun = Sun();
+  json images = json::array();
+  for (const Shot& shot : Shots()) {
+    const Eigen::Quaterniond q = LookAt(shot.view);
+    LinearImage image(kWidth, kHeight);
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const Eigen::Vector3d d = q * *camera.Unproject(Eigen::Vector2d(x, y));
+        // Below the horizon: dark ground (the horizon cut takes it out anyway).
+        Eigen::Vector3d v = d.z() >= 0 ? sky.RadianceRgb(d, sun) : Eigen::Vector3d(0.01, 0.01, 0.01);
+        if (shot.veiled) v += kVeil;
+        for (int c = 0; c < 3; ++c) image.At(x, y, c) = static_cast<float>(v[c]);
+      }
+    }
+    WriteExr(dir / shot.file, image);
+    images.push_back({{"file", shot.file}, {"camera", "pin"}, {"position", {0.0, 0.0, 2.0}},
+                      {"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}}, {"exposure_s", 1.0}});
+  }
+  const json manifest = {
+      {"version", 1}, {"name", "known-sky"},
+      {"origin", {{"lat", kOrigin.lat_deg}, {"lon", kOrigin.lon_deg}, {"height", kOrigin.height_m}}},
+      {"time", kTime},
+      {"cameras", {{"pin", {{"model", "pinhole"}, {"width", kWidth}, {"height", kHeight},
+                            {"fx", kFocal}, {"fy", kFocal}, {"cx", k.cx_px}, {"cy", k.cy_px},
+                            {"bit_depth", 32}}}}},
+      {"images", images}};
+  std::ofstream(dir / "segment.json") << manifest.dump(2);
+  return dir / "segment.json";
+}
+
+class KnownSky : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    manifest_ = new fs::path(MakeSegment(test::ScratchDir() / "known_sky"));
+    ReconstructOptions options;
+    options.threads = 1;
+    options.dome_height_px = 128;
+    result_ = new Reconstruction(ReconstructSegment(*manifest_, options));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete manifest_;
+  }
+  static fs::path* manifest_;
+  static Reconstruction* result_;
+};
+fs::path* KnownSky::manifest_ = nullptr;
+Reconstruction* KnownSky::result_ = nullptr;
+
+TEST_F(KnownSky, ReliabilityIsTheSunBehindTheCamera) {
+  const Reconstruction& r = *result_;
+  ASSERT_TRUE(r.ok()) << r.report.failure;
+  const std::vector<Shot> shots = Shots();
+  ASSERT_EQ(r.report.images.size(), shots.size());
+  const Eigen::Vector3d sun = Sun();
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const ImageReport& image = r.report.images[i];
+    const double angle = std::acos(shots[i].view.normalized().dot(sun)) * 180 / kPi;
+    EXPECT_NEAR(image.sun_angle_to_axis_deg, angle, 1e-4) << i;
+    EXPECT_EQ(image.reliable, !shots[i].veiled) << i;
+    EXPECT_TRUE(image.processed);
+    EXPECT_GT(image.blue_sky_pixels, 0) << i;
+  }
+}
+
+TEST_F(KnownSky, PerezFitGivesTheSkyBack) {
+  const Reconstruction& r = *result_;
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.report.model.name, "perez") << r.report.model.reason;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(r.report.model.channels[c].values[0], kZenithRgb[c], 0.02 * kZenithRgb[c]) << c;
+  }
+  // The model dome against the true sky over the upper hemisphere, RMS relative.
+  const Dome& model = *r.dome_model;
+  const SkyModel sky = TrueSky();
+  double num = 0, den = 0;
+  for (int y = 0; y < model.grid.height_px; ++y) {
+    if (model.grid.LatitudeRad(y) <= 0) continue;
+    for (int x = 0; x < model.grid.width_px; ++x) {
+      const Eigen::Vector3d t = sky.RadianceRgb(model.grid.DirectionEnu(x, y), Sun());
+      const double w = model.grid.SolidAngleWeight(y);
+      num += w * (model.At(x, y).cast<double>() - t).squaredNorm();
+      den += w * t.squaredNorm();
+    }
+  }
+  RecordProperty("model_rmse_rel", std::to_string(std::sqrt(num / den)));
+  std::cout << "known sky: model dome RMS relative error over the hemisphere " << std::sqrt(num / den) << "\n";
+  EXPECT_LT(std::sqrt(num / den), 1e-3);  // measured 2.5e-8
+}
+
+TEST_F(KnownSky, VeilCorrectionRecoversTheOffsets) {
+  const Reconstruction& r = *result_;
+  ASSERT_TRUE(r.ok());
+  int corrected = 0;
+  for (const ImageReport& image : r.report.images) {
+    if (image.reliable) {
+      EXPECT_FALSE(image.veil.applied) << image.file;
+      continue;
+    }
+    ASSERT_TRUE(image.veil.applied) << image.file << ": " << image.veil.note;
+    ++corrected;
+    std::cout << image.file << ": veil " << image.veil.offset.transpose() << " +- "
+              << image.veil.standard_error.transpose() << " (true " << kVeil.transpose() << ")\n";
+    for (int c = 0; c < 3; ++c) {
+      // Noise-free and an exact model: measured to 1e-8; the bound is 1 % of the veil.
+      EXPECT_NEAR(image.veil.offset[c], kVeil[c], 0.01 * kVeil[c])
+          << image.file << " channel " << c;
+      EXPECT_GE(image.veil.standard_error[c], 0.0);
+    }
+  }
+  EXPECT_GE(corrected, 4);
+}
+
+// RMS relative difference of a dome and the true sky over its observed pixels (coverage > 0).
+double ObservedRmse(const Reconstruction& r, const Dome& dome) {
+  const SkyModel sky = TrueSky();
+  double num = 0, den = 0;
+  for (int y = 0; y < dome.grid.height_px; ++y) {
+    if (dome.grid.LatitudeRad(y) <= 0) continue;
+    for (int x = 0; x < dome.grid.width_px; ++x) {
+      if (!(r.coverage[y * dome.grid.width_px + x] > 0)) continue;
+      const Eigen::Vector3d d = dome.grid.DirectionEnu(x, y);
+      if (std::acos(std::clamp(d.dot(Sun()), -1.0, 1.0)) < 3 * kPi / 180) continue;
+      const Eigen::Vector3d t = sky.RadianceRgb(d, Sun());
+      const double w = dome.grid.SolidAngleWeight(y);
+      num += w * (dome.At(x, y).cast<double>() - t).squaredNorm();
+      den += w * t.squaredNorm();
+    }
+  }
+  return std::sqrt(num / den);
+}
+
+TEST_F(KnownSky, CorrectedDomeIsTheSkyUncorrectedCarriesTheVeil) {
+  const Reconstruction& r = *result_;
+  ASSERT_TRUE(r.ok());
+  const double corrected = ObservedRmse(r, *r.dome);
+  const double uncorrected = ObservedRmse(r, *r.dome_uncorrected);
+  RecordProperty("corrected_rmse_rel", std::to_string(corrected));
+  RecordProperty("uncorrected_rmse_rel", std::to_string(uncorrected));
+  std::cout << "known sky: observed RMS relative error, corrected " << corrected << ", uncorrected "
+            << uncorrected << "\n";
+  // Measured 0.0010 (the bilinear splat against the sky at pixel centres) and 0.020.
+  EXPECT_LT(corrected, 0.005);
+  EXPECT_LT(corrected, 0.25 * uncorrected);
+  EXPECT_GT(r.report.observed_dome_pixels, 1000);
+}
+
+TEST_F(KnownSky, ThreeThreadsGiveTheSameDomes) {
+  ReconstructOptions options;
+  options.threads = 3;
+  options.dome_height_px = 128;
+  const Reconstruction other = ReconstructSegment(*manifest_, options);
+  ASSERT_TRUE(other.ok());
+  EXPECT_TRUE(other.dome->rgb == result_->dome->rgb);
+  EXPECT_TRUE(other.dome_uncorrected->rgb == result_->dome_uncorrected->rgb);
+  EXPECT_TRUE(other.dome_model->rgb == result_->dome_model->rgb);
+  EXPECT_TRUE(other.coverage == result_->coverage);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(other.report.model.channels[c].values, result_->report.model.channels[c].values);
+  }
+}
+
+TEST_F(KnownSky, MasksHaveTheImagesSizeAndTheLabelValues) {
+  const Reconstruction& r = *result_;
+  ASSERT_EQ(r.masks.size(), Shots().size());
+  for (const ImageLabels& m : r.masks) {
+    EXPECT_EQ(m.width_px, kWidth);
+    EXPECT_EQ(m.height_px, kHeight);
+    ASSERT_EQ(m.labels.size(), static_cast<std::size_t>(kWidth * kHeight));
+    for (std::uint8_t v : m.labels) ASSERT_LE(v, 2);
+  }
+}
+
+TEST(Reconstruct, BadOptionsAreInputErrors) {
+  SegmentManifest m;
+  ReconstructOptions o;
+  o.dome_height_px = 3;
+  EXPECT_THROW(Reconstruct(m, o), InputError);
+}
+
+}  // namespace
+}  // namespace skydome
