@@ -1,7 +1,8 @@
 # Shared rendered segments (ctest fixtures): made once, read by the tests that name them.
 set(SKYDOME_FIXTURES_simulation_test_segment_synthesizer synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_synth_command synth_clear_small)
-set(SKYDOME_FIXTURES_apps_test_run_command synth_clear_small run_clear_small)
+# One name only (gtest discovery passes a single value); run_clear_small itself requires the segment.
+set(SKYDOME_FIXTURES_apps_test_run_command run_clear_small)
 set(SKYDOME_FIXTURES_fusion_test_reconstruction synth_clear_small)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
