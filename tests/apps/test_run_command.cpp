@@ -168,6 +168,34 @@ TEST(RunCommand, CorrectedDomeIsCloseToTheTruthWhereObserved) {
   EXPECT_LT(corrected, kCorrectedRmseBound);
 }
 
+// Near the zenith the up-looking cameras see open sky with few walls: there the dome, in the
+// contract's units times relative_to_truth, is the truth's radiance up to the images' veil.
+TEST(RunCommand, DomeHasTheTruthsUnitsNearTheZenith) {
+  RequireRun();
+  const json truth = ReadJson(kSegment / "truth" / "truth.json");
+  const std::vector<double> f = truth["relative_to_truth"].get<std::vector<double>>();
+  const skydome::Dome dome = skydome::ReadDomeExr(kRun / "dome.exr");
+  const skydome::Dome truth_dome = skydome::ReadDomeExr(kSegment / "truth" / "dome.exr");
+  int w = 0, h = 0;
+  const std::vector<float> coverage = skydome::ReadExrChannel(kRun / "coverage.exr", "Y", &w, &h);
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> ratio;
+    for (int y = 0; y < h; ++y) {
+      if (90.0 * y / ((h - 1) / 2.0) > 30.0) break;  // zenith angle of row y
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        if (coverage[i] > 0) ratio.push_back(dome.rgb[3 * i + c] * f[c] / truth_dome.rgb[3 * i + c]);
+      }
+    }
+    ASSERT_GT(ratio.size(), 1000u);
+    std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2, ratio.end());
+    const double median = ratio[ratio.size() / 2];
+    std::cout << "channel " << c << ": median dome / truth within 30 deg of the zenith " << median << "\n";
+    EXPECT_GT(median, 0.85) << c;  // measured 1.05..1.13: the veil, uncorrected here (no blue sky found)
+    EXPECT_LT(median, 1.25) << c;
+  }
+}
+
 TEST(RunCommand, MasksHaveTheImageSizesAndTheDocumentedValues) {
   RequireRun();
   const json manifest = ReadJson(kSegment / "segment.json");
