@@ -125,6 +125,7 @@ class KnownSky : public ::testing::Test {
     result_ = new Reconstruction(ReconstructSegment(*manifest_, options));
   }
   static void TearDownTestSuite() {
+    fs::remove_all(manifest_->parent_path());
     delete result_;
     delete manifest_;
   }
