@@ -259,6 +259,61 @@ TEST_F(KnownSky, MasksHaveTheImagesSizeAndTheLabelValues) {
   }
 }
 
+// One 360 camera (x east, y down, z north: it sees the dome grid itself) of the same sky, no
+// veil: reliability is per direction (the half of the sky away from the sun fits the model), the
+// image is affected (it sees the sun) and its offset is the model's misfit, near zero.
+TEST(Reconstruct, EquirectangularCameraGivesTheSky) {
+  const fs::path dir = test::ScratchDir() / "known_sky_360";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  CameraIntrinsics k;
+  k.model = CameraModel::kEquirectangular;
+  k.width_px = 256;
+  k.height_px = 128;
+  const Camera camera = Camera::Create(k, "test");
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d::UnitX();
+  R.col(1) = -Eigen::Vector3d::UnitZ();
+  R.col(2) = Eigen::Vector3d::UnitY();
+  const Eigen::Quaterniond q(R);
+  const SkyModel sky = TrueSky();
+  LinearImage image(k.width_px, k.height_px);
+  for (int y = 0; y < k.height_px; ++y) {
+    for (int x = 0; x < k.width_px; ++x) {
+      const Eigen::Vector3d d = q * *camera.Unproject(Eigen::Vector2d(x, y));
+      const Eigen::Vector3d v = d.z() >= 0 ? sky.RadianceRgb(d, Sun()) : Eigen::Vector3d(0.01, 0.01, 0.01);
+      for (int c = 0; c < 3; ++c) image.At(x, y, c) = static_cast<float>(v[c]);
+    }
+  }
+  WriteExr(dir / "images/pano.exr", image);
+  const json manifest = {
+      {"version", 1}, {"name", "known-sky-360"},
+      {"origin", {{"lat", kOrigin.lat_deg}, {"lon", kOrigin.lon_deg}, {"height", kOrigin.height_m}}},
+      {"time", kTime},
+      {"cameras", {{"pano", {{"model", "equirectangular"}, {"width", k.width_px},
+                             {"height", k.height_px}, {"bit_depth", 32}}}}},
+      {"images", {{{"file", "images/pano.exr"}, {"camera", "pano"}, {"position", {0.0, 0.0, 2.0}},
+                   {"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}}, {"exposure_s", 1.0}}}}};
+  std::ofstream(dir / "segment.json") << manifest.dump(2);
+  ReconstructOptions options;
+  options.threads = 1;
+  options.dome_height_px = 64;
+  const Reconstruction r = ReconstructSegment(dir / "segment.json", options);
+  fs::remove_all(dir);
+  ASSERT_TRUE(r.ok()) << r.report.failure;
+  ASSERT_EQ(r.report.images.size(), 1u);
+  const ImageReport& pano = r.report.images[0];
+  EXPECT_FALSE(pano.reliable);
+  EXPECT_TRUE(pano.affected);
+  EXPECT_EQ(r.report.model.name, "perez") << r.report.model.reason;
+  ASSERT_TRUE(pano.veil.applied) << pano.veil.note;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(pano.veil.offset[c], 0.0, 0.005 * kZenithRgb[c]) << c;
+  const double rmse = ObservedRmse(r, *r.dome);
+  std::cout << "360 camera: observed RMS relative error " << rmse << "\n";
+  EXPECT_LT(rmse, 0.01);
+  EXPECT_GT(r.report.observed_dome_pixels, 0.9 * 64 * 64);  // nearly the whole upper half
+}
+
 TEST(Reconstruct, BadOptionsAreInputErrors) {
   SegmentManifest m;
   ReconstructOptions o;
