@@ -328,8 +328,13 @@ TEST(RunCommand, NoSkyInAnyImageExitsOneWithAReport) {
     for (json& image : m["images"]) image["rotation_wxyz"] = json::array({0.0, 1.0, 0.0, 0.0});
   });
   const fs::path out = seg / "out";
+  // An earlier run's dome and a user's file in OUT: the failed run removes the one, keeps the other.
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "mine";
+  std::ofstream(out / "dome.exr") << "an earlier dome";
   const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() + " --masks colour");
   EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_EQ(Slurp(out / "notes.txt"), "mine");
   EXPECT_TRUE(Has(run.output, "no sky pixel")) << run.output;
   ASSERT_TRUE(fs::exists(out / "report.json"));
   const json r = ReadJson(out / "report.json");
