@@ -135,6 +135,157 @@ void Fail(Reconstruction& rec, const std::string& why) {
   rec.report.failure = why;
 }
 
+// The stages in order, sharing what they make. Each method is one stage of docs/pipeline.md.
+class Pipeline {
+ public:
+  Pipeline(const SegmentManifest& manifest, const ReconstructOptions& options, int threads,
+           const ProgressCallback& progress, Reconstruction& rec)
+      : m_(manifest), o_(options), threads_(threads), progress_(progress), rec_(rec),
+        report_(rec.report) {
+    settings_.mask.source = o_.masks;
+    settings_.stride_px = o_.pixel_stride_px;
+    settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
+    settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
+    settings_.min_veil_samples = o_.min_veil_samples;
+  }
+
+  void Sun() {
+    Stage stage("sun", report_, progress_);
+    const SolarPosition sun = ComputeSolarPosition(m_.time, m_.origin);
+    report_.sun.time_utc = rec_.time_utc;
+    report_.sun.zenith_deg = sun.zenith_deg;
+    report_.sun.azimuth_deg = sun.azimuth_deg;
+    report_.sun.direction_enu = SunDirectionEnu(sun);
+    stage.Done("SPA: zenith " + Fixed(sun.zenith_deg, 3) + " deg, azimuth " +
+               Fixed(sun.azimuth_deg, 3) + " deg at " + rec_.time_utc);
+  }
+
+  /// False when no dome can be made (the report says why).
+  bool Images() {
+    Stage stage("images", report_, progress_);
+    cameras_ = fusion_internal::PrepareCameras(m_);
+    one_ = RunImages(m_, cameras_, settings_, threads_);
+    choice_.sun_dir_enu = report_.sun.direction_enu;
+    int processed = 0;
+    for (ImageResult& image : one_.images) {
+      ImageReport& r = image.report;
+      if (r.processed) {
+        ++processed;
+        if (!r.affected) r.veil.note = "reliable: not corrected";
+        rec_.masks.push_back({r.file, r.width_px, r.height_px, image.labels});
+      }
+      choice_.sky_pixels += r.sky_pixels;
+      choice_.blue_sky_pixels += r.blue_sky_pixels;
+      Append(choice_.blue_fit_samples, image.blue_fit);
+      Append(choice_.sky_fit_samples, image.sky_fit);
+      report_.images.push_back(r);
+    }
+    stage.Done(std::to_string(processed) + " of " + std::to_string(m_.images.size()) +
+               " images read, " + std::to_string(choice_.sky_pixels) + " sky pixels, " +
+               std::to_string(choice_.blue_sky_pixels) + " blue sky");
+    if (processed == 0) {
+      Fail(rec_, "no image could be read (" + std::to_string(m_.images.size()) +
+                     " skipped: see images[].warnings)");
+      return false;
+    }
+    if (choice_.sky_pixels == 0) {
+      Fail(rec_, "no sky pixel in any image: no dome can be made (" + std::to_string(processed) +
+                     " images read; see images[] for the counts)");
+      return false;
+    }
+    return true;
+  }
+
+  void Fit() {
+    Stage stage("fit", report_, progress_);
+    // Subsampled per image already; again over all images (the same as once over all samples).
+    choice_.blue_fit_samples = SubsampleEvenlyOverDome(choice_.blue_fit_samples, settings_.subsampling);
+    choice_.sky_fit_samples = SubsampleEvenlyOverDome(choice_.sky_fit_samples, settings_.subsampling);
+    model_ = ChooseSkyModel(choice_, o_);
+    report_.model = model_.report;
+    stage.Done(report_.model.name + ": " + report_.model.reason);
+  }
+
+  void Veil() {
+    Stage stage("veil", report_, progress_);
+    std::vector<std::size_t> affected;
+    for (std::size_t i = 0; i < one_.images.size(); ++i) {
+      if (one_.images[i].report.processed && one_.images[i].report.affected) affected.push_back(i);
+    }
+    std::vector<VeilResult> veils(affected.size());
+    corrected_total_ = std::move(one_.reliable_total);
+    const std::size_t batch = static_cast<std::size_t>(threads_);
+    for (std::size_t begin = 0; begin < affected.size(); begin += batch) {
+      const std::size_t end = std::min(affected.size(), begin + batch);
+      tbb::parallel_for(begin, end, [&](std::size_t k) {
+        veils[k] = fusion_internal::CorrectImageVeil(affected[k], m_, cameras_, settings_,
+                                                     one_.images[affected[k]], model_.radiance);
+      });
+      for (std::size_t k = begin; k < end; ++k) {  // image order, whatever the batching
+        corrected_total_->Merge(*veils[k].corrected);
+        veils[k].corrected.reset();
+      }
+    }
+    int applied = 0;
+    for (std::size_t k = 0; k < affected.size(); ++k) {
+      ImageReport& r = report_.images[affected[k]];
+      r.veil = veils[k].veil;
+      if (!veils[k].warning.empty()) r.warnings.push_back(veils[k].warning);
+      applied += r.veil.applied;
+    }
+    stage.Done(std::to_string(applied) + " of " + std::to_string(affected.size()) +
+               " affected images corrected");
+  }
+
+  void Aggregate() {
+    Stage stage("aggregate", report_, progress_);
+    HoleFillingOptions filling;
+    filling.blend_width_deg = o_.blend_width_deg;
+    AggregatedDome uncorrected = FillHolesFromModel(*one_.raw_total, model_.radiance, filling);
+    AggregatedDome corrected = FillHolesFromModel(*corrected_total_, model_.radiance, filling);
+    Dome model_dome = RenderModel(model_.radiance, settings_.grid);
+    RequireFiniteNonNegative(corrected.dome, "dome");
+    RequireFiniteNonNegative(uncorrected.dome, "dome_uncorrected");
+    RequireFiniteNonNegative(model_dome, "dome_model");
+    report_.observed_dome_pixels = static_cast<long long>(corrected.observed_pixels);
+    report_.filled_dome_pixels = static_cast<long long>(corrected.filled_pixels);
+    rec_.coverage = std::move(corrected.coverage);
+    ZeroBelowHorizon(settings_.grid, rec_.coverage);
+    rec_.dome = std::move(corrected.dome);
+    rec_.dome_uncorrected = std::move(uncorrected.dome);
+    rec_.dome_model = std::move(model_dome);
+    stage.Done(std::to_string(settings_.grid.width_px) + " x " +
+               std::to_string(settings_.grid.height_px) + ": " +
+               std::to_string(report_.observed_dome_pixels) + " observed, " +
+               std::to_string(report_.filled_dome_pixels) + " filled from the model");
+  }
+
+ private:
+  static void Append(std::vector<SkySample>& to, const std::vector<SkySample>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  }
+  static void ZeroBelowHorizon(const DomeGrid& grid, std::vector<float>& values) {
+    for (int y = 0; y < grid.height_px; ++y) {
+      if (grid.LatitudeRad(y) >= 0) continue;
+      std::fill_n(values.begin() + static_cast<std::ptrdiff_t>(y) * grid.width_px, grid.width_px,
+                  0.0f);
+    }
+  }
+
+  const SegmentManifest& m_;
+  const ReconstructOptions& o_;
+  const int threads_;
+  const ProgressCallback& progress_;
+  Reconstruction& rec_;
+  ReconstructionReport& report_;
+  ImageStageSettings settings_;
+  CameraTable cameras_;
+  PhaseOne one_;
+  ModelChoiceInputs choice_;
+  ChosenSkyModel model_;
+  std::optional<DomeAccumulator> corrected_total_;
+};
+
 }  // namespace
 
 Reconstruction Reconstruct(const SegmentManifest& manifest, const ReconstructOptions& options,
@@ -142,127 +293,17 @@ Reconstruction Reconstruct(const SegmentManifest& manifest, const ReconstructOpt
   options.Check();
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   Reconstruction rec;
-  ReconstructionReport& report = rec.report;
-  StartReport(manifest, options, threads, report);
+  StartReport(manifest, options, threads, rec.report);
   rec.time_utc = manifest.time.ToIso8601();
   rec.origin = manifest.origin;
-
-  Stage sun_stage("sun", report, progress);
-  const SolarPosition sun = ComputeSolarPosition(manifest.time, manifest.origin);
-  report.sun.time_utc = rec.time_utc;
-  report.sun.zenith_deg = sun.zenith_deg;
-  report.sun.azimuth_deg = sun.azimuth_deg;
-  report.sun.direction_enu = SunDirectionEnu(sun);
-  sun_stage.Done("SPA: zenith " + Fixed(sun.zenith_deg, 3) + " deg, azimuth " +
-                 Fixed(sun.azimuth_deg, 3) + " deg at " + rec.time_utc);
-
+  Pipeline pipeline(manifest, options, threads, progress, rec);
+  pipeline.Sun();
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    ImageStageSettings settings;
-    settings.mask.source = options.masks;
-    settings.stride_px = options.pixel_stride_px;
-    settings.grid = DomeGrid::FromHeight(options.dome_height_px);
-    settings.subsampling.max_per_cell = options.fit_max_per_cell;
-    settings.min_veil_samples = options.min_veil_samples;
-
-    Stage images_stage("images", report, progress);
-    const CameraTable cameras = fusion_internal::PrepareCameras(manifest);
-    PhaseOne one = RunImages(manifest, cameras, settings, threads);
-    ModelChoiceInputs choice;
-    choice.sun_dir_enu = report.sun.direction_enu;
-    int processed = 0;
-    for (ImageResult& image : one.images) {
-      ImageReport& r = image.report;
-      if (r.processed && !r.affected) r.veil.note = "reliable: not corrected";
-      if (r.processed) {
-        ++processed;
-        r.mask_file = "masks/" + r.file;  // final name set by WriteReconstruction
-        rec.masks.push_back({r.file, r.width_px, r.height_px, image.labels});
-      }
-      choice.sky_pixels += r.sky_pixels;
-      choice.blue_sky_pixels += r.blue_sky_pixels;
-      choice.blue_fit_samples.insert(choice.blue_fit_samples.end(), image.blue_fit.begin(),
-                                     image.blue_fit.end());
-      choice.sky_fit_samples.insert(choice.sky_fit_samples.end(), image.sky_fit.begin(),
-                                    image.sky_fit.end());
-      report.images.push_back(r);
-    }
-    images_stage.Done(std::to_string(processed) + " of " + std::to_string(manifest.images.size()) +
-                      " images read, " + std::to_string(choice.sky_pixels) + " sky pixels, " +
-                      std::to_string(choice.blue_sky_pixels) + " blue sky");
-    if (processed == 0) {
-      Fail(rec, "no image could be read (" + std::to_string(manifest.images.size()) +
-                    " skipped: see images[].warnings)");
-      return;
-    }
-    if (choice.sky_pixels == 0) {
-      Fail(rec, "no sky pixel in any image: no dome can be made (" + std::to_string(processed) +
-                    " images read; see images[] for the counts)");
-      return;
-    }
-
-    Stage fit_stage("fit", report, progress);
-    choice.blue_fit_samples = SubsampleEvenlyOverDome(choice.blue_fit_samples, settings.subsampling);
-    choice.sky_fit_samples = SubsampleEvenlyOverDome(choice.sky_fit_samples, settings.subsampling);
-    ChosenSkyModel model = ChooseSkyModel(choice, options);
-    report.model = model.report;
-    fit_stage.Done(report.model.name + ": " + report.model.reason);
-
-    Stage veil_stage("veil", report, progress);
-    std::vector<std::size_t> affected;
-    for (std::size_t i = 0; i < one.images.size(); ++i) {
-      if (one.images[i].report.processed && one.images[i].report.affected) affected.push_back(i);
-    }
-    std::vector<VeilResult> veils(affected.size());
-    std::optional<DomeAccumulator> corrected_total = std::move(one.reliable_total);
-    const std::size_t batch = static_cast<std::size_t>(threads);
-    for (std::size_t begin = 0; begin < affected.size(); begin += batch) {
-      const std::size_t end = std::min(affected.size(), begin + batch);
-      tbb::parallel_for(begin, end, [&](std::size_t k) {
-        const std::size_t i = affected[k];
-        ImageResult& image = one.images[i];
-        veils[k] = fusion_internal::CorrectImageVeil(i, manifest, cameras, settings, image,
-                                                     model.radiance);
-      });
-      for (std::size_t k = begin; k < end; ++k) {
-        if (veils[k].corrected) corrected_total->Merge(*veils[k].corrected);
-        veils[k].corrected.reset();
-      }
-    }
-    int applied = 0;
-    for (std::size_t k = 0; k < affected.size(); ++k) {
-      ImageReport& r = report.images[affected[k]];
-      r.veil = veils[k].veil;
-      if (!veils[k].warning.empty()) r.warnings.push_back(veils[k].warning);
-      applied += r.veil.applied;
-    }
-    veil_stage.Done(std::to_string(applied) + " of " + std::to_string(affected.size()) +
-                    " affected images corrected");
-
-    Stage aggregate_stage("aggregate", report, progress);
-    HoleFillingOptions filling;
-    filling.blend_width_deg = options.blend_width_deg;
-    AggregatedDome uncorrected = FillHolesFromModel(*one.raw_total, model.radiance, filling);
-    AggregatedDome corrected = FillHolesFromModel(*corrected_total, model.radiance, filling);
-    Dome model_dome = RenderModel(model.radiance, settings.grid);
-    RequireFiniteNonNegative(corrected.dome, "dome");
-    RequireFiniteNonNegative(uncorrected.dome, "dome_uncorrected");
-    RequireFiniteNonNegative(model_dome, "dome_model");
-    report.observed_dome_pixels = static_cast<long long>(corrected.observed_pixels);
-    report.filled_dome_pixels = static_cast<long long>(corrected.filled_pixels);
-    rec.coverage = std::move(corrected.coverage);
-    for (int y = 0; y < settings.grid.height_px; ++y) {
-      if (settings.grid.LatitudeRad(y) >= 0) continue;
-      std::fill_n(rec.coverage.begin() + static_cast<std::ptrdiff_t>(y) * settings.grid.width_px,
-                  settings.grid.width_px, 0.0f);
-    }
-    rec.dome = std::move(corrected.dome);
-    rec.dome_uncorrected = std::move(uncorrected.dome);
-    rec.dome_model = std::move(model_dome);
-    aggregate_stage.Done(std::to_string(settings.grid.width_px) + " x " +
-                         std::to_string(settings.grid.height_px) + ": " +
-                         std::to_string(report.observed_dome_pixels) + " observed, " +
-                         std::to_string(report.filled_dome_pixels) + " filled from the model");
+    if (!pipeline.Images()) return;
+    pipeline.Fit();
+    pipeline.Veil();
+    pipeline.Aggregate();
   });
   return rec;
 }
