@@ -49,7 +49,8 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output folder (created; made whole or not at all)")->required();
   cmd->add_option("--preset", args->preset,
                   "clear, cloudy, overcast, low-sun, high-sun, canyon or worn-sensor (default clear)");
-  cmd->add_option("--size", args->size, "small (seconds, for tests) or full (benchmarks); default small");
+  cmd->add_option("--size", args->size,
+                  "small (seconds, for tests), full (benchmarks) or sample (a few MB, to commit); default small");
   cmd->add_option("--seed", args->seed, "Seed of every random choice; the same seed gives the same files");
   cmd->add_option("--time", args->time, "UTC instant, ISO 8601 with a zone (default: the preset's)");
   cmd->add_option("--lat", args->lat_deg, "Site latitude, degrees (with --lon)");

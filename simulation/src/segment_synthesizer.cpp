@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,7 @@
 #include "skydome/simulation/renderer.hpp"
 #include "skydome/simulation/sensor_io.hpp"
 #include "skydome/simulation/street_scene_city.hpp"
+#include "skydome/simulation/sun_visibility.hpp"
 #include "skydome/simulation/truth_files.hpp"
 #include "synth_city.hpp"
 #include "synth_crs.hpp"
@@ -44,6 +46,7 @@ struct World {
   StreetScene scene;
   Trajectory trajectory;
   std::optional<synth::UserCity> city;
+  double ground_z_m = 0;  ///< the ground plane's height (ENU)
 };
 
 /// The procedural street, or the user's city model with a straight drive along its widest street.
@@ -51,7 +54,7 @@ World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
   if (o.city_file.empty()) {
     StreetScene scene = BuildStreetScene(o.street);
     Trajectory trajectory = Trajectory::AlongStreet(scene, o.trajectory);
-    return {std::move(scene), std::move(trajectory), std::nullopt};
+    return {std::move(scene), std::move(trajectory), std::nullopt, 0.0};
   }
   synth::UserCity city = synth::LoadUserCity(o.city_file, frame);
   CityPathOptions path_options;
@@ -66,7 +69,7 @@ World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
   t.length_m = std::min(t.length_m, path.length_m);
   StreetScene scene = SceneFromCityMesh(city.mesh_enu, path.start_enu.z());
   Trajectory trajectory = Trajectory::Straight(path.start_enu, path.heading_deg, t);
-  return {std::move(scene), std::move(trajectory), std::move(city)};
+  return {std::move(scene), std::move(trajectory), std::move(city), path.start_enu.z()};
 }
 
 /// The renderer's sky: the true sky, or the given dome lit by the true sky's sun, its direct
@@ -83,20 +86,33 @@ std::shared_ptr<const RenderSky> MakeRenderSky(const SynthOptions& o, const True
   return std::make_shared<synth::GivenDomeSky>(std::move(*given), sun, direct, o.sky.sun_disk);
 }
 
-/// The sun as the sensor sees it for one image.
-SensorContext MakeContext(const SynthOptions& o, const RenderSky& sky, const Camera& camera, const Pose& pose,
-                          std::size_t index) {
-  SensorContext ctx;
-  const Eigen::Vector3d sun = sky.SunDirection().normalized();
-  ctx.sun_direction_camera = pose.CameraFromWorldDirection(sun);
-  if (const auto px = camera.Project(ctx.sun_direction_camera)) ctx.sun_px = *px;
-  if (sun.z() > 0) {
-    const Eigen::Vector3d e = sky.SunIrradiance();
-    ctx.sun_irradiance = {e.x(), e.y(), e.z()};
+/// `images/<camera>_<epoch>.png`, the image's path in the segment.
+std::string ImageFile(const RigCamera& camera, const ImageShot& shot) {
+  char stem[96];
+  std::snprintf(stem, sizeof stem, "%s_%03zu", camera.name.c_str(), shot.epoch);
+  return std::string("images/") + stem + ".png";
+}
+
+/// A user's model has no solids: a camera centre is taken as inside a building when most steep
+/// rays from it cross the model's surfaces an odd number of times (CityInsideShare), or below
+/// the ground plane.
+void CheckCamerasOutsideCity(const RayScene& scene, const World& world, const fs::path& file,
+                             const std::vector<RigCamera>& rig, const std::vector<ImageShot>& shots) {
+  constexpr double kInsideShare = 2.0 / 3.0;
+  for (const ImageShot& shot : shots) {
+    const Eigen::Vector3d& c = shot.true_pose.C_world;
+    std::ostringstream where;
+    where << "--city " << file.string() << ": camera '" << rig.at(shot.camera).name << "' of image "
+          << ImageFile(rig.at(shot.camera), shot) << " at ENU (" << c.x() << ", " << c.y() << ", " << c.z() << ") m";
+    if (c.z() <= world.ground_z_m) throw InputError(where.str() + " is below the ground (z " +
+                                                    std::to_string(world.ground_z_m) + " m)");
+    const double share = CityInsideShare(scene, c);
+    if (share >= kInsideShare) {
+      where << " is inside a building of the model (" << std::lround(100 * share)
+            << " % of the upward rays from it cross its surfaces an odd number of times)";
+      throw InputError(where.str());
+    }
   }
-  ctx.seed = o.seed;
-  ctx.image_index = index;
-  return ctx;
 }
 
 std::vector<std::uint8_t> LabelBytes(const RenderedImage& r, bool contract_sky) {
@@ -120,7 +136,11 @@ class Synthesizer {
     const Trajectory& trajectory = world.trajectory;
     const std::vector<RigCamera> rig = MakeRig(o_.rig);
     const std::vector<ImageShot> shots = PlanShots(trajectory, rig, o_.shots);
-    CheckCamerasOutsideBuildings(world.scene, rig, shots);
+    const RayScene ray_scene = MakeRayScene(world.scene);
+    if (world.city)
+      CheckCamerasOutsideCity(ray_scene, world, o_.city_file, rig, shots);
+    else
+      CheckCamerasOutsideBuildings(world.scene, rig, shots);
 
     // The truth dome is the sky seen from the segment's centre, at the cameras' height.
     observer_ = trajectory.At(0.5 * trajectory.duration_s()).position_enu;
@@ -138,8 +158,8 @@ class Synthesizer {
     summary_.sun_azimuth_deg = sun.azimuth_rad * 180.0 / M_PI;
     summary_.relative_to_truth = RelativeToRadiance(o_.sensor);
 
-    json images = RenderImages(world.scene, render_sky, rig, shots);
-    json geometry = WriteGeometry(world, trajectory);
+    json images = RenderImages(world.scene, ray_scene, render_sky, rig, shots);
+    json geometry = WriteGeometry(world, ray_scene, trajectory);
     WriteManifest(rig, images, geometry);
     const auto* given = dynamic_cast<const synth::GivenDomeSky*>(render_sky.get());
     WriteTruth(sky, given ? given->dome() : sky.dome(), images);
@@ -147,7 +167,7 @@ class Synthesizer {
   }
 
  private:
-  json RenderImages(const StreetScene& scene, const std::shared_ptr<const RenderSky>& sky,
+  json RenderImages(const StreetScene& scene, const RayScene& ray_scene, const std::shared_ptr<const RenderSky>& sky,
                     const std::vector<RigCamera>& rig, const std::vector<ImageShot>& shots) {
     const StreetRenderer renderer(scene.mesh, scene.triangle_material, scene.materials, sky);
     RenderOptions ro;
@@ -156,7 +176,7 @@ class Synthesizer {
     ro.seed = o_.seed;
     ro.threads = o_.threads;
     json images = json::array();
-    std::map<std::size_t, bool> flat_written;
+    std::map<std::string, bool> flat_written;
     for (std::size_t i = 0; i < shots.size(); ++i) {
       const ImageShot& shot = shots[i];
       const RigCamera& rc = rig[shot.camera];
@@ -164,23 +184,27 @@ class Synthesizer {
       const RenderedImage r = renderer.Render(camera, shot.true_pose, ro, i);
       const LinearRadianceImage linear = AsLinearRadiance(r);
       const double exposure_s = ChooseExposure(linear, o_.gain, o_.sensor, o_.exposure_quantile, o_.exposure_target_dn);
-      const SensorOutput s =
-          Expose(linear, exposure_s, o_.gain, MakeContext(o_, *sky, camera, shot.true_pose, i), o_.sensor);
+      const SunVisibility sun = SunVisibleFrom(ray_scene, shot.true_pose.C_world, *sky);
+      const SensorOutput s = Expose(linear, exposure_s, o_.gain,
+                                    LensSunContext(*sky, camera, shot.true_pose, sun.fraction, o_.seed, i), o_.sensor);
 
-      char stem[96];
-      std::snprintf(stem, sizeof stem, "%s_%03zu", rc.name.c_str(), shot.epoch);
-      const std::string file = std::string("images/") + stem + ".png";
+      const std::string file = ImageFile(rc, shot);
+      const std::string stem = fs::path(file).stem().string();
       WriteStoredImagePng((dir_ / file).string(), s);
-      if (!flat_written[shot.camera]) {
+      const std::string flat_file = FlatFieldFile(rc);
+      if (!flat_written[flat_file]) {
         fs::create_directories(dir_ / "calib");
-        WriteFlatFieldExr((dir_ / "calib" / (rc.name + "_flat.exr")).string(), s.flat_field);
-        flat_written[shot.camera] = true;
+        if (o_.compact_flat_field)
+          WriteFlatFieldHalfExr((dir_ / flat_file).string(), s.flat_field);
+        else
+          WriteFlatFieldExr((dir_ / flat_file).string(), s.flat_field);
+        flat_written[flat_file] = true;
       }
       WriteLabelPng(dir_ / "truth/labels" / file, r.width_px, r.height_px, LabelBytes(r, false));
       WriteLabelPng(dir_ / "truth/labels_sky" / file, r.width_px, r.height_px, LabelBytes(r, true));
       const double white = 0.5 * ((1 << o_.sensor.bit_depth) - 1);
-      WritePreviewPng(dir_ / "truth/previews" / (std::string(stem) + ".png"), s.width_px, s.height_px, DnAsFloat(s),
-                      white);
+      if (o_.write_previews)
+        WritePreviewPng(dir_ / "truth/previews" / (stem + ".png"), s.width_px, s.height_px, DnAsFloat(s), white);
 
       std::size_t sky_pixels = 0;
       for (const auto l : r.label) sky_pixels += IsSkyInContract(l) ? 1 : 0;
@@ -201,6 +225,8 @@ class Synthesizer {
                     {"veil_dn", Arr(s.veil_dn)},
                     {"relative_to_truth", Arr(s.relative_to_radiance)},
                     {"sun_in_view", r.sun_in_view},
+                    {"sun_visible", sun.centre_visible},
+                    {"sun_visible_fraction", sun.fraction},
                     {"sun_angle_to_axis_deg", r.sun_angle_to_axis_deg},
                     {"sky_pixels", sky_pixels}};
       if (r.sun_in_view) truth["sun_pixel"] = {r.sun_pixel.x(), r.sun_pixel.y()};
@@ -211,15 +237,14 @@ class Synthesizer {
     return images;
   }
 
-  json WriteGeometry(const World& world, const Trajectory& trajectory) {
-    const RayScene ray_scene = MakeRayScene(world.scene);
+  json WriteGeometry(const World& world, const RayScene& ray_scene, const Trajectory& trajectory) {
     LidarScan scan = ScanStreet(world.scene, ray_scene, trajectory, o_.lidar);
     for (auto& p : scan.cloud.xyz) p = synth::CrsFromEnu(frame_, crs_, p);
     fs::create_directories(dir_ / "lidar");
     LasWriteOptions las;
     las.wkt = synth::WktOf(crs_);
     WriteLas((dir_ / "lidar/segment.las").string(), scan.cloud, las);
-    WritePly((dir_ / "lidar/segment.ply").string(), scan.cloud);
+    if (o_.write_ply) WritePly((dir_ / "lidar/segment.ply").string(), scan.cloud);
     summary_.lidar_points = scan.cloud.size();
     lidar_stats_ = {{"points", scan.cloud.size()},
                     {"pulses", scan.pulses},
@@ -254,7 +279,7 @@ class Synthesizer {
 
   void WriteManifest(const std::vector<RigCamera>& rig, const json& images, const json& geometry) {
     json cameras = json::object();
-    for (const auto& cam : rig) cameras[cam.name] = synth::CameraJson(cam, o_.sensor);
+    for (const auto& cam : rig) cameras[cam.name] = synth::CameraJson(cam, o_.sensor, FlatFieldFile(cam));
     const json manifest = {
         {"version", 1},
         {"name", o_.name},
@@ -285,7 +310,8 @@ class Synthesizer {
                               "= contract relative radiance * relativeToTruth")}};
     fs::create_directories(dir_ / "truth");
     WriteExr(dir_ / "truth/dome.exr", im, attrs);
-    WritePreviewPng(dir_ / "truth/previews/dome.png", im.width_px, im.height_px, im.rgb, PreviewWhite(dome));
+    if (o_.write_previews)
+      WritePreviewPng(dir_ / "truth/previews/dome.png", im.width_px, im.height_px, im.rgb, PreviewWhite(dome));
 
     const Eigen::Vector3d direct = sky.DirectIrradianceRgb();
     const json truth = {{"version", 1},
@@ -319,6 +345,14 @@ class Synthesizer {
                         {"images", image_truth_},
                         {"image_count", images.size()}};
     WriteJson(dir_ / "truth/truth.json", truth);
+  }
+
+  /// The camera's flat-field in the segment: its own, or (compact) the one that every camera of its
+  /// size shares (one vignetting for the whole rig).
+  std::string FlatFieldFile(const RigCamera& camera) const {
+    if (!o_.compact_flat_field) return "calib/" + camera.name + "_flat.exr";
+    return "calib/flat_" + std::to_string(camera.intrinsics.width_px) + "x" +
+           std::to_string(camera.intrinsics.height_px) + ".exr";
   }
 
   std::string SkyModelText() const {

@@ -16,6 +16,13 @@ std::array<double, 3> VeilRadiance(const std::array<double, 3>& sun_irradiance, 
   return veil;
 }
 
+std::array<double, 3> SceneVeilRadiance(const std::array<double, 3>& median_radiance, const FlareOptions& options) {
+  std::array<double, 3> veil{0.0, 0.0, 0.0};
+  if (!options.veil_scene.enabled) return veil;
+  for (int c = 0; c < 3; ++c) veil[c] = options.veil_scene.strength * median_radiance[c];
+  return veil;
+}
+
 double GlareRadiance(double sun_irradiance_c, double r_px, const FlareOptions& options) {
   if (!options.glare.enabled) return 0.0;
   const double u = r_px / options.glare_radius_px;

@@ -5,7 +5,10 @@
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
 
+#include <Imath/half.h>
+
 #include <exception>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 
 #include "skydome/core/error.hpp"
@@ -28,22 +31,43 @@ void WriteStoredImagePng(const std::string& path, const SensorOutput& out) {
   if (!ok) throw ProcessingError("WriteStoredImagePng: cannot write " + path);
 }
 
+namespace {
+
+// Writes three interleaved channels (R, G, B) of `type` from `base` (3 values of `value_size` bytes per pixel).
+void WriteRgbExr(const std::string& path, int width, int height, Imf::PixelType type, const char* base,
+                 std::size_t value_size, Imf::Compression compression) {
+  Imf::Header header(width, height);
+  header.compression() = compression;
+  const char* names[3] = {"R", "G", "B"};
+  for (const char* name : names) header.channels().insert(name, Imf::Channel(type));
+  Imf::FrameBuffer frame;
+  auto* data = const_cast<char*>(base);
+  for (int c = 0; c < 3; ++c)
+    frame.insert(names[c], Imf::Slice(type, data + c * value_size, 3 * value_size,
+                                      3 * value_size * static_cast<std::size_t>(width)));
+  Imf::OutputFile file(path.c_str(), header);
+  file.setFrameBuffer(frame);
+  file.writePixels(height);
+}
+
+}  // namespace
+
 void WriteFlatFieldExr(const std::string& path, const FlatField& flat) {
   try {
-    Imf::Header header(flat.width_px, flat.height_px);
-    const char* names[3] = {"R", "G", "B"};
-    for (const char* name : names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-    Imf::FrameBuffer frame;
-    // The factors are RGB interleaved: each channel starts c floats in, 3 floats per pixel.
-    auto* base = const_cast<char*>(reinterpret_cast<const char*>(flat.factor.data()));
-    for (int c = 0; c < 3; ++c)
-      frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), 3 * sizeof(float),
-                                        3 * sizeof(float) * static_cast<std::size_t>(flat.width_px)));
-    Imf::OutputFile file(path.c_str(), header);
-    file.setFrameBuffer(frame);
-    file.writePixels(flat.height_px);
+    WriteRgbExr(path, flat.width_px, flat.height_px, Imf::FLOAT, reinterpret_cast<const char*>(flat.factor.data()),
+                sizeof(float), Imf::ZIP_COMPRESSION);
   } catch (const std::exception& e) {
     throw ProcessingError("WriteFlatFieldExr: " + path + ": " + e.what());
+  }
+}
+
+void WriteFlatFieldHalfExr(const std::string& path, const FlatField& flat) {
+  try {
+    const std::vector<Imath::half> halves(flat.factor.begin(), flat.factor.end());
+    WriteRgbExr(path, flat.width_px, flat.height_px, Imf::HALF, reinterpret_cast<const char*>(halves.data()),
+                sizeof(Imath::half), Imf::ZIP_COMPRESSION);
+  } catch (const std::exception& e) {
+    throw ProcessingError("WriteFlatFieldHalfExr: " + path + ": " + e.what());
   }
 }
 

@@ -39,6 +39,19 @@ void CheckInputs(const LinearRadianceImage& radiance, double exposure_s, double 
       throw InputError("Expose: SensorContext.sun_irradiance[" + std::to_string(c) + "] must be finite and >= 0");
 }
 
+// Per channel, the median of the radiance (the base veil's measure of the view's light).
+std::array<double, 3> MedianRadiance(const LinearRadianceImage& radiance) {
+  std::array<double, 3> median{0.0, 0.0, 0.0};
+  std::vector<float> channel(radiance.rgb.size() / 3);
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t i = 0; i < channel.size(); ++i) channel[i] = radiance.rgb[3 * i + c];
+    const auto mid = channel.begin() + static_cast<std::ptrdiff_t>(channel.size() / 2);
+    std::nth_element(channel.begin(), mid, channel.end());
+    median[c] = *mid;
+  }
+  return median;
+}
+
 double CosSunAxis(const SensorContext& context) {
   const double n = context.sun_direction_camera.norm();
   return n > 0.0 ? context.sun_direction_camera.z() / n : 0.0;
@@ -110,7 +123,11 @@ SensorOutput Expose(const LinearRadianceImage& radiance, double exposure_s, doub
   out.relative_to_radiance = RelativeToRadiance(options);
   out.flat_field = MakeFlatField(radiance.width_px, radiance.height_px, options.vignetting);
 
-  const std::array<double, 3> veil = VeilRadiance(context.sun_irradiance, CosSunAxis(context), options.flare);
+  std::array<double, 3> veil = VeilRadiance(context.sun_irradiance, CosSunAxis(context), options.flare);
+  if (options.flare.veil_scene.enabled) {
+    const std::array<double, 3> base = SceneVeilRadiance(MedianRadiance(radiance), options.flare);
+    for (int c = 0; c < 3; ++c) veil[c] += base[c];
+  }
   for (int c = 0; c < 3; ++c) {
     out.veil_relative[c] = veil[c] / out.relative_to_radiance[c];
     out.veil_dn[c] = out.veil_relative[c] * options.white_balance[c] * exposure_s * gain;

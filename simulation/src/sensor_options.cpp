@@ -48,6 +48,7 @@ void SensorOptions::Check() const {
   Require(FinitePositive(bloom.sigma_px), "bloom.sigma_px", "must be finite and > 0");
   CheckArtifact(smear.artifact, "smear", 1.0);
   CheckArtifact(flare.veil, "flare.veil", 1e3);
+  CheckArtifact(flare.veil_scene, "flare.veil_scene", 1.0);
   CheckArtifact(flare.glare, "flare.glare", 1e3);
   Require(FiniteNonNegative(flare.veil_exponent), "flare.veil_exponent", "must be finite and >= 0");
   Require(FinitePositive(flare.glare_radius_px), "flare.glare_radius_px", "must be finite and > 0");
@@ -63,6 +64,7 @@ SensorOptions SensorOptions::Ideal() {
   o.bloom.artifact.enabled = false;
   o.smear.artifact.enabled = false;
   o.flare.veil.enabled = false;
+  o.flare.veil_scene.enabled = false;
   o.flare.glare.enabled = false;
   return o;
 }
@@ -72,6 +74,7 @@ SensorOptions SensorOptions::Worn() {
   o.smear.artifact = {true, 1e-4};
   o.bloom.artifact = {true, 0.01};
   o.flare.veil = {true, 0.03};
+  o.flare.veil_scene = {true, 0.01};
   o.read_noise_e = 12.0;
   return o;
 }

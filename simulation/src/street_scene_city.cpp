@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "skydome/core/error.hpp"
+#include "skydome/lidar/ray_caster.hpp"
 #include "street_mesh_builder.hpp"
 
 namespace skydome {
@@ -198,6 +199,48 @@ StreetScene SceneFromCityMesh(const TriangleMesh& city, double ground_z_m) {
   builder.Quad({lo.x(), lo.y(), ground_z_m}, {hi.x(), lo.y(), ground_z_m}, {hi.x(), hi.y(), ground_z_m},
                {lo.x(), hi.y(), ground_z_m}, ground, g);
   return scene;
+}
+
+double CityInsideShare(const RayScene& scene, const Eigen::Vector3d& point_enu, int rays) {
+  if (!point_enu.allFinite()) throw InputError("CityInsideShare: the point is not finite");
+  if (rays < 1) throw InputError("CityInsideShare: rays must be >= 1, is " + std::to_string(rays));
+  constexpr int kMaxCrossings = 64;  // a ray through more surfaces is cut short (and counted as it stands)
+  constexpr float kStep_m = 1e-3f;   // past a surface just met: a coincident twin counts as one
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  const double sin_min = std::sin(50.0 * kDeg);
+  std::vector<Ray> batch(static_cast<std::size_t>(rays));
+  for (int i = 0; i < rays; ++i) {
+    // Equal solid angle per ray over the cap above 50 deg of elevation.
+    const double z = sin_min + (1.0 - sin_min) * (i + 0.5) / rays;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = golden * i;
+    batch[i].origin_enu = point_enu;
+    batch[i].direction = Eigen::Vector3f(float(r * std::cos(phi)), float(r * std::sin(phi)), float(z));
+  }
+  std::vector<int> crossings(batch.size(), 0);
+  std::vector<std::size_t> live(batch.size());
+  for (std::size_t i = 0; i < live.size(); ++i) live[i] = i;
+  RayCasterOptions options;
+  options.threads = 1;  // a few dozen rays, a few rounds
+  const RayCaster caster(scene, options);
+  for (int round = 0; round < kMaxCrossings && !live.empty(); ++round) {
+    std::vector<Ray> now;
+    for (const std::size_t i : live) now.push_back(batch[i]);
+    std::vector<Hit> hits(now.size());
+    caster.Intersect(now, hits);
+    std::vector<std::size_t> next;
+    for (std::size_t k = 0; k < live.size(); ++k) {
+      if (!hits[k].hit()) continue;
+      const std::size_t i = live[k];
+      ++crossings[i];
+      batch[i].t_near = hits[k].distance_m + kStep_m;
+      next.push_back(i);
+    }
+    live = std::move(next);
+  }
+  int odd = 0;
+  for (const int c : crossings) odd += c % 2;
+  return double(odd) / rays;
 }
 
 }  // namespace skydome

@@ -22,6 +22,9 @@ UserCity LoadUserCity(const std::filesystem::path& file, const EnuFrame& frame) 
     city.crs = *crs;
   }
   city.mesh_enu = LoadMeshEnu(file.string(), city.crs, 0.0, frame);
+  // An OBJ or PLY carries no classes: a city model's unclassified triangles are its buildings.
+  for (auto& c : city.mesh_enu.geometry_class)
+    if (c == GeometryClass::kUnknown) c = GeometryClass::kBuilding;
   return city;
 }
 

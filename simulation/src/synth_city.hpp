@@ -15,8 +15,8 @@ struct UserCity {
 };
 
 /// Reads the model (ReadMesh) and converts it to ENU (LoadMeshEnu) in the CRS its srsName
-/// names (enu when none). Throws InputError naming the file when it is missing, unreadable, or
-/// in a CRS the contract does not know.
+/// names (enu when none); unclassified triangles (OBJ, PLY) become buildings. Throws InputError
+/// naming the file when it is missing, unreadable, or in a CRS the contract does not know.
 UserCity LoadUserCity(const std::filesystem::path& file, const EnuFrame& frame);
 
 }  // namespace skydome::synth

@@ -18,13 +18,13 @@ json PoseJson(const Pose& p) {
   return {{"position", Vec(p.C_world)}, {"rotation_wxyz", Quat(p.R_world_from_camera.normalized())}};
 }
 
-json CameraJson(const RigCamera& cam, const SensorOptions& sensor) {
+json CameraJson(const RigCamera& cam, const SensorOptions& sensor, const std::string& flat_field_file) {
   const auto& k = cam.intrinsics;
   json j = {{"model", ToString(k.model)},
             {"width", k.width_px},
             {"height", k.height_px},
             {"bit_depth", sensor.bit_depth},
-            {"flat_field", "calib/" + cam.name + "_flat.exr"},
+            {"flat_field", flat_field_file},
             {"white_balance", Arr(sensor.white_balance)}};
   if (k.model != CameraModel::kEquirectangular) {
     j["fx"] = k.fx_px;
@@ -78,7 +78,19 @@ json OptionsJson(const SynthOptions& o) {
                  {"vignetting",
                   {{"enabled", s.vignetting.enabled},
                    {"strength", s.vignetting.strength},
-                   {"corner_angle_deg", s.vignetting.corner_angle_deg}}}};
+                   {"corner_angle_deg", s.vignetting.corner_angle_deg}}},
+                 {"bloom", {{"enabled", s.bloom.artifact.enabled}, {"strength", s.bloom.artifact.strength},
+                            {"sigma_px", s.bloom.sigma_px}}},
+                 {"smear", {{"enabled", s.smear.artifact.enabled}, {"strength", s.smear.artifact.strength}}},
+                 {"flare",
+                  {{"veil", {{"enabled", s.flare.veil.enabled}, {"strength", s.flare.veil.strength}}},
+                   {"veil_exponent", s.flare.veil_exponent},
+                   {"veil_scene", {{"enabled", s.flare.veil_scene.enabled}, {"strength", s.flare.veil_scene.strength}}},
+                   {"glare", {{"enabled", s.flare.glare.enabled}, {"strength", s.flare.glare.strength}}},
+                   {"glare_radius_px", s.flare.glare_radius_px},
+                   {"sun_visibility",
+                    "the sun's part of veil and glare is scaled by the share of the sun disk visible from the camera "
+                    "centre (images[].sun_visible_fraction)"}}}};
   const auto& st = o.street;
   json street = {{"street_width_m", st.street_width_m},
                  {"sidewalk_width_m", st.sidewalk_width_m},
@@ -126,6 +138,7 @@ json OptionsJson(const SynthOptions& o) {
             {"profiler", o.lidar.use_profiler},
             {"multi_beam_azimuth_step_deg", o.lidar.multi_beam.azimuth_step_deg},
             {"profiler_line_rate_hz", o.lidar.profiler.line_rate_hz},
+            {"profiler_angle_step_deg", o.lidar.profiler.angle_step_deg},
             {"range_noise_m", o.lidar.range_noise_m},
             {"seed", o.lidar.seed}}},
           {"given_city_model",
@@ -135,6 +148,10 @@ json OptionsJson(const SynthOptions& o) {
           {"sky", sky},
           {"sensor", sensor},
           {"render", {{"samples_per_pixel", o.samples_per_pixel}, {"bounces", o.bounces}}},
+          {"files",
+           {{"write_ply", o.write_ply},
+            {"write_previews", o.write_previews},
+            {"compact_flat_field", o.compact_flat_field}}},
           {"exposure", {{"quantile", o.exposure_quantile}, {"target_dn", o.exposure_target_dn}, {"gain", o.gain}}}};
 }
 

@@ -18,7 +18,7 @@ json Quat(const Eigen::Quaterniond& q);
 /// {"position": C, "rotation_wxyz": R_world_from_camera}.
 json PoseJson(const Pose& p);
 /// A manifest `cameras` entry; its flat-field is calib/<name>_flat.exr.
-json CameraJson(const RigCamera& cam, const SensorOptions& sensor);
+json CameraJson(const RigCamera& cam, const SensorOptions& sensor, const std::string& flat_field_file);
 /// Value, name and contract sky / not-sky of every TruthLabel.
 json LabelLegend();
 /// Every option of the segment, the seeds of its sub-models included.

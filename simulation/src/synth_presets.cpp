@@ -40,6 +40,21 @@ void ApplySize(SynthOptions& o) {
     o.lidar = LidarOptions::Light();
     o.sky.grid = DomeGrid::FromHeight(256);
     o.samples_per_pixel = 2;
+  } else if (o.size == SynthSize::kSample) {
+    o.rig.width_px = 480;
+    o.rig.height_px = 360;
+    o.shots.max_epochs = 1;
+    o.trajectory.start_along_m = -10.0;
+    o.trajectory.length_m = 20.0;
+    o.lidar = LidarOptions::Light();
+    o.lidar.multi_beam.azimuth_step_deg = 4.0;
+    o.lidar.profiler.line_rate_hz = 20.0;
+    o.lidar.profiler.angle_step_deg = 1.0;
+    o.sky.grid = DomeGrid::FromHeight(128);
+    o.samples_per_pixel = 2;
+    o.write_ply = false;
+    o.write_previews = false;
+    o.compact_flat_field = true;
   } else {
     o.rig.width_px = 2048;
     o.rig.height_px = 1536;
@@ -80,12 +95,23 @@ CloudParams Overcast() {
 
 }  // namespace
 
-std::string ToString(SynthSize size) { return size == SynthSize::kSmall ? "small" : "full"; }
+std::string ToString(SynthSize size) {
+  switch (size) {
+    case SynthSize::kSmall:
+      return "small";
+    case SynthSize::kSample:
+      return "sample";
+    case SynthSize::kFull:
+      break;
+  }
+  return "full";
+}
 
 SynthSize ParseSynthSize(const std::string& text) {
   if (text == "small") return SynthSize::kSmall;
   if (text == "full") return SynthSize::kFull;
-  throw InputError("unknown size '" + text + "' (valid: small, full)");
+  if (text == "sample") return SynthSize::kSample;
+  throw InputError("unknown size '" + text + "' (valid: small, full, sample)");
 }
 
 const std::vector<std::string>& SynthPresetNames() {

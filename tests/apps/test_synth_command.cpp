@@ -9,6 +9,7 @@
 
 #include "apps/cli_run.hpp"
 #include "skydome/core/image_io.hpp"
+#include "skydome/core/radiometry.hpp"
 #include "skydome/core/segment_manifest.hpp"
 #include "support/scratch.hpp"
 
@@ -56,6 +57,56 @@ TEST(SynthCommand, MissingOrFarCityModel) {
   if (!fs::exists(gml)) GTEST_SKIP() << "fixture not made";
   // The fixture's Paris block seen from a segment in the Alps: no building near the trajectory.
   ExpectBadInput("farcity", "--city " + gml.string() + " --lat 45.9 --lon 6.8", "block.gml");
+}
+
+/// OBJ text of an axis-aligned box (walls, roof, floor) as object `name`, its vertices numbered
+/// from `first` (OBJ counts from 1).
+std::string ObjBox(const std::string& name, double x0, double y0, double x1, double y1, double z1, int first) {
+  std::string s = "o " + name + "\n";
+  for (int k = 0; k < 8; ++k)
+    s += "v " + std::to_string(k & 1 ? x1 : x0) + " " + std::to_string(k & 2 ? y1 : y0) + " " +
+         std::to_string(k & 4 ? z1 : 0.0) + "\n";
+  const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  for (const auto& f : faces) {
+    s += "f " + std::to_string(first + f[0]) + " " + std::to_string(first + f[1]) + " " + std::to_string(first + f[2]) +
+         "\n";
+    s += "f " + std::to_string(first + f[0]) + " " + std::to_string(first + f[2]) + " " + std::to_string(first + f[3]) +
+         "\n";
+  }
+  return s;
+}
+
+TEST(SynthCommand, CameraInsideABuildingOfTheCityModel) {
+  // Two blocks flank a street along y through the origin: the drive follows it. A closed hall
+  // 800 m across (its corners beyond the street search's reach) holds the whole street: every
+  // camera is inside a building of the model.
+  const std::string blocks = ObjBox("west", -30, -60, -8, 60, 15, 1) + ObjBox("east", 8, -60, 30, 60, 18, 9);
+  const std::string hall = ObjBox("hall", -400, -400, 400, 400, 40, 17);
+  const std::string inside = skydome::test::WriteScratch("hall_city.obj", blocks + hall);
+  ExpectBadInput("inhall", "--city " + inside, "is inside a building of the model");
+  ExpectBadInput("inhall2", "--city " + inside, "hall_city.obj: camera 'front' of image images/front_000.png at ENU (");
+  // Without the hall the same street is fine (an OBJ's unclassified triangles are its buildings).
+  const std::string street = skydome::test::WriteScratch("street_city.obj", blocks);
+  const fs::path out = skydome::test::ScratchDir() / "street_obj";
+  fs::remove_all(out);
+  const CliRun run = RunCli("synth --out " + out.string() + " --size sample --city " + street);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(Has(Slurp(out / "segment.json"), "\"file\": \"city/given.obj\""));
+  fs::remove_all(out);
+}
+
+TEST(SynthCommand, TheCommittedSampleLoadsWithItsHalfFloatFlatField) {
+  // samples/street-clear (`skydome synth --size sample`): info reads it, core's flat-field reader
+  // takes its half-float file.
+  const fs::path dir = fs::path(SKYDOME_SOURCE_DIR) / "samples" / "street-clear";
+  const CliRun run = RunCli("info " + (dir / "segment.json").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const skydome::SegmentManifest m = skydome::LoadSegmentManifest(dir / "segment.json");
+  ASSERT_FALSE(m.cameras.empty());
+  const skydome::FlatField flat = skydome::LoadFlatField(m.cameras.begin()->second.flat_field);
+  EXPECT_EQ(flat.width_px, m.cameras.begin()->second.intrinsics.width_px);
+  EXPECT_NEAR(flat.rgb[3 * (flat.width_px * (flat.height_px / 2) + flat.width_px / 2)], 1.0, 1e-3);  // the centre
+  EXPECT_FALSE(fs::exists(dir / "lidar" / "segment.ply"));
 }
 
 TEST(SynthCommand, UnreadableOrWrongSkyExr) {

@@ -16,6 +16,7 @@
 #include "skydome/lidar/mesh_reader.hpp"
 #include "skydome/lidar/point_cloud_reader.hpp"
 #include "skydome/lidar/source_to_enu.hpp"
+#include "skydome/simulation/flat_field.hpp"
 #include "skydome/sky/dome_grid.hpp"
 
 namespace {
@@ -244,6 +245,81 @@ TEST_F(SynthSegment, TruthRecordsTheFactorFromTheSensorOptions) {
     }
   }
   EXPECT_NE(truth_["dome"]["note"].get<std::string>().find("centre"), std::string::npos);
+}
+
+TEST_F(SynthSegment, VeilIsTheBasePartPlusTheVisibleSunsPart) {
+  // veil = b median(L) + v E_sun frac / pi cos(gamma)^p (docs/sensor_model.md), in relative radiance:
+  // the sun's part from truth.json's own numbers; the base part against the stored image's median
+  // relative radiance, less the veil, which is the scene's median radiance (to noise and glare).
+  const json& flare = truth_["options"]["sensor"]["flare"];
+  const double v = flare["veil"]["strength"], p = flare["veil_exponent"], b = flare["veil_scene"]["strength"];
+  ASSERT_GT(b, 0.0);
+  std::size_t sun_shown = 0;
+  for (std::size_t k = 0; k < manifest_.images.size(); ++k) {
+    const auto& image = manifest_.images[k];
+    const json& t = truth_["images"][k];
+    const double fraction = t["sun_visible_fraction"];
+    ASSERT_GE(fraction, 0.0);
+    ASSERT_LE(fraction, 1.0);
+    if (t["sun_visible"].get<bool>()) EXPECT_GT(fraction, 0.0) << image.file;
+    const skydome::RawImage labels = skydome::ReadImage(kDir / "truth" / "labels" / image.file);
+    if (t["sun_in_view"].get<bool>()) {
+      // The renderer's own ray through the sun's pixel sees the sun exactly when the shadow ray does.
+      const int x = static_cast<int>(std::lround(t["sun_pixel"][0].get<double>()));
+      const int y = static_cast<int>(std::lround(t["sun_pixel"][1].get<double>()));
+      const bool label_sun = labels.stored.At(x, y, 0) == 3.0f;
+      if (fraction == 1.0) EXPECT_TRUE(label_sun) << image.file;
+      if (fraction == 0.0) EXPECT_FALSE(label_sun) << image.file;
+      sun_shown += label_sun ? 1 : 0;
+    }
+    const double cos_axis = std::cos(t["sun_angle_to_axis_deg"].get<double>() * M_PI / 180.0);
+    const auto& spec = manifest_.cameras.at(image.camera);
+    const skydome::RawImage stored = skydome::ReadImage(image.path, {.bit_depth = 12});
+    const skydome::RawImage flat = skydome::ReadImage(spec.flat_field);
+    for (int c = 0; c < 3; ++c) {
+      const double to_truth = t["relative_to_truth"][c];
+      const double e_sun = truth_["sun"]["direct_irradiance_rgb"][c];
+      const double sun_part = cos_axis > 0 ? v * e_sun * fraction / M_PI * std::pow(cos_axis, p) / to_truth : 0.0;
+      const double veil = t["veil_relative"][c];
+      std::vector<double> rel;
+      for (int y = 0; y < stored.stored.height_px; y += 2)
+        for (int x = 0; x < stored.stored.width_px; x += 2)
+          rel.push_back(stored.stored.At(x, y, c) /
+                        (spec.white_balance[c] * image.exposure_s * image.gain * flat.stored.At(x, y, c)));
+      std::nth_element(rel.begin(), rel.begin() + rel.size() / 2, rel.end());
+      const double base = b * (rel[rel.size() / 2] - veil);
+      EXPECT_NEAR(veil - sun_part, base, 0.15 * base + 1e-9) << image.file << " channel " << c;
+    }
+  }
+  (void)sun_shown;
+}
+
+TEST(SampleSegment, LoadsAndItsHalfFloatFlatFieldIsTheVignetting) {
+  // samples/street-clear: `skydome synth --size sample`, committed. Its one flat-field is half
+  // float: within half's rounding (2^-11 relative) of the sensor's exact factors. (Core's
+  // LoadFlatField reading it is tested in apps.SynthCommand.)
+  const fs::path dir = fs::path(SKYDOME_SOURCE_DIR) / "samples" / "street-clear";
+  const skydome::SegmentManifest m = skydome::LoadSegmentManifest(dir / "segment.json");
+  EXPECT_EQ(m.images.size(), 6u);
+  const json truth = ReadJson(dir / "truth" / "truth.json");
+  EXPECT_EQ(truth["options"]["size"], "sample");
+  std::set<fs::path> flats;
+  for (const auto& [name, camera] : m.cameras) flats.insert(camera.flat_field);
+  ASSERT_EQ(flats.size(), 1u);
+  const skydome::RawImage flat = skydome::ReadImage(*flats.begin());
+  EXPECT_EQ(flat.stored_type, skydome::StoredType::kHalf);
+  const json& vignetting = truth["options"]["sensor"]["vignetting"];
+  skydome::VignettingOptions o;
+  o.enabled = vignetting["enabled"];
+  o.strength = vignetting["strength"];
+  o.corner_angle_deg = vignetting["corner_angle_deg"];
+  const skydome::FlatField exact = skydome::MakeFlatField(flat.stored.width_px, flat.stored.height_px, o);
+  ASSERT_EQ(flat.stored.rgb.size(), exact.factor.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < exact.factor.size(); ++i)
+    worst = std::max(worst, std::abs(double(flat.stored.rgb[i]) / exact.factor[i] - 1.0));
+  EXPECT_LE(worst, std::ldexp(1.0, -11));
+  EXPECT_GT(worst, 0.0);  // it is half, not float
 }
 
 }  // namespace

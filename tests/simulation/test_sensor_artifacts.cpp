@@ -7,7 +7,9 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "skydome/core/error.hpp"
 #include "skydome/simulation/sensor_artifacts.hpp"
+#include "skydome/simulation/sensor_model.hpp"
 
 namespace skydome {
 namespace {
@@ -144,6 +146,36 @@ TEST(Veil, ZeroBehindGrowingAsTheSunComesInFront) {
   }
   o.veil.enabled = false;
   EXPECT_EQ(VeilRadiance(sun, 1.0, o)[2], 0.0);
+}
+
+TEST(Veil, TheBaseVeilIsItsStrengthTimesTheMedianRadianceWhateverTheSun) {
+  FlareOptions o;
+  o.veil_scene = {true, 0.004};
+  const auto base = SceneVeilRadiance({2.0, 5.0, 0.0}, o);
+  EXPECT_DOUBLE_EQ(base[0], 0.008);
+  EXPECT_DOUBLE_EQ(base[1], 0.02);
+  EXPECT_EQ(base[2], 0.0);
+  o.veil_scene.enabled = false;
+  EXPECT_EQ(SceneVeilRadiance({2.0, 5.0, 1.0}, o)[1], 0.0);
+  // Through the sensor: a sun behind the camera leaves the base veil, on the median (not the
+  // mean, which a few very bright pixels would lift).
+  SensorOptions s = SensorOptions::Ideal();
+  s.flare.veil = {true, 0.05};
+  s.flare.veil_scene = {true, 0.01};
+  LinearRadianceImage image{10, 10, std::vector<float>(300, 4.0f)};
+  for (int i = 0; i < 3 * 10; ++i) image.rgb[i] = 1e4f;  // a bright first row
+  SensorContext behind;
+  behind.sun_direction_camera = Eigen::Vector3d(0, 0, -1);
+  behind.sun_irradiance = {500, 500, 500};
+  const SensorOutput out = Expose(image, 0.001, 1.0, behind, s);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.veil_relative[c], 0.01 * 4.0 * 30000 / 4.5, 1e-9);
+  s.flare.veil_scene.strength = 1.5;
+  try {
+    s.Check();
+    ADD_FAILURE() << "no error for a base veil strength of 1.5";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("flare.veil_scene.strength"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Glare, FallsAsTheCubeOfTheDistanceFarOut) {

@@ -43,13 +43,17 @@ struct SmearOptions {
 };
 
 /// Flare: veil (a uniform additive radiance, per channel and image) and glare (a soft halo around
-/// the sun's image). Both scale with the sun's irradiance on the lens, E_sun,c (radiance units *
-/// sr): veil radiance = strength * E_sun,c / pi * cos(gamma)^veil_exponent for the sun in front of
-/// the camera (gamma the angle between the sun and the optical axis, < 90°), 0 behind; glare
-/// radiance at r pixels from the sun's image = glare_strength * E_sun,c / pi *
-/// (1 + (r / glare_radius_px)^2)^(-3/2).
+/// the sun's image). The sun's part of both scales with the sun's irradiance on the lens, E_sun,c
+/// (radiance units * sr; zero when the world hides the sun from the lens): veil radiance =
+/// strength * E_sun,c / pi * cos(gamma)^veil_exponent for the sun in front of the camera (gamma the
+/// angle between the sun and the optical axis, < 90°), 0 behind; glare radiance at r pixels from
+/// the sun's image = glare_strength * E_sun,c / pi * (1 + (r / glare_radius_px)^2)^(-3/2). The
+/// scene's part (the base veil, whatever the sun): veil_scene.strength times the image's median
+/// radiance per channel, the light of the whole view scattered in the lens (the median leaves the
+/// sun's few pixels out, which the sun's part counts).
 struct FlareOptions {
   Artifact veil{true, 0.01};
+  Artifact veil_scene{true, 0.003};
   double veil_exponent = 1.0;  ///< >= 0
   Artifact glare{true, 0.3};
   double glare_radius_px = 20.0;  ///< > 0
@@ -59,6 +63,9 @@ struct FlareOptions {
 /// unit sun direction); zero when the veil is off or the sun is behind (cos <= 0).
 std::array<double, 3> VeilRadiance(const std::array<double, 3>& sun_irradiance, double cos_sun_axis,
                                    const FlareOptions& options);
+
+/// The base veil radiance per channel: veil_scene.strength * `median_radiance` (zero when off).
+std::array<double, 3> SceneVeilRadiance(const std::array<double, 3>& median_radiance, const FlareOptions& options);
 
 /// The glare radiance of channel c at `r_px` pixels from the sun's image.
 double GlareRadiance(double sun_irradiance_c, double r_px, const FlareOptions& options);

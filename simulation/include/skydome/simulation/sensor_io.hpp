@@ -15,5 +15,9 @@ void WriteStoredImagePng(const std::string& path, const SensorOutput& out);
 /// Writes `flat` as a float32 EXR with channels R, G, B, the image's size. Throws ProcessingError
 /// when the file cannot be written.
 void WriteFlatFieldExr(const std::string& path, const FlatField& flat);
+/// Same as a half-float (OpenEXR HALF, ZIP-compressed) EXR: a twentieth of the size of a smooth
+/// float32 file, each factor rounded to half (relative error <= 2^-11). Still a float EXR to the
+/// contract (core's LoadFlatField reads HALF and FLOAT).
+void WriteFlatFieldHalfExr(const std::string& path, const FlatField& flat);
 
 }  // namespace skydome

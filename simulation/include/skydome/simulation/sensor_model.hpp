@@ -71,7 +71,9 @@ struct SensorContext {
   /// The sun's image in pixels (OpenCV centres), when it projects (inside the frame or near it).
   std::optional<Eigen::Vector2d> sun_px;
   /// The sun's irradiance on the lens, normal to the sun, per channel, in radiance units * sr (the
-  /// sun disk's radiance integrated over its solid angle). Drives veil and glare; >= 0.
+  /// sun disk's radiance integrated over its solid angle, of the part of the disk the world leaves
+  /// visible from the lens: zero behind a building, see sun_visibility.hpp). Drives the sun's part of
+  /// the veil and the glare; >= 0.
   std::array<double, 3> sun_irradiance{0.0, 0.0, 0.0};
   std::uint64_t seed = 0;         ///< of the segment
   std::uint64_t image_index = 0;  ///< of the image in the segment: each image its own noise

@@ -3,6 +3,7 @@
 // LoadMeshEnu) as the true world, and a straight drive along its widest street near the centre.
 #include <Eigen/Core>
 
+#include "skydome/lidar/ray_scene.hpp"
 #include "skydome/lidar/triangle_mesh.hpp"
 #include "skydome/simulation/street_scene.hpp"
 
@@ -35,7 +36,15 @@ CityPath FindCityPath(const TriangleMesh& city_enu, const CityPathOptions& optio
 
 /// The city mesh as a StreetScene: its building triangles (walls, roofs by SurfaceKind; no
 /// windows), a ground plane at `ground_z_m`, no procedural objects; `buildings` stays empty
-/// (the camera-inside-a-wall check then passes everything: the model's solids are not known).
+/// (its solids are not known: CityInsideShare tests a point against the triangles instead).
 StreetScene SceneFromCityMesh(const TriangleMesh& city_enu, double ground_z_m);
+
+/// Whether a point lies inside a closed surface of a triangle soup (no solids, any orientation,
+/// floors missing): `rays` (>= 1) steep upward rays from the point (elevations 50 to 90 deg, a
+/// fixed spiral) are followed through every surface they cross in the committed `scene`; a point
+/// outside every closed volume sees an even number of crossings, one inside an odd number. Steep
+/// rays never meet the floors (below the point) and seldom cross two buildings, so a shared wall
+/// or a gap in the model spoils few of them. Returns the share of rays with an odd count, in [0, 1].
+double CityInsideShare(const RayScene& scene, const Eigen::Vector3d& point_enu, int rays = 48);
 
 }  // namespace skydome

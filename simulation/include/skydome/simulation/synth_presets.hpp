@@ -23,9 +23,12 @@ namespace skydome {
 enum class SynthSize {
   kSmall,  ///< 6 images of 640 x 480, a light lidar, a 512 x 256 truth dome: seconds, for tests
   kFull,   ///< 12 images of 2048 x 1536 (3.1 MP), the full lidar, a 1024 x 512 truth dome
+  /// A segment light enough to commit (samples/): 6 images of 480 x 360, a lidar of ~40 k points
+  /// in LAS only, one shared half-float flat-field, a 256 x 128 truth dome, no previews.
+  kSample,
 };
 
-/// "small", "full".
+/// "small", "full", "sample".
 std::string ToString(SynthSize size);
 /// The inverse; throws InputError naming the text and the valid names.
 SynthSize ParseSynthSize(const std::string& text);
@@ -62,6 +65,14 @@ struct SynthOptions {
   double exposure_target_dn = 1200.0;
   double gain = 1.0;
   int threads = 0;  ///< 0: TBB's default; the files do not depend on it
+  /// What is written besides the contract's files (true for small and full, false for sample):
+  /// the lidar again as PLY (lidar/segment.ply), tone-mapped previews (truth/previews/).
+  bool write_ply = true;
+  bool write_previews = true;
+  /// false: a float32 flat-field per camera (calib/<camera>_flat.exr), the sensor's very factors.
+  /// true (sample): one half-float, ZIP-compressed calib/flat_<W>x<H>.exr that every camera of that
+  /// size names (the rig shares one vignetting), exact to half's rounding (relative <= 2^-11).
+  bool compact_flat_field = false;
 
   /// The options of a preset at a size and seed. Throws InputError naming the preset and listing
   /// the valid ones for an unknown name.
