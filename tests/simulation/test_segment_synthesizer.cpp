@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -247,24 +248,27 @@ TEST_F(SynthSegment, TruthRecordsTheFactorFromTheSensorOptions) {
   EXPECT_NE(truth_["dome"]["note"].get<std::string>().find("centre"), std::string::npos);
 }
 
-TEST_F(SynthSegment, VeilIsTheBasePartPlusTheVisibleSunsPart) {
-  // veil = b median(L) + v E_sun frac / pi cos(gamma)^p (docs/sensor_model.md), in relative radiance:
-  // the sun's part from truth.json's own numbers; the base part against the stored image's median
-  // relative radiance, less the veil, which is the scene's median radiance (to noise and glare).
-  const json& flare = truth_["options"]["sensor"]["flare"];
+/// veil = b median(L) + v E_sun frac / pi cos(gamma)^p (docs/sensor_model.md), in relative radiance:
+/// the sun's part from truth.json's own numbers; the base part against the stored image's median
+/// relative radiance, less the veil, which is the scene's median radiance (to noise and glare).
+/// Returns how many images show the sun's disk (label 3 at the sun's pixel).
+std::size_t CheckVeil(const fs::path& dir) {
+  const skydome::SegmentManifest manifest = skydome::LoadSegmentManifest(dir / "segment.json");
+  const json truth = ReadJson(dir / "truth" / "truth.json");
+  const json& flare = truth["options"]["sensor"]["flare"];
   const double v = flare["veil"]["strength"], p = flare["veil_exponent"], b = flare["veil_scene"]["strength"];
-  ASSERT_GT(b, 0.0);
+  EXPECT_GT(b, 0.0);
   std::size_t sun_shown = 0;
-  for (std::size_t k = 0; k < manifest_.images.size(); ++k) {
-    const auto& image = manifest_.images[k];
-    const json& t = truth_["images"][k];
+  for (std::size_t k = 0; k < manifest.images.size(); ++k) {
+    const auto& image = manifest.images[k];
+    const json& t = truth["images"][k];
     const double fraction = t["sun_visible_fraction"];
-    ASSERT_GE(fraction, 0.0);
-    ASSERT_LE(fraction, 1.0);
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
     if (t["sun_visible"].get<bool>()) EXPECT_GT(fraction, 0.0) << image.file;
-    const skydome::RawImage labels = skydome::ReadImage(kDir / "truth" / "labels" / image.file);
+    const skydome::RawImage labels = skydome::ReadImage(dir / "truth" / "labels" / image.file);
     if (t["sun_in_view"].get<bool>()) {
-      // The renderer's own ray through the sun's pixel sees the sun exactly when the shadow ray does.
+      // The renderer's own ray through the sun's pixel sees the sun exactly when the shadow rays do.
       const int x = static_cast<int>(std::lround(t["sun_pixel"][0].get<double>()));
       const int y = static_cast<int>(std::lround(t["sun_pixel"][1].get<double>()));
       const bool label_sun = labels.stored.At(x, y, 0) == 3.0f;
@@ -273,12 +277,12 @@ TEST_F(SynthSegment, VeilIsTheBasePartPlusTheVisibleSunsPart) {
       sun_shown += label_sun ? 1 : 0;
     }
     const double cos_axis = std::cos(t["sun_angle_to_axis_deg"].get<double>() * M_PI / 180.0);
-    const auto& spec = manifest_.cameras.at(image.camera);
+    const auto& spec = manifest.cameras.at(image.camera);
     const skydome::RawImage stored = skydome::ReadImage(image.path, {.bit_depth = 12});
     const skydome::RawImage flat = skydome::ReadImage(spec.flat_field);
     for (int c = 0; c < 3; ++c) {
       const double to_truth = t["relative_to_truth"][c];
-      const double e_sun = truth_["sun"]["direct_irradiance_rgb"][c];
+      const double e_sun = truth["sun"]["direct_irradiance_rgb"][c];
       const double sun_part = cos_axis > 0 ? v * e_sun * fraction / M_PI * std::pow(cos_axis, p) / to_truth : 0.0;
       const double veil = t["veil_relative"][c];
       std::vector<double> rel;
@@ -291,7 +295,13 @@ TEST_F(SynthSegment, VeilIsTheBasePartPlusTheVisibleSunsPart) {
       EXPECT_NEAR(veil - sun_part, base, 0.15 * base + 1e-9) << image.file << " channel " << c;
     }
   }
-  (void)sun_shown;
+  return sun_shown;
+}
+
+TEST_F(SynthSegment, VeilIsTheBasePartPlusTheVisibleSunsPart) {
+  // Seed 1's street hides the sun from the rig: only the base veil, and no sun in any image.
+  EXPECT_EQ(CheckVeil(kDir), 0u);
+  for (const auto& t : truth_["images"]) EXPECT_EQ(t["sun_visible_fraction"].get<double>(), 0.0);
 }
 
 TEST(SampleSegment, LoadsAndItsHalfFloatFlatFieldIsTheVignetting) {
@@ -320,6 +330,13 @@ TEST(SampleSegment, LoadsAndItsHalfFloatFlatFieldIsTheVignetting) {
     worst = std::max(worst, std::abs(double(flat.stored.rgb[i]) / exact.factor[i] - 1.0));
   EXPECT_LE(worst, std::ldexp(1.0, -11));
   EXPECT_GT(worst, 0.0);  // it is half, not float
+  std::printf("half-float flat-field: largest relative error %.3g\n", worst);
+}
+
+TEST(SampleSegment, TheVisibleSunAddsItsVeil) {
+  // Seed 4's street leaves the sun visible: right and up_right show its disk, and the veil holds
+  // the sun's part on top of the base one.
+  EXPECT_EQ(CheckVeil(fs::path(SKYDOME_SOURCE_DIR) / "samples" / "street-clear"), 2u);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657661.0564 6860568.6548 35.0004 657668.1227 6860587.6370 35.0002 657677.9919 6860583.9632 35.0002 657670.9256 6860564.9809 35.0004 657661.0564 6860568.6548 35.0004</gml:posList>
+                      <gml:posList>657659.8527 6860569.1029 35.0004 657664.7058 6860582.1398 35.0003 657677.1074 6860577.5233 35.0003 657672.2543 6860564.4863 35.0004 657659.8527 6860569.1029 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -28,7 +28,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657661.0564 6860568.6548 35.0004 657670.9256 6860564.9809 35.0004 657670.9256 6860564.9810 43.1836 657665.9911 6860566.8180 46.6937 657661.0565 6860568.6549 43.1836 657661.0564 6860568.6548 35.0004</gml:posList>
+                      <gml:posList>657659.8527 6860569.1029 35.0004 657672.2543 6860564.4863 35.0004 657672.2545 6860564.4867 74.1257 657666.0538 6860566.7950 78.2501 657659.8530 6860569.1033 74.1258 657659.8527 6860569.1029 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -45,7 +45,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657670.9256 6860564.9809 35.0004 657677.9919 6860583.9632 35.0002 657677.9919 6860583.9632 43.1834 657670.9256 6860564.9810 43.1836 657670.9256 6860564.9809 35.0004</gml:posList>
+                      <gml:posList>657672.2543 6860564.4863 35.0004 657677.1074 6860577.5233 35.0003 657677.1075 6860577.5236 74.1256 657672.2545 6860564.4867 74.1257 657672.2543 6860564.4863 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -62,7 +62,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657677.9919 6860583.9632 35.0002 657668.1227 6860587.6370 35.0002 657668.1227 6860587.6371 43.1834 657673.0573 6860585.8002 46.6935 657677.9919 6860583.9632 43.1834 657677.9919 6860583.9632 35.0002</gml:posList>
+                      <gml:posList>657677.1074 6860577.5233 35.0003 657664.7058 6860582.1398 35.0003 657664.7061 6860582.1401 74.1256 657670.9068 6860579.8319 78.2500 657677.1075 6860577.5236 74.1256 657677.1074 6860577.5233 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -79,7 +79,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657668.1227 6860587.6370 35.0002 657661.0564 6860568.6548 35.0004 657661.0565 6860568.6549 43.1836 657668.1227 6860587.6371 43.1834 657668.1227 6860587.6370 35.0002</gml:posList>
+                      <gml:posList>657664.7058 6860582.1398 35.0003 657659.8527 6860569.1029 35.0004 657659.8530 6860569.1033 74.1258 657664.7061 6860582.1401 74.1256 657664.7058 6860582.1398 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -96,7 +96,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657661.0565 6860568.6549 43.1836 657665.9911 6860566.8180 46.6937 657673.0573 6860585.8002 46.6935 657668.1227 6860587.6371 43.1834 657661.0565 6860568.6549 43.1836</gml:posList>
+                      <gml:posList>657659.8530 6860569.1033 74.1258 657666.0538 6860566.7950 78.2501 657670.9068 6860579.8319 78.2500 657664.7061 6860582.1401 74.1256 657659.8530 6860569.1033 74.1258</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -113,7 +113,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657670.9256 6860564.9810 43.1836 657677.9919 6860583.9632 43.1834 657673.0573 6860585.8002 46.6935 657665.9911 6860566.8180 46.6937 657670.9256 6860564.9810 43.1836</gml:posList>
+                      <gml:posList>657672.2545 6860564.4867 74.1257 657677.1075 6860577.5236 74.1256 657670.9068 6860579.8319 78.2500 657666.0538 6860566.7950 78.2501 657672.2545 6860564.4867 74.1257</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -134,7 +134,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657667.4990 6860587.8692 35.0002 657674.8649 6860607.6564 35.0001 657686.6865 6860603.2557 35.0001 657679.3206 6860583.4685 35.0002 657667.4990 6860587.8692 35.0002</gml:posList>
+                      <gml:posList>657664.9627 6860582.0442 35.0003 657668.2924 6860590.9888 35.0002 657680.4371 6860586.4679 35.0002 657677.1074 6860577.5233 35.0003 657664.9627 6860582.0442 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -151,7 +151,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657667.4990 6860587.8692 35.0002 657679.3206 6860583.4685 35.0002 657679.3207 6860583.4688 74.9716 657667.4992 6860587.8695 74.9717 657667.4990 6860587.8692 35.0002</gml:posList>
+                      <gml:posList>657664.9627 6860582.0442 35.0003 657677.1074 6860577.5233 35.0003 657677.1075 6860577.5234 51.9972 657671.0352 6860579.7839 56.2664 657664.9628 6860582.0443 51.9973 657664.9627 6860582.0442 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -168,7 +168,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657679.3206 6860583.4685 35.0002 657686.6865 6860603.2557 35.0001 657686.6866 6860603.2558 74.9715 657679.3207 6860583.4688 74.9716 657679.3206 6860583.4685 35.0002</gml:posList>
+                      <gml:posList>657677.1074 6860577.5233 35.0003 657680.4371 6860586.4679 35.0002 657680.4371 6860586.4680 51.9971 657677.1075 6860577.5234 51.9972 657677.1074 6860577.5233 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -185,7 +185,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657686.6865 6860603.2557 35.0001 657674.8649 6860607.6564 35.0001 657674.8651 6860607.6565 74.9715 657686.6866 6860603.2558 74.9715 657686.6865 6860603.2557 35.0001</gml:posList>
+                      <gml:posList>657680.4371 6860586.4679 35.0002 657668.2924 6860590.9888 35.0002 657668.2925 6860590.9889 51.9972 657674.3649 6860588.7285 56.2664 657680.4371 6860586.4680 51.9971 657680.4371 6860586.4679 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -202,7 +202,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657674.8649 6860607.6564 35.0001 657667.4990 6860587.8692 35.0002 657667.4992 6860587.8695 74.9717 657674.8651 6860607.6565 74.9715 657674.8649 6860607.6564 35.0001</gml:posList>
+                      <gml:posList>657668.2924 6860590.9888 35.0002 657664.9627 6860582.0442 35.0003 657664.9628 6860582.0443 51.9973 657668.2925 6860590.9889 51.9972 657668.2924 6860590.9888 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -219,7 +219,24 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657667.4992 6860587.8695 74.9717 657679.3207 6860583.4688 74.9716 657686.6866 6860603.2558 74.9715 657674.8651 6860607.6565 74.9715 657667.4992 6860587.8695 74.9717</gml:posList>
+                      <gml:posList>657664.9628 6860582.0443 51.9973 657671.0352 6860579.7839 56.2664 657674.3649 6860588.7285 56.2664 657668.2925 6860590.9889 51.9972 657664.9628 6860582.0443 51.9973</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_001_s13">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657677.1075 6860577.5234 51.9972 657680.4371 6860586.4680 51.9971 657674.3649 6860588.7285 56.2664 657671.0352 6860579.7839 56.2664 657677.1075 6860577.5234 51.9972</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -233,14 +250,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_002">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_002_s13">
+        <bldg:GroundSurface gml:id="building_002_s14">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657672.8744 6860608.3973 35.0001 657677.8899 6860621.8706 35.0001 657691.7020 6860616.7290 35.0000 657686.6865 6860603.2557 35.0001 657672.8744 6860608.3973 35.0001</gml:posList>
+                      <gml:posList>657668.7071 6860590.8345 35.0002 657673.4132 6860603.4767 35.0001 657685.1433 6860599.1101 35.0001 657680.4371 6860586.4679 35.0002 657668.7071 6860590.8345 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -250,23 +267,6 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_002_s14">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657672.8744 6860608.3973 35.0001 657686.6865 6860603.2557 35.0001 657686.6866 6860603.2558 66.1709 657672.8745 6860608.3974 66.1710 657672.8744 6860608.3973 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
         <bldg:WallSurface gml:id="building_002_s15">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
@@ -274,7 +274,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657686.6865 6860603.2557 35.0001 657691.7020 6860616.7290 35.0000 657691.7021 6860616.7290 66.1709 657686.6866 6860603.2558 66.1709 657686.6865 6860603.2557 35.0001</gml:posList>
+                      <gml:posList>657668.7071 6860590.8345 35.0002 657680.4371 6860586.4679 35.0002 657680.4372 6860586.4680 60.4242 657668.7072 6860590.8346 60.4243 657668.7071 6860590.8345 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -291,7 +291,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657691.7020 6860616.7290 35.0000 657677.8899 6860621.8706 35.0001 657677.8901 6860621.8707 66.1709 657691.7021 6860616.7290 66.1709 657691.7020 6860616.7290 35.0000</gml:posList>
+                      <gml:posList>657680.4371 6860586.4679 35.0002 657685.1433 6860599.1101 35.0001 657685.1433 6860599.1102 60.4242 657680.4372 6860586.4680 60.4242 657680.4371 6860586.4679 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -308,7 +308,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657677.8899 6860621.8706 35.0001 657672.8744 6860608.3973 35.0001 657672.8745 6860608.3974 66.1710 657677.8901 6860621.8707 66.1709 657677.8899 6860621.8706 35.0001</gml:posList>
+                      <gml:posList>657685.1433 6860599.1101 35.0001 657673.4132 6860603.4767 35.0001 657673.4134 6860603.4768 60.4242 657685.1433 6860599.1102 60.4242 657685.1433 6860599.1101 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -318,14 +318,31 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_002_s18">
+        <bldg:WallSurface gml:id="building_002_s18">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657672.8745 6860608.3974 66.1710 657686.6866 6860603.2558 66.1709 657691.7021 6860616.7290 66.1709 657677.8901 6860621.8707 66.1709 657672.8745 6860608.3974 66.1710</gml:posList>
+                      <gml:posList>657673.4132 6860603.4767 35.0001 657668.7071 6860590.8345 35.0002 657668.7072 6860590.8346 60.4243 657673.4134 6860603.4768 60.4242 657673.4132 6860603.4767 35.0001</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_002_s19">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657668.7072 6860590.8346 60.4243 657680.4372 6860586.4680 60.4242 657685.1433 6860599.1102 60.4242 657673.4134 6860603.4768 60.4242 657668.7072 6860590.8346 60.4243</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -339,14 +356,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_003">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_003_s19">
+        <bldg:GroundSurface gml:id="building_003_s20">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657676.7932 6860622.2789 35.0001 657684.2570 6860642.3292 35.0001 657696.7569 6860637.6760 35.0000 657689.2930 6860617.6258 35.0000 657676.7932 6860622.2789 35.0001</gml:posList>
+                      <gml:posList>657668.9037 6860605.1555 35.0001 657672.3489 6860614.4106 35.0001 657686.5962 6860609.1069 35.0001 657683.1509 6860599.8518 35.0001 657668.9037 6860605.1555 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -356,23 +373,6 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_003_s20">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657676.7932 6860622.2789 35.0001 657689.2930 6860617.6258 35.0000 657689.2930 6860617.6258 51.0224 657683.0432 6860619.9524 55.2443 657676.7932 6860622.2789 51.0225 657676.7932 6860622.2789 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
         <bldg:WallSurface gml:id="building_003_s21">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
@@ -380,7 +380,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657689.2930 6860617.6258 35.0000 657696.7569 6860637.6760 35.0000 657696.7569 6860637.6760 51.0224 657689.2930 6860617.6258 51.0224 657689.2930 6860617.6258 35.0000</gml:posList>
+                      <gml:posList>657668.9037 6860605.1555 35.0001 657683.1509 6860599.8518 35.0001 657683.1510 6860599.8519 65.8124 657668.9038 6860605.1556 65.8124 657668.9037 6860605.1555 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -397,7 +397,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657696.7569 6860637.6760 35.0000 657684.2570 6860642.3292 35.0001 657684.2571 6860642.3291 51.0225 657690.5070 6860640.0026 55.2443 657696.7569 6860637.6760 51.0224 657696.7569 6860637.6760 35.0000</gml:posList>
+                      <gml:posList>657683.1509 6860599.8518 35.0001 657686.5962 6860609.1069 35.0001 657686.5963 6860609.1070 65.8124 657683.1510 6860599.8519 65.8124 657683.1509 6860599.8518 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -414,7 +414,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657684.2570 6860642.3292 35.0001 657676.7932 6860622.2789 35.0001 657676.7932 6860622.2789 51.0225 657684.2571 6860642.3291 51.0225 657684.2570 6860642.3292 35.0001</gml:posList>
+                      <gml:posList>657686.5962 6860609.1069 35.0001 657672.3489 6860614.4106 35.0001 657672.3491 6860614.4106 65.8124 657686.5963 6860609.1070 65.8124 657686.5962 6860609.1069 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -424,21 +424,21 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_003_s24">
+        <bldg:WallSurface gml:id="building_003_s24">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657676.7932 6860622.2789 51.0225 657683.0432 6860619.9524 55.2443 657690.5070 6860640.0026 55.2443 657684.2571 6860642.3291 51.0225 657676.7932 6860622.2789 51.0225</gml:posList>
+                      <gml:posList>657672.3489 6860614.4106 35.0001 657668.9037 6860605.1555 35.0001 657668.9038 6860605.1556 65.8124 657672.3491 6860614.4106 65.8124 657672.3489 6860614.4106 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
               </gml:surfaceMember>
             </gml:MultiSurface>
           </bldg:lod2MultiSurface>
-        </bldg:RoofSurface>
+        </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
         <bldg:RoofSurface gml:id="building_003_s25">
@@ -448,236 +448,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657689.2930 6860617.6258 51.0224 657696.7569 6860637.6760 51.0224 657690.5070 6860640.0026 55.2443 657683.0432 6860619.9524 55.2443 657689.2930 6860617.6258 51.0224</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:RoofSurface>
-      </bldg:boundedBy>
-    </bldg:Building>
-  </core:cityObjectMember>
-  <core:cityObjectMember>
-    <bldg:Building gml:id="building_004">
-      <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_004_s26">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657684.6496 6860642.1830 35.0001 657688.9950 6860653.8559 35.0001 657703.5112 6860648.4522 35.0000 657699.1659 6860636.7792 35.0000 657684.6496 6860642.1830 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:GroundSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_004_s27">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657684.6496 6860642.1830 35.0001 657699.1659 6860636.7792 35.0000 657699.1659 6860636.7792 67.9123 657691.9078 6860639.4811 74.1420 657684.6497 6860642.1829 67.9124 657684.6496 6860642.1830 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_004_s28">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657699.1659 6860636.7792 35.0000 657703.5112 6860648.4522 35.0000 657703.5112 6860648.4520 67.9123 657699.1659 6860636.7792 67.9123 657699.1659 6860636.7792 35.0000</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_004_s29">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657703.5112 6860648.4522 35.0000 657688.9950 6860653.8559 35.0001 657688.9950 6860653.8558 67.9124 657696.2531 6860651.1539 74.1420 657703.5112 6860648.4520 67.9123 657703.5112 6860648.4522 35.0000</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_004_s30">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657688.9950 6860653.8559 35.0001 657684.6496 6860642.1830 35.0001 657684.6497 6860642.1829 67.9124 657688.9950 6860653.8558 67.9124 657688.9950 6860653.8559 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_004_s31">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657684.6497 6860642.1829 67.9124 657691.9078 6860639.4811 74.1420 657696.2531 6860651.1539 74.1420 657688.9950 6860653.8558 67.9124 657684.6497 6860642.1829 67.9124</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:RoofSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_004_s32">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657699.1659 6860636.7792 67.9123 657703.5112 6860648.4520 67.9123 657696.2531 6860651.1539 74.1420 657691.9078 6860639.4811 74.1420 657699.1659 6860636.7792 67.9123</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:RoofSurface>
-      </bldg:boundedBy>
-    </bldg:Building>
-  </core:cityObjectMember>
-  <core:cityObjectMember>
-    <bldg:Building gml:id="building_005">
-      <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_005_s33">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657693.9275 6860652.0198 35.0001 657698.0996 6860663.2274 35.0001 657707.6833 6860659.6598 35.0001 657703.5112 6860648.4522 35.0000 657693.9275 6860652.0198 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:GroundSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_005_s34">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657693.9275 6860652.0198 35.0001 657703.5112 6860648.4522 35.0000 657703.5112 6860648.4521 44.0901 657693.9275 6860652.0197 44.0901 657693.9275 6860652.0198 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_005_s35">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657703.5112 6860648.4522 35.0000 657707.6833 6860659.6598 35.0001 657707.6833 6860659.6598 44.0902 657703.5112 6860648.4521 44.0901 657703.5112 6860648.4522 35.0000</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_005_s36">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657707.6833 6860659.6598 35.0001 657698.0996 6860663.2274 35.0001 657698.0997 6860663.2274 44.0902 657707.6833 6860659.6598 44.0902 657707.6833 6860659.6598 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_005_s37">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657698.0996 6860663.2274 35.0001 657693.9275 6860652.0198 35.0001 657693.9275 6860652.0197 44.0901 657698.0997 6860663.2274 44.0902 657698.0996 6860663.2274 35.0001</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_005_s38">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657693.9275 6860652.0197 44.0901 657703.5112 6860648.4521 44.0901 657707.6833 6860659.6598 44.0902 657698.0997 6860663.2274 44.0902 657693.9275 6860652.0197 44.0901</gml:posList>
+                      <gml:posList>657668.9038 6860605.1556 65.8124 657683.1510 6860599.8519 65.8124 657686.5963 6860609.1070 65.8124 657672.3491 6860614.4106 65.8124 657668.9038 6860605.1556 65.8124</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -691,14 +462,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_006">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_006_s39">
+        <bldg:GroundSurface gml:id="building_006_s26">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657697.6050 6860663.4115 35.0001 657703.5138 6860679.2842 35.0002 657713.5921 6860675.5325 35.0002 657707.6833 6860659.6598 35.0001 657697.6050 6860663.4115 35.0001</gml:posList>
+                      <gml:posList>657683.9296 6860632.0554 35.0000 657687.0958 6860640.5608 35.0000 657698.9332 6860636.1543 35.0000 657695.7670 6860627.6488 35.0000 657683.9296 6860632.0554 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -708,14 +479,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_006_s40">
+        <bldg:WallSurface gml:id="building_006_s27">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657697.6050 6860663.4115 35.0001 657707.6833 6860659.6598 35.0001 657707.6833 6860659.6597 49.9471 657697.6051 6860663.4114 49.9471 657697.6050 6860663.4115 35.0001</gml:posList>
+                      <gml:posList>657683.9296 6860632.0554 35.0000 657695.7670 6860627.6488 35.0000 657695.7670 6860627.6488 70.1264 657683.9297 6860632.0553 70.1265 657683.9296 6860632.0554 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -725,14 +496,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_006_s41">
+        <bldg:WallSurface gml:id="building_006_s28">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657707.6833 6860659.6598 35.0001 657713.5921 6860675.5325 35.0002 657713.5920 6860675.5324 49.9472 657707.6833 6860659.6597 49.9471 657707.6833 6860659.6598 35.0001</gml:posList>
+                      <gml:posList>657695.7670 6860627.6488 35.0000 657698.9332 6860636.1543 35.0000 657698.9332 6860636.1542 70.1264 657695.7670 6860627.6488 70.1264 657695.7670 6860627.6488 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -742,14 +513,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_006_s42">
+        <bldg:WallSurface gml:id="building_006_s29">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657713.5921 6860675.5325 35.0002 657703.5138 6860679.2842 35.0002 657703.5138 6860679.2841 49.9473 657713.5920 6860675.5324 49.9472 657713.5921 6860675.5325 35.0002</gml:posList>
+                      <gml:posList>657698.9332 6860636.1543 35.0000 657687.0958 6860640.5608 35.0000 657687.0959 6860640.5608 70.1265 657698.9332 6860636.1542 70.1264 657698.9332 6860636.1543 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -759,14 +530,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_006_s43">
+        <bldg:WallSurface gml:id="building_006_s30">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657703.5138 6860679.2842 35.0002 657697.6050 6860663.4115 35.0001 657697.6051 6860663.4114 49.9471 657703.5138 6860679.2841 49.9473 657703.5138 6860679.2842 35.0002</gml:posList>
+                      <gml:posList>657687.0958 6860640.5608 35.0000 657683.9296 6860632.0554 35.0000 657683.9297 6860632.0553 70.1265 657687.0959 6860640.5608 70.1265 657687.0958 6860640.5608 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -776,14 +547,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_006_s44">
+        <bldg:RoofSurface gml:id="building_006_s31">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657697.6051 6860663.4114 49.9471 657707.6833 6860659.6597 49.9471 657713.5920 6860675.5324 49.9472 657703.5138 6860679.2841 49.9473 657697.6051 6860663.4114 49.9471</gml:posList>
+                      <gml:posList>657683.9297 6860632.0553 70.1265 657695.7670 6860627.6488 70.1264 657698.9332 6860636.1542 70.1264 657687.0959 6860640.5608 70.1265 657683.9297 6860632.0553 70.1265</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -797,14 +568,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_007">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_007_s45">
+        <bldg:GroundSurface gml:id="building_007_s32">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657699.0830 6860680.9336 35.0002 657703.2867 6860692.2260 35.0003 657717.7957 6860686.8249 35.0003 657713.5921 6860675.5325 35.0002 657699.0830 6860680.9336 35.0002</gml:posList>
+                      <gml:posList>657686.1580 6860640.9099 35.0000 657691.9530 6860656.4770 35.0001 657703.4279 6860652.2054 35.0001 657697.6330 6860636.6383 35.0000 657686.1580 6860640.9099 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -814,14 +585,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_007_s46">
+        <bldg:WallSurface gml:id="building_007_s33">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657699.0830 6860680.9336 35.0002 657713.5921 6860675.5325 35.0002 657713.5920 6860675.5323 60.5670 657706.3375 6860678.2328 65.8253 657699.0831 6860680.9334 60.5671 657699.0830 6860680.9336 35.0002</gml:posList>
+                      <gml:posList>657686.1580 6860640.9099 35.0000 657697.6330 6860636.6383 35.0000 657697.6330 6860636.6383 43.5761 657691.8955 6860638.7741 48.8189 657686.1581 6860640.9099 43.5761 657686.1580 6860640.9099 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -831,14 +602,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_007_s47">
+        <bldg:WallSurface gml:id="building_007_s34">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657713.5921 6860675.5325 35.0002 657717.7957 6860686.8249 35.0003 657717.7957 6860686.8246 60.5671 657713.5920 6860675.5323 60.5670 657713.5921 6860675.5325 35.0002</gml:posList>
+                      <gml:posList>657697.6330 6860636.6383 35.0000 657703.4279 6860652.2054 35.0001 657703.4279 6860652.2054 43.5761 657697.6330 6860636.6383 43.5761 657697.6330 6860636.6383 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -848,14 +619,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_007_s48">
+        <bldg:WallSurface gml:id="building_007_s35">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657717.7957 6860686.8249 35.0003 657703.2867 6860692.2260 35.0003 657703.2867 6860692.2257 60.5672 657710.5412 6860689.5251 65.8254 657717.7957 6860686.8246 60.5671 657717.7957 6860686.8249 35.0003</gml:posList>
+                      <gml:posList>657703.4279 6860652.2054 35.0001 657691.9530 6860656.4770 35.0001 657691.9530 6860656.4770 43.5761 657697.6905 6860654.3412 48.8189 657703.4279 6860652.2054 43.5761 657703.4279 6860652.2054 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -865,14 +636,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_007_s49">
+        <bldg:WallSurface gml:id="building_007_s36">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657703.2867 6860692.2260 35.0003 657699.0830 6860680.9336 35.0002 657699.0831 6860680.9334 60.5671 657703.2867 6860692.2257 60.5672 657703.2867 6860692.2260 35.0003</gml:posList>
+                      <gml:posList>657691.9530 6860656.4770 35.0001 657686.1580 6860640.9099 35.0000 657686.1581 6860640.9099 43.5761 657691.9530 6860656.4770 43.5761 657691.9530 6860656.4770 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -882,14 +653,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_007_s50">
+        <bldg:RoofSurface gml:id="building_007_s37">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657699.0831 6860680.9334 60.5671 657706.3375 6860678.2328 65.8253 657710.5412 6860689.5251 65.8254 657703.2867 6860692.2257 60.5672 657699.0831 6860680.9334 60.5671</gml:posList>
+                      <gml:posList>657686.1581 6860640.9099 43.5761 657691.8955 6860638.7741 48.8189 657697.6905 6860654.3412 48.8189 657691.9530 6860656.4770 43.5761 657686.1581 6860640.9099 43.5761</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -899,14 +670,14 @@
         </bldg:RoofSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_007_s51">
+        <bldg:RoofSurface gml:id="building_007_s38">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657713.5920 6860675.5323 60.5670 657717.7957 6860686.8246 60.5671 657710.5412 6860689.5251 65.8254 657706.3375 6860678.2328 65.8253 657713.5920 6860675.5323 60.5670</gml:posList>
+                      <gml:posList>657697.6330 6860636.6383 43.5761 657703.4279 6860652.2054 43.5761 657697.6905 6860654.3412 48.8189 657691.8955 6860638.7741 48.8189 657697.6330 6860636.6383 43.5761</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -920,14 +691,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_008">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_008_s52">
+        <bldg:GroundSurface gml:id="building_008_s39">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657707.6797 6860690.5906 35.0003 657710.9739 6860699.4401 35.0004 657721.0900 6860695.6744 35.0004 657717.7957 6860686.8249 35.0003 657707.6797 6860690.5906 35.0003</gml:posList>
+                      <gml:posList>657690.0710 6860657.1776 35.0001 657695.4321 6860671.5794 35.0002 657710.0893 6860666.1231 35.0001 657704.7282 6860651.7214 35.0000 657690.0710 6860657.1776 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -937,14 +708,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_008_s53">
+        <bldg:WallSurface gml:id="building_008_s40">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657707.6797 6860690.5906 35.0003 657717.7957 6860686.8249 35.0003 657717.7957 6860686.8246 62.0830 657707.6796 6860690.5904 62.0830 657707.6797 6860690.5906 35.0003</gml:posList>
+                      <gml:posList>657690.0710 6860657.1776 35.0001 657704.7282 6860651.7214 35.0000 657704.7282 6860651.7213 61.6702 657697.3996 6860654.4494 67.9035 657690.0710 6860657.1775 61.6702 657690.0710 6860657.1776 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -954,14 +725,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_008_s54">
+        <bldg:WallSurface gml:id="building_008_s41">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657717.7957 6860686.8249 35.0003 657721.0900 6860695.6744 35.0004 657721.0900 6860695.6741 62.0831 657717.7957 6860686.8246 62.0830 657717.7957 6860686.8249 35.0003</gml:posList>
+                      <gml:posList>657704.7282 6860651.7214 35.0000 657710.0893 6860666.1231 35.0001 657710.0893 6860666.1229 61.6702 657704.7282 6860651.7213 61.6702 657704.7282 6860651.7214 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -971,14 +742,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_008_s55">
+        <bldg:WallSurface gml:id="building_008_s42">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657721.0900 6860695.6744 35.0004 657710.9739 6860699.4401 35.0004 657710.9739 6860699.4398 62.0831 657721.0900 6860695.6741 62.0831 657721.0900 6860695.6744 35.0004</gml:posList>
+                      <gml:posList>657710.0893 6860666.1231 35.0001 657695.4321 6860671.5794 35.0002 657695.4322 6860671.5792 61.6703 657702.7608 6860668.8510 67.9036 657710.0893 6860666.1229 61.6702 657710.0893 6860666.1231 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -988,14 +759,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_008_s56">
+        <bldg:WallSurface gml:id="building_008_s43">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657710.9739 6860699.4401 35.0004 657707.6797 6860690.5906 35.0003 657707.6796 6860690.5904 62.0830 657710.9739 6860699.4398 62.0831 657710.9739 6860699.4401 35.0004</gml:posList>
+                      <gml:posList>657695.4321 6860671.5794 35.0002 657690.0710 6860657.1776 35.0001 657690.0710 6860657.1775 61.6702 657695.4322 6860671.5792 61.6703 657695.4321 6860671.5794 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1005,14 +776,31 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_008_s57">
+        <bldg:RoofSurface gml:id="building_008_s44">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657707.6796 6860690.5904 62.0830 657717.7957 6860686.8246 62.0830 657721.0900 6860695.6741 62.0831 657710.9739 6860699.4398 62.0831 657707.6796 6860690.5904 62.0830</gml:posList>
+                      <gml:posList>657690.0710 6860657.1775 61.6702 657697.3996 6860654.4494 67.9035 657702.7608 6860668.8510 67.9036 657695.4322 6860671.5792 61.6703 657690.0710 6860657.1775 61.6702</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_008_s45">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657704.7282 6860651.7213 61.6702 657710.0893 6860666.1229 61.6702 657702.7608 6860668.8510 67.9036 657697.3996 6860654.4494 67.9035 657704.7282 6860651.7213 61.6702</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1026,14 +814,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_009">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_009_s58">
+        <bldg:GroundSurface gml:id="building_009_s46">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657691.3530 6860557.3767 35.0004 657695.0318 6860567.2591 35.0003 657708.0821 6860562.4010 35.0003 657704.4033 6860552.5186 35.0004 657691.3530 6860557.3767 35.0004</gml:posList>
+                      <gml:posList>657698.2208 6860670.5413 35.0002 657706.1594 6860691.8668 35.0003 657718.0279 6860687.4486 35.0003 657710.0893 6860666.1231 35.0001 657698.2208 6860670.5413 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1043,14 +831,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_009_s59">
+        <bldg:WallSurface gml:id="building_009_s47">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657691.3530 6860557.3767 35.0004 657704.4033 6860552.5186 35.0004 657704.4033 6860552.5187 41.4298 657697.8782 6860554.9478 45.9854 657691.3530 6860557.3768 41.4298 657691.3530 6860557.3767 35.0004</gml:posList>
+                      <gml:posList>657698.2208 6860670.5413 35.0002 657710.0893 6860666.1231 35.0001 657710.0893 6860666.1229 62.0399 657704.1551 6860668.3320 66.1686 657698.2209 6860670.5411 62.0400 657698.2208 6860670.5413 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1060,14 +848,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_009_s60">
+        <bldg:WallSurface gml:id="building_009_s48">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657704.4033 6860552.5186 35.0004 657708.0821 6860562.4010 35.0003 657708.0821 6860562.4011 41.4297 657704.4033 6860552.5187 41.4298 657704.4033 6860552.5186 35.0004</gml:posList>
+                      <gml:posList>657710.0893 6860666.1231 35.0001 657718.0279 6860687.4486 35.0003 657718.0279 6860687.4484 62.0401 657710.0893 6860666.1229 62.0399 657710.0893 6860666.1231 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1077,14 +865,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_009_s61">
+        <bldg:WallSurface gml:id="building_009_s49">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657708.0821 6860562.4010 35.0003 657695.0318 6860567.2591 35.0003 657695.0318 6860567.2592 41.4297 657701.5570 6860564.8302 45.9853 657708.0821 6860562.4011 41.4297 657708.0821 6860562.4010 35.0003</gml:posList>
+                      <gml:posList>657718.0279 6860687.4486 35.0003 657706.1594 6860691.8668 35.0003 657706.1594 6860691.8665 62.0401 657712.0936 6860689.6574 66.1688 657718.0279 6860687.4484 62.0401 657718.0279 6860687.4486 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1094,14 +882,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_009_s62">
+        <bldg:WallSurface gml:id="building_009_s50">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657695.0318 6860567.2591 35.0003 657691.3530 6860557.3767 35.0004 657691.3530 6860557.3768 41.4298 657695.0318 6860567.2592 41.4297 657695.0318 6860567.2591 35.0003</gml:posList>
+                      <gml:posList>657706.1594 6860691.8668 35.0003 657698.2208 6860670.5413 35.0002 657698.2209 6860670.5411 62.0400 657706.1594 6860691.8665 62.0401 657706.1594 6860691.8668 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1111,14 +899,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_009_s63">
+        <bldg:RoofSurface gml:id="building_009_s51">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657691.3530 6860557.3768 41.4298 657697.8782 6860554.9478 45.9854 657701.5570 6860564.8302 45.9853 657695.0318 6860567.2592 41.4297 657691.3530 6860557.3768 41.4298</gml:posList>
+                      <gml:posList>657698.2209 6860670.5411 62.0400 657704.1551 6860668.3320 66.1686 657712.0936 6860689.6574 66.1688 657706.1594 6860691.8665 62.0401 657698.2209 6860670.5411 62.0400</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1128,14 +916,14 @@
         </bldg:RoofSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_009_s64">
+        <bldg:RoofSurface gml:id="building_009_s52">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657704.4033 6860552.5187 41.4298 657708.0821 6860562.4011 41.4297 657701.5570 6860564.8302 45.9853 657697.8782 6860554.9478 45.9854 657704.4033 6860552.5187 41.4298</gml:posList>
+                      <gml:posList>657710.0893 6860666.1229 62.0399 657718.0279 6860687.4484 62.0401 657712.0936 6860689.6574 66.1688 657704.1551 6860668.3320 66.1686 657710.0893 6860666.1229 62.0399</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1149,14 +937,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_010">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_010_s65">
+        <bldg:GroundSurface gml:id="building_010_s53">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657692.8001 6860568.0898 35.0003 657696.5239 6860578.0931 35.0002 657706.4984 6860574.3800 35.0002 657702.7746 6860564.3768 35.0003 657692.8001 6860568.0898 35.0003</gml:posList>
+                      <gml:posList>657704.8222 6860692.3646 35.0003 657707.8843 6860700.5903 35.0004 657720.5659 6860695.8695 35.0004 657717.5038 6860687.6437 35.0003 657704.8222 6860692.3646 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1166,14 +954,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_010_s66">
+        <bldg:WallSurface gml:id="building_010_s54">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657692.8001 6860568.0898 35.0003 657702.7746 6860564.3768 35.0003 657702.7746 6860564.3770 61.2858 657697.7874 6860566.2336 65.6320 657692.8002 6860568.0901 61.2858 657692.8001 6860568.0898 35.0003</gml:posList>
+                      <gml:posList>657704.8222 6860692.3646 35.0003 657717.5038 6860687.6437 35.0003 657717.5037 6860687.6435 60.2789 657711.1629 6860690.0038 64.7414 657704.8222 6860692.3643 60.2790 657704.8222 6860692.3646 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1183,14 +971,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_010_s67">
+        <bldg:WallSurface gml:id="building_010_s55">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657702.7746 6860564.3768 35.0003 657706.4984 6860574.3800 35.0002 657706.4983 6860574.3802 61.2858 657702.7746 6860564.3770 61.2858 657702.7746 6860564.3768 35.0003</gml:posList>
+                      <gml:posList>657717.5038 6860687.6437 35.0003 657720.5659 6860695.8695 35.0004 657720.5658 6860695.8692 60.2790 657717.5037 6860687.6435 60.2789 657717.5038 6860687.6437 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1200,14 +988,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_010_s68">
+        <bldg:WallSurface gml:id="building_010_s56">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657706.4984 6860574.3800 35.0002 657696.5239 6860578.0931 35.0002 657696.5239 6860578.0933 61.2857 657701.5111 6860576.2368 65.6320 657706.4983 6860574.3802 61.2858 657706.4984 6860574.3800 35.0002</gml:posList>
+                      <gml:posList>657720.5659 6860695.8695 35.0004 657707.8843 6860700.5903 35.0004 657707.8842 6860700.5900 60.2791 657714.2250 6860698.2295 64.7415 657720.5658 6860695.8692 60.2790 657720.5659 6860695.8695 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1217,14 +1005,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_010_s69">
+        <bldg:WallSurface gml:id="building_010_s57">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657696.5239 6860578.0931 35.0002 657692.8001 6860568.0898 35.0003 657692.8002 6860568.0901 61.2858 657696.5239 6860578.0933 61.2857 657696.5239 6860578.0931 35.0002</gml:posList>
+                      <gml:posList>657707.8843 6860700.5903 35.0004 657704.8222 6860692.3646 35.0003 657704.8222 6860692.3643 60.2790 657707.8842 6860700.5900 60.2791 657707.8843 6860700.5903 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1234,14 +1022,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_010_s70">
+        <bldg:RoofSurface gml:id="building_010_s58">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657692.8002 6860568.0901 61.2858 657697.7874 6860566.2336 65.6320 657701.5111 6860576.2368 65.6320 657696.5239 6860578.0933 61.2857 657692.8002 6860568.0901 61.2858</gml:posList>
+                      <gml:posList>657704.8222 6860692.3643 60.2790 657711.1629 6860690.0038 64.7414 657714.2250 6860698.2295 64.7415 657707.8842 6860700.5900 60.2791 657704.8222 6860692.3643 60.2790</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1251,14 +1039,14 @@
         </bldg:RoofSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_010_s71">
+        <bldg:RoofSurface gml:id="building_010_s59">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657702.7746 6860564.3770 61.2858 657706.4983 6860574.3802 61.2858 657701.5111 6860576.2368 65.6320 657697.7874 6860566.2336 65.6320 657702.7746 6860564.3770 61.2858</gml:posList>
+                      <gml:posList>657717.5037 6860687.6435 60.2789 657720.5658 6860695.8692 60.2790 657714.2250 6860698.2295 64.7415 657711.1629 6860690.0038 64.7414 657717.5037 6860687.6435 60.2789</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1272,14 +1060,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_011">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_011_s72">
+        <bldg:GroundSurface gml:id="building_011_s60">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657698.5740 6860577.3299 35.0002 657704.4467 6860593.1057 35.0001 657718.8473 6860587.7450 35.0001 657712.9746 6860571.9692 35.0002 657698.5740 6860577.3299 35.0002</gml:posList>
+                      <gml:posList>657689.1213 6860558.2075 35.0004 657693.5347 6860570.0633 35.0003 657703.3076 6860566.4253 35.0003 657698.8941 6860554.5694 35.0004 657689.1213 6860558.2075 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1289,14 +1077,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_011_s73">
+        <bldg:WallSurface gml:id="building_011_s61">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657698.5740 6860577.3299 35.0002 657712.9746 6860571.9692 35.0002 657712.9746 6860571.9693 46.6870 657705.7743 6860574.6497 51.8665 657698.5740 6860577.3300 46.6870 657698.5740 6860577.3299 35.0002</gml:posList>
+                      <gml:posList>657689.1213 6860558.2075 35.0004 657698.8941 6860554.5694 35.0004 657698.8942 6860554.5698 67.9933 657689.1214 6860558.2078 67.9933 657689.1213 6860558.2075 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1306,14 +1094,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_011_s74">
+        <bldg:WallSurface gml:id="building_011_s62">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657712.9746 6860571.9692 35.0002 657718.8473 6860587.7450 35.0001 657718.8473 6860587.7451 46.6869 657712.9746 6860571.9693 46.6870 657712.9746 6860571.9692 35.0002</gml:posList>
+                      <gml:posList>657698.8941 6860554.5694 35.0004 657703.3076 6860566.4253 35.0003 657703.3076 6860566.4256 67.9932 657698.8942 6860554.5698 67.9933 657698.8941 6860554.5694 35.0004</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1323,14 +1111,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_011_s75">
+        <bldg:WallSurface gml:id="building_011_s63">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657718.8473 6860587.7450 35.0001 657704.4467 6860593.1057 35.0001 657704.4467 6860593.1058 46.6869 657711.6470 6860590.4254 51.8664 657718.8473 6860587.7451 46.6869 657718.8473 6860587.7450 35.0001</gml:posList>
+                      <gml:posList>657703.3076 6860566.4253 35.0003 657693.5347 6860570.0633 35.0003 657693.5348 6860570.0636 67.9932 657703.3076 6860566.4256 67.9932 657703.3076 6860566.4253 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1340,14 +1128,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_011_s76">
+        <bldg:WallSurface gml:id="building_011_s64">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657704.4467 6860593.1057 35.0001 657698.5740 6860577.3299 35.0002 657698.5740 6860577.3300 46.6870 657704.4467 6860593.1058 46.6869 657704.4467 6860593.1057 35.0001</gml:posList>
+                      <gml:posList>657693.5347 6860570.0633 35.0003 657689.1213 6860558.2075 35.0004 657689.1214 6860558.2078 67.9933 657693.5348 6860570.0636 67.9932 657693.5347 6860570.0633 35.0003</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1357,14 +1145,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_011_s77">
+        <bldg:RoofSurface gml:id="building_011_s65">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657698.5740 6860577.3300 46.6870 657705.7743 6860574.6497 51.8665 657711.6470 6860590.4254 51.8664 657704.4467 6860593.1058 46.6869 657698.5740 6860577.3300 46.6870</gml:posList>
+                      <gml:posList>657689.1214 6860558.2078 67.9933 657698.8942 6860554.5698 67.9933 657703.3076 6860566.4256 67.9932 657693.5348 6860570.0636 67.9932 657689.1214 6860558.2078 67.9933</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1373,15 +1161,104 @@
           </bldg:lod2MultiSurface>
         </bldg:RoofSurface>
       </bldg:boundedBy>
+    </bldg:Building>
+  </core:cityObjectMember>
+  <core:cityObjectMember>
+    <bldg:Building gml:id="building_012">
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_011_s78">
+        <bldg:GroundSurface gml:id="building_012_s66">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657712.9746 6860571.9693 46.6870 657718.8473 6860587.7451 46.6869 657711.6470 6860590.4254 51.8664 657705.7743 6860574.6497 51.8665 657712.9746 6860571.9693 46.6870</gml:posList>
+                      <gml:posList>657693.5347 6860570.0633 35.0003 657696.7598 6860578.7268 35.0002 657708.3319 6860574.4191 35.0002 657705.1068 6860565.7555 35.0003 657693.5347 6860570.0633 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:GroundSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_012_s67">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657693.5347 6860570.0633 35.0003 657705.1068 6860565.7555 35.0003 657705.1068 6860565.7558 60.5918 657693.5348 6860570.0635 60.5918 657693.5347 6860570.0633 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_012_s68">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657705.1068 6860565.7555 35.0003 657708.3319 6860574.4191 35.0002 657708.3318 6860574.4193 60.5918 657705.1068 6860565.7558 60.5918 657705.1068 6860565.7555 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_012_s69">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657708.3319 6860574.4191 35.0002 657696.7598 6860578.7268 35.0002 657696.7598 6860578.7270 60.5917 657708.3318 6860574.4193 60.5918 657708.3319 6860574.4191 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_012_s70">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657696.7598 6860578.7268 35.0002 657693.5347 6860570.0633 35.0003 657693.5348 6860570.0635 60.5918 657696.7598 6860578.7270 60.5917 657696.7598 6860578.7268 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_012_s71">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657693.5348 6860570.0635 60.5918 657705.1068 6860565.7558 60.5918 657708.3318 6860574.4193 60.5918 657696.7598 6860578.7270 60.5917 657693.5348 6860570.0635 60.5918</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1395,14 +1272,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_013">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_013_s79">
+        <bldg:GroundSurface gml:id="building_013_s72">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657710.3372 6860613.6207 35.0000 657714.5198 6860624.8564 35.0000 657729.3122 6860619.3498 35.0001 657725.1296 6860608.1141 35.0001 657710.3372 6860613.6207 35.0000</gml:posList>
+                      <gml:posList>657698.1649 6860578.2038 35.0002 657704.2112 6860594.4460 35.0001 657715.6738 6860590.1790 35.0001 657709.6275 6860573.9367 35.0002 657698.1649 6860578.2038 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1412,14 +1289,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_013_s80">
+        <bldg:WallSurface gml:id="building_013_s73">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657710.3372 6860613.6207 35.0000 657725.1296 6860608.1141 35.0001 657725.1295 6860608.1142 69.0633 657710.3372 6860613.6207 69.0633 657710.3372 6860613.6207 35.0000</gml:posList>
+                      <gml:posList>657698.1649 6860578.2038 35.0002 657709.6275 6860573.9367 35.0002 657709.6275 6860573.9370 70.5423 657698.1650 6860578.2040 70.5423 657698.1649 6860578.2038 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1429,14 +1306,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_013_s81">
+        <bldg:WallSurface gml:id="building_013_s74">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657725.1296 6860608.1141 35.0001 657729.3122 6860619.3498 35.0001 657729.3121 6860619.3498 69.0633 657725.1295 6860608.1142 69.0633 657725.1296 6860608.1141 35.0001</gml:posList>
+                      <gml:posList>657709.6275 6860573.9367 35.0002 657715.6738 6860590.1790 35.0001 657715.6738 6860590.1792 70.5422 657709.6275 6860573.9370 70.5423 657709.6275 6860573.9367 35.0002</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1446,14 +1323,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_013_s82">
+        <bldg:WallSurface gml:id="building_013_s75">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657729.3122 6860619.3498 35.0001 657714.5198 6860624.8564 35.0000 657714.5197 6860624.8564 69.0633 657729.3121 6860619.3498 69.0633 657729.3122 6860619.3498 35.0001</gml:posList>
+                      <gml:posList>657715.6738 6860590.1790 35.0001 657704.2112 6860594.4460 35.0001 657704.2112 6860594.4462 70.5422 657715.6738 6860590.1792 70.5422 657715.6738 6860590.1790 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1463,14 +1340,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_013_s83">
+        <bldg:WallSurface gml:id="building_013_s76">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657714.5198 6860624.8564 35.0000 657710.3372 6860613.6207 35.0000 657710.3372 6860613.6207 69.0633 657714.5197 6860624.8564 69.0633 657714.5198 6860624.8564 35.0000</gml:posList>
+                      <gml:posList>657704.2112 6860594.4460 35.0001 657698.1649 6860578.2038 35.0002 657698.1650 6860578.2040 70.5423 657704.2112 6860594.4462 70.5422 657704.2112 6860594.4460 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1480,14 +1357,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_013_s84">
+        <bldg:RoofSurface gml:id="building_013_s77">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657710.3372 6860613.6207 69.0633 657725.1295 6860608.1142 69.0633 657729.3121 6860619.3498 69.0633 657714.5197 6860624.8564 69.0633 657710.3372 6860613.6207 69.0633</gml:posList>
+                      <gml:posList>657698.1650 6860578.2040 70.5423 657709.6275 6860573.9370 70.5423 657715.6738 6860590.1792 70.5422 657704.2112 6860594.4462 70.5422 657698.1650 6860578.2040 70.5423</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1501,14 +1378,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_014">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_014_s85">
+        <bldg:GroundSurface gml:id="building_014_s78">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657714.0034 6860625.0486 35.0000 657718.0181 6860635.8333 35.0000 657728.4400 6860631.9537 35.0000 657724.4253 6860621.1690 35.0000 657714.0034 6860625.0486 35.0000</gml:posList>
+                      <gml:posList>657702.8061 6860594.9691 35.0001 657707.1610 6860606.6676 35.0000 657721.8232 6860601.2095 35.0001 657717.4683 6860589.5109 35.0001 657702.8061 6860594.9691 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1518,14 +1395,14 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_014_s86">
+        <bldg:WallSurface gml:id="building_014_s79">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657714.0034 6860625.0486 35.0000 657724.4253 6860621.1690 35.0000 657724.4253 6860621.1690 48.7416 657719.2143 6860623.1088 53.5130 657714.0034 6860625.0486 48.7416 657714.0034 6860625.0486 35.0000</gml:posList>
+                      <gml:posList>657702.8061 6860594.9691 35.0001 657717.4683 6860589.5109 35.0001 657717.4683 6860589.5111 61.0139 657710.1372 6860592.2402 67.9742 657702.8061 6860594.9692 61.0139 657702.8061 6860594.9691 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1535,14 +1412,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_014_s87">
+        <bldg:WallSurface gml:id="building_014_s80">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657724.4253 6860621.1690 35.0000 657728.4400 6860631.9537 35.0000 657728.4400 6860631.9537 48.7416 657724.4253 6860621.1690 48.7416 657724.4253 6860621.1690 35.0000</gml:posList>
+                      <gml:posList>657717.4683 6860589.5109 35.0001 657721.8232 6860601.2095 35.0001 657721.8231 6860601.2096 61.0139 657717.4683 6860589.5111 61.0139 657717.4683 6860589.5109 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1552,14 +1429,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_014_s88">
+        <bldg:WallSurface gml:id="building_014_s81">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657728.4400 6860631.9537 35.0000 657718.0181 6860635.8333 35.0000 657718.0181 6860635.8333 48.7416 657723.2290 6860633.8935 53.5130 657728.4400 6860631.9537 48.7416 657728.4400 6860631.9537 35.0000</gml:posList>
+                      <gml:posList>657721.8232 6860601.2095 35.0001 657707.1610 6860606.6676 35.0000 657707.1610 6860606.6677 61.0138 657714.4920 6860603.9387 67.9742 657721.8231 6860601.2096 61.0139 657721.8232 6860601.2095 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1569,14 +1446,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_014_s89">
+        <bldg:WallSurface gml:id="building_014_s82">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657718.0181 6860635.8333 35.0000 657714.0034 6860625.0486 35.0000 657714.0034 6860625.0486 48.7416 657718.0181 6860635.8333 48.7416 657718.0181 6860635.8333 35.0000</gml:posList>
+                      <gml:posList>657707.1610 6860606.6676 35.0000 657702.8061 6860594.9691 35.0001 657702.8061 6860594.9692 61.0139 657707.1610 6860606.6677 61.0138 657707.1610 6860606.6676 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1586,14 +1463,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_014_s90">
+        <bldg:RoofSurface gml:id="building_014_s83">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657714.0034 6860625.0486 48.7416 657719.2143 6860623.1088 53.5130 657723.2290 6860633.8935 53.5130 657718.0181 6860635.8333 48.7416 657714.0034 6860625.0486 48.7416</gml:posList>
+                      <gml:posList>657702.8061 6860594.9692 61.0139 657710.1372 6860592.2402 67.9742 657714.4920 6860603.9387 67.9742 657707.1610 6860606.6677 61.0138 657702.8061 6860594.9692 61.0139</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1603,14 +1480,137 @@
         </bldg:RoofSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_014_s91">
+        <bldg:RoofSurface gml:id="building_014_s84">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657724.4253 6860621.1690 48.7416 657728.4400 6860631.9537 48.7416 657723.2290 6860633.8935 53.5130 657719.2143 6860623.1088 53.5130 657724.4253 6860621.1690 48.7416</gml:posList>
+                      <gml:posList>657717.4683 6860589.5111 61.0139 657721.8231 6860601.2096 61.0139 657714.4920 6860603.9387 67.9742 657710.1372 6860592.2402 67.9742 657717.4683 6860589.5111 61.0139</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+    </bldg:Building>
+  </core:cityObjectMember>
+  <core:cityObjectMember>
+    <bldg:Building gml:id="building_015">
+      <bldg:boundedBy>
+        <bldg:GroundSurface gml:id="building_015_s85">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657709.6436 6860605.7435 35.0000 657713.1480 6860615.1573 35.0000 657726.2107 6860610.2946 35.0001 657722.7064 6860600.8808 35.0001 657709.6436 6860605.7435 35.0000</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:GroundSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_015_s86">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657709.6436 6860605.7435 35.0000 657722.7064 6860600.8808 35.0001 657722.7063 6860600.8809 72.6578 657716.1749 6860603.3123 76.9092 657709.6436 6860605.7436 72.6577 657709.6436 6860605.7435 35.0000</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_015_s87">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657722.7064 6860600.8808 35.0001 657726.2107 6860610.2946 35.0001 657726.2106 6860610.2947 72.6577 657722.7063 6860600.8809 72.6578 657722.7064 6860600.8808 35.0001</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_015_s88">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657726.2107 6860610.2946 35.0001 657713.1480 6860615.1573 35.0000 657713.1480 6860615.1574 72.6577 657719.6793 6860612.7260 76.9092 657726.2106 6860610.2947 72.6577 657726.2107 6860610.2946 35.0001</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_015_s89">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657713.1480 6860615.1573 35.0000 657709.6436 6860605.7435 35.0000 657709.6436 6860605.7436 72.6577 657713.1480 6860615.1574 72.6577 657713.1480 6860615.1573 35.0000</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_015_s90">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657709.6436 6860605.7436 72.6577 657716.1749 6860603.3123 76.9092 657719.6793 6860612.7260 76.9092 657713.1480 6860615.1574 72.6577 657709.6436 6860605.7436 72.6577</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_015_s91">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657722.7063 6860600.8809 72.6578 657726.2106 6860610.2947 72.6577 657719.6793 6860612.7260 76.9092 657716.1749 6860603.3123 76.9092 657722.7063 6860600.8809 72.6578</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1631,7 +1631,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657723.4852 6860650.5196 35.0001 657727.2845 6860660.7255 35.0001 657742.1367 6860655.1967 35.0002 657738.3375 6860644.9907 35.0001 657723.4852 6860650.5196 35.0001</gml:posList>
+                      <gml:posList>657710.6654 6860616.0815 35.0000 657716.4144 6860631.5252 35.0000 657727.7199 6860627.3166 35.0000 657721.9709 6860611.8729 35.0000 657710.6654 6860616.0815 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1648,7 +1648,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657723.4852 6860650.5196 35.0001 657738.3375 6860644.9907 35.0001 657738.3374 6860644.9907 45.9630 657730.9113 6860647.7551 50.9650 657723.4852 6860650.5195 45.9630 657723.4852 6860650.5196 35.0001</gml:posList>
+                      <gml:posList>657710.6654 6860616.0815 35.0000 657721.9709 6860611.8729 35.0000 657721.9709 6860611.8729 42.7707 657710.6653 6860616.0815 42.7707 657710.6654 6860616.0815 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1665,7 +1665,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657738.3375 6860644.9907 35.0001 657742.1367 6860655.1967 35.0002 657742.1367 6860655.1966 45.9631 657738.3374 6860644.9907 45.9630 657738.3375 6860644.9907 35.0001</gml:posList>
+                      <gml:posList>657721.9709 6860611.8729 35.0000 657727.7199 6860627.3166 35.0000 657727.7199 6860627.3166 42.7707 657721.9709 6860611.8729 42.7707 657721.9709 6860611.8729 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1682,7 +1682,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657742.1367 6860655.1967 35.0002 657727.2845 6860660.7255 35.0001 657727.2844 6860660.7255 45.9631 657734.7105 6860657.9610 50.9651 657742.1367 6860655.1966 45.9631 657742.1367 6860655.1967 35.0002</gml:posList>
+                      <gml:posList>657727.7199 6860627.3166 35.0000 657716.4144 6860631.5252 35.0000 657716.4144 6860631.5252 42.7707 657727.7199 6860627.3166 42.7707 657727.7199 6860627.3166 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1699,7 +1699,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657727.2845 6860660.7255 35.0001 657723.4852 6860650.5196 35.0001 657723.4852 6860650.5195 45.9630 657727.2844 6860660.7255 45.9631 657727.2845 6860660.7255 35.0001</gml:posList>
+                      <gml:posList>657716.4144 6860631.5252 35.0000 657710.6654 6860616.0815 35.0000 657710.6653 6860616.0815 42.7707 657716.4144 6860631.5252 42.7707 657716.4144 6860631.5252 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1716,24 +1716,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657723.4852 6860650.5195 45.9630 657730.9113 6860647.7551 50.9650 657734.7105 6860657.9610 50.9651 657727.2844 6860660.7255 45.9631 657723.4852 6860650.5195 45.9630</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:RoofSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_016_s98">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657738.3374 6860644.9907 45.9630 657742.1367 6860655.1966 45.9631 657734.7105 6860657.9610 50.9651 657730.9113 6860647.7551 50.9650 657738.3374 6860644.9907 45.9630</gml:posList>
+                      <gml:posList>657710.6653 6860616.0815 42.7707 657721.9709 6860611.8729 42.7707 657727.7199 6860627.3166 42.7707 657716.4144 6860631.5252 42.7707 657710.6653 6860616.0815 42.7707</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1747,14 +1730,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_017">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_017_s99">
+        <bldg:GroundSurface gml:id="building_017_s98">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657727.2845 6860660.7255 35.0001 657733.0472 6860676.2060 35.0003 657743.2733 6860672.3992 35.0003 657737.5106 6860656.9188 35.0002 657727.2845 6860660.7255 35.0001</gml:posList>
+                      <gml:posList>657716.4144 6860631.5252 35.0000 657721.5690 6860645.3720 35.0000 657735.9320 6860640.0253 35.0001 657730.7774 6860626.1784 35.0001 657716.4144 6860631.5252 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1764,6 +1747,23 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_017_s99">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657716.4144 6860631.5252 35.0000 657730.7774 6860626.1784 35.0001 657730.7773 6860626.1784 45.0421 657716.4144 6860631.5252 45.0421 657716.4144 6860631.5252 35.0000</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
         <bldg:WallSurface gml:id="building_017_s100">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
@@ -1771,7 +1771,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657727.2845 6860660.7255 35.0001 657737.5106 6860656.9188 35.0002 657737.5105 6860656.9187 55.7439 657727.2844 6860660.7254 55.7438 657727.2845 6860660.7255 35.0001</gml:posList>
+                      <gml:posList>657730.7774 6860626.1784 35.0001 657735.9320 6860640.0253 35.0001 657735.9319 6860640.0252 45.0422 657730.7773 6860626.1784 45.0421 657730.7774 6860626.1784 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1788,7 +1788,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657737.5106 6860656.9188 35.0002 657743.2733 6860672.3992 35.0003 657743.2732 6860672.3991 55.7440 657737.5105 6860656.9187 55.7439 657737.5106 6860656.9188 35.0002</gml:posList>
+                      <gml:posList>657735.9320 6860640.0253 35.0001 657721.5690 6860645.3720 35.0000 657721.5690 6860645.3720 45.0421 657735.9319 6860640.0252 45.0422 657735.9320 6860640.0253 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1805,7 +1805,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657743.2733 6860672.3992 35.0003 657733.0472 6860676.2060 35.0003 657733.0471 6860676.2058 55.7440 657743.2732 6860672.3991 55.7440 657743.2733 6860672.3992 35.0003</gml:posList>
+                      <gml:posList>657721.5690 6860645.3720 35.0000 657716.4144 6860631.5252 35.0000 657716.4144 6860631.5252 45.0421 657721.5690 6860645.3720 45.0421 657721.5690 6860645.3720 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1815,31 +1815,14 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_017_s103">
+        <bldg:RoofSurface gml:id="building_017_s103">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657733.0472 6860676.2060 35.0003 657727.2845 6860660.7255 35.0001 657727.2844 6860660.7254 55.7438 657733.0471 6860676.2058 55.7440 657733.0472 6860676.2060 35.0003</gml:posList>
-                    </gml:LinearRing>
-                  </gml:exterior>
-                </gml:Polygon>
-              </gml:surfaceMember>
-            </gml:MultiSurface>
-          </bldg:lod2MultiSurface>
-        </bldg:WallSurface>
-      </bldg:boundedBy>
-      <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_017_s104">
-          <bldg:lod2MultiSurface>
-            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
-              <gml:surfaceMember>
-                <gml:Polygon>
-                  <gml:exterior>
-                    <gml:LinearRing>
-                      <gml:posList>657727.2844 6860660.7254 55.7438 657737.5105 6860656.9187 55.7439 657743.2732 6860672.3991 55.7440 657733.0471 6860676.2058 55.7440 657727.2844 6860660.7254 55.7438</gml:posList>
+                      <gml:posList>657716.4144 6860631.5252 45.0421 657730.7773 6860626.1784 45.0421 657735.9319 6860640.0252 45.0422 657721.5690 6860645.3720 45.0421 657716.4144 6860631.5252 45.0421</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1853,14 +1836,14 @@
   <core:cityObjectMember>
     <bldg:Building gml:id="building_018">
       <bldg:boundedBy>
-        <bldg:GroundSurface gml:id="building_018_s105">
+        <bldg:GroundSurface gml:id="building_018_s104">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657733.0472 6860676.2060 35.0003 657736.8476 6860686.4151 35.0004 657747.0281 6860682.6254 35.0004 657743.2277 6860672.4162 35.0003 657733.0472 6860676.2060 35.0003</gml:posList>
+                      <gml:posList>657721.5690 6860645.3720 35.0000 657724.8523 6860654.1919 35.0001 657734.3004 6860650.6748 35.0001 657731.0171 6860641.8548 35.0001 657721.5690 6860645.3720 35.0000</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1870,6 +1853,23 @@
         </bldg:GroundSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_018_s105">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657721.5690 6860645.3720 35.0000 657731.0171 6860641.8548 35.0001 657731.0171 6860641.8548 43.2326 657721.5690 6860645.3720 43.2326 657721.5690 6860645.3720 35.0000</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
         <bldg:WallSurface gml:id="building_018_s106">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
@@ -1877,7 +1877,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657733.0472 6860676.2060 35.0003 657743.2277 6860672.4162 35.0003 657743.2276 6860672.4161 47.3036 657738.1374 6860674.3110 52.1542 657733.0471 6860676.2059 47.3035 657733.0472 6860676.2060 35.0003</gml:posList>
+                      <gml:posList>657731.0171 6860641.8548 35.0001 657734.3004 6860650.6748 35.0001 657734.3004 6860650.6748 43.2327 657731.0171 6860641.8548 43.2326 657731.0171 6860641.8548 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1894,7 +1894,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657743.2277 6860672.4162 35.0003 657747.0281 6860682.6254 35.0004 657747.0281 6860682.6253 47.3037 657743.2276 6860672.4161 47.3036 657743.2277 6860672.4162 35.0003</gml:posList>
+                      <gml:posList>657734.3004 6860650.6748 35.0001 657724.8523 6860654.1919 35.0001 657724.8522 6860654.1919 43.2326 657734.3004 6860650.6748 43.2327 657734.3004 6860650.6748 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1911,7 +1911,7 @@
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657747.0281 6860682.6254 35.0004 657736.8476 6860686.4151 35.0004 657736.8475 6860686.4150 47.3037 657741.9378 6860684.5201 52.1543 657747.0281 6860682.6253 47.3037 657747.0281 6860682.6254 35.0004</gml:posList>
+                      <gml:posList>657724.8523 6860654.1919 35.0001 657721.5690 6860645.3720 35.0000 657721.5690 6860645.3720 43.2326 657724.8522 6860654.1919 43.2326 657724.8523 6860654.1919 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1921,14 +1921,52 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:WallSurface gml:id="building_018_s109">
+        <bldg:RoofSurface gml:id="building_018_s109">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657736.8476 6860686.4151 35.0004 657733.0472 6860676.2060 35.0003 657733.0471 6860676.2059 47.3035 657736.8475 6860686.4150 47.3037 657736.8476 6860686.4151 35.0004</gml:posList>
+                      <gml:posList>657721.5690 6860645.3720 43.2326 657731.0171 6860641.8548 43.2326 657734.3004 6860650.6748 43.2327 657724.8522 6860654.1919 43.2326 657721.5690 6860645.3720 43.2326</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+    </bldg:Building>
+  </core:cityObjectMember>
+  <core:cityObjectMember>
+    <bldg:Building gml:id="building_019">
+      <bldg:boundedBy>
+        <bldg:GroundSurface gml:id="building_019_s110">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657724.8523 6860654.1919 35.0001 657729.9697 6860667.9389 35.0002 657742.6236 6860663.2284 35.0002 657737.5061 6860649.4814 35.0001 657724.8523 6860654.1919 35.0001</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:GroundSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_019_s111">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657724.8523 6860654.1919 35.0001 657737.5061 6860649.4814 35.0001 657737.5060 6860649.4813 70.5306 657731.1790 6860651.8365 75.0409 657724.8522 6860654.1918 70.5306 657724.8523 6860654.1919 35.0001</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1938,14 +1976,65 @@
         </bldg:WallSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_018_s110">
+        <bldg:WallSurface gml:id="building_019_s112">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657733.0471 6860676.2059 47.3035 657738.1374 6860674.3110 52.1542 657741.9378 6860684.5201 52.1543 657736.8475 6860686.4150 47.3037 657733.0471 6860676.2059 47.3035</gml:posList>
+                      <gml:posList>657737.5061 6860649.4814 35.0001 657742.6236 6860663.2284 35.0002 657742.6234 6860663.2282 70.5307 657737.5060 6860649.4813 70.5306 657737.5061 6860649.4814 35.0001</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_019_s113">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657742.6236 6860663.2284 35.0002 657729.9697 6860667.9389 35.0002 657729.9695 6860667.9387 70.5307 657736.2964 6860665.5834 75.0410 657742.6234 6860663.2282 70.5307 657742.6236 6860663.2284 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_019_s114">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657729.9697 6860667.9389 35.0002 657724.8523 6860654.1919 35.0001 657724.8522 6860654.1918 70.5306 657729.9695 6860667.9387 70.5307 657729.9697 6860667.9389 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_019_s115">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657724.8522 6860654.1918 70.5306 657731.1790 6860651.8365 75.0409 657736.2964 6860665.5834 75.0410 657729.9695 6860667.9387 70.5307 657724.8522 6860654.1918 70.5306</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
@@ -1955,14 +2044,260 @@
         </bldg:RoofSurface>
       </bldg:boundedBy>
       <bldg:boundedBy>
-        <bldg:RoofSurface gml:id="building_018_s111">
+        <bldg:RoofSurface gml:id="building_019_s116">
           <bldg:lod2MultiSurface>
             <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
               <gml:surfaceMember>
                 <gml:Polygon>
                   <gml:exterior>
                     <gml:LinearRing>
-                      <gml:posList>657743.2276 6860672.4161 47.3036 657747.0281 6860682.6253 47.3037 657741.9378 6860684.5201 52.1543 657738.1374 6860674.3110 52.1542 657743.2276 6860672.4161 47.3036</gml:posList>
+                      <gml:posList>657737.5060 6860649.4813 70.5306 657742.6234 6860663.2282 70.5307 657736.2964 6860665.5834 75.0410 657731.1790 6860651.8365 75.0409 657737.5060 6860649.4813 70.5306</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+    </bldg:Building>
+  </core:cityObjectMember>
+  <core:cityObjectMember>
+    <bldg:Building gml:id="building_020">
+      <bldg:boundedBy>
+        <bldg:GroundSurface gml:id="building_020_s117">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657729.9697 6860667.9389 35.0002 657733.4568 6860677.3064 35.0003 657747.3782 6860672.1241 35.0003 657743.8911 6860662.7566 35.0002 657729.9697 6860667.9389 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:GroundSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_020_s118">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657729.9697 6860667.9389 35.0002 657743.8911 6860662.7566 35.0002 657743.8910 6860662.7565 46.3429 657736.9303 6860665.3476 51.0119 657729.9696 6860667.9388 46.3429 657729.9697 6860667.9389 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_020_s119">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657743.8911 6860662.7566 35.0002 657747.3782 6860672.1241 35.0003 657747.3782 6860672.1240 46.3430 657743.8910 6860662.7565 46.3429 657743.8911 6860662.7566 35.0002</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_020_s120">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657747.3782 6860672.1241 35.0003 657733.4568 6860677.3064 35.0003 657733.4568 6860677.3064 46.3430 657740.4174 6860674.7151 51.0119 657747.3782 6860672.1240 46.3430 657747.3782 6860672.1241 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_020_s121">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657733.4568 6860677.3064 35.0003 657729.9697 6860667.9389 35.0002 657729.9696 6860667.9388 46.3429 657733.4568 6860677.3064 46.3430 657733.4568 6860677.3064 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_020_s122">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657729.9696 6860667.9388 46.3429 657736.9303 6860665.3476 51.0119 657740.4174 6860674.7151 51.0119 657733.4568 6860677.3064 46.3430 657729.9696 6860667.9388 46.3429</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_020_s123">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657743.8910 6860662.7565 46.3429 657747.3782 6860672.1240 46.3430 657740.4174 6860674.7151 51.0119 657736.9303 6860665.3476 51.0119 657743.8910 6860662.7565 46.3429</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+    </bldg:Building>
+  </core:cityObjectMember>
+  <core:cityObjectMember>
+    <bldg:Building gml:id="building_021">
+      <bldg:boundedBy>
+        <bldg:GroundSurface gml:id="building_021_s124">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657733.4568 6860677.3064 35.0003 657737.1373 6860687.1932 35.0004 657751.0248 6860682.0235 35.0004 657747.3444 6860672.1367 35.0003 657733.4568 6860677.3064 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:GroundSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_021_s125">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657733.4568 6860677.3064 35.0003 657747.3444 6860672.1367 35.0003 657747.3442 6860672.1365 62.9567 657740.4004 6860674.7213 68.8348 657733.4567 6860677.3062 62.9567 657733.4568 6860677.3064 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_021_s126">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657747.3444 6860672.1367 35.0003 657751.0248 6860682.0235 35.0004 657751.0246 6860682.0232 62.9568 657747.3442 6860672.1365 62.9567 657747.3444 6860672.1367 35.0003</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_021_s127">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657751.0248 6860682.0235 35.0004 657737.1373 6860687.1932 35.0004 657737.1371 6860687.1930 62.9568 657744.0808 6860684.6080 68.8349 657751.0246 6860682.0232 62.9568 657751.0248 6860682.0235 35.0004</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:WallSurface gml:id="building_021_s128">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657737.1373 6860687.1932 35.0004 657733.4568 6860677.3064 35.0003 657733.4567 6860677.3062 62.9567 657737.1371 6860687.1930 62.9568 657737.1373 6860687.1932 35.0004</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:WallSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_021_s129">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657733.4567 6860677.3062 62.9567 657740.4004 6860674.7213 68.8348 657744.0808 6860684.6080 68.8349 657737.1371 6860687.1930 62.9568 657733.4567 6860677.3062 62.9567</gml:posList>
+                    </gml:LinearRing>
+                  </gml:exterior>
+                </gml:Polygon>
+              </gml:surfaceMember>
+            </gml:MultiSurface>
+          </bldg:lod2MultiSurface>
+        </bldg:RoofSurface>
+      </bldg:boundedBy>
+      <bldg:boundedBy>
+        <bldg:RoofSurface gml:id="building_021_s130">
+          <bldg:lod2MultiSurface>
+            <gml:MultiSurface srsName="EPSG:2154" srsDimension="3">
+              <gml:surfaceMember>
+                <gml:Polygon>
+                  <gml:exterior>
+                    <gml:LinearRing>
+                      <gml:posList>657747.3442 6860672.1365 62.9567 657751.0246 6860682.0232 62.9568 657744.0808 6860684.6080 68.8349 657740.4004 6860674.7213 68.8348 657747.3442 6860672.1365 62.9567</gml:posList>
                     </gml:LinearRing>
                   </gml:exterior>
                 </gml:Polygon>
