@@ -22,18 +22,12 @@ struct RunArgs {
 
 void Run(const RunArgs& a) {
   ReconstructOptions options = ReconstructOptions::FromPreset(ParsePreset(a.preset));
-  // The contract's default: fused where geometry is given, colour otherwise; the manifest is
-  // read by the run, so "fused" is resolved there against its geometry.
+  // Unset: the run resolves the contract's default (fused where the manifest lists geometry).
   if (!a.masks.empty()) options.masks = ParseMaskSource(a.masks);
   options.threads = a.threads;
   if (a.dome_height_px) options.dome_height_px = *a.dome_height_px;
   options.Check();
   const auto progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  if (a.masks.empty()) {
-    // Default: fused where the manifest lists geometry (CONTRACT.md).
-    const SegmentManifest probe = LoadSegmentForRun(a.manifest);
-    if (!probe.geometry.empty()) options.masks = MaskSource::kFused;
-  }
   Reconstruction rec = ReconstructSegment(a.manifest, options, progress);
   WriteReconstruction(a.out, rec, progress);
   if (!rec.ok()) throw ProcessingError(rec.report.failure + " (report: " + a.out + "/report.json)");

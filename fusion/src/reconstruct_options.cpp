@@ -33,6 +33,11 @@ Preset ParsePreset(const std::string& text) {
   throw InputError("--preset '" + text + "' is not one of: fast, balanced, accurate");
 }
 
+MaskSource ResolvedMaskSource(const ReconstructOptions& options, bool has_geometry) {
+  if (options.masks) return *options.masks;
+  return has_geometry ? MaskSource::kFused : MaskSource::kColour;
+}
+
 ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
   ReconstructOptions o;
   o.preset = preset;

@@ -67,13 +67,14 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.segment = m.name;
   r.preset = ToString(o.preset);
   r.threads = threads;
-  r.masks_requested = ToString(o.masks);
+  const MaskSource requested = ResolvedMaskSource(o, !m.geometry.empty());
+  r.masks_requested = ToString(requested);
   r.masks_used = ToString(MaskSource::kColour);
   r.dome_width_px = 2 * o.dome_height_px;
   r.dome_height_px = o.dome_height_px;
   r.pixel_stride_px = o.pixel_stride_px;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
-  if (o.masks == MaskSource::kFused) {
+  if (requested == MaskSource::kFused) {
     r.warnings.push_back("--masks fused: geometry masks not available yet; colour masks used");
   }
 }
@@ -142,7 +143,7 @@ class Pipeline {
            const ProgressCallback& progress, Reconstruction& rec)
       : m_(manifest), o_(options), threads_(threads), progress_(progress), rec_(rec),
         report_(rec.report) {
-    settings_.mask.source = o_.masks;
+    settings_.mask.source = ResolvedMaskSource(o_, !m_.geometry.empty());
     settings_.stride_px = o_.pixel_stride_px;
     settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
     settings_.subsampling.max_per_cell = o_.fit_max_per_cell;

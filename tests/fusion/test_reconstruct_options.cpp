@@ -43,6 +43,14 @@ TEST(MaskSources, ColourAndFusedOnly) {
   EXPECT_NE(message.find("colour, fused"), std::string::npos) << message;
 }
 
+TEST(MaskSources, DefaultIsFusedWhereGeometryIsGiven) {
+  ReconstructOptions o;
+  EXPECT_EQ(ResolvedMaskSource(o, true), MaskSource::kFused);
+  EXPECT_EQ(ResolvedMaskSource(o, false), MaskSource::kColour);
+  o.masks = MaskSource::kColour;
+  EXPECT_EQ(ResolvedMaskSource(o, true), MaskSource::kColour);
+}
+
 TEST(ReconstructOptionsCheck, NamesTheBadField) {
   ReconstructOptions o;
   o.threads = -1;

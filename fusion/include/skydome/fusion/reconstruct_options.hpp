@@ -2,6 +2,7 @@
 // The knobs of one segment's reconstruction (`skydome run`), as presets and as a plain struct.
 // docs/pipeline.md lists what each preset sets; the preset values are provisional (a later issue
 // measures the trade between speed and accuracy).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,9 @@ struct ReconstructOptions {
   /// Worker threads for the per-image stage and the fit; 0 (default): all cores. The outputs do
   /// not depend on it.
   int threads = 0;
-  MaskSource masks = MaskSource::kColour;
+  /// Unset (default): the contract's default, fused where the manifest lists geometry, colour
+  /// otherwise (ResolvedMaskSource).
+  std::optional<MaskSource> masks;
   /// Height of the dome grid, px (width 2 x height). balanced 256 (fast 128, accurate 512).
   int dome_height_px = 256;
   /// Every pixel_stride_px-th pixel in x and y becomes a sky sample (its weight is the solid angle
@@ -64,5 +67,8 @@ struct ReconstructOptions {
   /// Throws InputError naming the field (as its command-line option where it has one).
   void Check() const;
 };
+
+/// `options.masks`, or its default for a manifest with (`has_geometry`) or without geometry.
+MaskSource ResolvedMaskSource(const ReconstructOptions& options, bool has_geometry);
 
 }  // namespace skydome
