@@ -305,6 +305,21 @@ TEST(RunCommand, BadManifestExitsTwoNamingTheKeyAndWritesNothing) {
   EXPECT_EQ(run2.exit_code, 2) << run2.output;
   EXPECT_TRUE(Has(run2.output, "images[2]") && Has(run2.output, "rotation_wxyz")) << run2.output;
   EXPECT_FALSE(fs::exists(out));
+
+  // An image whose size is not its camera's, and a missing image: exit 2 naming the entry.
+  const fs::path seg3 = EditedSegment("bad_size", [](json& m) {
+    const std::string camera = m["images"][1]["camera"];
+    m["cameras"][camera]["width"] = 320;
+  });
+  const CliRun run3 = RunCli("run " + (seg3 / "segment.json").string() + " -o " + out.string());
+  EXPECT_EQ(run3.exit_code, 2) << run3.output;
+  EXPECT_TRUE(Has(run3.output, "images[1].file") && Has(run3.output, "640 x 480")) << run3.output;
+  EXPECT_FALSE(fs::exists(out));
+  const fs::path seg4 = EditedSegment("missing_image", [](json& m) { m["images"][3]["file"] = "images/nowhere.png"; });
+  const CliRun run4 = RunCli("run " + (seg4 / "segment.json").string() + " -o " + out.string());
+  EXPECT_EQ(run4.exit_code, 2) << run4.output;
+  EXPECT_TRUE(Has(run4.output, "images[3].file") && Has(run4.output, "nowhere.png")) << run4.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
