@@ -1,6 +1,7 @@
 // Perez on enough blue sky, else the CIE overcast sky by its scale, else uniform.
 #include "skydome/fusion/sky_model_choice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -145,8 +146,10 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   ScaleFitOptions scale_options;
   scale_options.reliable_only = false;
   for (const SkySample& s : in.sky_fit_samples) scale_options.reliable_only |= s.reliable;
-  report.fit_samples = static_cast<int>(in.sky_fit_samples.size());
-  report.fit_cells = DistinctCells(in.sky_fit_samples);
+  std::vector<SkySample> used = in.sky_fit_samples;
+  if (scale_options.reliable_only) std::erase_if(used, [](const SkySample& s) { return !s.reliable; });
+  report.fit_samples = static_cast<int>(used.size());
+  report.fit_cells = DistinctCells(used);
   try {
     const ScaleFitResult overcast = FitCieOvercastSkyScale(in.sky_fit_samples, scale_options);
     if (ScaleIsUsable(overcast)) {
