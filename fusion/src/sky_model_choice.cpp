@@ -142,14 +142,12 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
         << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %)";
   }
 
-  // The overcast fallback, on every sky label; the reliable samples alone when there are any.
+  // The overcast fallback, on every sky sample of every image (under an overcast sky no image
+  // has the sun in view, so none is set apart).
   ScaleFitOptions scale_options;
   scale_options.reliable_only = false;
-  for (const SkySample& s : in.sky_fit_samples) scale_options.reliable_only |= s.reliable;
-  std::vector<SkySample> used = in.sky_fit_samples;
-  if (scale_options.reliable_only) std::erase_if(used, [](const SkySample& s) { return !s.reliable; });
-  report.fit_samples = static_cast<int>(used.size());
-  report.fit_cells = DistinctCells(used);
+  report.fit_samples = static_cast<int>(in.sky_fit_samples.size());
+  report.fit_cells = DistinctCells(in.sky_fit_samples);
   try {
     const ScaleFitResult overcast = FitCieOvercastSkyScale(in.sky_fit_samples, scale_options);
     if (ScaleIsUsable(overcast)) {
@@ -161,7 +159,6 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   } catch (const InputError& e) {
     why << "; no CIE overcast scale: " << e.what();
   }
-  scale_options.reliable_only = false;
   const ScaleFitResult uniform = FitUniformSkyScale(in.sky_fit_samples, scale_options);
   report.reason = why.str() + "; uniform sky";
   return ScaledModel(uniform, false, std::move(report));

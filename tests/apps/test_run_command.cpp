@@ -35,7 +35,7 @@ const fs::path kSegment = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "clear_sma
 const fs::path kRun = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "run_clear_small";
 const fs::path kRunT2 = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "run_clear_small_t2";
 constexpr double kPi = std::numbers::pi;
-// Measured 0.902 (0.871 before the synth fixes of main f89b69f) with the provisional colour masks
+// Measured 0.898 (0.871 before the synth fixes of main f89b69f) with the provisional colour masks
 // (docs/pipeline.md): walls taken as sky darken the low sky. It is to come down with the tuned and
 // fused masks; the bound only guards against worse.
 constexpr double kCorrectedRmseBound = 0.97;
@@ -192,7 +192,7 @@ TEST(RunCommand, DomeHasTheTruthsUnitsNearTheZenith) {
     std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2, ratio.end());
     const double median = ratio[ratio.size() / 2];
     std::cout << "channel " << c << ": median dome / truth within 30 deg of the zenith " << median << "\n";
-    // Measured 0.9993..0.9998 (1.05..1.13 on the fixture before main f89b69f, whose veil was
+    // Measured 1.001..1.005 (1.05..1.13 on the fixture before main f89b69f, whose veil was
     // larger: it is not corrected here, no blue sky being found).
     EXPECT_GT(median, 0.9) << c;
     EXPECT_LT(median, 1.15) << c;
