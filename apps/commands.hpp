@@ -9,5 +9,6 @@ void AddSunCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddSkyCommand(CLI::App& app);
 void AddSynthCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
 
 }  // namespace skydome::cli

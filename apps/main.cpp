@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   skydome::cli::AddInfoCommand(app);
   skydome::cli::AddSkyCommand(app);
   skydome::cli::AddSynthCommand(app);
+  skydome::cli::AddEvalCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

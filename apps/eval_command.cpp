@@ -1,0 +1,123 @@
+// `skydome eval --truth DIR/truth --result OUT [--json]`: a result of `skydome run` against the
+// truth of a synthetic segment (CONTRACT.md, "Measures"; docs/evaluation.md).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "skydome/fusion/evaluation.hpp"
+
+namespace skydome::cli {
+namespace {
+
+struct EvalArgs {
+  std::string truth;
+  std::string result;
+  bool json = false;
+};
+
+std::string Percent(const std::optional<double>& value) {
+  if (!value) return "     -";
+  char text[32];
+  std::snprintf(text, sizeof text, "%6.2f", 100.0 * *value);
+  return text;
+}
+
+std::string Percent(double value) { return Percent(std::optional<double>(value)); }
+
+void PrintMaskRow(const std::string& name, const MaskCounts& counts) {
+  const MaskRates r = RatesOf(counts);
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-28s %9lld %s %s %s   %s %s\n", name.c_str(),
+                static_cast<long long>(counts.counted), Percent(r.error_rate).c_str(),
+                Percent(r.false_sky).c_str(), Percent(r.missed_sky).c_str(),
+                Percent(r.false_sky_within_truth_not_sky).c_str(),
+                Percent(r.missed_sky_within_truth_sky).c_str());
+  std::cout << line;
+}
+
+void PrintMasks(const MaskEvaluation& masks) {
+  std::cout << "Masks (%, over pixels above the true horizon and not overexposed)\n"
+            << "  image                          counted  error  false missed   false|not missed|sky\n";
+  for (const ImageMaskEvaluation& image : masks.images) PrintMaskRow(image.file, image.counts);
+  PrintMaskRow("pooled", masks.pooled);
+  std::cout << "  confusion (pooled counted pixels): truth label -> taken sky / taken not sky\n";
+  for (int label = 0; label < kTruthLabelCount; ++label) {
+    const auto& c = masks.pooled.confusion[label];
+    if (c[0] + c[1] == 0) continue;
+    char line[160];
+    std::snprintf(line, sizeof line, "    %-12s %-8s %10lld %10lld\n", TruthLabelName(label).c_str(),
+                  TruthLabelIsSky(label) ? "(sky)" : "", static_cast<long long>(c[1]),
+                  static_cast<long long>(c[0]));
+    std::cout << line;
+  }
+}
+
+std::string Rmse(const std::optional<RelativeRmse>& rmse) {
+  if (!rmse) return "     -      -      -      -";
+  char text[96];
+  std::snprintf(text, sizeof text, "%6.2f %6.2f %6.2f %6.2f", 100 * rmse->joint,
+                100 * rmse->per_channel[0], 100 * rmse->per_channel[1],
+                100 * rmse->per_channel[2]);
+  return text;
+}
+
+void PrintDomes(const Evaluation& e) {
+  std::cout << "\nDomes: relative RMSE (%), sun cap " << e.sun_exclusion_deg
+            << " deg left out; joint, R, G, B\n"
+            << "  dome           observed                     hemisphere\n";
+  for (const auto* dome : {&e.corrected, &e.model, &e.uncorrected}) {
+    if (!*dome) continue;
+    const DomeMeasures& m = (*dome)->measures;
+    std::cout << "  " << (*dome)->name << std::string(13 - (*dome)->name.size(), ' ')
+              << Rmse(m.observed) << "   " << Rmse(m.hemisphere)
+              << (m.resampled ? "  (resampled to the truth's grid)" : "") << "\n";
+  }
+  std::cout << "\nIrradiance: relative error (%) of the channel mean [R G B]\n";
+  for (const auto* dome : {&e.corrected, &e.model, &e.uncorrected}) {
+    if (!*dome) continue;
+    const IrradianceErrors& i = (*dome)->measures.irradiance;
+    std::cout << "  " << (*dome)->name << "\n";
+    for (const auto& [name, plane] :
+         {std::pair{"horizontal", &i.horizontal}, std::pair{"north", &i.north},
+          std::pair{"east", &i.east}, std::pair{"south", &i.south}, std::pair{"west", &i.west}}) {
+      char line[160];
+      std::snprintf(line, sizeof line, "    %-11s %s  [%s %s %s]\n", name,
+                    Percent(plane->rel_err).c_str(), Percent(plane->rel_err_per_channel[0]).c_str(),
+                    Percent(plane->rel_err_per_channel[1]).c_str(),
+                    Percent(plane->rel_err_per_channel[2]).c_str());
+      std::cout << line;
+    }
+  }
+}
+
+void Run(const EvalArgs& args) {
+  const Evaluation evaluation = EvaluateResult(args.truth, args.result);
+  for (const std::string& warning : evaluation.warnings) std::cerr << "warning: " << warning << "\n";
+  if (args.json) {
+    std::cout << EvaluationToJson(evaluation) << "\n";
+    return;
+  }
+  std::cout << "skydome eval: " << args.result << " against " << args.truth << "\n\n";
+  if (evaluation.masks) PrintMasks(*evaluation.masks);
+  if (evaluation.corrected || evaluation.model || evaluation.uncorrected) PrintDomes(evaluation);
+  std::cout << "\nLight simulation (paper section 4.2): not computed yet\n";
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand(
+      "eval",
+      "Score a result folder of `skydome run` against the truth of a synthetic segment "
+      "(mask error rates, dome relative RMSE, irradiance errors; docs/evaluation.md)");
+  cmd->add_option("--truth", args->truth, "the segment's truth folder, DIR/truth")->required();
+  cmd->add_option("--result", args->result, "the result folder of skydome run")->required();
+  cmd->add_flag("--json", args->json, "print one JSON object on stdout instead of the tables");
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace skydome::cli

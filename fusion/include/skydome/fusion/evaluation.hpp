@@ -1,0 +1,67 @@
+#pragma once
+// `skydome eval`: a result folder of `skydome run` against the truth of a synthetic segment
+// (CONTRACT.md, "Measures"; docs/evaluation.md). Reads files only: DIR/truth/truth.json, the truth
+// dome and label PNGs, DIR/segment.json and its images (for the overexposure flags), and the
+// result's dome.exr, dome_model.exr, dome_uncorrected.exr, coverage.exr and masks/.
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "skydome/fusion/evaluation_dome.hpp"
+#include "skydome/fusion/evaluation_masks.hpp"
+
+namespace skydome {
+
+struct EvaluationOptions {
+  /// Radius (deg) of the cap around the sun's centre left out of the dome RMSE. Default: the
+  /// contract's 3 deg.
+  double sun_exclusion_deg = kSunExclusionRadiusDeg;
+};
+
+/// One result dome file and its measures.
+struct DomeEvaluation {
+  std::string name;  ///< "corrected" (dome.exr), "model" (dome_model.exr), "uncorrected"
+  std::filesystem::path file;
+  DomeMeasures measures;
+};
+
+/// The light simulation of the paper's section 4.2 (simulation/, written separately): a slot
+/// filled when that lands. Each entry is a named measure (fraction or the unit its name gives).
+struct LightEvaluation {
+  std::map<std::string, double> measures;
+};
+
+struct Evaluation {
+  std::filesystem::path truth_dir;
+  std::filesystem::path result_dir;
+  double sun_exclusion_deg = kSunExclusionRadiusDeg;
+  Eigen::Vector3d sun_dir_enu = Eigen::Vector3d::UnitZ();             ///< from truth.json
+  Eigen::Vector3d relative_to_truth = Eigen::Vector3d::Ones();        ///< from truth.json
+  /// nullopt when the result has no masks/ folder (a warning says so).
+  std::optional<MaskEvaluation> masks;
+  /// nullopt for a dome file the result does not hold.
+  std::optional<DomeEvaluation> corrected, model, uncorrected;
+  /// The paper's section 4.2 light simulation: not computed yet (JSON null).
+  std::optional<LightEvaluation> light;
+  std::vector<std::string> warnings;
+};
+
+/// Evaluates `result_dir` against `truth_dir` (the segment is truth_dir's parent). Throws
+/// InputError naming the file for: a missing or unreadable truth.json (or a key it lacks), truth
+/// dome, label PNG, segment.json, image, coverage.exr (when a result dome exists) or mask; a
+/// result dome that is not W = 2H; a coverage map whose grid is not its dome's; a mask or label
+/// PNG that is not 8-bit, one channel, of the image's size; a result holding neither a dome nor
+/// a masks/ folder.
+Evaluation EvaluateResult(const std::filesystem::path& truth_dir,
+                          const std::filesystem::path& result_dir,
+                          const EvaluationOptions& options = {});
+
+/// The JSON object of `skydome eval --json` (docs/evaluation.md gives every key): the contract's
+/// "mask", "dome" and "irradiance" (of dome.exr), "domes", "images", "confusion", "light",
+/// "warnings". `indent` < 0: one line.
+std::string EvaluationToJson(const Evaluation& evaluation, int indent = 2);
+
+}  // namespace skydome
