@@ -7,7 +7,8 @@
 namespace skydome {
 namespace {
 
-using nlohmann::json;
+// Ordered: the contract's keys first, as a reader expects them.
+using json = nlohmann::ordered_json;
 
 json Optional(const std::optional<double>& value) {
   return value ? json(*value) : json(nullptr);
@@ -99,25 +100,10 @@ json DomeJson(const std::optional<DomeEvaluation>& dome) {
 
 std::string EvaluationToJson(const Evaluation& evaluation, int indent) {
   json j;
-  j["truth"] = evaluation.truth_dir.string();
-  j["result"] = evaluation.result_dir.string();
-  j["sun_exclusion_deg"] = evaluation.sun_exclusion_deg;
-  j["sun_direction_enu"] = Array3(evaluation.sun_dir_enu);
-  j["relative_to_truth"] = Array3(evaluation.relative_to_truth);
-
   j["mask"] = nullptr;
-  j["images"] = json::array();
-  j["confusion"] = nullptr;
-  if (evaluation.masks) {
-    j["mask"] = MaskJson(evaluation.masks->pooled);
-    for (const ImageMaskEvaluation& image : evaluation.masks->images) {
-      j["images"].push_back(ImageJson(image));
-    }
-    j["confusion"] = ConfusionJson(evaluation.masks->pooled);
-  }
-
   j["dome"] = nullptr;
   j["irradiance"] = nullptr;
+  if (evaluation.masks) j["mask"] = MaskJson(evaluation.masks->pooled);
   if (evaluation.corrected) {
     const DomeMeasures& m = evaluation.corrected->measures;
     j["dome"] = {{"rmse_rel_observed", m.observed ? json(m.observed->joint) : json(nullptr)},
@@ -128,7 +114,14 @@ std::string EvaluationToJson(const Evaluation& evaluation, int indent) {
   j["domes"] = {{"corrected", DomeJson(evaluation.corrected)},
                 {"model", DomeJson(evaluation.model)},
                 {"uncorrected", DomeJson(evaluation.uncorrected)}};
-
+  j["images"] = json::array();
+  j["confusion"] = nullptr;
+  if (evaluation.masks) {
+    for (const ImageMaskEvaluation& image : evaluation.masks->images) {
+      j["images"].push_back(ImageJson(image));
+    }
+    j["confusion"] = ConfusionJson(evaluation.masks->pooled);
+  }
   // Paper section 4.2, simulation/: null until the light simulation lands.
   j["light"] = nullptr;
   if (evaluation.light) {
@@ -136,6 +129,11 @@ std::string EvaluationToJson(const Evaluation& evaluation, int indent) {
     for (const auto& [name, value] : evaluation.light->measures) j["light"][name] = value;
   }
   j["warnings"] = evaluation.warnings;
+  j["truth"] = evaluation.truth_dir.string();
+  j["result"] = evaluation.result_dir.string();
+  j["sun_exclusion_deg"] = evaluation.sun_exclusion_deg;
+  j["sun_direction_enu"] = Array3(evaluation.sun_dir_enu);
+  j["relative_to_truth"] = Array3(evaluation.relative_to_truth);
   return j.dump(indent);
 }
 
