@@ -190,6 +190,15 @@ std::vector<float> ElevationsFromTruePose(const Camera& camera, const Pose& pose
   return ElevationsDeg(rays_world, valid);
 }
 
+// masks/<image path>.png (CONTRACT.md); a path that would climb out of masks/ is looked for under
+// masks/_outside/ by its file name, where `skydome run` puts it.
+fs::path MaskRelativePath(const std::string& file) {
+  fs::path relative = fs::path(file).lexically_normal();
+  relative.replace_extension(".png");
+  const bool escapes = relative.is_absolute() || relative.empty() || *relative.begin() == "..";
+  return escapes ? fs::path("_outside") / relative.filename() : relative;
+}
+
 const ImageEntry& ManifestImage(const SegmentManifest& manifest, const TruthImage& image,
                                 const fs::path& truth_path) {
   for (const ImageEntry& entry : manifest.images) {
@@ -200,7 +209,8 @@ const ImageEntry& ManifestImage(const SegmentManifest& manifest, const TruthImag
 }
 
 ImageMaskEvaluation EvaluateImageMask(const SegmentManifest& manifest, const TruthImage& image,
-                                      const fs::path& truth_path, const fs::path& masks_dir) {
+                                      const fs::path& truth_path, const fs::path& masks_dir,
+                                      std::vector<std::string>& warnings) {
   const ImageEntry& entry = ManifestImage(manifest, image, truth_path);
   const CameraSpec& spec = manifest.cameras.at(entry.camera);
   const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
@@ -210,7 +220,7 @@ ImageMaskEvaluation EvaluateImageMask(const SegmentManifest& manifest, const Tru
   ImageMaskEvaluation result;
   result.file = image.file;
   result.truth_labels = image.labels.string();
-  result.result_mask = (masks_dir / fs::path(image.file).replace_extension(".png")).string();
+  result.result_mask = (masks_dir / MaskRelativePath(image.file)).string();
 
   const RawImage stored = ReadImage(entry.path, ReadOptionsFor(spec));
   if (stored.stored.width_px != w || stored.stored.height_px != h) {
@@ -228,18 +238,27 @@ ImageMaskEvaluation EvaluateImageMask(const SegmentManifest& manifest, const Tru
                        ") is not one of 0.." + std::to_string(kTruthLabelCount - 1));
     }
   }
-  const std::vector<std::uint8_t> mask = ReadLabelPng(result.result_mask, w, h, "the mask");
+  // `skydome run` writes no mask for an image it skipped (unreadable): it took nothing there as
+  // sky, and is scored so. A mask that is there but unreadable is an error.
+  std::vector<std::uint8_t> mask(labels.size(), 0);
+  std::error_code ec;
+  if (fs::exists(result.result_mask, ec)) {
+    mask = ReadLabelPng(result.result_mask, w, h, "the mask");
+  } else {
+    warnings.push_back(result.result_mask + " not found: image " + image.file +
+                       " is scored as if nothing in it were taken as sky");
+  }
   result.counts = CountMaskAgreement(labels, mask, ElevationsFromTruePose(camera, image.true_pose),
                                      overexposed);
   return result;
 }
 
 MaskEvaluation EvaluateMasks(const TruthFile& truth, const fs::path& segment_json,
-                             const fs::path& masks_dir) {
+                             const fs::path& masks_dir, std::vector<std::string>& warnings) {
   const SegmentManifest manifest = LoadSegmentManifest(segment_json);
   MaskEvaluation masks;
   for (const TruthImage& image : truth.images) {
-    masks.images.push_back(EvaluateImageMask(manifest, image, truth.path, masks_dir));
+    masks.images.push_back(EvaluateImageMask(manifest, image, truth.path, masks_dir, warnings));
     masks.pooled.Add(masks.images.back().counts);
   }
   return masks;
@@ -326,7 +345,8 @@ Evaluation EvaluateResult(const fs::path& truth_dir_in, const fs::path& result_d
   if (has_masks) {
     fs::path segment_dir = truth_dir.parent_path();
     if (segment_dir.empty()) segment_dir = ".";
-    evaluation.masks = EvaluateMasks(truth, segment_dir / "segment.json", masks_dir);
+    evaluation.masks = EvaluateMasks(truth, segment_dir / "segment.json", masks_dir,
+                                     evaluation.warnings);
   } else {
     evaluation.warnings.push_back(masks_dir.string() +
                                   " not found: the mask measures are left out");

@@ -114,6 +114,21 @@ TEST_F(EvaluationFiles, NoDomesLeavesOutTheDomeMeasures) {
   EXPECT_TRUE(j["mask"]["error_rate"].is_number());
 }
 
+TEST_F(EvaluationFiles, AMissingMaskCountsAsNothingTakenAsSky) {
+  // skydome run writes no mask for an image it skipped.
+  test::WriteTestResult(out_, Eigen::Vector3d::Zero());
+  const fs::path mask = out_ / "masks" / "images" / "front_000.png";
+  fs::remove(mask);
+  const Evaluation e = EvaluateResult(Truth(), out_);
+  ASSERT_TRUE(e.masks.has_value());
+  const MaskCounts& c = e.masks->pooled;
+  EXPECT_EQ(c.counted, 22);
+  EXPECT_EQ(c.missed_sky, 14);  // every counted truth-sky pixel
+  EXPECT_EQ(c.false_sky, 0);
+  ASSERT_EQ(e.warnings.size(), 1u);
+  EXPECT_TRUE(Contains(e.warnings[0], mask.string())) << e.warnings[0];
+}
+
 TEST_F(EvaluationFiles, AResultOnAnotherGridIsResampled) {
   test::WriteTestResult(out_, Eigen::Vector3d::Zero(), true, false);
   // A finer result of the same smooth sky off by 4 %: resampling adds only interpolation error.
@@ -140,8 +155,6 @@ TEST_F(EvaluationFiles, MissingOrBadFilesNameTheFile) {
 
   const fs::path mask = out_ / "masks" / "images" / "front_000.png";
   test::WriteBytePng(mask, 8, 5, std::vector<std::uint8_t>(40, 0));
-  EXPECT_TRUE(Contains(message(), mask.string())) << message();
-  fs::remove(mask);
   EXPECT_TRUE(Contains(message(), mask.string())) << message();
   test::WriteTestResult(out_, Eigen::Vector3d::Zero());
 

@@ -51,7 +51,9 @@ struct Evaluation {
 
 /// Evaluates `result_dir` against `truth_dir` (the segment is truth_dir's parent). Throws
 /// InputError naming the file for: a missing or unreadable truth.json (or a key it lacks), truth
-/// dome, label PNG, segment.json, image, coverage.exr (when a result dome exists) or mask; a
+/// dome, label PNG, segment.json, image or coverage.exr (when a result dome exists), or an
+/// unreadable mask (a missing one is scored as nothing taken as sky, with a warning: `skydome
+/// run` writes none for an image it skipped); a
 /// result dome that is not W = 2H; a coverage map whose grid is not its dome's; a mask or label
 /// PNG that is not 8-bit, one channel, of the image's size; a result holding neither a dome nor
 /// a masks/ folder.
