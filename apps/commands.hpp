@@ -5,10 +5,10 @@
 
 namespace skydome::cli {
 
+void AddEvalCommand(CLI::App& app);
 void AddSunCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddSkyCommand(CLI::App& app);
 void AddSynthCommand(CLI::App& app);
-void AddEvalCommand(CLI::App& app);
 
 }  // namespace skydome::cli

@@ -15,11 +15,11 @@ constexpr int kExitBadInput = 2;
 int main(int argc, char** argv) {
   CLI::App app{"skydome: sky illumination domes from mobile-mapping images and lidar"};
   app.require_subcommand(1);
+  skydome::cli::AddEvalCommand(app);
   skydome::cli::AddSunCommand(app);
   skydome::cli::AddInfoCommand(app);
   skydome::cli::AddSkyCommand(app);
   skydome::cli::AddSynthCommand(app);
-  skydome::cli::AddEvalCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
