@@ -143,7 +143,10 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   context.ray_valid = cam.valid;
   context.elevation_deg = elevation;
   ImageMask mask = ComputeImageMask(context, settings.mask);
-  for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));
+  // The fused -> colour fallback is the whole run's, said once in the report's warnings.
+  if (mask.used == settings.mask.source) {
+    for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));
+  }
   CountLabels(mask.mask, world.radiance, r);
   result.labels = std::move(mask.mask.labels);
 
