@@ -25,6 +25,7 @@
 #include "synth_json.hpp"
 #include "synth_output.hpp"
 #include "synth_sky.hpp"
+#include "synth_world.hpp"
 
 namespace skydome {
 namespace {
@@ -40,34 +41,8 @@ using synth::Quat;
 using synth::Vec;
 using synth::WriteJson;
 
-struct World {
-  StreetScene scene;
-  Trajectory trajectory;
-  std::optional<synth::UserCity> city;
-};
-
-/// The procedural street, or the user's city model with a straight drive along its widest street.
-World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
-  if (o.city_file.empty()) {
-    StreetScene scene = BuildStreetScene(o.street);
-    Trajectory trajectory = Trajectory::AlongStreet(scene, o.trajectory);
-    return {std::move(scene), std::move(trajectory), std::nullopt};
-  }
-  synth::UserCity city = synth::LoadUserCity(o.city_file, frame);
-  CityPathOptions path_options;
-  path_options.max_length_m = std::max(o.trajectory.length_m, path_options.min_length_m);
-  CityPath path;
-  try {
-    path = FindCityPath(city.mesh_enu, path_options);
-  } catch (const InputError& e) {
-    throw InputError("--city " + o.city_file.string() + ": " + e.what());
-  }
-  TrajectoryOptions t = o.trajectory;
-  t.length_m = std::min(t.length_m, path.length_m);
-  StreetScene scene = SceneFromCityMesh(city.mesh_enu, path.start_enu.z());
-  Trajectory trajectory = Trajectory::Straight(path.start_enu, path.heading_deg, t);
-  return {std::move(scene), std::move(trajectory), std::move(city)};
-}
+using synth::BuildWorld;
+using synth::World;
 
 /// The renderer's sky: the true sky, or the given dome lit by the true sky's sun, its direct
 /// irradiance scaled by the ratio of the domes' horizontal irradiances (green), which keeps the
