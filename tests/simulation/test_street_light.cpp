@@ -469,6 +469,8 @@ TEST_F(StreetLightSegment, DISABLED_FigureNineTable) {
   if (const char* n = std::getenv("SKYDOME_LIGHT_PATHS")) o.paths_per_probe = std::atoi(n);
   const auto r = SimulateStreetLight(kFixture, alt, o);
   std::cout << FormatStreetLight(r);
+  std::cout << "truth zenith R " << truth.dome.LookupEnu(Eigen::Vector3d::UnitZ()).x() << ", uniform of the same E_h R "
+            << e.x() / kPi << "\n";
   for (const auto& p : r.probes) EXPECT_EQ(p.domes[1].relative_difference_rgb, Eigen::Vector3d::Zero());
 }
 
