@@ -37,9 +37,9 @@ std::string FormatStreetLight(const StreetLightResult& r) {
     if (!q.sunlit && !q.shadow_caster.empty()) out += ", shadow of " + q.shadow_caster;
     out += Printf("\n    sun's part (R, G, B): %.5g %.5g %.5g\n", p.sun_part_rgb.x(), p.sun_part_rgb.y(),
                   p.sun_part_rgb.z());
-    out += "    dome            R (+-se)               G            B           dR/R (+-se)         dG/G      dB/B\n";
+    out += "    dome                   R (+-se)             G          B          dR/R (+-se)        dG/G      dB/B\n";
     for (const auto& d : p.domes) {
-      out += Printf("    %-14s %.5g (+-%.2g)  %.5g  %.5g  %+7.2f%% (+-%.2f%%)  %+7.2f%%  %+7.2f%%\n", d.dome.c_str(),
+      out += Printf("    %-22s %-9.5g (+-%-7.2g) %-9.5g  %-9.5g  %+7.2f%% (+-%.2f%%)  %+7.2f%%  %+7.2f%%\n", d.dome.c_str(),
                     d.radiance_rgb.x(), d.standard_error_rgb.x(), d.radiance_rgb.y(), d.radiance_rgb.z(),
                     100 * d.relative_difference_rgb.x(), 100 * d.relative_difference_se_rgb.x(),
                     100 * d.relative_difference_rgb.y(), 100 * d.relative_difference_rgb.z());
