@@ -137,7 +137,11 @@ class ProbeTracer {
       // the normal; at the probe the sky rays of a batch are stratified (radial strata, a Weyl
       // sequence in azimuth rotated per batch), deeper ones plain random.
       Parallel(n, [&](std::size_t i) {
-        if (!v[i].alive) return;
+        if (!v[i].alive) {  // an empty interval: not traced
+          sun_rays[i].t_near = sky_rays[i].t_near = 1.0f;
+          sun_rays[i].t_far = sky_rays[i].t_far = 0.0f;
+          return;
+        }
         CounterRng rng(o_.seed, probe_index, i, std::uint32_t(depth));
         const double s1 = rng.NextUniform(), s2 = rng.NextUniform();
         const Eigen::Vector3d sun = render::UniformCone(w_.sun_direction_enu, w_.sun_angular_radius_rad, s1, s2);
