@@ -12,7 +12,7 @@ World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
   if (o.city_file.empty()) {
     StreetScene scene = BuildStreetScene(o.street);
     Trajectory trajectory = Trajectory::AlongStreet(scene, o.trajectory);
-    return {std::move(scene), std::move(trajectory), std::nullopt};
+    return {std::move(scene), std::move(trajectory), std::nullopt, 0.0};
   }
   UserCity city = LoadUserCity(o.city_file, frame);
   CityPathOptions path_options;
@@ -27,7 +27,7 @@ World BuildWorld(const SynthOptions& o, const EnuFrame& frame) {
   t.length_m = std::min(t.length_m, path.length_m);
   StreetScene scene = SceneFromCityMesh(city.mesh_enu, path.start_enu.z());
   Trajectory trajectory = Trajectory::Straight(path.start_enu, path.heading_deg, t);
-  return {std::move(scene), std::move(trajectory), std::move(city)};
+  return {std::move(scene), std::move(trajectory), std::move(city), path.start_enu.z()};
 }
 
 }  // namespace skydome::synth

@@ -15,6 +15,7 @@ struct World {
   StreetScene scene;
   Trajectory trajectory;
   std::optional<UserCity> city;
+  double ground_z_m = 0;  ///< the ground plane's height (ENU)
 };
 
 /// The procedural street (o.street), or with o.city_file the user's city model with a straight
