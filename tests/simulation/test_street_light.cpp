@@ -441,9 +441,12 @@ Eigen::Vector3d HorizontalIrradiance(const Dome& d) {
 
 // The figure-9 table of docs/light_simulation.md: the truth dome against itself and simple
 // alternatives. Run: build/bin/simulation_test_street_light --gtest_also_run_disabled_tests
-// --gtest_filter='*FigureNineTable*' (SKYDOME_LIGHT_PATHS sets the paths per probe).
+// --gtest_filter='*FigureNineTable*' (SKYDOME_LIGHT_PATHS sets the paths per probe,
+// SKYDOME_LIGHT_SEGMENT another segment folder).
 TEST_F(StreetLightSegment, DISABLED_FigureNineTable) {
-  const NamedDome truth = LoadTruthDome(kFixture);
+  const char* other = std::getenv("SKYDOME_LIGHT_SEGMENT");  // another segment than the fixture
+  const fs::path segment = other ? fs::path(other) : kFixture;
+  const NamedDome truth = LoadTruthDome(segment);
   std::vector<NamedDome> alt;
   alt.push_back(truth);
   alt.back().name = "truth again";
@@ -467,7 +470,7 @@ TEST_F(StreetLightSegment, DISABLED_FigureNineTable) {
   alt.push_back(filled);
   StreetLightOptions o;
   if (const char* n = std::getenv("SKYDOME_LIGHT_PATHS")) o.paths_per_probe = std::atoi(n);
-  const auto r = SimulateStreetLight(kFixture, alt, o);
+  const auto r = SimulateStreetLight(segment, alt, o);
   std::cout << FormatStreetLight(r);
   std::cout << "truth zenith R " << truth.dome.LookupEnu(Eigen::Vector3d::UnitZ()).x() << ", uniform of the same E_h R "
             << e.x() / kPi << "\n";
