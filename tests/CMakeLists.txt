@@ -1,4 +1,5 @@
 # Shared rendered segments (ctest fixtures): made once, read by the tests that name them.
+set(SKYDOME_FIXTURES_fusion_test_evaluation_fixture synth_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_segment_synthesizer synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_synth_command synth_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_street_light synth_clear_small)
