@@ -1,12 +1,15 @@
 // `skydome eval --truth DIR/truth --result OUT [--json]`: a result of `skydome run` against the
 // truth of a synthetic segment (CONTRACT.md, "Measures"; docs/evaluation.md).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "commands.hpp"
+#include "eval_light.hpp"
+#include "skydome/core/error.hpp"
 #include "skydome/fusion/evaluation.hpp"
 
 namespace skydome::cli {
@@ -16,6 +19,9 @@ struct EvalArgs {
   std::string truth;
   std::string result;
   bool json = false;
+  bool no_light = false;
+  int light_paths = 1 << 16;
+  int threads = 0;
 };
 
 std::string Percent(const std::optional<double>& value) {
@@ -93,8 +99,25 @@ void PrintDomes(const Evaluation& e) {
   }
 }
 
+/// The light simulation (paper section 4.2) when the truth folder holds truth.json and a result
+/// dome; a segment whose world cannot be rebuilt from it (not made by synth) is a warning.
+void AddLight(const EvalArgs& args, Evaluation& evaluation) {
+  if (args.no_light || !std::filesystem::is_regular_file(evaluation.truth_dir / "truth.json")) return;
+  if (!evaluation.corrected && !evaluation.model && !evaluation.uncorrected) return;
+  if (args.light_paths < 32 || args.light_paths % 32 != 0) {
+    throw InputError("--light-paths " + std::to_string(args.light_paths) + ": must be a positive multiple of 32");
+  }
+  EvalLightOptions options;
+  options.paths_per_probe = args.light_paths;
+  options.threads = args.threads;
+  evaluation.light = EvaluateLight(evaluation.truth_dir, evaluation.result_dir, evaluation.relative_to_truth, options,
+                                   evaluation.warnings);
+}
+
 void Run(const EvalArgs& args) {
-  const Evaluation evaluation = EvaluateResult(args.truth, args.result);
+  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  Evaluation evaluation = EvaluateResult(args.truth, args.result);
+  AddLight(args, evaluation);
   for (const std::string& warning : evaluation.warnings) std::cerr << "warning: " << warning << "\n";
   if (args.json) {
     std::cout << EvaluationToJson(evaluation) << "\n";
@@ -103,7 +126,11 @@ void Run(const EvalArgs& args) {
   std::cout << "skydome eval: " << args.result << " against " << args.truth << "\n\n";
   if (evaluation.masks) PrintMasks(*evaluation.masks);
   if (evaluation.corrected || evaluation.model || evaluation.uncorrected) PrintDomes(evaluation);
-  std::cout << "\nLight simulation (paper section 4.2): not computed yet\n";
+  if (evaluation.light) {
+    std::cout << FormatLight(*evaluation.light);
+  } else {
+    std::cout << "\nLight simulation (paper section 4.2): not run" << (args.no_light ? " (--no-light)" : "") << "\n";
+  }
 }
 
 }  // namespace
@@ -117,6 +144,11 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_option("--truth", args->truth, "the segment's truth folder, DIR/truth")->required();
   cmd->add_option("--result", args->result, "the result folder of skydome run")->required();
   cmd->add_flag("--json", args->json, "print one JSON object on stdout instead of the tables");
+  cmd->add_flag("--no-light", args->no_light,
+                "skip the light simulation of the street (paper section 4.2; docs/light_simulation.md)");
+  cmd->add_option("--light-paths", args->light_paths,
+                  "Monte Carlo paths per probe of the light simulation, a multiple of 32 (default 65536)");
+  cmd->add_option("--threads", args->threads, "worker threads of the light simulation (0: all); no effect on results");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -3,6 +3,7 @@ set(SKYDOME_FIXTURES_fusion_test_evaluation_fixture synth_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_segment_synthesizer synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_synth_command synth_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_street_light synth_clear_small)
+set(SKYDOME_FIXTURES_apps_test_eval_light synth_clear_small)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)

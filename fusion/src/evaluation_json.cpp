@@ -96,6 +96,37 @@ json DomeJson(const std::optional<DomeEvaluation>& dome) {
   return j;
 }
 
+// Per probe, per dome: radiance, standard error and the relative difference to the truth, red
+// first as the paper's headline ("relative_difference"), then all three channels.
+json LightJson(const LightEvaluation& light) {
+  json probes = json::array();
+  for (const LightProbeEvaluation& p : light.probes) {
+    json domes = json::object();
+    for (const LightDomeEvaluation& d : p.domes) {
+      domes[d.dome] = {{"relative_difference", d.relative_difference_rgb.x()},
+                       {"relative_difference_se", d.relative_difference_se_rgb.x()},
+                       {"radiance_rgb", Array3(d.radiance_rgb)},
+                       {"standard_error_rgb", Array3(d.standard_error_rgb)},
+                       {"relative_difference_rgb", Array3(d.relative_difference_rgb)},
+                       {"relative_difference_se_rgb", Array3(d.relative_difference_se_rgb)}};
+    }
+    probes.push_back({{"name", p.name},
+                      {"sunlit", p.sunlit},
+                      {"position_enu", Array3(p.position_enu)},
+                      {"normal_enu", Array3(p.normal_enu)},
+                      {"material", p.material},
+                      {"shadow_caster", p.shadow_caster},
+                      {"sun_part_rgb", Array3(p.sun_part_rgb)},
+                      {"domes", domes}});
+  }
+  return {{"world", light.world},
+          {"reference", "truth"},
+          {"interreflections", light.interreflections},
+          {"paths_per_probe", light.paths_per_probe},
+          {"sun_exclusion_deg", light.sun_exclusion_deg},
+          {"probes", probes}};
+}
+
 }  // namespace
 
 std::string EvaluationToJson(const Evaluation& evaluation, int indent) {
@@ -122,12 +153,8 @@ std::string EvaluationToJson(const Evaluation& evaluation, int indent) {
     }
     j["confusion"] = ConfusionJson(evaluation.masks->pooled);
   }
-  // Paper section 4.2, simulation/: null until the light simulation lands.
-  j["light"] = nullptr;
-  if (evaluation.light) {
-    j["light"] = json::object();
-    for (const auto& [name, value] : evaluation.light->measures) j["light"][name] = value;
-  }
+  // Paper section 4.2 (docs/light_simulation.md): null when it was not run.
+  j["light"] = evaluation.light ? LightJson(*evaluation.light) : json(nullptr);
   j["warnings"] = evaluation.warnings;
   j["truth"] = evaluation.truth_dir.string();
   j["result"] = evaluation.result_dir.string();

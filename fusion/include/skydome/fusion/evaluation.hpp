@@ -28,10 +28,37 @@ struct DomeEvaluation {
   DomeMeasures measures;
 };
 
-/// The light simulation of the paper's section 4.2 (simulation/, written separately): a slot
-/// filled when that lands. Each entry is a named measure (fraction or the unit its name gives).
+/// One dome's light at one probe of the light simulation (simulation/street_light.hpp), truth
+/// units: the radiance the probe reflects, its standard error, and the relative difference to the
+/// truth dome's (with its standard error, from common random numbers).
+struct LightDomeEvaluation {
+  std::string dome;  ///< "truth" (the reference), "corrected", "model", "uncorrected"
+  Eigen::Vector3d radiance_rgb = Eigen::Vector3d::Zero();
+  Eigen::Vector3d standard_error_rgb = Eigen::Vector3d::Zero();
+  Eigen::Vector3d relative_difference_rgb = Eigen::Vector3d::Zero();
+  Eigen::Vector3d relative_difference_se_rgb = Eigen::Vector3d::Zero();
+};
+
+/// A probe point of the street ("A" sunlit, "B" in a building's shadow) and each dome's light there.
+struct LightProbeEvaluation {
+  std::string name;
+  bool sunlit = false;
+  Eigen::Vector3d position_enu = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_enu = Eigen::Vector3d::UnitZ();
+  std::string material;
+  std::string shadow_caster;  ///< for a shadowed probe, the building's id
+  Eigen::Vector3d sun_part_rgb = Eigen::Vector3d::Zero();  ///< the sun's share, the same for every dome
+  std::vector<LightDomeEvaluation> domes;                   ///< domes[0] is the truth
+};
+
+/// The paper's section 4.2 (figure 9): the street lit by each dome (docs/light_simulation.md).
+/// Filled by `skydome eval` (apps/), not by EvaluateResult.
 struct LightEvaluation {
-  std::map<std::string, double> measures;
+  std::string world;
+  int interreflections = 2;
+  int paths_per_probe = 0;
+  double sun_exclusion_deg = 3.0;
+  std::vector<LightProbeEvaluation> probes;
 };
 
 struct Evaluation {
@@ -44,7 +71,8 @@ struct Evaluation {
   std::optional<MaskEvaluation> masks;
   /// nullopt for a dome file the result does not hold.
   std::optional<DomeEvaluation> corrected, model, uncorrected;
-  /// The paper's section 4.2 light simulation: not computed yet (JSON null).
+  /// The paper's section 4.2 light simulation: filled by `skydome eval` when the segment's world
+  /// can be rebuilt (JSON null otherwise).
   std::optional<LightEvaluation> light;
   std::vector<std::string> warnings;
 };
