@@ -5,6 +5,7 @@
 // ray; bad inputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -372,7 +373,11 @@ TEST_F(StreetLightSegment, ProbesAreOneSunlitOneShadowedGroundPoint) {
     EXPECT_NEAR(p.position_enu.z(), 0.0, 1e-3) << p.name;  // on the ground
     EXPECT_GT(p.normal_enu.z(), 0.999) << p.name;
     EXPECT_LT(p.distance_to_centre_m, 30.0) << p.name;
-    EXPECT_TRUE(p.material == "road" || p.material == "sidewalk" || !p.material.empty()) << p.material;
+    const auto m = std::find_if(w.materials.begin(), w.materials.end(),
+                                [&](const MaterialInfo& x) { return x.name == p.material; });
+    ASSERT_NE(m, w.materials.end()) << p.material;
+    EXPECT_TRUE(m->kind == MaterialKind::kRoad || m->kind == MaterialKind::kSidewalk) << p.material;
+    EXPECT_EQ(p.albedo_rgb, m->albedo_rgb.cast<double>()) << p.material;
   }
   // Deterministic.
   const auto again = ChooseStreetProbes(w, centre, axis, 1);
