@@ -47,6 +47,11 @@ void CheckInputs(const LinearImage& radiance, const MaskInputs& inputs) {
       throw InputError("sky mask: dn_per_radiance[" + std::to_string(c) + "] = " +
                        std::to_string(s) + " must be finite and > 0");
     }
+    const double wb = inputs.white_balance[c];
+    if (!std::isfinite(wb) || wb <= 0.0) {
+      throw InputError("sky mask: white_balance[" + std::to_string(c) + "] = " +
+                       std::to_string(wb) + " must be finite and > 0");
+    }
   }
   for (std::size_t i = 0; i < 3 * n; ++i) {
     if (!std::isfinite(radiance.rgb[i])) {
@@ -64,19 +69,24 @@ void CheckInputs(const LinearImage& radiance, const MaskInputs& inputs) {
   }
 }
 
-std::array<float, 3> RadianceAt(const LinearImage& image, std::size_t i) {
-  return {std::max(image.rgb[3 * i], 0.0f), std::max(image.rgb[3 * i + 1], 0.0f),
-          std::max(image.rgb[3 * i + 2], 0.0f)};
+// The colour tests' values: radiance times the camera's white balance (see MaskInputs).
+std::array<float, 3> BalancedAt(const LinearImage& image, const MaskInputs& inputs, std::size_t i) {
+  std::array<float, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    out[c] = static_cast<float>(std::max(image.rgb[3 * i + c], 0.0f) * inputs.white_balance[c]);
+  }
+  return out;
 }
 
 // Eq. 2 on the whole image: one cvtColor call (the one-pixel test uses the same encoding).
-std::vector<std::uint8_t> BlueSkyPixels(const LinearImage& image, const BlueSkyOptions& options) {
+std::vector<std::uint8_t> BlueSkyPixels(const LinearImage& image, const MaskInputs& inputs,
+                                        const BlueSkyOptions& options) {
   const std::size_t n = image.PixelCount();
   if (n == 0) return {};
   cv::Mat encoded(image.height_px, image.width_px, CV_32FC3);
   auto* out = encoded.ptr<float>();
   for (std::size_t i = 0; i < n; ++i) {
-    const std::array<float, 3> l = RadianceAt(image, i);
+    const std::array<float, 3> l = BalancedAt(image, inputs, i);
     const std::array<float, 3> e = options.display_encoded ? DisplayEncode(l) : l;
     std::copy(e.begin(), e.end(), out + 3 * i);
   }
@@ -90,12 +100,12 @@ std::vector<std::uint8_t> BlueSkyPixels(const LinearImage& image, const BlueSkyO
 
 MaskReason ColourReason(const LinearImage& image, const MaskInputs& inputs, std::size_t i,
                         const SkyColourOptions& options) {
-  const std::array<float, 3> l = RadianceAt(image, i);
+  const std::array<float, 3> l = BalancedAt(image, inputs, i);
   std::array<float, 3> dn{};
   double smallest_scale = 0.0;
   for (int c = 0; c < 3; ++c) {
     const double flat = inputs.flat_field_rgb.empty() ? 1.0 : inputs.flat_field_rgb[3 * i + c];
-    const double scale = inputs.dn_per_radiance[c] * flat;
+    const double scale = inputs.dn_per_radiance[c] / inputs.white_balance[c] * flat;
     dn[c] = static_cast<float>(l[c] * scale);
     smallest_scale = c == 0 ? scale : std::min(smallest_scale, scale);
   }
@@ -146,6 +156,7 @@ MaskInputs MaskInputsFor(double full_scale_dn, const ExposureSettings& settings,
   for (int c = 0; c < 3; ++c) {
     inputs.dn_per_radiance[c] = settings.white_balance[c] * settings.exposure_s * settings.gain;
   }
+  inputs.white_balance = settings.white_balance;
   if (flat_field) inputs.flat_field_rgb = flat_field->rgb;
   return inputs;
 }
@@ -178,7 +189,7 @@ SkyMask ComputeColourSkyMask(const LinearImage& radiance, const MaskInputs& inpu
 
   const std::vector<std::uint8_t> overexposed = OverexposedPixels(radiance);
   const std::vector<std::uint8_t> bloom = GrowOverexposure(overexposed, w, h, options.bloom_radius_px);
-  const std::vector<std::uint8_t> blue = BlueSkyPixels(radiance, options.blue_sky);
+  const std::vector<std::uint8_t> blue = BlueSkyPixels(radiance, inputs, options.blue_sky);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       MaskReason reason = MaskReason::kNone;

@@ -41,6 +41,10 @@ TEST(CameraMaskInputs, ScaleIsWhiteBalanceTimesExposureTimesGain) {
   EXPECT_NEAR(inputs.dn_per_radiance[0], 1.9 * 0.008, 1e-15);
   EXPECT_NEAR(inputs.dn_per_radiance[1], 0.008, 1e-15);
   EXPECT_NEAR(inputs.dn_per_radiance[2], 1.6 * 0.008, 1e-15);
+  // The colour tests read radiance times the camera's gains (the manifest's white_balance).
+  EXPECT_DOUBLE_EQ(inputs.white_balance[0], 1.9);
+  EXPECT_DOUBLE_EQ(inputs.white_balance[1], 1.0);
+  EXPECT_DOUBLE_EQ(inputs.white_balance[2], 1.6);
   EXPECT_TRUE(inputs.flat_field_rgb.empty());
   EXPECT_TRUE(inputs.elevation_deg.empty());
   FlatField flat;

@@ -75,27 +75,35 @@ TEST(SkyMask, CMinReadsStoredValuesThroughExposureAndFlatField) {
   EXPECT_EQ(mask.LabelAt(0, 1), MaskLabel::kBlueSky);
 }
 
-TEST(SkyMask, WhiteBalanceIsDividedOutAndCMinFollowsTheBitDepth) {
-  // The camera applied gains (2, 1, 1.5): a white cloud stores (200, 100, 150) at 8 bits, and its
-  // radiance is R = G = B = 100: grey, so cloud. Its DN maximum (200) is what c_min sees.
+TEST(SkyMask, ColourTestsReadTheCameraWhiteBalanceAndCMinFollowsTheBitDepth) {
+  // A camera's white balance is the gains that make a neutral surface store equal values (as a
+  // raw converter's multipliers do). With gains (1.5, 1, 2) a white cloud stores (200, 200, 200)
+  // at 8 bits; its relative radiance (133.3, 200, 100) is not neutral: read as it is, eq. 1's
+  // ratio would be (133.3 - 100) / 100 = +0.33, above c_b = 0.2. Times the gains it is grey, so
+  // cloud. Its DN maximum (200) is what c_min sees.
   ExposureSettings settings;
-  settings.white_balance = {2.0, 1.0, 1.5};
+  settings.white_balance = {1.5, 1.0, 2.0};
   LinearImage image(2, 1);
-  image.rgb = {100.f, 100.f, 100.f, 4.f, 4.f, 4.f};  // the second: DN (8, 4, 6)
+  image.rgb = {400.f / 3.f, 200.f, 100.f, 16.f / 3.f, 8.f, 4.f};  // the second: DN (8, 8, 8)
   SkyMaskOptions options;
   options.morphology.opening_radius_px = 0;
   options.morphology.min_component_fraction = 0.0;
+  options.sky.c_b = 0.2;
   options.sky.c_min_fraction = 0.02;  // 5.1 DN at 8 bits, 81.9 at 12
   const SkyMask eight =
       ComputeColourSkyMask(image, MaskInputsFor(FullScaleDn(8, std::nullopt), settings, nullptr),
                            options);
   EXPECT_EQ(eight.LabelAt(0, 0), MaskLabel::kCloud);
   EXPECT_EQ(eight.LabelAt(1, 0), MaskLabel::kCloud);  // 8 DN > 5.1
+  // Without the gains (a MaskInputs that takes the radiance as neutral) the cloud fails c_b.
+  MaskInputs neutral = MaskInputsFor(FullScaleDn(8, std::nullopt), settings, nullptr);
+  neutral.white_balance = {1.0, 1.0, 1.0};
+  EXPECT_EQ(ComputeColourSkyMask(image, neutral, options).ReasonAt(0, 0), MaskReason::kColour);
   // The same numbers from a 12-bit camera are 16 times darker relative to full scale.
   const SkyMask twelve =
       ComputeColourSkyMask(image, MaskInputsFor(FullScaleDn(12, std::nullopt), settings, nullptr),
                            options);
-  EXPECT_EQ(twelve.LabelAt(0, 0), MaskLabel::kCloud);  // 200 DN > 81.9
+  EXPECT_EQ(twelve.LabelAt(0, 0), MaskLabel::kCloud);   // 200 DN > 81.9
   EXPECT_EQ(twelve.ReasonAt(1, 0), MaskReason::kDark);  // 8 DN < 81.9
 }
 

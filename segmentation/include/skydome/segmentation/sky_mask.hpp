@@ -23,6 +23,11 @@ struct MaskInputs {
   double full_scale_dn = 255.0;
   /// Stored value per unit of radiance per channel, before flat-field: wb_c * exposure_s * gain.
   std::array<double, 3> dn_per_radiance{1.0, 1.0, 1.0};
+  /// The gains the camera applied (CameraSpec::white_balance). Eq. 1's ratio and eq. 2 read the
+  /// radiance times these: relative radiance is in the sensor's own colour space (the contract
+  /// divides the white balance out), where a white surface is not R = G = B; the camera's gains
+  /// are what make it neutral. {1, 1, 1}: the radiance is taken as neutral already.
+  std::array<double, 3> white_balance{1.0, 1.0, 1.0};
   /// The flat-field the radiance was divided by, interleaved R, G, B per pixel; empty: none.
   std::span<const float> flat_field_rgb;
   /// Elevation of each pixel's ray in degrees (ElevationsDeg), NaN where none; empty: no cut.

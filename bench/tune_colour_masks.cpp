@@ -1,0 +1,537 @@
+// Tunes the colour sky mask's thresholds on synthetic segments with ground truth (skydome synth),
+// and measures a setting on other segments. docs/colour_masks.md, "How the defaults were chosen",
+// gives the grid, the criterion and the commands; this file is the tool, not a benchmark.
+//
+//   bench_tune_colour_masks [--false-weight W] [--top N] [--threads N] SEGMENT_DIR...
+//       the grid search: prints the best settings and the header defaults' scores.
+//   bench_tune_colour_masks --evaluate [--preview-dir DIR] SEGMENT_DIR...
+//       the header defaults only, through ComputeColourSkyMask itself: per segment error rate,
+//       false and missed sky, false sky per truth class, blue-sky purity; previews if asked.
+//
+// Which pose: the mask's horizon cut uses the manifest's GIVEN pose (what the pipeline sees); the
+// score counts the pixels above the horizon of the TRUE pose (truth.json) and not overexposed, as
+// the contract's mask error rate and `skydome eval` do. Truth: truth/labels_sky (255 = sky) and
+// truth/labels (the class, for the breakdown).
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/core/image_io.hpp"
+#include "skydome/core/radiometry.hpp"
+#include "skydome/core/segment_images.hpp"
+#include "skydome/core/segment_manifest.hpp"
+#include "skydome/segmentation/camera_mask_inputs.hpp"
+#include "skydome/segmentation/horizon.hpp"
+#include "skydome/segmentation/morphology.hpp"
+#include "skydome/segmentation/overexposure.hpp"
+#include "skydome/segmentation/sky_mask.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using skydome::SkyMaskOptions;
+
+constexpr int kTruthClasses = 9;  // docs/synth.md: 0 none .. 8 other
+const std::array<const char*, kTruthClasses> kClassNames = {
+    "none", "sky", "cloud", "sun", "building", "window", "vegetation", "ground", "other"};
+
+// The grid (docs/colour_masks.md). Stage 1: eq. 1 and bloom at the header's morphology; stage 2:
+// morphology for the best of stage 1; stage 3: stage 1 again at the best morphology.
+const std::vector<double> kCb = {-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+const std::vector<double> kCMin = {0.005, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.08, 0.10, 0.12, 0.15, 0.20};
+const std::vector<double> kGrey = {0.0, 0.002, 0.004, 0.008, 0.016, 0.032};
+const std::vector<int> kBloom = {0, 2, 4, 8, 12};
+const std::vector<int> kOpening = {0, 1, 2, 3};
+const std::vector<double> kMinComponent = {0.0, 0.0005, 0.001, 0.002, 0.005, 0.01};
+const std::vector<int> kClosing = {0, 1, 2, 4};
+
+// One image with everything that does not depend on the setting.
+struct TuneImage {
+  std::string name;
+  int width_px = 0;
+  int height_px = 0;
+  skydome::LinearImage radiance;
+  skydome::MaskInputs inputs;
+  std::vector<float> elevation_given_deg;
+  // Eq. 1's inputs per pixel, computed as ComputeColourSkyMask does.
+  std::vector<double> dn_max;
+  std::vector<double> spread;
+  std::vector<double> ratio;
+  std::vector<double> smallest_scale;
+  std::vector<std::uint8_t> cut;  // below the given horizon, no ray, or overexposed
+  std::vector<std::uint8_t> overexposed;
+  std::map<int, std::vector<std::uint8_t>> bloom;  // per radius in kBloom (overexposed included)
+  std::vector<std::uint8_t> counted;               // true elevation > 0 and not overexposed
+  std::vector<std::uint8_t> truth_sky;
+  std::vector<std::uint8_t> truth_class;
+};
+
+struct TuneSegment {
+  std::string name;
+  std::vector<std::unique_ptr<skydome::FlatField>> flats;  // MaskInputs point into these
+  std::vector<TuneImage> images;
+};
+
+struct Counts {
+  long long counted = 0;
+  long long false_sky = 0;
+  long long missed_sky = 0;
+  std::array<long long, kTruthClasses> false_by_class{};
+  std::array<long long, kTruthClasses> class_pixels{};
+  long long blue = 0;           // labelled blue sky (evaluate mode)
+  long long blue_true_sky = 0;  // of which truth class sky (1)
+  void Add(const Counts& o) {
+    counted += o.counted;
+    false_sky += o.false_sky;
+    missed_sky += o.missed_sky;
+    for (int c = 0; c < kTruthClasses; ++c) {
+      false_by_class[c] += o.false_by_class[c];
+      class_pixels[c] += o.class_pixels[c];
+    }
+    blue += o.blue;
+    blue_true_sky += o.blue_true_sky;
+  }
+  double FalseRate() const { return counted ? double(false_sky) / counted : 0.0; }
+  double MissedRate() const { return counted ? double(missed_sky) / counted : 0.0; }
+  double ErrorRate() const { return FalseRate() + MissedRate(); }
+};
+
+struct Score {
+  SkyMaskOptions options;
+  std::vector<Counts> per_segment;
+  double cost = 0;  // mean over segments of missed + W false
+  double mean_false = 0;
+  double mean_missed = 0;
+};
+
+std::vector<std::uint8_t> ReadBinaryPng(const fs::path& path, int width_px, int height_px) {
+  const skydome::RawImage raw = skydome::ReadImage(path);
+  if (raw.stored.width_px != width_px || raw.stored.height_px != height_px) {
+    throw std::runtime_error(path.string() + ": not the image's size");
+  }
+  std::vector<std::uint8_t> values(raw.stored.PixelCount());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    values[i] = static_cast<std::uint8_t>(raw.stored.rgb[3 * i]);
+  }
+  return values;
+}
+
+skydome::Pose PoseOf(const nlohmann::json& pose, const std::string& where) {
+  const auto& q = pose.at("rotation_wxyz");
+  const auto& c = pose.at("position");
+  return skydome::MakePose(q[0], q[1], q[2], q[3],
+                           Eigen::Vector3d(c[0].get<double>(), c[1].get<double>(), c[2].get<double>()),
+                           where);
+}
+
+std::vector<float> ElevationsOf(const skydome::Camera& camera, const skydome::Pose& pose) {
+  std::vector<Eigen::Vector3f> rays;
+  std::vector<std::uint8_t> valid;
+  camera.UnprojectImage(rays, valid);
+  const Eigen::Matrix3f rotation = pose.R_world_from_camera.toRotationMatrix().cast<float>();
+  for (auto& ray : rays) ray = rotation * ray;
+  return skydome::ElevationsDeg(rays, valid);
+}
+
+// Eq. 1's per-pixel inputs, the same arithmetic as sky_mask.cpp's ColourReason (white-balanced).
+void PrecomputeColour(TuneImage& image) {
+  const std::size_t n = image.radiance.PixelCount();
+  image.dn_max.resize(n);
+  image.spread.resize(n);
+  image.ratio.resize(n);
+  image.smallest_scale.resize(n);
+  const auto& in = image.inputs;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<float, 3> l{};
+    std::array<float, 3> dn{};
+    double smallest = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      l[c] = static_cast<float>(std::max(image.radiance.rgb[3 * i + c], 0.0f) * in.white_balance[c]);
+      const double flat = in.flat_field_rgb.empty() ? 1.0 : in.flat_field_rgb[3 * i + c];
+      const double scale = in.dn_per_radiance[c] / in.white_balance[c] * flat;
+      dn[c] = static_cast<float>(l[c] * scale);
+      smallest = c == 0 ? scale : std::min(smallest, scale);
+    }
+    image.dn_max[i] = std::max({dn[0], dn[1], dn[2]});
+    const double r = l[0], g = l[1], b = l[2];
+    image.spread[i] = std::max({r, g, b}) - std::min({r, g, b});
+    image.ratio[i] = image.spread[i] > 0.0 ? (r - b) / image.spread[i] : 0.0;
+    image.smallest_scale[i] = smallest;
+  }
+}
+
+void PrecomputeSets(TuneImage& image, const std::vector<float>& elevation_true_deg,
+                    double horizon_deg) {
+  const std::size_t n = image.radiance.PixelCount();
+  image.overexposed = skydome::OverexposedPixels(image.radiance);
+  for (int r : kBloom) {
+    image.bloom[r] = skydome::GrowOverexposure(image.overexposed, image.width_px, image.height_px, r);
+  }
+  image.cut.assign(n, 0);
+  image.counted.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float e = image.elevation_given_deg[i];
+    image.cut[i] = (std::isnan(e) || !(double(e) >= horizon_deg) || image.overexposed[i]) ? 1 : 0;
+    image.counted[i] = (elevation_true_deg[i] > 0.0f && !image.overexposed[i]) ? 1 : 0;
+  }
+}
+
+TuneSegment LoadSegment(const fs::path& dir) {
+  TuneSegment segment;
+  segment.name = dir.filename().string();
+  if (segment.name.empty()) segment.name = dir.parent_path().filename().string();
+  const skydome::SegmentManifest manifest = skydome::LoadSegmentManifest(dir / "segment.json");
+  std::ifstream truth_file(dir / "truth" / "truth.json");
+  if (!truth_file) throw std::runtime_error((dir / "truth/truth.json").string() + ": cannot read");
+  const nlohmann::json truth = nlohmann::json::parse(truth_file);
+  std::map<std::string, const nlohmann::json*> truth_of;
+  for (const auto& entry : truth.at("images")) truth_of[entry.at("file").get<std::string>()] = &entry;
+
+  std::map<std::string, const skydome::FlatField*> flat_of;
+  for (const auto& [name, camera] : manifest.cameras) {
+    if (camera.flat_field.empty()) continue;
+    segment.flats.push_back(std::make_unique<skydome::FlatField>(skydome::LoadFlatField(camera.flat_field)));
+    flat_of[name] = segment.flats.back().get();
+  }
+  const double horizon_deg = SkyMaskOptions{}.horizon_deg;
+  for (const auto& entry : manifest.images) {
+    const skydome::CameraSpec& spec = manifest.cameras.at(entry.camera);
+    const nlohmann::json& t = *truth_of.at(entry.file);
+    const skydome::FlatField* flat = flat_of.count(entry.camera) ? flat_of[entry.camera] : nullptr;
+    const skydome::Camera camera = skydome::Camera::Create(spec.intrinsics, "cameras." + entry.camera);
+    TuneImage image;
+    image.name = segment.name + "/" + entry.file;
+    image.radiance = skydome::ReadRelativeRadiance(entry, spec, flat);
+    image.width_px = image.radiance.width_px;
+    image.height_px = image.radiance.height_px;
+    image.inputs = skydome::MaskInputsFor(spec, entry, skydome::ReadImageInfo(entry.path).stored_type, flat);
+    image.elevation_given_deg = ElevationsOf(camera, entry.pose);
+    image.inputs.elevation_deg = image.elevation_given_deg;
+    PrecomputeColour(image);
+    PrecomputeSets(image, ElevationsOf(camera, PoseOf(t.at("true_pose"), image.name + ".true_pose")),
+                   horizon_deg);
+    const fs::path truth_dir = dir / "truth";
+    image.truth_sky = ReadBinaryPng(truth_dir / t.at("labels_sky").get<std::string>(), image.width_px,
+                                    image.height_px);
+    image.truth_class = ReadBinaryPng(truth_dir / t.at("labels").get<std::string>(), image.width_px,
+                                      image.height_px);
+    segment.images.push_back(std::move(image));
+  }
+  return segment;
+}
+
+// The sky set (1 = sky) of one setting, by the precomputed inputs; morphology is the only image pass.
+std::vector<std::uint8_t> FastSkySet(const TuneImage& image, const SkyMaskOptions& o) {
+  const std::size_t n = image.dn_max.size();
+  const double full = image.inputs.full_scale_dn;
+  const double c_min_dn = o.sky.c_min_fraction * full;
+  const std::vector<std::uint8_t>& bloom = image.bloom.at(o.bloom_radius_px);
+  std::vector<std::uint8_t> sky(n, 0);
+  std::vector<std::uint8_t> colour_rejected(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (image.cut[i] || bloom[i]) continue;
+    bool pass = image.dn_max[i] > c_min_dn;
+    if (pass) {
+      const double grey = o.sky.grey_noise_fraction * full / image.smallest_scale[i];
+      const double s = image.spread[i];
+      pass = s <= grey || s <= 0.0 || image.ratio[i] < o.sky.c_b;
+    }
+    sky[i] = pass ? 1 : 0;
+    colour_rejected[i] = pass ? 0 : 1;
+  }
+  skydome::FilterSkyMorphology(sky, image.width_px, image.height_px, o.morphology);
+  if (o.morphology.closing_radius_px > 0) {
+    const auto closed = skydome::CloseSet(sky, image.width_px, image.height_px,
+                                          o.morphology.closing_radius_px);
+    for (std::size_t i = 0; i < n; ++i) sky[i] |= closed[i] & colour_rejected[i];
+  }
+  return sky;
+}
+
+Counts CountAgainstTruth(const TuneImage& image, const std::vector<std::uint8_t>& sky) {
+  Counts counts;
+  for (std::size_t i = 0; i < sky.size(); ++i) {
+    if (!image.counted[i]) continue;
+    ++counts.counted;
+    const bool truth = image.truth_sky[i] != 0;
+    const int cls = std::min<int>(image.truth_class[i], kTruthClasses - 1);
+    ++counts.class_pixels[cls];
+    if (sky[i] && !truth) {
+      ++counts.false_sky;
+      ++counts.false_by_class[cls];
+    }
+    if (!sky[i] && truth) ++counts.missed_sky;
+  }
+  return counts;
+}
+
+Score ScoreSetting(const std::vector<TuneSegment>& segments, const SkyMaskOptions& options,
+                   double false_weight) {
+  Score score;
+  score.options = options;
+  score.per_segment.resize(segments.size());
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const auto& images = segments[s].images;
+    std::vector<Counts> per_image(images.size());
+    tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t k) {
+      per_image[k] = CountAgainstTruth(images[k], FastSkySet(images[k], options));
+    });
+    for (const auto& c : per_image) score.per_segment[s].Add(c);  // fixed order: deterministic
+    score.mean_false += score.per_segment[s].FalseRate() / double(segments.size());
+    score.mean_missed += score.per_segment[s].MissedRate() / double(segments.size());
+  }
+  score.cost = score.mean_missed + false_weight * score.mean_false;
+  return score;
+}
+
+std::string Describe(const SkyMaskOptions& o) {
+  char text[200];
+  std::snprintf(text, sizeof text, "%5.2f %6.3f %6.3f %3d %3d %7.4f %3d", o.sky.c_b,
+                o.sky.c_min_fraction, o.sky.grey_noise_fraction, o.bloom_radius_px,
+                o.morphology.opening_radius_px, o.morphology.min_component_fraction,
+                o.morphology.closing_radius_px);
+  return text;
+}
+
+void PrintHeader() {
+  std::printf("%-6s %5s %6s %6s %3s %3s %7s %3s | %8s %8s %8s %8s\n", "rank", "c_b", "c_min",
+              "grey", "blm", "opn", "mincomp", "cls", "cost", "error", "false", "missed");
+}
+
+void PrintScore(const std::string& label, const Score& s) {
+  std::printf("%-6s %s | %8.5f %8.5f %8.5f %8.5f\n", label.c_str(), Describe(s.options).c_str(),
+              s.cost, s.mean_false + s.mean_missed, s.mean_false, s.mean_missed);
+}
+
+void PrintPerSegment(const std::vector<TuneSegment>& segments, const Score& s) {
+  std::printf("| segment | error | false sky | missed sky |\n| --- | --- | --- | --- |\n");
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const Counts& c = s.per_segment[k];
+    std::printf("| %s | %.4f | %.4f | %.4f |\n", segments[k].name.c_str(), c.ErrorRate(),
+                c.FalseRate(), c.MissedRate());
+  }
+  std::printf("| mean | %.4f | %.4f | %.4f |\n", s.mean_false + s.mean_missed, s.mean_false,
+              s.mean_missed);
+}
+
+std::vector<Score> ColourStage(const std::vector<TuneSegment>& segments, const SkyMaskOptions& base,
+                               double false_weight) {
+  std::vector<Score> scores;
+  for (double c_b : kCb)
+    for (double c_min : kCMin)
+      for (double grey : kGrey)
+        for (int bloom : kBloom) {
+          SkyMaskOptions o = base;
+          o.sky.c_b = c_b;
+          o.sky.c_min_fraction = c_min;
+          o.sky.grey_noise_fraction = grey;
+          o.bloom_radius_px = bloom;
+          scores.push_back(ScoreSetting(segments, o, false_weight));
+        }
+  return scores;
+}
+
+std::vector<Score> MorphologyStage(const std::vector<TuneSegment>& segments,
+                                   const std::vector<Score>& best, double false_weight) {
+  std::vector<Score> scores;
+  for (const Score& b : best)
+    for (int opening : kOpening)
+      for (double min_component : kMinComponent)
+        for (int closing : kClosing) {
+          SkyMaskOptions o = b.options;
+          o.morphology.opening_radius_px = opening;
+          o.morphology.min_component_fraction = min_component;
+          o.morphology.closing_radius_px = closing;
+          scores.push_back(ScoreSetting(segments, o, false_weight));
+        }
+  return scores;
+}
+
+void SortByCost(std::vector<Score>& scores) {
+  // Stable, so ties keep the grid's order (deterministic).
+  std::stable_sort(scores.begin(), scores.end(),
+                   [](const Score& a, const Score& b) { return a.cost < b.cost; });
+}
+
+void PrintTop(const char* title, const std::vector<Score>& scores, std::size_t top) {
+  std::printf("\n%s (%zu settings)\n", title, scores.size());
+  PrintHeader();
+  for (std::size_t k = 0; k < std::min(top, scores.size()); ++k) {
+    PrintScore(std::to_string(k + 1), scores[k]);
+  }
+}
+
+// The fast path must give ComputeColourSkyMask's sky set exactly: checked at the defaults.
+long long CheckFastPath(const std::vector<TuneSegment>& segments) {
+  long long differ = 0;
+  const SkyMaskOptions defaults;
+  for (const auto& segment : segments) {
+    for (const auto& image : segment.images) {
+      const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, defaults);
+      const auto fast = FastSkySet(image, defaults);
+      for (std::size_t i = 0; i < fast.size(); ++i) differ += (fast[i] != 0) != (mask.labels[i] != 0);
+    }
+  }
+  return differ;
+}
+
+int RunGrid(const std::vector<TuneSegment>& segments, double false_weight, std::size_t top) {
+  const long long differ = CheckFastPath(segments);
+  std::printf("fast path vs ComputeColourSkyMask at the defaults: %lld pixels differ\n", differ);
+  if (differ != 0) return 1;
+  const SkyMaskOptions defaults;
+  std::printf("criterion: mean over segments of missed + %.1f x false (shares of counted pixels)\n",
+              false_weight);
+  std::vector<Score> stage1 = ColourStage(segments, defaults, false_weight);
+  SortByCost(stage1);
+  PrintTop("stage 1: c_b x c_min x grey x bloom, header morphology", stage1, top);
+  std::vector<Score> best1(stage1.begin(), stage1.begin() + std::min<std::size_t>(10, stage1.size()));
+  std::vector<Score> stage2 = MorphologyStage(segments, best1, false_weight);
+  SortByCost(stage2);
+  PrintTop("stage 2: opening x min component x closing, for the 10 best of stage 1", stage2, top);
+  std::vector<Score> stage3 = ColourStage(segments, stage2.front().options, false_weight);
+  SortByCost(stage3);
+  PrintTop("stage 3: stage 1's grid again at stage 2's best morphology", stage3, top);
+  const Score& best = stage3.front().cost <= stage2.front().cost ? stage3.front() : stage2.front();
+  std::printf("\n");
+  PrintHeader();
+  PrintScore("best", best);
+  PrintScore("header", ScoreSetting(segments, defaults, false_weight));
+  std::printf("\nbest, per segment:\n");
+  PrintPerSegment(segments, best);
+  std::printf("\nheader defaults, per segment:\n");
+  PrintPerSegment(segments, ScoreSetting(segments, defaults, false_weight));
+  return 0;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return std::nan("");
+  const auto mid = values.begin() + values.size() / 2;
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+// What eq. 1 sees per truth class (counted pixels): brightness, ratio, white-balanced chromaticity.
+void PrintClassStats(const TuneSegment& segment) {
+  std::printf("%s: per truth class, medians over counted pixels\n", segment.name.c_str());
+  std::printf("  %-10s %8s %8s %8s %6s %6s %6s\n", "class", "pixels", "dnmax/fs", "ratio", "r/max",
+              "g/max", "b/max");
+  for (int cls = 1; cls < kTruthClasses; ++cls) {
+    std::vector<double> bright, ratio, r, g, b;
+    for (const auto& image : segment.images) {
+      for (std::size_t i = 0; i < image.dn_max.size(); ++i) {
+        if (!image.counted[i] || image.truth_class[i] != cls) continue;
+        bright.push_back(image.dn_max[i] / image.inputs.full_scale_dn);
+        ratio.push_back(image.ratio[i]);
+        const float* raw = &image.radiance.rgb[3 * i];
+        const auto& wb = image.inputs.white_balance;
+        const double l[3] = {raw[0] * wb[0], raw[1] * wb[1], raw[2] * wb[2]};
+        const double m = std::max({l[0], l[1], l[2], 1e-30});
+        r.push_back(l[0] / m);
+        g.push_back(l[1] / m);
+        b.push_back(l[2] / m);
+      }
+    }
+    if (bright.empty()) continue;
+    std::printf("  %-10s %8zu %8.4f %8.3f %6.3f %6.3f %6.3f\n", kClassNames[cls], bright.size(),
+                Median(bright), Median(ratio), Median(r), Median(g), Median(b));
+  }
+}
+
+// The header defaults through the library itself, with the breakdown and optional previews.
+int RunEvaluate(const std::vector<TuneSegment>& segments, const fs::path& preview_dir,
+                bool class_stats) {
+  const SkyMaskOptions defaults;
+  std::printf("header defaults: %s (c_b c_min grey bloom opening mincomp closing)\n",
+              Describe(defaults).c_str());
+  std::printf("| segment | error | false sky | missed sky | false: building | window | vegetation | "
+              "ground | other | blue-sky purity |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
+              "--- | --- |\n");
+  Counts all;
+  for (const auto& segment : segments) {
+    if (class_stats) PrintClassStats(segment);
+    Counts seg;
+    for (const auto& image : segment.images) {
+      const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, defaults);
+      std::vector<std::uint8_t> sky(mask.labels.size());
+      for (std::size_t i = 0; i < sky.size(); ++i) sky[i] = mask.labels[i] != 0;
+      Counts c = CountAgainstTruth(image, sky);
+      for (std::size_t i = 0; i < sky.size(); ++i) {
+        if (!image.counted[i] || mask.labels[i] != 2) continue;
+        ++c.blue;
+        c.blue_true_sky += image.truth_class[i] == 1 ? 1 : 0;
+      }
+      seg.Add(c);
+      if (!preview_dir.empty()) {
+        fs::path file = preview_dir / (image.name + ".png");
+        fs::create_directories(file.parent_path());
+        skydome::WriteMaskPreviewPng(file, mask, &image.radiance);
+        std::printf("  %s: error %.4f false %.4f missed %.4f\n", image.name.c_str(), c.ErrorRate(),
+                    c.FalseRate(), c.MissedRate());
+      }
+    }
+    all.Add(seg);
+    auto share = [&](int cls) { return seg.counted ? double(seg.false_by_class[cls]) / seg.counted : 0.0; };
+    std::printf("| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.3f |\n",
+                segment.name.c_str(), seg.ErrorRate(), seg.FalseRate(), seg.MissedRate(), share(4),
+                share(5), share(6), share(7), share(8),
+                seg.blue ? double(seg.blue_true_sky) / seg.blue : 0.0);
+  }
+  std::printf("pooled: error %.4f false %.4f missed %.4f over %lld pixels\n", all.ErrorRate(),
+              all.FalseRate(), all.MissedRate(), all.counted);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double false_weight = 5.0;
+  std::size_t top = 15;
+  int threads = 2;
+  bool evaluate = false;
+  bool class_stats = false;
+  fs::path preview_dir;
+  std::vector<fs::path> dirs;
+  try {
+    for (int k = 1; k < argc; ++k) {
+      const std::string arg = argv[k];
+      auto next = [&]() -> std::string {
+        if (k + 1 >= argc) throw std::runtime_error(arg + " needs a value");
+        return argv[++k];
+      };
+      if (arg == "--false-weight") false_weight = std::stod(next());
+      else if (arg == "--top") top = std::stoul(next());
+      else if (arg == "--threads") threads = std::stoi(next());
+      else if (arg == "--evaluate") evaluate = true;
+      else if (arg == "--class-stats") class_stats = true;
+      else if (arg == "--preview-dir") preview_dir = next();
+      else if (arg.rfind("--", 0) == 0) throw std::runtime_error("unknown option " + arg);
+      else dirs.emplace_back(arg);
+    }
+    if (dirs.empty()) throw std::runtime_error("no segment folder given");
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, threads));
+    std::vector<TuneSegment> segments;
+    for (const auto& dir : dirs) {
+      segments.push_back(LoadSegment(dir));
+      std::fprintf(stderr, "loaded %s (%zu images)\n", dir.c_str(), segments.back().images.size());
+    }
+    return evaluate ? RunEvaluate(segments, preview_dir, class_stats) : RunGrid(segments, false_weight, top);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_tune_colour_masks: %s\n", e.what());
+    return 2;
+  }
+}
