@@ -50,11 +50,11 @@ const std::array<const char*, kTruthClasses> kClassNames = {
     "none", "sky", "cloud", "sun", "building", "window", "vegetation", "ground", "other"};
 
 // The grid (docs/colour_masks.md). Stage 1: eq. 1 and bloom at the header's morphology; stage 2:
-// morphology for the best of stage 1; stage 3: stage 1 again at the best morphology.
-const std::vector<double> kCb = {-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
-const std::vector<double> kCMin = {0.005, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.08, 0.10, 0.12, 0.15, 0.20};
-const std::vector<double> kGrey = {0.0, 0.002, 0.004, 0.008, 0.016, 0.032};
-const std::vector<int> kBloom = {0, 2, 4, 8, 12};
+// morphology and closing for the 5 best of stage 1.
+const std::vector<double> kCb = {-0.6, -0.2, 0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+const std::vector<double> kCMin = {0.01, 0.02, 0.03, 0.04, 0.06, 0.08, 0.10, 0.12, 0.15};
+const std::vector<double> kGrey = {0.0, 0.004, 0.016, 0.032, 0.048, 0.064};
+const std::vector<int> kBloom = {0, 2, 4, 8};
 const std::vector<int> kOpening = {0, 1, 2, 3};
 const std::vector<double> kMinComponent = {0.0, 0.0005, 0.001, 0.002, 0.005, 0.01};
 const std::vector<int> kClosing = {0, 1, 2, 4};
@@ -341,6 +341,7 @@ std::vector<Score> ColourStage(const std::vector<TuneSegment>& segments, const S
           o.sky.grey_noise_fraction = grey;
           o.bloom_radius_px = bloom;
           scores.push_back(ScoreSetting(segments, o, false_weight));
+          if (scores.size() % 100 == 0) std::fprintf(stderr, "stage 1: %zu settings\n", scores.size());
         }
   return scores;
 }
@@ -399,14 +400,11 @@ int RunGrid(const std::vector<TuneSegment>& segments, double false_weight, std::
   std::vector<Score> stage1 = ColourStage(segments, defaults, false_weight);
   SortByCost(stage1);
   PrintTop("stage 1: c_b x c_min x grey x bloom, header morphology", stage1, top);
-  std::vector<Score> best1(stage1.begin(), stage1.begin() + std::min<std::size_t>(10, stage1.size()));
+  std::vector<Score> best1(stage1.begin(), stage1.begin() + std::min<std::size_t>(5, stage1.size()));
   std::vector<Score> stage2 = MorphologyStage(segments, best1, false_weight);
   SortByCost(stage2);
-  PrintTop("stage 2: opening x min component x closing, for the 10 best of stage 1", stage2, top);
-  std::vector<Score> stage3 = ColourStage(segments, stage2.front().options, false_weight);
-  SortByCost(stage3);
-  PrintTop("stage 3: stage 1's grid again at stage 2's best morphology", stage3, top);
-  const Score& best = stage3.front().cost <= stage2.front().cost ? stage3.front() : stage2.front();
+  PrintTop("stage 2: opening x min component x closing, for the 5 best of stage 1", stage2, top);
+  const Score& best = stage2.front();
   std::printf("\n");
   PrintHeader();
   PrintScore("best", best);
@@ -523,6 +521,7 @@ int main(int argc, char** argv) {
       else dirs.emplace_back(arg);
     }
     if (dirs.empty()) throw std::runtime_error("no segment folder given");
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, threads));
     std::vector<TuneSegment> segments;
     for (const auto& dir : dirs) {
