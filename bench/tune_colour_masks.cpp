@@ -2,8 +2,11 @@
 // and measures a setting on other segments. docs/colour_masks.md, "How the defaults were chosen",
 // gives the grid, the criterion and the commands; this file is the tool, not a benchmark.
 //
-//   bench_tune_colour_masks [--false-weight W] [--top N] [--threads N] SEGMENT_DIR...
-//       the grid search: prints the best settings and the header defaults' scores.
+//   bench_tune_colour_masks [--false-weight W] [--top N] [--threads N] [--c-b LIST]
+//       [--c-min LIST] [--grey LIST] [--bloom LIST] [--opening LIST] [--min-component LIST]
+//       [--closing LIST] SEGMENT_DIR...
+//       the grid search (LIST: comma-separated values replacing the built-in list): prints the
+//       best settings and the header defaults' scores.
 //   bench_tune_colour_masks --evaluate [--preview-dir DIR] SEGMENT_DIR...
 //       the header defaults only, through ComputeColourSkyMask itself: per segment error rate,
 //       false and missed sky, false sky per truth class, blue-sky purity; previews if asked.
@@ -51,13 +54,26 @@ const std::array<const char*, kTruthClasses> kClassNames = {
 
 // The grid (docs/colour_masks.md). Stage 1: eq. 1 and bloom at the header's morphology; stage 2:
 // morphology and closing for the 5 best of stage 1.
-const std::vector<double> kCb = {-0.6, -0.2, 0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
-const std::vector<double> kCMin = {0.01, 0.02, 0.03, 0.04, 0.06, 0.08, 0.10, 0.12, 0.15};
-const std::vector<double> kGrey = {0.0, 0.004, 0.016, 0.032, 0.048, 0.064};
-const std::vector<int> kBloom = {0, 2, 4, 8};
-const std::vector<int> kOpening = {0, 1, 2, 3};
-const std::vector<double> kMinComponent = {0.0, 0.0005, 0.001, 0.002, 0.005, 0.01};
-const std::vector<int> kClosing = {0, 1, 2, 4};
+std::vector<double> kCb = {-0.6, -0.2, 0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+std::vector<double> kCMin = {0.01, 0.02, 0.03, 0.04, 0.06, 0.08, 0.10, 0.12, 0.15};
+std::vector<double> kGrey = {0.0, 0.004, 0.016, 0.032, 0.048, 0.064};
+std::vector<int> kBloom = {0, 2, 4, 8};
+std::vector<int> kOpening = {0, 1, 2, 3};
+std::vector<double> kMinComponent = {0.0, 0.0005, 0.001, 0.002, 0.005, 0.01};
+std::vector<int> kClosing = {0, 1, 2, 4};
+
+// "a,b,c" -> values (the command line's --c-b etc. replace a list of the grid).
+template <typename T>
+std::vector<T> ParseList(const std::string& text) {
+  std::vector<T> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    values.push_back(static_cast<T>(std::stod(text.substr(start, comma - start))));
+    start = comma + 1;
+  }
+  return values;
+}
 
 // One image with everything that does not depend on the setting.
 struct TuneImage {
@@ -178,7 +194,10 @@ void PrecomputeSets(TuneImage& image, const std::vector<float>& elevation_true_d
                     double horizon_deg) {
   const std::size_t n = image.radiance.PixelCount();
   image.overexposed = skydome::OverexposedPixels(image.radiance);
-  for (int r : kBloom) {
+  std::vector<int> radii = kBloom;
+  radii.push_back(SkyMaskOptions{}.bloom_radius_px);  // the header defaults are scored too
+  for (int r : radii) {
+    if (image.bloom.count(r)) continue;
     image.bloom[r] = skydome::GrowOverexposure(image.overexposed, image.width_px, image.height_px, r);
   }
   image.cut.assign(n, 0);
@@ -516,6 +535,13 @@ int main(int argc, char** argv) {
       else if (arg == "--threads") threads = std::stoi(next());
       else if (arg == "--evaluate") evaluate = true;
       else if (arg == "--class-stats") class_stats = true;
+      else if (arg == "--c-b") kCb = ParseList<double>(next());
+      else if (arg == "--c-min") kCMin = ParseList<double>(next());
+      else if (arg == "--grey") kGrey = ParseList<double>(next());
+      else if (arg == "--bloom") kBloom = ParseList<int>(next());
+      else if (arg == "--opening") kOpening = ParseList<int>(next());
+      else if (arg == "--min-component") kMinComponent = ParseList<double>(next());
+      else if (arg == "--closing") kClosing = ParseList<int>(next());
       else if (arg == "--preview-dir") preview_dir = next();
       else if (arg.rfind("--", 0) == 0) throw std::runtime_error("unknown option " + arg);
       else dirs.emplace_back(arg);

@@ -114,6 +114,8 @@ TEST(SkyMask, GreyToleranceComesFromFullScaleAndScales) {
   MaskInputs inputs = MaskInputsFor(4095.0, ExposureSettings{}, nullptr);
   SkyMaskOptions options;
   options.morphology.opening_radius_px = 0;
+  options.sky.c_min_fraction = 0.04;  // 1000 DN is above 4 % of 4095
+  options.sky.grey_noise_fraction = 0.004;
   EXPECT_EQ(ComputeColourSkyMask(image, inputs, options).LabelAt(0, 0), MaskLabel::kCloud);
   options.sky.grey_noise_fraction = 0.0;
   EXPECT_EQ(ComputeColourSkyMask(image, inputs, options).ReasonAt(0, 0), MaskReason::kColour);
@@ -160,10 +162,18 @@ TEST(SkyMask, SameMaskWhateverTheThreadCount) {
   }
   for (std::size_t i = 0; i < image.PixelCount(); i += 97) image.saturated[i] = kSaturatedG;
   Fill(image, 0, 0, 301, 80, 50.f, 100.f, 220.f);  // and a sky the morphology keeps
-  SkyMaskOptions raw_options;  // without morphology the jumble keeps its scattered sky pixels
+  // A small bloom, so that the band survives the clipped pixels scattered every 97 pixels.
+  SkyMaskOptions morph_options;
+  morph_options.bloom_radius_px = 4;
+  morph_options.sky.c_min_fraction = 0.04;
+  morph_options.morphology.opening_radius_px = 1;
+  morph_options.morphology.min_component_fraction = 0.0005;
+  morph_options.morphology.closing_radius_px = 2;
+  SkyMaskOptions raw_options = morph_options;  // without morphology the jumble keeps its pixels
   raw_options.morphology.opening_radius_px = 0;
   raw_options.morphology.min_component_fraction = 0.0;
-  for (const SkyMaskOptions& options : {SkyMaskOptions{}, raw_options}) {
+  raw_options.morphology.closing_radius_px = 0;
+  for (const SkyMaskOptions& options : {morph_options, raw_options}) {
     SkyMask one, many;
     {
       tbb::global_control control(tbb::global_control::max_allowed_parallelism, 1);
@@ -226,11 +236,25 @@ class MtTam : public ::testing::Test {
   static void SetUpTestSuite() {
     raw_ = new RawImage(ReadImage(std::string(SKYDOME_SHARED_DATA_DIR) + "/hdr/MtTamWest.exr"));
     inputs_.full_scale_dn = 4.0;
-    mask_ = new SkyMask(ComputeColourSkyMask(raw_->stored, inputs_));
+    mask_ = new SkyMask(ComputeColourSkyMask(raw_->stored, inputs_, PhotoOptions()));
   }
   static void TearDownTestSuite() {
     delete mask_;
     delete raw_;
+  }
+  // The settings the boxes below were checked with, stated: the full scale of this float photo
+  // is a guess (4), so the defaults tuned on the 12-bit synthetic segments (c_min 30 % of full
+  // scale, set against their auto-exposure) do not carry over to it.
+  static SkyMaskOptions PhotoOptions() {
+    SkyMaskOptions o;
+    o.sky.c_b = 0.2;
+    o.sky.c_min_fraction = 0.04;
+    o.sky.grey_noise_fraction = 0.004;
+    o.bloom_radius_px = 4;
+    o.morphology.opening_radius_px = 1;
+    o.morphology.min_component_fraction = 0.0005;
+    o.morphology.closing_radius_px = 0;
+    return o;
   }
   // Share of sky in a box given as fractions of the image.
   static double SkyShare(double x0, double y0, double x1, double y1, bool blue_only = false) {

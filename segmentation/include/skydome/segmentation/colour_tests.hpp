@@ -16,14 +16,14 @@ namespace skydome {
 struct SkyColourOptions {
   /// (R - B) / (max - min) must be below this. In [-1, 1]: -1 pure blue-with-red-lowest, 0 red = blue,
   /// 1 red highest and blue lowest (warm walls, soil).
-  double c_b = 0.2;
+  double c_b = -0.9;
   /// c_min = c_min_fraction * full scale (2^bit_depth - 1 or the camera's saturation): max of the
   /// stored values must be above it.
-  double c_min_fraction = 0.04;
+  double c_min_fraction = 0.30;
   /// Grey rule: where max - min of a pixel is within this fraction of full scale (one noise step at
   /// the sensor, per channel, converted to radiance) eq. 1's ratio is 0/0 or noise; such a pixel
   /// passes the ratio test (white and grey clouds are grey) and is sky iff it passes c_min.
-  double grey_noise_fraction = 0.004;
+  double grey_noise_fraction = 0.0;
   /// Throws InputError naming the field if a value is out of range or not finite.
   void Check() const;
 };

@@ -10,9 +10,9 @@ namespace skydome {
 struct MorphologyOptions {
   /// Radius of the disc of the opening (erode then dilate); 0: none. Removes detections thinner
   /// than 2r + 1 pixels (window reflections, wires of sky between branches).
-  int opening_radius_px = 1;
+  int opening_radius_px = 6;
   /// Components (8-connected) with fewer pixels than this share of the image are removed.
-  double min_component_fraction = 0.0005;
+  double min_component_fraction = 0.01;
   /// Radius of a closing (dilate then erode) that fills narrow gaps inside the sky; 0 (default):
   /// none. Only pixels rejected by colour (kDark, kColour) may be filled, never overexposed ones
   /// or those below the horizon: see ComputeColourSkyMask.

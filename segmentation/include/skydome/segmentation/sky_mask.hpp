@@ -51,7 +51,7 @@ struct SkyMaskOptions {
   /// Elevation below which a pixel is not sky (0: the horizontal plane).
   double horizon_deg = 0.0;
   /// Overexposed pixels grown by this radius (the bloom around them); 0: none.
-  int bloom_radius_px = 4;
+  int bloom_radius_px = 16;
   void Check() const;
 };
 
