@@ -1,18 +1,20 @@
 #pragma once
 // The paper's colour tests (section 3.1 eq. 1, section 3.2 eq. 2) on one pixel. Which values each
 // test reads is part of the test (docs/colour_masks.md):
-//  - eq. 1's ratio (R - B) / (max - min) reads relative radiance: it is free of exposure and gain,
-//    and radiance has the camera's white balance divided out, so a white cloud is R = G = B.
+//  - eq. 1's ratio (R - B) / (max - min) reads white-balanced radiance (relative radiance times
+//    the camera's white balance, MaskInputs::white_balance): free of exposure and gain, and neutral
+//    where the camera's gains make it so (relative radiance itself is the sensor's colour space).
 //  - eq. 1's c_min is a sensor threshold (the paper: "depends on the camera response and its bit
 //    depth"): it reads stored values (DN), as a fraction of full scale, so it scales with bit depth.
-//  - eq. 2 reads hue and saturation of the radiance display-encoded (sRGB transfer curve on the
+//  - eq. 2 reads hue and saturation of the white-balanced radiance display-encoded (sRGB transfer curve on the
 //    pixel divided by its brightest channel), since Schmitt & Priese's thresholds were set on
 //    display images; OpenCV's convention for float images: hue in degrees 0..360, S and V 0..1.
 #include <array>
 
 namespace skydome {
 
-/// Eq. 1 and the rule for grey pixels. Defaults provisional (docs/colour_masks.md).
+/// Eq. 1 and the rule for grey pixels. Defaults tuned on synthetic development seeds and frozen
+/// (docs/colour_masks.md, "How the defaults were chosen").
 struct SkyColourOptions {
   /// (R - B) / (max - min) must be below this. In [-1, 1]: -1 pure blue-with-red-lowest, 0 red = blue,
   /// 1 red highest and blue lowest (warm walls, soil).
