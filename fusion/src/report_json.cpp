@@ -39,6 +39,18 @@ json ChannelJson(const ModelChannelReport& c) {
           {"start", c.start_name}};
 }
 
+json CandidatesJson(const ModelReport& m) {
+  json out = json::array();
+  for (const ModelCandidateReport& c : m.candidates) {
+    out.push_back({{"name", c.name},
+                   {"parameters", c.parameter_count},
+                   {"heldout_samples", c.heldout_count},
+                   {"heldout_rms_relative", Number(c.heldout_rms_relative)},
+                   {"bic", Number(c.bic)}});
+  }
+  return out;
+}
+
 json ModelJson(const ModelReport& m) {
   json channels = json::object();
   const char* names[3] = {"R", "G", "B"};
@@ -53,7 +65,8 @@ json ModelJson(const ModelReport& m) {
           {"fit_cells", m.fit_cells},
           {"blue_share", Number(m.blue_share)},
           {"fit_report", m.fit_text},
-          {"warnings", m.warnings}};
+          {"warnings", m.warnings},
+          {"selection", {{"scored_on", m.scored_on}, {"candidates", CandidatesJson(m)}}}};
 }
 
 json ImageJson(const ImageReport& r) {

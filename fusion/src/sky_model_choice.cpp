@@ -1,4 +1,6 @@
-// Perez on enough blue sky, else the CIE overcast sky by its scale, else uniform.
+// The model selection (skydome/model_selection.hpp: uniform, the CIE skies, Perez by a held-back
+// BIC) on the segment's samples; Perez is offered only with enough blue sky. If the selection
+// cannot run (no reliable sample), the CIE overcast sky by its scale on every sample, else uniform.
 #include "skydome/fusion/sky_model_choice.hpp"
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 
 #include "skydome/core/error.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/model_selection.hpp"
 #include "skydome/sky/perez_fit.hpp"
 #include "skydome/sky/scale_fit.hpp"
 
@@ -101,6 +104,23 @@ ChosenSkyModel ScaledModel(const ScaleFitResult& fit, bool overcast, ModelReport
   return {std::move(radiance), std::move(report)};
 }
 
+// A selected uniform or CIE sky: its radiance is the SkyModel's, its report the scale fit's.
+ChosenSkyModel SelectedScaleModel(const SkyModel& model, const ScaleFitResult& fit, const Eigen::Vector3d& sun,
+                                  ModelReport report) {
+  ChosenSkyModel chosen = ScaledModel(fit, false, std::move(report));
+  chosen.report.name = model.Name();
+  chosen.report.description = model.Describe() + ", scale fitted per channel";
+  chosen.radiance = [model, sun](const Eigen::Vector3d& d) { return model.RadianceRgb(d, sun); };
+  return chosen;
+}
+
+void CopyCandidates(const ModelSelectionResult& selection, ModelReport& report) {
+  report.scored_on = selection.scored_on;
+  for (const CandidateScore& c : selection.scores) {
+    report.candidates.push_back({c.name, c.parameter_count, c.heldout_count, c.heldout_rms_relative, c.bic});
+  }
+}
+
 bool ScaleIsUsable(const ScaleFitResult& fit) {
   return fit.scale.allFinite() && (fit.scale.array() > 0).all() && fit.standard_error.allFinite();
 }
@@ -119,27 +139,38 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   const bool enough = report.fit_samples >= options.min_fit_samples &&
                       report.fit_cells >= options.min_fit_cells &&
                       report.blue_share >= options.min_blue_share;
-  if (enough) {
-    PerezFitOptions fit_options;
-    fit_options.starts = StartsFor(options);
-    fit_options.num_threads = std::max(1, options.threads);
-    try {
-      const PerezFitResult fit = FitPerezSky(in.blue_fit_samples, in.sun_dir_enu, fit_options);
-      if (FitIsUsable(fit)) {
-        report.reason = "Perez fitted on " + std::to_string(report.fit_samples) +
-                        " blue-sky samples of reliable images in " +
-                        std::to_string(report.fit_cells) + " dome cells";
-        return PerezModel(fit, std::move(report));
-      }
-      why << "no Perez fit: the fit gave non-finite parameters";
-    } catch (const InputError& e) {
-      why << "no Perez fit: " << e.what();
-    }
-  } else {
-    why << "no Perez fit: " << report.fit_samples << " blue-sky samples of reliable images (need "
+  if (!enough) {
+    why << "Perez not offered: " << report.fit_samples << " blue-sky samples of reliable images (need "
         << options.min_fit_samples << "), in " << report.fit_cells << " dome cells (need "
         << options.min_fit_cells << "), blue sky " << 100.0 * report.blue_share
-        << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %)";
+        << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %); ";
+  }
+  ModelSelectionOptions selection_options;
+  selection_options.perez.starts = StartsFor(options);
+  selection_options.perez.num_threads = std::max(1, options.threads);
+  selection_options.min_blue_share = 0;  // the gate above has decided
+  selection_options.try_perez = enough;
+  try {
+    const std::vector<SkySample> no_blue;
+    const ModelSelectionResult selection =
+        SelectSkyModel(in.sky_fit_samples, enough ? in.blue_fit_samples : no_blue, in.sun_dir_enu, selection_options);
+    if (selection.perez && FitIsUsable(*selection.perez)) {
+      ChosenSkyModel chosen = PerezModel(*selection.perez, std::move(report));
+      chosen.report.reason = why.str() + selection.reason;
+      CopyCandidates(selection, chosen.report);
+      return chosen;
+    }
+    if (selection.scale && ScaleIsUsable(*selection.scale)) {
+      report.fit_samples = selection.scale->sample_count;
+      report.fit_cells = DistinctCells(in.sky_fit_samples);
+      ChosenSkyModel chosen = SelectedScaleModel(selection.model, *selection.scale, in.sun_dir_enu, std::move(report));
+      chosen.report.reason = why.str() + selection.reason;
+      CopyCandidates(selection, chosen.report);
+      return chosen;
+    }
+    why << "the selected model " << selection.chosen << " is not usable; ";
+  } catch (const InputError& e) {
+    why << "no model selection: " << e.what() << "; ";
   }
 
   // The overcast fallback, on every sky sample of every image (under an overcast sky no image
@@ -151,16 +182,16 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   try {
     const ScaleFitResult overcast = FitCieOvercastSkyScale(in.sky_fit_samples, scale_options);
     if (ScaleIsUsable(overcast)) {
-      report.reason = why.str() + "; CIE overcast sky scaled on " +
+      report.reason = why.str() + "CIE overcast sky scaled on " +
                       std::to_string(overcast.sample_count) + " sky samples";
       return ScaledModel(overcast, true, std::move(report));
     }
-    why << "; the CIE overcast scale is degenerate";
+    why << "the CIE overcast scale is degenerate; ";
   } catch (const InputError& e) {
-    why << "; no CIE overcast scale: " << e.what();
+    why << "no CIE overcast scale: " << e.what() << "; ";
   }
   const ScaleFitResult uniform = FitUniformSkyScale(in.sky_fit_samples, scale_options);
-  report.reason = why.str() + "; uniform sky";
+  report.reason = why.str() + "uniform sky";
   return ScaledModel(uniform, false, std::move(report));
 }
 

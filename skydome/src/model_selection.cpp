@@ -114,13 +114,20 @@ SkyModelRgb AsFunction(const SkyModel& model, const Eigen::Vector3d& sun) {
   return [model, sun](const Eigen::Vector3d& d) { return model.RadianceRgb(d, sun); };
 }
 
-SkyModel FitScaleModel(int cie_type, const std::vector<SkySample>& samples,
-                       const Eigen::Vector3d& sun) {
-  ScaleFitOptions reliable;
-  if (cie_type == 0) return SkyModel::Uniform(FitUniformSkyScale(samples, reliable).scale);
+ScaleFitResult FitScale(int cie_type, const std::vector<SkySample>& samples, const Eigen::Vector3d& sun) {
+  const ScaleFitOptions reliable;
+  if (cie_type == 0) return FitUniformSkyScale(samples, reliable);
   const SkyModel shape = SkyModel::Cie(cie_type);
   const auto relative = [&](const Eigen::Vector3d& d) { return shape.RadianceRgb(d, sun)[0]; };
-  return SkyModel::Cie(cie_type, FitSkyScale(samples, relative, reliable).scale);
+  return FitSkyScale(samples, relative, reliable);
+}
+
+SkyModel ScaledSky(int cie_type, const ScaleFitResult& fit) {
+  return cie_type == 0 ? SkyModel::Uniform(fit.scale) : SkyModel::Cie(cie_type, fit.scale);
+}
+
+SkyModel FitScaleModel(int cie_type, const std::vector<SkySample>& samples, const Eigen::Vector3d& sun) {
+  return ScaledSky(cie_type, FitScale(cie_type, samples, sun));
 }
 
 SkyModel SkyModelFromPerez(const PerezFitResult& fit) {
@@ -243,7 +250,8 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky,
     result.veil_chosen = best.name == "perez+veil";
   } else {
     const int type = best.name == "uniform" ? 0 : std::stoi(best.name.substr(4));
-    result.model = FitScaleModel(type, ReliableOnly(Concatenate(scored)), sun);
+    result.scale = FitScale(type, ReliableOnly(Concatenate(scored)), sun);
+    result.model = ScaledSky(type, *result.scale);
   }
   return result;
 }

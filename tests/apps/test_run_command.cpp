@@ -120,7 +120,7 @@ TEST(RunCommand, HeaderSunIsSpaAtTheSegmentsOriginAndTime) {
   EXPECT_EQ(std::get<std::string>(a.at("timeUtc")), "2011-07-19T09:12:31.000Z");
   EXPECT_TRUE(Has(std::get<std::string>(a.at("units")), "DN / (white_balance * exposure_s * gain * flat_field)"));
   const std::string model = std::get<std::string>(a.at("skyModel"));
-  EXPECT_TRUE(model == "perez" || model == "cie_overcast" || model == "uniform") << model;
+  EXPECT_TRUE(model == "perez" || model.rfind("cie:", 0) == 0 || model == "cie_overcast" || model == "uniform") << model;
   EXPECT_FALSE(std::get<std::vector<float>>(a.at("skyModelParametersR")).empty());
   EXPECT_FALSE(std::get<std::vector<float>>(a.at("skyModelParametersB")).empty());
 }

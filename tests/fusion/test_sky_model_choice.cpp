@@ -1,6 +1,7 @@
 // The model choice: Perez on enough blue sky, the CIE overcast sky's scale otherwise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -30,7 +31,8 @@ std::vector<SkySample> SpiralSamples(int n, const std::function<Eigen::Vector3d(
   return samples;
 }
 
-TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
+TEST(ChooseSkyModel, AnExactCieSkyGetsThatCieTypeNotPerez) {
+  // Type 12 is also a Perez sky; both fit exactly, and the selection prefers the 3 parameters.
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
   const SkyModel truth = SkyModel::Cie(12, Eigen::Vector3d(0.3, 0.5, 0.9));
   const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
@@ -43,7 +45,42 @@ TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
   ReconstructOptions options;
   options.fit_all_starts = false;
   const ChosenSkyModel model = ChooseSkyModel(in, options);
-  EXPECT_EQ(model.report.name, "perez");
+  EXPECT_EQ(model.report.name, "cie:12") << model.report.reason;
+  EXPECT_EQ(model.report.scored_on, "blue sky");
+  EXPECT_EQ(model.report.candidates.size(), 17u);  // uniform, 15 CIE skies, Perez
+  EXPECT_NEAR(model.report.channels[2].values[0], 0.9, 1e-5);
+  const Eigen::Vector3d d(1, 0, 0.3);
+  EXPECT_NEAR(model.radiance(d.normalized())[1], radiance(d.normalized())[1], 1e-5);
+}
+
+TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
+  // A Perez sky between the CIE types (Perez 1993's formula typed here).
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
+  struct Typed {
+    Eigen::Vector3d lz;
+    Eigen::Vector3d sun;
+    Eigen::Vector3d RadianceRgb(const Eigen::Vector3d& d, const Eigen::Vector3d&) const {
+      const auto f = [](double cz, double g) {
+        return (1 - 0.9 * std::exp(-0.25 / std::max(cz, 0.01))) *
+               (1 + 6 * std::exp(-2 * g) + 0.2 * std::cos(g) * std::cos(g));
+      };
+      const Eigen::Vector3d u = d.normalized();
+      const double g = std::acos(std::clamp(u.dot(sun), -1.0, 1.0));
+      return lz * (f(u.z(), g) / f(1.0, std::acos(sun.z())));
+    }
+  };
+  const Typed truth{Eigen::Vector3d(0.3, 0.5, 0.9), sun};
+  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
+  ModelChoiceInputs in;
+  in.blue_fit_samples = SpiralSamples(600, radiance);
+  in.sky_fit_samples = in.blue_fit_samples;
+  in.sky_pixels = 1000;
+  in.blue_sky_pixels = 900;
+  in.sun_dir_enu = sun;
+  ReconstructOptions options;
+  options.fit_all_starts = false;
+  const ChosenSkyModel model = ChooseSkyModel(in, options);
+  EXPECT_EQ(model.report.name, "perez") << model.report.reason;
   EXPECT_EQ(model.report.channels[0].names.size(), 6u);
   EXPECT_EQ(model.report.channels[0].covariance.size(), 36u);
   for (const Eigen::Vector3d d : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0.3).normalized(),
@@ -55,9 +92,10 @@ TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
 }
 
 TEST(ChooseSkyModel, LittleBlueSkyGivesTheScaledCieOvercastSky) {
-  // Observed: 2, 3, 4 times Moon and Spencer's (1 + 2 cos theta) / 3, written here again.
+  // Observed: 2, 3, 4 times ISO 15469's type 1 (gradation I: a = 4, b = -0.7), written here again.
   const auto radiance = [](const Eigen::Vector3d& d) -> Eigen::Vector3d {
-    return Eigen::Vector3d(2, 3, 4) * (1 + 2 * d.normalized().z()) / 3;
+    const double cz = std::max(d.normalized().z(), 1e-9);
+    return Eigen::Vector3d(2, 3, 4) * ((1 + 4 * std::exp(-0.7 / cz)) / (1 + 4 * std::exp(-0.7)));
   };
   ModelChoiceInputs in;
   in.sky_fit_samples = SpiralSamples(300, radiance);
@@ -65,11 +103,13 @@ TEST(ChooseSkyModel, LittleBlueSkyGivesTheScaledCieOvercastSky) {
   in.sky_pixels = 1000;
   in.blue_sky_pixels = 10;
   const ChosenSkyModel model = ChooseSkyModel(in, ReconstructOptions{});
-  EXPECT_EQ(model.report.name, "cie_overcast");
-  EXPECT_NE(model.report.reason.find("no Perez fit"), std::string::npos) << model.report.reason;
-  EXPECT_NEAR(model.report.channels[1].values[0], 3.0, 3e-6);  // float samples
+  EXPECT_EQ(model.report.name, "cie:1") << model.report.reason;
+  EXPECT_NE(model.report.reason.find("Perez not offered"), std::string::npos) << model.report.reason;
+  EXPECT_EQ(model.report.scored_on, "all sky");
+  EXPECT_EQ(model.report.candidates.size(), 16u);
+  EXPECT_NEAR(model.report.channels[1].values[0], 3.0, 3e-5);  // float samples
   const Eigen::Vector3d horizon = model.radiance(Eigen::Vector3d(1, 0, 0));
-  EXPECT_NEAR(horizon.z(), 4.0 / 3.0, 3e-6);
+  EXPECT_NEAR(horizon.z(), 4.0 / (1 + 4 * std::exp(-0.7)), 3e-5);
 }
 
 TEST(ChooseSkyModel, BlueShareBelowTheThresholdMeansNoPerez) {
@@ -82,7 +122,7 @@ TEST(ChooseSkyModel, BlueShareBelowTheThresholdMeansNoPerez) {
   in.blue_sky_pixels = 50;  // 5 % < 10 %
   in.sun_dir_enu = sun;
   const ChosenSkyModel model = ChooseSkyModel(in, ReconstructOptions{});
-  EXPECT_EQ(model.report.name, "cie_overcast");
+  EXPECT_NE(model.report.name, "perez");
   EXPECT_NE(model.report.reason.find("blue sky 5"), std::string::npos) << model.report.reason;
 }
 

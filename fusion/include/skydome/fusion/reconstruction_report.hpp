@@ -32,8 +32,18 @@ struct ModelChannelReport {
   std::string start_name;
 };
 
+/// One candidate of the model selection (skydome/model_selection.hpp) and its score.
+struct ModelCandidateReport {
+  std::string name;  ///< "uniform", "cie:N", "perez", "perez+veil"
+  int parameter_count = 0;
+  int heldout_count = 0;
+  double heldout_rms_relative = 0;
+  double bic = 0;
+};
+
 struct ModelReport {
-  /// "perez", "cie_overcast" (Moon and Spencer's (1 + 2 cos theta) / 3), "uniform".
+  /// "perez", "cie:N" (a CIE standard sky by the model selection), "uniform", or "cie_overcast"
+  /// (Moon and Spencer's (1 + 2 cos theta) / 3) when the selection cannot run.
   std::string name;
   std::string description;
   /// Why this model (and not Perez, when not): one line.
@@ -44,6 +54,10 @@ struct ModelReport {
   double blue_share = 0;  ///< blue-sky pixels / sky pixels over all images
   std::string fit_text;   ///< the fit's own human-readable report (PerezFitResult::Report)
   std::vector<std::string> warnings;  ///< the fit's (PerezFitResult::Warnings)
+  /// Every model the selection tried, simplest first, and the samples they were scored on
+  /// ("blue sky" or "all sky"); empty when the selection could not run (see reason).
+  std::vector<ModelCandidateReport> candidates;
+  std::string scored_on;
 };
 
 struct VeilReport {

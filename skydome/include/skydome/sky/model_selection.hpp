@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "skydome/sky/perez_fit.hpp"
+#include "skydome/sky/scale_fit.hpp"
 #include "skydome/sky/sky_model.hpp"
 #include "skydome/sky/sky_sample.hpp"
 #include "skydome/sky/veil_correction.hpp"
@@ -56,6 +57,8 @@ struct ModelSelectionResult {
   std::vector<CandidateScore> scores;
   /// The Perez fit when a Perez candidate was chosen (covariance, statistics).
   std::optional<PerezFitResult> perez;
+  /// The scale fit when uniform or a CIE sky was chosen (standard errors, RMS).
+  std::optional<ScaleFitResult> scale;
   /// True when the chosen model is Perez plus veil: the caller corrects the affected sources.
   bool veil_chosen = false;
   /// The data set scored on: "blue sky" or "all sky".
