@@ -159,10 +159,11 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
 
   ImageSampling blue_sampling = sampling;
   blue_sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
-  std::vector<SkySample> blue_reliable = ImageSkySamples(
-      world.radiance, result.labels, world.rays_world, cam.solid_angle_sr, blue_sampling);
-  std::erase_if(blue_reliable, [](const SkySample& s) { return !s.reliable; });
-  result.blue_fit = SubsampleEvenlyOverDome(blue_reliable, settings.subsampling);
+  // Reliable and affected directions apart, so that neither crowds the other out of a dome cell:
+  // the fit takes the reliable ones, the model selection scores the veil on the affected ones.
+  std::vector<SkySample> blue = ImageSkySamples(world.radiance, result.labels, world.rays_world,
+                                                cam.solid_angle_sr, blue_sampling);
+  result.blue_fit = SubsampleKeepingReliabilityApart(blue, settings.subsampling);
   result.sky_fit = SubsampleEvenlyOverDome(samples, settings.subsampling);
   return result;
 }

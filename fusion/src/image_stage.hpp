@@ -47,7 +47,7 @@ struct ImageStageSettings {
 struct ImageResult {
   ImageReport report;
   std::vector<std::uint8_t> labels;
-  std::vector<SkySample> blue_fit;  ///< blue sky of reliable images/directions, subsampled
+  std::vector<SkySample> blue_fit;  ///< blue sky, reliable and affected subsampled apart
   std::vector<SkySample> sky_fit;   ///< every sky label, subsampled
   std::optional<DomeAccumulator> raw;
 };

@@ -200,7 +200,7 @@ class Pipeline {
   void Fit() {
     Stage stage("fit", report_, progress_);
     // Subsampled per image already; again over all images (the same as once over all samples).
-    choice_.blue_fit_samples = SubsampleEvenlyOverDome(choice_.blue_fit_samples, settings_.subsampling);
+    choice_.blue_fit_samples = SubsampleKeepingReliabilityApart(choice_.blue_fit_samples, settings_.subsampling);
     choice_.sky_fit_samples = SubsampleEvenlyOverDome(choice_.sky_fit_samples, settings_.subsampling);
     model_ = ChooseSkyModel(choice_, o_);
     report_.model = model_.report;

@@ -54,7 +54,7 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, ModelReport report) {
   report.name = "perez";
   report.description = "Perez all-weather sky, one per channel (Lz a b c d e), fitted on blue sky";
   report.fit_text = fit.Report();
-  report.warnings = fit.Warnings();
+  for (const std::string& w : fit.Warnings()) report.warnings.push_back(w);
   for (int c = 0; c < 3; ++c) {
     const PerezChannelFit& f = fit.channels[c];
     ModelChannelReport& out = report.channels[c];
@@ -132,15 +132,35 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   ModelReport report;
   report.blue_share =
       in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
-  report.fit_samples = static_cast<int>(in.blue_fit_samples.size());
-  report.fit_cells = DistinctCells(in.blue_fit_samples);
+  // The fit's samples: the reliable blue sky. With none at all (every image has the sun in its
+  // front hemisphere), every blue-sky sample stands in, and the report says so.
+  std::vector<SkySample> blue = in.blue_fit_samples;
+  std::vector<SkySample> reliable_blue;
+  for (const SkySample& s : blue)
+    if (s.reliable) reliable_blue.push_back(s);
+  std::ostringstream fallback;
+  if (reliable_blue.empty() && !blue.empty()) {
+    for (SkySample& s : blue) s.reliable = true;
+    reliable_blue = blue;
+    fallback << "no reliable image (the sun is in front of every camera that sees blue sky): "
+                "the model is fitted on the blue sky of all images; ";
+    report.warnings.push_back("no reliable image: the sky model is fitted on images with the sun in front");
+  }
+  std::vector<SkySample> sky = in.sky_fit_samples;
+  if (std::none_of(sky.begin(), sky.end(), [](const SkySample& s) { return s.reliable; })) {
+    for (SkySample& s : sky) s.reliable = true;
+    if (fallback.str().empty()) fallback << "no reliable image: the model is fitted on all sky samples; ";
+  }
+  report.fit_samples = static_cast<int>(reliable_blue.size());
+  report.fit_cells = DistinctCells(reliable_blue);
 
   std::ostringstream why;
+  why << fallback.str();
   const bool enough = report.fit_samples >= options.min_fit_samples &&
                       report.fit_cells >= options.min_fit_cells &&
                       report.blue_share >= options.min_blue_share;
   if (!enough) {
-    why << "Perez not offered: " << report.fit_samples << " blue-sky samples of reliable images (need "
+    why << "Perez not offered: " << report.fit_samples << " blue-sky fit samples (need "
         << options.min_fit_samples << "), in " << report.fit_cells << " dome cells (need "
         << options.min_fit_cells << "), blue sky " << 100.0 * report.blue_share
         << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %); ";
@@ -153,7 +173,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   try {
     const std::vector<SkySample> no_blue;
     const ModelSelectionResult selection =
-        SelectSkyModel(in.sky_fit_samples, enough ? in.blue_fit_samples : no_blue, in.sun_dir_enu, selection_options);
+        SelectSkyModel(sky, enough ? blue : no_blue, in.sun_dir_enu, selection_options);
     if (selection.perez && FitIsUsable(*selection.perez)) {
       ChosenSkyModel chosen = PerezModel(*selection.perez, std::move(report));
       chosen.report.reason = why.str() + selection.reason;

@@ -89,4 +89,14 @@ std::vector<SkySample> SubsampleEvenlyOverDome(const std::vector<SkySample>& sam
   return out;
 }
 
+std::vector<SkySample> SubsampleKeepingReliabilityApart(const std::vector<SkySample>& samples,
+                                                        const DomeSubsamplingOptions& options) {
+  std::vector<SkySample> reliable, unreliable;
+  for (const SkySample& s : samples) (s.reliable ? reliable : unreliable).push_back(s);
+  std::vector<SkySample> out = SubsampleEvenlyOverDome(reliable, options);
+  const std::vector<SkySample> rest = SubsampleEvenlyOverDome(unreliable, options);
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
+}
+
 }  // namespace skydome

@@ -169,13 +169,15 @@ TEST(RunCommand, CorrectedDomeIsCloseToTheTruthWhereObserved) {
   EXPECT_LT(corrected, kCorrectedRmseBound);
 }
 
-// Near the zenith the up-looking cameras see open sky with few walls: there the dome, in the
-// contract's units times relative_to_truth, is the truth's radiance up to the images' veil.
+// Near the zenith the up-looking cameras see open sky with few walls: there the aggregated dome
+// before veil correction, in the contract's units times relative_to_truth, is the truth's radiance
+// up to the images' veil. (The corrected dome also carries the model's error, measured in
+// docs/results.md.)
 TEST(RunCommand, DomeHasTheTruthsUnitsNearTheZenith) {
   RequireRun();
   const json truth = ReadJson(kSegment / "truth" / "truth.json");
   const std::vector<double> f = truth["relative_to_truth"].get<std::vector<double>>();
-  const skydome::Dome dome = skydome::ReadDomeExr(kRun / "dome.exr");
+  const skydome::Dome dome = skydome::ReadDomeExr(kRun / "dome_uncorrected.exr");
   const skydome::Dome truth_dome = skydome::ReadDomeExr(kSegment / "truth" / "dome.exr");
   int w = 0, h = 0;
   const std::vector<float> coverage = skydome::ReadExrChannel(kRun / "coverage.exr", "Y", &w, &h);

@@ -305,7 +305,8 @@ TEST(Reconstruct, EquirectangularCameraGivesTheSky) {
   const ImageReport& pano = r.report.images[0];
   EXPECT_FALSE(pano.reliable);
   EXPECT_TRUE(pano.affected);
-  EXPECT_EQ(r.report.model.name, "perez") << r.report.model.reason;
+  // The sky is CIE type 12: the model selection finds that type rather than a 15-parameter Perez.
+  EXPECT_EQ(r.report.model.name, "cie:12") << r.report.model.reason;
   ASSERT_TRUE(pano.veil.applied) << pano.veil.note;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(pano.veil.offset[c], 0.0, 0.005 * kZenithRgb[c]) << c;
   const double rmse = ObservedRmse(r, *r.dome);

@@ -35,4 +35,9 @@ double DomeCellSolidAngleSr(const DomeSubsamplingOptions& options);
 std::vector<SkySample> SubsampleEvenlyOverDome(const std::vector<SkySample>& samples,
                                                const DomeSubsamplingOptions& options = {});
 
+/// SubsampleEvenlyOverDome on the reliable and on the unreliable samples apart, the reliable first:
+/// a fit takes the reliable ones and must not lose cells to images with the sun in front.
+std::vector<SkySample> SubsampleKeepingReliabilityApart(const std::vector<SkySample>& samples,
+                                                        const DomeSubsamplingOptions& options = {});
+
 }  // namespace skydome
