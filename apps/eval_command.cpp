@@ -5,12 +5,20 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <fstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "eval_light.hpp"
 #include "skydome/core/error.hpp"
+#include "skydome/core/image_io.hpp"
 #include "skydome/fusion/evaluation.hpp"
+#include "skydome/simulation/dome_previews.hpp"
+#include "skydome/simulation/truth_files.hpp"
+#include "skydome/sky/dome_io.hpp"
 
 namespace skydome::cli {
 namespace {
@@ -20,6 +28,7 @@ struct EvalArgs {
   std::string result;
   bool json = false;
   bool no_light = false;
+  std::string previews;
   int light_paths = 1 << 16;
   int threads = 0;
 };
@@ -114,10 +123,47 @@ void AddLight(const EvalArgs& args, Evaluation& evaluation) {
                                    evaluation.warnings);
 }
 
+/// `--previews DIR`: truth.png, then per result dome NAME.png (truth units, the truth's white) and
+/// NAME_diff.png (RelativeDifferenceRgb), all on the truth's grid.
+void WritePreviews(const std::filesystem::path& dir, const Evaluation& evaluation) {
+  namespace fs = std::filesystem;
+  std::string truth_file = "dome.exr";
+  std::ifstream in(evaluation.truth_dir / "truth.json");
+  const nlohmann::json root = nlohmann::json::parse(in, nullptr, false);
+  if (root.is_object() && root.contains("dome") && root["dome"].is_object() && root["dome"].contains("file") &&
+      root["dome"]["file"].is_string()) {
+    truth_file = root["dome"]["file"].get<std::string>();
+  }
+  const Dome truth = ReadDomeExr(evaluation.truth_dir / truth_file);
+  const DomeGrid& grid = truth.grid;
+  const double white = PreviewWhite(truth);
+  fs::create_directories(dir);
+  WritePreviewPng(dir / "truth.png", grid.width_px, grid.height_px, truth.rgb, white);
+  DifferenceMapInputs inputs;
+  inputs.sun_dir_enu = evaluation.sun_dir_enu;
+  inputs.sun_exclusion_deg = evaluation.sun_exclusion_deg;
+  const fs::path coverage_file = evaluation.result_dir / "coverage.exr";
+  if (fs::is_regular_file(coverage_file)) {
+    DomeGrid coverage_grid;
+    const std::vector<float> coverage =
+        ReadExrChannel(coverage_file, "Y", &coverage_grid.width_px, &coverage_grid.height_px);
+    inputs.observed = ObservedOnGrid(coverage, coverage_grid, grid);
+  }
+  for (const auto* dome : {&evaluation.corrected, &evaluation.model, &evaluation.uncorrected}) {
+    if (!*dome) continue;
+    const Dome result =
+        ResampleDome(ScaleChannels(ReadDomeExr((*dome)->file), evaluation.relative_to_truth), grid);
+    WritePreviewPng(dir / ((*dome)->name + ".png"), grid.width_px, grid.height_px, result.rgb, white);
+    WritePreviewPng(dir / ((*dome)->name + "_diff.png"), grid.width_px, grid.height_px,
+                    RelativeDifferenceRgb(result, truth, inputs), 1.0);
+  }
+}
+
 void Run(const EvalArgs& args) {
   if (args.threads < 0) throw InputError("--threads must be >= 0");
   Evaluation evaluation = EvaluateResult(args.truth, args.result);
   AddLight(args, evaluation);
+  if (!args.previews.empty()) WritePreviews(args.previews, evaluation);
   for (const std::string& warning : evaluation.warnings) std::cerr << "warning: " << warning << "\n";
   if (args.json) {
     std::cout << EvaluationToJson(evaluation) << "\n";
@@ -148,6 +194,9 @@ void AddEvalCommand(CLI::App& app) {
                 "skip the light simulation of the street (paper section 4.2; docs/light_simulation.md)");
   cmd->add_option("--light-paths", args->light_paths,
                   "Monte Carlo paths per probe of the light simulation, a multiple of 32 (default 65536)");
+  cmd->add_option("--previews", args->previews,
+                  "write tone-mapped PNGs of the truth and result domes and their relative difference "
+                  "(red: result brighter, blue: darker, 50 % saturates; yellow: sun cap; dim: unobserved)");
   cmd->add_option("--threads", args->threads, "worker threads of the light simulation (0: all); no effect on results");
   cmd->callback([args] { Run(*args); });
 }

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -11,6 +12,7 @@
 
 #include "apps/cli_run.hpp"
 #include "fusion/evaluation_test_segment.hpp"
+#include "skydome/core/image_io.hpp"
 #include "support/scratch.hpp"
 
 namespace skydome {
@@ -92,6 +94,40 @@ TEST_F(EvalCommand, NoMasksWarnsAndStillScoresTheDomes) {
   const std::string warning((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   EXPECT_TRUE(Has(warning, "warning")) << warning;
   EXPECT_TRUE(Has(warning, "masks")) << warning;
+}
+
+// The sRGB transfer function (IEC 61966-2-1), written here independently of the code's.
+double Srgb(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+TEST_F(EvalCommand, PreviewsAreWrittenOnTheTruthGridWithADivergingDifference) {
+  const test::CliRun run = RunCli(Args(" --no-light --previews '" + Path("previews").string() + "'"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const DomeGrid grid = DomeGrid::FromHeight(test::kTruthDomeHeight);
+  for (const char* name : {"truth", "corrected", "model", "uncorrected", "corrected_diff", "model_diff",
+                           "uncorrected_diff"}) {
+    const fs::path file = Path("previews") / (std::string(name) + ".png");
+    ASSERT_TRUE(fs::is_regular_file(file)) << file;
+    const RawImage image = ReadImage(file);
+    EXPECT_EQ(image.stored.width_px, grid.width_px) << name;
+    EXPECT_EQ(image.stored.height_px, grid.height_px) << name;
+  }
+  // The domes are 10 % and 20 % too bright everywhere: red, (1, 1 - e / 0.5, 1 - e / 0.5) before
+  // the gamma, at a pixel far from the sun (azimuth 120 deg): the zenith row's neighbour, north.
+  const int x = grid.width_px / 2;
+  const int y = 3;
+  ASSERT_LT(grid.DirectionEnu(x, y).dot(test::TestSunEnu().normalized()), std::cos(10 * M_PI / 180));
+  for (const auto& [name, e] : {std::pair{"corrected_diff", 0.1}, std::pair{"model_diff", 0.2}}) {
+    const LinearImage& diff = ReadImage(Path("previews") / (std::string(name) + ".png")).stored;
+    const float* p = &diff.rgb[3 * (y * diff.width_px + x)];
+    ASSERT_GT(p[0], 0) << name;
+    EXPECT_NEAR(p[1] / p[0], Srgb(1 - e / 0.5), 1.5 / 255) << name;
+    EXPECT_NEAR(p[2] / p[0], Srgb(1 - e / 0.5), 1.5 / 255) << name;
+  }
+  // Below the horizon: black.
+  const LinearImage& diff = ReadImage(Path("previews/corrected_diff.png")).stored;
+  EXPECT_EQ(diff.rgb[3 * ((grid.height_px - 1) * grid.width_px + x)], 0.0f);
 }
 
 TEST_F(EvalCommand, BadInputsExitTwoNamingTheFile) {
