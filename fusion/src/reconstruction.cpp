@@ -131,6 +131,8 @@ void RequireFiniteNonNegative(const Dome& dome, const std::string& name) {
   }
 }
 
+constexpr double kCivilTwilightDeg = 6.0;
+
 void Fail(Reconstruction& rec, const std::string& why) {
   rec.report.status = "failed";
   rec.report.failure = why;
@@ -150,7 +152,9 @@ class Pipeline {
     settings_.min_veil_samples = o_.min_veil_samples;
   }
 
-  void Sun() {
+  /// False at night: the sun more than 6 deg below the horizon (beyond civil twilight) lights no
+  /// sky that the images could show, so no dome is made (the report says why).
+  bool Sun() {
     Stage stage("sun", report_, progress_);
     const SolarPosition sun = ComputeSolarPosition(m_.time, m_.origin);
     report_.sun.time_utc = rec_.time_utc;
@@ -159,6 +163,13 @@ class Pipeline {
     report_.sun.direction_enu = SunDirectionEnu(sun);
     stage.Done("SPA: zenith " + Fixed(sun.zenith_deg, 3) + " deg, azimuth " +
                Fixed(sun.azimuth_deg, 3) + " deg at " + rec_.time_utc);
+    if (sun.zenith_deg > 90.0 + kCivilTwilightDeg) {
+      Fail(rec_, "night: the sun is " + Fixed(sun.zenith_deg - 90.0, 2) + " deg below the horizon at " +
+                     rec_.time_utc + " (more than " + Fixed(kCivilTwilightDeg, 0) +
+                     " deg: beyond civil twilight), so there is no daylit sky to reconstruct");
+      return false;
+    }
+    return true;
   }
 
   /// False when no dome can be made (the report says why).
@@ -298,7 +309,7 @@ Reconstruction Reconstruct(const SegmentManifest& manifest, const ReconstructOpt
   rec.time_utc = manifest.time.ToIso8601();
   rec.origin = manifest.origin;
   Pipeline pipeline(manifest, options, threads, progress, rec);
-  pipeline.Sun();
+  if (!pipeline.Sun()) return rec;
   tbb::task_arena arena(threads);
   arena.execute([&] {
     if (!pipeline.Images()) return;

@@ -365,6 +365,24 @@ TEST(RunCommand, NoSkyInAnyImageExitsOneWithAReport) {
   for (const json& image : r["images"]) EXPECT_EQ(image["sky_pixels"], 0);
 }
 
+TEST(RunCommand, NightExitsOneWithAReportThatSaysWhy) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  // Paris, 01:30 local time in July: the sun is about 17 deg below the horizon (NOAA's tables).
+  const fs::path seg = EditedSegment("night", [](json& m) {
+    m["time"] = "2011-07-19T23:30:00Z";
+    for (json& image : m["images"]) image["time"] = "2011-07-19T23:30:00Z";
+  });
+  const fs::path out = seg / "out";
+  const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_TRUE(Has(run.output, "night")) << run.output;
+  const json r = ReadJson(out / "report.json");
+  EXPECT_EQ(r["status"], "failed");
+  EXPECT_TRUE(Has(r["failure"].get<std::string>(), "below the horizon")) << r["failure"];
+  EXPECT_GT(r["sun"]["zenith_deg"].get<double>(), 96.0);
+  EXPECT_FALSE(fs::exists(out / "dome.exr"));
+}
+
 TEST(RunCommand, GarbageImageIsSkippedWithAWarning) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
   const fs::path seg = EditedSegment("garbage", [](json&) {});
