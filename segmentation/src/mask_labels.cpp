@@ -21,6 +21,7 @@ std::string ToString(MaskReason reason) {
     case MaskReason::kDark: return "dark";
     case MaskReason::kColour: return "colour";
     case MaskReason::kMorphology: return "morphology";
+    case MaskReason::kGeometry: return "geometry";
   }
   return "unknown";
 }

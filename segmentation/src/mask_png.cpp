@@ -28,6 +28,7 @@ constexpr std::array<std::array<std::uint8_t, 3>, kMaskReasonCount> kReasonColou
     {20, 30, 90},     // dark: navy
     {150, 100, 50},   // colour: brown
     {255, 140, 0},    // morphology: orange
+    {200, 30, 30},    // geometry (fused masks): red
 }};
 
 void WritePng(const fs::path& path, const cv::Mat& image) {

@@ -25,12 +25,14 @@ enum class MaskReason : std::uint8_t {
   kDark = 5,             ///< max(R, G, B) at or below c_min (eq. 1, second half)
   kColour = 6,           ///< (R - B) / (max - min) at or above c_b (eq. 1, first half)
   kMorphology = 7,       ///< passed the colour tests, removed by opening or as a small component
+  kGeometry = 8,         ///< fused masks only: the geometry says solid (fusion/geometry_fusion.hpp)
 };
-inline constexpr int kMaskReasonCount = 8;
+inline constexpr int kMaskReasonCount = 9;
 
 /// "not_sky", "cloud", "blue_sky".
 std::string ToString(MaskLabel label);
-/// "none", "no_ray", "below_horizon", "overexposed", "bloom", "dark", "colour", "morphology".
+/// "none", "no_ray", "below_horizon", "overexposed", "bloom", "dark", "colour", "morphology",
+/// "geometry".
 std::string ToString(MaskReason reason);
 
 /// True for the labels that count as sky (every non-zero one).

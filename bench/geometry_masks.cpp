@@ -1,0 +1,168 @@
+// Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
+//   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
+//       [--city-miss open|unknown] [--no-holes] [--preview DIR]
+// False and missed sky over the pixels above the horizon per the true pose, not overexposed,
+// with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/fusion/geometry_fusion.hpp"
+#include "skydome/fusion/geometry_labels.hpp"
+#include "skydome/fusion/geometry_mask_eval.hpp"
+#include "skydome/fusion/geometry_scene.hpp"
+
+using namespace skydome;
+
+namespace {
+
+struct Tally {
+  MaskScore score;
+  std::map<std::string, std::size_t> false_by;   // "geometry/truth"
+  std::map<std::string, std::size_t> missed_by;
+};
+
+const char* TruthName(int v) {
+  static const char* names[] = {"none", "sky", "cloud", "sun", "building", "window", "vegetation", "ground", "other"};
+  return v >= 0 && v <= 8 ? names[v] : "?";
+}
+
+void Breakdown(Tally& t, const SkyMask& m, const GeometryLabels* g, const std::vector<std::uint8_t>& truth_sky,
+               const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& eval) {
+  for (std::size_t i = 0; i < eval.size(); ++i) {
+    if (!eval[i]) continue;
+    const bool ts = truth_sky[i] != 0, taken = m.labels[i] != 0;
+    if (ts == taken) continue;
+    const std::string key = (g ? ToString(static_cast<GeometryLabel>(g->labels[i])) : std::string("colour")) + "/" +
+                            TruthName(truth[i]);
+    ++(taken ? t.false_by : t.missed_by)[key];
+  }
+}
+
+std::string Top(const std::map<std::string, std::size_t>& m) {
+  std::vector<std::pair<std::size_t, std::string>> v;
+  for (const auto& [k, n] : m) v.emplace_back(n, k);
+  std::sort(v.rbegin(), v.rend());
+  std::ostringstream s;
+  for (std::size_t i = 0; i < v.size() && i < 5; ++i) s << " " << v[i].second << "=" << v[i].first;
+  return s.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> dirs;
+  std::vector<GeometrySources> modes = {GeometrySources::kLidar, GeometrySources::kCity, GeometrySources::kBoth};
+  GeometryLabelOptions lo;
+  std::string preview;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto next = [&]() -> std::string { return a + 1 < argc ? argv[++a] : ""; };
+    if (arg == "--sources") {
+      modes.clear();
+      std::stringstream ss(next());
+      for (std::string item; std::getline(ss, item, ',');) modes.push_back(ParseGeometrySources(item, "--sources"));
+    } else if (arg == "--margin-deg") {
+      lo.margin_deg = std::stod(next());
+    } else if (arg == "--lidar-margin-m") {
+      lo.lidar_margin_m = std::stod(next());
+    } else if (arg == "--city-margin-m") {
+      lo.city_margin_m = std::stod(next());
+    } else if (arg == "--rays") {
+      lo.rays_per_pixel = std::stoi(next());
+    } else if (arg == "--reach-m") {
+      lo.lidar_full_reach_m = std::stod(next());
+    } else if (arg == "--city-miss") {
+      lo.city_only_miss = next() == "unknown" ? CityOnlyMiss::kUnknown : CityOnlyMiss::kOpenSky;
+    } else if (arg == "--no-holes") {
+      lo.close_lidar_holes = false;
+    } else if (arg == "--preview") {
+      preview = next();
+    } else {
+      dirs.push_back(arg);
+    }
+  }
+  try {
+    for (const std::string& dir : dirs) {
+      const SegmentManifest manifest = LoadSegmentManifest(std::filesystem::path(dir) / "segment.json");
+      const std::vector<SyntheticTruthImage> truth = ReadSyntheticTruth(dir);
+      std::map<std::string, FlatField> flats;
+      for (const auto& [name, cam] : manifest.cameras) {
+        if (!cam.flat_field.empty()) flats.emplace(name, LoadFlatField(cam.flat_field));
+      }
+      struct ImageData {
+        SkyMask colour;
+        std::vector<std::uint8_t> eval, truth_sky, truth;
+      };
+      std::vector<ImageData> images;
+      Tally colour_tally;
+      for (std::size_t k = 0; k < manifest.images.size(); ++k) {
+        const ImageEntry& image = manifest.images[k];
+        const CameraSpec& spec = manifest.cameras.at(image.camera);
+        const FlatField* flat = flats.count(image.camera) ? &flats.at(image.camera) : nullptr;
+        ImageData d;
+        std::vector<std::uint8_t> over;
+        d.colour = ComputeImageColourMask(manifest, image, flat, SkyMaskOptions{}, &over);
+        const SyntheticTruthImage& t = truth.at(k);
+        d.eval = AboveHorizon(spec, t.true_pose);
+        for (std::size_t i = 0; i < d.eval.size(); ++i) d.eval[i] = d.eval[i] && !over[i];
+        d.truth_sky = ReadLabelPng(t.labels_sky, spec.intrinsics.width_px, spec.intrinsics.height_px);
+        std::filesystem::path labels = t.labels_sky;
+        labels = std::filesystem::path(dir) / "truth" / "labels" / std::filesystem::relative(t.labels_sky, std::filesystem::path(dir) / "truth" / "labels_sky");
+        d.truth = ReadLabelPng(labels, spec.intrinsics.width_px, spec.intrinsics.height_px);
+        colour_tally.score += ScoreSkyMask(d.colour.labels, d.truth_sky, d.eval);
+        Breakdown(colour_tally, d.colour, nullptr, d.truth_sky, d.truth, d.eval);
+        images.push_back(std::move(d));
+      }
+      const MaskScore& c = colour_tally.score;
+      std::printf("%s colour: evaluated %zu truth_sky %zu false_sky %.4f%% missed_sky %.4f%% (of sky %.2f%%)\n",
+                  dir.c_str(), c.evaluated, c.truth_sky, 100 * c.FalseSkyRate(), 100 * c.MissedSkyRate(),
+                  100 * c.MissedOfTruthSky());
+      std::printf("   false:%s\n   missed:%s\n", Top(colour_tally.false_by).c_str(), Top(colour_tally.missed_by).c_str());
+      for (GeometrySources mode : modes) {
+        SegmentGeometryOptions go;
+        go.sources = mode;
+        go.required = true;
+        const SegmentGeometry geometry = LoadSegmentGeometry(manifest, go);
+        Tally tally;
+        std::size_t rays = 0;
+        double cast_s = 0;
+        for (std::size_t k = 0; k < manifest.images.size(); ++k) {
+          const ImageEntry& image = manifest.images[k];
+          const CameraSpec& spec = manifest.cameras.at(image.camera);
+          const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
+          const GeometryLabels g = ComputeGeometryLabels(geometry, camera, image.pose, lo, image.file);
+          for (const auto& w : g.warnings) std::printf("   warning: %s\n", w.c_str());
+          const SkyMask fused = FuseSkyMask(images[k].colour, g);
+          tally.score += ScoreSkyMask(fused.labels, images[k].truth_sky, images[k].eval);
+          Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval);
+          rays += g.rays_cast + g.probe_rays;
+          cast_s += g.cast_seconds;
+          if (!preview.empty()) {
+            const std::string stem = preview + "/" + std::filesystem::path(dir).filename().string() + "_" +
+                                     ToString(mode) + "_" + std::filesystem::path(image.file).stem().string();
+            WriteMaskPreviewPng(stem + "_fused.png", fused, nullptr, 0);
+            if (mode == modes.front()) WriteMaskPreviewPng(stem + "_colour.png", images[k].colour, nullptr, 0);
+          }
+        }
+        const MaskScore& f = tally.score;
+        std::printf("%s fused %-5s: false_sky %.4f%% missed_sky %.4f%% (of sky %.2f%%) | load %.2f s, %zu rays, "
+                    "%.2f s cast, %.2f Mrays/s, %zu points %zu triangles\n",
+                    dir.c_str(), ToString(mode).c_str(), 100 * f.FalseSkyRate(), 100 * f.MissedSkyRate(),
+                    100 * f.MissedOfTruthSky(), geometry.load_seconds, rays, cast_s, rays / cast_s / 1e6,
+                    geometry.points, geometry.triangles);
+        std::printf("   false:%s\n   missed:%s\n", Top(tally.false_by).c_str(), Top(tally.missed_by).c_str());
+        for (const auto& w : geometry.warnings) std::printf("   warning: %s\n", w.c_str());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

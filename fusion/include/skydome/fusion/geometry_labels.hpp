@@ -1,0 +1,133 @@
+#pragma once
+// What the geometry says each pixel of one image sees: rays through the calibrated camera at its
+// given pose, cast into the segment's scene (docs/geometry_masks.md has the rules and reasons).
+// Only pixels that can see sky are cast: inside the lens's domain and above the horizon.
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/core/pose.hpp"
+#include "skydome/fusion/geometry_scene.hpp"
+
+namespace skydome {
+
+/// The geometry's word on one pixel.
+enum class GeometryLabel : std::uint8_t {
+  kNotCast = 0,     ///< no ray (outside the lens's domain) or below the horizon: not looked at
+  kOpenSky = 1,     ///< every sub-ray escapes and the data can vouch for it (trust rules)
+  kUnknown = 2,     ///< every sub-ray escapes but the data cannot tell (outside its reach)
+  kBuilding = 3,    ///< a solid hit (or a hole in a scanned facade: a window the lidar sees through)
+  kVegetation = 4,  ///< foliage too dense to see sky through (sky share below the threshold)
+  kGround = 5,
+  kOther = 6,       ///< cars, posts, cables, unclassified solids
+  kFoliage = 7,     ///< foliage with sky through it: a partial occluder, the colour decides
+  kMargin = 8,      ///< within the safety margin of a solid edge
+};
+inline constexpr int kGeometryLabelCount = 9;
+
+/// "not_cast", "open_sky", "unknown", "building", "vegetation", "ground", "other", "foliage",
+/// "margin".
+std::string ToString(GeometryLabel label);
+
+/// Labels that make a pixel not sky whatever its colour.
+inline constexpr bool IsSolid(GeometryLabel l) {
+  return l == GeometryLabel::kBuilding || l == GeometryLabel::kVegetation || l == GeometryLabel::kGround ||
+         l == GeometryLabel::kOther || l == GeometryLabel::kMargin;
+}
+
+/// What to do with a city-model miss when no lidar is in the scene: LoD2 models hold no trees,
+/// posts or cables, so a miss may still be blocked by something the model does not know.
+enum class CityOnlyMiss : std::uint8_t {
+  kOpenSky,  ///< trust the model (where it is trusted at all) and claim open sky
+  kUnknown,  ///< let the colour decide
+};
+
+struct GeometryLabelOptions {
+  /// Sub-pixel rays per pixel: 1 (the centre), 4 (a rotated grid, offsets +-1/8 and +-3/8) or
+  /// 9 (a 3x3 grid at +-1/3). Deterministic. The share that escapes is the pixel's sky coverage.
+  /// Default 4.
+  int rays_per_pixel = 4;
+  /// Elevation below which pixels are not cast (the colour mask's horizon). Default 0.
+  double horizon_deg = 0.0;
+
+  /// Safety margin around solid edges, degrees: pose attitude and calibration uncertainty.
+  /// Default 0.2: 3 sigma of the synthetic INS attitude error (0.05 deg per axis) plus 0.05
+  /// for the calibration.
+  double margin_deg = 0.2;
+  /// A distance part of the margin, metres at the hit: atan(m / distance) is added. Lidar:
+  /// 3 sigma of the position error (3 cm per axis) and the misregistration (~4 cm); city model:
+  /// the same plus LoD2 height errors (+-0.5 m). Defaults 0.12 and 0.6.
+  double lidar_margin_m = 0.12;
+  double city_margin_m = 0.6;
+
+  /// Foliage with a sky coverage below this is solid vegetation, at or above it colour
+  /// decides (sky through leaves is sky). Default 0.5.
+  double foliage_min_sky = 0.5;
+
+  /// Lidar trust: within this horizontal range of the camera the scan is taken as complete at
+  /// all heights (a mobile mapper's tilted heads and profilers); beyond it a scanner reaches
+  /// only its top beam. A lidar miss is open sky only if the ray is above the highest solid
+  /// lidar point near the camera (within lidar_max_range_m, plus lidar_top_allowance_m) by the
+  /// time it leaves this range. Defaults 30 m, 120 m, 2 m.
+  double lidar_full_reach_m = 30.0;
+  double lidar_max_range_m = 120.0;
+  double lidar_top_allowance_m = 2.0;
+
+  /// Holes in scanned facades (glass returns nothing): a lidar miss whose vertical neighbours,
+  /// probed up and down by up to hole_max_angle_deg, both hit solid lidar geometry at
+  /// horizontal distances within hole_depth_tolerance (relative) + 0.5 m of each other is a
+  /// building. Default on, 8 deg, 0.15.
+  bool close_lidar_holes = true;
+  double hole_max_angle_deg = 8.0;
+  double hole_depth_tolerance = 0.15;
+
+  /// City trust: a city-model miss counts only if the ray is above the model's top by the time
+  /// it leaves the model's horizontal extent; beyond it the model says nothing.
+  CityOnlyMiss city_only_miss = CityOnlyMiss::kOpenSky;
+
+  /// Camera inside a solid: the up ray crosses a city mesh an odd number of times, or more
+  /// than this share of the cast rays hits within inside_distance_m. Then the image is given
+  /// all-unknown labels (colour only) and a warning. Defaults 0.5 and 0.5 m.
+  double inside_hit_share = 0.5;
+  double inside_distance_m = 0.5;
+
+  /// Threads for the ray caster; 0 = TBB's default.
+  int threads = 0;
+
+  /// Throws InputError naming the field when a value is out of range.
+  void Check() const;
+};
+
+struct GeometryLabels {
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<std::uint8_t> labels;  ///< GeometryLabel per pixel, row-major
+  /// Share of the pixel's sub-rays that escape everything, 0..1; NaN where not cast.
+  std::vector<float> sky_coverage;
+  std::array<std::size_t, kGeometryLabelCount> counts{};
+  std::size_t rays_cast = 0;   ///< sub-pixel rays
+  std::size_t probe_rays = 0;  ///< hole probes
+  double cast_seconds = 0.0;   ///< wall time of the casting alone
+  double margin_px_at_centre = 0.0;  ///< the angular margin in pixels at the image centre
+  bool camera_inside = false;  ///< the camera looked inside a solid: all unknown
+  std::vector<std::string> warnings;
+
+  GeometryLabel At(int x, int y) const {
+    return static_cast<GeometryLabel>(labels[static_cast<std::size_t>(y) * width_px + x]);
+  }
+};
+
+/// Pixels per radian near the image centre (fx for perspective and fisheye models, (W-1)/2pi for
+/// equirectangular), used to turn the angular margin into pixels.
+double PixelsPerRadianAtCentre(const Camera& camera);
+
+/// The labels of one image of `camera` at `pose` (its given pose) in `geometry`. `where` names
+/// the image in warnings. Throws InputError on bad options.
+GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera, const Pose& pose,
+                                     const GeometryLabelOptions& options = {}, const std::string& where = "image");
+
+}  // namespace skydome

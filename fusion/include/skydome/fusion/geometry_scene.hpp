@@ -1,0 +1,79 @@
+#pragma once
+// The geometry of one segment, loaded once and shared by all its images: the manifest's point
+// clouds as discs (lidar/point_discs.hpp) and meshes (city models) in one committed RayScene,
+// plus what the trust rules of the geometry labels need (docs/geometry_masks.md). Read-only after
+// LoadSegmentGeometry returns, so any number of images may be labelled from it at once.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skydome/core/segment_manifest.hpp"
+#include "skydome/lidar/point_discs.hpp"
+#include "skydome/lidar/ray_scene.hpp"
+#include "skydome/lidar/source_to_enu.hpp"
+
+namespace skydome {
+
+/// Which of the manifest's geometry sources make the masks.
+enum class GeometrySources : std::uint8_t { kLidar, kCity, kBoth };
+/// "lidar", "city", "both".
+std::string ToString(GeometrySources sources);
+/// Parses "lidar", "city", "both"; InputError naming `where` otherwise.
+GeometrySources ParseGeometrySources(const std::string& text, const std::string& where);
+
+struct SegmentGeometryOptions {
+  /// Point clouds (lidar), meshes (city), or both. Default both.
+  GeometrySources sources = GeometrySources::kBoth;
+  /// When true, a selected source that cannot be used (missing file, wrong CRS, no points, no
+  /// triangles, non-finite numbers) is an InputError (exit 2): the user asked for geometry.
+  /// When false, it is a warning and the segment goes on without it (colour only if none is
+  /// left). Default false.
+  bool required = false;
+  PointDiscOptions discs;
+  SourceEnuOptions enu;
+  /// Threads for the BVH build; 0 = TBB's default.
+  int build_threads = 0;
+};
+
+/// The solid lidar points' heights on a coarse horizontal grid, for the lidar trust rule.
+struct LidarHeightGrid {
+  double cell_m = 5.0;
+  Eigen::Vector2d min_xy = Eigen::Vector2d::Zero();
+  int nx = 0, ny = 0;
+  std::vector<float> max_z;  ///< -inf where a cell holds no solid point
+
+  /// Highest solid point within `radius_m` (horizontal) of `xy`, -inf if none.
+  double MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const;
+};
+
+struct SegmentGeometry {
+  RayScene scene;                        ///< committed
+  std::vector<std::uint8_t> is_lidar;    ///< per geometry id: 1 for discs, 0 for meshes
+  bool has_lidar = false;                ///< at least one point cloud made it into the scene
+  bool has_city = false;                 ///< at least one mesh made it into the scene
+  LidarHeightGrid lidar_heights;         ///< solid (non-vegetation) lidar points
+  Eigen::AlignedBox3d city_bounds_enu;   ///< bounds of the meshes, empty when none
+  std::vector<std::string> sources_used; ///< files in the scene
+  std::vector<std::string> warnings;     ///< sources dropped, CRS notes, degenerate triangles
+  std::size_t points = 0, discs_oriented = 0, discs_facing = 0, triangles = 0;
+  double median_spacing_m = 0.0;
+  double load_seconds = 0.0;
+
+  bool empty() const { return !has_lidar && !has_city; }
+};
+
+/// Loads the manifest's geometry sources selected by `options.sources` into one scene. Bad
+/// sources per options.required (above); the messages name the file.
+SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest,
+                                    const SegmentGeometryOptions& options = {});
+
+/// The same from meshes (city models) and clouds already in ENU, for callers with their own
+/// readers and for tests; options.sources still selects. Bad input throws InputError.
+SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
+                                    const std::vector<PointCloud>& clouds_enu,
+                                    const SegmentGeometryOptions& options = {});
+
+}  // namespace skydome

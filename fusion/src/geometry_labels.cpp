@@ -1,0 +1,412 @@
+#include "skydome/fusion/geometry_labels.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
+
+#include "skydome/core/error.hpp"
+#include "skydome/lidar/ray_caster.hpp"
+
+namespace skydome {
+
+std::string ToString(GeometryLabel label) {
+  switch (label) {
+    case GeometryLabel::kNotCast: return "not_cast";
+    case GeometryLabel::kOpenSky: return "open_sky";
+    case GeometryLabel::kUnknown: return "unknown";
+    case GeometryLabel::kBuilding: return "building";
+    case GeometryLabel::kVegetation: return "vegetation";
+    case GeometryLabel::kGround: return "ground";
+    case GeometryLabel::kOther: return "other";
+    case GeometryLabel::kFoliage: return "foliage";
+    case GeometryLabel::kMargin: return "margin";
+  }
+  return "unknown";
+}
+
+void GeometryLabelOptions::Check() const {
+  auto fail = [](const std::string& field, double v) {
+    throw InputError("GeometryLabelOptions." + field + " out of range: " + std::to_string(v));
+  };
+  auto finite_at_least = [&](const std::string& field, double v, double lo) {
+    if (!std::isfinite(v) || v < lo) fail(field, v);
+  };
+  if (rays_per_pixel != 1 && rays_per_pixel != 4 && rays_per_pixel != 9) fail("rays_per_pixel", rays_per_pixel);
+  if (!std::isfinite(horizon_deg) || std::abs(horizon_deg) > 90.0) fail("horizon_deg", horizon_deg);
+  finite_at_least("margin_deg", margin_deg, 0.0);
+  if (margin_deg > 20.0) fail("margin_deg", margin_deg);
+  finite_at_least("lidar_margin_m", lidar_margin_m, 0.0);
+  finite_at_least("city_margin_m", city_margin_m, 0.0);
+  if (!(foliage_min_sky >= 0.0 && foliage_min_sky <= 1.0)) fail("foliage_min_sky", foliage_min_sky);
+  if (!std::isfinite(lidar_full_reach_m) || !(lidar_full_reach_m > 0.0)) fail("lidar_full_reach_m", lidar_full_reach_m);
+  if (!std::isfinite(lidar_max_range_m) || !(lidar_max_range_m > 0.0)) fail("lidar_max_range_m", lidar_max_range_m);
+  finite_at_least("lidar_top_allowance_m", lidar_top_allowance_m, 0.0);
+  if (!(hole_max_angle_deg > 0.0 && hole_max_angle_deg <= 45.0)) fail("hole_max_angle_deg", hole_max_angle_deg);
+  finite_at_least("hole_depth_tolerance", hole_depth_tolerance, 0.0);
+  if (!(inside_hit_share > 0.0 && inside_hit_share <= 1.0)) fail("inside_hit_share", inside_hit_share);
+  finite_at_least("inside_distance_m", inside_distance_m, 0.0);
+  if (threads < 0) fail("threads", threads);
+}
+
+double PixelsPerRadianAtCentre(const Camera& camera) {
+  const CameraIntrinsics& k = camera.intrinsics();
+  if (camera.model() == CameraModel::kEquirectangular) return (k.width_px - 1) / (2.0 * std::numbers::pi);
+  return 0.5 * (k.fx_px + k.fy_px);
+}
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::vector<Eigen::Vector2d> SubPixelOffsets(int rays_per_pixel) {
+  if (rays_per_pixel == 1) return {{0.0, 0.0}};
+  if (rays_per_pixel == 4) return {{-0.375, -0.125}, {0.125, -0.375}, {0.375, 0.125}, {-0.125, 0.375}};
+  std::vector<Eigen::Vector2d> grid;
+  for (int j = -1; j <= 1; ++j) {
+    for (int i = -1; i <= 1; ++i) grid.emplace_back(i / 3.0, j / 3.0);
+  }
+  return grid;
+}
+
+double Elevation(const Eigen::Vector3d& d) { return std::asin(std::clamp(d.z() / d.norm(), -1.0, 1.0)); }
+
+double HorizontalNorm(const Eigen::Vector3d& d) { return std::hypot(d.x(), d.y()); }
+
+/// Per pixel, what its sub-rays met.
+struct PixelHits {
+  int solid = 0, vegetation = 0, miss = 0, near = 0;
+  float nearest_solid_m = std::numeric_limits<float>::infinity();
+  bool nearest_is_lidar = false;
+  GeometryClass nearest_class = GeometryClass::kUnknown;
+};
+
+/// The trust rules for a miss along `d` (unit, world) from `c` (docs/geometry_masks.md).
+struct TrustRules {
+  bool has_lidar = false, has_city = false;
+  double lidar_min_tan = std::numeric_limits<double>::infinity();  // tan(elevation) needed
+  Eigen::AlignedBox2d city_box;
+  double city_top_z = 0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  CityOnlyMiss city_only = CityOnlyMiss::kOpenSky;
+
+  bool LidarTrusts(const Eigen::Vector3d& d) const {
+    const double h = HorizontalNorm(d);
+    if (h < 1e-9) return std::isfinite(lidar_min_tan);
+    return d.z() / h >= lidar_min_tan;
+  }
+  bool CityTrusts(const Eigen::Vector3d& d) const {
+    if (city_box.isEmpty()) return false;
+    if (c.z() >= city_top_z) return true;
+    const Eigen::Vector2d p = c.head<2>();
+    if (!city_box.contains(p)) return false;
+    const double h = HorizontalNorm(d);
+    if (h < 1e-9) return true;
+    const Eigen::Vector2d u = d.head<2>() / h;
+    double t_exit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 2; ++a) {
+      if (u[a] > 1e-12) t_exit = std::min(t_exit, (city_box.max()[a] - p[a]) / u[a]);
+      if (u[a] < -1e-12) t_exit = std::min(t_exit, (city_box.min()[a] - p[a]) / u[a]);
+    }
+    return c.z() + t_exit * d.z() / h >= city_top_z;
+  }
+  bool OpenSky(const Eigen::Vector3d& d) const {
+    if (has_lidar && has_city) return CityTrusts(d) || LidarTrusts(d);
+    if (has_lidar) return LidarTrusts(d);
+    return city_only == CityOnlyMiss::kOpenSky && CityTrusts(d);
+  }
+};
+
+/// The up ray from the camera crosses the city meshes an odd number of times: inside a solid.
+bool InsideCityMesh(const SegmentGeometry& geometry, const RayCaster& caster, const Eigen::Vector3d& c) {
+  if (!geometry.has_city) return false;
+  int crossings = 0;
+  float t_near = 0.0f;
+  for (int step = 0; step < 64; ++step) {
+    Ray ray;
+    ray.origin_enu = c;
+    ray.direction = Eigen::Vector3f::UnitZ();
+    ray.t_near = t_near;
+    Hit hit;
+    caster.Intersect(std::span<const Ray>(&ray, 1), std::span<Hit>(&hit, 1));
+    if (!hit.hit()) break;
+    if (geometry.is_lidar.at(hit.geometry_id) == 0) ++crossings;
+    t_near = std::nextafter(hit.distance_m, std::numeric_limits<float>::infinity()) + 1e-4f;
+  }
+  return crossings % 2 == 1;
+}
+
+bool IsSolidClass(GeometryClass c) { return c != GeometryClass::kVegetation; }
+
+GeometryLabel LabelOfClass(GeometryClass c) {
+  switch (c) {
+    case GeometryClass::kGround: return GeometryLabel::kGround;
+    case GeometryClass::kOther: return GeometryLabel::kOther;
+    case GeometryClass::kVegetation: return GeometryLabel::kVegetation;
+    case GeometryClass::kBuilding: return GeometryLabel::kBuilding;
+    case GeometryClass::kUnknown: break;
+  }
+  return GeometryLabel::kOther;
+}
+
+/// Finds, for each candidate direction, the first solid hit when tilting it toward (`sign` +1)
+/// or away from (-1) the zenith by the probe angles; returns its horizontal distance or NaN.
+std::vector<double> ProbeVertical(const SegmentGeometry& geometry, const RayCaster& caster, const Eigen::Vector3d& c,
+                                  std::span<const Eigen::Vector3d> dirs, double sign, double max_angle_deg,
+                                  std::size_t& probe_rays) {
+  static constexpr double kAngleFractions[] = {0.125, 0.25, 0.4375, 0.6875, 1.0};
+  std::vector<double> found(dirs.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::size_t> open(dirs.size());
+  for (std::size_t i = 0; i < dirs.size(); ++i) open[i] = i;
+  std::vector<Ray> rays;
+  std::vector<Hit> hits;
+  for (double fraction : kAngleFractions) {
+    if (open.empty()) break;
+    const double a = sign * fraction * max_angle_deg * kDegToRad;
+    rays.assign(open.size(), Ray{});
+    for (std::size_t j = 0; j < open.size(); ++j) {
+      const Eigen::Vector3d& d = dirs[open[j]];
+      Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - d.z() * d;
+      up.normalize();
+      rays[j].origin_enu = c;
+      rays[j].direction = (std::cos(a) * d + std::sin(a) * up).cast<float>();
+    }
+    hits.assign(rays.size(), Hit{});
+    caster.Intersect(rays, hits);
+    probe_rays += rays.size();
+    std::vector<std::size_t> still;
+    for (std::size_t j = 0; j < open.size(); ++j) {
+      if (hits[j].hit() && IsSolidClass(hits[j].cls)) {
+        const Eigen::Vector3d dir = rays[j].direction.cast<double>().normalized();
+        found[open[j]] = hits[j].distance_m * HorizontalNorm(dir);
+      } else {
+        still.push_back(open[j]);
+      }
+    }
+    open.swap(still);
+  }
+  (void)geometry;
+  return found;
+}
+
+void PaintMargin(GeometryLabels& out, const std::vector<PixelHits>& hits, const GeometryLabelOptions& options,
+                 double px_per_rad) {
+  const int w = out.width_px, h = out.height_px;
+  const std::vector<std::uint8_t> before = out.labels;
+  auto soft = [&](std::size_t i) {
+    const auto l = static_cast<GeometryLabel>(before[i]);
+    return l == GeometryLabel::kOpenSky || l == GeometryLabel::kUnknown || l == GeometryLabel::kFoliage;
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      if (!IsSolid(static_cast<GeometryLabel>(before[i]))) continue;
+      const bool edge = (x > 0 && soft(i - 1)) || (x + 1 < w && soft(i + 1)) || (y > 0 && soft(i - w)) ||
+                        (y + 1 < h && soft(i + w));
+      if (!edge) continue;
+      const PixelHits& p = hits[i];
+      double angle = options.margin_deg * kDegToRad;
+      const double m = p.nearest_is_lidar ? options.lidar_margin_m : options.city_margin_m;
+      if (std::isfinite(p.nearest_solid_m) && p.nearest_solid_m > 0.0f) angle += std::atan(m / p.nearest_solid_m);
+      const double r = angle * px_per_rad;
+      const int ri = static_cast<int>(std::floor(r));
+      for (int dy = -ri; dy <= ri; ++dy) {
+        const int yy = y + dy;
+        if (yy < 0 || yy >= h) continue;
+        for (int dx = -ri; dx <= ri; ++dx) {
+          const int xx = x + dx;
+          if (xx < 0 || xx >= w || dx * dx + dy * dy > r * r) continue;
+          const std::size_t j = static_cast<std::size_t>(yy) * w + xx;
+          if (soft(j)) out.labels[j] = static_cast<std::uint8_t>(GeometryLabel::kMargin);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera, const Pose& pose,
+                                     const GeometryLabelOptions& options, const std::string& where) {
+  options.Check();
+  GeometryLabels out;
+  const int w = camera.width_px(), h = camera.height_px();
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  out.width_px = w;
+  out.height_px = h;
+  out.labels.assign(n, static_cast<std::uint8_t>(GeometryLabel::kNotCast));
+  out.sky_coverage.assign(n, std::numeric_limits<float>::quiet_NaN());
+  const double px_per_rad = PixelsPerRadianAtCentre(camera);
+  out.margin_px_at_centre = options.margin_deg * kDegToRad * px_per_rad;
+
+  // Which pixels can see sky: a ray, above the horizon.
+  std::vector<Eigen::Vector3d> centre_camera;
+  std::vector<std::uint8_t> valid;
+  camera.UnprojectImage(centre_camera, valid);
+  const double horizon_rad = options.horizon_deg * kDegToRad;
+  std::vector<std::size_t> cast;
+  std::vector<Eigen::Vector3d> centre_world;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid[i]) continue;
+    const Eigen::Vector3d d = pose.WorldFromCameraDirection(centre_camera[i]).normalized();
+    if (Elevation(d) < horizon_rad) continue;
+    cast.push_back(i);
+    centre_world.push_back(d);
+  }
+  if (cast.empty()) return out;
+
+  // Sub-pixel rays, row-major, S per cast pixel.
+  const std::vector<Eigen::Vector2d> offsets = SubPixelOffsets(options.rays_per_pixel);
+  const std::size_t s = offsets.size();
+  std::vector<Eigen::Vector2d> sub_px(cast.size() * s);
+  for (std::size_t k = 0; k < cast.size(); ++k) {
+    const Eigen::Vector2d centre(static_cast<double>(cast[k] % w), static_cast<double>(cast[k] / w));
+    for (std::size_t j = 0; j < s; ++j) sub_px[k * s + j] = centre + offsets[j];
+  }
+  std::vector<Eigen::Vector3d> sub_camera(sub_px.size());
+  std::vector<std::uint8_t> sub_valid(sub_px.size());
+  camera.UnprojectMany(sub_px, sub_camera, sub_valid);
+  std::vector<Ray> rays(sub_px.size());
+  for (std::size_t r = 0; r < rays.size(); ++r) {
+    const Eigen::Vector3d d = sub_valid[r] ? pose.WorldFromCameraDirection(sub_camera[r]).normalized()
+                                           : centre_world[r / s];
+    rays[r].origin_enu = pose.C_world;
+    rays[r].direction = d.cast<float>();
+  }
+  RayCasterOptions caster_options;
+  caster_options.threads = options.threads;
+  const RayCaster caster(geometry.scene, caster_options);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Hit> sub_hits(rays.size());
+  caster.Intersect(rays, sub_hits);
+  out.rays_cast = rays.size();
+
+  std::vector<PixelHits> hits(n);
+  std::size_t near_rays = 0;
+  for (std::size_t k = 0; k < cast.size(); ++k) {
+    PixelHits& p = hits[cast[k]];
+    for (std::size_t j = 0; j < s; ++j) {
+      const Hit& hit = sub_hits[k * s + j];
+      if (!hit.hit()) {
+        ++p.miss;
+        continue;
+      }
+      if (hit.distance_m < options.inside_distance_m) ++near_rays;
+      if (hit.cls == GeometryClass::kVegetation) {
+        ++p.vegetation;
+        continue;
+      }
+      ++p.solid;
+      if (hit.distance_m < p.nearest_solid_m) {
+        p.nearest_solid_m = hit.distance_m;
+        p.nearest_is_lidar = geometry.is_lidar.at(hit.geometry_id) != 0;
+        p.nearest_class = hit.cls == GeometryClass::kUnknown && !p.nearest_is_lidar ? GeometryClass::kBuilding
+                                                                                      : hit.cls;
+      }
+    }
+  }
+
+  // A camera inside a solid sees nothing but it: give the colour the word, and say so.
+  if (InsideCityMesh(geometry, caster, pose.C_world) ||
+      static_cast<double>(near_rays) > options.inside_hit_share * static_cast<double>(rays.size())) {
+    out.camera_inside = true;
+    out.warnings.push_back(where + ": the camera at (" + std::to_string(pose.C_world.x()) + ", " +
+                           std::to_string(pose.C_world.y()) + ", " + std::to_string(pose.C_world.z()) +
+                           ") m ENU lies inside the geometry; its mask uses the colour tests alone");
+    for (std::size_t i : cast) out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kUnknown);
+    out.cast_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (auto l : out.labels) ++out.counts[l];
+    return out;
+  }
+
+  TrustRules trust;
+  trust.has_lidar = geometry.has_lidar;
+  trust.has_city = geometry.has_city;
+  trust.c = pose.C_world;
+  trust.city_only = options.city_only_miss;
+  if (geometry.has_lidar) {
+    const double top = geometry.lidar_heights.MaxZWithin(pose.C_world.head<2>(), options.lidar_max_range_m);
+    if (std::isfinite(top)) {
+      trust.lidar_min_tan = (top + options.lidar_top_allowance_m - pose.C_world.z()) / options.lidar_full_reach_m;
+    }
+  }
+  if (geometry.has_city && !geometry.city_bounds_enu.isEmpty()) {
+    trust.city_box = Eigen::AlignedBox2d(geometry.city_bounds_enu.min().head<2>(),
+                                         geometry.city_bounds_enu.max().head<2>());
+    trust.city_top_z = geometry.city_bounds_enu.max().z();
+  }
+
+  // Labels from the sub-rays; the all-miss pixels wait for the hole test and the trust rules.
+  std::vector<std::size_t> all_miss;
+  for (std::size_t k = 0; k < cast.size(); ++k) {
+    const std::size_t i = cast[k];
+    const PixelHits& p = hits[i];
+    out.sky_coverage[i] = static_cast<float>(p.miss) / static_cast<float>(s);
+    GeometryLabel label;
+    if (p.solid > 0) {
+      label = LabelOfClass(p.nearest_class);
+    } else if (p.vegetation > 0) {
+      label = out.sky_coverage[i] < options.foliage_min_sky ? GeometryLabel::kVegetation : GeometryLabel::kFoliage;
+    } else {
+      label = GeometryLabel::kUnknown;
+      all_miss.push_back(k);
+    }
+    out.labels[i] = static_cast<std::uint8_t>(label);
+  }
+
+  // Holes in scanned surfaces (glass): solid above and below at one depth.
+  std::vector<std::uint8_t> hole(all_miss.size(), 0);
+  std::vector<double> hole_depth(all_miss.size(), 0.0);
+  if (geometry.has_lidar && options.close_lidar_holes && !all_miss.empty()) {
+    std::vector<Eigen::Vector3d> dirs;
+    std::vector<std::size_t> which;
+    for (std::size_t m = 0; m < all_miss.size(); ++m) {
+      const Eigen::Vector3d& d = centre_world[all_miss[m]];
+      if (std::abs(d.z()) < 0.985) {  // within ~80 deg of the horizon: "up" is defined
+        dirs.push_back(d);
+        which.push_back(m);
+      }
+    }
+    const std::vector<double> up =
+        ProbeVertical(geometry, caster, pose.C_world, dirs, +1.0, options.hole_max_angle_deg, out.probe_rays);
+    std::vector<Eigen::Vector3d> down_dirs;
+    std::vector<std::size_t> down_which;
+    for (std::size_t q = 0; q < dirs.size(); ++q) {
+      if (!std::isnan(up[q])) {
+        down_dirs.push_back(dirs[q]);
+        down_which.push_back(q);
+      }
+    }
+    const std::vector<double> down = ProbeVertical(geometry, caster, pose.C_world, down_dirs, -1.0,
+                                                   options.hole_max_angle_deg, out.probe_rays);
+    for (std::size_t q = 0; q < down_dirs.size(); ++q) {
+      if (std::isnan(down[q])) continue;
+      const double hu = up[down_which[q]], hd = down[q];
+      if (std::abs(hu - hd) <= options.hole_depth_tolerance * std::max(hu, hd) + 0.5) {
+        const std::size_t m = which[down_which[q]];
+        hole[m] = 1;
+        hole_depth[m] = 0.5 * (hu + hd) / std::max(1e-6, HorizontalNorm(centre_world[all_miss[m]]));
+      }
+    }
+  }
+  for (std::size_t m = 0; m < all_miss.size(); ++m) {
+    const std::size_t k = all_miss[m];
+    const std::size_t i = cast[k];
+    if (hole[m]) {
+      out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
+      hits[i].nearest_solid_m = static_cast<float>(hole_depth[m]);
+      hits[i].nearest_is_lidar = true;
+    } else if (trust.OpenSky(centre_world[k])) {
+      out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kOpenSky);
+    }
+  }
+  out.cast_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  PaintMargin(out, hits, options, px_per_rad);
+  for (auto l : out.labels) ++out.counts[l];
+  return out;
+}
+
+}  // namespace skydome

@@ -1,0 +1,194 @@
+#include "skydome/fusion/geometry_scene.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "skydome/core/error.hpp"
+
+namespace skydome {
+
+std::string ToString(GeometrySources sources) {
+  switch (sources) {
+    case GeometrySources::kLidar: return "lidar";
+    case GeometrySources::kCity: return "city";
+    case GeometrySources::kBoth: break;
+  }
+  return "both";
+}
+
+GeometrySources ParseGeometrySources(const std::string& text, const std::string& where) {
+  if (text == "lidar") return GeometrySources::kLidar;
+  if (text == "city") return GeometrySources::kCity;
+  if (text == "both") return GeometrySources::kBoth;
+  throw InputError(where + ": expected lidar, city or both, got '" + text + "'");
+}
+
+double LidarHeightGrid::MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const {
+  double best = -std::numeric_limits<double>::infinity();
+  if (nx == 0 || ny == 0) return best;
+  const int x0 = std::max(0, static_cast<int>(std::floor((xy.x() - radius_m - min_xy.x()) / cell_m)));
+  const int x1 = std::min(nx - 1, static_cast<int>(std::floor((xy.x() + radius_m - min_xy.x()) / cell_m)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((xy.y() - radius_m - min_xy.y()) / cell_m)));
+  const int y1 = std::min(ny - 1, static_cast<int>(std::floor((xy.y() + radius_m - min_xy.y()) / cell_m)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      // The cell's nearest point to xy decides whether it lies within the radius.
+      const Eigen::Vector2d lo = min_xy + Eigen::Vector2d(x, y) * cell_m;
+      const Eigen::Vector2d nearest = xy.cwiseMax(lo).cwiseMin(lo + Eigen::Vector2d::Constant(cell_m));
+      if ((nearest - xy).norm() > radius_m) continue;
+      best = std::max(best, static_cast<double>(max_z[static_cast<std::size_t>(y) * nx + x]));
+    }
+  }
+  return best;
+}
+
+namespace {
+
+LidarHeightGrid MakeHeightGrid(const std::vector<Eigen::Vector3d>& solid_points) {
+  LidarHeightGrid grid;
+  if (solid_points.empty()) return grid;
+  Eigen::AlignedBox2d box;
+  for (const auto& p : solid_points) box.extend(p.head<2>());
+  grid.min_xy = box.min();
+  grid.nx = static_cast<int>(std::floor(box.sizes().x() / grid.cell_m)) + 1;
+  grid.ny = static_cast<int>(std::floor(box.sizes().y() / grid.cell_m)) + 1;
+  grid.max_z.assign(static_cast<std::size_t>(grid.nx) * grid.ny, -std::numeric_limits<float>::infinity());
+  for (const auto& p : solid_points) {
+    const int x = std::min(grid.nx - 1, static_cast<int>((p.x() - grid.min_xy.x()) / grid.cell_m));
+    const int y = std::min(grid.ny - 1, static_cast<int>((p.y() - grid.min_xy.y()) / grid.cell_m));
+    float& z = grid.max_z[static_cast<std::size_t>(y) * grid.nx + x];
+    z = std::max(z, static_cast<float>(p.z()));
+  }
+  return grid;
+}
+
+bool Selected(GeometrySource::Type type, GeometrySources sources) {
+  if (sources == GeometrySources::kBoth) return true;
+  return (type == GeometrySource::Type::kPointCloud) == (sources == GeometrySources::kLidar);
+}
+
+struct Loader {
+  const SegmentGeometryOptions& options;
+  const EnuFrame frame;
+  SegmentGeometry& out;
+  std::vector<Eigen::Vector3d> solid_points;
+
+  void AddCloud(const GeometrySource& source) {
+    std::vector<std::string> warnings;
+    PointCloud cloud = LoadPointCloudEnu(source.path.string(), source.crs, source.height_offset_m, frame,
+                                         &warnings, options.enu);
+    AddCloud(cloud, source.path.string());
+    for (auto& w : warnings) out.warnings.push_back(std::move(w));
+  }
+
+  void AddCloud(const PointCloud& cloud, const std::string& name) {
+    std::vector<std::string> warnings;
+    if (cloud.size() == 0) throw InputError(name + ": the point cloud holds no points");
+    if (cloud.dropped_non_finite > 0) {
+      warnings.push_back(name + ": " + std::to_string(cloud.dropped_non_finite) +
+                         " points with non-finite coordinates dropped");
+    }
+    PointDiscs discs = MakePointDiscs(cloud, options.discs, name);
+    AddPointDiscs(out.scene, discs, name);
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (discs.classes[i] != GeometryClass::kVegetation) solid_points.push_back(cloud.xyz[i]);
+    }
+    out.points += cloud.size();
+    out.discs_oriented += discs.oriented_centres_enu.size();
+    out.discs_facing += discs.facing_centres_enu.size();
+    out.median_spacing_m = discs.median_spacing_m;
+    out.has_lidar = true;
+    for (auto& w : warnings) out.warnings.push_back(std::move(w));
+  }
+
+  void AddMesh(const GeometrySource& source) {
+    std::vector<std::string> warnings;
+    TriangleMesh mesh = LoadMeshEnu(source.path.string(), source.crs, source.height_offset_m, frame, &warnings,
+                                    options.enu);
+    AddMesh(mesh, source.path.string());
+    for (auto& w : warnings) out.warnings.push_back(std::move(w));
+  }
+
+  void AddMesh(const TriangleMesh& mesh, const std::string& name) {
+    std::vector<std::string> warnings;
+    if (mesh.triangle_count() == 0) {
+      throw InputError(name + ": the mesh holds no usable triangles" +
+                       (mesh.dropped_degenerate > 0
+                            ? " (" + std::to_string(mesh.dropped_degenerate) + " degenerate ones dropped)"
+                            : std::string(" (no geometry)")));
+    }
+    if (mesh.dropped_degenerate > 0) {
+      warnings.push_back(name + ": " + std::to_string(mesh.dropped_degenerate) +
+                         " degenerate triangles dropped");
+    }
+    // A mesh is a city model: buildings unless it says otherwise.
+    out.scene.AddMesh(mesh, GeometryClass::kBuilding, name);
+    for (const auto& v : mesh.vertices) out.city_bounds_enu.extend(v);
+    out.triangles += mesh.triangle_count();
+    out.has_city = true;
+    for (auto& w : warnings) out.warnings.push_back(std::move(w));
+  }
+};
+
+void Finish(SegmentGeometry& out, const std::vector<Eigen::Vector3d>& solid_points,
+            std::chrono::steady_clock::time_point start) {
+  // Which geometry came from a point cloud, by its kind (robust to a source that failed halfway).
+  for (std::uint32_t id = 0; id < out.scene.geometry_count(); ++id) {
+    out.is_lidar.push_back(out.scene.geometry_kind(id) != SceneGeometryKind::kTriangles ? 1 : 0);
+  }
+  out.lidar_heights = MakeHeightGrid(solid_points);
+  out.scene.Commit();
+  out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest, const SegmentGeometryOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  options.discs.Check();
+  SegmentGeometry out{RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
+                                               .build_threads = options.build_threads})};
+  Loader loader{options, EnuFrame(manifest.origin), out, {}};
+  for (const GeometrySource& source : manifest.geometry) {
+    if (!Selected(source.type, options.sources)) continue;
+    // A failed source must leave no half-added geometry behind: check it before the scene
+    // takes it (each Add* validates everything before attaching).
+    try {
+      if (source.type == GeometrySource::Type::kPointCloud) {
+        loader.AddCloud(source);
+      } else {
+        loader.AddMesh(source);
+      }
+      out.sources_used.push_back(source.file);
+    } catch (const InputError& e) {
+      if (options.required) throw;
+      out.warnings.push_back(std::string("geometry source skipped, masks go on without it: ") + e.what());
+    }
+  }
+  Finish(out, loader.solid_points, start);
+  return out;
+}
+
+SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
+                                    const std::vector<PointCloud>& clouds_enu,
+                                    const SegmentGeometryOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  options.discs.Check();
+  SegmentGeometry out{RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
+                                               .build_threads = options.build_threads})};
+  Loader loader{options, EnuFrame(Geodetic{}), out, {}};
+  if (options.sources != GeometrySources::kLidar) {
+    for (std::size_t i = 0; i < meshes_enu.size(); ++i) loader.AddMesh(meshes_enu[i], "mesh " + std::to_string(i));
+  }
+  if (options.sources != GeometrySources::kCity) {
+    for (std::size_t i = 0; i < clouds_enu.size(); ++i) {
+      loader.AddCloud(clouds_enu[i], "point cloud " + std::to_string(i));
+    }
+  }
+  Finish(out, loader.solid_points, start);
+  return out;
+}
+
+}  // namespace skydome

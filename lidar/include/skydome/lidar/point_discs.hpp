@@ -1,0 +1,91 @@
+#pragma once
+// Lidar points as ray-casting geometry: one disc per point, its radius from the local spacing, its
+// orientation from the local normal where the neighbourhood is planar (facades, ground), facing
+// each ray elsewhere, and a class from the LAS codes or, where the cloud has none, from the shape
+// of the neighbourhood (scattered: vegetation). Vegetation discs are leaf-sized, so a crown stays
+// a partial occluder (docs/geometry_masks.md). PCL does the neighbour searches and the normals,
+// behind this header.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "skydome/lidar/geometry_class.hpp"
+#include "skydome/lidar/point_cloud.hpp"
+
+namespace skydome {
+
+class RayScene;
+
+struct PointDiscOptions {
+  /// Neighbours for the local spacing: spacing = mean distance to the k nearest (k = 8: on a
+  /// square grid of step s that is (4 + 4 sqrt 2) s / 8 = 1.207 s; 8 rather than 4 so that
+  /// anisotropic scan-line patterns, dense along a line and sparse across, still see the
+  /// next line). Default 8.
+  int spacing_neighbours = 8;
+  /// Disc radius = radius_factor * spacing: 0.85 gives 1.03 s on a square grid, above the
+  /// s / sqrt 2 that closes it, with room for lines up to ~2.5x farther apart than their points.
+  double radius_factor = 0.85;
+  /// Clamp of the radius, metres: the floor keeps noise-dense clusters from vanishing, the
+  /// ceiling keeps an isolated far point from becoming a wall. Defaults 0.02 and 0.6.
+  double min_radius_m = 0.02;
+  double max_radius_m = 0.6;
+  /// Neighbours for the normal and the shape features (PCL's covariance plane fit). Default 16.
+  int normal_neighbours = 16;
+  /// A normal is reliable (oriented disc) when the surface variation lambda3 / (l1 + l2 + l3)
+  /// is below this (a plane with 1 cm noise over 0.2 m: ~0.005) and the neighbourhood is not a
+  /// line (lambda2 / lambda1 above `min_planar_spread`). Defaults 0.02 and 0.05.
+  double max_planar_curvature = 0.02;
+  double min_planar_spread = 0.05;
+  /// Without LAS classes: a point is vegetation when its scattering lambda3 / lambda1 is at
+  /// least this (leaves in a crown: 0.2-0.6; planes 0.00x; building corners below 0.1).
+  /// Default 0.12.
+  double vegetation_min_scattering = 0.12;
+  /// Vegetation discs are leaf-sized: radius = min(spacing radius, this). Default 0.15 m (a
+  /// 0.28 m leaf has the area of a 0.158 m disc), so a sparse crown lets sky through.
+  double vegetation_max_radius_m = 0.15;
+  /// Use LAS classes when the cloud has them (else the shape decides). Default on.
+  bool use_las_classes = true;
+
+  /// Throws InputError naming the field when a value is out of range.
+  void Check() const;
+};
+
+/// The discs of one cloud, split by kind because a RayScene geometry is either all oriented or
+/// all view-facing. Index lists map back to the cloud.
+struct PointDiscs {
+  std::vector<Eigen::Vector3d> oriented_centres_enu;
+  std::vector<float> oriented_radii_m;
+  std::vector<Eigen::Vector3f> oriented_normals;
+  std::vector<GeometryClass> oriented_classes;
+
+  std::vector<Eigen::Vector3d> facing_centres_enu;
+  std::vector<float> facing_radii_m;
+  std::vector<GeometryClass> facing_classes;
+
+  /// Per input point, in cloud order: spacing (m), radius (m), surface variation, class.
+  std::vector<float> spacing_m;
+  std::vector<float> radius_m;
+  std::vector<float> curvature;
+  std::vector<GeometryClass> classes;
+
+  std::size_t vegetation_from_shape = 0;  ///< points called vegetation by their shape
+  double median_spacing_m = 0.0;
+
+  std::size_t size() const { return spacing_m.size(); }
+};
+
+/// Discs for every point of `cloud` (ENU metres). Needs at least 3 points when the cloud is not
+/// empty (fewer: every point a facing disc of min_radius); an empty cloud gives empty discs.
+/// Throws InputError naming `source` on a non-finite coordinate or bad options. Deterministic:
+/// the same output whatever the thread count.
+PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options = {},
+                          std::string_view source = "point cloud");
+
+/// Adds both disc sets to `scene` (oriented first) and returns their geometry ids.
+std::vector<std::uint32_t> AddPointDiscs(RayScene& scene, const PointDiscs& discs,
+                                         std::string_view source = "point cloud");
+
+}  // namespace skydome

@@ -1,0 +1,179 @@
+// Discs from points: k-nearest neighbours by PCL's KdTreeFLANN, normals and curvature by PCL's
+// covariance plane fit (the maths of pcl::NormalEstimation, run here per point in a TBB loop so
+// the result is written by index and does not depend on the thread count).
+#include "skydome/lidar/point_discs.hpp"
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/eigen.h>
+#include <pcl/features/normal_3d.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "skydome/core/error.hpp"
+#include "skydome/lidar/ray_scene.hpp"
+
+namespace skydome {
+
+void PointDiscOptions::Check() const {
+  auto fail = [](const std::string& field, double v) {
+    throw InputError("PointDiscOptions." + field + " out of range: " + std::to_string(v));
+  };
+  if (spacing_neighbours < 1 || spacing_neighbours > 64) fail("spacing_neighbours", spacing_neighbours);
+  if (normal_neighbours < 3 || normal_neighbours > 128) fail("normal_neighbours", normal_neighbours);
+  if (!(radius_factor > 0.0) || !std::isfinite(radius_factor)) fail("radius_factor", radius_factor);
+  if (!(min_radius_m > 0.0) || !std::isfinite(min_radius_m)) fail("min_radius_m", min_radius_m);
+  if (!(max_radius_m >= min_radius_m) || !std::isfinite(max_radius_m)) fail("max_radius_m", max_radius_m);
+  if (!(max_planar_curvature >= 0.0) || max_planar_curvature > 1.0 / 3.0) {
+    fail("max_planar_curvature", max_planar_curvature);
+  }
+  if (!(min_planar_spread >= 0.0) || min_planar_spread > 1.0) fail("min_planar_spread", min_planar_spread);
+  if (!(vegetation_min_scattering > 0.0) || vegetation_min_scattering > 1.0) {
+    fail("vegetation_min_scattering", vegetation_min_scattering);
+  }
+  if (!(vegetation_max_radius_m > 0.0) || !std::isfinite(vegetation_max_radius_m)) {
+    fail("vegetation_max_radius_m", vegetation_max_radius_m);
+  }
+}
+
+namespace {
+
+struct LocalShape {
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();
+  float curvature = 1.0f / 3.0f;  // lambda3 / sum: 0 on a plane, 1/3 for an isotropic blob
+  float scattering = 1.0f;        // lambda3 / lambda1
+  float spread = 0.0f;            // lambda2 / lambda1: 0 on a line
+  bool valid = false;
+};
+
+LocalShape ShapeOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, const pcl::Indices& neighbours) {
+  LocalShape shape;
+  if (neighbours.size() < 3) return shape;
+  EIGEN_ALIGN16 Eigen::Matrix3f covariance;
+  Eigen::Vector4f centroid;
+  if (pcl::computeMeanAndCovarianceMatrix(cloud, neighbours, covariance, centroid) < 3) return shape;
+  Eigen::Vector3f lambdas;  // ascending
+  pcl::eigen33(covariance, lambdas);
+  float nx = 0, ny = 0, nz = 0, curvature = 0;
+  pcl::solvePlaneParameters(covariance, nx, ny, nz, curvature);
+  const float l1 = lambdas[2];
+  if (!(l1 > 0.0f) || !std::isfinite(nx)) return shape;
+  shape.normal = Eigen::Vector3f(nx, ny, nz).normalized();
+  shape.curvature = curvature;
+  shape.scattering = std::max(0.0f, lambdas[0]) / l1;
+  shape.spread = std::max(0.0f, lambdas[1]) / l1;
+  shape.valid = shape.normal.allFinite();
+  return shape;
+}
+
+}  // namespace
+
+PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options,
+                          std::string_view source) {
+  options.Check();
+  const std::size_t n = cloud.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.xyz[i].allFinite()) {
+      throw InputError(std::string(source) + ": non-finite coordinate at point " + std::to_string(i));
+    }
+  }
+  const bool classes_given = options.use_las_classes && cloud.has_classes();
+  if (classes_given && cloud.las_class.size() != n) {
+    throw InputError(std::string(source) + ": " + std::to_string(cloud.las_class.size()) +
+                     " classification codes for " + std::to_string(n) + " points");
+  }
+  PointDiscs out;
+  out.spacing_m.assign(n, 0.0f);
+  out.radius_m.assign(n, static_cast<float>(options.min_radius_m));
+  out.curvature.assign(n, 1.0f / 3.0f);
+  out.classes.assign(n, GeometryClass::kUnknown);
+  if (n == 0) return out;
+
+  // Float coordinates relative to the centre of the bounds (PCL works in float).
+  Eigen::AlignedBox3d box;
+  for (const auto& p : cloud.xyz) box.extend(p);
+  const Eigen::Vector3d centre = box.center();
+  auto pcl_cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  pcl_cloud->resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f q = (cloud.xyz[i] - centre).cast<float>();
+    (*pcl_cloud)[i] = pcl::PointXYZ(q.x(), q.y(), q.z());
+  }
+
+  std::vector<LocalShape> shapes(n);
+  if (n >= 3) {
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setSortedResults(true);
+    tree.setInputCloud(pcl_cloud);
+    const int k_spacing = std::min<int>(options.spacing_neighbours, static_cast<int>(n) - 1);
+    const int k_query = std::max(k_spacing + 1, std::min<int>(options.normal_neighbours, static_cast<int>(n)));
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+      pcl::Indices indices;
+      std::vector<float> sq_distances;
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const int found = tree.nearestKSearch((*pcl_cloud)[i], k_query, indices, sq_distances);
+        // indices[0] is the point itself (distance 0) or a duplicate of it: both count as 0.
+        double sum = 0;
+        int used = 0;
+        for (int j = 1; j < found && used < k_spacing; ++j, ++used) sum += std::sqrt(sq_distances[j]);
+        out.spacing_m[i] = used > 0 ? static_cast<float>(sum / used) : 0.0f;
+        if (static_cast<int>(indices.size()) > options.normal_neighbours) {
+          indices.resize(options.normal_neighbours);
+        }
+        shapes[i] = ShapeOf(*pcl_cloud, indices);
+      }
+    });
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const LocalShape& s = shapes[i];
+    GeometryClass cls = GeometryClass::kUnknown;
+    if (classes_given) {
+      cls = GeometryClassFromLasCode(cloud.las_class[i]);
+    } else if (s.valid && s.scattering >= options.vegetation_min_scattering) {
+      cls = GeometryClass::kVegetation;
+      ++out.vegetation_from_shape;
+    }
+    double radius = std::clamp(options.radius_factor * out.spacing_m[i], options.min_radius_m,
+                               options.max_radius_m);
+    if (cls == GeometryClass::kVegetation) radius = std::min(radius, options.vegetation_max_radius_m);
+    radius = std::max(radius, options.min_radius_m);
+    out.radius_m[i] = static_cast<float>(radius);
+    out.curvature[i] = s.curvature;
+    out.classes[i] = cls;
+    const bool planar = s.valid && cls != GeometryClass::kVegetation &&
+                        s.curvature <= options.max_planar_curvature && s.spread >= options.min_planar_spread;
+    if (planar) {
+      out.oriented_centres_enu.push_back(cloud.xyz[i]);
+      out.oriented_radii_m.push_back(out.radius_m[i]);
+      out.oriented_normals.push_back(s.normal);
+      out.oriented_classes.push_back(cls);
+    } else {
+      out.facing_centres_enu.push_back(cloud.xyz[i]);
+      out.facing_radii_m.push_back(out.radius_m[i]);
+      out.facing_classes.push_back(cls);
+    }
+  }
+  std::vector<float> sorted = out.spacing_m;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
+  out.median_spacing_m = sorted[n / 2];
+  return out;
+}
+
+std::vector<std::uint32_t> AddPointDiscs(RayScene& scene, const PointDiscs& discs, std::string_view source) {
+  const std::string name(source);
+  std::vector<std::uint32_t> ids;
+  ids.push_back(scene.AddDiscs(discs.oriented_centres_enu, discs.oriented_radii_m, discs.oriented_normals,
+                               discs.oriented_classes, name + " (oriented discs)"));
+  ids.push_back(scene.AddDiscs(discs.facing_centres_enu, discs.facing_radii_m, {}, discs.facing_classes,
+                               name + " (view-facing discs)"));
+  return ids;
+}
+
+}  // namespace skydome

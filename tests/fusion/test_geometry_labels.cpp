@@ -1,0 +1,245 @@
+// Geometry labels against closed forms: a box building in front of a pinhole camera, the margin
+// in pixels, the lidar's reach, a hole in a scanned facade, a camera inside a building.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fusion/geometry_test_scenes.hpp"
+#include "lidar/ray_test_shapes.hpp"
+#include "skydome/core/error.hpp"
+#include "skydome/fusion/geometry_labels.hpp"
+
+namespace skydome {
+namespace {
+
+using test::LookingNorth;
+using test::Pinhole;
+
+constexpr double kF = 100.0;
+constexpr int kW = 200, kH = 150;
+constexpr double kCx = (kW - 1) / 2.0, kCy = (kH - 1) / 2.0;
+
+TriangleMesh Ground(double half, double z) {
+  TriangleMesh g;
+  g.vertices = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
+  g.triangles = {{0, 1, 2}, {0, 2, 3}};
+  g.geometry_class = {GeometryClass::kGround, GeometryClass::kGround};
+  return g;
+}
+
+// The city: a box [-5, 5] x [20, 30] x [-10, 8] north of the camera, on a ground plane 300 m
+// each way at z = -2.
+SegmentGeometry BoxCity() {
+  SegmentGeometryOptions o;
+  o.sources = GeometrySources::kCity;
+  return MakeSegmentGeometry({test::MakeBox({-5, 20, -10}, {5, 30, 8}), Ground(300, -2)}, {}, o);
+}
+
+GeometryLabelOptions Exact() {
+  GeometryLabelOptions o;
+  o.rays_per_pixel = 1;
+  o.margin_deg = 0;
+  o.city_margin_m = 0;
+  o.lidar_margin_m = 0;
+  return o;
+}
+
+// The world direction of pixel (u, v) of the level camera looking north: east, north, up.
+Eigen::Vector3d Direction(double u, double v) { return Eigen::Vector3d(u - kCx, kF, kCy - v).normalized(); }
+
+bool HitsFrontFace(double u, double v) {
+  // The centre ray meets the plane y = 20 at x = 20 (u - cx) / f, z = 20 (cy - v) / f.
+  const double x = 20.0 * (u - kCx) / kF, z = 20.0 * (kCy - v) / kF;
+  return std::abs(x) <= 5.0 && z <= 8.0 && z >= -10.0;
+}
+
+// The city is trusted where the ray is above its top (8 m) when it leaves its 600 m square.
+bool CityTrusted(const Eigen::Vector3d& d) {
+  const double t = std::min(std::abs(d.x()) > 0 ? 300.0 / std::abs(d.x()) : 1e300,
+                            std::abs(d.y()) > 0 ? 300.0 / std::abs(d.y()) : 1e300);
+  return t * d.z() >= 8.0;
+}
+
+TEST(GeometryLabels, BoxBuildingPixelsAreTheProjectedBox) {
+  const SegmentGeometry city = BoxCity();
+  const GeometryLabels g = ComputeGeometryLabels(city, Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), Exact());
+  ASSERT_EQ(g.width_px, kW);
+  std::size_t building = 0;
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 0; u < kW; ++u) {
+      const GeometryLabel l = g.At(u, v);
+      if (v > kCy) {
+        EXPECT_EQ(l, GeometryLabel::kNotCast) << u << "," << v;  // below the horizon
+      } else if (HitsFrontFace(u, v)) {
+        EXPECT_EQ(l, GeometryLabel::kBuilding) << u << "," << v;
+        ++building;
+      } else {
+        EXPECT_EQ(l, CityTrusted(Direction(u, v)) ? GeometryLabel::kOpenSky : GeometryLabel::kUnknown)
+            << u << "," << v;
+      }
+    }
+  }
+  // Columns 75..124 (|u - 99.5| <= 25), rows 35..74 (74.5 - v <= 40).
+  EXPECT_EQ(building, 50u * 40u);
+  EXPECT_EQ(g.rays_cast, static_cast<std::size_t>(kW) * 75);
+  EXPECT_FALSE(g.camera_inside);
+}
+
+TEST(GeometryLabels, FourSubRaysPerPixelKeepTheBoxWithinAPixel) {
+  GeometryLabelOptions o = Exact();
+  o.rays_per_pixel = 4;
+  const GeometryLabels g = ComputeGeometryLabels(BoxCity(), Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), o);
+  EXPECT_EQ(g.rays_cast, 4u * kW * 75);
+  for (int v = 0; v <= 74; ++v) {
+    for (int u = 0; u < kW; ++u) {
+      const bool solid = IsSolid(g.At(u, v));
+      // A pixel is building when any of its sub-rays (within 0.375 px) hits.
+      bool any = false, all = true;
+      for (double du : {-0.375, 0.375}) {
+        for (double dv : {-0.375, 0.375}) {
+          any = any || HitsFrontFace(u + du, v + dv);
+          all = all && HitsFrontFace(u + du, v + dv);
+        }
+      }
+      if (all) EXPECT_TRUE(solid) << u << "," << v;
+      if (!any) EXPECT_FALSE(solid) << u << "," << v;
+      const float cov = g.sky_coverage[static_cast<std::size_t>(v) * kW + u];
+      EXPECT_TRUE(cov == 0.0f || cov == 0.25f || cov == 0.5f || cov == 0.75f || cov == 1.0f);
+    }
+  }
+}
+
+TEST(GeometryLabels, AngularMarginGrowsTheSolidByMarginTimesFocal) {
+  GeometryLabelOptions o = Exact();
+  o.margin_deg = 2.0;
+  const GeometryLabels g = ComputeGeometryLabels(BoxCity(), Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), o);
+  const double r = 2.0 * kF / (180.0 / std::numbers::pi);  // 3.49 px
+  EXPECT_NEAR(g.margin_px_at_centre, r, 1e-9);
+  const int n = static_cast<int>(std::floor(r));
+  ASSERT_EQ(n, 3);
+  // Left edge (first building column 75) and right edge (last 124) on row 60; top edge (first
+  // building row 35) on column 100.
+  for (int k = 1; k <= n; ++k) {
+    EXPECT_EQ(g.At(75 - k, 60), GeometryLabel::kMargin) << k;
+    EXPECT_EQ(g.At(124 + k, 60), GeometryLabel::kMargin) << k;
+    EXPECT_EQ(g.At(100, 35 - k), GeometryLabel::kMargin) << k;
+  }
+  EXPECT_EQ(g.At(75 - n - 1, 60), GeometryLabel::kOpenSky);
+  EXPECT_EQ(g.At(124 + n + 1, 60), GeometryLabel::kOpenSky);
+  EXPECT_EQ(g.At(100, 35 - n - 1), GeometryLabel::kOpenSky);
+  EXPECT_EQ(g.At(75, 60), GeometryLabel::kBuilding);
+}
+
+TEST(GeometryLabels, DistanceMarginAddsAtanOfMetresOverRange) {
+  GeometryLabelOptions o = Exact();
+  o.city_margin_m = 1.0;
+  const GeometryLabels g = ComputeGeometryLabels(BoxCity(), Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), o);
+  // The edge pixel (75, 60) sees the face at distance 20 |d| / d_north.
+  const Eigen::Vector3d d(75 - kCx, kF, kCy - 60);
+  const double range = 20.0 * d.norm() / kF;
+  const double r = std::atan(1.0 / range) * kF;  // 4.8 px
+  const int n = static_cast<int>(std::floor(r));
+  ASSERT_EQ(n, 4);
+  for (int k = 1; k <= n; ++k) EXPECT_EQ(g.At(75 - k, 60), GeometryLabel::kMargin) << k;
+  EXPECT_EQ(g.At(75 - n - 1, 60), GeometryLabel::kOpenSky);
+}
+
+// A lidar wall x in [-10, 10], z in [0, 10] at y = 15, 0.1 m grid; camera 1.5 m up.
+SegmentGeometry LidarWall(const Eigen::AlignedBox2d& hole = Eigen::AlignedBox2d()) {
+  SegmentGeometryOptions o;
+  o.sources = GeometrySources::kLidar;
+  return MakeSegmentGeometry({}, {test::WallGrid(-10, 10, 0, 10, 15, 0.1, hole)}, o);
+}
+
+TEST(GeometryLabels, LidarMissIsUnknownBeyondTheScannersReach) {
+  const SegmentGeometry wall = LidarWall();
+  GeometryLabelOptions o = Exact();
+  o.lidar_full_reach_m = 10.0;
+  o.close_lidar_holes = false;
+  const int w = 200, h = 300;
+  const double cy = (h - 1) / 2.0;
+  const GeometryLabels g = ComputeGeometryLabels(wall, Pinhole(w, h, kF), LookingNorth({0, 0, 1.5}), o);
+  // Open sky needs z_cam + reach tan(e) >= top + allowance: tan(e) >= (12 - 1.5) / 10.
+  const double e_min = std::atan(10.5 / 10.0) * 180.0 / std::numbers::pi;  // 46.4 deg
+  std::size_t open = 0, unknown = 0;
+  for (int v = 0; v <= 149; ++v) {
+    const double e = test::PinholeElevationDeg(v, cy, kF);
+    for (int u = 0; u < w; ++u) {
+      const GeometryLabel l = g.At(u, v);
+      if (IsSolid(l)) continue;
+      if (std::abs(e - e_min) < 0.5) continue;  // the pixel's rows around the threshold
+      // Only the pixel's centre decides; elevations off the centre column are a little lower
+      // than the row's, so test with the centre ray's own elevation.
+      const Eigen::Vector3d d(u - (w - 1) / 2.0, kF, cy - v);
+      const double e_ray = std::asin(d.z() / d.norm()) * 180.0 / std::numbers::pi;
+      if (std::abs(e_ray - e_min) < 0.05) continue;
+      EXPECT_EQ(l, e_ray >= e_min ? GeometryLabel::kOpenSky : GeometryLabel::kUnknown) << u << "," << v;
+      (l == GeometryLabel::kOpenSky ? open : unknown) += 1;
+    }
+  }
+  EXPECT_GT(open, 1000u);
+  EXPECT_GT(unknown, 1000u);
+  // Far from every scanned point (beyond lidar_max_range_m), nothing is open sky.
+  const GeometryLabels far = ComputeGeometryLabels(wall, Pinhole(w, h, kF), LookingNorth({0, -200, 1.5}), o);
+  EXPECT_EQ(far.counts[static_cast<int>(GeometryLabel::kOpenSky)], 0u);
+  EXPECT_GT(far.counts[static_cast<int>(GeometryLabel::kUnknown)], 10000u);
+}
+
+TEST(GeometryLabels, AHoleInAScannedFacadeIsBuilding) {
+  // A 2 m x 2 m window (no returns from glass) centred at (0, 15, 4).
+  const SegmentGeometry wall = LidarWall(Eigen::AlignedBox2d(Eigen::Vector2d(-1, 3), Eigen::Vector2d(1, 5)));
+  GeometryLabelOptions o = Exact();
+  const Pose pose = LookingNorth({0, 0, 1.5});
+  // The window's centre pixel: direction (0, 15, 2.5).
+  const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 2.5 / 15.0));
+  const GeometryLabels closed = ComputeGeometryLabels(wall, Pinhole(kW, kH, kF), pose, o);
+  EXPECT_EQ(closed.At(u, v), GeometryLabel::kBuilding);
+  EXPECT_GT(closed.probe_rays, 0u);
+  o.close_lidar_holes = false;
+  const GeometryLabels open = ComputeGeometryLabels(wall, Pinhole(kW, kH, kF), pose, o);
+  EXPECT_FALSE(IsSolid(open.At(u, v)));
+  // The sky above the wall's top stays what the reach rule says, not a hole.
+  EXPECT_FALSE(IsSolid(closed.At(u, 5)));
+}
+
+TEST(GeometryLabels, CameraInsideABuildingWarnsAndLeavesTheColour) {
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kCity;
+  const SegmentGeometry city = MakeSegmentGeometry({test::MakeBox({-5, -5, -5}, {5, 5, 5})}, {}, so);
+  const GeometryLabels g = ComputeGeometryLabels(city, Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), Exact(), "img7");
+  EXPECT_TRUE(g.camera_inside);
+  ASSERT_FALSE(g.warnings.empty());
+  EXPECT_NE(g.warnings[0].find("img7"), std::string::npos);
+  EXPECT_EQ(g.counts[static_cast<int>(GeometryLabel::kUnknown)], static_cast<std::size_t>(kW) * 75);
+  for (GeometryLabel l : {GeometryLabel::kBuilding, GeometryLabel::kMargin, GeometryLabel::kOpenSky}) {
+    EXPECT_EQ(g.counts[static_cast<int>(l)], 0u);
+  }
+}
+
+TEST(GeometryLabels, EmptySceneClaimsNoOpenSky) {
+  SegmentGeometryOptions so;
+  const SegmentGeometry none = MakeSegmentGeometry({}, {}, so);
+  EXPECT_TRUE(none.empty());
+  const GeometryLabels g = ComputeGeometryLabels(none, Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), Exact());
+  EXPECT_EQ(g.counts[static_cast<int>(GeometryLabel::kUnknown)], static_cast<std::size_t>(kW) * 75);
+}
+
+TEST(GeometryLabels, OptionsOutOfRangeAreRefused) {
+  const SegmentGeometry city = BoxCity();
+  auto bad = [&](auto change) {
+    GeometryLabelOptions o;
+    change(o);
+    EXPECT_THROW(ComputeGeometryLabels(city, Pinhole(kW, kH, kF), LookingNorth({0, 0, 0}), o), InputError);
+  };
+  bad([](auto& o) { o.rays_per_pixel = 3; });
+  bad([](auto& o) { o.margin_deg = -1; });
+  bad([](auto& o) { o.margin_deg = std::nan(""); });
+  bad([](auto& o) { o.foliage_min_sky = 1.5; });
+  bad([](auto& o) { o.lidar_full_reach_m = 0; });
+  bad([](auto& o) { o.hole_max_angle_deg = 0; });
+  bad([](auto& o) { o.threads = -2; });
+}
+
+}  // namespace
+}  // namespace skydome
