@@ -15,6 +15,7 @@
 #include "skydome/fusion/geometry_fusion.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
 #include "skydome/fusion/geometry_mask_eval.hpp"
+#include "skydome/fusion/geometry_preview.hpp"
 #include "skydome/fusion/geometry_scene.hpp"
 
 using namespace skydome;
@@ -147,6 +148,7 @@ int main(int argc, char** argv) {
             const std::string stem = preview + "/" + std::filesystem::path(dir).filename().string() + "_" +
                                      ToString(mode) + "_" + std::filesystem::path(image.file).stem().string();
             WriteMaskPreviewPng(stem + "_fused.png", fused, nullptr, 0);
+            WriteGeometryLabelsPng(stem + "_geometry.png", g, &fused, images[k].truth_sky);
             if (mode == modes.front()) WriteMaskPreviewPng(stem + "_colour.png", images[k].colour, nullptr, 0);
           }
         }

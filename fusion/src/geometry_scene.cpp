@@ -148,8 +148,9 @@ void Finish(SegmentGeometry& out, const std::vector<Eigen::Vector3d>& solid_poin
 SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest, const SegmentGeometryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.discs.Check();
-  SegmentGeometry out{RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
-                                               .build_threads = options.build_threads})};
+  SegmentGeometry out;
+  out.scene = RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
+                                       .build_threads = options.build_threads});
   Loader loader{options, EnuFrame(manifest.origin), out, {}};
   for (const GeometrySource& source : manifest.geometry) {
     if (!Selected(source.type, options.sources)) continue;
@@ -176,8 +177,9 @@ SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
                                     const SegmentGeometryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.discs.Check();
-  SegmentGeometry out{RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
-                                               .build_threads = options.build_threads})};
+  SegmentGeometry out;
+  out.scene = RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
+                                       .build_threads = options.build_threads});
   Loader loader{options, EnuFrame(Geodetic{}), out, {}};
   if (options.sources != GeometrySources::kLidar) {
     for (std::size_t i = 0; i < meshes_enu.size(); ++i) loader.AddMesh(meshes_enu[i], "mesh " + std::to_string(i));

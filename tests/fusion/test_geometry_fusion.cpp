@@ -15,7 +15,7 @@ struct Case {
   MaskReason want_reason;
 };
 
-void Run(const std::vector<Case>& cases) {
+void ExpectFused(const std::vector<Case>& cases) {
   SkyMask colour;
   colour.width_px = static_cast<int>(cases.size());
   colour.height_px = 1;
@@ -58,11 +58,11 @@ TEST(GeometryFusion, SolidIsNotSkyWhateverTheColourSays) {
     cases.push_back({L::kNotSky, R::kDark, g, L::kNotSky, R::kGeometry});
     cases.push_back({L::kNotSky, R::kOverexposed, g, L::kNotSky, R::kOverexposed});
   }
-  Run(cases);
+  ExpectFused(cases);
 }
 
 TEST(GeometryFusion, OpenSkyIsSkyEvenWhereEquationOneFails) {
-  Run({
+  ExpectFused({
       {L::kNotSky, R::kDark, G::kOpenSky, L::kCloud, R::kNone},        // a dark cloud
       {L::kNotSky, R::kColour, G::kOpenSky, L::kCloud, R::kNone},      // bloom-reddened sky
       {L::kNotSky, R::kMorphology, G::kOpenSky, L::kCloud, R::kNone},  // a small sky patch
@@ -72,7 +72,7 @@ TEST(GeometryFusion, OpenSkyIsSkyEvenWhereEquationOneFails) {
 }
 
 TEST(GeometryFusion, OpenSkyNeverTakesOverexposedOrBloomPixels) {
-  Run({
+  ExpectFused({
       {L::kNotSky, R::kOverexposed, G::kOpenSky, L::kNotSky, R::kOverexposed},
       {L::kNotSky, R::kBloom, G::kOpenSky, L::kNotSky, R::kBloom},
       {L::kNotSky, R::kBelowHorizon, G::kOpenSky, L::kNotSky, R::kBelowHorizon},
@@ -88,7 +88,7 @@ TEST(GeometryFusion, UnknownFoliageAndNotCastLeaveTheColourAsItIs) {
     cases.push_back({L::kNotSky, R::kDark, g, L::kNotSky, R::kDark});
     cases.push_back({L::kNotSky, R::kColour, g, L::kNotSky, R::kColour});
   }
-  Run(cases);
+  ExpectFused(cases);
 }
 
 TEST(GeometryFusion, SizesMustAgree) {

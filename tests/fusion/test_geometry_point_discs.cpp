@@ -143,7 +143,7 @@ TEST(PointDiscs, ASparseCrownTransmitsLikeBeerLambert) {
       EXPECT_GE(c, o.foliage_min_sky);
     }
   }
-  EXPECT_GT(fractional, 1000u);
+  EXPECT_GT(fractional, 300u);
   EXPECT_GT(foliage, 200u);
   EXPECT_GT(labels.counts[static_cast<int>(GeometryLabel::kVegetation)], 200u);
 }

@@ -1,0 +1,18 @@
+#include "skydome/fusion/geometry_image_mask.hpp"
+
+#include "skydome/core/camera.hpp"
+
+namespace skydome {
+
+FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const SegmentGeometry& geometry,
+                                     const CameraSpec& camera, const ImageEntry& image,
+                                     const GeometryLabelOptions& options) {
+  FusedImageMask out;
+  const Camera cam = Camera::Create(camera.intrinsics, "cameras." + camera.name);
+  out.geometry = ComputeGeometryLabels(geometry, cam, image.pose, options, image.file);
+  out.mask = FuseSkyMask(colour, out.geometry, &out.changes);
+  out.warnings = out.geometry.warnings;
+  return out;
+}
+
+}  // namespace skydome
