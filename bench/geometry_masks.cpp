@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> dirs;
   std::vector<GeometrySources> modes = {GeometrySources::kLidar, GeometrySources::kCity, GeometrySources::kBoth};
   GeometryLabelOptions lo;
+  FusionOptions fo;
   std::string preview;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -80,6 +81,10 @@ int main(int argc, char** argv) {
       lo.lidar_full_reach_m = std::stod(next());
     } else if (arg == "--city-miss") {
       lo.city_only_miss = next() == "unknown" ? CityOnlyMiss::kUnknown : CityOnlyMiss::kOpenSky;
+    } else if (arg == "--chroma") {
+      fo.open_sky_max_chroma = std::stod(next());
+    } else if (arg == "--no-volume") {
+      lo.lidar_volume = false;
     } else if (arg == "--no-holes") {
       lo.close_lidar_holes = false;
     } else if (arg == "--preview") {
@@ -98,6 +103,7 @@ int main(int argc, char** argv) {
       }
       struct ImageData {
         SkyMask colour;
+        LinearImage radiance;
         std::vector<std::uint8_t> eval, truth_sky, truth;
       };
       std::vector<ImageData> images;
@@ -108,7 +114,7 @@ int main(int argc, char** argv) {
         const FlatField* flat = flats.count(image.camera) ? &flats.at(image.camera) : nullptr;
         ImageData d;
         std::vector<std::uint8_t> over;
-        d.colour = ComputeImageColourMask(manifest, image, flat, SkyMaskOptions{}, &over);
+        d.colour = ComputeImageColourMask(manifest, image, flat, SkyMaskOptions{}, &over, &d.radiance);
         const SyntheticTruthImage& t = truth.at(k);
         d.eval = AboveHorizon(spec, t.true_pose);
         for (std::size_t i = 0; i < d.eval.size(); ++i) d.eval[i] = d.eval[i] && !over[i];
@@ -133,16 +139,18 @@ int main(int argc, char** argv) {
         Tally tally;
         std::size_t rays = 0;
         double cast_s = 0;
+        std::size_t volume = 0;
         for (std::size_t k = 0; k < manifest.images.size(); ++k) {
           const ImageEntry& image = manifest.images[k];
           const CameraSpec& spec = manifest.cameras.at(image.camera);
           const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
           const GeometryLabels g = ComputeGeometryLabels(geometry, camera, image.pose, lo, image.file);
           for (const auto& w : g.warnings) std::printf("   warning: %s\n", w.c_str());
-          const SkyMask fused = FuseSkyMask(images[k].colour, g);
+          const SkyMask fused = FuseSkyMask(images[k].colour, g, nullptr, &images[k].radiance, fo);
           tally.score += ScoreSkyMask(fused.labels, images[k].truth_sky, images[k].eval);
           Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval);
           rays += g.rays_cast + g.probe_rays;
+          volume += g.volume_blocked;
           cast_s += g.cast_seconds;
           if (!preview.empty()) {
             const std::string stem = preview + "/" + std::filesystem::path(dir).filename().string() + "_" +
@@ -158,7 +166,8 @@ int main(int argc, char** argv) {
                     dir.c_str(), ToString(mode).c_str(), 100 * f.FalseSkyRate(), 100 * f.MissedSkyRate(),
                     100 * f.MissedOfTruthSky(), geometry.load_seconds, rays, cast_s, rays / cast_s / 1e6,
                     geometry.points, geometry.triangles);
-        std::printf("   false:%s\n   missed:%s\n", Top(tally.false_by).c_str(), Top(tally.missed_by).c_str());
+        std::printf("   false:%s\n   missed:%s\n   volume-blocked %zu\n", Top(tally.false_by).c_str(),
+                    Top(tally.missed_by).c_str(), volume);
         for (const auto& w : geometry.warnings) std::printf("   warning: %s\n", w.c_str());
       }
     }

@@ -1,12 +1,27 @@
 #include "skydome/fusion/geometry_fusion.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "skydome/core/error.hpp"
 
 namespace skydome {
 
-SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, FusionCounts* counts) {
+namespace {
+
+double Chroma(const LinearImage& image, std::size_t i) {
+  const float* p = &image.rgb[3 * i];
+  const double hi = std::max({p[0], p[1], p[2], 0.0f}), lo = std::max(0.0f, std::min({p[0], p[1], p[2]}));
+  return hi > 0 ? (hi - lo) / hi : 0.0;
+}
+
+}  // namespace
+
+SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, FusionCounts* counts,
+                    const LinearImage* radiance, const FusionOptions& options) {
+  if (radiance != nullptr && radiance->rgb.size() != 3 * colour.labels.size()) {
+    throw InputError("FuseSkyMask: the radiance has another size than the mask");
+  }
   if (colour.width_px != geometry.width_px || colour.height_px != geometry.height_px ||
       colour.labels.size() != geometry.labels.size() || colour.reasons.size() != colour.labels.size()) {
     throw InputError("FuseSkyMask: colour mask " + std::to_string(colour.width_px) + "x" +
@@ -29,7 +44,10 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
       }
     } else if (g == GeometryLabel::kOpenSky && !colour_sky) {
-      if (reason == MaskReason::kDark || reason == MaskReason::kColour || reason == MaskReason::kMorphology) {
+      const bool ratio_failure = reason == MaskReason::kColour;
+      const bool overturn = reason == MaskReason::kDark || reason == MaskReason::kMorphology ||
+                            (ratio_failure && (radiance == nullptr || Chroma(*radiance, i) <= options.open_sky_max_chroma));
+      if (overturn) {
         fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
         ++local.made_sky;

@@ -4,13 +4,14 @@
 
 namespace skydome {
 
-FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const SegmentGeometry& geometry,
-                                     const CameraSpec& camera, const ImageEntry& image,
-                                     const GeometryLabelOptions& options) {
+FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const LinearImage* radiance,
+                                     const SegmentGeometry& geometry, const CameraSpec& camera,
+                                     const ImageEntry& image, const GeometryLabelOptions& options,
+                                     const FusionOptions& fusion) {
   FusedImageMask out;
   const Camera cam = Camera::Create(camera.intrinsics, "cameras." + camera.name);
   out.geometry = ComputeGeometryLabels(geometry, cam, image.pose, options, image.file);
-  out.mask = FuseSkyMask(colour, out.geometry, &out.changes);
+  out.mask = FuseSkyMask(colour, out.geometry, &out.changes, radiance, fusion);
   out.warnings = out.geometry.warnings;
   return out;
 }

@@ -119,6 +119,29 @@ struct TrustRules {
   }
 };
 
+/// The lidar's volume rule: the scanned walls as a height field (1 m cells). A ray that passes a
+/// wall cell below its top is inside the wall (a window, a gap between scan lines): blocked.
+/// Cells farther than `full_reach_m` were seen only by the scanner's top beam, so their true top
+/// is unknown: they count as tall as the tallest wall near the camera. Returns the slant distance
+/// to the blocking cell, or NaN.
+double LidarVolumeBlock(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                        double full_reach_m, double max_range_m, double tallest_z) {
+  const double h = HorizontalNorm(d);
+  if (h < 1e-6 || !std::isfinite(tallest_z)) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Vector2d u = d.head<2>() / h;
+  const double slope = d.z() / h;
+  const double step = 0.5 * walls.cell_m;
+  for (double t = step; t <= max_range_m; t += step) {
+    const double z = c.z() + t * slope;
+    if (z > tallest_z) break;
+    const double top = walls.MaxZAt(c.head<2>() + t * u);
+    if (!std::isfinite(top)) continue;
+    const double top_eff = t > full_reach_m ? std::max(top, tallest_z) : top;
+    if (z < top_eff) return t / h;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 /// The up ray from the camera crosses the city meshes an odd number of times: inside a solid.
 bool InsideCityMesh(const SegmentGeometry& geometry, const RayCaster& caster, const Eigen::Vector3d& c) {
   if (!geometry.has_city) return false;
@@ -391,13 +414,29 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
       }
     }
   }
+  const double tallest_wall =
+      geometry.has_lidar ? geometry.building_heights.MaxZWithin(pose.C_world.head<2>(), options.lidar_max_range_m)
+                         : -std::numeric_limits<double>::infinity();
   for (std::size_t m = 0; m < all_miss.size(); ++m) {
     const std::size_t k = all_miss[m];
     const std::size_t i = cast[k];
+    const double blocked =
+        geometry.has_lidar && options.lidar_volume
+            ? LidarVolumeBlock(geometry.building_heights, pose.C_world, centre_world[k],
+                               // With a city model, it knows the far walls' heights: no extrusion.
+                               geometry.has_city ? std::numeric_limits<double>::infinity()
+                                                 : options.lidar_full_reach_m,
+                               options.lidar_max_range_m, tallest_wall)
+            : std::numeric_limits<double>::quiet_NaN();
     if (hole[m]) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
       hits[i].nearest_solid_m = static_cast<float>(hole_depth[m]);
       hits[i].nearest_is_lidar = true;
+    } else if (!std::isnan(blocked)) {
+      out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
+      hits[i].nearest_solid_m = static_cast<float>(blocked);
+      hits[i].nearest_is_lidar = true;
+      ++out.volume_blocked;
     } else if (trust.OpenSky(centre_world[k])) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kOpenSky);
     }

@@ -87,7 +87,7 @@ std::vector<std::uint8_t> AboveHorizon(const CameraSpec& spec, const Pose& pose,
 
 SkyMask ComputeImageColourMask(const SegmentManifest& manifest, const ImageEntry& image,
                                const FlatField* flat_field, const SkyMaskOptions& options,
-                               std::vector<std::uint8_t>* overexposed) {
+                               std::vector<std::uint8_t>* overexposed, LinearImage* radiance_out) {
   const CameraSpec& spec = manifest.cameras.at(image.camera);
   const RawImage raw = ReadImage(image.path, ReadOptionsFor(spec));
   const LinearImage radiance = ToRelativeRadiance(raw, ExposureFor(spec, image), flat_field);
@@ -103,7 +103,9 @@ SkyMask ComputeImageColourMask(const SegmentManifest& manifest, const ImageEntry
     overexposed->assign(radiance.saturated.size(), 0);
     for (std::size_t i = 0; i < radiance.saturated.size(); ++i) (*overexposed)[i] = radiance.saturated[i] != 0;
   }
-  return ComputeColourSkyMask(radiance, inputs, options);
+  SkyMask mask = ComputeColourSkyMask(radiance, inputs, options);
+  if (radiance_out != nullptr) *radiance_out = radiance;
+  return mask;
 }
 
 std::vector<std::uint8_t> ReadLabelPng(const std::filesystem::path& path, int width_px, int height_px) {

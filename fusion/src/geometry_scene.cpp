@@ -44,10 +44,17 @@ double LidarHeightGrid::MaxZWithin(const Eigen::Vector2d& xy, double radius_m) c
   return best;
 }
 
+double LidarHeightGrid::MaxZAt(const Eigen::Vector2d& xy) const {
+  const double fx = std::floor((xy.x() - min_xy.x()) / cell_m), fy = std::floor((xy.y() - min_xy.y()) / cell_m);
+  if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return -std::numeric_limits<double>::infinity();
+  return max_z[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
+}
+
 namespace {
 
-LidarHeightGrid MakeHeightGrid(const std::vector<Eigen::Vector3d>& solid_points) {
+LidarHeightGrid MakeHeightGrid(const std::vector<Eigen::Vector3d>& solid_points, double cell_m) {
   LidarHeightGrid grid;
+  grid.cell_m = cell_m;
   if (solid_points.empty()) return grid;
   Eigen::AlignedBox2d box;
   for (const auto& p : solid_points) box.extend(p.head<2>());
@@ -74,6 +81,7 @@ struct Loader {
   const EnuFrame frame;
   SegmentGeometry& out;
   std::vector<Eigen::Vector3d> solid_points;
+  std::vector<Eigen::Vector3d> building_points;
 
   void AddCloud(const GeometrySource& source) {
     std::vector<std::string> warnings;
@@ -93,7 +101,9 @@ struct Loader {
     PointDiscs discs = MakePointDiscs(cloud, options.discs, name);
     AddPointDiscs(out.scene, discs, name);
     for (std::size_t i = 0; i < cloud.size(); ++i) {
-      if (discs.classes[i] != GeometryClass::kVegetation) solid_points.push_back(cloud.xyz[i]);
+      const GeometryClass c = discs.classes[i];
+      if (c != GeometryClass::kVegetation) solid_points.push_back(cloud.xyz[i]);
+      if (c == GeometryClass::kBuilding || c == GeometryClass::kUnknown) building_points.push_back(cloud.xyz[i]);
     }
     out.points += cloud.size();
     out.discs_oriented += discs.oriented_centres_enu.size();
@@ -132,13 +142,13 @@ struct Loader {
   }
 };
 
-void Finish(SegmentGeometry& out, const std::vector<Eigen::Vector3d>& solid_points,
-            std::chrono::steady_clock::time_point start) {
+void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_clock::time_point start) {
   // Which geometry came from a point cloud, by its kind (robust to a source that failed halfway).
   for (std::uint32_t id = 0; id < out.scene.geometry_count(); ++id) {
     out.is_lidar.push_back(out.scene.geometry_kind(id) != SceneGeometryKind::kTriangles ? 1 : 0);
   }
-  out.lidar_heights = MakeHeightGrid(solid_points);
+  out.lidar_heights = MakeHeightGrid(loader.solid_points, 5.0);
+  out.building_heights = MakeHeightGrid(loader.building_points, 1.0);
   out.scene.Commit();
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -168,7 +178,7 @@ SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest, const Segme
       out.warnings.push_back(std::string("geometry source skipped, masks go on without it: ") + e.what());
     }
   }
-  Finish(out, loader.solid_points, start);
+  Finish(out, loader, start);
   return out;
 }
 
@@ -189,7 +199,7 @@ SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
       loader.AddCloud(clouds_enu[i], "point cloud " + std::to_string(i));
     }
   }
-  Finish(out, loader.solid_points, start);
+  Finish(out, loader, start);
   return out;
 }
 

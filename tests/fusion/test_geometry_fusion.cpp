@@ -91,6 +91,34 @@ TEST(GeometryFusion, UnknownFoliageAndNotCastLeaveTheColourAsItIs) {
   ExpectFused(cases);
 }
 
+TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
+  // Three pixels failing eq. 1 on the ratio under open sky: a yellow crane (chroma 0.9), a warm
+  // grey cloud (chroma 0.1), and one at the threshold; a fourth fails on darkness with chroma 1.
+  SkyMask colour;
+  colour.width_px = 4;
+  colour.height_px = 1;
+  colour.labels = {0, 0, 0, 0};
+  colour.reasons = {static_cast<std::uint8_t>(R::kColour), static_cast<std::uint8_t>(R::kColour),
+                    static_cast<std::uint8_t>(R::kColour), static_cast<std::uint8_t>(R::kDark)};
+  GeometryLabels geometry;
+  geometry.width_px = 4;
+  geometry.height_px = 1;
+  geometry.labels.assign(4, static_cast<std::uint8_t>(G::kOpenSky));
+  LinearImage radiance(4, 1);
+  radiance.rgb = {1.0f, 0.9f, 0.1f, 1.0f, 0.95f, 0.9f, 1.0f, 0.8f, 0.6f, 0.01f, 0.0f, 0.0f};
+  FusionOptions options;  // chroma threshold 0.4: (1 - 0.6) / 1 = 0.4 is at it, so it passes
+  const SkyMask fused = FuseSkyMask(colour, geometry, nullptr, &radiance, options);
+  EXPECT_EQ(fused.labels[0], 0);
+  EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(R::kColour));
+  EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kCloud));
+  EXPECT_EQ(fused.labels[2], static_cast<std::uint8_t>(L::kCloud));
+  EXPECT_EQ(fused.labels[3], static_cast<std::uint8_t>(L::kCloud));
+  // Without the radiance there is no chroma rule.
+  EXPECT_EQ(FuseSkyMask(colour, geometry).labels[0], static_cast<std::uint8_t>(L::kCloud));
+  LinearImage wrong(3, 1);
+  EXPECT_THROW(FuseSkyMask(colour, geometry, nullptr, &wrong), InputError);
+}
+
 TEST(GeometryFusion, SizesMustAgree) {
   SkyMask colour;
   colour.width_px = 2;

@@ -157,6 +157,7 @@ TEST(GeometryLabels, LidarMissIsUnknownBeyondTheScannersReach) {
   GeometryLabelOptions o = Exact();
   o.lidar_full_reach_m = 10.0;
   o.close_lidar_holes = false;
+  o.lidar_volume = false;  // the reach rule alone
   const int w = 200, h = 300;
   const double cy = (h - 1) / 2.0;
   const GeometryLabels g = ComputeGeometryLabels(wall, Pinhole(w, h, kF), LookingNorth({0, 0, 1.5}), o);
@@ -193,10 +194,20 @@ TEST(GeometryLabels, AHoleInAScannedFacadeIsBuilding) {
   const Pose pose = LookingNorth({0, 0, 1.5});
   // The window's centre pixel: direction (0, 15, 2.5).
   const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 2.5 / 15.0));
+  // Either rule closes it: the vertical probes (solid above and below at one depth) ...
+  o.lidar_volume = false;
   const GeometryLabels closed = ComputeGeometryLabels(wall, Pinhole(kW, kH, kF), pose, o);
   EXPECT_EQ(closed.At(u, v), GeometryLabel::kBuilding);
   EXPECT_GT(closed.probe_rays, 0u);
+  EXPECT_EQ(closed.volume_blocked, 0u);
+  // ... and the volume rule (the ray passes the wall's cells below the scanned top, 10 m).
+  o.lidar_volume = true;
   o.close_lidar_holes = false;
+  const GeometryLabels by_volume = ComputeGeometryLabels(wall, Pinhole(kW, kH, kF), pose, o);
+  EXPECT_EQ(by_volume.At(u, v), GeometryLabel::kBuilding);
+  EXPECT_GT(by_volume.volume_blocked, 0u);
+  EXPECT_EQ(by_volume.probe_rays, 0u);
+  o.lidar_volume = false;
   const GeometryLabels open = ComputeGeometryLabels(wall, Pinhole(kW, kH, kF), pose, o);
   EXPECT_FALSE(IsSolid(open.At(u, v)));
   // The sky above the wall's top stays what the reach rule says, not a hole.

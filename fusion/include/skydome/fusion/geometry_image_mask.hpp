@@ -24,8 +24,9 @@ struct FusedImageMask {
 /// Labels `image` (of `camera`) from `geometry` and fuses them with `colour`. The horizon of the
 /// labels is `options.horizon_deg`; give the colour mask's. An empty geometry gives the colour
 /// mask unchanged (all unknown).
-FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const SegmentGeometry& geometry,
-                                     const CameraSpec& camera, const ImageEntry& image,
-                                     const GeometryLabelOptions& options = {});
+FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const LinearImage* radiance,
+                                     const SegmentGeometry& geometry, const CameraSpec& camera,
+                                     const ImageEntry& image, const GeometryLabelOptions& options = {},
+                                     const FusionOptions& fusion = {});
 
 }  // namespace skydome

@@ -85,6 +85,12 @@ struct GeometryLabelOptions {
   double hole_max_angle_deg = 8.0;
   double hole_depth_tolerance = 0.15;
 
+  /// The lidar's volume rule: the scanned walls (building and unclassified points) as a height
+  /// field of 1 m cells; a miss that passes a wall cell below its top is inside the wall (glass,
+  /// gaps between scan lines): building. Cells beyond lidar_full_reach_m count as tall as the
+  /// tallest wall near the camera (their tops were beyond the scanner's top beam). Default on.
+  bool lidar_volume = true;
+
   /// City trust: a city-model miss counts only if the ray is above the model's top by the time
   /// it leaves the model's horizontal extent; beyond it the model says nothing.
   CityOnlyMiss city_only_miss = CityOnlyMiss::kOpenSky;
@@ -111,6 +117,7 @@ struct GeometryLabels {
   std::array<std::size_t, kGeometryLabelCount> counts{};
   std::size_t rays_cast = 0;   ///< sub-pixel rays
   std::size_t probe_rays = 0;  ///< hole probes
+  std::size_t volume_blocked = 0;  ///< misses made building by the lidar's volume rule
   double cast_seconds = 0.0;   ///< wall time of the casting alone
   double margin_px_at_centre = 0.0;  ///< the angular margin in pixels at the image centre
   bool camera_inside = false;  ///< the camera looked inside a solid: all unknown

@@ -50,7 +50,8 @@ std::vector<SyntheticTruthImage> ReadSyntheticTruth(const std::filesystem::path&
 /// the horizon cut from the image's given pose. `overexposed` (1 per pixel) comes back too.
 SkyMask ComputeImageColourMask(const SegmentManifest& manifest, const ImageEntry& image,
                                const FlatField* flat_field, const SkyMaskOptions& options,
-                               std::vector<std::uint8_t>* overexposed = nullptr);
+                               std::vector<std::uint8_t>* overexposed = nullptr,
+                               LinearImage* radiance_out = nullptr);
 
 /// 1 where the pixel's ray at `pose` is at or above `horizon_deg`, 0 else (and outside the lens).
 std::vector<std::uint8_t> AboveHorizon(const CameraSpec& camera, const Pose& pose, double horizon_deg = 0.0);

@@ -47,6 +47,8 @@ struct LidarHeightGrid {
 
   /// Highest solid point within `radius_m` (horizontal) of `xy`, -inf if none.
   double MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const;
+  /// The cell holding `xy`, -inf outside the grid or in an empty cell.
+  double MaxZAt(const Eigen::Vector2d& xy) const;
 };
 
 struct SegmentGeometry {
@@ -54,7 +56,10 @@ struct SegmentGeometry {
   std::vector<std::uint8_t> is_lidar;    ///< per geometry id: 1 for discs, 0 for meshes
   bool has_lidar = false;                ///< at least one point cloud made it into the scene
   bool has_city = false;                 ///< at least one mesh made it into the scene
-  LidarHeightGrid lidar_heights;         ///< solid (non-vegetation) lidar points
+  LidarHeightGrid lidar_heights;         ///< solid (non-vegetation) lidar points, 5 m cells
+  /// Building (and unclassified) lidar points on 1 m cells: the scanned walls as a height field,
+  /// for the lidar's volume rule (a ray under a scanned wall's top is inside it).
+  LidarHeightGrid building_heights;
   Eigen::AlignedBox3d city_bounds_enu;   ///< bounds of the meshes, empty when none
   std::vector<std::string> sources_used; ///< files in the scene
   std::vector<std::string> warnings;     ///< sources dropped, CRS notes, degenerate triangles
