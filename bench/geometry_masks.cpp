@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
                                      ToString(mode) + "_" + std::filesystem::path(image.file).stem().string();
             WriteMaskPreviewPng(stem + "_fused.png", fused, nullptr, 0);
             WriteGeometryLabelsPng(stem + "_geometry.png", g, &fused, images[k].truth_sky);
-            if (mode == modes.front()) WriteMaskPreviewPng(stem + "_colour.png", images[k].colour, nullptr, 0);
+            if (mode == modes.front()) WriteMaskPreviewPng(stem + "_colour.png", images[k].colour, &images[k].radiance, 0);
           }
         }
         const MaskScore& f = tally.score;

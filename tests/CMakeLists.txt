@@ -1,6 +1,7 @@
 # Shared rendered segments (ctest fixtures): made once, read by the tests that name them.
 set(SKYDOME_FIXTURES_simulation_test_segment_synthesizer synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_synth_command synth_clear_small)
+set(SKYDOME_FIXTURES_fusion_test_geometry_masks_synth synth_clear_small)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
