@@ -124,9 +124,8 @@ struct TrustRules {
 /// Cells farther than `full_reach_m` were seen only by the scanner's top beam, so their true top
 /// is unknown: they count as tall as the tallest wall near the camera. Returns the slant distance
 /// to the blocking cell, or NaN.
-double LidarVolumeBlock(const LidarHeightGrid& walls, std::span<const std::uint8_t> city_cover,
-                        const Eigen::Vector3d& c, const Eigen::Vector3d& d, double full_reach_m, double max_range_m,
-                        double tallest_z) {
+double LidarVolumeBlock(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                        double full_reach_m, double max_range_m, double tallest_z) {
   const double h = HorizontalNorm(d);
   if (h < 1e-6 || !std::isfinite(tallest_z)) return std::numeric_limits<double>::quiet_NaN();
   const Eigen::Vector2d u = d.head<2>() / h;
@@ -135,17 +134,9 @@ double LidarVolumeBlock(const LidarHeightGrid& walls, std::span<const std::uint8
   for (double t = step; t <= max_range_m; t += step) {
     const double z = c.z() + t * slope;
     if (z > tallest_z) break;
-    const Eigen::Vector2d xy = c.head<2>() + t * u;
-    const double top = walls.MaxZAt(xy);
+    const double top = walls.MaxZAt(c.head<2>() + t * u);
     if (!std::isfinite(top)) continue;
-    // A far wall the city model knows keeps its scanned top: the model has its height.
-    bool modelled = false;
-    if (!city_cover.empty()) {
-      const auto cx = static_cast<std::size_t>((xy.x() - walls.min_xy.x()) / walls.cell_m);
-      const auto cy = static_cast<std::size_t>((xy.y() - walls.min_xy.y()) / walls.cell_m);
-      modelled = city_cover[cy * walls.nx + cx] != 0;
-    }
-    const double top_eff = (t > full_reach_m && !modelled) ? std::max(top, tallest_z) : top;
+    const double top_eff = t > full_reach_m ? std::max(top, tallest_z) : top;
     if (z < top_eff) return t / h;
   }
   return std::numeric_limits<double>::quiet_NaN();
@@ -431,8 +422,11 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     const std::size_t i = cast[k];
     const double blocked =
         geometry.has_lidar && options.lidar_volume
-            ? LidarVolumeBlock(geometry.building_heights, geometry.city_cover, pose.C_world, centre_world[k],
-                               options.lidar_full_reach_m, options.lidar_max_range_m, tallest_wall)
+            ? LidarVolumeBlock(geometry.building_heights, pose.C_world, centre_world[k],
+                               // With a city model, it knows the far walls' heights: no extrusion.
+                               geometry.has_city ? std::numeric_limits<double>::infinity()
+                                                 : options.lidar_full_reach_m,
+                               options.lidar_max_range_m, tallest_wall)
             : std::numeric_limits<double>::quiet_NaN();
     if (hole[m]) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);

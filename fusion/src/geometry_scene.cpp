@@ -82,7 +82,6 @@ struct Loader {
   SegmentGeometry& out;
   std::vector<Eigen::Vector3d> solid_points;
   std::vector<Eigen::Vector3d> building_points;
-  std::vector<Eigen::AlignedBox2d> city_triangle_boxes;
 
   void AddCloud(const GeometrySource& source) {
     std::vector<std::string> warnings;
@@ -137,11 +136,6 @@ struct Loader {
     // A mesh is a city model: buildings unless it says otherwise.
     out.scene.AddMesh(mesh, GeometryClass::kBuilding, name);
     for (const auto& v : mesh.vertices) out.city_bounds_enu.extend(v);
-    for (const auto& t : mesh.triangles) {
-      Eigen::AlignedBox2d box;
-      for (auto v : t) box.extend(mesh.vertices[v].head<2>());
-      city_triangle_boxes.push_back(box);
-    }
     out.triangles += mesh.triangle_count();
     out.has_city = true;
     for (auto& w : warnings) out.warnings.push_back(std::move(w));
@@ -155,20 +149,6 @@ void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_cloc
   }
   out.lidar_heights = MakeHeightGrid(loader.solid_points, 5.0);
   out.building_heights = MakeHeightGrid(loader.building_points, 1.0);
-  const LidarHeightGrid& g = out.building_heights;
-  if (!loader.city_triangle_boxes.empty() && g.nx > 0) {
-    constexpr double kReach_m = 2.0;
-    out.city_cover.assign(g.max_z.size(), 0);
-    for (const auto& box : loader.city_triangle_boxes) {
-      const int x0 = std::max(0, static_cast<int>(std::floor((box.min().x() - kReach_m - g.min_xy.x()) / g.cell_m)));
-      const int x1 = std::min(g.nx - 1, static_cast<int>(std::floor((box.max().x() + kReach_m - g.min_xy.x()) / g.cell_m)));
-      const int y0 = std::max(0, static_cast<int>(std::floor((box.min().y() - kReach_m - g.min_xy.y()) / g.cell_m)));
-      const int y1 = std::min(g.ny - 1, static_cast<int>(std::floor((box.max().y() + kReach_m - g.min_xy.y()) / g.cell_m)));
-      for (int y = y0; y <= y1; ++y) {
-        for (int x = x0; x <= x1; ++x) out.city_cover[static_cast<std::size_t>(y) * g.nx + x] = 1;
-      }
-    }
-  }
   out.scene.Commit();
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -60,9 +60,6 @@ struct SegmentGeometry {
   /// Building (and unclassified) lidar points on 1 m cells: the scanned walls as a height field,
   /// for the lidar's volume rule (a ray under a scanned wall's top is inside it).
   LidarHeightGrid building_heights;
-  /// On building_heights' cells: 1 where a city-model triangle lies within 2 m (horizontally),
-  /// i.e. the model knows what stands there; empty without a city model.
-  std::vector<std::uint8_t> city_cover;
   Eigen::AlignedBox3d city_bounds_enu;   ///< bounds of the meshes, empty when none
   std::vector<std::string> sources_used; ///< files in the scene
   std::vector<std::string> warnings;     ///< sources dropped, CRS notes, degenerate triangles
