@@ -103,7 +103,11 @@ struct Loader {
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const GeometryClass c = discs.classes[i];
       if (c != GeometryClass::kVegetation) solid_points.push_back(cloud.xyz[i]);
-      if (c == GeometryClass::kBuilding || c == GeometryClass::kUnknown) building_points.push_back(cloud.xyz[i]);
+      // Walls for the volume rule: building points; unclassified ones only when the cloud has no
+      // classes at all (LAS class 1 holds cars, posts and cables, which are no walls).
+      if (c == GeometryClass::kBuilding || (c == GeometryClass::kUnknown && !cloud.has_classes())) {
+        building_points.push_back(cloud.xyz[i]);
+      }
     }
     out.points += cloud.size();
     out.discs_oriented += discs.oriented_centres_enu.size();
