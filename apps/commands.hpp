@@ -5,6 +5,7 @@
 
 namespace skydome::cli {
 
+void AddEvalCommand(CLI::App& app);
 void AddSunCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddSkyCommand(CLI::App& app);
