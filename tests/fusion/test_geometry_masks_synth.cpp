@@ -55,10 +55,10 @@ Scores Measure(GeometrySources sources) {
   return s;
 }
 
-// Measured on this fixture (docs/geometry_masks.md): colour 46.8 % false sky; both 2.90 % false,
-// 3.07 % missed (a building dropped from the city model stands within the lidar's reach with
-// its upper floors unscanned: neither source knows them); city 5.2 % / 1.8 %; lidar 6.6 % /
-// 5.5 %. The bounds leave room above those and keep the 10x of the issue for both.
+// Measured on this fixture (docs/geometry_masks.md): colour 46.8 % false sky; both 2.94 % false,
+// 2.34 % missed (a building dropped from the city model stands within the lidar's reach with
+// its upper floors unscanned: neither source knows them); city 5.2 % / 1.8 %; lidar 6.7 % /
+// 3.6 %. The bounds leave room above those and keep the 10x of the issue for both.
 TEST(GeometryMasksSynth, LidarAndCityTogetherCutFalseSkyTenfold) {
   const Scores s = Measure(GeometrySources::kBoth);
   ASSERT_GT(s.colour.evaluated, 500000u);
