@@ -55,9 +55,9 @@ Scores Measure(GeometrySources sources) {
   return s;
 }
 
-// Measured on this fixture (docs/geometry_masks.md): colour 46.8 % false sky; both 2.94 % false,
+// Measured on this fixture (docs/geometry_masks.md): colour 41.9 % false sky; both 2.91 % false,
 // 2.34 % missed (a building dropped from the city model stands within the lidar's reach with
-// its upper floors unscanned: neither source knows them); city 5.2 % / 1.8 %; lidar 6.7 % /
+// its upper floors unscanned: neither source knows them); city 5.2 % / 1.8 %; lidar 6.4 % /
 // 3.6 %. The bounds leave room above those and keep the 10x of the issue for both.
 TEST(GeometryMasksSynth, LidarAndCityTogetherCutFalseSkyTenfold) {
   const Scores s = Measure(GeometrySources::kBoth);
