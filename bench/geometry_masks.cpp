@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
             const std::string stem = preview + "/" + std::filesystem::path(dir).filename().string() + "_" +
                                      ToString(mode) + "_" + std::filesystem::path(image.file).stem().string();
             WriteMaskPreviewPng(stem + "_fused.png", fused, nullptr, 0);
-            WriteGeometryLabelsPng(stem + "_geometry.png", g, &fused, images[k].truth_sky);
+            WriteGeometryLabelsPng(stem + "_geometry.png", g, &fused, images[k].truth_sky, images[k].eval);
             if (mode == modes.front()) WriteMaskPreviewPng(stem + "_colour.png", images[k].colour, &images[k].radiance, 0);
           }
         }

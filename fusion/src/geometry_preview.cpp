@@ -26,16 +26,18 @@ constexpr std::array<std::array<std::uint8_t, 3>, kGeometryLabelCount> kColours{
 }  // namespace
 
 void WriteGeometryLabelsPng(const std::filesystem::path& path, const GeometryLabels& labels,
-                            const SkyMask* fused, std::span<const std::uint8_t> truth_sky) {
+                            const SkyMask* fused, std::span<const std::uint8_t> truth_sky,
+                            std::span<const std::uint8_t> evaluate) {
   cv::Mat image(labels.height_px, labels.width_px, CV_8UC3);
   for (int y = 0; y < labels.height_px; ++y) {
     for (int x = 0; x < labels.width_px; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * labels.width_px + x;
       std::array<std::uint8_t, 3> c = kColours.at(labels.labels[i]);
-      if (fused != nullptr && truth_sky.size() == labels.labels.size()) {
+      const bool counted = evaluate.empty() || (evaluate.size() == labels.labels.size() && evaluate[i] != 0);
+      if (fused != nullptr && truth_sky.size() == labels.labels.size() && counted) {
         const bool taken = fused->labels[i] != 0, truth = truth_sky[i] != 0;
         if (taken && !truth) c = {255, 0, 0};
-        if (!taken && truth && labels.labels[i] != 0) c = {255, 255, 0};
+        if (!taken && truth) c = {255, 255, 0};
       }
       image.at<cv::Vec3b>(y, x) = cv::Vec3b(c[2], c[1], c[0]);
     }
