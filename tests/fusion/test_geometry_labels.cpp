@@ -236,6 +236,28 @@ TEST(GeometryLabels, EmptySceneClaimsNoOpenSky) {
   EXPECT_EQ(g.counts[static_cast<int>(GeometryLabel::kUnknown)], static_cast<std::size_t>(kW) * 75);
 }
 
+TEST(GeometryLabels, SameLabelsWhateverTheThreadCount) {
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kBoth;
+  PointCloud wall = test::WallGrid(-10, 10, 0, 10, 15, 0.1, Eigen::AlignedBox2d(Eigen::Vector2d(-1, 3), Eigen::Vector2d(1, 5)));
+  const PointCloud crown = test::Crown({12, 14, 6}, 2.0, 400, 5);
+  wall.xyz.insert(wall.xyz.end(), crown.xyz.begin(), crown.xyz.end());
+  wall.las_class.insert(wall.las_class.end(), crown.las_class.begin(), crown.las_class.end());
+  const SegmentGeometry g = MakeSegmentGeometry({test::MakeBox({-30, 25, 0}, {-15, 35, 20})}, {wall}, so);
+  GeometryLabelOptions o;
+  o.threads = 1;
+  const GeometryLabels one = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
+  o.threads = 2;
+  const GeometryLabels two = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
+  EXPECT_EQ(one.labels, two.labels);
+  ASSERT_EQ(one.sky_coverage.size(), two.sky_coverage.size());
+  for (std::size_t i = 0; i < one.sky_coverage.size(); ++i) {
+    const float a = one.sky_coverage[i], b = two.sky_coverage[i];
+    EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << i;
+  }
+  EXPECT_GT(one.counts[static_cast<int>(GeometryLabel::kBuilding)], 1000u);
+}
+
 TEST(GeometryLabels, OptionsOutOfRangeAreRefused) {
   const SegmentGeometry city = BoxCity();
   auto bad = [&](auto change) {
