@@ -1,6 +1,6 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
-//       [--city-miss open|unknown] [--no-holes] [--preview DIR]
+//       [--city-miss open|unknown] [--holes] [--no-volume] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
 #include <chrono>
@@ -85,8 +85,8 @@ int main(int argc, char** argv) {
       fo.open_sky_max_chroma = std::stod(next());
     } else if (arg == "--no-volume") {
       lo.lidar_volume = false;
-    } else if (arg == "--no-holes") {
-      lo.close_lidar_holes = false;
+    } else if (arg == "--holes") {
+      lo.close_lidar_holes = true;
     } else if (arg == "--preview") {
       preview = next();
     } else {

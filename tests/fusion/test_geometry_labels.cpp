@@ -196,6 +196,7 @@ TEST(GeometryLabels, AHoleInAScannedFacadeIsBuilding) {
   const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 2.5 / 15.0));
   // Either rule closes it: the vertical probes (solid above and below at one depth) ...
   o.lidar_volume = false;
+  o.close_lidar_holes = true;
   const GeometryLabels closed = ComputeGeometryLabels(wall, Pinhole(kW, kH, kF), pose, o);
   EXPECT_EQ(closed.At(u, v), GeometryLabel::kBuilding);
   EXPECT_GT(closed.probe_rays, 0u);

@@ -80,8 +80,9 @@ struct GeometryLabelOptions {
   /// Holes in scanned facades (glass returns nothing): a lidar miss whose vertical neighbours,
   /// probed up and down by up to hole_max_angle_deg, both hit solid lidar geometry at
   /// horizontal distances within hole_depth_tolerance (relative) + 0.5 m of each other is a
-  /// building. Default on, 8 deg, 0.15.
-  bool close_lidar_holes = true;
+  /// building. Default off: the volume rule below closes the same holes (same false and missed
+  /// sky within 0.002 points on the tuning seed) at a third of the casting time. 8 deg, 0.15.
+  bool close_lidar_holes = false;
   double hole_max_angle_deg = 8.0;
   double hole_depth_tolerance = 0.15;
 
