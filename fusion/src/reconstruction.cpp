@@ -1,0 +1,329 @@
+// The stages of a run (docs/pipeline.md): sun, images, fit, veil, aggregate.
+#include "skydome/fusion/reconstruction.hpp"
+
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "image_stage.hpp"
+#include "skydome/core/error.hpp"
+#include "skydome/core/solar_position.hpp"
+#include "skydome/fusion/sky_model_choice.hpp"
+#include "skydome/sky/dome_aggregation.hpp"
+#include "skydome/sky/dome_subsampling.hpp"
+
+#ifndef SKYDOME_VERSION
+#define SKYDOME_VERSION "unknown"
+#endif
+
+namespace skydome {
+namespace {
+
+using fusion_internal::CameraTable;
+using fusion_internal::ImageResult;
+using fusion_internal::ImageStageSettings;
+using fusion_internal::VeilResult;
+
+class Stage {
+ public:
+  Stage(std::string name, ReconstructionReport& report, const ProgressCallback& progress)
+      : name_(std::move(name)), report_(report), progress_(progress),
+        start_(std::chrono::steady_clock::now()) {}
+  /// Records the time and prints "[name] what (N ms)".
+  void Done(const std::string& what) {
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    report_.timings.push_back({name_, ms});
+    if (progress_) {
+      std::ostringstream line;
+      line << "[" << name_ << "] " << what << " (" << static_cast<long long>(std::llround(ms))
+           << " ms)";
+      progress_(line.str());
+    }
+  }
+
+ private:
+  std::string name_;
+  ReconstructionReport& report_;
+  const ProgressCallback& progress_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int threads,
+                 ReconstructionReport& r) {
+  r.version = SKYDOME_VERSION;
+  r.segment = m.name;
+  r.preset = ToString(o.preset);
+  r.threads = threads;
+  const MaskSource requested = ResolvedMaskSource(o, !m.geometry.empty());
+  r.masks_requested = ToString(requested);
+  r.masks_used = ToString(MaskSource::kColour);
+  r.dome_width_px = 2 * o.dome_height_px;
+  r.dome_height_px = o.dome_height_px;
+  r.pixel_stride_px = o.pixel_stride_px;
+  for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
+  if (requested == MaskSource::kFused) {
+    r.warnings.push_back("--masks fused: geometry masks not available yet; colour masks used");
+  }
+}
+
+// Phase one over all images, in batches of `threads` images so that memory holds one batch's
+// images at a time; the raw accumulators are merged in image order, whatever the batching.
+struct PhaseOne {
+  std::vector<ImageResult> images;
+  std::optional<DomeAccumulator> raw_total;
+  std::optional<DomeAccumulator> reliable_total;  ///< the images not affected, in image order
+};
+
+PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
+                   const ImageStageSettings& settings, int threads) {
+  PhaseOne out;
+  out.images.resize(m.images.size());
+  out.raw_total.emplace(settings.grid);
+  out.reliable_total.emplace(settings.grid);
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
+  for (std::size_t begin = 0; begin < m.images.size(); begin += batch) {
+    const std::size_t end = std::min(m.images.size(), begin + batch);
+    tbb::parallel_for(begin, end, [&](std::size_t i) {
+      out.images[i] = fusion_internal::ProcessImage(i, m, cameras, settings);
+    });
+    for (std::size_t i = begin; i < end; ++i) {
+      ImageResult& image = out.images[i];
+      if (!image.raw) continue;
+      out.raw_total->Merge(*image.raw);
+      if (!image.report.affected) {
+        out.reliable_total->Merge(*image.raw);
+      }
+      image.raw.reset();  // phase two reads the image again
+    }
+  }
+  return out;
+}
+
+Dome RenderModel(const SkyModelRgb& model, const DomeGrid& grid) {
+  Dome dome(grid);
+  for (int y = 0; y < grid.height_px; ++y) {
+    if (grid.LatitudeRad(y) < 0) continue;
+    for (int x = 0; x < grid.width_px; ++x) {
+      dome.Set(x, y, model(grid.DirectionEnu(x, y)).cast<float>());
+    }
+  }
+  return dome;
+}
+
+void RequireFiniteNonNegative(const Dome& dome, const std::string& name) {
+  for (float v : dome.rgb) {
+    if (!std::isfinite(v) || v < 0) {
+      throw ProcessingError(name + ": a value is not finite or negative (" + std::to_string(v) + ")");
+    }
+  }
+}
+
+void Fail(Reconstruction& rec, const std::string& why) {
+  rec.report.status = "failed";
+  rec.report.failure = why;
+}
+
+// The stages in order, sharing what they make. Each method is one stage of docs/pipeline.md.
+class Pipeline {
+ public:
+  Pipeline(const SegmentManifest& manifest, const ReconstructOptions& options, int threads,
+           const ProgressCallback& progress, Reconstruction& rec)
+      : m_(manifest), o_(options), threads_(threads), progress_(progress), rec_(rec),
+        report_(rec.report) {
+    settings_.mask.source = ResolvedMaskSource(o_, !m_.geometry.empty());
+    settings_.stride_px = o_.pixel_stride_px;
+    settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
+    settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
+    settings_.min_veil_samples = o_.min_veil_samples;
+  }
+
+  void Sun() {
+    Stage stage("sun", report_, progress_);
+    const SolarPosition sun = ComputeSolarPosition(m_.time, m_.origin);
+    report_.sun.time_utc = rec_.time_utc;
+    report_.sun.zenith_deg = sun.zenith_deg;
+    report_.sun.azimuth_deg = sun.azimuth_deg;
+    report_.sun.direction_enu = SunDirectionEnu(sun);
+    stage.Done("SPA: zenith " + Fixed(sun.zenith_deg, 3) + " deg, azimuth " +
+               Fixed(sun.azimuth_deg, 3) + " deg at " + rec_.time_utc);
+  }
+
+  /// False when no dome can be made (the report says why).
+  bool Images() {
+    Stage stage("images", report_, progress_);
+    cameras_ = fusion_internal::PrepareCameras(m_);
+    one_ = RunImages(m_, cameras_, settings_, threads_);
+    choice_.sun_dir_enu = report_.sun.direction_enu;
+    int processed = 0;
+    for (ImageResult& image : one_.images) {
+      ImageReport& r = image.report;
+      if (r.processed) {
+        ++processed;
+        if (!r.affected) r.veil.note = "reliable: not corrected";
+        rec_.masks.push_back({r.file, r.width_px, r.height_px, image.labels});
+      }
+      choice_.sky_pixels += r.sky_pixels;
+      choice_.blue_sky_pixels += r.blue_sky_pixels;
+      Append(choice_.blue_fit_samples, image.blue_fit);
+      Append(choice_.sky_fit_samples, image.sky_fit);
+      report_.images.push_back(r);
+    }
+    stage.Done(std::to_string(processed) + " of " + std::to_string(m_.images.size()) +
+               " images read, " + std::to_string(choice_.sky_pixels) + " sky pixels, " +
+               std::to_string(choice_.blue_sky_pixels) + " blue sky");
+    if (processed == 0) {
+      Fail(rec_, "no image could be read (" + std::to_string(m_.images.size()) +
+                     " skipped: see images[].warnings)");
+      return false;
+    }
+    if (choice_.sky_pixels == 0) {
+      Fail(rec_, "no sky pixel in any image: no dome can be made (" + std::to_string(processed) +
+                     " images read; see images[] for the counts)");
+      return false;
+    }
+    return true;
+  }
+
+  void Fit() {
+    Stage stage("fit", report_, progress_);
+    // Subsampled per image already; again over all images (the same as once over all samples).
+    choice_.blue_fit_samples = SubsampleEvenlyOverDome(choice_.blue_fit_samples, settings_.subsampling);
+    choice_.sky_fit_samples = SubsampleEvenlyOverDome(choice_.sky_fit_samples, settings_.subsampling);
+    model_ = ChooseSkyModel(choice_, o_);
+    report_.model = model_.report;
+    stage.Done(report_.model.name + ": " + report_.model.reason);
+  }
+
+  void Veil() {
+    Stage stage("veil", report_, progress_);
+    std::vector<std::size_t> affected;
+    for (std::size_t i = 0; i < one_.images.size(); ++i) {
+      if (one_.images[i].report.processed && one_.images[i].report.affected) affected.push_back(i);
+    }
+    std::vector<VeilResult> veils(affected.size());
+    corrected_total_ = std::move(one_.reliable_total);
+    const std::size_t batch = static_cast<std::size_t>(threads_);
+    for (std::size_t begin = 0; begin < affected.size(); begin += batch) {
+      const std::size_t end = std::min(affected.size(), begin + batch);
+      tbb::parallel_for(begin, end, [&](std::size_t k) {
+        veils[k] = fusion_internal::CorrectImageVeil(affected[k], m_, cameras_, settings_,
+                                                     one_.images[affected[k]], model_.radiance);
+      });
+      for (std::size_t k = begin; k < end; ++k) {  // image order, whatever the batching
+        corrected_total_->Merge(*veils[k].corrected);
+        veils[k].corrected.reset();
+      }
+    }
+    int applied = 0;
+    for (std::size_t k = 0; k < affected.size(); ++k) {
+      ImageReport& r = report_.images[affected[k]];
+      r.veil = veils[k].veil;
+      if (!veils[k].warning.empty()) r.warnings.push_back(veils[k].warning);
+      applied += r.veil.applied;
+    }
+    stage.Done(std::to_string(applied) + " of " + std::to_string(affected.size()) +
+               " affected images corrected");
+  }
+
+  void Aggregate() {
+    Stage stage("aggregate", report_, progress_);
+    HoleFillingOptions filling;
+    filling.blend_width_deg = o_.blend_width_deg;
+    AggregatedDome uncorrected = FillHolesFromModel(*one_.raw_total, model_.radiance, filling);
+    AggregatedDome corrected = FillHolesFromModel(*corrected_total_, model_.radiance, filling);
+    Dome model_dome = RenderModel(model_.radiance, settings_.grid);
+    RequireFiniteNonNegative(corrected.dome, "dome");
+    RequireFiniteNonNegative(uncorrected.dome, "dome_uncorrected");
+    RequireFiniteNonNegative(model_dome, "dome_model");
+    report_.observed_dome_pixels = static_cast<long long>(corrected.observed_pixels);
+    report_.filled_dome_pixels = static_cast<long long>(corrected.filled_pixels);
+    rec_.coverage = std::move(corrected.coverage);
+    ZeroBelowHorizon(settings_.grid, rec_.coverage);
+    rec_.dome = std::move(corrected.dome);
+    rec_.dome_uncorrected = std::move(uncorrected.dome);
+    rec_.dome_model = std::move(model_dome);
+    stage.Done(std::to_string(settings_.grid.width_px) + " x " +
+               std::to_string(settings_.grid.height_px) + ": " +
+               std::to_string(report_.observed_dome_pixels) + " observed, " +
+               std::to_string(report_.filled_dome_pixels) + " filled from the model");
+  }
+
+ private:
+  static void Append(std::vector<SkySample>& to, const std::vector<SkySample>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  }
+  static void ZeroBelowHorizon(const DomeGrid& grid, std::vector<float>& values) {
+    for (int y = 0; y < grid.height_px; ++y) {
+      if (grid.LatitudeRad(y) >= 0) continue;
+      std::fill_n(values.begin() + static_cast<std::ptrdiff_t>(y) * grid.width_px, grid.width_px,
+                  0.0f);
+    }
+  }
+
+  const SegmentManifest& m_;
+  const ReconstructOptions& o_;
+  const int threads_;
+  const ProgressCallback& progress_;
+  Reconstruction& rec_;
+  ReconstructionReport& report_;
+  ImageStageSettings settings_;
+  CameraTable cameras_;
+  PhaseOne one_;
+  ModelChoiceInputs choice_;
+  ChosenSkyModel model_;
+  std::optional<DomeAccumulator> corrected_total_;
+};
+
+}  // namespace
+
+Reconstruction Reconstruct(const SegmentManifest& manifest, const ReconstructOptions& options,
+                           const ProgressCallback& progress) {
+  options.Check();
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  Reconstruction rec;
+  StartReport(manifest, options, threads, rec.report);
+  rec.time_utc = manifest.time.ToIso8601();
+  rec.origin = manifest.origin;
+  Pipeline pipeline(manifest, options, threads, progress, rec);
+  pipeline.Sun();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    if (!pipeline.Images()) return;
+    pipeline.Fit();
+    pipeline.Veil();
+    pipeline.Aggregate();
+  });
+  return rec;
+}
+
+Reconstruction ReconstructSegment(const std::filesystem::path& manifest_json,
+                                  const ReconstructOptions& options,
+                                  const ProgressCallback& progress) {
+  options.Check();
+  ReconstructionReport timing;
+  Stage manifest_stage("manifest", timing, progress);
+  const SegmentManifest manifest = LoadSegmentForRun(manifest_json);
+  manifest_stage.Done(manifest.name + ": " + std::to_string(manifest.images.size()) + " images, " +
+                      std::to_string(manifest.cameras.size()) + " cameras, " +
+                      std::to_string(manifest.geometry.size()) + " geometry sources");
+  Reconstruction rec = Reconstruct(manifest, options, progress);
+  rec.report.manifest = manifest_json.string();
+  rec.report.timings.insert(rec.report.timings.begin(), timing.timings.begin(),
+                            timing.timings.end());
+  return rec;
+}
+
+}  // namespace skydome
