@@ -16,6 +16,7 @@ struct RunArgs {
   std::string out;
   std::string preset = "balanced";
   std::string masks;
+  std::string geometry = "both";
   int threads = 0;
   std::optional<int> dome_height_px;
 };
@@ -24,6 +25,7 @@ void Run(const RunArgs& a) {
   ReconstructOptions options = ReconstructOptions::FromPreset(ParsePreset(a.preset));
   // Unset: the run resolves the contract's default (fused where the manifest lists geometry).
   if (!a.masks.empty()) options.masks = ParseMaskSource(a.masks);
+  options.geometry = ParseGeometrySources(a.geometry, "--geometry");
   options.threads = a.threads;
   if (a.dome_height_px) options.dome_height_px = *a.dome_height_px;
   options.Check();
@@ -49,7 +51,10 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores); outputs do not depend on it");
   cmd->add_option("--masks", args->masks,
                   "colour (the colour tests alone) or fused (with geometry; default where the "
-                  "manifest lists geometry; not built yet: falls back to colour)");
+                  "manifest lists geometry)");
+  cmd->add_option("--geometry", args->geometry,
+                  "with fused masks: lidar (point clouds), city (meshes) or both (default)")
+      ->check(CLI::IsMember({"lidar", "city", "both"}));
   cmd->add_option("--dome-height", args->dome_height_px,
                   "Dome height, px (width 2 x height); default: the preset's (balanced 256)");
   cmd->callback([args] { Run(*args); });

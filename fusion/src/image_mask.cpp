@@ -1,7 +1,8 @@
-// The per-image label source: colour today, colour + geometry with the fused masks (next issue).
+// The per-image label source: the colour mask, fused with the geometry labels for --masks fused.
 #include "skydome/fusion/image_mask.hpp"
 
 #include "skydome/core/error.hpp"
+#include "skydome/fusion/geometry_image_mask.hpp"
 #include "skydome/segmentation/camera_mask_inputs.hpp"
 
 namespace skydome {
@@ -27,11 +28,19 @@ ImageMask ComputeImageMask(const ImageContext& context, const MaskSettings& sett
                      std::to_string(pixels) + " pixels");
   }
   ImageMask result;
-  if (settings.source == MaskSource::kFused) {
-    result.warnings.push_back("--masks fused: geometry masks not available yet; colour masks used");
-  }
   result.mask = ColourMask(context, settings.colour);
   result.used = MaskSource::kColour;
+  if (settings.source == MaskSource::kFused && settings.geometry != nullptr && !settings.geometry->empty()) {
+    GeometryLabelOptions options = settings.geometry_labels;
+    options.horizon_deg = settings.colour.horizon_deg;
+    FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
+                                                 *context.camera, *context.image, options);
+    result.mask = std::move(fused.mask);
+    result.used = MaskSource::kFused;
+    result.warnings = std::move(fused.warnings);
+    result.geometry_rays = fused.geometry.rays_cast + fused.geometry.probe_rays;
+    result.geometry_cast_seconds = fused.geometry.cast_seconds;
+  }
   return result;
 }
 

@@ -147,6 +147,8 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   if (mask.used == settings.mask.source) {
     for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));
   }
+  r.geometry_rays = static_cast<long long>(mask.geometry_rays);
+  r.geometry_cast_s = mask.geometry_cast_seconds;
   CountLabels(mask.mask, world.radiance, r);
   result.labels = std::move(mask.mask.labels);
 

@@ -1,6 +1,7 @@
 // The stages of a run (docs/pipeline.md): sun, images, fit, veil, aggregate.
 #include "skydome/fusion/reconstruction.hpp"
 
+#include <optional>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -74,9 +75,6 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.dome_height_px = o.dome_height_px;
   r.pixel_stride_px = o.pixel_stride_px;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
-  if (requested == MaskSource::kFused) {
-    r.warnings.push_back("--masks fused: geometry masks not available yet; colour masks used");
-  }
 }
 
 // Phase one over all images, in batches of `threads` images so that memory holds one batch's
@@ -161,11 +159,42 @@ class Pipeline {
                Fixed(sun.azimuth_deg, 3) + " deg at " + rec_.time_utc);
   }
 
+  /// Fused masks: the segment's geometry, once for all images (docs/geometry_masks.md). A
+  /// source that cannot be used is exit 2 when --masks fused was asked for, else a warning;
+  /// with no usable source the masks are the colour masks.
+  void LoadGeometry() {
+    if (settings_.mask.source != MaskSource::kFused) return;
+    SegmentGeometryOptions go;
+    go.sources = o_.geometry;
+    go.required = o_.masks.has_value();
+    go.build_threads = threads_;
+    geometry_.emplace(LoadSegmentGeometry(m_, go));
+    for (const std::string& w : geometry_->warnings) report_.warnings.push_back("geometry: " + w);
+    if (geometry_->empty()) {
+      report_.warnings.push_back("--masks fused: no usable " + ToString(o_.geometry) +
+                                 " geometry in the manifest; colour masks used");
+      settings_.mask.source = MaskSource::kColour;
+      return;
+    }
+    settings_.mask.geometry = &*geometry_;
+    settings_.mask.geometry_labels.threads = 1;  // images already run in parallel
+    report_.masks_used = ToString(MaskSource::kFused);
+    report_.geometry.sources = ToString(o_.geometry);
+    report_.geometry.points = static_cast<long long>(geometry_->points);
+    report_.geometry.triangles = static_cast<long long>(geometry_->triangles);
+    report_.geometry.load_s = geometry_->load_seconds;
+  }
+
   /// False when no dome can be made (the report says why).
   bool Images() {
     Stage stage("images", report_, progress_);
     cameras_ = fusion_internal::PrepareCameras(m_);
+    LoadGeometry();
     one_ = RunImages(m_, cameras_, settings_, threads_);
+    for (const ImageResult& image : one_.images) {
+      report_.geometry.rays += image.report.geometry_rays;
+      report_.geometry.cast_s += image.report.geometry_cast_s;
+    }
     choice_.sun_dir_enu = report_.sun.direction_enu;
     int processed = 0;
     for (ImageResult& image : one_.images) {
@@ -280,6 +309,7 @@ class Pipeline {
   Reconstruction& rec_;
   ReconstructionReport& report_;
   ImageStageSettings settings_;
+  std::optional<SegmentGeometry> geometry_;  ///< fused masks: loaded once, read-only
   CameraTable cameras_;
   PhaseOne one_;
   ModelChoiceInputs choice_;

@@ -402,15 +402,22 @@ TEST(RunCommand, AllImagesUnreadableExitsOneWithAReport) {
   EXPECT_TRUE(Has(r["failure"].get<std::string>(), "no image could be read")) << r["failure"];
 }
 
-TEST(RunCommand, FusedFallsBackToColourWithAWarning) {
+TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   RequireRun();
-  // The fixture lists geometry, so the default is fused (CONTRACT.md), which falls back.
+  // The fixture lists geometry, so the default is fused (CONTRACT.md, docs/geometry_masks.md).
   const json r = ReadJson(kRun / "report.json");
   EXPECT_EQ(r["masks"]["requested"], "fused");
-  EXPECT_EQ(r["masks"]["used"], "colour");
-  bool warned = false;
-  for (const json& w : r["warnings"]) warned |= Has(w.get<std::string>(), "geometry masks not available yet");
-  EXPECT_TRUE(warned);
+  EXPECT_EQ(r["masks"]["used"], "fused");
+  EXPECT_EQ(r["geometry"]["sources"], "both");
+  EXPECT_GT(r["geometry"]["points"].get<long long>(), 100000);
+  EXPECT_GT(r["geometry"]["triangles"].get<long long>(), 100);
+  // 6 images of 640 x 480, 4 rays per pixel above the horizon: millions of rays.
+  EXPECT_GT(r["geometry"]["rays"].get<long long>(), 1000000);
+  EXPECT_GT(r["geometry"]["mrays_per_s"].get<double>(), 0.0);
+  const double share = r["geometry"]["share_of_run"].get<double>();
+  EXPECT_GT(share, 0.0);
+  EXPECT_LE(share, 1.0);
+  for (const json& w : r["warnings"]) EXPECT_FALSE(Has(w.get<std::string>(), "not available yet")) << w;
 }
 
 }  // namespace

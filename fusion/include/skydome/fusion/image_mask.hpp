@@ -11,6 +11,7 @@
 #include "skydome/core/linear_image.hpp"
 #include "skydome/core/radiometry.hpp"
 #include "skydome/core/segment_manifest.hpp"
+#include "skydome/fusion/geometry_labels.hpp"
 #include "skydome/fusion/reconstruct_options.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
 
@@ -35,12 +36,18 @@ struct MaskSettings {
   MaskSource source = MaskSource::kColour;
   /// The colour tests' options (segmentation/: defaults provisional, docs/colour_masks.md).
   SkyMaskOptions colour;
+  /// kFused: the segment's geometry, loaded once (nullptr or empty: colour masks) and the
+  /// options of its labels (docs/geometry_masks.md).
+  const SegmentGeometry* geometry = nullptr;
+  GeometryLabelOptions geometry_labels;
 };
 
 struct ImageMask {
   SkyMask mask;
   MaskSource used = MaskSource::kColour;
   std::vector<std::string> warnings;
+  std::size_t geometry_rays = 0;      ///< rays cast for the geometry labels
+  double geometry_cast_seconds = 0;   ///< their casting time
 };
 
 /// The labels of `context`'s image. kFused falls back to the colour mask with the warning

@@ -4,6 +4,8 @@
 // measures the trade between speed and accuracy).
 #include <optional>
 #include <string>
+
+#include "skydome/fusion/geometry_scene.hpp"
 #include <vector>
 
 namespace skydome {
@@ -35,6 +37,8 @@ struct ReconstructOptions {
   /// Unset (default): the contract's default, fused where the manifest lists geometry, colour
   /// otherwise (ResolvedMaskSource).
   std::optional<MaskSource> masks;
+  /// With fused masks: which geometry sources make them (`--geometry`). Default both.
+  GeometrySources geometry = GeometrySources::kBoth;
   /// Height of the dome grid, px (width 2 x height). balanced 256 (fast 128, accurate 512).
   int dome_height_px = 256;
   /// Every pixel_stride_px-th pixel in x and y becomes a sky sample (its weight is the solid angle

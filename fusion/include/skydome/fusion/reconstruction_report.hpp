@@ -76,12 +76,23 @@ struct ImageReport {
   long long below_horizon_pixels = 0;
   long long samples = 0;  ///< sky samples taken (every pixel_stride-th sky pixel)
   VeilReport veil;
+  long long geometry_rays = 0;     ///< fused masks: rays cast for the geometry labels
+  double geometry_cast_s = 0;       ///< and their casting time
   std::vector<std::string> warnings;
 };
 
 struct StageTiming {
   std::string stage;
   double ms = 0;
+};
+
+/// The geometry of fused masks (docs/geometry_masks.md).
+struct GeometryReport {
+  std::string sources;             ///< "lidar", "city", "both"; empty: no fused masks
+  long long points = 0, triangles = 0;
+  double load_s = 0;               ///< reading, discs, BVH
+  long long rays = 0;              ///< over all images
+  double cast_s = 0;               ///< casting time summed over images
 };
 
 struct ReconstructionReport {
@@ -103,6 +114,7 @@ struct ReconstructionReport {
   std::vector<ImageReport> images;
   long long observed_dome_pixels = 0;  ///< upper-hemisphere pixels observed (not filled)
   long long filled_dome_pixels = 0;    ///< filled from the model
+  GeometryReport geometry;
   std::vector<StageTiming> timings;
   std::vector<std::string> warnings;  ///< the manifest's and the run's
   std::vector<std::string> outputs;   ///< files written, relative to OUT
