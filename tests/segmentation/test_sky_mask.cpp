@@ -75,27 +75,35 @@ TEST(SkyMask, CMinReadsStoredValuesThroughExposureAndFlatField) {
   EXPECT_EQ(mask.LabelAt(0, 1), MaskLabel::kBlueSky);
 }
 
-TEST(SkyMask, WhiteBalanceIsDividedOutAndCMinFollowsTheBitDepth) {
-  // The camera applied gains (2, 1, 1.5): a white cloud stores (200, 100, 150) at 8 bits, and its
-  // radiance is R = G = B = 100: grey, so cloud. Its DN maximum (200) is what c_min sees.
+TEST(SkyMask, ColourTestsReadTheCameraWhiteBalanceAndCMinFollowsTheBitDepth) {
+  // A camera's white balance is the gains that make a neutral surface store equal values (as a
+  // raw converter's multipliers do). With gains (1.5, 1, 2) a white cloud stores (200, 200, 200)
+  // at 8 bits; its relative radiance (133.3, 200, 100) is not neutral: read as it is, eq. 1's
+  // ratio would be (133.3 - 100) / 100 = +0.33, above c_b = 0.2. Times the gains it is grey, so
+  // cloud. Its DN maximum (200) is what c_min sees.
   ExposureSettings settings;
-  settings.white_balance = {2.0, 1.0, 1.5};
+  settings.white_balance = {1.5, 1.0, 2.0};
   LinearImage image(2, 1);
-  image.rgb = {100.f, 100.f, 100.f, 4.f, 4.f, 4.f};  // the second: DN (8, 4, 6)
+  image.rgb = {400.f / 3.f, 200.f, 100.f, 16.f / 3.f, 8.f, 4.f};  // the second: DN (8, 8, 8)
   SkyMaskOptions options;
   options.morphology.opening_radius_px = 0;
   options.morphology.min_component_fraction = 0.0;
+  options.sky.c_b = 0.2;
   options.sky.c_min_fraction = 0.02;  // 5.1 DN at 8 bits, 81.9 at 12
   const SkyMask eight =
       ComputeColourSkyMask(image, MaskInputsFor(FullScaleDn(8, std::nullopt), settings, nullptr),
                            options);
   EXPECT_EQ(eight.LabelAt(0, 0), MaskLabel::kCloud);
   EXPECT_EQ(eight.LabelAt(1, 0), MaskLabel::kCloud);  // 8 DN > 5.1
+  // Without the gains (a MaskInputs that takes the radiance as neutral) the cloud fails c_b.
+  MaskInputs neutral = MaskInputsFor(FullScaleDn(8, std::nullopt), settings, nullptr);
+  neutral.white_balance = {1.0, 1.0, 1.0};
+  EXPECT_EQ(ComputeColourSkyMask(image, neutral, options).ReasonAt(0, 0), MaskReason::kColour);
   // The same numbers from a 12-bit camera are 16 times darker relative to full scale.
   const SkyMask twelve =
       ComputeColourSkyMask(image, MaskInputsFor(FullScaleDn(12, std::nullopt), settings, nullptr),
                            options);
-  EXPECT_EQ(twelve.LabelAt(0, 0), MaskLabel::kCloud);  // 200 DN > 81.9
+  EXPECT_EQ(twelve.LabelAt(0, 0), MaskLabel::kCloud);   // 200 DN > 81.9
   EXPECT_EQ(twelve.ReasonAt(1, 0), MaskReason::kDark);  // 8 DN < 81.9
 }
 
@@ -106,6 +114,8 @@ TEST(SkyMask, GreyToleranceComesFromFullScaleAndScales) {
   MaskInputs inputs = MaskInputsFor(4095.0, ExposureSettings{}, nullptr);
   SkyMaskOptions options;
   options.morphology.opening_radius_px = 0;
+  options.sky.c_min_fraction = 0.04;  // 1000 DN is above 4 % of 4095
+  options.sky.grey_noise_fraction = 0.004;
   EXPECT_EQ(ComputeColourSkyMask(image, inputs, options).LabelAt(0, 0), MaskLabel::kCloud);
   options.sky.grey_noise_fraction = 0.0;
   EXPECT_EQ(ComputeColourSkyMask(image, inputs, options).ReasonAt(0, 0), MaskReason::kColour);
@@ -152,10 +162,18 @@ TEST(SkyMask, SameMaskWhateverTheThreadCount) {
   }
   for (std::size_t i = 0; i < image.PixelCount(); i += 97) image.saturated[i] = kSaturatedG;
   Fill(image, 0, 0, 301, 80, 50.f, 100.f, 220.f);  // and a sky the morphology keeps
-  SkyMaskOptions raw_options;  // without morphology the jumble keeps its scattered sky pixels
+  // A small bloom, so that the band survives the clipped pixels scattered every 97 pixels.
+  SkyMaskOptions morph_options;
+  morph_options.bloom_radius_px = 4;
+  morph_options.sky.c_min_fraction = 0.04;
+  morph_options.morphology.opening_radius_px = 1;
+  morph_options.morphology.min_component_fraction = 0.0005;
+  morph_options.morphology.closing_radius_px = 2;
+  SkyMaskOptions raw_options = morph_options;  // without morphology the jumble keeps its pixels
   raw_options.morphology.opening_radius_px = 0;
   raw_options.morphology.min_component_fraction = 0.0;
-  for (const SkyMaskOptions& options : {SkyMaskOptions{}, raw_options}) {
+  raw_options.morphology.closing_radius_px = 0;
+  for (const SkyMaskOptions& options : {morph_options, raw_options}) {
     SkyMask one, many;
     {
       tbb::global_control control(tbb::global_control::max_allowed_parallelism, 1);
@@ -218,11 +236,25 @@ class MtTam : public ::testing::Test {
   static void SetUpTestSuite() {
     raw_ = new RawImage(ReadImage(std::string(SKYDOME_SHARED_DATA_DIR) + "/hdr/MtTamWest.exr"));
     inputs_.full_scale_dn = 4.0;
-    mask_ = new SkyMask(ComputeColourSkyMask(raw_->stored, inputs_));
+    mask_ = new SkyMask(ComputeColourSkyMask(raw_->stored, inputs_, PhotoOptions()));
   }
   static void TearDownTestSuite() {
     delete mask_;
     delete raw_;
+  }
+  // The settings the boxes below were checked with, stated: the full scale of this float photo
+  // is a guess (4), so the defaults tuned on the 12-bit synthetic segments (c_min 30 % of full
+  // scale, set against their auto-exposure) do not carry over to it.
+  static SkyMaskOptions PhotoOptions() {
+    SkyMaskOptions o;
+    o.sky.c_b = 0.2;
+    o.sky.c_min_fraction = 0.04;
+    o.sky.grey_noise_fraction = 0.004;
+    o.bloom_radius_px = 4;
+    o.morphology.opening_radius_px = 1;
+    o.morphology.min_component_fraction = 0.0005;
+    o.morphology.closing_radius_px = 0;
+    return o;
   }
   // Share of sky in a box given as fractions of the image.
   static double SkyShare(double x0, double y0, double x1, double y1, bool blue_only = false) {
