@@ -20,7 +20,21 @@ struct Scores {
   std::size_t rays = 0;
 };
 
-Scores Measure(GeometrySources sources) {
+// The colour masks as provisional before the tuning on main (0551db0), close to the paper's
+// thresholds (docs/colour_masks.md): the baseline the issue's "10x less false sky" speaks of.
+SkyMaskOptions PaperLikeColour() {
+  SkyMaskOptions o;
+  o.sky.c_b = 0.2;
+  o.sky.c_min_fraction = 0.04;
+  o.sky.grey_noise_fraction = 0.004;
+  o.bloom_radius_px = 4;
+  o.morphology.opening_radius_px = 1;
+  o.morphology.min_component_fraction = 0.0005;
+  o.morphology.closing_radius_px = 0;
+  return o;
+}
+
+Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = PaperLikeColour()) {
   const SegmentManifest manifest = LoadSegmentManifest(kSegment / "segment.json");
   const std::vector<SyntheticTruthImage> truth = ReadSyntheticTruth(kSegment);
   EXPECT_EQ(truth.size(), manifest.images.size());
@@ -39,7 +53,7 @@ Scores Measure(GeometrySources sources) {
     const FlatField* flat = flats.count(image.camera) ? &flats.at(image.camera) : nullptr;
     std::vector<std::uint8_t> over;
     LinearImage radiance;
-    const SkyMask colour = ComputeImageColourMask(manifest, image, flat, SkyMaskOptions{}, &over, &radiance);
+    const SkyMask colour = ComputeImageColourMask(manifest, image, flat, colour_options, &over, &radiance);
     std::vector<std::uint8_t> eval = AboveHorizon(spec, truth[k].true_pose);
     for (std::size_t i = 0; i < eval.size(); ++i) eval[i] = eval[i] && !over[i];
     const std::vector<std::uint8_t> sky =
@@ -55,15 +69,16 @@ Scores Measure(GeometrySources sources) {
   return s;
 }
 
-// Measured on this fixture (docs/geometry_masks.md): colour 41.9 % false sky; both 2.91 % false,
-// 2.34 % missed (a building dropped from the city model stands within the lidar's reach with
-// its upper floors unscanned: neither source knows them); city 5.2 % / 1.8 %; lidar 6.4 % /
-// 3.6 %. The bounds leave room above those and keep the 10x of the issue for both.
+// Measured on this fixture with the paper-like colour masks, after main's colour-mask changes
+// (0551db0; docs/geometry_masks.md): colour 8.3 % false sky, 0.86 % missed; both 0.36 % / 2.43 %
+// (a building dropped from the city model stands within the lidar's reach with its upper floors
+// unscanned: neither source knows them); city 0.41 % / 2.0 %; lidar 0.93 % / 3.7 %. Before those
+// changes colour was 41.9 % and both 2.9 %. The bounds leave room and keep the issue's 10x.
 TEST(GeometryMasksSynth, LidarAndCityTogetherCutFalseSkyTenfold) {
   const Scores s = Measure(GeometrySources::kBoth);
   ASSERT_GT(s.colour.evaluated, 500000u);
-  EXPECT_GT(s.colour.FalseSkyRate(), 0.30);  // the paper's bright walls and windows
-  EXPECT_LE(s.fused.FalseSkyRate(), 0.035);
+  EXPECT_GT(s.colour.FalseSkyRate(), 0.05);  // the paper's bright walls and windows
+  EXPECT_LE(s.fused.FalseSkyRate(), 0.006);
   EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 10.0);
   EXPECT_LE(s.fused.MissedSkyRate(), 0.04);
 }
@@ -80,6 +95,21 @@ TEST(GeometryMasksSynth, LidarAloneCutsFalseSkyButLeavesUnscannedWallsToColour) 
   EXPECT_LE(s.fused.FalseSkyRate(), 0.08);
   EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 3.0);
   EXPECT_LE(s.fused.MissedSkyRate(), 0.07);
+}
+
+// With main's tuned colour masks (c_min at 30 % of full scale: a brightness rank that rejects
+// walls and misses darker sky) the colour baseline has almost no false sky and misses 8.3 %;
+// fused, the geometry's open sky gives back about half of that at the cost of false sky where
+// neither source knows what stands (a dropped building, the crane): measured 0.46 % false,
+// 4.05 % missed (both), 0.69 % / 3.66 % (city), 1.40 % / 6.05 % (lidar).
+TEST(GeometryMasksSynth, WithTheTunedColourMasksFusionGivesBackMissedSky) {
+  const Scores both = Measure(GeometrySources::kBoth, SkyMaskOptions{});
+  EXPECT_LE(both.colour.FalseSkyRate(), 0.001);
+  EXPECT_LE(both.fused.MissedSkyRate(), 0.6 * both.colour.MissedSkyRate());
+  EXPECT_LE(both.fused.FalseSkyRate(), 0.008);
+  const Scores city = Measure(GeometrySources::kCity, SkyMaskOptions{});
+  EXPECT_LE(city.fused.MissedSkyRate(), 0.6 * city.colour.MissedSkyRate());
+  EXPECT_LE(city.fused.FalseSkyRate(), 0.012);
 }
 
 }  // namespace
