@@ -115,9 +115,9 @@ void BM_TrianglesIntersectIncoherent(benchmark::State& state) {
   CastIntersect(state, TriangleCity(), ShuffledRays(), options);
 }
 
-void BM_TrianglesOccluded(benchmark::State& state) {
-  const RayCaster caster(TriangleCity(), Options(state.range(0)));
-  const std::vector<Ray>& rays = PrimaryRays();
+void CastOccluded(benchmark::State& state, const RayScene& scene, const std::vector<Ray>& rays,
+                  RayCasterOptions options) {
+  const RayCaster caster(scene, options);
   std::vector<std::uint8_t> occluded(rays.size());
   for (auto _ : state) {
     caster.Occluded(rays, occluded);
@@ -126,6 +126,10 @@ void BM_TrianglesOccluded(benchmark::State& state) {
   SetCounters(state, rays.size(),
               static_cast<double>(std::count(occluded.begin(), occluded.end(), 1)) /
                   static_cast<double>(rays.size()));
+}
+
+void BM_TrianglesOccluded(benchmark::State& state) {
+  CastOccluded(state, TriangleCity(), PrimaryRays(), Options(state.range(0)));
 }
 
 void BM_DiscsIntersect(benchmark::State& state) {
@@ -149,16 +153,7 @@ void BM_TrianglesIntersectOneThread(benchmark::State& state) {
 void BM_TrianglesOccludedOneThread(benchmark::State& state) {
   RayCasterOptions options = Options(state.range(0));
   options.threads = 1;
-  const RayCaster caster(TriangleCity(), options);
-  const std::vector<Ray>& rays = PrimaryRays();
-  std::vector<std::uint8_t> occluded(rays.size());
-  for (auto _ : state) {
-    caster.Occluded(rays, occluded);
-    benchmark::DoNotOptimize(occluded.data());
-  }
-  SetCounters(state, rays.size(),
-              static_cast<double>(std::count(occluded.begin(), occluded.end(), 1)) /
-                  static_cast<double>(rays.size()));
+  CastOccluded(state, TriangleCity(), PrimaryRays(), options);
 }
 
 void BM_DiscsIntersectOneThread(benchmark::State& state) {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -125,6 +127,50 @@ bool ScaleIsUsable(const ScaleFitResult& fit) {
   return fit.scale.allFinite() && (fit.scale.array() > 0).all() && fit.standard_error.allFinite();
 }
 
+// With no reliable sample at all (every image has the sun in its front hemisphere), every sample
+// stands in. True when it did.
+bool StandInIfNoneReliable(std::vector<SkySample>& samples) {
+  if (samples.empty() || std::any_of(samples.begin(), samples.end(), [](const SkySample& s) { return s.reliable; }))
+    return false;
+  for (SkySample& s : samples) s.reliable = true;
+  return true;
+}
+
+// The model selection on the segment's samples; empty when it cannot run or gives nothing usable
+// (`why` says so).
+std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const std::vector<SkySample>& blue,
+                                       bool offer_perez, const ModelChoiceInputs& in,
+                                       const ReconstructOptions& options, const ModelReport& report,
+                                       std::ostringstream& why) {
+  ModelSelectionOptions selection_options;
+  selection_options.perez.starts = StartsFor(options);
+  selection_options.perez.num_threads = std::max(1, options.threads);
+  selection_options.min_blue_share = 0;  // the caller's gate has decided
+  selection_options.try_perez = offer_perez;
+  try {
+    const ModelSelectionResult selection = SelectSkyModel(
+        sky, offer_perez ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);
+    std::optional<ChosenSkyModel> chosen;
+    if (selection.perez && FitIsUsable(*selection.perez)) {
+      chosen = PerezModel(*selection.perez, report);
+    } else if (selection.scale && ScaleIsUsable(*selection.scale)) {
+      ModelReport scaled = report;
+      scaled.fit_samples = selection.scale->sample_count;
+      scaled.fit_cells = DistinctCells(in.sky_fit_samples);
+      chosen = SelectedScaleModel(selection.model, *selection.scale, in.sun_dir_enu, std::move(scaled));
+    } else {
+      why << "the selected model " << selection.chosen << " is not usable; ";
+      return std::nullopt;
+    }
+    chosen->report.reason = why.str() + selection.reason;
+    CopyCandidates(selection, chosen->report);
+    return chosen;
+  } catch (const InputError& e) {
+    why << "no model selection: " << e.what() << "; ";
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOptions& options) {
@@ -132,30 +178,22 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   ModelReport report;
   report.blue_share =
       in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
-  // The fit's samples: the reliable blue sky. With none at all (every image has the sun in its
-  // front hemisphere), every blue-sky sample stands in, and the report says so.
+  std::ostringstream why;
   std::vector<SkySample> blue = in.blue_fit_samples;
-  std::vector<SkySample> reliable_blue;
-  for (const SkySample& s : blue)
-    if (s.reliable) reliable_blue.push_back(s);
-  std::ostringstream fallback;
-  if (reliable_blue.empty() && !blue.empty()) {
-    for (SkySample& s : blue) s.reliable = true;
-    reliable_blue = blue;
-    fallback << "no reliable image (the sun is in front of every camera that sees blue sky): "
-                "the model is fitted on the blue sky of all images; ";
+  if (StandInIfNoneReliable(blue)) {
+    why << "no reliable image (the sun is in front of every camera that sees blue sky): "
+           "the model is fitted on the blue sky of all images; ";
     report.warnings.push_back("no reliable image: the sky model is fitted on images with the sun in front");
   }
   std::vector<SkySample> sky = in.sky_fit_samples;
-  if (std::none_of(sky.begin(), sky.end(), [](const SkySample& s) { return s.reliable; })) {
-    for (SkySample& s : sky) s.reliable = true;
-    if (fallback.str().empty()) fallback << "no reliable image: the model is fitted on all sky samples; ";
-  }
+  if (StandInIfNoneReliable(sky) && why.str().empty())
+    why << "no reliable image: the model is fitted on all sky samples; ";
+  std::vector<SkySample> reliable_blue;
+  std::copy_if(blue.begin(), blue.end(), std::back_inserter(reliable_blue),
+               [](const SkySample& s) { return s.reliable; });
   report.fit_samples = static_cast<int>(reliable_blue.size());
   report.fit_cells = DistinctCells(reliable_blue);
 
-  std::ostringstream why;
-  why << fallback.str();
   const bool enough = report.fit_samples >= options.min_fit_samples &&
                       report.fit_cells >= options.min_fit_cells &&
                       report.blue_share >= options.min_blue_share;
@@ -165,33 +203,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
         << options.min_fit_cells << "), blue sky " << 100.0 * report.blue_share
         << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %); ";
   }
-  ModelSelectionOptions selection_options;
-  selection_options.perez.starts = StartsFor(options);
-  selection_options.perez.num_threads = std::max(1, options.threads);
-  selection_options.min_blue_share = 0;  // the gate above has decided
-  selection_options.try_perez = enough;
-  try {
-    const std::vector<SkySample> no_blue;
-    const ModelSelectionResult selection =
-        SelectSkyModel(sky, enough ? blue : no_blue, in.sun_dir_enu, selection_options);
-    if (selection.perez && FitIsUsable(*selection.perez)) {
-      ChosenSkyModel chosen = PerezModel(*selection.perez, std::move(report));
-      chosen.report.reason = why.str() + selection.reason;
-      CopyCandidates(selection, chosen.report);
-      return chosen;
-    }
-    if (selection.scale && ScaleIsUsable(*selection.scale)) {
-      report.fit_samples = selection.scale->sample_count;
-      report.fit_cells = DistinctCells(in.sky_fit_samples);
-      ChosenSkyModel chosen = SelectedScaleModel(selection.model, *selection.scale, in.sun_dir_enu, std::move(report));
-      chosen.report.reason = why.str() + selection.reason;
-      CopyCandidates(selection, chosen.report);
-      return chosen;
-    }
-    why << "the selected model " << selection.chosen << " is not usable; ";
-  } catch (const InputError& e) {
-    why << "no model selection: " << e.what() << "; ";
-  }
+  if (auto chosen = Selected(sky, blue, enough, in, options, report, why)) return std::move(*chosen);
 
   // The overcast fallback, on every sky sample of every image (under an overcast sky no image
   // has the sun in view, so none is set apart).

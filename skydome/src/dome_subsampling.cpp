@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "skydome/core/error.hpp"
+#include "sample_hash.hpp"
 #include "sky_sample_checks.hpp"
 
 namespace skydome {
@@ -19,20 +20,6 @@ void CheckOptions(const DomeSubsamplingOptions& o) {
   if (o.zenith_bands < 1 || o.azimuth_sectors < 1 || o.max_per_cell < 1) {
     throw InputError("DomeSubsamplingOptions: zenith_bands, azimuth_sectors and max_per_cell must be >= 1");
   }
-}
-
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// Content hash: the same sample gets the same rank whatever its position in the input.
-std::uint64_t SampleHash(const SkySample& s, std::uint64_t seed) {
-  std::uint64_t h = SplitMix64(seed);
-  for (int i = 0; i < 3; ++i) h = SplitMix64(h ^ std::bit_cast<std::uint64_t>(s.dir_enu[i]));
-  return SplitMix64(h ^ s.source_id);
 }
 
 }  // namespace
@@ -71,7 +58,7 @@ std::vector<SkySample> SubsampleEvenlyOverDome(const std::vector<SkySample>& sam
   for (std::size_t i = 0; i < samples.size(); ++i) {
     detail::CheckSkySample(samples[i], i, "SubsampleEvenlyOverDome");
     const int cell = DomeCellIndex(samples[i].dir_enu, options);
-    if (cell >= 0) keys.push_back({cell, SampleHash(samples[i], options.seed), i});
+    if (cell >= 0) keys.push_back({cell, detail::SampleContentHash(samples[i], options.seed), i});
   }
   std::sort(keys.begin(), keys.end(), [](const Key& l, const Key& r) {
     return std::tie(l.cell, l.hash, l.index) < std::tie(r.cell, r.hash, r.index);

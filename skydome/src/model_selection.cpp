@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -12,28 +11,17 @@
 #include "skydome/core/error.hpp"
 #include "skydome/sky/cie_standard_skies.hpp"
 #include "skydome/sky/scale_fit.hpp"
+#include "sample_hash.hpp"
 #include "sky_sample_checks.hpp"
 
 namespace skydome {
 namespace {
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// Held back by the sample's content, so the split does not depend on the input order.
+// Held back by the sample's content, so the split does not depend on the input order. Salted, so
+// it is not the hash the dome subsampling already ranked these samples by.
 bool IsHeldBack(const SkySample& s, const ModelSelectionOptions& o) {
-  std::uint64_t h = SplitMix64(o.seed ^ s.source_id);
-  for (int i = 0; i < 3; ++i) {
-    std::uint64_t bits = 0;
-    const double v = s.dir_enu[i];
-    std::memcpy(&bits, &v, sizeof bits);
-    h = SplitMix64(h ^ bits);
-  }
-  return h % static_cast<std::uint64_t>(o.holdout_every) == 0;
+  constexpr std::uint64_t kHoldoutSalt = 0x486f6c644261636bULL;  // "HoldBack"
+  return detail::SampleContentHash(s, o.seed ^ kHoldoutSalt) % static_cast<std::uint64_t>(o.holdout_every) == 0;
 }
 
 struct Split {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "skydome/core/error.hpp"
@@ -31,20 +32,30 @@ std::vector<SkySample> SpiralSamples(int n, const std::function<Eigen::Vector3d(
   return samples;
 }
 
-TEST(ChooseSkyModel, AnExactCieSkyGetsThatCieTypeNotPerez) {
-  // Type 12 is also a Perez sky; both fit exactly, and the selection prefers the 3 parameters.
-  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
-  const SkyModel truth = SkyModel::Cie(12, Eigen::Vector3d(0.3, 0.5, 0.9));
-  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
+// A clear segment: 600 samples of `radiance`, all blue sky, 90 % of the sky pixels blue.
+ModelChoiceInputs ClearInputs(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& radiance,
+                              const Eigen::Vector3d& sun) {
   ModelChoiceInputs in;
   in.blue_fit_samples = SpiralSamples(600, radiance);
   in.sky_fit_samples = in.blue_fit_samples;
   in.sky_pixels = 1000;
   in.blue_sky_pixels = 900;
   in.sun_dir_enu = sun;
+  return in;
+}
+
+ReconstructOptions FewStarts() {
   ReconstructOptions options;
   options.fit_all_starts = false;
-  const ChosenSkyModel model = ChooseSkyModel(in, options);
+  return options;
+}
+
+TEST(ChooseSkyModel, AnExactCieSkyGetsThatCieTypeNotPerez) {
+  // Type 12 is also a Perez sky; both fit exactly, and the selection prefers the 3 parameters.
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
+  const SkyModel truth = SkyModel::Cie(12, Eigen::Vector3d(0.3, 0.5, 0.9));
+  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
+  const ChosenSkyModel model = ChooseSkyModel(ClearInputs(radiance, sun), FewStarts());
   EXPECT_EQ(model.report.name, "cie:12") << model.report.reason;
   EXPECT_EQ(model.report.scored_on, "blue sky");
   EXPECT_EQ(model.report.candidates.size(), 17u);  // uniform, 15 CIE skies, Perez
@@ -56,30 +67,16 @@ TEST(ChooseSkyModel, AnExactCieSkyGetsThatCieTypeNotPerez) {
 TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
   // A Perez sky between the CIE types (Perez 1993's formula typed here).
   const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
-  struct Typed {
-    Eigen::Vector3d lz;
-    Eigen::Vector3d sun;
-    Eigen::Vector3d RadianceRgb(const Eigen::Vector3d& d, const Eigen::Vector3d&) const {
-      const auto f = [](double cz, double g) {
-        return (1 - 0.9 * std::exp(-0.25 / std::max(cz, 0.01))) *
-               (1 + 6 * std::exp(-2 * g) + 0.2 * std::cos(g) * std::cos(g));
-      };
-      const Eigen::Vector3d u = d.normalized();
-      const double g = std::acos(std::clamp(u.dot(sun), -1.0, 1.0));
-      return lz * (f(u.z(), g) / f(1.0, std::acos(sun.z())));
-    }
+  const auto f = [](double cos_zenith, double gamma) {
+    return (1 - 0.9 * std::exp(-0.25 / std::max(cos_zenith, 0.01))) *
+           (1 + 6 * std::exp(-2 * gamma) + 0.2 * std::cos(gamma) * std::cos(gamma));
   };
-  const Typed truth{Eigen::Vector3d(0.3, 0.5, 0.9), sun};
-  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
-  ModelChoiceInputs in;
-  in.blue_fit_samples = SpiralSamples(600, radiance);
-  in.sky_fit_samples = in.blue_fit_samples;
-  in.sky_pixels = 1000;
-  in.blue_sky_pixels = 900;
-  in.sun_dir_enu = sun;
-  ReconstructOptions options;
-  options.fit_all_starts = false;
-  const ChosenSkyModel model = ChooseSkyModel(in, options);
+  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d {
+    const Eigen::Vector3d u = d.normalized();
+    const double gamma = std::acos(std::clamp(u.dot(sun), -1.0, 1.0));
+    return Eigen::Vector3d(0.3, 0.5, 0.9) * (f(u.z(), gamma) / f(1.0, std::acos(sun.z())));
+  };
+  const ChosenSkyModel model = ChooseSkyModel(ClearInputs(radiance, sun), FewStarts());
   EXPECT_EQ(model.report.name, "perez") << model.report.reason;
   EXPECT_EQ(model.report.channels[0].names.size(), 6u);
   EXPECT_EQ(model.report.channels[0].covariance.size(), 36u);
