@@ -18,8 +18,33 @@ struct RunArgs {
   std::string masks;
   std::string geometry = "both";
   int threads = 0;
+  // Unset: the preset's value (docs/performance.md).
   std::optional<int> dome_height_px;
+  std::optional<int> pixel_stride_px;
+  std::optional<int> fit_max_per_cell;
+  std::string fit_starts;
+  std::optional<int> rays_per_pixel;
+  std::optional<int> coarse_step_px;
+  bool cast_below_horizon = false;
+  bool cast_skyless_images = false;
 };
+
+// The knobs given on the command line over the preset's values.
+void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
+  if (a.dome_height_px) o.dome_height_px = *a.dome_height_px;
+  if (a.pixel_stride_px) o.pixel_stride_px = *a.pixel_stride_px;
+  if (a.fit_max_per_cell) o.fit_max_per_cell = *a.fit_max_per_cell;
+  if (!a.fit_starts.empty()) {
+    if (a.fit_starts != "all" && a.fit_starts != "clear") {
+      throw InputError("--fit-starts '" + a.fit_starts + "' is not one of: all, clear");
+    }
+    o.fit_all_starts = a.fit_starts == "all";
+  }
+  if (a.rays_per_pixel) o.rays_per_pixel = *a.rays_per_pixel;
+  if (a.coarse_step_px) o.coarse_step_px = *a.coarse_step_px;
+  if (a.cast_below_horizon) o.cast_below_horizon = true;
+  if (a.cast_skyless_images) o.cast_skyless_images = true;
+}
 
 void Run(const RunArgs& a) {
   ReconstructOptions options = ReconstructOptions::FromPreset(ParsePreset(a.preset));
@@ -27,7 +52,7 @@ void Run(const RunArgs& a) {
   if (!a.masks.empty()) options.masks = ParseMaskSource(a.masks);
   options.geometry = ParseGeometrySources(a.geometry, "--geometry");
   options.threads = a.threads;
-  if (a.dome_height_px) options.dome_height_px = *a.dome_height_px;
+  ApplyKnobs(a, options);
   options.Check();
   const auto progress = [](const std::string& line) { std::cerr << line << "\n"; };
   Reconstruction rec = ReconstructSegment(a.manifest, options, progress);
@@ -56,7 +81,22 @@ void AddRunCommand(CLI::App& app) {
                   "with fused masks: lidar (point clouds), city (meshes) or both (default)")
       ->check(CLI::IsMember({"lidar", "city", "both"}));
   cmd->add_option("--dome-height", args->dome_height_px,
-                  "Dome height, px (width 2 x height); default: the preset's (balanced 256)");
+                  "Dome height, px (width 2 x height), 8..8192; default: the preset's (balanced 256)");
+  cmd->add_option("--pixel-stride", args->pixel_stride_px,
+                  "Every N-th pixel in x and y is a sky sample, 1..64 (balanced 1)");
+  cmd->add_option("--fit-per-cell", args->fit_max_per_cell,
+                  "Fit samples kept per equal-area dome cell (512 cells), 1..4096 (balanced 8)");
+  cmd->add_option("--fit-starts", args->fit_starts,
+                  "Perez starts: all (16) or clear (4: default-clear, CIE 11-13); balanced all");
+  cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
+                  "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 4)");
+  cmd->add_option("--coarse-step", args->coarse_step_px,
+                  "Fused masks: cast every N-th pixel, then refine near label boundaries; "
+                  "1..32, 1 = every pixel (balanced 4)");
+  cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
+                "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
+  cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,
+                "Fused masks: cast images with no sky in view too (off: none for them)");
   cmd->callback([args] { Run(*args); });
 }
 

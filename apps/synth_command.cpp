@@ -22,6 +22,7 @@ struct SynthArgs {
   std::string city;
   std::string sky_exr;
   int threads = 0;
+  std::optional<int> samples_per_pixel;
 };
 
 void Run(const SynthArgs& a) {
@@ -33,6 +34,12 @@ void Run(const SynthArgs& a) {
   options.sky_exr = a.sky_exr;
   if (a.threads < 0) throw InputError("--threads must be >= 0");
   options.threads = a.threads;
+  if (a.samples_per_pixel) {
+    if (*a.samples_per_pixel < 1 || *a.samples_per_pixel > 64) {
+      throw InputError("--spp " + std::to_string(*a.samples_per_pixel) + " is outside 1..64");
+    }
+    options.samples_per_pixel = *a.samples_per_pixel;
+  }
   const SynthSummary s = SynthesizeSegment(options, a.out);
   std::cout << "wrote " << a.out << "/segment.json: " << s.images << " images, " << s.lidar_points << " lidar points ("
             << s.crs << "), " << s.city_buildings << " buildings in the city model; sun zenith " << s.sun_zenith_deg
@@ -57,6 +64,9 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--lon", args->lon_deg, "Site longitude, degrees (with --lat)");
   cmd->add_option("--city", args->city, "City model (CityGML/OBJ) whose buildings replace the procedural ones");
   cmd->add_option("--sky-exr", args->sky_exr, "A lat-long sky on the contract's dome grid");
+  cmd->add_option("--spp", args->samples_per_pixel,
+                  "Render samples per pixel, 1..64 (default: the size's: sample and small 2, full 4); "
+                  "fewer are faster and noisier (timing segments)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all); the files do not depend on it");
   cmd->callback([args] { Run(*args); });
 }

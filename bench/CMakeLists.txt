@@ -7,3 +7,8 @@ foreach(source ${bench_sources})
 endforeach()
 # The CGAL peer of the ray caster (issue 7) needs CGAL itself; nothing else in bench/ does.
 target_link_libraries(bench_bench_ray_peers PRIVATE CGAL::CGAL)
+# The Pareto plot of scripts/measure-presets draws with OpenCV (no plotting package is installed).
+target_include_directories(bench_plot_pareto PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bench_plot_pareto PRIVATE ${OpenCV_LIBS})
+target_include_directories(bench_decode_images PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bench_decode_images PRIVATE ${OpenCV_LIBS})

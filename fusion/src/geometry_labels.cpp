@@ -7,6 +7,7 @@
 #include <numbers>
 #include <span>
 
+#include "geometry_coarse_to_fine.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_caster.hpp"
 
@@ -49,6 +50,7 @@ void GeometryLabelOptions::Check() const {
   if (!(inside_hit_share > 0.0 && inside_hit_share <= 1.0)) fail("inside_hit_share", inside_hit_share);
   finite_at_least("inside_distance_m", inside_distance_m, 0.0);
   if (threads < 0) fail("threads", threads);
+  if (coarse_step_px < 1 || coarse_step_px > 32) fail("coarse_step_px", coarse_step_px);
 }
 
 double PixelsPerRadianAtCentre(const Camera& camera) {
@@ -251,6 +253,10 @@ void PaintMargin(GeometryLabels& out, const std::vector<PixelHits>& hits, const 
 
 }  // namespace
 
+bool CameraInsideCityMesh(const SegmentGeometry& geometry, const Eigen::Vector3d& c_world) {
+  return InsideCityMesh(geometry, RayCaster(geometry.scene, {}), c_world);
+}
+
 GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera, const Pose& pose,
                                      const GeometryLabelOptions& options, const std::string& where) {
   options.Check();
@@ -303,8 +309,10 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   const RayCaster caster(geometry.scene, caster_options);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Hit> sub_hits(rays.size());
-  caster.Intersect(rays, sub_hits);
-  out.rays_cast = rays.size();
+  const fusion_internal::CoarseToFineCount count = fusion_internal::CastCoarseToFine(
+      caster, rays, cast, w, h, s, options.coarse_step_px, sub_hits);
+  out.rays_cast = count.cast;
+  out.rays_copied = count.copied;
 
   std::vector<PixelHits> hits(n);
   std::size_t near_rays = 0;

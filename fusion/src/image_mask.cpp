@@ -1,8 +1,11 @@
 // The per-image label source: the colour mask, fused with the geometry labels for --masks fused.
 #include "skydome/fusion/image_mask.hpp"
 
+#include <cmath>
+
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_image_mask.hpp"
+#include "skydome/fusion/sky_in_view.hpp"
 #include "skydome/segmentation/camera_mask_inputs.hpp"
 
 namespace skydome {
@@ -13,6 +16,48 @@ SkyMask ColourMask(const ImageContext& context, const SkyMaskOptions& options) {
                                     context.flat_field);
   inputs.elevation_deg = context.elevation_deg;
   return ComputeColourSkyMask(*context.radiance, inputs, options);
+}
+
+// Pixels with a ray below (`below`) or at and above the horizon.
+std::size_t PixelsWithRay(const ImageContext& context, double horizon_deg, bool below) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < context.elevation_deg.size(); ++i) {
+    const float e = context.elevation_deg[i];
+    if (!context.ray_valid[i] || !std::isfinite(e)) continue;
+    n += below ? e < horizon_deg : e >= horizon_deg;
+  }
+  return n;
+}
+
+// The fused mask, or the colour mask alone when the image can see no sky (no rays then).
+void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings, ImageMask& result) {
+  GeometryLabelOptions options = settings.geometry_labels;
+  const double horizon_deg = settings.colour.horizon_deg;
+  options.horizon_deg = settings.cast_below_horizon ? -90.0 : horizon_deg;
+  const auto per_pixel = static_cast<std::size_t>(options.rays_per_pixel);
+  if (!settings.cast_below_horizon) {
+    result.rays_skipped_below_horizon = per_pixel * PixelsWithRay(context, horizon_deg, true);
+  }
+  result.used = MaskSource::kFused;
+  if (!settings.cast_skyless_images) {
+    const SkyInView view = ImageSkyInView(*settings.geometry, context.image->pose.C_world, context.rays_world,
+                                          context.camera->intrinsics.width_px, horizon_deg, options);
+    result.geometry_rays += view.probe_rays;
+    if (!view.possible) {
+      result.no_sky_in_view = true;
+      result.rays_skipped_no_sky_in_view = per_pixel * PixelsWithRay(context, options.horizon_deg, false);
+      result.warnings.push_back(context.image->file + ": no sky in view (" + view.why +
+                                "): no geometry rays, the colour mask alone");
+      return;
+    }
+  }
+  FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
+                                               *context.camera, *context.image, options);
+  result.mask = std::move(fused.mask);
+  result.warnings = std::move(fused.warnings);
+  result.geometry_rays += fused.geometry.rays_cast + fused.geometry.probe_rays;
+  result.geometry_cast_seconds = fused.geometry.cast_seconds;
+  result.rays_copied_coarse_to_fine = fused.geometry.rays_copied;
 }
 
 }  // namespace
@@ -31,15 +76,7 @@ ImageMask ComputeImageMask(const ImageContext& context, const MaskSettings& sett
   result.mask = ColourMask(context, settings.colour);
   result.used = MaskSource::kColour;
   if (settings.source == MaskSource::kFused && settings.geometry != nullptr && !settings.geometry->empty()) {
-    GeometryLabelOptions options = settings.geometry_labels;
-    options.horizon_deg = settings.colour.horizon_deg;
-    FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
-                                                 *context.camera, *context.image, options);
-    result.mask = std::move(fused.mask);
-    result.used = MaskSource::kFused;
-    result.warnings = std::move(fused.warnings);
-    result.geometry_rays = fused.geometry.rays_cast + fused.geometry.probe_rays;
-    result.geometry_cast_seconds = fused.geometry.cast_seconds;
+    FuseWithGeometry(context, settings, result);
   }
   return result;
 }

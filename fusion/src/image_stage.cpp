@@ -149,6 +149,10 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   }
   r.geometry_rays = static_cast<long long>(mask.geometry_rays);
   r.geometry_cast_s = mask.geometry_cast_seconds;
+  r.geometry_rays_skipped_below_horizon = static_cast<long long>(mask.rays_skipped_below_horizon);
+  r.geometry_rays_skipped_no_sky_in_view = static_cast<long long>(mask.rays_skipped_no_sky_in_view);
+  r.geometry_rays_copied_coarse_to_fine = static_cast<long long>(mask.rays_copied_coarse_to_fine);
+  r.no_sky_in_view = mask.no_sky_in_view;
   CountLabels(mask.mask, world.radiance, r);
   result.labels = std::move(mask.mask.labels);
 

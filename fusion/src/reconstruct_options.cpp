@@ -47,6 +47,8 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.pixel_stride_px = 2;
       o.fit_max_per_cell = 4;
       o.fit_all_starts = false;
+      o.rays_per_pixel = 1;
+      o.coarse_step_px = 8;
       break;
     case Preset::kBalanced:
       break;
@@ -55,6 +57,8 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.pixel_stride_px = 1;
       o.fit_max_per_cell = 16;
       o.fit_all_starts = true;
+      o.rays_per_pixel = 4;
+      o.coarse_step_px = 1;
       break;
   }
   return o;
@@ -68,9 +72,18 @@ void ReconstructOptions::Check() const {
     throw InputError("--dome-height " + std::to_string(dome_height_px) + " is outside 8..8192");
   }
   if (pixel_stride_px < 1 || pixel_stride_px > 64) {
-    throw InputError("pixel_stride_px " + std::to_string(pixel_stride_px) + " is outside 1..64");
+    throw InputError("--pixel-stride " + std::to_string(pixel_stride_px) + " is outside 1..64");
   }
-  if (fit_max_per_cell < 1) throw InputError("fit_max_per_cell must be >= 1");
+  if (fit_max_per_cell < 1 || fit_max_per_cell > 4096) {
+    throw InputError("--fit-per-cell " + std::to_string(fit_max_per_cell) + " is outside 1..4096");
+  }
+  if (rays_per_pixel != 1 && rays_per_pixel != 4 && rays_per_pixel != 9) {
+    throw InputError("--rays-per-pixel " + std::to_string(rays_per_pixel) + " is not one of: 1, 4, 9");
+  }
+  if (coarse_step_px < 1 || coarse_step_px > 32) {
+    throw InputError("--coarse-step " + std::to_string(coarse_step_px) +
+                     " is outside 1..32 (1: every pixel cast)");
+  }
   if (min_fit_samples < 6) {
     throw InputError("min_fit_samples must be >= 6 (the Perez model's parameters per channel)");
   }

@@ -74,6 +74,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.dome_width_px = 2 * o.dome_height_px;
   r.dome_height_px = o.dome_height_px;
   r.pixel_stride_px = o.pixel_stride_px;
+  r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
+             o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images};
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -148,6 +150,10 @@ class Pipeline {
     settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
     settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
     settings_.min_veil_samples = o_.min_veil_samples;
+    settings_.mask.geometry_labels.rays_per_pixel = o_.rays_per_pixel;
+    settings_.mask.geometry_labels.coarse_step_px = o_.coarse_step_px;
+    settings_.mask.cast_below_horizon = o_.cast_below_horizon;
+    settings_.mask.cast_skyless_images = o_.cast_skyless_images;
   }
 
   /// False at night: the sun more than 6 deg below the horizon (beyond civil twilight) lights no
@@ -203,8 +209,13 @@ class Pipeline {
     LoadGeometry();
     one_ = RunImages(m_, cameras_, settings_, threads_);
     for (const ImageResult& image : one_.images) {
-      report_.geometry.rays += image.report.geometry_rays;
-      report_.geometry.cast_s += image.report.geometry_cast_s;
+      const ImageReport& r = image.report;
+      report_.geometry.rays += r.geometry_rays;
+      report_.geometry.cast_s += r.geometry_cast_s;
+      report_.geometry.rays_skipped_below_horizon += r.geometry_rays_skipped_below_horizon;
+      report_.geometry.rays_skipped_no_sky_in_view += r.geometry_rays_skipped_no_sky_in_view;
+      report_.geometry.rays_copied_coarse_to_fine += r.geometry_rays_copied_coarse_to_fine;
+      report_.geometry.images_no_sky_in_view += r.no_sky_in_view;
     }
     choice_.sun_dir_enu = report_.sun.direction_enu;
     int processed = 0;

@@ -1,4 +1,6 @@
 // The outputs of `skydome run` (CONTRACT.md), staged and moved into place when whole.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -13,6 +15,16 @@
 
 namespace skydome {
 namespace {
+
+ResourcesReport OwnResources() {
+  ResourcesReport r;
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return r;
+  r.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+  r.cpu_user_s = static_cast<double>(usage.ru_utime.tv_sec) + 1e-6 * static_cast<double>(usage.ru_utime.tv_usec);
+  r.cpu_system_s = static_cast<double>(usage.ru_stime.tv_sec) + 1e-6 * static_cast<double>(usage.ru_stime.tv_usec);
+  return r;
+}
 
 namespace fs = std::filesystem;
 
@@ -116,6 +128,7 @@ void WriteReconstruction(const fs::path& out_dir, Reconstruction& rec,
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   report.timings.push_back({"write", ms});
+  report.resources = OwnResources();
   WriteText(partial / "report.json", ReportJson(report));
   if (!rec.ok()) {
     // A failed run leaves no dome of an earlier run beside its report.

@@ -336,6 +336,18 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
   EXPECT_TRUE(Has(run.output, "colour, fused")) << run.output;
   run = RunCli("run " + seg + " -o " + out.string() + " --threads -2");
   EXPECT_EQ(run.exit_code, 2) << run.output;
+  run = RunCli("run " + seg + " -o " + out.string() + " --coarse-step 0");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "1..32")) << run.output;
+  run = RunCli("run " + seg + " -o " + out.string() + " --rays-per-pixel 3");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "1, 4, 9")) << run.output;
+  run = RunCli("run " + seg + " -o " + out.string() + " --fit-starts some");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "all, clear")) << run.output;
+  run = RunCli("run " + seg + " -o " + out.string() + " --fit-per-cell 0");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(Has(run.output, "1..4096")) << run.output;
   run = RunCli("run " + seg);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_FALSE(fs::exists(out));
@@ -363,6 +375,25 @@ TEST(RunCommand, NoSkyInAnyImageExitsOneWithAReport) {
   EXPECT_FALSE(fs::exists(out / "dome.exr"));
   EXPECT_FALSE(fs::exists(out / "coverage.exr"));
   for (const json& image : r["images"]) EXPECT_EQ(image["sky_pixels"], 0);
+}
+
+TEST(RunCommand, ImagesLookingDownCastNoGeometryRays) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const fs::path seg = EditedSegment("no_sky_fused", [](json& m) {
+    for (json& image : m["images"]) image["rotation_wxyz"] = json::array({0.0, 1.0, 0.0, 0.0});
+  });
+  // Below-horizon pixels cast too, so that only the no-sky-in-view test can save their rays:
+  // all 6 x 640 x 480 pixels, 4 sub-rays each.
+  const fs::path out = seg / "out";
+  const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() +
+                            " --masks fused --cast-below-horizon");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  const json r = ReadJson(out / "report.json");
+  EXPECT_EQ(r["geometry"]["images_no_sky_in_view"].get<int>(), 6);
+  EXPECT_EQ(r["geometry"]["rays"].get<long long>(), 0);
+  EXPECT_EQ(r["geometry"]["rays_saved"]["no_sky_in_view"].get<long long>(), 6LL * 640 * 480 * 4);
+  EXPECT_EQ(r["geometry"]["rays_saved"]["below_horizon"].get<long long>(), 0);
+  for (const json& image : r["images"]) EXPECT_TRUE(image["no_sky_in_view"].get<bool>());
 }
 
 TEST(RunCommand, NightExitsOneWithAReportThatSaysWhy) {
@@ -431,8 +462,20 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["geometry"]["sources"], "both");
   EXPECT_GT(r["geometry"]["points"].get<long long>(), 100000);
   EXPECT_GT(r["geometry"]["triangles"].get<long long>(), 100);
-  // 6 images of 640 x 480, 4 rays per pixel above the horizon: millions of rays.
-  EXPECT_GT(r["geometry"]["rays"].get<long long>(), 1000000);
+  // 6 images of 640 x 480, 4 rays per pixel above the horizon: millions of rays, of which the
+  // coarse-to-fine casting (balanced: step 4) casts a part and copies the others' hits.
+  const long long rays = r["geometry"]["rays"].get<long long>();
+  const json& saved = r["geometry"]["rays_saved"];
+  EXPECT_GT(rays + saved["coarse_to_fine"].get<long long>(), 1000000);
+  EXPECT_GT(saved["coarse_to_fine"].get<long long>(), rays / 2);
+  // The cameras looking sideways see the street below the horizon: not cast.
+  EXPECT_GT(saved["below_horizon"].get<long long>(), 100000);
+  EXPECT_EQ(saved["no_sky_in_view"].get<long long>(), 0);
+  EXPECT_EQ(r["geometry"]["images_no_sky_in_view"].get<int>(), 0);
+  EXPECT_EQ(r["knobs"]["coarse_step"].get<int>(), 4);
+  EXPECT_EQ(r["knobs"]["rays_per_pixel"].get<int>(), 4);
+  EXPECT_FALSE(r["knobs"]["cast_below_horizon"].get<bool>());
+  EXPECT_GT(r["resources"]["peak_rss_mb"].get<double>(), 10.0);
   EXPECT_GT(r["geometry"]["mrays_per_s"].get<double>(), 0.0);
   const double share = r["geometry"]["share_of_run"].get<double>();
   EXPECT_GT(share, 0.0);

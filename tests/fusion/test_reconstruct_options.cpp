@@ -60,10 +60,51 @@ TEST(ReconstructOptionsCheck, NamesTheBadField) {
   EXPECT_NE(MessageOf([&] { o.Check(); }).find("--dome-height"), std::string::npos);
   o = {};
   o.pixel_stride_px = 0;
-  EXPECT_NE(MessageOf([&] { o.Check(); }).find("pixel_stride_px"), std::string::npos);
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--pixel-stride 0 is outside 1..64"), std::string::npos);
   o = {};
   o.min_blue_share = 1.5;
   EXPECT_THROW(o.Check(), InputError);
+}
+
+TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
+  const ReconstructOptions fast = ReconstructOptions::FromPreset(Preset::kFast);
+  const ReconstructOptions balanced = ReconstructOptions::FromPreset(Preset::kBalanced);
+  const ReconstructOptions accurate = ReconstructOptions::FromPreset(Preset::kAccurate);
+  EXPECT_EQ(fast.rays_per_pixel, 1);
+  EXPECT_EQ(balanced.rays_per_pixel, 4);
+  EXPECT_EQ(accurate.rays_per_pixel, 4);
+  EXPECT_EQ(fast.coarse_step_px, 8);
+  EXPECT_EQ(balanced.coarse_step_px, 4);
+  EXPECT_EQ(accurate.coarse_step_px, 1);
+  for (const ReconstructOptions& o : {fast, balanced, accurate}) {
+    EXPECT_FALSE(o.cast_below_horizon);  // the savings are on in every preset
+    EXPECT_FALSE(o.cast_skyless_images);
+  }
+}
+
+TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
+  ReconstructOptions o;
+  o.rays_per_pixel = 2;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--rays-per-pixel 2 is not one of: 1, 4, 9"), std::string::npos);
+  o = {};
+  o.coarse_step_px = 0;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--coarse-step 0 is outside 1..32"), std::string::npos);
+  o.coarse_step_px = 33;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--coarse-step 33"), std::string::npos);
+  o = {};
+  o.fit_max_per_cell = 0;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fit-per-cell 0 is outside 1..4096"), std::string::npos);
+  o = {};
+  o.pixel_stride_px = 65;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--pixel-stride 65"), std::string::npos);
+  for (int ok : {1, 4, 9}) {
+    o = {};
+    o.rays_per_pixel = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
+  o = {};
+  o.coarse_step_px = 32;
+  EXPECT_NO_THROW(o.Check());
 }
 
 }  // namespace

@@ -105,6 +105,11 @@ struct GeometryLabelOptions {
   /// Threads for the ray caster; 0 = TBB's default.
   int threads = 0;
 
+  /// Coarse-to-fine casting (docs/performance.md): every coarse_step_px-th pixel first, full
+  /// resolution only in the blocks whose corners disagree; the others copy their nearest
+  /// corner's hits. 1 (default): every pixel cast. 1..32.
+  int coarse_step_px = 1;
+
   /// Throws InputError naming the field when a value is out of range.
   void Check() const;
 };
@@ -117,6 +122,7 @@ struct GeometryLabels {
   std::vector<float> sky_coverage;
   std::array<std::size_t, kGeometryLabelCount> counts{};
   std::size_t rays_cast = 0;   ///< sub-pixel rays
+  std::size_t rays_copied = 0;  ///< sub-pixel rays not cast, their hits copied (coarse_step_px > 1)
   std::size_t probe_rays = 0;  ///< hole probes
   std::size_t volume_blocked = 0;  ///< misses made building by the lidar's volume rule
   double cast_seconds = 0.0;   ///< wall time of the casting alone
@@ -132,6 +138,10 @@ struct GeometryLabels {
 /// Pixels per radian near the image centre (fx for perspective and fisheye models, (W-1)/2pi for
 /// equirectangular), used to turn the angular margin into pixels.
 double PixelsPerRadianAtCentre(const Camera& camera);
+
+/// The up ray from `c_world` crosses the city meshes of `geometry` an odd number of times: the
+/// point is inside a solid (the test ComputeGeometryLabels makes for the camera).
+bool CameraInsideCityMesh(const SegmentGeometry& geometry, const Eigen::Vector3d& c_world);
 
 /// The labels of one image of `camera` at `pose` (its given pose) in `geometry`. `where` names
 /// the image in warnings. Throws InputError on bad options.

@@ -40,6 +40,10 @@ struct MaskSettings {
   /// options of its labels (docs/geometry_masks.md).
   const SegmentGeometry* geometry = nullptr;
   GeometryLabelOptions geometry_labels;
+  /// The savings' switches (ReconstructOptions): cast the pixels below the horizon too; cast
+  /// images with no sky in view too (sky_in_view.hpp).
+  bool cast_below_horizon = false;
+  bool cast_skyless_images = false;
 };
 
 struct ImageMask {
@@ -48,6 +52,13 @@ struct ImageMask {
   std::vector<std::string> warnings;
   std::size_t geometry_rays = 0;      ///< rays cast for the geometry labels
   double geometry_cast_seconds = 0;   ///< their casting time
+  /// Rays not cast, per saving: pixels below the horizon (sub-rays of pixels with a ray below
+  /// it), an image with no sky in view (those it would have cast), hits copied by the
+  /// coarse-to-fine casting.
+  std::size_t rays_skipped_below_horizon = 0;
+  std::size_t rays_skipped_no_sky_in_view = 0;
+  std::size_t rays_copied_coarse_to_fine = 0;
+  bool no_sky_in_view = false;
 };
 
 /// The labels of `context`'s image. kFused falls back to the colour mask with the warning

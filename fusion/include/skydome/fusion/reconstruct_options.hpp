@@ -1,7 +1,7 @@
 #pragma once
 // The knobs of one segment's reconstruction (`skydome run`), as presets and as a plain struct.
-// docs/pipeline.md lists what each preset sets; the preset values are provisional (a later issue
-// measures the trade between speed and accuracy).
+// docs/performance.md lists what each preset sets, what each knob saves and what it costs in
+// accuracy (measured by scripts/measure-presets).
 #include <optional>
 #include <string>
 
@@ -50,6 +50,21 @@ struct ReconstructOptions {
   /// Perez starts: all 16 (the CIE skies and a clear one) when true, else only "default-clear"
   /// and the CIE clear skies 11-13. balanced true (fast false, accurate true).
   bool fit_all_starts = true;
+
+  // What the geometry labels of fused masks cast (docs/performance.md: each saving has a switch
+  // so that what it saves and costs can be measured).
+  /// Sub-pixel rays per pixel: 1, 4 or 9 (GeometryLabelOptions::rays_per_pixel). balanced 4
+  /// (fast 1, accurate 4).
+  int rays_per_pixel = 4;
+  /// Coarse-to-fine casting: every coarse_step_px-th pixel in x and y first, then only the
+  /// blocks whose corners disagree at full resolution; 1 casts every pixel. 1..32. balanced 4
+  /// (fast 8, accurate 1).
+  int coarse_step_px = 4;
+  /// Cast the pixels below the horizon too (they are never sky; default false: no rays for them).
+  bool cast_below_horizon = false;
+  /// Cast images with no sky in view too: no pixel at or above the horizon, or the camera inside
+  /// the geometry (default false: such an image gets its colour mask and no rays).
+  bool cast_skyless_images = false;
   /// The Perez fit is made only with at least this many blue-sky samples of reliable images
   /// after subsampling (the model has 6 parameters per channel). Default 60.
   int min_fit_samples = 60;

@@ -92,6 +92,12 @@ struct ImageReport {
   VeilReport veil;
   long long geometry_rays = 0;     ///< fused masks: rays cast for the geometry labels
   double geometry_cast_s = 0;       ///< and their casting time
+  /// Fused masks: rays not cast, per saving (docs/performance.md), and whether the image was
+  /// found to have no sky in view (then no rays and the colour mask).
+  long long geometry_rays_skipped_below_horizon = 0;
+  long long geometry_rays_skipped_no_sky_in_view = 0;
+  long long geometry_rays_copied_coarse_to_fine = 0;
+  bool no_sky_in_view = false;
   std::vector<std::string> warnings;
 };
 
@@ -107,6 +113,31 @@ struct GeometryReport {
   double load_s = 0;               ///< reading, discs, BVH
   long long rays = 0;              ///< over all images
   double cast_s = 0;               ///< casting time summed over images
+  /// Rays not cast over all images, per saving; images with no sky in view.
+  long long rays_skipped_below_horizon = 0;
+  long long rays_skipped_no_sky_in_view = 0;
+  long long rays_copied_coarse_to_fine = 0;
+  int images_no_sky_in_view = 0;
+};
+
+/// The knobs the run used (the preset's, with the command line's over them).
+struct KnobsReport {
+  int dome_height_px = 0;
+  int pixel_stride_px = 1;
+  int fit_max_per_cell = 0;
+  bool fit_all_starts = true;
+  int rays_per_pixel = 0;
+  int coarse_step_px = 1;
+  bool cast_below_horizon = false;
+  bool cast_skyless_images = false;
+};
+
+/// The process's own resources when the report is written (getrusage: peak resident memory and
+/// CPU time so far, all threads).
+struct ResourcesReport {
+  double peak_rss_mb = 0;
+  double cpu_user_s = 0;
+  double cpu_system_s = 0;
 };
 
 struct ReconstructionReport {
@@ -129,6 +160,8 @@ struct ReconstructionReport {
   long long observed_dome_pixels = 0;  ///< upper-hemisphere pixels observed (not filled)
   long long filled_dome_pixels = 0;    ///< filled from the model
   GeometryReport geometry;
+  KnobsReport knobs;
+  ResourcesReport resources;
   std::vector<StageTiming> timings;
   std::vector<std::string> warnings;  ///< the manifest's and the run's
   std::vector<std::string> outputs;   ///< files written, relative to OUT

@@ -1,0 +1,153 @@
+// Coarse-to-fine casting of an image's sub-pixel rays (geometry_coarse_to_fine.hpp).
+#include "geometry_coarse_to_fine.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace skydome::fusion_internal {
+namespace {
+
+// Two hits on the same surface kind at distances within this ratio are taken as one surface
+// across the block: a wall or a roof seen over a few pixels changes its distance smoothly, a
+// step in depth (one building behind another, with perhaps a slit of sky between) does not.
+constexpr float kDistanceRatio = 1.25f;
+
+bool Agree(const Hit& a, const Hit& b) {
+  if (a.hit() != b.hit()) return false;
+  if (!a.hit()) return true;
+  // Foliage is never smooth: leaves and gaps alternate below any step, so it is always refined.
+  if (a.geometry_id != b.geometry_id || a.cls != b.cls || a.cls == GeometryClass::kVegetation) return false;
+  const float lo = std::min(a.distance_m, b.distance_m), hi = std::max(a.distance_m, b.distance_m);
+  return hi <= lo * kDistanceRatio;
+}
+
+enum State : std::uint8_t { kPending, kCoarse, kRefine, kFilled };
+
+class CoarseToFine {
+ public:
+  CoarseToFine(const RayCaster& caster, std::span<const Ray> rays, std::span<const std::size_t> pixels, int w,
+               int h, std::size_t s, int step, std::span<Hit> hits)
+      : caster_(caster), rays_(rays), pixels_(pixels), w_(w), h_(h), s_(s), step_(step), hits_(hits),
+        slot_(static_cast<std::size_t>(w) * h, -1), state_(pixels.size(), kPending) {
+    for (std::size_t k = 0; k < pixels.size(); ++k) slot_[pixels[k]] = static_cast<std::int64_t>(k);
+  }
+
+  CoarseToFineCount Run() {
+    std::vector<std::size_t> coarse;
+    for (std::size_t k = 0; k < pixels_.size(); ++k) {
+      const std::size_t x = pixels_[k] % static_cast<std::size_t>(w_), y = pixels_[k] / static_cast<std::size_t>(w_);
+      if (x % static_cast<std::size_t>(step_) == 0 && y % static_cast<std::size_t>(step_) == 0) {
+        state_[k] = kCoarse;
+        coarse.push_back(k);
+      }
+    }
+    Cast(coarse);
+    const int bw = (w_ - 1) / step_, bh = (h_ - 1) / step_;  // blocks with all four corners inside
+    std::vector<std::uint8_t> uniform(static_cast<std::size_t>(bw) * bh, 0);
+    for (int by = 0; by < bh; ++by) {
+      for (int bx = 0; bx < bw; ++bx) uniform[static_cast<std::size_t>(by) * bw + bx] = CornersAgree(bx, by);
+    }
+    // Blocks with a boundary first, so that the pixels they share with a uniform block are cast.
+    for (int by = 0; by < bh; ++by) {
+      for (int bx = 0; bx < bw; ++bx) {
+        if (!uniform[static_cast<std::size_t>(by) * bw + bx]) MarkBlock(bx, by);
+      }
+    }
+    for (int by = 0; by < bh; ++by) {
+      for (int bx = 0; bx < bw; ++bx) {
+        if (uniform[static_cast<std::size_t>(by) * bw + bx]) FillBlock(bx, by);
+      }
+    }
+    std::vector<std::size_t> fine;  // refined blocks, and the border strips no block covers
+    for (std::size_t k = 0; k < pixels_.size(); ++k) {
+      if (state_[k] == kPending || state_[k] == kRefine) fine.push_back(k);
+    }
+    Cast(fine);
+    return count_;
+  }
+
+ private:
+  std::int64_t Slot(int x, int y) const { return slot_[static_cast<std::size_t>(y) * w_ + x]; }
+
+  void Cast(const std::vector<std::size_t>& ks) {
+    std::vector<Ray> rays(ks.size() * s_);
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      std::copy_n(rays_.begin() + static_cast<std::ptrdiff_t>(ks[i] * s_), s_, rays.begin() + static_cast<std::ptrdiff_t>(i * s_));
+    }
+    std::vector<Hit> hits(rays.size());
+    caster_.Intersect(rays, hits);
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      std::copy_n(hits.begin() + static_cast<std::ptrdiff_t>(i * s_), s_, hits_.begin() + static_cast<std::ptrdiff_t>(ks[i] * s_));
+    }
+    count_.cast += rays.size();
+  }
+
+  bool CornersAgree(int bx, int by) const {
+    const int x0 = bx * step_, y0 = by * step_;
+    const std::int64_t corners[4] = {Slot(x0, y0), Slot(x0 + step_, y0), Slot(x0, y0 + step_),
+                                     Slot(x0 + step_, y0 + step_)};
+    for (std::int64_t c : corners) {
+      if (c < 0) return false;  // a corner outside the lens or below the horizon
+    }
+    const Hit& first = hits_[static_cast<std::size_t>(corners[0]) * s_];
+    for (std::int64_t c : corners) {
+      for (std::size_t j = 0; j < s_; ++j) {
+        if (!Agree(first, hits_[static_cast<std::size_t>(c) * s_ + j])) return false;
+      }
+    }
+    return true;
+  }
+
+  template <typename F>
+  void ForBlockPixels(int bx, int by, F&& f) {
+    const int x0 = bx * step_, y0 = by * step_;
+    for (int y = y0; y <= y0 + step_; ++y) {
+      for (int x = x0; x <= x0 + step_; ++x) {
+        const std::int64_t k = Slot(x, y);
+        if (k >= 0 && state_[static_cast<std::size_t>(k)] == kPending) f(x, y, static_cast<std::size_t>(k));
+      }
+    }
+  }
+
+  void MarkBlock(int bx, int by) {
+    ForBlockPixels(bx, by, [&](int, int, std::size_t k) { state_[k] = kRefine; });
+  }
+
+  void FillBlock(int bx, int by) {
+    const int x0 = bx * step_, y0 = by * step_;
+    ForBlockPixels(bx, by, [&](int x, int y, std::size_t k) {
+      const int cx = 2 * (x - x0) <= step_ ? x0 : x0 + step_;
+      const int cy = 2 * (y - y0) <= step_ ? y0 : y0 + step_;
+      const auto c = static_cast<std::size_t>(Slot(cx, cy));
+      std::copy_n(hits_.begin() + static_cast<std::ptrdiff_t>(c * s_), s_, hits_.begin() + static_cast<std::ptrdiff_t>(k * s_));
+      state_[k] = kFilled;
+      count_.copied += s_;
+    });
+  }
+
+  const RayCaster& caster_;
+  std::span<const Ray> rays_;
+  std::span<const std::size_t> pixels_;
+  const int w_, h_;
+  const std::size_t s_;
+  const int step_;
+  std::span<Hit> hits_;
+  std::vector<std::int64_t> slot_;  ///< per image pixel: its index in pixels_, -1 if not cast
+  std::vector<std::uint8_t> state_;
+  CoarseToFineCount count_;
+};
+
+}  // namespace
+
+CoarseToFineCount CastCoarseToFine(const RayCaster& caster, std::span<const Ray> rays,
+                                   std::span<const std::size_t> pixels, int width_px, int height_px,
+                                   std::size_t rays_per_pixel, int step_px, std::span<Hit> hits) {
+  if (step_px <= 1 || pixels.empty()) {
+    caster.Intersect(rays, hits);
+    return {rays.size(), 0};
+  }
+  return CoarseToFine(caster, rays, pixels, width_px, height_px, rays_per_pixel, step_px, hits).Run();
+}
+
+}  // namespace skydome::fusion_internal
