@@ -139,6 +139,8 @@ int main(int argc, char** argv) {
       x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
     }
   }
+  const double xpad = 0.06 * std::max(x1 - x0, 1e-9), ypad = 0.06 * std::max(y1 - y0, 1e-9);
+  x0 = std::max(0.0, x0 - xpad), x1 += 2 * xpad, y0 = std::max(0.0, y0 - ypad), y1 += ypad;
   const double xs = NiceStep(std::max(x1 - x0, 1e-9) * 1.1, 8), ys = NiceStep(std::max(y1 - y0, 1e-9) * 1.1, 8);
   x0 = std::floor(x0 / xs) * xs, x1 = std::ceil(x1 / xs) * xs;
   y0 = std::floor(y0 / ys) * ys, y1 = std::ceil(y1 / ys) * ys;
@@ -161,8 +163,8 @@ int main(int argc, char** argv) {
   }
   cv::rectangle(img, {L, T}, {W - R, H - B}, black, 1);
   cv::putText(img, xcol, {W / 2 - 60, H - 30}, font, 0.7, black, 1, cv::LINE_AA);
-  cv::putText(img, ycol, {10, T - 15}, font, 0.7, black, 1, cv::LINE_AA);
-  if (!title.empty()) cv::putText(img, title, {L + 200, T - 20}, font, 0.7, black, 1, cv::LINE_AA);
+  cv::putText(img, ycol, {10, T - 30}, font, 0.6, black, 1, cv::LINE_AA);
+  if (!title.empty()) cv::putText(img, title, {L + 250, T - 30}, font, 0.6, black, 1, cv::LINE_AA);
 
   static const cv::Scalar colours[] = {{200, 90, 20}, {30, 120, 230}, {40, 160, 40}, {150, 40, 160}, {20, 20, 200}};
   int gi_colour = 0, legend_y = T + 25;

@@ -24,11 +24,34 @@ bool Agree(const Hit& a, const Hit& b) {
 
 enum State : std::uint8_t { kPending, kCoarse, kRefine, kFilled };
 
+// Pixels per chunk of rays made and cast at once: a multiple of the caster's blocks (1024 rays),
+// so that chunking cuts the packets where one call over all rays would.
+constexpr std::size_t kChunkPixels = std::size_t{1} << 16;
+
+// Makes and casts the rays of the pixels `ks` (ascending), chunk by chunk, into `hits`.
+std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> ks,
+                        std::size_t s, std::span<Hit> hits) {
+  std::vector<Ray> rays;
+  std::vector<Hit> chunk_hits;
+  for (std::size_t begin = 0; begin < ks.size(); begin += kChunkPixels) {
+    const std::span<const std::size_t> chunk = ks.subspan(begin, std::min(kChunkPixels, ks.size() - begin));
+    rays.assign(chunk.size() * s, Ray{});
+    make_rays(chunk, rays);
+    chunk_hits.assign(rays.size(), Hit{});
+    caster.Intersect(rays, chunk_hits);
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      std::copy_n(chunk_hits.begin() + static_cast<std::ptrdiff_t>(i * s), s,
+                  hits.begin() + static_cast<std::ptrdiff_t>(chunk[i] * s));
+    }
+  }
+  return ks.size() * s;
+}
+
 class CoarseToFine {
  public:
-  CoarseToFine(const RayCaster& caster, std::span<const Ray> rays, std::span<const std::size_t> pixels, int w,
+  CoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> pixels, int w,
                int h, std::size_t s, int step, std::span<Hit> hits)
-      : caster_(caster), rays_(rays), pixels_(pixels), w_(w), h_(h), s_(s), step_(step), hits_(hits),
+      : caster_(caster), make_rays_(make_rays), pixels_(pixels), w_(w), h_(h), s_(s), step_(step), hits_(hits),
         slot_(static_cast<std::size_t>(w) * h, -1), state_(pixels.size(), kPending) {
     for (std::size_t k = 0; k < pixels.size(); ++k) slot_[pixels[k]] = static_cast<std::int64_t>(k);
   }
@@ -70,18 +93,7 @@ class CoarseToFine {
  private:
   std::int64_t Slot(int x, int y) const { return slot_[static_cast<std::size_t>(y) * w_ + x]; }
 
-  void Cast(const std::vector<std::size_t>& ks) {
-    std::vector<Ray> rays(ks.size() * s_);
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      std::copy_n(rays_.begin() + static_cast<std::ptrdiff_t>(ks[i] * s_), s_, rays.begin() + static_cast<std::ptrdiff_t>(i * s_));
-    }
-    std::vector<Hit> hits(rays.size());
-    caster_.Intersect(rays, hits);
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      std::copy_n(hits.begin() + static_cast<std::ptrdiff_t>(i * s_), s_, hits_.begin() + static_cast<std::ptrdiff_t>(ks[i] * s_));
-    }
-    count_.cast += rays.size();
-  }
+  void Cast(const std::vector<std::size_t>& ks) { count_.cast += MakeAndCast(caster_, make_rays_, ks, s_, hits_); }
 
   bool CornersAgree(int bx, int by) const {
     const int x0 = bx * step_, y0 = by * step_;
@@ -127,7 +139,7 @@ class CoarseToFine {
   }
 
   const RayCaster& caster_;
-  std::span<const Ray> rays_;
+  const SubRayMaker& make_rays_;
   std::span<const std::size_t> pixels_;
   const int w_, h_;
   const std::size_t s_;
@@ -140,14 +152,15 @@ class CoarseToFine {
 
 }  // namespace
 
-CoarseToFineCount CastCoarseToFine(const RayCaster& caster, std::span<const Ray> rays,
+CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays,
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
                                    std::size_t rays_per_pixel, int step_px, std::span<Hit> hits) {
   if (step_px <= 1 || pixels.empty()) {
-    caster.Intersect(rays, hits);
-    return {rays.size(), 0};
+    std::vector<std::size_t> all(pixels.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    return {MakeAndCast(caster, make_rays, all, rays_per_pixel, hits), 0};
   }
-  return CoarseToFine(caster, rays, pixels, width_px, height_px, rays_per_pixel, step_px, hits).Run();
+  return CoarseToFine(caster, make_rays, pixels, width_px, height_px, rays_per_pixel, step_px, hits).Run();
 }
 
 }  // namespace skydome::fusion_internal

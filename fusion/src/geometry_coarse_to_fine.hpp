@@ -6,6 +6,7 @@
 // says what it saves and what it costs: an object narrower than the step that falls between
 // four agreeing corners (a post, a cable) is not seen.
 #include <cstddef>
+#include <functional>
 #include <span>
 
 #include "skydome/lidar/ray_caster.hpp"
@@ -17,10 +18,16 @@ struct CoarseToFineCount {
   std::size_t copied = 0;  ///< rays whose hit was copied from a coarse corner instead
 };
 
-/// Fills `hits` for `rays`: `rays_per_pixel` consecutive sub-rays per cast pixel, pixel k at
+/// Writes the rays_per_pixel sub-rays of each cast pixel k of `ks` (indices into `pixels`),
+/// consecutively, into `rays` (ks.size() x rays_per_pixel). Rays are made only when cast: making
+/// them (the lens model's undistortion) costs about what casting them does.
+using SubRayMaker = std::function<void(std::span<const std::size_t> ks, std::span<Ray> rays)>;
+
+/// Fills `hits` (rays_per_pixel consecutive sub-ray hits per cast pixel): pixel k lies at
 /// row-major index `pixels[k]` of a width_px x height_px image (ascending). step_px 1 casts all.
-/// The result depends on the rays and the scene alone (not on the thread count).
-CoarseToFineCount CastCoarseToFine(const RayCaster& caster, std::span<const Ray> rays,
+/// The rays are made and cast in chunks (bounded memory); the result depends on the rays and
+/// the scene alone (not on the thread count).
+CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays,
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
                                    std::size_t rays_per_pixel, int step_px, std::span<Hit> hits);
 

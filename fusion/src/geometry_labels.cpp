@@ -286,31 +286,40 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   }
   if (cast.empty()) return out;
 
-  // Sub-pixel rays, row-major, S per cast pixel.
+  // Sub-pixel rays, S per cast pixel, made only for the pixels the casting asks for (every one
+  // unless coarse-to-fine: geometry_coarse_to_fine.hpp).
   const std::vector<Eigen::Vector2d> offsets = SubPixelOffsets(options.rays_per_pixel);
   const std::size_t s = offsets.size();
-  std::vector<Eigen::Vector2d> sub_px(cast.size() * s);
-  for (std::size_t k = 0; k < cast.size(); ++k) {
-    const Eigen::Vector2d centre(static_cast<double>(cast[k] % w), static_cast<double>(cast[k] / w));
-    for (std::size_t j = 0; j < s; ++j) sub_px[k * s + j] = centre + offsets[j];
-  }
-  std::vector<Eigen::Vector3d> sub_camera(sub_px.size());
-  std::vector<std::uint8_t> sub_valid(sub_px.size());
-  camera.UnprojectMany(sub_px, sub_camera, sub_valid);
-  std::vector<Ray> rays(sub_px.size());
-  for (std::size_t r = 0; r < rays.size(); ++r) {
-    const Eigen::Vector3d d = sub_valid[r] ? pose.WorldFromCameraDirection(sub_camera[r]).normalized()
-                                           : centre_world[r / s];
-    rays[r].origin_enu = pose.C_world;
-    rays[r].direction = d.cast<float>();
-  }
+  const auto make_rays = [&](std::span<const std::size_t> ks, std::span<Ray> rays) {
+    if (s == 1) {  // the centre ray, already known
+      for (std::size_t q = 0; q < ks.size(); ++q) {
+        rays[q].origin_enu = pose.C_world;
+        rays[q].direction = centre_world[ks[q]].cast<float>();
+      }
+      return;
+    }
+    std::vector<Eigen::Vector2d> sub_px(ks.size() * s);
+    for (std::size_t q = 0; q < ks.size(); ++q) {
+      const Eigen::Vector2d centre(static_cast<double>(cast[ks[q]] % w), static_cast<double>(cast[ks[q]] / w));
+      for (std::size_t j = 0; j < s; ++j) sub_px[q * s + j] = centre + offsets[j];
+    }
+    std::vector<Eigen::Vector3d> sub_camera(sub_px.size());
+    std::vector<std::uint8_t> sub_valid(sub_px.size());
+    camera.UnprojectMany(sub_px, sub_camera, sub_valid);
+    for (std::size_t r = 0; r < sub_px.size(); ++r) {
+      const Eigen::Vector3d d = sub_valid[r] ? pose.WorldFromCameraDirection(sub_camera[r]).normalized()
+                                             : centre_world[ks[r / s]];
+      rays[r].origin_enu = pose.C_world;
+      rays[r].direction = d.cast<float>();
+    }
+  };
   RayCasterOptions caster_options;
   caster_options.threads = options.threads;
   const RayCaster caster(geometry.scene, caster_options);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Hit> sub_hits(rays.size());
+  std::vector<Hit> sub_hits(cast.size() * s);
   const fusion_internal::CoarseToFineCount count = fusion_internal::CastCoarseToFine(
-      caster, rays, cast, w, h, s, options.coarse_step_px, sub_hits);
+      caster, make_rays, cast, w, h, s, options.coarse_step_px, sub_hits);
   out.rays_cast = count.cast;
   out.rays_copied = count.copied;
 
@@ -341,7 +350,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
 
   // A camera inside a solid sees nothing but it: give the colour the word, and say so.
   if (InsideCityMesh(geometry, caster, pose.C_world) ||
-      static_cast<double>(near_rays) > options.inside_hit_share * static_cast<double>(rays.size())) {
+      static_cast<double>(near_rays) > options.inside_hit_share * static_cast<double>(sub_hits.size())) {
     out.camera_inside = true;
     out.warnings.push_back(where + ": the camera at (" + std::to_string(pose.C_world.x()) + ", " +
                            std::to_string(pose.C_world.y()) + ", " + std::to_string(pose.C_world.z()) +
