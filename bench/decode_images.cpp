@@ -3,13 +3,14 @@
 // over: by OpenCV's imread alone (IMREAD_UNCHANGED: the codec and nothing else), and by the
 // run's reader (ReadImage with the camera's bit depth and saturation: float values and
 // saturation flags), over `--threads` threads (one image per task, as the run does). Best of
-// `--repeat` passes, wall time.
+// `--repeat` passes, wall time and the process's CPU time.
 //   build/bin/bench_decode_images SEGMENT.json [--threads N] [--repeat R]
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
@@ -21,13 +22,19 @@
 
 namespace {
 
+struct Seconds {
+  double wall = 1e300, cpu = 1e300;  ///< best of the passes; CPU: the process's, all threads
+};
+
 template <typename F>
-double BestSeconds(int repeat, F&& f) {
-  double best = 1e300;
+Seconds Best(int repeat, F&& f) {
+  Seconds best;
   for (int r = 0; r < repeat; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best.cpu = std::min(best.cpu, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+    best.wall = std::min(best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return best;
 }
@@ -57,13 +64,13 @@ int main(int argc, char** argv) {
       const auto& k = m.cameras.at(image.camera).intrinsics;
       megapixels += 1e-6 * k.width_px * k.height_px;
     }
-    const double imread_s = BestSeconds(repeat, [&] {
+    const Seconds imread = Best(repeat, [&] {
       tbb::parallel_for(std::size_t{0}, m.images.size(), [&](std::size_t i) {
         const cv::Mat mat = cv::imread(m.images[i].path.string(), cv::IMREAD_UNCHANGED);
         if (mat.empty()) throw skydome::InputError(m.images[i].path.string() + ": imread cannot decode it");
       });
     });
-    const double reader_s = BestSeconds(repeat, [&] {
+    const Seconds reader = Best(repeat, [&] {
       tbb::parallel_for(std::size_t{0}, m.images.size(), [&](std::size_t i) {
         const skydome::RawImage raw =
             skydome::ReadImage(m.images[i].path, skydome::ReadOptionsFor(m.cameras.at(m.images[i].camera)));
@@ -71,7 +78,8 @@ int main(int argc, char** argv) {
       });
     });
     std::cout << "{\"images\": " << m.images.size() << ", \"megapixels\": " << megapixels << ", \"threads\": " << threads
-              << ", \"imread_s\": " << imread_s << ", \"read_image_s\": " << reader_s << "}\n";
+              << ", \"imread_s\": " << imread.wall << ", \"imread_cpu_s\": " << imread.cpu
+              << ", \"read_image_s\": " << reader.wall << ", \"read_image_cpu_s\": " << reader.cpu << "}\n";
   } catch (const skydome::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

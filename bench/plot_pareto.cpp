@@ -167,6 +167,24 @@ int main(int argc, char** argv) {
   if (!title.empty()) cv::putText(img, title, {L + 250, T - 30}, font, 0.6, black, 1, cv::LINE_AA);
 
   static const cv::Scalar colours[] = {{200, 90, 20}, {30, 120, 230}, {40, 160, 40}, {150, 40, 160}, {20, 20, 200}};
+  // Labels are placed where they overlap no label placed before (first free of a few spots).
+  std::vector<cv::Rect> placed;
+  auto place_label = [&](const std::string& text, cv::Point at, const cv::Scalar& c) {
+    int base = 0;
+    const cv::Size size = cv::getTextSize(text, font, 0.42, 1, &base);
+    const cv::Point offsets[] = {{8, -8}, {8, 16}, {-size.width - 8, -8}, {-size.width - 8, 16},
+                                 {8, -24}, {8, 32}, {-size.width - 8, -24}, {-size.width - 8, 32}};
+    cv::Point chosen = at + offsets[0];
+    for (const cv::Point& o : offsets) {
+      const cv::Rect r(at.x + o.x, at.y + o.y - size.height, size.width, size.height + base);
+      if (std::none_of(placed.begin(), placed.end(), [&](const cv::Rect& q) { return (q & r).area() > 0; })) {
+        chosen = at + o;
+        break;
+      }
+    }
+    placed.emplace_back(chosen.x, chosen.y - size.height, size.width, size.height + base);
+    cv::putText(img, text, chosen, font, 0.42, c, 1, cv::LINE_AA);
+  };
   int gi_colour = 0, legend_y = T + 25;
   for (const auto& [g, pts] : groups) {
     const cv::Scalar c = colours[gi_colour++ % 5];
@@ -178,7 +196,7 @@ int main(int argc, char** argv) {
     for (const Point& p : front) cv::circle(img, {px(p.x), py(p.y)}, 10, c, 2, cv::LINE_AA);
     for (const Point& p : pts) {
       cv::circle(img, {px(p.x), py(p.y)}, 5, c, cv::FILLED, cv::LINE_AA);
-      cv::putText(img, p.label, {px(p.x) + 8, py(p.y) - 8}, font, 0.42, c, 1, cv::LINE_AA);
+      place_label(p.label, {px(p.x), py(p.y)}, c);
     }
     cv::putText(img, (g.empty() ? std::string("runs") : g) + " (ringed: Pareto front)", {W - R - 420, legend_y}, font,
                 0.6, c, 2, cv::LINE_AA);
