@@ -49,6 +49,7 @@ TEST(SynthCommand, BadSiteSizeAndTime) {
   ExpectBadInput("size", "--size medium", "unknown size 'medium'");
   ExpectBadInput("time", "--time 2011-07-19T09:12:31", "2011-07-19T09:12:31");
   ExpectBadInput("threads", "--threads -1", "--threads");
+  ExpectBadInput("spp", "--spp 0", "--spp 0 is outside 1..64");
 }
 
 TEST(SynthCommand, MissingOrFarCityModel) {
