@@ -8,6 +8,7 @@ set(SKYDOME_FIXTURES_apps_test_geometry_run synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_run_command run_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_street_light synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_eval_light synth_clear_small)
+set(SKYDOME_FIXTURES_apps_test_run_extremes run_extremes)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
@@ -22,7 +23,7 @@ foreach(pair segmentation:segmentation skydome:sky fusion:fusion simulation:simu
   endif()
 endforeach()
 if(SKYDOME_BUILD_APPS)
-  skydome_add_tests(apps skydome::skydome nlohmann_json::nlohmann_json)
+  skydome_add_tests(apps skydome::skydome nlohmann_json::nlohmann_json ${OpenCV_LIBS} OpenEXR::OpenEXR)
   file(GLOB app_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")
   foreach(source ${app_tests})
     get_filename_component(stem ${source} NAME_WE)
@@ -46,5 +47,25 @@ if(SKYDOME_BUILD_APPS AND TARGET skydome_simulation)
               -o "${CMAKE_BINARY_DIR}/fixtures/${run_name}" --threads ${run_threads})
     set_tests_properties(fixture.${run_name} PROPERTIES
       FIXTURES_SETUP run_clear_small FIXTURES_REQUIRED synth_clear_small)
+  endforeach()
+  # Issue 6's extremes through the whole pipeline (tests/apps/test_run_extremes.cpp): two small
+  # segments at sites no preset reaches, synthesised once and run once each. The equator one sits
+  # on the antimeridian at the equinox noon: the sun at the zenith, UTM 60S northings of ~1e7 m.
+  set(extremes_dir "${CMAKE_BINARY_DIR}/fixtures/extremes")
+  foreach(site equator polar)
+    if(site STREQUAL "equator")
+      set(site_args --lat -0.00005 --lon 179.99995 --time 2016-03-20T00:07:00Z)
+    else()
+      set(site_args --lat 78.2232 --lon 15.6267 --time 2016-06-21T22:57:00Z)
+    endif()
+    add_test(NAME fixture.synth_extremes_${site}
+      COMMAND $<TARGET_FILE:skydome_cli> synth --out "${extremes_dir}/${site}" --preset clear --size sample
+              --seed 4 ${site_args})
+    set_tests_properties(fixture.synth_extremes_${site} PROPERTIES FIXTURES_SETUP synth_extremes)
+    add_test(NAME fixture.run_extremes_${site}
+      COMMAND $<TARGET_FILE:skydome_cli> run "${extremes_dir}/${site}/segment.json"
+              -o "${extremes_dir}/${site}_run" --dome-height 128 --threads 2)
+    set_tests_properties(fixture.run_extremes_${site} PROPERTIES
+      FIXTURES_SETUP run_extremes FIXTURES_REQUIRED synth_extremes)
   endforeach()
 endif()

@@ -51,6 +51,25 @@ json CandidatesJson(const ModelReport& m) {
   return out;
 }
 
+json GuardsJson(const ModelGuardReport& g) {
+  const char* names[3] = {"R", "G", "B"};
+  json at_bound = json::object();
+  json penalty = json::object();
+  for (int c = 0; c < 3; ++c) {
+    at_bound[names[c]] = g.parameters_at_bound[c];
+    penalty[names[c]] = g.positivity_penalty_points[c];
+  }
+  return {{"horizon_guard_samples", g.horizon_guard_samples},
+          {"horizon_guard_pixels", g.horizon_guard_pixels},
+          {"parameters_at_bound", at_bound},
+          {"positivity_penalty_points", penalty},
+          {"negative_model_values", g.negative_model_values},
+          {"negative_model_pixels", g.negative_model_pixels},
+          {"non_finite_model_values", g.non_finite_model_values},
+          {"most_negative_model_value", Number(g.most_negative_model_value)},
+          {"refused", g.refused}};
+}
+
 json ModelJson(const ModelReport& m) {
   json channels = json::object();
   const char* names[3] = {"R", "G", "B"};
@@ -66,7 +85,8 @@ json ModelJson(const ModelReport& m) {
           {"blue_share", Number(m.blue_share)},
           {"fit_report", m.fit_text},
           {"warnings", m.warnings},
-          {"selection", {{"scored_on", m.scored_on}, {"candidates", CandidatesJson(m)}}}};
+          {"selection", {{"scored_on", m.scored_on}, {"candidates", CandidatesJson(m)}}},
+          {"guards", GuardsJson(m.guards)}};
 }
 
 json ImageJson(const ImageReport& r) {

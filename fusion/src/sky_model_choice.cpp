@@ -11,7 +11,10 @@
 #include <sstream>
 
 #include "skydome/core/error.hpp"
+#include "skydome/sky/cie_standard_skies.hpp"
+#include "skydome/sky/dome_grid.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/model_guards.hpp"
 #include "skydome/sky/model_selection.hpp"
 #include "skydome/sky/perez_fit.hpp"
 #include "skydome/sky/scale_fit.hpp"
@@ -57,8 +60,11 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, ModelReport report) {
   report.description = "Perez all-weather sky, one per channel (Lz a b c d e), fitted on blue sky";
   report.fit_text = fit.Report();
   for (const std::string& w : fit.Warnings()) report.warnings.push_back(w);
+  report.guards.horizon_guard_samples = fit.horizon_guard_samples;
   for (int c = 0; c < 3; ++c) {
     const PerezChannelFit& f = fit.channels[c];
+    report.guards.parameters_at_bound[c] = f.parameters_at_bound;
+    report.guards.positivity_penalty_points[c] = f.positivity_penalty_points;
     ModelChannelReport& out = report.channels[c];
     out.names = {"Lz", "a", "b", "c", "d", "e"};
     out.values = {f.lz, f.k.a, f.k.b, f.k.c, f.k.d, f.k.e};
@@ -171,7 +177,43 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   }
 }
 
+// Whether the model's formula has a gradation term the horizon guard acts on.
+bool HasGradation(const std::string& name) {
+  if (name == "perez") return true;
+  if (name.rfind("cie:", 0) != 0) return false;
+  return CieGradationOfType(std::stoi(name.substr(4))).a != 0.0;
+}
+
+std::string DirectionText(const Eigen::Vector3d& d) {
+  const ZenithAzimuth za = ZenithAzimuthFromEnu(d);
+  std::ostringstream s;
+  s.precision(4);
+  s << "zenith " << za.zenith_rad * 180 / std::acos(-1.0) << " deg, azimuth " << za.azimuth_rad * 180 / std::acos(-1.0)
+    << " deg";
+  return s.str();
+}
+
 }  // namespace
+
+bool PassesDomeGridCheck(const ChosenSkyModel& m, const DomeGrid& grid, ModelGuardReport& guards) {
+  const ModelGridCheck check = CheckModelOnGrid(grid, m.radiance);
+  guards.negative_model_values += check.negative_values;
+  guards.negative_model_pixels += check.negative_pixels;
+  guards.non_finite_model_values += check.non_finite_values;
+  guards.most_negative_model_value = std::min(guards.most_negative_model_value, check.most_negative_value);
+  if (check.Physical()) {
+    guards.horizon_guard_pixels = HasGradation(m.report.name) ? check.horizon_guard_pixels : 0;
+    return true;
+  }
+  std::ostringstream line;
+  line << m.report.name << " refused: on the " << grid.width_px << " x " << grid.height_px << " dome grid it gives "
+       << check.negative_values << " negative values (" << check.negative_pixels << " pixels";
+  if (check.negative_values > 0)
+    line << ", lowest " << check.most_negative_value << " at " << DirectionText(check.most_negative_dir_enu);
+  line << ") and " << check.non_finite_values << " non-finite values";
+  guards.refused.push_back(line.str());
+  return false;
+}
 
 ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOptions& options) {
   if (in.sky_fit_samples.empty()) throw ProcessingError("no sky sample in any image: no sky model");
@@ -203,7 +245,30 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
         << options.min_fit_cells << "), blue sky " << 100.0 * report.blue_share
         << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %); ";
   }
-  if (auto chosen = Selected(sky, blue, enough, in, options, report, why)) return std::move(*chosen);
+  // A model that is not finite and >= 0 on the dome grid is refused, not clamped: the scale
+  // models (all >= 0) compete again without Perez; else the overcast fallback below.
+  const DomeGrid grid = DomeGrid::FromHeight(options.dome_height_px);
+  ModelGuardReport guards;
+  bool perez_offered = enough;
+  std::optional<ChosenSkyModel> chosen = Selected(sky, blue, perez_offered, in, options, report, why);
+  while (chosen && !PassesDomeGridCheck(*chosen, grid, guards)) {
+    why << guards.refused.back() << "; ";
+    report.warnings.push_back(guards.refused.back());
+    chosen.reset();
+    if (perez_offered) {
+      perez_offered = false;
+      chosen = Selected(sky, blue, false, in, options, report, why);
+    }
+  }
+  if (chosen) {
+    const ModelGuardReport fit_guards = chosen->report.guards;
+    chosen->report.guards = guards;
+    chosen->report.guards.horizon_guard_samples = fit_guards.horizon_guard_samples;
+    chosen->report.guards.parameters_at_bound = fit_guards.parameters_at_bound;
+    chosen->report.guards.positivity_penalty_points = fit_guards.positivity_penalty_points;
+    return std::move(*chosen);
+  }
+  report.guards = guards;
 
   // The overcast fallback, on every sky sample of every image (under an overcast sky no image
   // has the sun in view, so none is set apart).

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "apps/cli_run.hpp"
+#include "apps/edited_segment.hpp"
 #include "skydome/core/image_io.hpp"
 #include "skydome/core/solar_position.hpp"
 #include "skydome/core/time.hpp"
@@ -278,17 +279,7 @@ TEST(RunCommand, OneAndTwoThreadsGiveTheSameBytes) {
 // A scratch copy of the fixture's segment whose manifest is `edit`ed; images and calibration are
 // linked, not copied.
 fs::path EditedSegment(const std::string& name, const std::function<void(json&)>& edit) {
-  const fs::path dir = skydome::test::ScratchDir() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir / "images");
-  for (const char* sub : {"calib", "lidar", "city"}) fs::create_directory_symlink(kSegment / sub, dir / sub);
-  for (const auto& e : fs::directory_iterator(kSegment / "images")) {
-    fs::create_symlink(e.path(), dir / "images" / e.path().filename());
-  }
-  json manifest = ReadJson(kSegment / "segment.json");
-  edit(manifest);
-  std::ofstream(dir / "segment.json") << manifest.dump(2);
-  return dir;
+  return skydome::test::EditedSegment(kSegment, name, edit);
 }
 
 TEST(RunCommand, BadManifestExitsTwoNamingTheKeyAndWritesNothing) {

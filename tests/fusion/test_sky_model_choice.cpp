@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "skydome/core/error.hpp"
+#include "skydome/fusion/reconstruction.hpp"
 #include "skydome/fusion/sky_model_choice.hpp"
+#include "skydome/sky/model_guards.hpp"
 #include "skydome/sky/cie_standard_skies.hpp"
 #include "skydome/sky/dome_grid.hpp"
 #include "skydome/sky/sky_model.hpp"
@@ -123,9 +126,67 @@ TEST(ChooseSkyModel, BlueShareBelowTheThresholdMeansNoPerez) {
   EXPECT_NE(model.report.reason.find("blue sky 5"), std::string::npos) << model.report.reason;
 }
 
+// A sky that goes negative near the sun (Perez with c = -2, d = -3: 1 - 2 exp(-3 gamma) < 0 for
+// gamma < 13.2 deg) as the chosen model: refused, its negative values counted in the guards, and
+// report.json's model.guards carries the counts.
+TEST(ChooseSkyModel, AModelThatGoesNegativeOnTheDomeIsRefusedAndCounted) {
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 0.3);
+  const SkyModel negative = SkyModel::Perez({0.0, -1.0, -2.0, -3.0, 0.0});
+  ChosenSkyModel chosen{[&](const Eigen::Vector3d& d) { return negative.RadianceRgb(d, sun); }, {}};
+  chosen.report.name = "perez";
+  const DomeGrid grid = DomeGrid::FromHeight(64);
+  ModelGuardReport guards;
+  EXPECT_FALSE(PassesDomeGridCheck(chosen, grid, guards));
+  // The count of the directions within 13.2 deg of the sun (the closed form of
+  // tests/skydome/test_model_guards.cpp), on the same grid.
+  long long want = 0;
+  for (int y = 0; y <= (grid.height_px - 1) / 2; ++y)
+    for (int x = 0; x < grid.width_px; ++x)
+      want += 1 - 2 * std::exp(-3 * AngleBetweenRad(grid.DirectionEnu(x, y), sun)) < 0;
+  ASSERT_GT(want, 10);
+  EXPECT_EQ(guards.negative_model_pixels, want);
+  EXPECT_EQ(guards.negative_model_values, 3 * want);
+  EXPECT_LT(guards.most_negative_model_value, -1.0);
+  ASSERT_EQ(guards.refused.size(), 1u);
+  EXPECT_NE(guards.refused[0].find("perez refused"), std::string::npos) << guards.refused[0];
+  EXPECT_NE(guards.refused[0].find(std::to_string(3 * want) + " negative values"), std::string::npos) << guards.refused[0];
+
+  // A physical sky passes and leaves the counts as they were.
+  const SkyModel clear = SkyModel::Cie(12);
+  ChosenSkyModel physical{[&](const Eigen::Vector3d& d) { return clear.RadianceRgb(d, sun); }, {}};
+  physical.report.name = "cie:12";
+  EXPECT_TRUE(PassesDomeGridCheck(physical, grid, guards));
+  EXPECT_EQ(guards.negative_model_values, 3 * want);
+
+  ReconstructionReport report;
+  report.model.name = "cie:12";
+  report.model.guards = guards;
+  const nlohmann::json j = nlohmann::json::parse(ReportJson(report));
+  const nlohmann::json& g = j["model"]["guards"];
+  EXPECT_EQ(g["negative_model_values"], 3 * want);
+  EXPECT_EQ(g["negative_model_pixels"], want);
+  EXPECT_EQ(g["refused"].size(), 1u);
+  EXPECT_EQ(g["parameters_at_bound"]["R"].size(), 0u);
+}
+
+// A clean clear sky: Perez or CIE chosen, nothing negative met, the Perez guards carried.
+TEST(ChooseSkyModel, ACleanSkyMeetsNoNegativeValueAndCountsTheHorizonGuardPixels) {
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
+  const SkyModel truth = SkyModel::Cie(12, Eigen::Vector3d(0.3, 0.5, 0.9));
+  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d { return truth.RadianceRgb(d, sun); };
+  ReconstructOptions options = FewStarts();
+  options.dome_height_px = 256;  // its lowest sky row is 0.35 deg up, inside the guard
+  const ChosenSkyModel model = ChooseSkyModel(ClearInputs(radiance, sun), options);
+  EXPECT_EQ(model.report.name, "cie:12");
+  EXPECT_EQ(model.report.guards.negative_model_values, 0);
+  EXPECT_TRUE(model.report.guards.refused.empty());
+  EXPECT_EQ(model.report.guards.horizon_guard_pixels, 512);
+}
+
 TEST(ChooseSkyModel, NoSampleIsAProcessingError) {
   EXPECT_THROW(ChooseSkyModel(ModelChoiceInputs{}, ReconstructOptions{}), ProcessingError);
 }
 
 }  // namespace
 }  // namespace skydome
+

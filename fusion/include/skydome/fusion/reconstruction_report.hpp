@@ -41,6 +41,29 @@ struct ModelCandidateReport {
   double bic = 0;
 };
 
+/// Every guard that acted on the way to the model (issue 6), so that no clamp is silent: report.json
+/// `model.guards`.
+struct ModelGuardReport {
+  /// The Perez fit's samples closer to the horizon than perez.hpp's guard (evaluated at the guard).
+  int horizon_guard_samples = 0;
+  /// Sky-row pixels of the dome where the chosen model is evaluated at the horizon guard (0 for a
+  /// model without a gradation term: uniform, Moon and Spencer's overcast, CIE types with a = 0).
+  long long horizon_guard_pixels = 0;
+  /// The chosen Perez fit's shape parameters at a box bound, per channel R, G, B.
+  std::array<std::vector<std::string>, 3> parameters_at_bound;
+  /// The chosen Perez fit's indicatrix points below the positivity floor (the penalty active).
+  std::array<int, 3> positivity_penalty_points{};
+  /// Negative and non-finite values met on the dome grid's sky rows by any model the selection
+  /// chose, before anything made them positive; a model that has any is refused (`refused`), so
+  /// the dome never holds them.
+  long long negative_model_values = 0;
+  long long negative_model_pixels = 0;
+  long long non_finite_model_values = 0;
+  double most_negative_model_value = 0;
+  /// One line per refused model: its name and what it met.
+  std::vector<std::string> refused;
+};
+
 struct ModelReport {
   /// "perez", "cie:N" (a CIE standard sky by the model selection), "uniform", or "cie_overcast"
   /// (Moon and Spencer's (1 + 2 cos theta) / 3) when the selection cannot run.
@@ -58,6 +81,7 @@ struct ModelReport {
   /// ("blue sky" or "all sky"); empty when the selection could not run (see reason).
   std::vector<ModelCandidateReport> candidates;
   std::string scored_on;
+  ModelGuardReport guards;
 };
 
 struct VeilReport {

@@ -1,13 +1,14 @@
 #pragma once
 // The choice of the sky model a segment's domes are filled and corrected with: Perez fitted on
 // the blue sky of the reliable images when there is enough of it, else the CIE overcast sky
-// (Moon and Spencer) scaled on all sky samples, else the uniform sky. One small function, so that
-// the full model selection (a later issue) replaces it in one place.
+// (Moon and Spencer) scaled on all sky samples, else the uniform sky; the model selection
+// (skydome/model_selection.hpp) decides among uniform, the CIE skies and Perez.
 #include <Eigen/Core>
 #include <vector>
 
 #include "skydome/fusion/reconstruct_options.hpp"
 #include "skydome/fusion/reconstruction_report.hpp"
+#include "skydome/sky/dome_grid.hpp"
 #include "skydome/sky/sky_radiance_function.hpp"
 #include "skydome/sky/sky_sample.hpp"
 
@@ -29,6 +30,13 @@ struct ChosenSkyModel {
   ModelReport report;
 };
 
+/// The model on the sky rows of `grid`, before any positivity handling (CheckModelOnGrid): true
+/// when it is finite and >= 0 at every pixel. What it met is added to `guards`; a model that fails
+/// is named, with its counts and its lowest value's direction, in `guards.refused`.
+bool PassesDomeGridCheck(const ChosenSkyModel& model, const DomeGrid& grid, ModelGuardReport& guards);
+
+/// The model selection; a chosen model that fails PassesDomeGridCheck on the run's dome grid is
+/// refused (never clamped) and the scale models, all >= 0, compete again without Perez.
 /// Throws ProcessingError when no model can be fitted at all (no sky sample).
 ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
 
