@@ -64,7 +64,7 @@ if(SKYDOME_BUILD_APPS AND TARGET skydome_simulation)
     set_tests_properties(fixture.synth_extremes_${site} PROPERTIES FIXTURES_SETUP synth_extremes)
     add_test(NAME fixture.run_extremes_${site}
       COMMAND $<TARGET_FILE:skydome_cli> run "${extremes_dir}/${site}/segment.json"
-              -o "${extremes_dir}/${site}_run" --dome-height 128 --threads 2)
+              -o "${extremes_dir}/${site}_run" --preset fast --threads 2)
     set_tests_properties(fixture.run_extremes_${site} PROPERTIES
       FIXTURES_SETUP run_extremes FIXTURES_REQUIRED synth_extremes)
   endforeach()

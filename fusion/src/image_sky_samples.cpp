@@ -76,7 +76,7 @@ std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
                                        std::span<const std::uint8_t> labels,
                                        std::span<const Eigen::Vector3f> rays_world,
                                        std::span<const float> solid_angle_sr,
-                                       const ImageSampling& sampling) {
+                                       const ImageSampling& sampling, long long* clamped_values) {
   const std::size_t n = radiance.PixelCount();
   if (labels.size() != n || rays_world.size() != n || solid_angle_sr.size() != n ||
       radiance.rgb.size() != 3 * n) {
@@ -97,7 +97,9 @@ std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
       SkySample s;
       s.dir_enu = rays_world[i].cast<double>();
       for (int c = 0; c < 3; ++c) {
-        s.rgb[c] = std::max(0.0f, radiance.rgb[3 * i + c] + sampling.shift[c]);
+        const float v = radiance.rgb[3 * i + c] + sampling.shift[c];
+        if (v < 0.0f && clamped_values) ++*clamped_values;
+        s.rgb[c] = std::max(0.0f, v);
       }
       s.weight = weight;
       s.source_id = sampling.source_id;

@@ -203,8 +203,14 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
                        std::to_string(settings.min_veil_samples) + ")";
   }
   sampling.only_label = 0;
-  const std::vector<SkySample> shifted = ImageSkySamples(world.radiance, phase_one.labels,
-                                                         world.rays_world, cam.solid_angle_sr, sampling);
+  const std::vector<SkySample> shifted = ImageSkySamples(world.radiance, phase_one.labels, world.rays_world,
+                                                         cam.solid_angle_sr, sampling, &result.veil.clamped_values);
+  if (result.veil.applied && result.veil.clamped_values > 0) {
+    result.warning = "veil correction: " + std::to_string(result.veil.clamped_values) + " of " +
+                     std::to_string(3 * shifted.size()) +
+                     " corrected sample values fell below zero and were read as zero (the offset is above the "
+                     "image's darkest sky)";
+  }
   result.corrected.emplace(settings.grid);
   result.corrected->Add(shifted);
   return result;

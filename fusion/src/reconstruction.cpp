@@ -237,14 +237,22 @@ class Pipeline {
     return true;
   }
 
-  void Fit() {
+  /// False when no model can be made from the sky samples (the report says why).
+  bool Fit() {
     Stage stage("fit", report_, progress_);
     // Subsampled per image already; again over all images (the same as once over all samples).
     choice_.blue_fit_samples = SubsampleKeepingReliabilityApart(choice_.blue_fit_samples, settings_.subsampling);
     choice_.sky_fit_samples = SubsampleEvenlyOverDome(choice_.sky_fit_samples, settings_.subsampling);
-    model_ = ChooseSkyModel(choice_, o_);
+    try {
+      model_ = ChooseSkyModel(choice_, o_);
+    } catch (const ProcessingError& e) {
+      stage.Done("failed: " + std::string(e.what()));
+      Fail(rec_, e.what());
+      return false;
+    }
     report_.model = model_.report;
     stage.Done(report_.model.name + ": " + report_.model.reason);
+    return true;
   }
 
   void Veil() {
@@ -342,8 +350,7 @@ Reconstruction Reconstruct(const SegmentManifest& manifest, const ReconstructOpt
   if (!pipeline.Sun()) return rec;
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    if (!pipeline.Images()) return;
-    pipeline.Fit();
+    if (!pipeline.Images() || !pipeline.Fit()) return;
     pipeline.Veil();
     pipeline.Aggregate();
   });

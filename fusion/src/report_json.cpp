@@ -113,7 +113,8 @@ json ImageJson(const ImageReport& r) {
             {"offset", Vec(r.veil.offset)},
             {"standard_error", Vec(r.veil.standard_error)},
             {"sample_count", r.veil.sample_count},
-            {"note", r.veil.note}}},
+            {"note", r.veil.note},
+            {"clamped_values", r.veil.clamped_values}}},
           {"warnings", r.warnings}};
 }
 

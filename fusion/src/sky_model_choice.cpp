@@ -288,6 +288,15 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
     why << "no CIE overcast scale: " << e.what() << "; ";
   }
   const ScaleFitResult uniform = FitUniformSkyScale(in.sky_fit_samples, scale_options);
+  if (!ScaleIsUsable(uniform)) {
+    // Not even a uniform sky: the sky pixels carry no light in some channel (black images whose
+    // pixels the geometry alone took as sky). A dome of zeros would be no reconstruction.
+    std::ostringstream message;
+    message << "no usable sky model: the " << in.sky_fit_samples.size()
+            << " sky samples have a mean radiance of (" << uniform.scale.transpose()
+            << ") in R, G, B; a channel without light (black images?) gives no dome (" << why.str() << ")";
+    throw ProcessingError(message.str());
+  }
   report.reason = why.str() + "uniform sky";
   return ScaledModel(uniform, false, std::move(report));
 }

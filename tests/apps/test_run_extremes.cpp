@@ -63,6 +63,12 @@ void ExpectPhysicalRun(const fs::path& out) {
   }
   EXPECT_EQ(g["negative_model_values"], 0);
   EXPECT_EQ(g["non_finite_model_values"], 0);
+  // The veil correction's one clamp (a corrected value below zero read as zero) is counted.
+  for (const json& image : r["images"]) {
+    EXPECT_TRUE(image["veil"].contains("clamped_values")) << image["file"];
+    if (image["veil"]["clamped_values"].get<long long>() > 0)
+      std::cout << image["file"] << ": " << image["veil"]["clamped_values"] << " corrected values read as zero\n";
+  }
 }
 
 // `skydome eval`'s measures of a run against its segment's truth.
@@ -90,28 +96,30 @@ TEST(RunExtremes, EquatorOnTheAntimeridianAtNoonWithTheSunAtTheZenith) {
   ExpectPhysicalRun(out);
   const json r = ReadJsonFile(out / "report.json");
   EXPECT_LT(r["sun"]["zenith_deg"].get<double>(), 0.5);
-  // The lidar in UTM 60S: northings just under 1e7 m (LAS 1.4 header: max Y at byte 195, min Y 203).
+  // The lidar in UTM 60S: northings within a few tens of metres of 1e7 m, on both sides of it (the
+  // street crosses the equator too). LAS 1.4 header: max Y at byte 195, min Y at 203.
   std::ifstream las(seg / "lidar" / "segment.las", std::ios::binary);
   std::string header(375, '\0');
   las.read(header.data(), static_cast<std::streamsize>(header.size()));
-  EXPECT_GT(LasDouble(header, 203), 9.9999e6);
-  EXPECT_LT(LasDouble(header, 195), 1.0e7);
+  std::cout << "LAS northings " << LasDouble(header, 203) << " .. " << LasDouble(header, 195) << " m, eastings "
+            << LasDouble(header, 187) << " .. " << LasDouble(header, 179) << " m\n";
+  EXPECT_GT(LasDouble(header, 203), 1e7 - 200);
+  EXPECT_LT(LasDouble(header, 195), 1e7 + 200);
   EXPECT_EQ(r["masks"]["used"], "fused");
   EXPECT_GT(r["geometry"]["points"].get<long long>(), 10000);
-  // The street crosses longitude 180: its images lie on both sides of it.
-  const json manifest = ReadJsonFile(seg / "segment.json");
-  const skydome::EnuFrame frame({manifest["origin"]["lat"], manifest["origin"]["lon"], manifest["origin"]["height"]});
-  int east = 0, west = 0;
-  for (const json& image : manifest["images"]) {
-    const std::vector<double> p = image["position"].get<std::vector<double>>();
-    const double lon = frame.GeodeticFromEnu(Eigen::Vector3d(p[0], p[1], p[2])).lon_deg;
-    (lon > 0 ? east : west) += 1;
-  }
-  std::cout << "images east of 180: " << east << ", west: " << west << "\n";
+  // The street crosses longitude 180: the lidar's west edge lies east of 179.9 deg, its east edge
+  // west of -179.9 deg (UTM zone 60 runs on across the antimeridian).
+  const double north = 0.5 * (LasDouble(header, 203) + LasDouble(header, 195));
+  const double west_lon = skydome::GeodeticFromUtm(60, false, LasDouble(header, 187), north).y();
+  const double east_lon = skydome::GeodeticFromUtm(60, false, LasDouble(header, 179), north).y();
+  std::cout << "lidar from longitude " << west_lon << " to " << east_lon << " deg\n";
+  EXPECT_GT(west_lon, 179.9);
+  EXPECT_LT(east_lon, -179.9);
   const json e = Eval(seg, out);
-  std::cout << "equator: " << e.dump() << "\n";
-  EXPECT_LT(e["mask"]["error_rate"].get<double>(), 0.15);
-  EXPECT_LT(e["dome"]["rmse_rel_observed"].get<double>(), 0.3);
+  std::cout << "equator: mask " << e["mask"]["error_rate"] << ", dome " << e["dome"].dump() << "\n";
+  // Measured 0.076 and 0.106 (the bundled Paris sample: 0.049 and 0.080).
+  EXPECT_LT(e["mask"]["error_rate"].get<double>(), 0.12);
+  EXPECT_LT(e["dome"]["rmse_rel_observed"].get<double>(), 0.16);
 }
 
 TEST(RunExtremes, PolarDayWithTheSunLowInTheNorthAtMidnight) {
@@ -120,10 +128,20 @@ TEST(RunExtremes, PolarDayWithTheSunLowInTheNorthAtMidnight) {
   ExpectPhysicalRun(out);
   const json r = ReadJsonFile(out / "report.json");
   EXPECT_NEAR(r["sun"]["zenith_deg"].get<double>(), 90 - 11.7, 0.5);
+  // The sun behind a building: the front camera has it 20 deg off its axis, and the true world
+  // hides its whole disk (truth.json); the image is affected (the sun in front), its pixels there
+  // are the building's, and the dome stays physical.
+  const json truth = ReadJsonFile(seg / "truth" / "truth.json");
+  ASSERT_EQ(truth["images"][0]["file"], "images/front_000.png");
+  EXPECT_TRUE(truth["images"][0]["sun_in_view"].get<bool>());
+  EXPECT_EQ(truth["images"][0]["sun_visible_fraction"].get<double>(), 0.0);
+  EXPECT_LT(r["images"][0]["sun_angle_to_axis_deg"].get<double>(), 30.0);
+  EXPECT_TRUE(r["images"][0]["affected"].get<bool>());
   const json e = Eval(seg, out);
-  std::cout << "polar day: " << e.dump() << "\n";
-  EXPECT_LT(e["mask"]["error_rate"].get<double>(), 0.15);
-  EXPECT_LT(e["dome"]["rmse_rel_observed"].get<double>(), 0.3);
+  std::cout << "polar day: mask " << e["mask"]["error_rate"] << ", dome " << e["dome"].dump() << "\n";
+  // Measured 0.027 and 0.089.
+  EXPECT_LT(e["mask"]["error_rate"].get<double>(), 0.06);
+  EXPECT_LT(e["dome"]["rmse_rel_observed"].get<double>(), 0.14);
 }
 
 // The equator segment's time moved to the leap second 2016-12-31T23:59:60Z (noon on the
@@ -161,7 +179,8 @@ fs::path RewrittenSample(const std::string& name, const std::string& extension,
       image["file"] = file.replace_extension(extension).generic_string();
     }
   });
-  for (const json& image : ReadJsonFile(kSample / "segment.json")["images"]) {
+  const json original = ReadJsonFile(kSample / "segment.json");
+  for (const json& image : original["images"]) {
     const fs::path from = kSample / image["file"].get<std::string>();
     fs::path to = seg / image["file"].get<std::string>();
     fs::remove(to);
@@ -184,11 +203,14 @@ cv::Mat ToMat(const skydome::RawImage& raw, int type, double factor) {
   return m;
 }
 
-CliRun RunSample(const fs::path& seg, const fs::path& out) {
-  return RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() + " --preset fast --threads 2");
+// `masks`: "colour" where the images' storage is what is tested (no ray casting), "" for the
+// default fused masks.
+CliRun RunSample(const fs::path& seg, const fs::path& out, const std::string& masks = "colour") {
+  return RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() + " --preset fast --threads 2" +
+                (masks.empty() ? "" : " --masks " + masks));
 }
 
-// The 12-bit run of the sample with the same options, once per test process.
+// The 12-bit run of the sample with the same options (colour masks), once per test process.
 const fs::path& SampleRun() {
   static const fs::path out = [] {
     const fs::path o = skydome::test::ScratchDir() / "sample_12bit";
@@ -248,12 +270,16 @@ TEST(RunExtremes, EightBitInsteadOfTwelveBit) {
   const json e8 = Eval(seg, out), e12 = Eval(kSample, SampleRun());
   std::cout << "8-bit: dome vs 12-bit " << difference << "; eval 8-bit " << e8["dome"].dump() << "\n12-bit "
             << e12["dome"].dump() << "\n";
-  EXPECT_LT(difference, 0.1);
-  EXPECT_LT(e8["dome"]["rmse_rel_observed"].get<double>(), e12["dome"]["rmse_rel_observed"].get<double>() + 0.05);
+  // Measured 0.081 (the darkest sky pixels, a few DN in 8 bits, change the masks' edges) and
+  // 0.0674 against 0.0670.
+  EXPECT_LT(difference, 0.15);
+  EXPECT_LT(e8["dome"]["rmse_rel_observed"].get<double>(), e12["dome"]["rmse_rel_observed"].get<double>() + 0.02);
 }
 
 // Every stored value at full scale, or zero: nothing is known of the sky. Exit 1, report.json
-// saying why, no dome.
+// saying why, no dome. Saturated pixels are never sky; black ones the fused masks may take as sky
+// where the geometry sees open sky, and then no model has light: "no usable sky model" (before
+// this was caught, a dome of zeros was written with exit 0).
 TEST(RunExtremes, FullySaturatedOrBlackImagesExitOneWithAReport) {
   for (const double value : {4095.0, 0.0}) {
     const std::string name = value > 0 ? "saturated" : "black";
@@ -266,16 +292,18 @@ TEST(RunExtremes, FullySaturatedOrBlackImagesExitOneWithAReport) {
         },
         [](json&) {});
     const fs::path out = seg / "out";
-    const CliRun run = RunSample(seg, out);
+    const CliRun run = RunSample(seg, out, "");
     EXPECT_EQ(run.exit_code, 1) << name << ": " << run.output;
     ASSERT_TRUE(fs::exists(out / "report.json")) << name;
     const json r = ReadJsonFile(out / "report.json");
-    std::cout << name << ": " << r["failure"] << "\n";
+    const std::string failure = r["failure"].get<std::string>();
+    std::cout << name << ": " << failure << "\n";
     EXPECT_EQ(r["status"], "failed") << name;
-    EXPECT_TRUE(Has(r["failure"].get<std::string>(), "no sky pixel")) << r["failure"];
+    EXPECT_TRUE(Has(failure, value > 0 ? "no sky pixel" : "no usable sky model")) << failure;
+    EXPECT_TRUE(Has(run.output, failure.substr(0, 30))) << run.output;
     EXPECT_FALSE(fs::exists(out / "dome.exr")) << name;
     for (const json& image : r["images"]) {
-      EXPECT_EQ(image["sky_pixels"], 0) << name;
+      if (value > 0) EXPECT_EQ(image["sky_pixels"], 0) << name;
       if (value > 0) EXPECT_EQ(image["overexposed_pixels"], 480 * 360) << name;
     }
   }

@@ -121,6 +121,21 @@ TEST(ImageSkySamples, StrideScalesTheWeightAndShiftClampsAtZero) {
   EXPECT_EQ(samples[0].rgb.z(), 0.0f);       // shifted below 0: 0
 }
 
+// Every value read as zero is counted: the sky pixels 1, 2, 3, 4, 6, 7 hold 1 + i + 0.1 c (pixel 2's
+// R is -0.5); a shift of -4.5 takes below zero every channel of pixels 1, 2 and 3 (1 + i + 0.2 <= 4.2)
+// and none of 4, 6, 7 (>= 5): 9 values.
+TEST(ImageSkySamples, ValuesBelowZeroAreCounted) {
+  TinyImage t;
+  ImageSampling s;
+  long long clamped = 0;
+  ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s, &clamped);
+  EXPECT_EQ(clamped, 1);  // the HDR noise alone
+  s.shift = Eigen::Vector3f::Constant(-4.5f);
+  clamped = 0;
+  ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s, &clamped);
+  EXPECT_EQ(clamped, 9);
+}
+
 TEST(ImageSkySamples, PerDirectionReliabilityFollowsTheAngleToTheSun) {
   TinyImage t;
   ImageSampling s;

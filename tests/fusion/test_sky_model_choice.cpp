@@ -183,6 +183,20 @@ TEST(ChooseSkyModel, ACleanSkyMeetsNoNegativeValueAndCountsTheHorizonGuardPixels
   EXPECT_EQ(model.report.guards.horizon_guard_pixels, 512);
 }
 
+// Sky samples without light (black images the fused masks took as sky where the geometry sees
+// open sky): no model, a ProcessingError that says so, rather than a uniform sky of zero.
+TEST(ChooseSkyModel, SkySamplesWithoutLightAreAProcessingError) {
+  ModelChoiceInputs in;
+  in.sky_fit_samples = SpiralSamples(300, [](const Eigen::Vector3d&) { return Eigen::Vector3d::Zero(); });
+  in.sky_pixels = 300;
+  try {
+    ChooseSkyModel(in, ReconstructOptions{});
+    FAIL() << "no throw";
+  } catch (const ProcessingError& e) {
+    EXPECT_NE(std::string(e.what()).find("no usable sky model"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ChooseSkyModel, NoSampleIsAProcessingError) {
   EXPECT_THROW(ChooseSkyModel(ModelChoiceInputs{}, ReconstructOptions{}), ProcessingError);
 }

@@ -37,11 +37,13 @@ struct ImageSampling {
 };
 
 /// The samples of the pixels whose label is sky (non-zero) and whose solid angle is > 0, in pixel
-/// order. Negative radiance (noise of an HDR source) is read as 0, as the mask does. Throws InputError if the sizes disagree or the stride is < 1.
+/// order. A value below 0 after the shift (a veil offset above the pixel, or noise of an HDR
+/// source) is read as 0, as the mask does, and counted in `clamped_values` when it is given (one
+/// per channel value). Throws InputError if the sizes disagree or the stride is < 1.
 std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
                                        std::span<const std::uint8_t> labels,
                                        std::span<const Eigen::Vector3f> rays_world,
                                        std::span<const float> solid_angle_sr,
-                                       const ImageSampling& sampling);
+                                       const ImageSampling& sampling, long long* clamped_values = nullptr);
 
 }  // namespace skydome

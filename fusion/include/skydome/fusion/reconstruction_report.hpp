@@ -90,6 +90,9 @@ struct VeilReport {
   Eigen::Vector3d standard_error = Eigen::Vector3d::Zero();  ///< same units
   int sample_count = 0;
   std::string note;  ///< why not applied, when not
+  /// Corrected sample values (one per channel) that fell below zero and were read as zero: the
+  /// offset is above the darkest sky of the image. Said in the image's warnings when > 0.
+  long long clamped_values = 0;
 };
 
 struct ImageReport {
