@@ -73,7 +73,7 @@ void ExpectPhysicalRun(const fs::path& out) {
 
 // `skydome eval`'s measures of a run against its segment's truth.
 json Eval(const fs::path& segment, const fs::path& out) {
-  const CliRun run = RunCli("eval --truth " + (segment / "truth").string() + " --result " + out.string() + " --json");
+  const CliRun run = RunCli("eval --truth " + (segment / "truth").string() + " --result " + out.string() + " --json --no-light");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   const std::size_t brace = run.output.find('{');
   if (brace == std::string::npos) return json::object();
