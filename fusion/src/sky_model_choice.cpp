@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -188,8 +189,8 @@ std::string DirectionText(const Eigen::Vector3d& d) {
   const ZenithAzimuth za = ZenithAzimuthFromEnu(d);
   std::ostringstream s;
   s.precision(4);
-  s << "zenith " << za.zenith_rad * 180 / std::acos(-1.0) << " deg, azimuth " << za.azimuth_rad * 180 / std::acos(-1.0)
-    << " deg";
+  constexpr double kRadToDeg = 180 / std::numbers::pi;
+  s << "zenith " << za.zenith_rad * kRadToDeg << " deg, azimuth " << za.azimuth_rad * kRadToDeg << " deg";
   return s.str();
 }
 
