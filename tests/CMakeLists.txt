@@ -68,4 +68,9 @@ if(SKYDOME_BUILD_APPS AND TARGET skydome_simulation)
     set_tests_properties(fixture.run_extremes_${site} PROPERTIES
       FIXTURES_SETUP run_extremes FIXTURES_REQUIRED synth_extremes)
   endforeach()
+  # The bundled sample with colour masks: what the rewritten (EXR, 8-bit) copies of it are held to.
+  add_test(NAME fixture.run_extremes_sample
+    COMMAND $<TARGET_FILE:skydome_cli> run "${PROJECT_SOURCE_DIR}/samples/street-clear/segment.json"
+            -o "${extremes_dir}/sample_run" --preset fast --threads 2 --masks colour)
+  set_tests_properties(fixture.run_extremes_sample PROPERTIES FIXTURES_SETUP run_extremes)
 endif()

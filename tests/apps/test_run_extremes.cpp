@@ -210,14 +210,10 @@ CliRun RunSample(const fs::path& seg, const fs::path& out, const std::string& ma
                 (masks.empty() ? "" : " --masks " + masks));
 }
 
-// The 12-bit run of the sample with the same options (colour masks), once per test process.
+// The 12-bit run of the sample with the same options (colour masks): fixture.run_extremes_sample.
 const fs::path& SampleRun() {
-  static const fs::path out = [] {
-    const fs::path o = skydome::test::ScratchDir() / "sample_12bit";
-    const CliRun run = RunSample(kSample, o);
-    EXPECT_EQ(run.exit_code, 0) << run.output;
-    return o;
-  }();
+  static const fs::path out = kExtremes / "sample_run";
+  if (!fs::exists(out / "dome.exr")) ADD_FAILURE() << "fixture run_extremes_sample not made";
   return out;
 }
 
