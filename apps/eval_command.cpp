@@ -108,6 +108,19 @@ void PrintDomes(const Evaluation& e) {
   }
 }
 
+void PrintSeams(const SeamEvaluation& s) {
+  const auto value = [](const std::optional<double>& v) {
+    return v ? Percent(*v) : std::string("     -");
+  };
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "\nSeams (report.json, truth-free): RMS relative disagreement of the images where two "
+                "or more overlap (%%), over %lld dome pixels (%.3f sr)\n  uncorrected %s\n  "
+                "corrected   %s\n",
+                s.pixels, s.solid_angle_sr, value(s.uncorrected).c_str(), value(s.corrected).c_str());
+  std::cout << line;
+}
+
 /// The light simulation (paper section 4.2) when the truth folder holds truth.json and a result
 /// dome; a segment whose world cannot be rebuilt from it (not made by synth) is a warning.
 void AddLight(const EvalArgs& args, Evaluation& evaluation) {
@@ -172,6 +185,7 @@ void Run(const EvalArgs& args) {
   std::cout << "skydome eval: " << args.result << " against " << args.truth << "\n\n";
   if (evaluation.masks) PrintMasks(*evaluation.masks);
   if (evaluation.corrected || evaluation.model || evaluation.uncorrected) PrintDomes(evaluation);
+  if (evaluation.seams) PrintSeams(*evaluation.seams);
   if (evaluation.light) {
     std::cout << FormatLight(*evaluation.light);
   } else {

@@ -7,9 +7,16 @@
 //       [--closing LIST] SEGMENT_DIR...
 //       the grid search (LIST: comma-separated values replacing the built-in list): prints the
 //       best settings and the header defaults' scores.
+//   bench_tune_colour_masks --regime [--switch LIST] [--c-b LIST] [--c-min LIST] [--grey LIST]
+//       [--neutral LIST] SEGMENT_DIR...
+//       the sky regimes (docs/colour_masks.md, "Sky regimes"): each segment's blue-sky share at the
+//       clear (header) set, then a grid over the switch and eq. 1's overcast set (c_b, c_min,
+//       grey, neutral saturation; bloom and morphology the header's), each segment scored with the set its share
+//       gives it.
 //   bench_tune_colour_masks --evaluate [--preview-dir DIR] SEGMENT_DIR...
-//       the header defaults only, through ComputeColourSkyMask itself: per segment error rate,
-//       false and missed sky, false sky per truth class, blue-sky purity; previews if asked.
+//       the header defaults only, through ComputeColourSkyMask itself, with the regime the
+//       pipeline would choose per segment: per segment regime, error rate, false and missed sky,
+//       false sky per truth class, blue-sky purity; previews if asked.
 //
 // Which pose: the mask's horizon cut uses the manifest's GIVEN pose (what the pipeline sees); the
 // score counts the pixels above the horizon of the TRUE pose (truth.json) and not overexposed, as
@@ -42,6 +49,7 @@
 #include "skydome/segmentation/morphology.hpp"
 #include "skydome/segmentation/overexposure.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
+#include "skydome/segmentation/sky_regime.hpp"
 
 namespace {
 
@@ -88,6 +96,7 @@ struct TuneImage {
   std::vector<double> spread;
   std::vector<double> ratio;
   std::vector<double> smallest_scale;
+  std::vector<double> brightest;  // max of the white-balanced radiance (the neutral rule's max)
   std::vector<std::uint8_t> cut;  // below the given horizon, no ray, or overexposed
   std::vector<std::uint8_t> overexposed;
   std::map<int, std::vector<std::uint8_t>> bloom;  // per radius in kBloom (overexposed included)
@@ -98,6 +107,7 @@ struct TuneImage {
 
 struct TuneSegment {
   std::string name;
+  skydome::BlueSkyCount blue;  // at the clear (header) set, as the pipeline counts it
   std::vector<std::unique_ptr<skydome::FlatField>> flats;  // MaskInputs point into these
   std::vector<TuneImage> images;
 };
@@ -170,6 +180,7 @@ void PrecomputeColour(TuneImage& image) {
   image.spread.resize(n);
   image.ratio.resize(n);
   image.smallest_scale.resize(n);
+  image.brightest.resize(n);
   const auto& in = image.inputs;
   for (std::size_t i = 0; i < n; ++i) {
     std::array<float, 3> l{};
@@ -184,7 +195,8 @@ void PrecomputeColour(TuneImage& image) {
     }
     image.dn_max[i] = std::max({dn[0], dn[1], dn[2]});
     const double r = l[0], g = l[1], b = l[2];
-    image.spread[i] = std::max({r, g, b}) - std::min({r, g, b});
+    image.brightest[i] = std::max({r, g, b});
+    image.spread[i] = image.brightest[i] - std::min({r, g, b});
     image.ratio[i] = image.spread[i] > 0.0 ? (r - b) / image.spread[i] : 0.0;
     image.smallest_scale[i] = smallest;
   }
@@ -267,7 +279,8 @@ std::vector<std::uint8_t> FastSkySet(const TuneImage& image, const SkyMaskOption
     if (pass) {
       const double grey = o.sky.grey_noise_fraction * full / image.smallest_scale[i];
       const double s = image.spread[i];
-      pass = s <= grey || s <= 0.0 || image.ratio[i] < o.sky.c_b;
+      pass = s <= grey || s <= 0.0 || s <= o.sky.neutral_saturation_max * image.brightest[i] ||
+             image.ratio[i] < o.sky.c_b;
     }
     sky[i] = pass ? 1 : 0;
     colour_rejected[i] = pass ? 0 : 1;
@@ -319,16 +332,17 @@ Score ScoreSetting(const std::vector<TuneSegment>& segments, const SkyMaskOption
 
 std::string Describe(const SkyMaskOptions& o) {
   char text[200];
-  std::snprintf(text, sizeof text, "%5.2f %6.3f %6.3f %3d %3d %7.4f %3d", o.sky.c_b,
-                o.sky.c_min_fraction, o.sky.grey_noise_fraction, o.bloom_radius_px,
+  std::snprintf(text, sizeof text, "%5.2f %6.3f %6.3f %5.3f %3d %3d %7.4f %3d", o.sky.c_b,
+                o.sky.c_min_fraction, o.sky.grey_noise_fraction, o.sky.neutral_saturation_max,
+                o.bloom_radius_px,
                 o.morphology.opening_radius_px, o.morphology.min_component_fraction,
                 o.morphology.closing_radius_px);
   return text;
 }
 
 void PrintHeader() {
-  std::printf("%-6s %5s %6s %6s %3s %3s %7s %3s | %8s %8s %8s %8s\n", "rank", "c_b", "c_min",
-              "grey", "blm", "opn", "mincomp", "cls", "cost", "error", "false", "missed");
+  std::printf("%-6s %5s %6s %6s %5s %3s %3s %7s %3s | %8s %8s %8s %8s\n", "rank", "c_b", "c_min",
+              "grey", "neut", "blm", "opn", "mincomp", "cls", "cost", "error", "false", "missed");
 }
 
 void PrintScore(const std::string& label, const Score& s) {
@@ -396,9 +410,9 @@ void PrintTop(const char* title, const std::vector<Score>& scores, std::size_t t
 }
 
 // The fast path must give ComputeColourSkyMask's sky set exactly: checked at the defaults.
-long long CheckFastPath(const std::vector<TuneSegment>& segments) {
+long long CheckFastPath(const std::vector<TuneSegment>& segments,
+                        const SkyMaskOptions& defaults = {}) {
   long long differ = 0;
-  const SkyMaskOptions defaults;
   for (const auto& segment : segments) {
     for (const auto& image : segment.images) {
       const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, defaults);
@@ -432,6 +446,117 @@ int RunGrid(const std::vector<TuneSegment>& segments, double false_weight, std::
   PrintPerSegment(segments, best);
   std::printf("\nheader defaults, per segment:\n");
   PrintPerSegment(segments, ScoreSetting(segments, defaults, false_weight));
+  return 0;
+}
+
+// The pipeline's count for the regime switch: blue light among the lit pixels (SkyMask).
+skydome::BlueSkyCount CountBlueSky(const TuneSegment& segment) {
+  skydome::BlueSkyCount count;
+  for (const auto& image : segment.images) {
+    const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, {});
+    count.blue_light_pixels += static_cast<long long>(mask.blue_light_pixels);
+    count.lit_pixels += static_cast<long long>(mask.lit_pixels);
+  }
+  return count;
+}
+
+SkyMaskOptions WithColour(const skydome::SkyColourOptions& sky) {
+  SkyMaskOptions o;
+  o.sky = sky;
+  return o;
+}
+
+std::vector<double> kSwitch = {0.0001, 0.0003, 0.001, 0.003, 0.01, 0.03};
+std::vector<double> kOvercastCb = {-0.9, 0.0, 0.5, 1.0};
+std::vector<double> kOvercastCMin = {0.05, 0.08, 0.10, 0.12, 0.15, 0.20, 0.25};
+std::vector<double> kOvercastGrey = {0.0};
+std::vector<double> kOvercastNeutral = {0.0, 0.05, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.25, 0.30};
+
+struct RegimeScore {
+  double share_switch = 0;
+  skydome::SkyColourOptions overcast;
+  std::vector<Counts> per_segment;
+  std::vector<bool> overcast_segment;
+  double cost = 0, mean_false = 0, mean_missed = 0;
+};
+
+int RunRegime(std::vector<TuneSegment>& segments, double false_weight, std::size_t top) {
+  std::printf("blue-light share (the regime switch's), per segment:\n");
+  for (auto& segment : segments) {
+    segment.blue = CountBlueSky(segment);
+    std::printf("  %-20s %10lld of %10lld lit pixels: %.5f\n", segment.name.c_str(),
+                segment.blue.blue_light_pixels, segment.blue.lit_pixels, segment.blue.Share());
+  }
+  skydome::SkyColourOptions check = skydome::OvercastColourOptions();
+  const long long differ = CheckFastPath(segments, WithColour(check));
+  std::printf("fast path vs ComputeColourSkyMask at the header's overcast set: %lld pixels differ\n",
+              differ);
+  if (differ != 0) return 1;
+  // Per segment and overcast set, the counts do not depend on the switch: score each set once.
+  std::vector<skydome::SkyColourOptions> sets;
+  for (double c_b : kOvercastCb)
+    for (double c_min : kOvercastCMin)
+      for (double grey : kOvercastGrey)
+        for (double neutral : kOvercastNeutral) {
+          skydome::SkyColourOptions o;
+          o.c_b = c_b;
+          o.c_min_fraction = c_min;
+          o.grey_noise_fraction = grey;
+          o.neutral_saturation_max = neutral;
+          sets.push_back(o);
+        }
+  const Score clear = ScoreSetting(segments, SkyMaskOptions{}, false_weight);
+  std::vector<Score> overcast(sets.size());
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    overcast[k] = ScoreSetting(segments, WithColour(sets[k]), false_weight);
+    if ((k + 1) % 50 == 0) std::fprintf(stderr, "regime: %zu of %zu sets\n", k + 1, sets.size());
+  }
+  std::vector<RegimeScore> scores;
+  for (double share_switch : kSwitch) {
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      RegimeScore r;
+      r.share_switch = share_switch;
+      r.overcast = sets[k];
+      for (std::size_t s = 0; s < segments.size(); ++s) {
+        const bool is_overcast = segments[s].blue.Share() < share_switch;
+        const Counts& c = is_overcast ? overcast[k].per_segment[s] : clear.per_segment[s];
+        r.per_segment.push_back(c);
+        r.overcast_segment.push_back(is_overcast);
+        r.mean_false += c.FalseRate() / double(segments.size());
+        r.mean_missed += c.MissedRate() / double(segments.size());
+      }
+      r.cost = r.mean_missed + false_weight * r.mean_false;
+      scores.push_back(std::move(r));
+    }
+  }
+  std::stable_sort(scores.begin(), scores.end(),
+                   [](const RegimeScore& a, const RegimeScore& b) { return a.cost < b.cost; });
+  std::printf("\nclear set everywhere: cost %.5f false %.5f missed %.5f\n", clear.cost,
+              clear.mean_false, clear.mean_missed);
+  std::printf("\n%-5s %8s %5s %6s %6s %7s | %8s %8s %8s | overcast segments\n", "rank", "switch",
+              "c_b", "c_min", "grey", "neutral", "cost", "false", "missed");
+  for (std::size_t k = 0; k < std::min(top, scores.size()); ++k) {
+    const RegimeScore& r = scores[k];
+    std::string which;
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      if (r.overcast_segment[s]) which += segments[s].name + " ";
+    }
+    std::printf("%-5zu %8.4f %5.2f %6.3f %6.3f %7.3f | %8.5f %8.5f %8.5f | %s\n", k + 1,
+                r.share_switch, r.overcast.c_b, r.overcast.c_min_fraction,
+                r.overcast.grey_noise_fraction, r.overcast.neutral_saturation_max, r.cost,
+                r.mean_false, r.mean_missed, which.c_str());
+  }
+  const RegimeScore& best = scores.front();
+  std::printf("\nbest, per segment:\n| segment | regime | error | false sky | missed sky |\n"
+              "| --- | --- | --- | --- | --- |\n");
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Counts& c = best.per_segment[s];
+    std::printf("| %s | %s | %.4f | %.4f | %.4f |\n", segments[s].name.c_str(),
+                best.overcast_segment[s] ? "overcast" : "clear", c.ErrorRate(), c.FalseRate(),
+                c.MissedRate());
+  }
+  std::printf("| mean | | %.4f | %.4f | %.4f |\n", best.mean_false + best.mean_missed,
+              best.mean_false, best.mean_missed);
   return 0;
 }
 
@@ -472,18 +597,23 @@ void PrintClassStats(const TuneSegment& segment) {
 // The header defaults through the library itself, with the breakdown and optional previews.
 int RunEvaluate(const std::vector<TuneSegment>& segments, const fs::path& preview_dir,
                 bool class_stats) {
-  const SkyMaskOptions defaults;
-  std::printf("header defaults: %s (c_b c_min grey bloom opening mincomp closing)\n",
-              Describe(defaults).c_str());
-  std::printf("| segment | error | false sky | missed sky | false: building | window | vegetation | "
-              "ground | other | blue-sky purity |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
-              "--- | --- |\n");
+  const skydome::SkyRegimeOptions regimes;
+  std::printf("header defaults: clear %s, overcast %s (c_b c_min grey neutral bloom opening mincomp closing),"
+              " overcast below a blue-sky share of %g\n",
+              Describe(WithColour(regimes.clear)).c_str(),
+              Describe(WithColour(regimes.overcast)).c_str(), regimes.overcast_below_blue_share);
+  std::printf("| segment | regime | blue share | error | false sky | missed sky | false: building | "
+              "window | vegetation | ground | other | blue-sky purity |\n| --- | --- | --- | --- | "
+              "--- | --- | --- | --- | --- | --- | --- | --- |\n");
   Counts all;
   for (const auto& segment : segments) {
     if (class_stats) PrintClassStats(segment);
+    const skydome::BlueSkyCount blue = CountBlueSky(segment);
+    const skydome::SkyRegime regime = skydome::ChooseSkyRegime(blue, regimes);
+    const SkyMaskOptions options = WithColour(skydome::ColourOptionsFor(regime, regimes));
     Counts seg;
     for (const auto& image : segment.images) {
-      const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, defaults);
+      const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, options);
       std::vector<std::uint8_t> sky(mask.labels.size());
       for (std::size_t i = 0; i < sky.size(); ++i) sky[i] = mask.labels[i] != 0;
       Counts c = CountAgainstTruth(image, sky);
@@ -503,8 +633,8 @@ int RunEvaluate(const std::vector<TuneSegment>& segments, const fs::path& previe
     }
     all.Add(seg);
     auto share = [&](int cls) { return seg.counted ? double(seg.false_by_class[cls]) / seg.counted : 0.0; };
-    std::printf("| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.3f |\n",
-                segment.name.c_str(), seg.ErrorRate(), seg.FalseRate(), seg.MissedRate(), share(4),
+    std::printf("| %s | %s | %.5f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.3f |\n",
+                segment.name.c_str(), skydome::ToString(regime).c_str(), blue.Share(), seg.ErrorRate(), seg.FalseRate(), seg.MissedRate(), share(4),
                 share(5), share(6), share(7), share(8),
                 seg.blue ? double(seg.blue_true_sky) / seg.blue : 0.0);
   }
@@ -520,6 +650,7 @@ int main(int argc, char** argv) {
   std::size_t top = 15;
   int threads = 2;
   bool evaluate = false;
+  bool regime = false;
   bool class_stats = false;
   fs::path preview_dir;
   std::vector<fs::path> dirs;
@@ -534,10 +665,13 @@ int main(int argc, char** argv) {
       else if (arg == "--top") top = std::stoul(next());
       else if (arg == "--threads") threads = std::stoi(next());
       else if (arg == "--evaluate") evaluate = true;
+      else if (arg == "--regime") regime = true;
+      else if (arg == "--switch") kSwitch = ParseList<double>(next());
+      else if (arg == "--neutral") kOvercastNeutral = ParseList<double>(next());
       else if (arg == "--class-stats") class_stats = true;
-      else if (arg == "--c-b") kCb = ParseList<double>(next());
-      else if (arg == "--c-min") kCMin = ParseList<double>(next());
-      else if (arg == "--grey") kGrey = ParseList<double>(next());
+      else if (arg == "--c-b") kCb = kOvercastCb = ParseList<double>(next());
+      else if (arg == "--c-min") kCMin = kOvercastCMin = ParseList<double>(next());
+      else if (arg == "--grey") kGrey = kOvercastGrey = ParseList<double>(next());
       else if (arg == "--bloom") kBloom = ParseList<int>(next());
       else if (arg == "--opening") kOpening = ParseList<int>(next());
       else if (arg == "--min-component") kMinComponent = ParseList<double>(next());
@@ -554,7 +688,9 @@ int main(int argc, char** argv) {
       segments.push_back(LoadSegment(dir));
       std::fprintf(stderr, "loaded %s (%zu images)\n", dir.c_str(), segments.back().images.size());
     }
-    return evaluate ? RunEvaluate(segments, preview_dir, class_stats) : RunGrid(segments, false_weight, top);
+    if (evaluate) return RunEvaluate(segments, preview_dir, class_stats);
+    if (regime) return RunRegime(segments, false_weight, top);
+    return RunGrid(segments, false_weight, top);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_tune_colour_masks: %s\n", e.what());
     return 2;

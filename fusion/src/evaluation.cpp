@@ -310,6 +310,35 @@ DomeEvaluation EvaluateDomeFile(const std::string& name, const fs::path& file,
   return evaluation;
 }
 
+// report.json's "seams" (written by skydome run): absent or null gives nullopt; a report that is
+// there but not JSON, or seams of the wrong shape, is bad input.
+std::optional<SeamEvaluation> ReadSeams(const fs::path& report_path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(report_path, ec)) return std::nullopt;
+  const json report = ParseJsonFile(report_path);
+  if (!report.is_object() || !report.contains("seams") || report["seams"].is_null()) {
+    return std::nullopt;
+  }
+  try {
+    const json& seams = report.at("seams");
+    SeamEvaluation out;
+    const auto rms = [&](const char* key) -> std::optional<double> {
+      const json& s = seams.at(key);
+      if (s.is_null() || s.at("rms_relative").is_null()) return std::nullopt;
+      return s.at("rms_relative").get<double>();
+    };
+    out.uncorrected = rms("uncorrected");
+    out.corrected = rms("corrected");
+    if (!seams.at("uncorrected").is_null()) {
+      out.pixels = seams["uncorrected"].at("pixels").get<long long>();
+      out.solid_angle_sr = seams["uncorrected"].at("solid_angle_sr").get<double>();
+    }
+    return out;
+  } catch (const json::exception& e) {
+    throw InputError(Where(report_path, "seams") + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 Evaluation EvaluateResult(const fs::path& truth_dir_in, const fs::path& result_dir,
@@ -352,6 +381,7 @@ Evaluation EvaluateResult(const fs::path& truth_dir_in, const fs::path& result_d
                                   " not found: the mask measures are left out");
   }
 
+  evaluation.seams = ReadSeams(result_dir / "report.json");
   if (any_dome) {
     const Dome truth_dome = ReadDomeExr(truth.dome);
     evaluation.sun_dir_enu = SunDirection(truth);

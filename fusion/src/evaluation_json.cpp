@@ -153,6 +153,15 @@ std::string EvaluationToJson(const Evaluation& evaluation, int indent) {
     }
     j["confusion"] = ConfusionJson(evaluation.masks->pooled);
   }
+  // Truth-free, from the run's report.json (docs/dome_aggregation.md, "Seams").
+  j["seams"] = nullptr;
+  if (evaluation.seams) {
+    const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+    j["seams"] = {{"uncorrected", opt(evaluation.seams->uncorrected)},
+                  {"corrected", opt(evaluation.seams->corrected)},
+                  {"pixels", evaluation.seams->pixels},
+                  {"solid_angle_sr", evaluation.seams->solid_angle_sr}};
+  }
   // Paper section 4.2 (docs/light_simulation.md): null when it was not run.
   j["light"] = evaluation.light ? LightJson(*evaluation.light) : json(nullptr);
   j["warnings"] = evaluation.warnings;

@@ -154,6 +154,11 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   r.geometry_rays_copied_coarse_to_fine = static_cast<long long>(mask.rays_copied_coarse_to_fine);
   r.no_sky_in_view = mask.no_sky_in_view;
   CountLabels(mask.mask, world.radiance, r);
+  result.lit_pixels = static_cast<long long>(mask.mask.lit_pixels);
+  result.blue_light_pixels = static_cast<long long>(mask.mask.blue_light_pixels);
+  // Reasons are exclusive and tested in order: overexposed means above the horizon.
+  result.overexposed_above_horizon = static_cast<long long>(
+      mask.mask.reason_counts[static_cast<int>(MaskReason::kOverexposed)]);
   result.labels = std::move(mask.mask.labels);
 
   const ImageSampling sampling = SamplingOf(index, r, settings, spec);

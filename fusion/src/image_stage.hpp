@@ -47,6 +47,9 @@ struct ImageStageSettings {
 struct ImageResult {
   ImageReport report;
   std::vector<std::uint8_t> labels;
+  long long lit_pixels = 0;         ///< for the colour regime switch (SkyMask)
+  long long blue_light_pixels = 0;
+  long long overexposed_above_horizon = 0;  ///< for the failure line when no sky is left
   std::vector<SkySample> blue_fit;  ///< blue sky, reliable and affected subsampled apart
   std::vector<SkySample> sky_fit;   ///< every sky label, subsampled
   std::optional<DomeAccumulator> raw;

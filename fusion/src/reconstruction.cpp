@@ -14,7 +14,9 @@
 #include "skydome/core/error.hpp"
 #include "skydome/core/solar_position.hpp"
 #include "skydome/fusion/sky_model_choice.hpp"
+#include "skydome/segmentation/sky_regime.hpp"
 #include "skydome/sky/dome_aggregation.hpp"
+#include "skydome/sky/dome_seams.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
 
 #ifndef SKYDOME_VERSION
@@ -85,6 +87,8 @@ struct PhaseOne {
   std::vector<ImageResult> images;
   std::optional<DomeAccumulator> raw_total;
   std::optional<DomeAccumulator> reliable_total;  ///< the images not affected, in image order
+  std::optional<DomeSeamAccumulator> raw_seams;       ///< every image's raw accumulation
+  std::optional<DomeSeamAccumulator> reliable_seams;  ///< the images not affected
 };
 
 PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
@@ -93,6 +97,8 @@ PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
   out.images.resize(m.images.size());
   out.raw_total.emplace(settings.grid);
   out.reliable_total.emplace(settings.grid);
+  out.raw_seams.emplace(settings.grid);
+  out.reliable_seams.emplace(settings.grid);
   const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
   for (std::size_t begin = 0; begin < m.images.size(); begin += batch) {
     const std::size_t end = std::min(m.images.size(), begin + batch);
@@ -103,8 +109,10 @@ PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
       ImageResult& image = out.images[i];
       if (!image.raw) continue;
       out.raw_total->Merge(*image.raw);
+      out.raw_seams->AddImage(*image.raw);
       if (!image.report.affected) {
         out.reliable_total->Merge(*image.raw);
+        out.reliable_seams->AddImage(*image.raw);
       }
       image.raw.reset();  // phase two reads the image again
     }
@@ -132,6 +140,8 @@ void RequireFiniteNonNegative(const Dome& dome, const std::string& name) {
 }
 
 constexpr double kCivilTwilightDeg = 6.0;
+// The evaluation's sun cap (docs/evaluation.md): the circumsolar sky no camera sees unclipped.
+constexpr double kSeamSunExclusionDeg = 3.0;
 
 void Fail(Reconstruction& rec, const std::string& why) {
   rec.report.status = "failed";
@@ -208,6 +218,9 @@ class Pipeline {
     cameras_ = fusion_internal::PrepareCameras(m_);
     LoadGeometry();
     one_ = RunImages(m_, cameras_, settings_, threads_);
+    if (ChooseColourRegime() == SkyRegime::kOvercast) {
+      one_ = RunImages(m_, cameras_, settings_, threads_);  // the masks again, cloud-accepting
+    }
     for (const ImageResult& image : one_.images) {
       const ImageReport& r = image.report;
       report_.geometry.rays += r.geometry_rays;
@@ -234,18 +247,69 @@ class Pipeline {
     }
     stage.Done(std::to_string(processed) + " of " + std::to_string(m_.images.size()) +
                " images read, " + std::to_string(choice_.sky_pixels) + " sky pixels, " +
-               std::to_string(choice_.blue_sky_pixels) + " blue sky");
+               std::to_string(choice_.blue_sky_pixels) + " blue sky; colour regime " +
+               report_.colour_regime.name);
     if (processed == 0) {
       Fail(rec_, "no image could be read (" + std::to_string(m_.images.size()) +
                      " skipped: see images[].warnings)");
       return false;
     }
     if (choice_.sky_pixels == 0) {
+      long long lit = 0, clipped = 0;
+      for (const ImageResult& image : one_.images) {
+        lit += image.lit_pixels;
+        clipped += image.overexposed_above_horizon;
+      }
+      const long long above = lit + clipped;
+      const double share = above > 0 ? double(clipped) / double(above) : 0.0;
       Fail(rec_, "no sky pixel in any image: no dome can be made (" + std::to_string(processed) +
-                     " images read; see images[] for the counts)");
+                     " images read, colour regime " + report_.colour_regime.name + "; " +
+                     std::to_string(clipped) + " of " + std::to_string(above) +
+                     " pixels above the horizon overexposed (" + Fixed(100.0 * share, 1) +
+                     " %)" + (share > 0.2 ? ": the sky is likely clipped, the exposure too long for it" : "") +
+                     "; see images[] for the counts)");
       return false;
     }
     return true;
+  }
+
+  /// The colour masks' regime (docs/colour_masks.md, "Sky regimes"), decided on the first pass's
+  /// clear-set masks; with kOvercast the caller runs the images again with the overcast set.
+  SkyRegime ChooseColourRegime() {
+    const SkyRegimeOptions regimes;
+    BlueSkyCount count;
+    for (const ImageResult& image : one_.images) {
+      if (!image.report.processed) continue;
+      count.blue_light_pixels += image.blue_light_pixels;
+      count.lit_pixels += image.lit_pixels;
+    }
+    ColourRegimeReport& r = report_.colour_regime;
+    r.blue_share = count.Share();
+    r.overcast_below = regimes.overcast_below_blue_share;
+    SkyRegime regime = ChooseSkyRegime(count, regimes);
+    const std::string share = "blue light (eq. 2, above " +
+                              Fixed(100.0 * settings_.mask.colour.blue_light_floor_fraction, 0) +
+                              " % of full scale) in " + std::to_string(count.blue_light_pixels) +
+                              " of " + std::to_string(count.lit_pixels) +
+                              " pixels above the horizon and not overexposed (" +
+                              Fixed(100.0 * r.blue_share, 3) + " %)";
+    const std::string below = " the switch at " + Fixed(100.0 * r.overcast_below, 3) + " %";
+    if (settings_.mask.source != MaskSource::kColour) {
+      r.reason = share + "; fused masks keep the clear set (the geometry, not eq. 1, admits the "
+                         "clouds there)";
+      regime = SkyRegime::kClear;
+    } else if (regime == SkyRegime::kOvercast) {
+      r.reason = share + ", below" + below + ": overcast regime, eq. 1 with the cloud-accepting set";
+    } else {
+      r.reason = share + ", at or above" + below + ": clear regime";
+    }
+    r.name = ToString(regime);
+    const SkyColourOptions& sky = ColourOptionsFor(regime, regimes);
+    r.c_b = sky.c_b;
+    r.c_min_fraction = sky.c_min_fraction;
+    r.grey_noise_fraction = sky.grey_noise_fraction;
+    settings_.mask.colour.sky = sky;
+    return regime;
   }
 
   /// False when no model can be made from the sky samples (the report says why).
@@ -274,6 +338,7 @@ class Pipeline {
     }
     std::vector<VeilResult> veils(affected.size());
     corrected_total_ = std::move(one_.reliable_total);
+    corrected_seams_ = std::move(one_.reliable_seams);
     const std::size_t batch = static_cast<std::size_t>(threads_);
     for (std::size_t begin = 0; begin < affected.size(); begin += batch) {
       const std::size_t end = std::min(affected.size(), begin + batch);
@@ -283,6 +348,7 @@ class Pipeline {
       });
       for (std::size_t k = begin; k < end; ++k) {  // image order, whatever the batching
         corrected_total_->Merge(*veils[k].corrected);
+        corrected_seams_->AddImage(*veils[k].corrected);
         veils[k].corrected.reset();
       }
     }
@@ -314,13 +380,39 @@ class Pipeline {
     rec_.dome = std::move(corrected.dome);
     rec_.dome_uncorrected = std::move(uncorrected.dome);
     rec_.dome_model = std::move(model_dome);
+    MeasureSeams();
     stage.Done(std::to_string(settings_.grid.width_px) + " x " +
                std::to_string(settings_.grid.height_px) + ": " +
                std::to_string(report_.observed_dome_pixels) + " observed, " +
-               std::to_string(report_.filled_dome_pixels) + " filled from the model");
+               std::to_string(report_.filled_dome_pixels) + " filled from the model; seams " +
+               SeamText(report_.seams.uncorrected) + " uncorrected, " +
+               SeamText(report_.seams.corrected) + " corrected");
   }
 
  private:
+  // The images' disagreement where two or more observe a pixel, before and after the veil
+  // correction (docs/dome_aggregation.md, "Seams"), the sun's cap left out as in the evaluation.
+  void MeasureSeams() {
+    SeamOptions options;
+    options.sun_dir_enu = report_.sun.direction_enu;
+    options.sun_exclusion_deg = kSeamSunExclusionDeg;
+    report_.seams.computed = true;
+    report_.seams.sun_exclusion_deg = options.sun_exclusion_deg;
+    report_.seams.uncorrected = ToReport(one_.raw_seams->Measure(options));
+    report_.seams.corrected = ToReport(corrected_seams_->Measure(options));
+  }
+  static SeamReport ToReport(const SeamMeasure& m) {
+    SeamReport r;
+    r.measured = m.pixels > 0;
+    r.rms_relative = m.rms_relative;
+    r.pixels = static_cast<long long>(m.pixels);
+    r.solid_angle_sr = m.solid_angle_sr;
+    r.images = m.images;
+    return r;
+  }
+  static std::string SeamText(const SeamReport& s) {
+    return s.measured ? Fixed(100.0 * s.rms_relative, 2) + " %" : "-";
+  }
   static void Append(std::vector<SkySample>& to, const std::vector<SkySample>& from) {
     to.insert(to.end(), from.begin(), from.end());
   }
@@ -345,6 +437,7 @@ class Pipeline {
   ModelChoiceInputs choice_;
   ChosenSkyModel model_;
   std::optional<DomeAccumulator> corrected_total_;
+  std::optional<DomeSeamAccumulator> corrected_seams_;
 };
 
 }  // namespace

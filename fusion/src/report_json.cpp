@@ -123,6 +123,35 @@ json ImageJson(const ImageReport& r) {
           {"warnings", r.warnings}};
 }
 
+json SeamJson(const SeamReport& s) {
+  if (!s.measured) return nullptr;
+  return {{"rms_relative", Number(s.rms_relative)},
+          {"pixels", s.pixels},
+          {"solid_angle_sr", Number(s.solid_angle_sr)},
+          {"images", s.images}};
+}
+
+json SeamsJson(const SeamsReport& s) {
+  if (!s.computed) return nullptr;
+  return {{"definition",
+           "sqrt(sum_p sum_i W_ip |M_ip - M_p|^2 / |M_p|^2 / sum_p W_p) over the dome pixels p that "
+           "two or more images observe, out of the sun cap (docs/dome_aggregation.md, Seams)"},
+          {"sun_exclusion_deg", Number(s.sun_exclusion_deg)},
+          {"uncorrected", SeamJson(s.uncorrected)},
+          {"corrected", SeamJson(s.corrected)}};
+}
+
+json RegimeJson(const ColourRegimeReport& r) {
+  if (r.name.empty()) return nullptr;
+  return {{"name", r.name},
+          {"reason", r.reason},
+          {"c_b", Number(r.c_b)},
+          {"c_min_fraction", Number(r.c_min_fraction)},
+          {"grey_noise_fraction", Number(r.grey_noise_fraction)},
+          {"blue_share", Number(r.blue_share)},
+          {"overcast_below", Number(r.overcast_below)}};
+}
+
 }  // namespace
 
 std::string ReportJson(const ReconstructionReport& r) {
@@ -142,7 +171,9 @@ std::string ReportJson(const ReconstructionReport& r) {
                {"manifest", r.manifest},
                {"preset", r.preset},
                {"threads", r.threads},
-               {"masks", {{"requested", r.masks_requested}, {"used", r.masks_used}}},
+               {"masks", {{"requested", r.masks_requested},
+                          {"used", r.masks_used},
+                          {"colour_regime", RegimeJson(r.colour_regime)}}},
                {"geometry",
                 {{"sources", r.geometry.sources},
                  {"points", r.geometry.points},
@@ -178,6 +209,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                          {"height", r.dome_height_px},
                          {"observed_pixels", r.observed_dome_pixels},
                          {"filled_pixels", r.filled_dome_pixels}}},
+               {"seams", SeamsJson(r.seams)},
                {"pixel_stride", r.pixel_stride_px},
                {"sun",
                 {{"time_utc", r.sun.time_utc},

@@ -21,6 +21,11 @@ void SkyColourOptions::Check() const {
   CheckFinite(c_b, "sky.c_b");
   CheckFinite(c_min_fraction, "sky.c_min_fraction");
   CheckFinite(grey_noise_fraction, "sky.grey_noise_fraction");
+  CheckFinite(neutral_saturation_max, "sky.neutral_saturation_max");
+  if (neutral_saturation_max < 0.0 || neutral_saturation_max >= 1.0) {
+    throw InputError("sky.neutral_saturation_max = " + std::to_string(neutral_saturation_max) +
+                     ": must be in [0, 1)");
+  }
   if (c_b < -1.0 || c_b > 1.0) {
     throw InputError("sky.c_b = " + std::to_string(c_b) + ": must be in [-1, 1]");
   }
@@ -55,10 +60,12 @@ SkyTestResult EvaluateSkyTest(const std::array<float, 3>& radiance, const std::a
   if (!(dn_max > c_min_dn)) return SkyTestResult::kDark;
   const double r = radiance[0];
   const double b = radiance[2];
-  const double spread = std::max({r, static_cast<double>(radiance[1]), b}) -
-                        std::min({r, static_cast<double>(radiance[1]), b});
+  const double brightest = std::max({r, static_cast<double>(radiance[1]), b});
+  const double spread = brightest - std::min({r, static_cast<double>(radiance[1]), b});
   // Grey: the ratio is 0/0 or noise over noise. Stated rule: grey passes the ratio test.
   if (spread <= grey_noise_radiance || spread <= 0.0) return SkyTestResult::kSky;
+  // Neutral (overcast regime): a pale pixel's hue says nothing; it passes whatever its ratio.
+  if (spread <= options.neutral_saturation_max * brightest) return SkyTestResult::kSky;
   return (r - b) / spread < options.c_b ? SkyTestResult::kSky : SkyTestResult::kColour;
 }
 

@@ -120,6 +120,30 @@ MaskReason ColourReason(const LinearImage& image, const MaskInputs& inputs, std:
   return MaskReason::kColour;
 }
 
+double DnMaxAt(const LinearImage& image, const MaskInputs& inputs, std::size_t i) {
+  double dn_max = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    const double flat = inputs.flat_field_rgb.empty() ? 1.0 : inputs.flat_field_rgb[3 * i + c];
+    dn_max = std::max(dn_max, std::max(image.rgb[3 * i + c], 0.0f) * inputs.dn_per_radiance[c] * flat);
+  }
+  return dn_max;
+}
+
+// The regime switch's counts (sky_regime.hpp): every pixel the colour tests could read.
+void CountBlueLight(const LinearImage& image, const MaskInputs& inputs,
+                    const std::vector<std::uint8_t>& blue, double floor_fraction, SkyMask& mask) {
+  const double floor_dn = floor_fraction * inputs.full_scale_dn;
+  for (std::size_t i = 0; i < mask.reasons.size(); ++i) {
+    const auto reason = static_cast<MaskReason>(mask.reasons[i]);
+    if (reason == MaskReason::kNoRay || reason == MaskReason::kBelowHorizon ||
+        reason == MaskReason::kOverexposed) {
+      continue;
+    }
+    ++mask.lit_pixels;
+    if (blue[i] && DnMaxAt(image, inputs, i) > floor_dn) ++mask.blue_light_pixels;
+  }
+}
+
 void CountLabels(SkyMask& mask) {
   mask.label_counts.fill(0);
   mask.reason_counts.fill(0);
@@ -167,6 +191,11 @@ void SkyMaskOptions::Check() const {
   morphology.Check();
   if (!std::isfinite(horizon_deg) || horizon_deg < -90.0 || horizon_deg > 90.0) {
     throw InputError("horizon_deg = " + std::to_string(horizon_deg) + ": must be in [-90, 90]");
+  }
+  if (!std::isfinite(blue_light_floor_fraction) || blue_light_floor_fraction < 0.0 ||
+      blue_light_floor_fraction >= 1.0) {
+    throw InputError("blue_light_floor_fraction = " + std::to_string(blue_light_floor_fraction) +
+                     ": must be in [0, 1)");
   }
   if (bloom_radius_px < 0 || bloom_radius_px > 1000) {
     throw InputError("bloom_radius_px = " + std::to_string(bloom_radius_px) +
@@ -230,6 +259,7 @@ SkyMask ComputeColourSkyMask(const LinearImage& radiance, const MaskInputs& inpu
     }
   }
   CountLabels(mask);
+  CountBlueLight(radiance, inputs, blue, options.blue_light_floor_fraction, mask);
   return mask;
 }
 

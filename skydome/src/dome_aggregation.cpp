@@ -89,6 +89,16 @@ double DomeAccumulator::WeightAt(int x, int y) const {
   return weight_[row + x];
 }
 
+Eigen::Vector3d DomeAccumulator::WeightedSumAt(int x, int y) const {
+  WeightAt(x, y);  // the range check
+  const std::size_t row = std::size_t(y) * grid_.width_px;
+  const auto at = [&](std::size_t i) {
+    return Eigen::Vector3d(weighted_rgb_[3 * i], weighted_rgb_[3 * i + 1], weighted_rgb_[3 * i + 2]);
+  };
+  if (x == 0 || x == grid_.width_px - 1) return at(row) + at(row + grid_.width_px - 1);
+  return at(row + x);
+}
+
 Dome DomeAccumulator::Mean() const {
   Dome dome(grid_);
   const int w = grid_.width_px;

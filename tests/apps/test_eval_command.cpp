@@ -70,6 +70,42 @@ TEST_F(EvalCommand, JsonIsOneObjectWithTheContractKeys) {
   EXPECT_EQ(j["images"].size(), 1u);
   EXPECT_TRUE(j["confusion"].is_object());
   EXPECT_TRUE(j.contains("light"));
+  EXPECT_TRUE(j.contains("seams"));  // null: the fabricated result has no report.json
+  EXPECT_TRUE(j["seams"].is_null());
+}
+
+// The run's truth-free seams are read back from OUT/report.json and shown as they are.
+TEST_F(EvalCommand, SeamsOfTheRunsReportAreShown) {
+  {
+    const nlohmann::json report = {
+        {"status", "ok"},
+        {"seams", {{"sun_exclusion_deg", 3.0},
+                   {"uncorrected", {{"rms_relative", 0.025}, {"pixels", 1234}, {"solid_angle_sr", 0.5},
+                                    {"images", 2}}},
+                   {"corrected", {{"rms_relative", 0.0125}, {"pixels", 1234}, {"solid_angle_sr", 0.5},
+                                  {"images", 2}}}}}};
+    std::ofstream(Path("out/report.json")) << report.dump();
+  }
+  const test::CliRun json_run = RunStdout(Args(" --json --no-light"), Path("stderr.txt"));
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.output;
+  const nlohmann::json j = nlohmann::json::parse(json_run.output);
+  EXPECT_DOUBLE_EQ(j["seams"]["uncorrected"].get<double>(), 0.025);
+  EXPECT_DOUBLE_EQ(j["seams"]["corrected"].get<double>(), 0.0125);
+  EXPECT_EQ(j["seams"]["pixels"], 1234);
+  const test::CliRun text = RunCli(Args(" --no-light"));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_TRUE(Has(text.output, "Seams")) << text.output;
+  EXPECT_TRUE(Has(text.output, "2.50")) << text.output;
+  EXPECT_TRUE(Has(text.output, "1.25")) << text.output;
+  // A failed run's report (seams null) gives none; seams of the wrong shape are bad input.
+  std::ofstream(Path("out/report.json")) << R"({"status": "failed", "seams": null})";
+  const test::CliRun none = RunStdout(Args(" --json --no-light"), Path("stderr.txt"));
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_TRUE(nlohmann::json::parse(none.output)["seams"].is_null());
+  std::ofstream(Path("out/report.json")) << R"({"seams": {"uncorrected": 3}})";
+  const test::CliRun bad = RunCli(Args(" --no-light"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(Has(bad.output, "report.json: seams")) << bad.output;
 }
 
 TEST_F(EvalCommand, TablesByDefault) {

@@ -246,6 +246,17 @@ TEST(RunCommand, ReportHasTheContractsKeys) {
   for (const char* stage : {"manifest", "sun", "images", "fit", "veil", "aggregate", "write"}) {
     EXPECT_TRUE(r["timings_ms"].contains(stage)) << stage;
   }
+  // Fused masks keep the clear set; the reason says so.
+  EXPECT_EQ(r["masks"]["colour_regime"]["name"], "clear");
+  EXPECT_TRUE(Has(r["masks"]["colour_regime"]["reason"].get<std::string>(), "fused"));
+  ASSERT_TRUE(r["seams"].is_object());
+  for (const char* which : {"uncorrected", "corrected"}) {
+    ASSERT_TRUE(r["seams"][which].is_object()) << which;  // the six cameras overlap
+    const double seam = r["seams"][which]["rms_relative"].get<double>();
+    EXPECT_TRUE(std::isfinite(seam) && seam >= 0) << which;
+    EXPECT_GT(r["seams"][which]["pixels"].get<long long>(), 0) << which;
+  }
+  EXPECT_EQ(ReadJson(kRunT2 / "report.json")["seams"], r["seams"]);  // same for 2 threads
   const json truth = ReadJson(kSegment / "truth" / "truth.json");
   ASSERT_EQ(r["images"].size(), truth["images"].size());
   for (std::size_t i = 0; i < r["images"].size(); ++i) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -73,7 +74,10 @@ std::vector<Shot> Shots() {
   return shots;
 }
 
-fs::path MakeSegment(const fs::path& dir) {
+using SkyFunction = std::function<Eigen::Vector3d(const Eigen::Vector3d& dir_enu)>;
+
+// The known sky, or `radiance` with no veil on any image.
+fs::path MakeSegment(const fs::path& dir, const SkyFunction& radiance = nullptr) {
   fs::remove_all(dir);
   fs::create_directories(dir / "images");
   CameraIntrinsics k;
@@ -94,8 +98,9 @@ fs::path MakeSegment(const fs::path& dir) {
       for (int x = 0; x < kWidth; ++x) {
         const Eigen::Vector3d d = q * *camera.Unproject(Eigen::Vector2d(x, y));
         // Below the horizon: dark ground (the horizon cut takes it out anyway).
-        Eigen::Vector3d v = d.z() >= 0 ? sky.RadianceRgb(d, sun) : Eigen::Vector3d(0.01, 0.01, 0.01);
-        if (shot.veiled) v += kVeil;
+        const Eigen::Vector3d up = radiance ? radiance(d) : sky.RadianceRgb(d, sun);
+        Eigen::Vector3d v = d.z() >= 0 ? up : Eigen::Vector3d(0.01, 0.01, 0.01);
+        if (shot.veiled && !radiance) v += kVeil;
         for (int c = 0; c < 3; ++c) image.At(x, y, c) = static_cast<float>(v[c]);
       }
     }
@@ -233,6 +238,24 @@ TEST_F(KnownSky, CorrectedDomeIsTheSkyUncorrectedCarriesTheVeil) {
   EXPECT_GT(r.report.observed_dome_pixels, 1000);
 }
 
+TEST_F(KnownSky, VeilCorrectionLowersTheSeams) {
+  const Reconstruction& r = *result_;
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.report.colour_regime.name, "clear") << r.report.colour_regime.reason;
+  const SeamsReport& s = r.report.seams;
+  ASSERT_TRUE(s.computed);
+  ASSERT_TRUE(s.uncorrected.measured);
+  ASSERT_TRUE(s.corrected.measured);
+  EXPECT_EQ(s.uncorrected.pixels, s.corrected.pixels);
+  EXPECT_EQ(s.uncorrected.images, 9);
+  std::cout << "known sky: seams uncorrected " << s.uncorrected.rms_relative << ", corrected "
+            << s.corrected.rms_relative << " over " << s.uncorrected.pixels << " pixels\n";
+  // The veil (0.04, 0.03, 0.02) on the sun-facing images against none on the others: where a
+  // veiled and an unveiled image meet they differ by the veil, a few percent of the sky.
+  EXPECT_GT(s.uncorrected.rms_relative, 0.005);
+  EXPECT_LT(s.corrected.rms_relative, 0.25 * s.uncorrected.rms_relative);
+}
+
 TEST_F(KnownSky, ThreeThreadsGiveTheSameDomes) {
   ReconstructOptions options;
   options.threads = 3;
@@ -243,6 +266,8 @@ TEST_F(KnownSky, ThreeThreadsGiveTheSameDomes) {
   EXPECT_TRUE(other.dome_uncorrected->rgb == result_->dome_uncorrected->rgb);
   EXPECT_TRUE(other.dome_model->rgb == result_->dome_model->rgb);
   EXPECT_TRUE(other.coverage == result_->coverage);
+  EXPECT_EQ(other.report.seams.uncorrected.rms_relative, result_->report.seams.uncorrected.rms_relative);
+  EXPECT_EQ(other.report.seams.corrected.rms_relative, result_->report.seams.corrected.rms_relative);
   for (int c = 0; c < 3; ++c) {
     EXPECT_EQ(other.report.model.channels[c].values, result_->report.model.channels[c].values);
   }
@@ -313,6 +338,51 @@ TEST(Reconstruct, EquirectangularCameraGivesTheSky) {
   std::cout << "360 camera: observed RMS relative error " << rmse << "\n";
   EXPECT_LT(rmse, 0.01);
   EXPECT_GT(r.report.observed_dome_pixels, 0.9 * 64 * 64);  // nearly the whole upper half
+}
+
+// An overcast sky: a slightly warm white deck (white-balanced (1, 0.95, 0.86), eq. 1's ratio +1)
+// with Moon and Spencer's gradation (1 + 2 cos theta) / 3. The clear set takes none of it and
+// eq. 2 finds no blue sky, so the colour masks switch to the overcast regime: a dome, no Perez
+// fit, and the dome is the sky where observed.
+TEST(Reconstruct, OvercastSkyGivesADomeInTheOvercastRegime) {
+  const Eigen::Vector3d deck(0.9, 0.855, 0.774);
+  const auto overcast = [&](const Eigen::Vector3d& d) {
+    return Eigen::Vector3d(deck * (1 + 2 * std::max(d.z(), 0.0)) / 3);
+  };
+  const fs::path manifest = MakeSegment(test::ScratchDir() / "overcast_sky", overcast);
+  ReconstructOptions options;
+  options.threads = 2;
+  options.dome_height_px = 64;
+  const Reconstruction r = ReconstructSegment(manifest, options);
+  fs::remove_all(manifest.parent_path());
+  ASSERT_TRUE(r.ok()) << r.report.failure;
+  EXPECT_EQ(r.report.colour_regime.name, "overcast") << r.report.colour_regime.reason;
+  EXPECT_EQ(r.report.colour_regime.blue_share, 0.0);
+  EXPECT_NE(r.report.model.name, "perez") << r.report.model.reason;
+  EXPECT_NE(r.report.model.name, "perez+veil") << r.report.model.reason;
+  long long sky = 0;
+  for (const ImageReport& image : r.report.images) sky += image.sky_pixels;
+  EXPECT_GT(sky, 9 * kWidth * kHeight / 3);  // most of what is above the horizon
+  const double rmse = [&] {
+    double num = 0, den = 0;
+    const DomeGrid& g = r.dome->grid;
+    for (int y = 0; y < g.height_px; ++y) {
+      if (g.LatitudeRad(y) <= 0) continue;
+      for (int x = 0; x < g.width_px; ++x) {
+        if (!(r.coverage[std::size_t(y) * g.width_px + x] > 0)) continue;
+        const Eigen::Vector3d t = overcast(g.DirectionEnu(x, y));
+        num += (r.dome->At(x, y).cast<double>() - t).squaredNorm();
+        den += t.squaredNorm();
+      }
+    }
+    return std::sqrt(num / den);
+  }();
+  std::cout << "overcast sky: model " << r.report.model.name << ", observed RMS relative error "
+            << rmse << ", seams " << r.report.seams.corrected.rms_relative << "\n";
+  EXPECT_LT(rmse, 0.01);
+  // No veil anywhere: the images agree where they overlap, to the splat's sampling of the gradient.
+  ASSERT_TRUE(r.report.seams.corrected.measured);
+  EXPECT_LT(r.report.seams.corrected.rms_relative, 0.01);
 }
 
 TEST(Reconstruct, BadOptionsAreInputErrors) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "skydome/segmentation/sky_mask.hpp"
+#include "skydome/segmentation/sky_regime.hpp"
 
 namespace skydome {
 namespace {
@@ -33,6 +34,8 @@ TEST(DocumentedDefaults, HeadersHoldTheDocumentedValues) {
       {"sky.c_b", o.sky.c_b},
       {"sky.c_min_fraction", o.sky.c_min_fraction},
       {"sky.grey_noise_fraction", o.sky.grey_noise_fraction},
+      {"sky.neutral_saturation_max", o.sky.neutral_saturation_max},
+      {"blue_light_floor_fraction", o.blue_light_floor_fraction},
       {"bloom_radius_px", o.bloom_radius_px},
       {"morphology.opening_radius_px", o.morphology.opening_radius_px},
       {"morphology.min_component_fraction", o.morphology.min_component_fraction},
@@ -43,6 +46,27 @@ TEST(DocumentedDefaults, HeadersHoldTheDocumentedValues) {
     ASSERT_EQ(doc.count(name), 1u) << name << " is not in docs/colour_masks.md's table";
     EXPECT_DOUBLE_EQ(doc.at(name), value) << name;
   }
+}
+
+TEST(DocumentedDefaults, RegimesHoldTheDocumentedValues) {
+  const std::map<std::string, double> doc = DocumentedDefaults();
+  const SkyRegimeOptions r;
+  const std::map<std::string, double> header = {
+      {"regime.overcast_below_blue_share", r.overcast_below_blue_share},
+      {"overcast.c_b", r.overcast.c_b},
+      {"overcast.c_min_fraction", r.overcast.c_min_fraction},
+      {"overcast.grey_noise_fraction", r.overcast.grey_noise_fraction},
+      {"overcast.neutral_saturation_max", r.overcast.neutral_saturation_max},
+  };
+  for (const auto& [name, value] : header) {
+    ASSERT_EQ(doc.count(name), 1u) << name << " is not in docs/colour_masks.md's tables";
+    EXPECT_DOUBLE_EQ(doc.at(name), value) << name;
+  }
+  // The clear regime is the mask's own defaults.
+  const SkyColourOptions clear;
+  EXPECT_EQ(r.clear.c_b, clear.c_b);
+  EXPECT_EQ(r.clear.c_min_fraction, clear.c_min_fraction);
+  EXPECT_EQ(r.clear.neutral_saturation_max, clear.neutral_saturation_max);
 }
 
 TEST(DocumentedDefaults, BlueSkyIsThePapersEquationTwo) {

@@ -11,6 +11,7 @@
 #include "skydome/core/image_io.hpp"
 #include "skydome/segmentation/horizon.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
+#include "skydome/segmentation/sky_regime.hpp"
 #include "support/scratch.hpp"
 
 namespace skydome {
@@ -53,6 +54,23 @@ TEST(SkyMask, StreetSceneLabels) {
   std::size_t total = 0;
   for (auto c : mask.reason_counts) total += c;
   EXPECT_EQ(total, image.PixelCount());
+}
+
+TEST(SkyMask, BlueLightCountsForTheRegimeSwitch) {
+  LinearImage image = StreetScene();
+  Fill(image, 80, 70, 100, 80, 2.f, 4.f, 10.f);  // the shadow, blue but below the 5 % floor (12.75)
+  for (int x = 0; x < 10; ++x) image.saturated[x] = 1;  // ten clipped blue-sky pixels
+  SkyMaskOptions options;
+  const SkyMask mask = ComputeColourSkyMask(image, MaskInputs{}, options);
+  // Lit: every pixel (no elevations given) but the clipped ones. Blue light: the blue sky (less
+  // the cloud and the clipped pixels) and the window, whatever c_min, bloom and the opening did.
+  EXPECT_EQ(mask.lit_pixels, image.PixelCount() - 10);
+  EXPECT_EQ(mask.blue_light_pixels, static_cast<std::size_t>(120 * 40 - 40 * 20 - 10 + 9));
+  options.blue_light_floor_fraction = 0.0;
+  EXPECT_EQ(ComputeColourSkyMask(image, MaskInputs{}, options).blue_light_pixels,
+            static_cast<std::size_t>(120 * 40 - 40 * 20 - 10 + 9 + 200));
+  options.blue_light_floor_fraction = 1.0;
+  EXPECT_THROW(ComputeColourSkyMask(image, MaskInputs{}, options), InputError);
 }
 
 TEST(SkyMask, CMinReadsStoredValuesThroughExposureAndFlatField) {
@@ -288,6 +306,54 @@ TEST_F(MtTam, UpperSkyIsSkyTerrainIsNot) {
   EXPECT_LT(SkyShare(0.03, 0.35, 0.20, 0.55), 0.02);
   // The top of the whole image is mostly sky.
   EXPECT_GT(SkyShare(0.0, 0.0, 1.0, 0.2), 0.85);
+}
+
+// The frozen defaults (tuned on the synthetic 12-bit, auto-exposed segments) on the real photo,
+// measured, not tuned: docs/colour_masks.md, "The frozen defaults on a real photograph".
+TEST_F(MtTam, FrozenDefaultsOnTheRealPhoto) {
+  const SkyRegimeOptions regimes;
+  for (double full_scale : {1.0, 4.0}) {
+    MaskInputs inputs;
+    inputs.full_scale_dn = full_scale;
+    for (const SkyRegime regime : {SkyRegime::kClear, SkyRegime::kOvercast}) {
+      SkyMaskOptions o;
+      o.sky = ColourOptionsFor(regime, regimes);
+      SkyMask m = ComputeColourSkyMask(raw_->stored, inputs, o);
+      SkyMask* saved = mask_;
+      mask_ = &m;
+      std::printf("full scale %.0f, %s set: clear sky %.3f (blue %.3f), cloud layer %.3f, hills %.3f, "
+                  "rock %.3f, top fifth %.3f; blue light %zu of %zu lit (%.4f): %s regime; dark %zu, "
+                  "colour %zu\n",
+                  full_scale, ToString(regime).c_str(), SkyShare(0.30, 0.02, 0.95, 0.22),
+                  SkyShare(0.30, 0.02, 0.95, 0.15, true), SkyShare(0.50, 0.27, 0.95, 0.31),
+                  SkyShare(0.0, 0.60, 1.0, 0.98), SkyShare(0.03, 0.35, 0.20, 0.55),
+                  SkyShare(0.0, 0.0, 1.0, 0.2), m.blue_light_pixels, m.lit_pixels,
+                  double(m.blue_light_pixels) / double(m.lit_pixels),
+                  ToString(ChooseSkyRegime({static_cast<long long>(m.blue_light_pixels),
+                                            static_cast<long long>(m.lit_pixels)}, regimes)).c_str(),
+                  m.reason_counts[static_cast<int>(MaskReason::kDark)],
+                  m.reason_counts[static_cast<int>(MaskReason::kColour)]);
+      if (regime == SkyRegime::kClear && full_scale == 1.0) {
+        // FullScaleDn's rule for float data (1.0), as skydome run reads this photo: it works.
+        EXPECT_GT(SkyShare(0.30, 0.02, 0.95, 0.22), 0.97);
+        EXPECT_GT(SkyShare(0.30, 0.02, 0.95, 0.15, true), 0.90);
+        EXPECT_LT(SkyShare(0.0, 0.60, 1.0, 0.98), 0.02);
+        EXPECT_LT(SkyShare(0.03, 0.35, 0.20, 0.55), 0.02);
+        const std::string path = test::ScratchPath("colour_mask_mttam_frozen.png");
+        WriteMaskPreviewPng(path, m, &raw_->stored, 800);
+        std::printf("preview: %s\n", path.c_str());
+      }
+      if (regime == SkyRegime::kClear && full_scale == 4.0) {
+        // The same photo with full scale 4: c_min 1.2 cuts into the clear sky. A float photo
+        // has no full scale, and c_min's meaning with it.
+        EXPECT_LT(SkyShare(0.30, 0.02, 0.95, 0.22), 0.8);
+      }
+      EXPECT_EQ(ChooseSkyRegime({static_cast<long long>(m.blue_light_pixels),
+                                 static_cast<long long>(m.lit_pixels)}, regimes),
+                SkyRegime::kClear);
+      mask_ = saved;
+    }
+  }
 }
 
 TEST_F(MtTam, PreviewAndPngWritten) {

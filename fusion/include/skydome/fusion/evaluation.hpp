@@ -61,6 +61,15 @@ struct LightEvaluation {
   std::vector<LightProbeEvaluation> probes;
 };
 
+/// The seam measure `skydome run` wrote to report.json ("seams"; docs/dome_aggregation.md):
+/// truth-free, read back and shown beside the truth-based measures.
+struct SeamEvaluation {
+  std::optional<double> uncorrected;  ///< rms_relative; nullopt: no pixel seen by two images
+  std::optional<double> corrected;
+  long long pixels = 0;        ///< compared pixels (uncorrected aggregation)
+  double solid_angle_sr = 0;   ///< their solid angle
+};
+
 struct Evaluation {
   std::filesystem::path truth_dir;
   std::filesystem::path result_dir;
@@ -74,6 +83,8 @@ struct Evaluation {
   /// The paper's section 4.2 light simulation: filled by `skydome eval` when the segment's world
   /// can be rebuilt (JSON null otherwise).
   std::optional<LightEvaluation> light;
+  /// From OUT/report.json; nullopt when it is missing or holds no seams (a failed run).
+  std::optional<SeamEvaluation> seams;
   std::vector<std::string> warnings;
 };
 

@@ -167,6 +167,37 @@ struct ResourcesReport {
   double cpu_system_s = 0;
 };
 
+/// The seam measure of one aggregation (skydome/sky/dome_seams.hpp, docs/dome_aggregation.md).
+struct SeamReport {
+  bool measured = false;  ///< false: no pixel is seen by two images
+  double rms_relative = 0;
+  long long pixels = 0;
+  double solid_angle_sr = 0;
+  int images = 0;
+};
+
+/// The seams of the uncorrected and of the veil-corrected aggregation; `computed` false when
+/// no dome was made.
+struct SeamsReport {
+  bool computed = false;
+  double sun_exclusion_deg = 0;
+  SeamReport uncorrected;
+  SeamReport corrected;
+};
+
+/// Which threshold set eq. 1 of the colour masks used for the segment (docs/colour_masks.md,
+/// "Sky regimes").
+struct ColourRegimeReport {
+  std::string name;    ///< "clear" or "overcast"; empty: not decided (no image read)
+  std::string reason;  ///< one line: the blue-sky share against the switch
+  double c_b = 0;
+  double c_min_fraction = 0;
+  double grey_noise_fraction = 0;
+  /// Blue-light pixels / lit pixels over all images (segmentation/sky_regime.hpp).
+  double blue_share = 0;
+  double overcast_below = 0;  ///< the switch: overcast when blue_share is below it
+};
+
 struct ReconstructionReport {
   std::string version;  ///< skydome's version
   std::string segment;  ///< the manifest's name
@@ -175,6 +206,7 @@ struct ReconstructionReport {
   int threads = 0;  ///< threads used (0 given resolves to the cores' count)
   std::string masks_requested;
   std::string masks_used;
+  ColourRegimeReport colour_regime;
   int dome_width_px = 0;
   int dome_height_px = 0;
   int pixel_stride_px = 1;
@@ -189,6 +221,7 @@ struct ReconstructionReport {
   GeometryReport geometry;
   KnobsReport knobs;
   ResourcesReport resources;
+  SeamsReport seams;
   std::vector<StageTiming> timings;
   std::vector<std::string> warnings;  ///< the manifest's and the run's
   std::vector<std::string> outputs;   ///< files written, relative to OUT

@@ -26,6 +26,11 @@ struct SkyColourOptions {
   /// the sensor, per channel, converted to radiance) eq. 1's ratio is 0/0 or noise; such a pixel
   /// passes the ratio test (white and grey clouds are grey) and is sky iff it passes c_min.
   double grey_noise_fraction = 0.0;
+  /// Neutral rule: a pixel whose saturation (max - min) / max of the white-balanced radiance (HSV's
+  /// S, linear) is at most this passes the ratio test, whatever its hue: a white or grey cloud
+  /// that is a little warm has ratio +1 and would fail any c_b. 0: off (the clear regime; under
+  /// an overcast regime, sky_regime.hpp, it is on).
+  double neutral_saturation_max = 0.0;
   /// Throws InputError naming the field if a value is out of range or not finite.
   void Check() const;
 };

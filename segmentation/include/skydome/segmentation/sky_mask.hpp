@@ -52,6 +52,10 @@ struct SkyMaskOptions {
   double horizon_deg = 0.0;
   /// Overexposed pixels grown by this radius (the bloom around them); 0: none.
   int bloom_radius_px = 16;
+  /// For the sky regime's switch (sky_regime.hpp): a pixel counts as blue light when eq. 2 holds
+  /// and its brightest stored value exceeds this fraction of full scale (darker pixels' hue is
+  /// noise). No c_min, bloom or morphology: blue light is the blue sky and what it lights.
+  double blue_light_floor_fraction = 0.05;
   void Check() const;
 };
 
@@ -63,6 +67,10 @@ struct SkyMask {
   std::vector<std::uint8_t> reasons;  ///< MaskReason values
   std::array<std::size_t, kMaskLabelCount> label_counts{};
   std::array<std::size_t, kMaskReasonCount> reason_counts{};
+  /// For the regime switch: pixels above the horizon and not overexposed, and of them those
+  /// that are blue light (SkyMaskOptions::blue_light_floor_fraction).
+  std::size_t lit_pixels = 0;
+  std::size_t blue_light_pixels = 0;
 
   MaskLabel LabelAt(int x, int y) const {
     return static_cast<MaskLabel>(labels[static_cast<std::size_t>(y) * width_px + x]);
@@ -72,6 +80,7 @@ struct SkyMask {
   }
   /// Pixels labelled kCloud or kBlueSky.
   std::size_t SkyCount() const { return label_counts[1] + label_counts[2]; }
+
 };
 
 /// The colour mask of `radiance` (relative radiance, saturation flags from the stored values).

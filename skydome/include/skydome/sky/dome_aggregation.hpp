@@ -35,6 +35,8 @@ class DomeAccumulator {
   const DomeGrid& grid() const { return grid_; }
   /// Summed weight of pixel (x, y), row-major index y W + x.
   double WeightAt(int x, int y) const;
+  /// Summed weight x radiance of pixel (x, y), per channel (the edge columns as WeightAt).
+  Eigen::Vector3d WeightedSumAt(int x, int y) const;
   /// Number of samples added (those above the horizon).
   std::size_t sample_count() const { return sample_count_; }
 
