@@ -1,6 +1,8 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
-//       [--city-miss open|unknown] [--holes] [--no-volume] [--preview DIR]
+//       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--min-brightness X]
+//       [--no-bloom] [--no-unscanned] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
+//       [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
 #include <chrono>
@@ -33,13 +35,16 @@ const char* TruthName(int v) {
   return v >= 0 && v <= 8 ? names[v] : "?";
 }
 
+// Errors keyed "geometry label/colour mask's reason/truth class": which rule made each one.
 void Breakdown(Tally& t, const SkyMask& m, const GeometryLabels* g, const std::vector<std::uint8_t>& truth_sky,
-               const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& eval) {
+               const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& eval,
+               const SkyMask* colour = nullptr) {
   for (std::size_t i = 0; i < eval.size(); ++i) {
     if (!eval[i]) continue;
     const bool ts = truth_sky[i] != 0, taken = m.labels[i] != 0;
     if (ts == taken) continue;
     const std::string key = (g ? ToString(static_cast<GeometryLabel>(g->labels[i])) : std::string("colour")) + "/" +
+                            (colour ? ToString(static_cast<MaskReason>(colour->reasons[i])) + "/" : std::string()) +
                             TruthName(truth[i]);
     ++(taken ? t.false_by : t.missed_by)[key];
   }
@@ -50,7 +55,7 @@ std::string Top(const std::map<std::string, std::size_t>& m) {
   for (const auto& [k, n] : m) v.emplace_back(n, k);
   std::sort(v.rbegin(), v.rend());
   std::ostringstream s;
-  for (std::size_t i = 0; i < v.size() && i < 5; ++i) s << " " << v[i].second << "=" << v[i].first;
+  for (std::size_t i = 0; i < v.size() && i < 8; ++i) s << " " << v[i].second << "=" << v[i].first;
   return s.str();
 }
 
@@ -62,6 +67,7 @@ int main(int argc, char** argv) {
   GeometryLabelOptions lo;
   FusionOptions fo;
   std::string preview;
+  bool per_image = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto next = [&]() -> std::string { return a + 1 < argc ? argv[++a] : ""; };
@@ -83,10 +89,24 @@ int main(int argc, char** argv) {
       lo.city_only_miss = next() == "unknown" ? CityOnlyMiss::kUnknown : CityOnlyMiss::kOpenSky;
     } else if (arg == "--chroma") {
       fo.open_sky_max_chroma = std::stod(next());
+    } else if (arg == "--min-brightness") {
+      fo.open_sky_min_relative_brightness = std::stod(next());
+    } else if (arg == "--no-bloom") {
+      fo.open_sky_overturns_bloom = false;
+    } else if (arg == "--no-unscanned") {
+      lo.lidar_unscanned_tops = false;
+    } else if (arg == "--beam-deg") {
+      lo.lidar_beam_top_deg = std::stod(next());
+    } else if (arg == "--profiled-deg") {
+      lo.lidar_profiled_above_deg = std::stod(next());
+    } else if (arg == "--beam-tol-m") {
+      lo.lidar_beam_tolerance_m = std::stod(next());
     } else if (arg == "--no-volume") {
       lo.lidar_volume = false;
     } else if (arg == "--holes") {
       lo.close_lidar_holes = true;
+    } else if (arg == "--per-image") {
+      per_image = true;
     } else if (arg == "--preview") {
       preview = next();
     } else {
@@ -139,18 +159,26 @@ int main(int argc, char** argv) {
         Tally tally;
         std::size_t rays = 0;
         double cast_s = 0;
-        std::size_t volume = 0;
+        std::size_t volume = 0, unscanned = 0;
         for (std::size_t k = 0; k < manifest.images.size(); ++k) {
           const ImageEntry& image = manifest.images[k];
           const CameraSpec& spec = manifest.cameras.at(image.camera);
           const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
           const GeometryLabels g = ComputeGeometryLabels(geometry, camera, image.pose, lo, image.file);
           for (const auto& w : g.warnings) std::printf("   warning: %s\n", w.c_str());
-          const SkyMask fused = FuseSkyMask(images[k].colour, g, nullptr, &images[k].radiance, fo);
-          tally.score += ScoreSkyMask(fused.labels, images[k].truth_sky, images[k].eval);
-          Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval);
+          FusionOptions camera_fo = fo;
+          camera_fo.white_balance = spec.white_balance;
+          const SkyMask fused = FuseSkyMask(images[k].colour, g, nullptr, &images[k].radiance, camera_fo);
+          const MaskScore one = ScoreSkyMask(fused.labels, images[k].truth_sky, images[k].eval);
+          tally.score += one;
+          if (per_image) {
+            std::printf("   %-5s %s: false_sky %.4f%% missed_sky %.4f%%\n", ToString(mode).c_str(), image.file.c_str(),
+                        100 * one.FalseSkyRate(), 100 * one.MissedSkyRate());
+          }
+          Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval, &images[k].colour);
           rays += g.rays_cast + g.probe_rays;
           volume += g.volume_blocked;
+          unscanned += g.unscanned_top;
           cast_s += g.cast_seconds;
           if (!preview.empty()) {
             const std::string stem = preview + "/" + std::filesystem::path(dir).filename().string() + "_" +
@@ -166,8 +194,8 @@ int main(int argc, char** argv) {
                     dir.c_str(), ToString(mode).c_str(), 100 * f.FalseSkyRate(), 100 * f.MissedSkyRate(),
                     100 * f.MissedOfTruthSky(), geometry.load_seconds, rays, cast_s, rays / cast_s / 1e6,
                     geometry.points, geometry.triangles);
-        std::printf("   false:%s\n   missed:%s\n   volume-blocked %zu\n", Top(tally.false_by).c_str(),
-                    Top(tally.missed_by).c_str(), volume);
+        std::printf("   false:%s\n   missed:%s\n   volume-blocked %zu, unscanned-top %zu\n",
+                    Top(tally.false_by).c_str(), Top(tally.missed_by).c_str(), volume, unscanned);
         for (const auto& w : geometry.warnings) std::printf("   warning: %s\n", w.c_str());
       }
     }

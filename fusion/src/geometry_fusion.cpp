@@ -1,7 +1,9 @@
 #include "skydome/fusion/geometry_fusion.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "skydome/core/error.hpp"
 
@@ -9,16 +11,55 @@ namespace skydome {
 
 namespace {
 
-double Chroma(const LinearImage& image, std::size_t i) {
+/// The pixel's white-balanced radiance, negatives (noise) read as 0.
+std::array<double, 3> Balanced(const LinearImage& image, std::size_t i, const std::array<double, 3>& wb) {
   const float* p = &image.rgb[3 * i];
-  const double hi = std::max({p[0], p[1], p[2], 0.0f}), lo = std::max(0.0f, std::min({p[0], p[1], p[2]}));
+  return {std::max(0.0, double{p[0]}) * wb[0], std::max(0.0, double{p[1]}) * wb[1],
+          std::max(0.0, double{p[2]}) * wb[2]};
+}
+
+double Brightest(const std::array<double, 3>& c) { return std::max({c[0], c[1], c[2]}); }
+
+double Chroma(const std::array<double, 3>& c) {
+  const double hi = Brightest(c), lo = std::min({c[0], c[1], c[2]});
   return hi > 0 ? (hi - lo) / hi : 0.0;
+}
+
+/// The median brightest channel of the image's open-sky pixels that are not overexposed: what
+/// the sky looks like in this image. NaN when fewer than `min_pixels`.
+double OpenSkyReference(const SkyMask& colour, const GeometryLabels& geometry, const LinearImage& radiance,
+                        const FusionOptions& options) {
+  std::vector<double> v;
+  for (std::size_t i = 0; i < geometry.labels.size(); ++i) {
+    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) continue;
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    if (reason == MaskReason::kOverexposed || reason == MaskReason::kBloom) continue;
+    v.push_back(Brightest(Balanced(radiance, i, options.white_balance)));
+  }
+  if (v.size() < options.open_sky_reference_min_pixels || v.empty()) return std::nan("");
+  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
 }
 
 }  // namespace
 
+void FusionOptions::Check() const {
+  auto fail = [](const std::string& field, double v) {
+    throw InputError("FusionOptions." + field + " out of range: " + std::to_string(v));
+  };
+  if (!(open_sky_max_chroma >= 0.0 && open_sky_max_chroma <= 1.0)) fail("open_sky_max_chroma", open_sky_max_chroma);
+  if (!(open_sky_min_relative_brightness >= 0.0 && open_sky_min_relative_brightness <= 10.0)) {
+    fail("open_sky_min_relative_brightness", open_sky_min_relative_brightness);
+  }
+  for (int c = 0; c < 3; ++c) {
+    if (!std::isfinite(white_balance[c]) || !(white_balance[c] > 0.0)) fail("white_balance", white_balance[c]);
+  }
+}
+
 SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, FusionCounts* counts,
                     const LinearImage* radiance, const FusionOptions& options) {
+  options.Check();
   if (radiance != nullptr && radiance->rgb.size() != 3 * colour.labels.size()) {
     throw InputError("FuseSkyMask: the radiance has another size than the mask");
   }
@@ -28,6 +69,15 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
                      std::to_string(colour.height_px) + " and geometry labels " + std::to_string(geometry.width_px) +
                      "x" + std::to_string(geometry.height_px) + " differ in size");
   }
+  const double reference = radiance != nullptr && options.open_sky_min_relative_brightness > 0.0
+                               ? OpenSkyReference(colour, geometry, *radiance, options)
+                               : std::nan("");
+  auto plausible_sky = [&](std::size_t i) {
+    if (radiance == nullptr) return true;
+    const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
+    if (Chroma(c) > options.open_sky_max_chroma) return false;
+    return std::isnan(reference) || Brightest(c) >= options.open_sky_min_relative_brightness * reference;
+  };
   SkyMask fused = colour;
   FusionCounts local;
   for (std::size_t i = 0; i < fused.labels.size(); ++i) {
@@ -44,10 +94,10 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
       }
     } else if (g == GeometryLabel::kOpenSky && !colour_sky) {
-      const bool ratio_failure = reason == MaskReason::kColour;
-      const bool overturn = reason == MaskReason::kDark || reason == MaskReason::kMorphology ||
-                            (ratio_failure && (radiance == nullptr || Chroma(*radiance, i) <= options.open_sky_max_chroma));
-      if (overturn) {
+      const bool colour_failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
+                                  reason == MaskReason::kMorphology ||
+                                  (reason == MaskReason::kBloom && options.open_sky_overturns_bloom);
+      if (colour_failure && plausible_sky(i)) {
         fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
         ++local.made_sky;

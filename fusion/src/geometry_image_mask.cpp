@@ -11,7 +11,9 @@ FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const LinearImage* r
   FusedImageMask out;
   const Camera cam = Camera::Create(camera.intrinsics, "cameras." + camera.name);
   out.geometry = ComputeGeometryLabels(geometry, cam, image.pose, options, image.file);
-  out.mask = FuseSkyMask(colour, out.geometry, &out.changes, radiance, fusion);
+  FusionOptions with_camera = fusion;
+  with_camera.white_balance = camera.white_balance;
+  out.mask = FuseSkyMask(colour, out.geometry, &out.changes, radiance, with_camera);
   out.warnings = out.geometry.warnings;
   return out;
 }

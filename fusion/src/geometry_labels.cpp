@@ -49,6 +49,12 @@ void GeometryLabelOptions::Check() const {
   finite_at_least("hole_depth_tolerance", hole_depth_tolerance, 0.0);
   if (!(inside_hit_share > 0.0 && inside_hit_share <= 1.0)) fail("inside_hit_share", inside_hit_share);
   finite_at_least("inside_distance_m", inside_distance_m, 0.0);
+  if (!(lidar_beam_top_deg > -90.0 && lidar_beam_top_deg < 90.0)) fail("lidar_beam_top_deg", lidar_beam_top_deg);
+  finite_at_least("lidar_beam_tolerance_m", lidar_beam_tolerance_m, 0.0);
+  if (!(lidar_profiled_above_deg >= 0.0 && lidar_profiled_above_deg < 90.0)) {
+    fail("lidar_profiled_above_deg", lidar_profiled_above_deg);
+  }
+  finite_at_least("lidar_unscanned_extra_m", lidar_unscanned_extra_m, 0.0);
   if (threads < 0) fail("threads", threads);
   if (coarse_step_px < 1 || coarse_step_px > 32) fail("coarse_step_px", coarse_step_px);
 }
@@ -121,27 +127,61 @@ struct TrustRules {
   }
 };
 
+/// What the lidar's wall height field says about a miss: blocked inside a wall (the slant
+/// distance to the blocking cell), or passing over a column whose top the scanner did not see.
+struct WallVerdict {
+  double blocked_m = std::numeric_limits<double>::quiet_NaN();
+  bool over_unscanned_top = false;
+};
+
+/// The unscanned-top test of one wall column at horizontal distance `t` from the camera at
+/// height `z_cam` (GeometryLabelOptions::lidar_unscanned_tops).
+struct UnscannedTops {
+  bool on = false;
+  double z_cam = 0, tan_beam = 0, tolerance_m = 0, tan_profiled = 0;
+  const LidarHeightGrid* city = nullptr;  // nullptr: no city model
+
+  bool TopUnseen(double top, double t, const Eigen::Vector2d& xy) const {
+    if (!on || t <= 0) return false;
+    if (top < z_cam + t * tan_beam - tolerance_m) return false;  // the top beam passed above it
+    if (top > z_cam + t * tan_profiled) return false;           // swept by something steeper
+    // A column inside a modelled building: the model knows how tall it is.
+    return city == nullptr || !(city->MaxZWithin(xy, 1.5) >= top - 1.0);
+  }
+};
+
 /// The lidar's volume rule: the scanned walls as a height field (1 m cells). A ray that passes a
 /// wall cell below its top is inside the wall (a window, a gap between scan lines): blocked.
 /// Cells farther than `full_reach_m` were seen only by the scanner's top beam, so their true top
-/// is unknown: they count as tall as the tallest wall near the camera. Returns the slant distance
-/// to the blocking cell, or NaN.
-double LidarVolumeBlock(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
-                        double full_reach_m, double max_range_m, double tallest_z) {
+/// is unknown: they count as tall as the tallest wall near the camera. A ray that passes over a
+/// column whose top was not seen (`unseen`), less than `extra_m` above it, may be inside the
+/// wall's unscanned upper floors.
+WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                             double full_reach_m, double max_range_m, double tallest_z, const UnscannedTops& unseen,
+                             double extra_m) {
+  WallVerdict verdict;
   const double h = HorizontalNorm(d);
-  if (h < 1e-6 || !std::isfinite(tallest_z)) return std::numeric_limits<double>::quiet_NaN();
+  if (h < 1e-6 || !std::isfinite(tallest_z)) return verdict;
   const Eigen::Vector2d u = d.head<2>() / h;
   const double slope = d.z() / h;
   const double step = 0.5 * walls.cell_m;
+  const double z_stop = tallest_z + (unseen.on ? extra_m : 0.0);
   for (double t = step; t <= max_range_m; t += step) {
     const double z = c.z() + t * slope;
-    if (z > tallest_z) break;
-    const double top = walls.MaxZAt(c.head<2>() + t * u);
+    if (z > z_stop) break;
+    const Eigen::Vector2d xy = c.head<2>() + t * u;
+    const double top = walls.MaxZAt(xy);
     if (!std::isfinite(top)) continue;
     const double top_eff = t > full_reach_m ? std::max(top, tallest_z) : top;
-    if (z < top_eff) return t / h;
+    if (z < top_eff) {
+      verdict.blocked_m = t / h;
+      return verdict;
+    }
+    if (!verdict.over_unscanned_top && z < top + extra_m && unseen.TopUnseen(top, t, xy)) {
+      verdict.over_unscanned_top = true;
+    }
   }
-  return std::numeric_limits<double>::quiet_NaN();
+  return verdict;
 }
 
 /// The up ray from the camera crosses the city meshes an odd number of times: inside a solid.
@@ -434,26 +474,35 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   const double tallest_wall =
       geometry.has_lidar ? geometry.building_heights.MaxZWithin(pose.C_world.head<2>(), options.lidar_max_range_m)
                          : -std::numeric_limits<double>::infinity();
+  UnscannedTops unseen;
+  unseen.on = options.lidar_unscanned_tops;
+  unseen.z_cam = pose.C_world.z();
+  unseen.tan_beam = std::tan(options.lidar_beam_top_deg * kDegToRad);
+  unseen.tolerance_m = options.lidar_beam_tolerance_m;
+  unseen.tan_profiled = std::tan(std::min(89.0, options.lidar_beam_top_deg + options.lidar_profiled_above_deg) * kDegToRad);
+  unseen.city = geometry.has_city ? &geometry.city_heights : nullptr;
   for (std::size_t m = 0; m < all_miss.size(); ++m) {
     const std::size_t k = all_miss[m];
     const std::size_t i = cast[k];
-    const double blocked =
+    const WallVerdict wall =
         geometry.has_lidar && options.lidar_volume
-            ? LidarVolumeBlock(geometry.building_heights, pose.C_world, centre_world[k],
+            ? LidarWallVerdict(geometry.building_heights, pose.C_world, centre_world[k],
                                // With a city model, it knows the far walls' heights: no extrusion.
                                geometry.has_city ? std::numeric_limits<double>::infinity()
                                                  : options.lidar_full_reach_m,
-                               options.lidar_max_range_m, tallest_wall)
-            : std::numeric_limits<double>::quiet_NaN();
+                               options.lidar_max_range_m, tallest_wall, unseen, options.lidar_unscanned_extra_m)
+            : WallVerdict{};
     if (hole[m]) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
       hits[i].nearest_solid_m = static_cast<float>(hole_depth[m]);
       hits[i].nearest_is_lidar = true;
-    } else if (!std::isnan(blocked)) {
+    } else if (!std::isnan(wall.blocked_m)) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
-      hits[i].nearest_solid_m = static_cast<float>(blocked);
+      hits[i].nearest_solid_m = static_cast<float>(wall.blocked_m);
       hits[i].nearest_is_lidar = true;
       ++out.volume_blocked;
+    } else if (wall.over_unscanned_top) {
+      ++out.unscanned_top;  // stays unknown
     } else if (trust.OpenSky(centre_world[k])) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kOpenSky);
     }

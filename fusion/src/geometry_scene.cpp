@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 
@@ -71,6 +72,32 @@ LidarHeightGrid MakeHeightGrid(const std::vector<Eigen::Vector3d>& solid_points,
   return grid;
 }
 
+/// Each box (horizontal bounds, top) rasterised onto `cell_m` cells keeping the highest top.
+LidarHeightGrid MakeFootprintGrid(const std::vector<std::pair<Eigen::AlignedBox2d, double>>& boxes, double cell_m) {
+  LidarHeightGrid grid;
+  grid.cell_m = cell_m;
+  if (boxes.empty()) return grid;
+  Eigen::AlignedBox2d all;
+  for (const auto& [box, top] : boxes) all.extend(box);
+  grid.min_xy = all.min();
+  grid.nx = static_cast<int>(std::floor(all.sizes().x() / cell_m)) + 1;
+  grid.ny = static_cast<int>(std::floor(all.sizes().y() / cell_m)) + 1;
+  grid.max_z.assign(static_cast<std::size_t>(grid.nx) * grid.ny, -std::numeric_limits<float>::infinity());
+  for (const auto& [box, top] : boxes) {
+    const int x0 = static_cast<int>((box.min().x() - grid.min_xy.x()) / cell_m);
+    const int y0 = static_cast<int>((box.min().y() - grid.min_xy.y()) / cell_m);
+    const int x1 = std::min(grid.nx - 1, static_cast<int>((box.max().x() - grid.min_xy.x()) / cell_m));
+    const int y1 = std::min(grid.ny - 1, static_cast<int>((box.max().y() - grid.min_xy.y()) / cell_m));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        float& z = grid.max_z[static_cast<std::size_t>(y) * grid.nx + x];
+        z = std::max(z, static_cast<float>(top));
+      }
+    }
+  }
+  return grid;
+}
+
 bool Selected(GeometrySource::Type type, GeometrySources sources) {
   if (sources == GeometrySources::kBoth) return true;
   return (type == GeometrySource::Type::kPointCloud) == (sources == GeometrySources::kLidar);
@@ -82,6 +109,7 @@ struct Loader {
   SegmentGeometry& out;
   std::vector<Eigen::Vector3d> solid_points;
   std::vector<Eigen::Vector3d> building_points;
+  std::vector<std::pair<Eigen::AlignedBox2d, double>> city_triangles;  // horizontal bounds, top
 
   void AddCloud(const GeometrySource& source) {
     std::vector<std::string> warnings;
@@ -140,6 +168,16 @@ struct Loader {
     // A mesh is a city model: buildings unless it says otherwise.
     out.scene.AddMesh(mesh, GeometryClass::kBuilding, name);
     for (const auto& v : mesh.vertices) out.city_bounds_enu.extend(v);
+    for (const auto& t : mesh.triangles) {
+      Eigen::AlignedBox2d box;
+      double top = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d& v = mesh.vertices[t[k]];
+        box.extend(v.head<2>());
+        top = std::max(top, v.z());
+      }
+      city_triangles.emplace_back(box, top);
+    }
     out.triangles += mesh.triangle_count();
     out.has_city = true;
     for (auto& w : warnings) out.warnings.push_back(std::move(w));
@@ -153,6 +191,7 @@ void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_cloc
   }
   out.lidar_heights = MakeHeightGrid(loader.solid_points, 5.0);
   out.building_heights = MakeHeightGrid(loader.building_points, 1.0);
+  out.city_heights = MakeFootprintGrid(loader.city_triangles, 1.0);
   out.scene.Commit();
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -165,7 +204,7 @@ SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest, const Segme
   SegmentGeometry out;
   out.scene = RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
                                        .build_threads = options.build_threads});
-  Loader loader{options, EnuFrame(manifest.origin), out, {}};
+  Loader loader{options, EnuFrame(manifest.origin), out, {}, {}, {}};
   for (const GeometrySource& source : manifest.geometry) {
     if (!Selected(source.type, options.sources)) continue;
     // A failed source must leave no half-added geometry behind: check it before the scene
@@ -194,7 +233,7 @@ SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
   SegmentGeometry out;
   out.scene = RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
                                        .build_threads = options.build_threads});
-  Loader loader{options, EnuFrame(Geodetic{}), out, {}};
+  Loader loader{options, EnuFrame(Geodetic{}), out, {}, {}, {}};
   if (options.sources != GeometrySources::kLidar) {
     for (std::size_t i = 0; i < meshes_enu.size(); ++i) loader.AddMesh(meshes_enu[i], "mesh " + std::to_string(i));
   }

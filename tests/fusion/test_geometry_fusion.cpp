@@ -71,13 +71,29 @@ TEST(GeometryFusion, OpenSkyIsSkyEvenWhereEquationOneFails) {
   });
 }
 
-TEST(GeometryFusion, OpenSkyNeverTakesOverexposedOrBloomPixels) {
+TEST(GeometryFusion, OpenSkyNeverTakesOverexposedPixels) {
   ExpectFused({
       {L::kNotSky, R::kOverexposed, G::kOpenSky, L::kNotSky, R::kOverexposed},
-      {L::kNotSky, R::kBloom, G::kOpenSky, L::kNotSky, R::kBloom},
+      {L::kNotSky, R::kBloom, G::kOpenSky, L::kCloud, R::kNone},  // the bloom around them is sky
       {L::kNotSky, R::kBelowHorizon, G::kOpenSky, L::kNotSky, R::kBelowHorizon},
       {L::kNotSky, R::kNoRay, G::kOpenSky, L::kNotSky, R::kNoRay},
   });
+}
+
+TEST(GeometryFusion, BloomStaysOutWhenAskedTo) {
+  SkyMask colour;
+  colour.width_px = 1;
+  colour.height_px = 1;
+  colour.labels = {0};
+  colour.reasons = {static_cast<std::uint8_t>(R::kBloom)};
+  GeometryLabels geometry;
+  geometry.width_px = geometry.height_px = 1;
+  geometry.labels = {static_cast<std::uint8_t>(G::kOpenSky)};
+  FusionOptions o;
+  o.open_sky_overturns_bloom = false;
+  const SkyMask fused = FuseSkyMask(colour, geometry, nullptr, nullptr, o);
+  EXPECT_EQ(fused.labels[0], 0);
+  EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(R::kBloom));
 }
 
 TEST(GeometryFusion, UnknownFoliageAndNotCastLeaveTheColourAsItIs) {
@@ -91,32 +107,86 @@ TEST(GeometryFusion, UnknownFoliageAndNotCastLeaveTheColourAsItIs) {
   ExpectFused(cases);
 }
 
-TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
-  // Three pixels failing eq. 1 on the ratio under open sky: a yellow crane (chroma 0.9), a warm
-  // grey cloud (chroma 0.1), and one at the threshold; a fourth fails on darkness with chroma 1.
+// n pixels of open sky, every one failing eq. 1 for `reason`, with the given radiances.
+struct OpenSkyRow {
   SkyMask colour;
-  colour.width_px = 4;
-  colour.height_px = 1;
-  colour.labels = {0, 0, 0, 0};
-  colour.reasons = {static_cast<std::uint8_t>(R::kColour), static_cast<std::uint8_t>(R::kColour),
-                    static_cast<std::uint8_t>(R::kColour), static_cast<std::uint8_t>(R::kDark)};
   GeometryLabels geometry;
-  geometry.width_px = 4;
-  geometry.height_px = 1;
-  geometry.labels.assign(4, static_cast<std::uint8_t>(G::kOpenSky));
-  LinearImage radiance(4, 1);
-  radiance.rgb = {1.0f, 0.9f, 0.1f, 1.0f, 0.95f, 0.9f, 1.0f, 0.8f, 0.6f, 0.01f, 0.0f, 0.0f};
-  FusionOptions options;  // chroma threshold 0.4: (1 - 0.6) / 1 = 0.4 is at it, so it passes
-  const SkyMask fused = FuseSkyMask(colour, geometry, nullptr, &radiance, options);
-  EXPECT_EQ(fused.labels[0], 0);
-  EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(R::kColour));
-  EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kCloud));
-  EXPECT_EQ(fused.labels[2], static_cast<std::uint8_t>(L::kCloud));
-  EXPECT_EQ(fused.labels[3], static_cast<std::uint8_t>(L::kCloud));
-  // Without the radiance there is no chroma rule.
-  EXPECT_EQ(FuseSkyMask(colour, geometry).labels[0], static_cast<std::uint8_t>(L::kCloud));
+  LinearImage radiance;
+};
+
+OpenSkyRow MakeOpenSkyRow(const std::vector<std::array<float, 3>>& rgb, R reason) {
+  OpenSkyRow row;
+  const int n = static_cast<int>(rgb.size());
+  row.colour.width_px = row.geometry.width_px = n;
+  row.colour.height_px = row.geometry.height_px = 1;
+  row.colour.labels.assign(n, 0);
+  row.colour.reasons.assign(n, static_cast<std::uint8_t>(reason));
+  row.geometry.labels.assign(n, static_cast<std::uint8_t>(G::kOpenSky));
+  row.radiance = LinearImage(n, 1);
+  row.radiance.rgb.clear();
+  for (const auto& p : rgb) row.radiance.rgb.insert(row.radiance.rgb.end(), p.begin(), p.end());
+  return row;
+}
+
+TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
+  // Pixels failing eq. 1 under open sky: a yellow crane (chroma 0.9), a warm grey cloud (0.1),
+  // one at the threshold ((1 - 0.6) / 1 = 0.4 passes), and a red one failing on darkness.
+  for (R reason : {R::kColour, R::kDark, R::kBloom}) {
+    SCOPED_TRACE(ToString(reason));
+    OpenSkyRow row = MakeOpenSkyRow({{1.0f, 0.9f, 0.1f}, {1.0f, 0.95f, 0.9f}, {1.0f, 0.8f, 0.6f}, {0.5f, 0.0f, 0.0f}},
+                                    reason);
+    FusionOptions options;
+    options.open_sky_min_relative_brightness = 0.0;
+    const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
+    EXPECT_EQ(fused.labels[0], 0);
+    EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(reason));
+    EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kCloud));
+    EXPECT_EQ(fused.labels[2], static_cast<std::uint8_t>(L::kCloud));
+    EXPECT_EQ(fused.labels[3], 0);
+    // Without the radiance there is no plausibility test.
+    EXPECT_EQ(FuseSkyMask(row.colour, row.geometry).labels[0], static_cast<std::uint8_t>(L::kCloud));
+  }
+  OpenSkyRow row = MakeOpenSkyRow({{1, 1, 1}}, R::kColour);
   LinearImage wrong(3, 1);
-  EXPECT_THROW(FuseSkyMask(colour, geometry, nullptr, &wrong), InputError);
+  EXPECT_THROW(FuseSkyMask(row.colour, row.geometry, nullptr, &wrong), InputError);
+}
+
+TEST(GeometryFusion, ChromaIsReadInWhiteBalancedRadiance) {
+  // Relative radiance (0.5, 1, 0.4) is a grey wall for a camera with gains (2, 1, 2.5): chroma
+  // 0.6 as stored, 0 balanced.
+  OpenSkyRow row = MakeOpenSkyRow({{0.5f, 1.0f, 0.4f}}, R::kDark);
+  FusionOptions options;
+  options.open_sky_min_relative_brightness = 0.0;
+  EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options).labels[0], 0);
+  options.white_balance = {2.0, 1.0, 2.5};
+  EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options).labels[0],
+            static_cast<std::uint8_t>(L::kCloud));
+}
+
+TEST(GeometryFusion, OpenSkyMuchDarkerThanTheImagesOpenSkyIsNotTaken) {
+  // Ten grey open-sky pixels of brightness 1..10: median (the 6th smallest) 6. With the share
+  // 0.5 the bar is 3: brightness 3 and above are taken, 1 and 2 are not (a wall in shadow).
+  std::vector<std::array<float, 3>> rgb;
+  for (int k = 1; k <= 10; ++k) rgb.push_back({float(k), float(k), float(k)});
+  OpenSkyRow row = MakeOpenSkyRow(rgb, R::kDark);
+  FusionOptions options;
+  options.open_sky_reference_min_pixels = 10;
+  FusionCounts counts;
+  const SkyMask fused = FuseSkyMask(row.colour, row.geometry, &counts, &row.radiance, options);
+  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused.labels[k - 1])), k >= 3) << k;
+  EXPECT_EQ(counts.made_sky, 8u);
+  // Overexposed pixels do not count in the reference: two more, bright, change nothing.
+  rgb.push_back({100, 100, 100});
+  rgb.push_back({100, 100, 100});
+  OpenSkyRow with_sun = MakeOpenSkyRow(rgb, R::kDark);
+  with_sun.colour.reasons[10] = with_sun.colour.reasons[11] = static_cast<std::uint8_t>(R::kOverexposed);
+  const SkyMask fused2 = FuseSkyMask(with_sun.colour, with_sun.geometry, nullptr, &with_sun.radiance, options);
+  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused2.labels[k - 1])), k >= 3) << k;
+  // Too few open-sky pixels for a reference: no brightness test.
+  options.open_sky_reference_min_pixels = 11;
+  EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options).SkyCount(), 10u);
+  options.open_sky_min_relative_brightness = -1;
+  EXPECT_THROW(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options), InputError);
 }
 
 TEST(GeometryFusion, SizesMustAgree) {

@@ -215,6 +215,80 @@ TEST(GeometryLabels, AHoleInAScannedFacadeIsBuilding) {
   EXPECT_FALSE(IsSolid(closed.At(u, 5)));
 }
 
+// The unscanned-top rule on a lidar wall at y = 15 m (0.1 m grid, x in [-10, 10]) and a camera
+// 1.5 m up looking north. A 15 deg top beam fired from the camera meets the wall at
+// 1.5 + 15 tan(15 deg) = 5.52 m; a column whose top is within 1 m of that (or above it, but seen
+// from the camera less than 25 deg up: below 1.5 + 15 tan(25 deg) = 8.49 m) is not known to end
+// there. The test pixel is the centre column's ray over the wall at 7 m: elevation
+// atan(5.5 / 15) = 20.1 deg, which the reach rule trusts (tan e >= (top + 2 - 1.5) / 30 for every
+// top below 10.5 m).
+struct OverTheWall {
+  GeometryLabel label;
+  std::size_t unscanned = 0;
+};
+
+OverTheWall LabelOverWall(double wall_top_m, bool rule, const std::vector<TriangleMesh>& city = {}) {
+  SegmentGeometryOptions so;
+  so.sources = city.empty() ? GeometrySources::kLidar : GeometrySources::kBoth;
+  const SegmentGeometry g = MakeSegmentGeometry(city, {test::WallGrid(-10, 10, 0, wall_top_m, 15, 0.1)}, so);
+  GeometryLabelOptions o = Exact();
+  o.lidar_unscanned_tops = rule;
+  const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 5.5 / 15.0));
+  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
+  return {labels.At(u, v), labels.unscanned_top};
+}
+
+TEST(GeometryLabels, AWallWhoseTopTheScannerDidNotSeeLeavesUnknownAboveIt) {
+  // Scanned up to 5.5 m: where the top beam ran out. The wall may go on: unknown above it.
+  const OverTheWall cut = LabelOverWall(5.5, true);
+  EXPECT_EQ(cut.label, GeometryLabel::kUnknown);
+  EXPECT_GT(cut.unscanned, 0u);
+  // Without the rule the same ray was open sky (the reach rule alone).
+  EXPECT_EQ(LabelOverWall(5.5, false).label, GeometryLabel::kOpenSky);
+  // Scanned up to 6 m, above the beam's 5.52 m but seen from the camera at 16.7 deg (< 25): still
+  // a top the head's beam may have cut (fired from farther along the path).
+  EXPECT_EQ(LabelOverWall(6.0, true).label, GeometryLabel::kUnknown);
+  // Scanned up to 8 m (22.8 deg): the ray at 7 m is inside the scanned wall (the volume rule).
+  EXPECT_EQ(LabelOverWall(8.0, true).label, GeometryLabel::kBuilding);
+}
+
+TEST(GeometryLabels, AWallWhoseTopTheScannerSawGivesOpenSkyAboveIt) {
+  // Top at 4 m, more than 1 m below the top beam's 5.52 m: the beam passed above it, it ends there.
+  const OverTheWall low = LabelOverWall(4.0, true);
+  EXPECT_EQ(low.label, GeometryLabel::kOpenSky);
+  EXPECT_EQ(low.unscanned, 0u);
+  // Inside the tolerance (4.8 m > 5.52 - 1, and > 5.65 - 1 at the far side of the 1 m cell, where
+  // the height field is sampled): not known to end there.
+  EXPECT_EQ(LabelOverWall(4.8, true).label, GeometryLabel::kUnknown);
+}
+
+TEST(GeometryLabels, AProfiledWallsTopIsItsTop) {
+  // Scanned up to 9 m: seen from the camera at atan(7.5 / 15) = 26.6 deg, more than 10 deg above
+  // the top beam: something steeper swept it, its top is known. A ray over it at 10 m
+  // (elevation atan(8.5 / 15) = 29.5 deg; reach rule: tan e >= 9.5 / 30) is open sky.
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kLidar;
+  const SegmentGeometry g = MakeSegmentGeometry({}, {test::WallGrid(-10, 10, 0, 9.0, 15, 0.1)}, so);
+  const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 8.5 / 15.0));
+  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), Exact());
+  EXPECT_EQ(labels.At(u, v), GeometryLabel::kOpenSky);
+}
+
+TEST(GeometryLabels, ACityModelBuildingExplainsAnUnscannedTop) {
+  // The same cut wall, now inside a modelled building 8 m tall ([-10, 10] x [15, 25]) on a ground
+  // of 300 m each way: the model knows the height. The ray at 7 m over the wall hits the model;
+  // a ray over the model (at 9.5 m at y = 15: elevation 28.1 deg) is open sky, not unknown.
+  const std::vector<TriangleMesh> city = {test::MakeBox({-10, 15, 0}, {10, 25, 8}), Ground(300, -2)};
+  EXPECT_EQ(LabelOverWall(5.5, true, city).label, GeometryLabel::kBuilding);
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kBoth;
+  const SegmentGeometry g = MakeSegmentGeometry(city, {test::WallGrid(-10, 10, 0, 5.5, 15, 0.1)}, so);
+  const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 8.0 / 15.0));
+  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), Exact());
+  EXPECT_EQ(labels.At(u, v), GeometryLabel::kOpenSky);
+  EXPECT_EQ(labels.unscanned_top, 0u);
+}
+
 TEST(GeometryLabels, CameraInsideABuildingWarnsAndLeavesTheColour) {
   SegmentGeometryOptions so;
   so.sources = GeometrySources::kCity;
@@ -273,6 +347,9 @@ TEST(GeometryLabels, OptionsOutOfRangeAreRefused) {
   bad([](auto& o) { o.lidar_full_reach_m = 0; });
   bad([](auto& o) { o.hole_max_angle_deg = 0; });
   bad([](auto& o) { o.threads = -2; });
+  bad([](auto& o) { o.lidar_beam_top_deg = 90; });
+  bad([](auto& o) { o.lidar_beam_tolerance_m = -1; });
+  bad([](auto& o) { o.lidar_profiled_above_deg = std::nan(""); });
 }
 
 }  // namespace

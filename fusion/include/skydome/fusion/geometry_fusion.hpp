@@ -2,10 +2,12 @@
 // The fusion of an image's colour mask with its geometry labels (issue 5, docs/geometry_masks.md):
 // - geometry solid (building, dense vegetation, ground, other, margin): not sky, whatever the
 //   colour says (bright walls and windows pass eq. 1);
-// - geometry open sky: sky even where eq. 1 fails (dark clouds, bloom-reddened sky): the colour's
-//   label where it says sky, else cloud; but never where the pixel is overexposed or in its bloom
-//   radius (its values are not the sky's);
+// - geometry open sky: sky even where eq. 1 fails (dark clouds, sky that c_min's brightness rank
+//   throws away, bloom): the colour's label where it says sky, else cloud; but only where the
+//   pixel is plausibly sky by its colour (not strongly coloured, not much darker than the image's
+//   open sky), and never where it is overexposed;
 // - unknown, foliage (sky through leaves) and not cast: the colour mask as it is.
+#include <array>
 #include <cstddef>
 
 #include "skydome/core/linear_image.hpp"
@@ -15,11 +17,27 @@
 namespace skydome {
 
 struct FusionOptions {
-  /// Open sky overturns an eq. 1 failure on the colour ratio only where the pixel's chroma
-  /// (max - min) / max of its radiance is at most this: bloom and haze warm the sky a little,
-  /// but a strongly coloured pixel (a yellow crane the data does not know) is not sky. Failures
-  /// on darkness (c_min: dark clouds) are always overturned. Default 0.4.
+  /// Open sky overturns a colour failure only where the pixel's chroma (max - min) / max of its
+  /// white-balanced radiance is at most this: bloom and haze warm the sky a little, but a
+  /// strongly coloured pixel (a yellow crane the data does not know) is not sky. Default 0.4.
   double open_sky_max_chroma = 0.4;
+  /// ... and only where its brightest white-balanced channel is at least this share of the
+  /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):
+  /// a wall the data does not know, in the shadow of the street, is darker than the sky around
+  /// it; a dark cloud is not that much darker. 0: no brightness test. Fewer than
+  /// `open_sky_reference_min_pixels` open-sky pixels in the image: no test. Default 0.5.
+  double open_sky_min_relative_brightness = 0.5;
+  std::size_t open_sky_reference_min_pixels = 500;
+  /// Whether open sky overturns the bloom (pixels within the bloom radius of an overexposed one,
+  /// not overexposed themselves). Default true: the issue's rule (only overexposure is kept out);
+  /// the veil the bloom adds is what the veil correction fits.
+  bool open_sky_overturns_bloom = true;
+  /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance
+  /// before the colour plausibility: relative radiance is the sensor's colour space, where a grey
+  /// wall is not neutral. ComputeFusedImageMask sets it from the camera.
+  std::array<double, 3> white_balance{1.0, 1.0, 1.0};
+  /// Throws InputError naming the field when a value is out of range.
+  void Check() const;
 };
 
 struct FusionCounts {
@@ -29,8 +47,8 @@ struct FusionCounts {
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry
 /// removed a pixel), counts recomputed. Throws InputError if the sizes differ.
-/// `radiance` (the image's relative radiance) is needed for the chroma rule; nullptr: no chroma
-/// rule (every ratio failure under open sky is overturned).
+/// `radiance` (the image's relative radiance) is needed for the colour plausibility; nullptr: none
+/// (every colour failure under open sky that is not overexposure is overturned).
 SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, FusionCounts* counts = nullptr,
                     const LinearImage* radiance = nullptr, const FusionOptions& options = {});
 

@@ -92,6 +92,22 @@ struct GeometryLabelOptions {
   /// tallest wall near the camera (their tops were beyond the scanner's top beam). Default on.
   bool lidar_volume = true;
 
+  /// The lidar's unscanned-top rule: a rotating head's beams stop at its top beam, so a facade
+  /// column (a 1 m cell of the wall height field) whose highest point lies where that beam,
+  /// fired from the camera's position, meets it (z_top >= z_cam + d tan(lidar_beam_top_deg) -
+  /// lidar_beam_tolerance_m, d its horizontal distance) is not known to end there: the wall may
+  /// go on above. A miss that passes over such a column, within lidar_unscanned_extra_m above its
+  /// scanned top, is unknown (the colour decides), not open sky. A column whose top the camera
+  /// sees more than lidar_profiled_above_deg above the top beam was swept by something steeper
+  /// (a profiler): its top is its top. A column inside a city-model building (within 1.5 m of the
+  /// model's footprint, the model at least as tall less 1 m) is known to the model. Defaults on,
+  /// 15 deg (a 16-beam head's +-15 deg), 1 m, 10 deg, 30 m.
+  bool lidar_unscanned_tops = true;
+  double lidar_beam_top_deg = 15.0;
+  double lidar_beam_tolerance_m = 1.0;
+  double lidar_profiled_above_deg = 10.0;
+  double lidar_unscanned_extra_m = 30.0;
+
   /// City trust: a city-model miss counts only if the ray is above the model's top by the time
   /// it leaves the model's horizontal extent; beyond it the model says nothing.
   CityOnlyMiss city_only_miss = CityOnlyMiss::kOpenSky;
@@ -125,6 +141,7 @@ struct GeometryLabels {
   std::size_t rays_copied = 0;  ///< sub-pixel rays not cast, their hits copied (coarse_step_px > 1)
   std::size_t probe_rays = 0;  ///< hole probes
   std::size_t volume_blocked = 0;  ///< misses made building by the lidar's volume rule
+  std::size_t unscanned_top = 0;   ///< misses made unknown by the lidar's unscanned-top rule
   double cast_seconds = 0.0;   ///< wall time of the casting alone
   double margin_px_at_centre = 0.0;  ///< the angular margin in pixels at the image centre
   bool camera_inside = false;  ///< the camera looked inside a solid: all unknown

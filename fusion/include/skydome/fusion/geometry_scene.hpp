@@ -60,6 +60,9 @@ struct SegmentGeometry {
   /// Building (and unclassified) lidar points on 1 m cells: the scanned walls as a height field,
   /// for the lidar's volume rule (a ray under a scanned wall's top is inside it).
   LidarHeightGrid building_heights;
+  /// The city meshes' footprints on 1 m cells (each triangle's horizontal bounds, its highest
+  /// vertex): where the model has a building, for the lidar's unscanned-top rule.
+  LidarHeightGrid city_heights;
   Eigen::AlignedBox3d city_bounds_enu;   ///< bounds of the meshes, empty when none
   std::vector<std::string> sources_used; ///< files in the scene
   std::vector<std::string> warnings;     ///< sources dropped, CRS notes, degenerate triangles
