@@ -1,7 +1,7 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--min-brightness X]
-//       [--no-bloom] [--no-unscanned] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
+//       [--no-bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
 //       [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
       fo.open_sky_min_relative_brightness = std::stod(next());
     } else if (arg == "--no-bloom") {
       fo.open_sky_overturns_bloom = false;
+    } else if (arg == "--no-unobserved") {
+      lo.lidar_unobserved_unknown = false;
     } else if (arg == "--no-unscanned") {
       lo.lidar_unscanned_tops = false;
     } else if (arg == "--beam-deg") {

@@ -75,7 +75,8 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
   auto plausible_sky = [&](std::size_t i) {
     if (radiance == nullptr) return true;
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
-    if (Chroma(c) > options.open_sky_max_chroma) return false;
+    // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
+    if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
     return std::isnan(reference) || Brightest(c) >= options.open_sky_min_relative_brightness * reference;
   };
   SkyMask fused = colour;

@@ -132,6 +132,7 @@ struct TrustRules {
 struct WallVerdict {
   double blocked_m = std::numeric_limits<double>::quiet_NaN();
   bool over_unscanned_top = false;
+  bool over_unobserved = false;  ///< beyond the full reach over ground the lidar has no point of
 };
 
 /// The unscanned-top test of one wall column at horizontal distance `t` from the camera at
@@ -158,18 +159,19 @@ struct UnscannedTops {
 /// wall's unscanned upper floors.
 WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
                              double full_reach_m, double max_range_m, double tallest_z, const UnscannedTops& unseen,
-                             double extra_m) {
+                             double extra_m, const LidarHeightGrid* observed) {
   WallVerdict verdict;
   const double h = HorizontalNorm(d);
   if (h < 1e-6 || !std::isfinite(tallest_z)) return verdict;
   const Eigen::Vector2d u = d.head<2>() / h;
   const double slope = d.z() / h;
   const double step = 0.5 * walls.cell_m;
-  const double z_stop = tallest_z + (unseen.on ? extra_m : 0.0);
+  const double z_stop = tallest_z + (unseen.on || observed != nullptr ? extra_m : 0.0);
   for (double t = step; t <= max_range_m; t += step) {
     const double z = c.z() + t * slope;
     if (z > z_stop) break;
     const Eigen::Vector2d xy = c.head<2>() + t * u;
+    if (observed != nullptr && t > full_reach_m && !std::isfinite(observed->MaxZAt(xy))) verdict.over_unobserved = true;
     const double top = walls.MaxZAt(xy);
     if (!std::isfinite(top)) continue;
     const double top_eff = t > full_reach_m ? std::max(top, tallest_z) : top;
@@ -490,7 +492,9 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
                                // With a city model, it knows the far walls' heights: no extrusion.
                                geometry.has_city ? std::numeric_limits<double>::infinity()
                                                  : options.lidar_full_reach_m,
-                               options.lidar_max_range_m, tallest_wall, unseen, options.lidar_unscanned_extra_m)
+                               options.lidar_max_range_m, tallest_wall, unseen, options.lidar_unscanned_extra_m,
+                               !geometry.has_city && options.lidar_unobserved_unknown ? &geometry.lidar_heights
+                                                                                        : nullptr)
             : WallVerdict{};
     if (hole[m]) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
@@ -501,7 +505,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
       hits[i].nearest_solid_m = static_cast<float>(wall.blocked_m);
       hits[i].nearest_is_lidar = true;
       ++out.volume_blocked;
-    } else if (wall.over_unscanned_top) {
+    } else if (wall.over_unscanned_top || wall.over_unobserved) {
       ++out.unscanned_top;  // stays unknown
     } else if (trust.OpenSky(centre_world[k])) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kOpenSky);

@@ -18,8 +18,9 @@ namespace skydome {
 
 struct FusionOptions {
   /// Open sky overturns a colour failure only where the pixel's chroma (max - min) / max of its
-  /// white-balanced radiance is at most this: bloom and haze warm the sky a little, but a
-  /// strongly coloured pixel (a yellow crane the data does not know) is not sky. Default 0.4.
+  /// white-balanced radiance is at most this, or blue is its brightest channel: bloom and haze
+  /// warm the sky a little and deep blue sky is strongly coloured, but a strongly coloured pixel
+  /// of another hue (a yellow crane the data does not know) is not sky. Default 0.4.
   double open_sky_max_chroma = 0.4;
   /// ... and only where its brightest white-balanced channel is at least this share of the
   /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):

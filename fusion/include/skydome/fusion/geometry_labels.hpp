@@ -107,6 +107,11 @@ struct GeometryLabelOptions {
   double lidar_beam_tolerance_m = 1.0;
   double lidar_profiled_above_deg = 10.0;
   double lidar_unscanned_extra_m = 30.0;
+  /// Lidar alone (no city model): a miss that passes, beyond lidar_full_reach_m and within
+  /// lidar_unscanned_extra_m above the tallest scanned wall, over a 5 m cell holding no lidar
+  /// point at all (ground or wall: the scanner never saw there; a building hidden from the
+  /// street) is unknown. Default on.
+  bool lidar_unobserved_unknown = true;
 
   /// City trust: a city-model miss counts only if the ray is above the model's top by the time
   /// it leaves the model's horizontal extent; beyond it the model says nothing.
@@ -141,7 +146,7 @@ struct GeometryLabels {
   std::size_t rays_copied = 0;  ///< sub-pixel rays not cast, their hits copied (coarse_step_px > 1)
   std::size_t probe_rays = 0;  ///< hole probes
   std::size_t volume_blocked = 0;  ///< misses made building by the lidar's volume rule
-  std::size_t unscanned_top = 0;   ///< misses made unknown by the lidar's unscanned-top rule
+  std::size_t unscanned_top = 0;   ///< misses made unknown by the lidar's unscanned-top or unobserved rule
   double cast_seconds = 0.0;   ///< wall time of the casting alone
   double margin_px_at_centre = 0.0;  ///< the angular margin in pixels at the image centre
   bool camera_inside = false;  ///< the camera looked inside a solid: all unknown
