@@ -1,6 +1,6 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
-//       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--min-brightness X]
+//       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--min-brightness X]
 //       [--no-bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
 //       [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
       lo.city_only_miss = next() == "unknown" ? CityOnlyMiss::kUnknown : CityOnlyMiss::kOpenSky;
     } else if (arg == "--chroma") {
       fo.open_sky_max_chroma = std::stod(next());
+    } else if (arg == "--max-ratio") {
+      fo.open_sky_max_ratio = std::stod(next());
     } else if (arg == "--min-brightness") {
       fo.open_sky_min_relative_brightness = std::stod(next());
     } else if (arg == "--no-bloom") {

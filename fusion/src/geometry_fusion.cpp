@@ -25,6 +25,12 @@ double Chroma(const std::array<double, 3>& c) {
   return hi > 0 ? (hi - lo) / hi : 0.0;
 }
 
+/// Eq. 1's ratio (R - B) / (max - min); 0 for a grey pixel.
+double RedBlueRatio(const std::array<double, 3>& c) {
+  const double hi = Brightest(c), lo = std::min({c[0], c[1], c[2]});
+  return hi - lo > 1e-9 * hi && hi > 0 ? (c[0] - c[2]) / (hi - lo) : 0.0;
+}
+
 /// The median brightest channel of the image's open-sky pixels that are not overexposed: what
 /// the sky looks like in this image. NaN when fewer than `min_pixels`.
 double OpenSkyReference(const SkyMask& colour, const GeometryLabels& geometry, const LinearImage& radiance,
@@ -49,6 +55,7 @@ void FusionOptions::Check() const {
     throw InputError("FusionOptions." + field + " out of range: " + std::to_string(v));
   };
   if (!(open_sky_max_chroma >= 0.0 && open_sky_max_chroma <= 1.0)) fail("open_sky_max_chroma", open_sky_max_chroma);
+  if (!(open_sky_max_ratio >= -1.0 && open_sky_max_ratio <= 1.01)) fail("open_sky_max_ratio", open_sky_max_ratio);
   if (!(open_sky_min_relative_brightness >= 0.0 && open_sky_min_relative_brightness <= 10.0)) {
     fail("open_sky_min_relative_brightness", open_sky_min_relative_brightness);
   }
@@ -72,9 +79,11 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
   const double reference = radiance != nullptr && options.open_sky_min_relative_brightness > 0.0
                                ? OpenSkyReference(colour, geometry, *radiance, options)
                                : std::nan("");
-  auto plausible_sky = [&](std::size_t i) {
+  auto plausible_sky = [&](std::size_t i, MaskReason reason) {
     if (radiance == nullptr) return true;
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
+    // Bright enough for c_min but failing the ratio: warm (a lit wall) unless below the relaxed bar.
+    if (reason == MaskReason::kColour && !(RedBlueRatio(c) < options.open_sky_max_ratio)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
     return std::isnan(reference) || Brightest(c) >= options.open_sky_min_relative_brightness * reference;
@@ -98,7 +107,7 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
       const bool colour_failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
                                   reason == MaskReason::kMorphology ||
                                   (reason == MaskReason::kBloom && options.open_sky_overturns_bloom);
-      if (colour_failure && plausible_sky(i)) {
+      if (colour_failure && plausible_sky(i, reason)) {
         fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
         ++local.made_sky;

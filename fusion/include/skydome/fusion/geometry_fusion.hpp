@@ -22,6 +22,10 @@ struct FusionOptions {
   /// warm the sky a little and deep blue sky is strongly coloured, but a strongly coloured pixel
   /// of another hue (a yellow crane the data does not know) is not sky. Default 0.4.
   double open_sky_max_chroma = 0.4;
+  /// A pixel bright enough for c_min that failed eq. 1's ratio (R - B) / (max - min) < c_b is
+  /// overturned only where its ratio is below this relaxed bar (white-balanced radiance; 0 for a
+  /// grey pixel): grey and bluish clouds pass, warm lit walls do not. -1: never; above 1: always.
+  double open_sky_max_ratio = 0.0;
   /// ... and only where its brightest white-balanced channel is at least this share of the
   /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):
   /// a wall the data does not know, in the shadow of the street, is darker than the sky around
@@ -32,7 +36,7 @@ struct FusionOptions {
   /// Whether open sky overturns the bloom (pixels within the bloom radius of an overexposed one,
   /// not overexposed themselves). Default true: the rule (only overexposure is kept out);
   /// the veil the bloom adds is what the veil correction fits.
-  bool open_sky_overturns_bloom = true;
+  bool open_sky_overturns_bloom = false;
   /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance
   /// before the colour plausibility: relative radiance is the sensor's colour space, where a grey
   /// wall is not neutral. ComputeFusedImageMask sets it from the camera.
