@@ -55,7 +55,7 @@ void FusionOptions::Check() const {
     throw InputError("FusionOptions." + field + " out of range: " + std::to_string(v));
   };
   if (!(open_sky_max_chroma >= 0.0 && open_sky_max_chroma <= 1.0)) fail("open_sky_max_chroma", open_sky_max_chroma);
-  if (!(open_sky_max_ratio >= -1.0 && open_sky_max_ratio <= 1.01)) fail("open_sky_max_ratio", open_sky_max_ratio);
+  if (!(open_sky_max_ratio >= -1.0 && open_sky_max_ratio <= 1.0)) fail("open_sky_max_ratio", open_sky_max_ratio);
   if (!(open_sky_min_relative_brightness >= 0.0 && open_sky_min_relative_brightness <= 10.0)) {
     fail("open_sky_min_relative_brightness", open_sky_min_relative_brightness);
   }
@@ -83,7 +83,7 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     if (radiance == nullptr) return true;
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
     // Bright enough for c_min but failing the ratio: warm (a lit wall) unless below the relaxed bar.
-    if (reason == MaskReason::kColour && !(RedBlueRatio(c) < options.open_sky_max_ratio)) return false;
+    if (reason == MaskReason::kColour && !(RedBlueRatio(c) <= options.open_sky_max_ratio)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
     return std::isnan(reference) || Brightest(c) >= options.open_sky_min_relative_brightness * reference;

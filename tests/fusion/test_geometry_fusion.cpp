@@ -74,13 +74,13 @@ TEST(GeometryFusion, OpenSkyIsSkyEvenWhereEquationOneFails) {
 TEST(GeometryFusion, OpenSkyNeverTakesOverexposedPixels) {
   ExpectFused({
       {L::kNotSky, R::kOverexposed, G::kOpenSky, L::kNotSky, R::kOverexposed},
-      {L::kNotSky, R::kBloom, G::kOpenSky, L::kCloud, R::kNone},  // the bloom around them is sky
+      {L::kNotSky, R::kBloom, G::kOpenSky, L::kNotSky, R::kBloom},  // glare: not the sky's values
       {L::kNotSky, R::kBelowHorizon, G::kOpenSky, L::kNotSky, R::kBelowHorizon},
       {L::kNotSky, R::kNoRay, G::kOpenSky, L::kNotSky, R::kNoRay},
   });
 }
 
-TEST(GeometryFusion, BloomStaysOutWhenAskedTo) {
+TEST(GeometryFusion, BloomIsOverturnedWhenAskedTo) {
   SkyMask colour;
   colour.width_px = 1;
   colour.height_px = 1;
@@ -90,10 +90,11 @@ TEST(GeometryFusion, BloomStaysOutWhenAskedTo) {
   geometry.width_px = geometry.height_px = 1;
   geometry.labels = {static_cast<std::uint8_t>(G::kOpenSky)};
   FusionOptions o;
-  o.open_sky_overturns_bloom = false;
+  EXPECT_EQ(FuseSkyMask(colour, geometry, nullptr, nullptr, o).labels[0], 0);
+  o.open_sky_overturns_bloom = true;
   const SkyMask fused = FuseSkyMask(colour, geometry, nullptr, nullptr, o);
-  EXPECT_EQ(fused.labels[0], 0);
-  EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(R::kBloom));
+  EXPECT_EQ(fused.labels[0], static_cast<std::uint8_t>(L::kCloud));
+  EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(R::kNone));
 }
 
 TEST(GeometryFusion, UnknownFoliageAndNotCastLeaveTheColourAsItIs) {
@@ -137,6 +138,8 @@ TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
                                     reason);
     FusionOptions options;
     options.open_sky_min_relative_brightness = 0.0;
+    options.open_sky_max_ratio = 1.0;  // the chroma rule alone
+    options.open_sky_overturns_bloom = true;
     const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
     EXPECT_EQ(fused.labels[0], 0);
     EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(reason));
@@ -144,11 +147,31 @@ TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
     EXPECT_EQ(fused.labels[2], static_cast<std::uint8_t>(L::kCloud));
     EXPECT_EQ(fused.labels[3], 0);
     // Without the radiance there is no plausibility test.
-    EXPECT_EQ(FuseSkyMask(row.colour, row.geometry).labels[0], static_cast<std::uint8_t>(L::kCloud));
+    EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, nullptr, options).labels[0],
+              static_cast<std::uint8_t>(L::kCloud));
   }
   OpenSkyRow row = MakeOpenSkyRow({{1, 1, 1}}, R::kColour);
   LinearImage wrong(3, 1);
   EXPECT_THROW(FuseSkyMask(row.colour, row.geometry, nullptr, &wrong), InputError);
+}
+
+TEST(GeometryFusion, ABrightPixelFailingTheRatioIsOverturnedOnlyBelowTheRelaxedRatio) {
+  // Bright enough for c_min, failed eq. 1's ratio: a grey cloud (ratio 0), a bluish-grey one
+  // ((0.8 - 0.9) / (0.9 - 0.8) = -1), a warm lit wall ((1 - 0.7) / 0.3 = 1), a slightly warm one
+  // ((0.9 - 0.85) / (0.9 - 0.85) = 1, chroma 0.06). Relaxed bar 0 (at most): the two clouds only.
+  OpenSkyRow row = MakeOpenSkyRow({{0.9f, 0.9f, 0.9f}, {0.8f, 0.85f, 0.9f}, {1.0f, 0.8f, 0.7f}, {0.9f, 0.85f, 0.85f}},
+                                  R::kColour);
+  FusionOptions options;
+  options.open_sky_min_relative_brightness = 0.0;
+  const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
+  EXPECT_EQ(fused.labels[0], static_cast<std::uint8_t>(L::kCloud));
+  EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kCloud));
+  EXPECT_EQ(fused.labels[2], 0);
+  EXPECT_EQ(fused.labels[3], 0);
+  // The bar does not apply to failures on darkness (their ratio was never tested).
+  OpenSkyRow dark = MakeOpenSkyRow({{1.0f, 0.8f, 0.7f}}, R::kDark);
+  EXPECT_EQ(FuseSkyMask(dark.colour, dark.geometry, nullptr, &dark.radiance, options).labels[0],
+            static_cast<std::uint8_t>(L::kCloud));
 }
 
 TEST(GeometryFusion, ChromaIsReadInWhiteBalancedRadiance) {

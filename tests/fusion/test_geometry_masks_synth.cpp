@@ -69,47 +69,48 @@ Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = P
   return s;
 }
 
-// Measured on this fixture with the paper-like colour masks, after main's colour-mask changes
-// (0551db0; docs/geometry_masks.md): colour 8.3 % false sky, 0.86 % missed; both 0.36 % / 2.43 %
-// (a building dropped from the city model stands within the lidar's reach with its upper floors
-// unscanned: neither source knows them); city 0.41 % / 2.0 %; lidar 0.93 % / 3.7 %. Before those
-// changes colour was 41.9 % and both 2.9 %. The bounds leave room and keep the 10x.
+// Measured on this fixture with the paper-like colour masks and the fusion of 2026-12-18
+// (docs/geometry_masks.md: the unscanned-top and unobserved rules, the colour plausibility):
+// colour 8.33 % false sky, 0.86 % missed; both 0.17 % / 2.43 %; city 0.21 % / 2.00 %; lidar
+// 0.62 % / 3.67 %. Before (2026-12-14): both 0.36 % / 2.43 %, city 0.41 % / 2.0 %, lidar
+// 0.93 % / 3.7 %. The bounds leave about a third of room.
 TEST(GeometryMasksSynth, LidarAndCityTogetherCutFalseSkyTenfold) {
   const Scores s = Measure(GeometrySources::kBoth);
   ASSERT_GT(s.colour.evaluated, 500000u);
   EXPECT_GT(s.colour.FalseSkyRate(), 0.05);  // the paper's bright walls and windows
-  EXPECT_LE(s.fused.FalseSkyRate(), 0.006);
+  EXPECT_LE(s.fused.FalseSkyRate(), 0.0025);
   EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 10.0);
-  EXPECT_LE(s.fused.MissedSkyRate(), 0.04);
+  EXPECT_LE(s.fused.MissedSkyRate(), 0.03);
 }
 
-TEST(GeometryMasksSynth, CityModelAloneCutsFalseSkyFivefold) {
+TEST(GeometryMasksSynth, CityModelAloneCutsFalseSkyTenfold) {
   const Scores s = Measure(GeometrySources::kCity);
-  EXPECT_LE(s.fused.FalseSkyRate(), 0.065);
-  EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 5.0);
-  EXPECT_LE(s.fused.MissedSkyRate(), 0.03);
+  EXPECT_LE(s.fused.FalseSkyRate(), 0.003);
+  EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 10.0);
+  EXPECT_LE(s.fused.MissedSkyRate(), 0.026);
 }
 
 TEST(GeometryMasksSynth, LidarAloneCutsFalseSkyButLeavesUnscannedWallsToColour) {
   const Scores s = Measure(GeometrySources::kLidar);
-  EXPECT_LE(s.fused.FalseSkyRate(), 0.08);
-  EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 3.0);
-  EXPECT_LE(s.fused.MissedSkyRate(), 0.07);
+  EXPECT_LE(s.fused.FalseSkyRate(), 0.008);
+  EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 10.0);
+  EXPECT_LE(s.fused.MissedSkyRate(), 0.045);
 }
 
 // With main's tuned colour masks (c_min at 30 % of full scale: a brightness rank that rejects
 // walls and misses darker sky) the colour baseline has almost no false sky and misses 8.3 %;
-// fused, the geometry's open sky gives back about half of that at the cost of false sky where
-// neither source knows what stands (a dropped building, the crane): measured 0.46 % false,
-// 4.05 % missed (both), 0.69 % / 3.66 % (city), 1.40 % / 6.05 % (lidar).
+// fused, the geometry's open sky gives back half of that, and the colour plausibility keeps out
+// most of what neither source knows (a dropped building's lit walls, the crane): measured
+// 0.16 % false, 4.09 % missed (both), 0.39 % / 3.66 % (city). Before (2026-12-14): 0.46 % /
+// 4.05 % and 0.69 % / 3.66 %.
 TEST(GeometryMasksSynth, WithTheTunedColourMasksFusionGivesBackMissedSky) {
   const Scores both = Measure(GeometrySources::kBoth, SkyMaskOptions{});
   EXPECT_LE(both.colour.FalseSkyRate(), 0.001);
   EXPECT_LE(both.fused.MissedSkyRate(), 0.6 * both.colour.MissedSkyRate());
-  EXPECT_LE(both.fused.FalseSkyRate(), 0.008);
+  EXPECT_LE(both.fused.FalseSkyRate(), 0.0022);
   const Scores city = Measure(GeometrySources::kCity, SkyMaskOptions{});
   EXPECT_LE(city.fused.MissedSkyRate(), 0.6 * city.colour.MissedSkyRate());
-  EXPECT_LE(city.fused.FalseSkyRate(), 0.012);
+  EXPECT_LE(city.fused.FalseSkyRate(), 0.005);
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ struct FusionOptions {
   /// of another hue (a yellow crane the data does not know) is not sky. Default 0.4.
   double open_sky_max_chroma = 0.4;
   /// A pixel bright enough for c_min that failed eq. 1's ratio (R - B) / (max - min) < c_b is
-  /// overturned only where its ratio is below this relaxed bar (white-balanced radiance; 0 for a
-  /// grey pixel): grey and bluish clouds pass, warm lit walls do not. -1: never; above 1: always.
+  /// overturned only where its ratio is at most this relaxed bar (white-balanced radiance; 0 for
+  /// a grey pixel): grey and bluish clouds pass, warm lit walls do not. In [-1, 1]; 1: always.
   double open_sky_max_ratio = 0.0;
   /// ... and only where its brightest white-balanced channel is at least this share of the
   /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):
