@@ -227,11 +227,13 @@ struct OverTheWall {
   std::size_t unscanned = 0;
 };
 
+// The unobserved rule (lidar alone) is off here: nothing was scanned beyond the wall.
 OverTheWall LabelOverWall(double wall_top_m, bool rule, const std::vector<TriangleMesh>& city = {}) {
   SegmentGeometryOptions so;
   so.sources = city.empty() ? GeometrySources::kLidar : GeometrySources::kBoth;
   const SegmentGeometry g = MakeSegmentGeometry(city, {test::WallGrid(-10, 10, 0, wall_top_m, 15, 0.1)}, so);
   GeometryLabelOptions o = Exact();
+  o.lidar_unobserved_unknown = false;
   o.lidar_unscanned_tops = rule;
   const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 5.5 / 15.0));
   const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
@@ -270,8 +272,33 @@ TEST(GeometryLabels, AProfiledWallsTopIsItsTop) {
   so.sources = GeometrySources::kLidar;
   const SegmentGeometry g = MakeSegmentGeometry({}, {test::WallGrid(-10, 10, 0, 9.0, 15, 0.1)}, so);
   const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 8.5 / 15.0));
-  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), Exact());
+  GeometryLabelOptions o = Exact();
+  o.lidar_unobserved_unknown = false;
+  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
   EXPECT_EQ(labels.At(u, v), GeometryLabel::kOpenSky);
+}
+
+TEST(GeometryLabels, LidarAloneLeavesUnknownOverGroundItNeverSaw) {
+  // The wall with its top seen (4 m) and the ray over it at 7 m (20.1 deg). Beyond the 30 m
+  // reach the ray passes 5 m cells with no lidar point until it is 30 m above the tallest wall
+  // (z = 34 m at 88.6 m): unknown. With scanned ground along the ray (x in [-3, 3], y up to
+  // 100 m, 2 m spacing) every cell it passes holds a point: open sky.
+  PointCloud wall = test::WallGrid(-10, 10, 0, 4.0, 15, 0.1);
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kLidar;
+  const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 5.5 / 15.0));
+  const GeometryLabels bare =
+      ComputeGeometryLabels(MakeSegmentGeometry({}, {wall}, so), Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), Exact());
+  EXPECT_EQ(bare.At(u, v), GeometryLabel::kUnknown);
+  for (double x = -3; x <= 3; x += 2) {
+    for (double y = 0; y <= 100; y += 2) {
+      wall.xyz.emplace_back(x, y, -0.5);
+      wall.las_class.push_back(2);
+    }
+  }
+  const GeometryLabels seen =
+      ComputeGeometryLabels(MakeSegmentGeometry({}, {wall}, so), Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), Exact());
+  EXPECT_EQ(seen.At(u, v), GeometryLabel::kOpenSky);
 }
 
 TEST(GeometryLabels, ACityModelBuildingExplainsAnUnscannedTop) {
