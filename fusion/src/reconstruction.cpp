@@ -294,11 +294,7 @@ class Pipeline {
                               " pixels above the horizon and not overexposed (" +
                               Fixed(100.0 * r.blue_share, 3) + " %)";
     const std::string below = " the switch at " + Fixed(100.0 * r.overcast_below, 3) + " %";
-    if (settings_.mask.source != MaskSource::kColour) {
-      r.reason = share + "; fused masks keep the clear set (the geometry, not eq. 1, admits the "
-                         "clouds there)";
-      regime = SkyRegime::kClear;
-    } else if (regime == SkyRegime::kOvercast) {
+    if (regime == SkyRegime::kOvercast) {
       r.reason = share + ", below" + below + ": overcast regime, eq. 1 with the cloud-accepting set";
     } else {
       r.reason = share + ", at or above" + below + ": clear regime";

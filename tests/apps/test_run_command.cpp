@@ -246,9 +246,9 @@ TEST(RunCommand, ReportHasTheContractsKeys) {
   for (const char* stage : {"manifest", "sun", "images", "fit", "veil", "aggregate", "write"}) {
     EXPECT_TRUE(r["timings_ms"].contains(stage)) << stage;
   }
-  // Fused masks keep the clear set; the reason says so.
+  // A clear segment keeps the clear set under fused masks too; the reason says why.
   EXPECT_EQ(r["masks"]["colour_regime"]["name"], "clear");
-  EXPECT_TRUE(Has(r["masks"]["colour_regime"]["reason"].get<std::string>(), "fused"));
+  EXPECT_TRUE(Has(r["masks"]["colour_regime"]["reason"].get<std::string>(), "clear regime"));
   ASSERT_TRUE(r["seams"].is_object());
   for (const char* which : {"uncorrected", "corrected"}) {
     ASSERT_TRUE(r["seams"][which].is_object()) << which;  // the six cameras overlap
