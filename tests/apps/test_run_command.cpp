@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "apps/cli_run.hpp"
 #include "apps/edited_segment.hpp"
@@ -330,27 +331,19 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
   const fs::path out = skydome::test::ScratchDir() / "bad_options";
   const std::string seg = (kSegment / "segment.json").string();
-  CliRun run = RunCli("run " + seg + " -o " + out.string() + " --preset quick");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Has(run.output, "fast, balanced, accurate")) << run.output;
-  run = RunCli("run " + seg + " -o " + out.string() + " --masks geometry");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Has(run.output, "colour, fused")) << run.output;
-  run = RunCli("run " + seg + " -o " + out.string() + " --threads -2");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  run = RunCli("run " + seg + " -o " + out.string() + " --coarse-step 0");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Has(run.output, "1..32")) << run.output;
-  run = RunCli("run " + seg + " -o " + out.string() + " --rays-per-pixel 3");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Has(run.output, "1, 4, 9")) << run.output;
-  run = RunCli("run " + seg + " -o " + out.string() + " --fit-starts some");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Has(run.output, "all, clear")) << run.output;
-  run = RunCli("run " + seg + " -o " + out.string() + " --fit-per-cell 0");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Has(run.output, "1..4096")) << run.output;
-  run = RunCli("run " + seg);
+  // Each bad option, and the list of valid values its message must give ("" where none is listed).
+  const std::pair<const char*, const char*> cases[] = {
+      {"--preset quick", "fast, balanced, accurate"}, {"--masks geometry", "colour, fused"},
+      {"--threads -2", ""},                          {"--coarse-step 0", "1..32"},
+      {"--rays-per-pixel 3", "1, 4, 9"},             {"--fit-starts some", "all, clear"},
+      {"--fit-per-cell 0", "1..4096"},
+  };
+  for (const auto& [option, valid] : cases) {
+    const CliRun bad = RunCli("run " + seg + " -o " + out.string() + " " + option);
+    EXPECT_EQ(bad.exit_code, 2) << option << ": " << bad.output;
+    EXPECT_TRUE(Has(bad.output, valid)) << option << ": " << bad.output;
+  }
+  CliRun run = RunCli("run " + seg);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_FALSE(fs::exists(out));
 }

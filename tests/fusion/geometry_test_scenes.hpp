@@ -72,4 +72,14 @@ inline PointCloud Crown(const Eigen::Vector3d& centre, double radius, int n, uns
   return c;
 }
 
+/// A scanned wall 15 m north (20 x 10 m, 0.1 m grid) with a 2 x 2 m glass hole, and a tree crown
+/// beside it: solid edges, a hole and foliage in one cloud.
+inline PointCloud WallWithHoleAndCrown() {
+  PointCloud wall = WallGrid(-10, 10, 0, 10, 15, 0.1, Eigen::AlignedBox2d(Eigen::Vector2d(-1, 3), Eigen::Vector2d(1, 5)));
+  const PointCloud crown = Crown({12, 14, 6}, 2.0, 400, 5);
+  wall.xyz.insert(wall.xyz.end(), crown.xyz.begin(), crown.xyz.end());
+  wall.las_class.insert(wall.las_class.end(), crown.las_class.begin(), crown.las_class.end());
+  return wall;
+}
+
 }  // namespace skydome::test

@@ -341,11 +341,8 @@ TEST(GeometryLabels, EmptySceneClaimsNoOpenSky) {
 TEST(GeometryLabels, SameLabelsWhateverTheThreadCount) {
   SegmentGeometryOptions so;
   so.sources = GeometrySources::kBoth;
-  PointCloud wall = test::WallGrid(-10, 10, 0, 10, 15, 0.1, Eigen::AlignedBox2d(Eigen::Vector2d(-1, 3), Eigen::Vector2d(1, 5)));
-  const PointCloud crown = test::Crown({12, 14, 6}, 2.0, 400, 5);
-  wall.xyz.insert(wall.xyz.end(), crown.xyz.begin(), crown.xyz.end());
-  wall.las_class.insert(wall.las_class.end(), crown.las_class.begin(), crown.las_class.end());
-  const SegmentGeometry g = MakeSegmentGeometry({test::MakeBox({-30, 25, 0}, {-15, 35, 20})}, {wall}, so);
+  const SegmentGeometry g =
+      MakeSegmentGeometry({test::MakeBox({-30, 25, 0}, {-15, 35, 20})}, {test::WallWithHoleAndCrown()}, so);
   GeometryLabelOptions o;
   o.threads = 1;
   const GeometryLabels one = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
