@@ -6,6 +6,8 @@
 namespace skydome::cli {
 
 void AddEvalCommand(CLI::App& app);
+/// Ceres' glog output limited to fatal lines (quiet_logging.cpp); call once, first.
+void QuietCeresLogging(const char* program);
 void AddSunCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddSkyCommand(CLI::App& app);

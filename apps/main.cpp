@@ -13,6 +13,7 @@ constexpr int kExitBadInput = 2;
 }  // namespace
 
 int main(int argc, char** argv) {
+  skydome::cli::QuietCeresLogging(argv[0]);
   CLI::App app{"skydome: sky illumination domes from mobile-mapping images and lidar"};
   app.require_subcommand(1);
   skydome::cli::AddEvalCommand(app);

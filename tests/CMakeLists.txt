@@ -9,6 +9,7 @@ set(SKYDOME_FIXTURES_apps_test_run_command run_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_street_light synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_eval_light synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_run_extremes run_extremes)
+set(SKYDOME_FIXTURES_apps_test_run_clipped_sky synth_overcast_sample)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib)
@@ -68,6 +69,11 @@ if(SKYDOME_BUILD_APPS AND TARGET skydome_simulation)
     set_tests_properties(fixture.run_extremes_${site} PROPERTIES
       FIXTURES_SETUP run_extremes FIXTURES_REQUIRED synth_extremes)
   endforeach()
+  # An overcast sample-size segment (tests/apps/test_run_clipped_sky.cpp clips its deck).
+  add_test(NAME fixture.synth_overcast_sample
+    COMMAND $<TARGET_FILE:skydome_cli> synth --out "${CMAKE_BINARY_DIR}/fixtures/overcast_sample" --preset overcast
+            --size sample --seed 4)
+  set_tests_properties(fixture.synth_overcast_sample PROPERTIES FIXTURES_SETUP synth_overcast_sample)
   # The bundled sample with colour masks: what the rewritten (EXR, 8-bit) copies of it are held to.
   add_test(NAME fixture.run_extremes_sample
     COMMAND $<TARGET_FILE:skydome_cli> run "${PROJECT_SOURCE_DIR}/samples/street-clear/segment.json"

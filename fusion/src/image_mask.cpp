@@ -29,6 +29,18 @@ std::size_t PixelsWithRay(const ImageContext& context, double horizon_deg, bool 
   return n;
 }
 
+// The open sky of the geometry, and where it clipped: the reasons are the fused mask's.
+void CountClippedOpenSky(const GeometryLabels& geometry, ImageMask& result) {
+  const std::vector<std::uint8_t>& reasons = result.mask.reasons;
+  for (std::size_t i = 0; i < geometry.labels.size(); ++i) {
+    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) continue;
+    ++result.open_sky_pixels;
+    if (static_cast<MaskReason>(reasons[i]) == MaskReason::kOverexposed) {
+      result.clipped_open_sky_px.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+}
+
 // The fused mask, or the colour mask alone when the image can see no sky (no rays then).
 void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings, ImageMask& result) {
   GeometryLabelOptions options = settings.geometry_labels;
@@ -58,6 +70,7 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
   result.geometry_rays += fused.geometry.rays_cast + fused.geometry.probe_rays;
   result.geometry_cast_seconds = fused.geometry.cast_seconds;
   result.rays_copied_coarse_to_fine = fused.geometry.rays_copied;
+  CountClippedOpenSky(fused.geometry, result);
 }
 
 }  // namespace

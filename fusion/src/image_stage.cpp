@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_io.hpp"
@@ -53,6 +54,24 @@ ImageSampling SamplingOf(std::size_t index, const ImageReport& report,
   s.per_direction_reliability = spec.intrinsics.model == CameraModel::kEquirectangular;
   s.image_reliable = report.reliable;
   return s;
+}
+
+// The clipped open-sky pixels as samples of their stored radiance: a lower bound per channel.
+std::vector<SkySample> ClippedSkySamples(const LinearImage& radiance, std::span<const std::uint32_t> pixels,
+                                         std::span<const Eigen::Vector3f> rays_world,
+                                         std::span<const float> solid_angle_sr) {
+  std::vector<SkySample> samples;
+  samples.reserve(pixels.size());
+  for (std::uint32_t i : pixels) {
+    if (!rays_world[i].allFinite() || !(solid_angle_sr[i] > 0.0f)) continue;
+    SkySample s;
+    s.dir_enu = rays_world[i].cast<double>();
+    s.rgb = Eigen::Vector3f(radiance.rgb[3 * i], radiance.rgb[3 * i + 1], radiance.rgb[3 * i + 2]);
+    if (!s.rgb.allFinite()) continue;
+    s.weight = solid_angle_sr[i];
+    samples.push_back(s);
+  }
+  return samples;
 }
 
 void CountLabels(const SkyMask& mask, const LinearImage& radiance, ImageReport& r) {
@@ -160,6 +179,11 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   result.overexposed_above_horizon = static_cast<long long>(
       mask.mask.reason_counts[static_cast<int>(MaskReason::kOverexposed)]);
   result.labels = std::move(mask.mask.labels);
+  result.open_sky_pixels = static_cast<long long>(mask.open_sky_pixels);
+  result.clipped_open_sky_pixels = static_cast<long long>(mask.clipped_open_sky_px.size());
+  result.clipped_sky = SubsampleEvenlyOverDome(
+      ClippedSkySamples(world.radiance, mask.clipped_open_sky_px, world.rays_world, cam.solid_angle_sr),
+      settings.subsampling);
 
   const ImageSampling sampling = SamplingOf(index, r, settings, spec);
   const std::vector<SkySample> samples =

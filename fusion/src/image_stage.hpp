@@ -52,6 +52,11 @@ struct ImageResult {
   long long overexposed_above_horizon = 0;  ///< for the failure line when no sky is left
   std::vector<SkySample> blue_fit;  ///< blue sky, reliable and affected subsampled apart
   std::vector<SkySample> sky_fit;   ///< every sky label, subsampled
+  /// Fused masks: open-sky pixels, the clipped ones, and those as lower-bound samples (their
+  /// stored radiance), subsampled over the dome.
+  long long open_sky_pixels = 0;
+  long long clipped_open_sky_pixels = 0;
+  std::vector<SkySample> clipped_sky;
   std::optional<DomeAccumulator> raw;
 };
 

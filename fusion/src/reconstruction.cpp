@@ -15,6 +15,7 @@
 #include "skydome/core/solar_position.hpp"
 #include "skydome/fusion/sky_model_choice.hpp"
 #include "skydome/segmentation/sky_regime.hpp"
+#include "skydome/sky/clipped_sky.hpp"
 #include "skydome/sky/dome_aggregation.hpp"
 #include "skydome/sky/dome_seams.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
@@ -243,6 +244,9 @@ class Pipeline {
       choice_.blue_sky_pixels += r.blue_sky_pixels;
       Append(choice_.blue_fit_samples, image.blue_fit);
       Append(choice_.sky_fit_samples, image.sky_fit);
+      Append(clipped_sky_, image.clipped_sky);
+      open_sky_pixels_ += image.open_sky_pixels;
+      clipped_open_sky_pixels_ += image.clipped_open_sky_pixels;
       report_.images.push_back(r);
     }
     stage.Done(std::to_string(processed) + " of " + std::to_string(m_.images.size()) +
@@ -322,7 +326,56 @@ class Pipeline {
       return false;
     }
     report_.model = model_.report;
+    if (settings_.mask.source == MaskSource::kFused && !MeetClippedSky()) {
+      stage.Done("failed: " + report_.failure);
+      return false;
+    }
     stage.Done(report_.model.name + ": " + report_.model.reason);
+    return true;
+  }
+
+  /// Fused masks: the model against the clipped open sky's lower bounds; raised to meet them when
+  /// most of the open sky clipped (skydome/sky/clipped_sky.hpp). False when it cannot be.
+  bool MeetClippedSky() {
+    const std::vector<SkySample> bounds = SubsampleEvenlyOverDome(clipped_sky_, settings_.subsampling);
+    ClippedSkyCheck check;
+    try {
+      check = CheckAgainstClippedSky(model_.radiance, bounds, open_sky_pixels_, clipped_open_sky_pixels_);
+    } catch (const ProcessingError& e) {
+      Fail(rec_, std::string("the sky clipped: ") + e.what());
+      return false;
+    }
+    ClippedSkyReport& r = report_.model.guards.clipped_sky;
+    r.checked = true;
+    r.open_sky_pixels = check.open_sky_pixels;
+    r.clipped_pixels = check.clipped_pixels;
+    r.clipped_share = check.clipped_share;
+    r.samples = check.samples;
+    r.below_share = check.below_share;
+    const ClippedSkyOptions defaults;
+    if (report_.model.scored_on != "all sky") {
+      r.note = "not applied: the model stands for the blue sky (scored on blue sky), which bright clouds outshine";
+      return true;
+    }
+    if (!check.lifted) {
+      r.note = check.clipped_share < defaults.min_clipped_share
+                   ? "not applied: under " + Fixed(100.0 * defaults.min_clipped_share, 0) + " % of the open sky clipped"
+                   : "not needed: the model meets the clipped values";
+      return true;
+    }
+    r.lift = check.lift;
+    r.lifted = true;
+    r.note = "raised to meet the clipped values at " + Fixed(100.0 * defaults.met_share, 0) +
+             " % of them: the dome is a lower bound";
+    model_.radiance = ScaledSkyModel(model_.radiance, check.lift);
+    report_.warnings.push_back(
+        "the sky clipped in " + std::to_string(check.clipped_pixels) + " of the " +
+        std::to_string(check.open_sky_pixels) + " pixels the geometry sees as open sky (" +
+        Fixed(100.0 * check.clipped_share, 1) + " %); the " + report_.model.name +
+        " model from the unclipped rest lay below their stored values at " +
+        Fixed(100.0 * check.below_share.maxCoeff(), 1) + " % of them and was raised x" + Fixed(check.lift[0], 2) +
+        " / " + Fixed(check.lift[1], 2) + " / " + Fixed(check.lift[2], 2) +
+        " (R / G / B) to meet them: the dome is a lower bound (a shorter exposure would measure the sky)");
     return true;
   }
 
@@ -432,6 +485,9 @@ class Pipeline {
   PhaseOne one_;
   ModelChoiceInputs choice_;
   ChosenSkyModel model_;
+  std::vector<SkySample> clipped_sky_;  ///< fused masks: clipped open sky, lower bounds
+  long long open_sky_pixels_ = 0;
+  long long clipped_open_sky_pixels_ = 0;
   std::optional<DomeAccumulator> corrected_total_;
   std::optional<DomeSeamAccumulator> corrected_seams_;
 };

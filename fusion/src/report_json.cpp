@@ -51,6 +51,18 @@ json CandidatesJson(const ModelReport& m) {
   return out;
 }
 
+json ClippedSkyJson(const ClippedSkyReport& c) {
+  return {{"checked", c.checked},
+          {"open_sky_pixels", c.open_sky_pixels},
+          {"clipped_pixels", c.clipped_pixels},
+          {"clipped_share", Number(c.clipped_share)},
+          {"samples", c.samples},
+          {"below_share", Vec(c.below_share)},
+          {"lift", Vec(c.lift)},
+          {"lifted", c.lifted},
+          {"note", c.note}};
+}
+
 json GuardsJson(const ModelGuardReport& g) {
   const char* names[3] = {"R", "G", "B"};
   json at_bound = json::object();
@@ -67,7 +79,8 @@ json GuardsJson(const ModelGuardReport& g) {
           {"negative_model_pixels", g.negative_model_pixels},
           {"non_finite_model_values", g.non_finite_model_values},
           {"most_negative_model_value", Number(g.most_negative_model_value)},
-          {"refused", g.refused}};
+          {"refused", g.refused},
+          {"clipped_sky", ClippedSkyJson(g.clipped_sky)}};
 }
 
 json ModelJson(const ModelReport& m) {

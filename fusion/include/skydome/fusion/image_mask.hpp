@@ -59,6 +59,10 @@ struct ImageMask {
   std::size_t rays_skipped_no_sky_in_view = 0;
   std::size_t rays_copied_coarse_to_fine = 0;
   bool no_sky_in_view = false;
+  /// Fused masks: the pixels the geometry sees as open sky, and those of them that clipped (their
+  /// indices, row-major): lower bounds on the sky (skydome/sky/clipped_sky.hpp).
+  std::size_t open_sky_pixels = 0;
+  std::vector<std::uint32_t> clipped_open_sky_px;
 };
 
 /// The labels of `context`'s image. kFused falls back to the colour mask with the warning

@@ -41,6 +41,23 @@ struct ModelCandidateReport {
   double bic = 0;
 };
 
+/// Fused masks: the open sky the geometry saw and how much of it clipped; when most of it did, the
+/// model is raised to meet the clipped pixels' stored values (skydome/sky/clipped_sky.hpp) and the
+/// dome is a lower bound (`lifted`).
+struct ClippedSkyReport {
+  bool checked = false;  ///< false: colour masks, no geometry to say where the sky clipped
+  long long open_sky_pixels = 0;
+  long long clipped_pixels = 0;
+  double clipped_share = 0;
+  int samples = 0;
+  Eigen::Vector3d below_share = Eigen::Vector3d::Zero();  ///< per channel, before any lift
+  Eigen::Vector3d lift = Eigen::Vector3d::Ones();         ///< per channel, the factor applied
+  bool lifted = false;
+  /// Only a model that stands for all of the sky (scored on all sky samples: overcast, too
+  /// little blue) is bounded by its clipped pixels; a blue-sky model lies below bright clouds.
+  std::string note;
+};
+
 /// Every guard that acted on the way to the model (issue 6), so that no clamp is silent: report.json
 /// `model.guards`.
 struct ModelGuardReport {
@@ -62,6 +79,7 @@ struct ModelGuardReport {
   double most_negative_model_value = 0;
   /// One line per refused model: its name and what it met.
   std::vector<std::string> refused;
+  ClippedSkyReport clipped_sky;
 };
 
 struct ModelReport {
