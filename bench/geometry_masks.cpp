@@ -1,7 +1,7 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--min-brightness X]
-//       [--no-bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
+//       [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
 //       [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "skydome/core/camera.hpp"
+#include "skydome/core/solar_position.hpp"
 #include "skydome/fusion/geometry_fusion.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
 #include "skydome/fusion/geometry_mask_eval.hpp"
@@ -28,7 +29,29 @@ struct Tally {
   MaskScore score;
   std::map<std::string, std::size_t> false_by;   // "geometry/truth"
   std::map<std::string, std::size_t> missed_by;
+  std::map<std::string, std::size_t> missed_by_geometry;  // the geometry label alone
+  std::map<std::string, std::size_t> missed_by_reason;    // the colour mask's reason alone
+  std::map<std::string, std::size_t> missed_bloom_by_sun;  // missed bloom pixels by angle to the sun
 };
+
+// Angle of each pixel's ray (given pose) to the sun, degrees; NaN without a ray.
+std::vector<float> SunAnglesDeg(const Camera& camera, const ImageEntry& image, const Geodetic& origin) {
+  const Eigen::Vector3d sun = SunDirectionEnu(ComputeSolarPosition(image.time, origin));
+  std::vector<Eigen::Vector3d> rays;
+  std::vector<std::uint8_t> valid;
+  camera.UnprojectImage(rays, valid);
+  std::vector<float> out(rays.size(), std::nanf(""));
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (!valid[i]) continue;
+    const double c = std::clamp(image.pose.WorldFromCameraDirection(rays[i]).normalized().dot(sun), -1.0, 1.0);
+    out[i] = static_cast<float>(std::acos(c) * 180.0 / 3.14159265358979323846);
+  }
+  return out;
+}
+
+const char* SunBand(float deg) {
+  return deg < 10 ? "<10deg" : deg < 20 ? "10-20deg" : deg < 40 ? "20-40deg" : ">=40deg";
+}
 
 const char* TruthName(int v) {
   static const char* names[] = {"none", "sky", "cloud", "sun", "building", "window", "vegetation", "ground", "other"};
@@ -38,7 +61,7 @@ const char* TruthName(int v) {
 // Errors keyed "geometry label/colour mask's reason/truth class": which rule made each one.
 void Breakdown(Tally& t, const SkyMask& m, const GeometryLabels* g, const std::vector<std::uint8_t>& truth_sky,
                const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& eval,
-               const SkyMask* colour = nullptr) {
+               const SkyMask* colour = nullptr, const std::vector<float>* sun_deg = nullptr) {
   for (std::size_t i = 0; i < eval.size(); ++i) {
     if (!eval[i]) continue;
     const bool ts = truth_sky[i] != 0, taken = m.labels[i] != 0;
@@ -47,15 +70,21 @@ void Breakdown(Tally& t, const SkyMask& m, const GeometryLabels* g, const std::v
                             (colour ? ToString(static_cast<MaskReason>(colour->reasons[i])) + "/" : std::string()) +
                             TruthName(truth[i]);
     ++(taken ? t.false_by : t.missed_by)[key];
+    if (!taken && g != nullptr) ++t.missed_by_geometry[ToString(static_cast<GeometryLabel>(g->labels[i]))];
+    if (!taken && colour != nullptr) ++t.missed_by_reason[ToString(static_cast<MaskReason>(colour->reasons[i]))];
+    if (!taken && colour != nullptr && sun_deg != nullptr &&
+        static_cast<MaskReason>(colour->reasons[i]) == MaskReason::kBloom) {
+      ++t.missed_bloom_by_sun[SunBand((*sun_deg)[i])];
+    }
   }
 }
 
-std::string Top(const std::map<std::string, std::size_t>& m) {
+std::string Top(const std::map<std::string, std::size_t>& m, std::size_t most = 8) {
   std::vector<std::pair<std::size_t, std::string>> v;
   for (const auto& [k, n] : m) v.emplace_back(n, k);
   std::sort(v.rbegin(), v.rend());
   std::ostringstream s;
-  for (std::size_t i = 0; i < v.size() && i < 8; ++i) s << " " << v[i].second << "=" << v[i].first;
+  for (std::size_t i = 0; i < v.size() && i < most; ++i) s << " " << v[i].second << "=" << v[i].first;
   return s.str();
 }
 
@@ -94,7 +123,9 @@ int main(int argc, char** argv) {
     } else if (arg == "--min-brightness") {
       fo.open_sky_min_relative_brightness = std::stod(next());
     } else if (arg == "--no-bloom") {
-      fo.open_sky_overturns_bloom = false;
+      fo.open_sky_bloom = FusionOptions::Bloom::kNotSky;
+    } else if (arg == "--bloom") {
+      fo.open_sky_bloom = FusionOptions::Bloom::kSky;
     } else if (arg == "--no-unobserved") {
       lo.lidar_unobserved_unknown = false;
     } else if (arg == "--no-unscanned") {
@@ -179,7 +210,8 @@ int main(int argc, char** argv) {
             std::printf("   %-5s %s: false_sky %.4f%% missed_sky %.4f%%\n", ToString(mode).c_str(), image.file.c_str(),
                         100 * one.FalseSkyRate(), 100 * one.MissedSkyRate());
           }
-          Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval, &images[k].colour);
+          const std::vector<float> sun_deg = SunAnglesDeg(camera, image, manifest.origin);
+          Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval, &images[k].colour, &sun_deg);
           rays += g.rays_cast + g.probe_rays;
           volume += g.volume_blocked;
           unscanned += g.unscanned_top;
@@ -198,8 +230,11 @@ int main(int argc, char** argv) {
                     dir.c_str(), ToString(mode).c_str(), 100 * f.FalseSkyRate(), 100 * f.MissedSkyRate(),
                     100 * f.MissedOfTruthSky(), geometry.load_seconds, rays, cast_s, rays / cast_s / 1e6,
                     geometry.points, geometry.triangles);
-        std::printf("   false:%s\n   missed:%s\n   volume-blocked %zu, unscanned-top %zu\n",
-                    Top(tally.false_by).c_str(), Top(tally.missed_by).c_str(), volume, unscanned);
+        std::printf("   false:%s\n   missed:%s\n   missed by geometry label:%s\n   missed by colour reason:%s\n"
+                    "   missed bloom by angle to the sun:%s\n   volume-blocked %zu, unscanned-top %zu\n",
+                    Top(tally.false_by).c_str(), Top(tally.missed_by).c_str(),
+                    Top(tally.missed_by_geometry, 99).c_str(), Top(tally.missed_by_reason, 99).c_str(),
+                    Top(tally.missed_bloom_by_sun, 99).c_str(), volume, unscanned);
         for (const auto& w : geometry.warnings) std::printf("   warning: %s\n", w.c_str());
       }
     }

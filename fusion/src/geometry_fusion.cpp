@@ -104,13 +104,16 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
       }
     } else if (g == GeometryLabel::kOpenSky && !colour_sky) {
+      const bool bloom = reason == MaskReason::kBloom && options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
       const bool colour_failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
-                                  reason == MaskReason::kMorphology ||
-                                  (reason == MaskReason::kBloom && options.open_sky_overturns_bloom);
+                                  reason == MaskReason::kMorphology || bloom;
       if (colour_failure && plausible_sky(i, reason)) {
-        fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
-        fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
+        // The bloom's values carry a clipped neighbour's spill: sky, but not a measurement of it.
+        const bool measured = !bloom || options.open_sky_bloom == FusionOptions::Bloom::kSky;
+        fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
+        fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
         ++local.made_sky;
+        local.made_sky_not_measured += measured ? 0 : 1;
       }
     }
   }

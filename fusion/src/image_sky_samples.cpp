@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "skydome/core/error.hpp"
+#include "skydome/segmentation/mask_labels.hpp"
 
 namespace skydome {
 namespace {
@@ -91,7 +92,11 @@ std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
     for (int x = 0; x < radiance.width_px; x += sampling.stride_px) {
       const std::size_t i = radiance.PixelIndex(x, y);
       const std::uint8_t label = labels[i];
-      if (label == 0 || (sampling.only_label != 0 && label != sampling.only_label)) continue;
+      // Sky whose radiance is not the sky's (kSkyNotMeasured) is in the mask, not in the samples.
+      if (!IsMeasuredSky(static_cast<MaskLabel>(label)) ||
+          (sampling.only_label != 0 && label != sampling.only_label)) {
+        continue;
+      }
       const float weight = solid_angle_sr[i] * stride_area;
       if (!(weight > 0.0f) || !std::isfinite(weight) || !rays_world[i].allFinite()) continue;
       SkySample s;

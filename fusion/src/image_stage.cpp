@@ -78,6 +78,8 @@ void CountLabels(const SkyMask& mask, const LinearImage& radiance, ImageReport& 
   r.blue_sky_pixels = static_cast<long long>(mask.label_counts[static_cast<int>(MaskLabel::kBlueSky)]);
   r.cloud_pixels = static_cast<long long>(mask.label_counts[static_cast<int>(MaskLabel::kCloud)]);
   r.sky_pixels = r.blue_sky_pixels + r.cloud_pixels;
+  r.sky_not_measured_pixels =
+      static_cast<long long>(mask.label_counts[static_cast<int>(MaskLabel::kSkyNotMeasured)]);
   r.below_horizon_pixels =
       static_cast<long long>(mask.reason_counts[static_cast<int>(MaskReason::kBelowHorizon)]);
   long long over = 0;

@@ -123,6 +123,7 @@ json ImageJson(const ImageReport& r) {
             {"coarse_to_fine", r.geometry_rays_copied_coarse_to_fine}}},
           {"no_sky_in_view", r.no_sky_in_view},
           {"cloud_pixels", r.cloud_pixels},
+          {"sky_not_measured_pixels", r.sky_not_measured_pixels},
           {"overexposed_pixels", r.overexposed_pixels},
           {"below_horizon_pixels", r.below_horizon_pixels},
           {"samples", r.samples},

@@ -7,6 +7,7 @@ std::string ToString(MaskLabel label) {
     case MaskLabel::kNotSky: return "not_sky";
     case MaskLabel::kCloud: return "cloud";
     case MaskLabel::kBlueSky: return "blue_sky";
+    case MaskLabel::kSkyNotMeasured: return "sky_not_measured";
   }
   return "unknown";
 }

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 // RGB of each label (sky) and each reason (not sky): docs/colour_masks.md has the legend.
 constexpr std::array<std::array<std::uint8_t, 3>, kMaskLabelCount> kLabelColours{{
-    {0, 0, 0}, {235, 235, 235}, {40, 110, 255}}};
+    {0, 0, 0}, {235, 235, 235}, {40, 110, 255}, {120, 230, 230}}};
 constexpr std::array<std::array<std::uint8_t, 3>, kMaskReasonCount> kReasonColours{{
     {0, 0, 0},        // none (unused: sky pixels take their label's colour)
     {0, 0, 0},        // no ray: black

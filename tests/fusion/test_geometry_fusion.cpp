@@ -74,13 +74,14 @@ TEST(GeometryFusion, OpenSkyIsSkyEvenWhereEquationOneFails) {
 TEST(GeometryFusion, OpenSkyNeverTakesOverexposedPixels) {
   ExpectFused({
       {L::kNotSky, R::kOverexposed, G::kOpenSky, L::kNotSky, R::kOverexposed},
-      {L::kNotSky, R::kBloom, G::kOpenSky, L::kNotSky, R::kBloom},  // glare: not the sky's values
+      // The bloom is sky but its values carry the spill: sky not measured, the reason kept.
+      {L::kNotSky, R::kBloom, G::kOpenSky, L::kSkyNotMeasured, R::kBloom},
       {L::kNotSky, R::kBelowHorizon, G::kOpenSky, L::kNotSky, R::kBelowHorizon},
       {L::kNotSky, R::kNoRay, G::kOpenSky, L::kNotSky, R::kNoRay},
   });
 }
 
-TEST(GeometryFusion, BloomIsOverturnedWhenAskedTo) {
+TEST(GeometryFusion, BloomUnderOpenSkyIsSkyNotMeasuredMeasuredOrLeftByTheOption) {
   SkyMask colour;
   colour.width_px = 1;
   colour.height_px = 1;
@@ -90,8 +91,17 @@ TEST(GeometryFusion, BloomIsOverturnedWhenAskedTo) {
   geometry.width_px = geometry.height_px = 1;
   geometry.labels = {static_cast<std::uint8_t>(G::kOpenSky)};
   FusionOptions o;
+  FusionCounts counts;
+  const SkyMask by_default = FuseSkyMask(colour, geometry, &counts, nullptr, o);
+  EXPECT_EQ(by_default.labels[0], static_cast<std::uint8_t>(L::kSkyNotMeasured));
+  EXPECT_EQ(by_default.reasons[0], static_cast<std::uint8_t>(R::kBloom));
+  EXPECT_EQ(by_default.label_counts[static_cast<int>(L::kSkyNotMeasured)], 1u);
+  EXPECT_EQ(by_default.SkyCount(), 0u);  // not measured sky
+  EXPECT_EQ(counts.made_sky, 1u);
+  EXPECT_EQ(counts.made_sky_not_measured, 1u);
+  o.open_sky_bloom = FusionOptions::Bloom::kNotSky;
   EXPECT_EQ(FuseSkyMask(colour, geometry, nullptr, nullptr, o).labels[0], 0);
-  o.open_sky_overturns_bloom = true;
+  o.open_sky_bloom = FusionOptions::Bloom::kSky;
   const SkyMask fused = FuseSkyMask(colour, geometry, nullptr, nullptr, o);
   EXPECT_EQ(fused.labels[0], static_cast<std::uint8_t>(L::kCloud));
   EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(R::kNone));
@@ -139,7 +149,7 @@ TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
     FusionOptions options;
     options.open_sky_min_relative_brightness = 0.0;
     options.open_sky_max_ratio = 1.0;  // the chroma rule alone
-    options.open_sky_overturns_bloom = true;
+    options.open_sky_bloom = FusionOptions::Bloom::kSky;
     const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
     EXPECT_EQ(fused.labels[0], 0);
     EXPECT_EQ(fused.reasons[0], static_cast<std::uint8_t>(reason));

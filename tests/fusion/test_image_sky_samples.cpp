@@ -7,6 +7,7 @@
 #include "skydome/core/camera.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/image_sky_samples.hpp"
+#include "skydome/segmentation/mask_labels.hpp"
 
 namespace skydome {
 namespace {
@@ -105,6 +106,19 @@ TEST(ImageSkySamples, SkyPixelsInPixelOrderWithTheirWeightAndSource) {
   EXPECT_FALSE(samples[0].reliable);
   s.only_label = 2;
   EXPECT_EQ(ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s).size(), 3u);
+}
+
+TEST(ImageSkySamples, SkyNotMeasuredIsLeftOut) {
+  // Pixels 1 and 6 become sky whose radiance is not the sky's (the bloom under open sky): sky in
+  // the mask, no sample. 6 sky samples before, 4 after; pixel 2 is then the first.
+  TinyImage t;
+  t.labels[1] = t.labels[6] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+  ImageSampling s;
+  const std::vector<SkySample> samples = ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s);
+  ASSERT_EQ(samples.size(), 4u);
+  EXPECT_EQ(samples[0].rgb.y(), t.radiance.rgb[3 * 2 + 1]);
+  s.only_label = 2;
+  EXPECT_EQ(ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s).size(), 2u);
 }
 
 TEST(ImageSkySamples, StrideScalesTheWeightAndShiftClampsAtZero) {

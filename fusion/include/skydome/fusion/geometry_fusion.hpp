@@ -3,9 +3,10 @@
 // - geometry solid (building, dense vegetation, ground, other, margin): not sky, whatever the
 //   colour says (bright walls and windows pass eq. 1);
 // - geometry open sky: sky even where eq. 1 fails (dark clouds, sky that c_min's brightness rank
-//   throws away, bloom): the colour's label where it says sky, else cloud; but only where the
-//   pixel is plausibly sky by its colour (not strongly coloured, not much darker than the image's
-//   open sky), and never where it is overexposed;
+//   throws away, bloom): the colour's label where it says sky, else cloud (bloom: sky not
+//   measured, in the mask but not in the fit); but only where the pixel is plausibly sky by its
+//   colour (not strongly coloured, not much darker than the image's open sky), and never where it
+//   is overexposed;
 // - unknown, foliage (sky through leaves) and not cast: the colour mask as it is.
 #include <array>
 #include <cstddef>
@@ -33,10 +34,14 @@ struct FusionOptions {
   /// `open_sky_reference_min_pixels` open-sky pixels in the image: no test. Default 0.5.
   double open_sky_min_relative_brightness = 0.5;
   std::size_t open_sky_reference_min_pixels = 500;
-  /// Whether open sky overturns the bloom (pixels within the bloom radius of an overexposed one,
-  /// not overexposed themselves). Default true: the rule (only overexposure is kept out);
-  /// the veil the bloom adds is what the veil correction fits.
-  bool open_sky_overturns_bloom = false;
+  /// What open sky makes of the bloom (pixels within the bloom radius of an overexposed one, not
+  /// overexposed themselves) where the colour plausibility holds. kSkyNotMeasured (default): sky
+  /// in the mask (the rule: only overexposure is kept out), reason kept as kBloom, its
+  /// radiance left out of the fit, the veil and the dome (the spill of a clipped neighbour and the
+  /// glare are not the sky's values). kSky: cloud, measured like any sky. kNotSky: left as the
+  /// colour said.
+  enum class Bloom { kNotSky, kSkyNotMeasured, kSky };
+  Bloom open_sky_bloom = Bloom::kSkyNotMeasured;
   /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance
   /// before the colour plausibility: relative radiance is the sensor's colour space, where a grey
   /// wall is not neutral. ComputeFusedImageMask sets it from the camera.
@@ -47,11 +52,13 @@ struct FusionOptions {
 
 struct FusionCounts {
   std::size_t made_not_sky = 0;  ///< colour said sky, geometry solid
-  std::size_t made_sky = 0;      ///< colour said not sky, geometry open sky
+  std::size_t made_sky = 0;      ///< colour said not sky, geometry open sky (measured or not)
+  std::size_t made_sky_not_measured = 0;  ///< of them, sky not measured (the bloom)
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry
-/// removed a pixel), counts recomputed. Throws InputError if the sizes differ.
+/// removed a pixel; MaskLabel::kSkyNotMeasured with MaskReason::kBloom where open sky took a bloom
+/// pixel without its radiance), counts recomputed. Throws InputError if the sizes differ.
 /// `radiance` (the image's relative radiance) is needed for the colour plausibility; nullptr: none
 /// (every colour failure under open sky that is not overexposure is overturned).
 SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, FusionCounts* counts = nullptr,

@@ -30,14 +30,15 @@ struct ImageSampling {
   /// for a 360 camera; false: every sample gets `image_reliable`.
   bool per_direction_reliability = false;
   bool image_reliable = true;
-  /// Only pixels whose label is this (non-zero); 0: every sky label (non-zero).
+  /// Only pixels whose label is this (non-zero); 0: every measured sky label (cloud, blue sky).
   std::uint8_t only_label = 0;
   /// Added to every sample's radiance (the veil correction's -offset); results below 0 are 0.
   Eigen::Vector3f shift = Eigen::Vector3f::Zero();
 };
 
-/// The samples of the pixels whose label is sky (non-zero) and whose solid angle is > 0, in pixel
-/// order. A value below 0 after the shift (a veil offset above the pixel, or noise of an HDR
+/// The samples of the pixels whose label is measured sky (cloud or blue sky: IsMeasuredSky; sky
+/// whose radiance is not the sky's, kSkyNotMeasured, is left out) and whose solid angle is > 0, in
+/// pixel order. A value below 0 after the shift (a veil offset above the pixel, or noise of an HDR
 /// source) is read as 0, as the mask does, and counted in `clamped_values` when it is given (one
 /// per channel value). Throws InputError if the sizes disagree or the stride is < 1.
 std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,

@@ -128,9 +128,10 @@ struct ImageReport {
   Eigen::Vector3d sun_direction_enu = Eigen::Vector3d::UnitZ();
   int width_px = 0;
   int height_px = 0;
-  long long sky_pixels = 0;
+  long long sky_pixels = 0;  ///< measured sky: blue sky plus cloud
   long long blue_sky_pixels = 0;
   long long cloud_pixels = 0;
+  long long sky_not_measured_pixels = 0;  ///< fused masks: sky in the mask, radiance not used (bloom)
   long long overexposed_pixels = 0;
   long long below_horizon_pixels = 0;
   long long samples = 0;  ///< sky samples taken (every pixel_stride-th sky pixel)

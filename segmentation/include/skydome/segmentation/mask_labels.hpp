@@ -12,10 +12,15 @@ enum class MaskLabel : std::uint8_t {
   kNotSky = 0,   ///< not taken as sky (see MaskReason for why)
   kCloud = 1,    ///< sky by eq. 1 (sky + cloud) but not blue by eq. 2: cloud, haze, white sky
   kBlueSky = 2,  ///< sky by eq. 1 and blue sky by eq. 2: the pixels a clear-sky model is fitted on
+  /// Fused masks only: sky by the geometry (open sky) whose radiance is not used, because the
+  /// colour mask's radiometric reason (kept in MaskReason: the bloom) says its values are not the
+  /// sky's. Sky in the mask (scored as sky), left out of the fit, the veil and the dome.
+  kSkyNotMeasured = 3,
 };
-inline constexpr int kMaskLabelCount = 3;
+inline constexpr int kMaskLabelCount = 4;
 
-/// Why a pixel is kNotSky; kNone for sky pixels. Tested in this order, the first that applies wins.
+/// Why a pixel is kNotSky (or, for kSkyNotMeasured, why its radiance is not used); kNone for the
+/// other sky pixels. Tested in this order, the first that applies wins.
 enum class MaskReason : std::uint8_t {
   kNone = 0,             ///< the pixel is sky
   kNoRay = 1,            ///< outside the lens's image circle (elevation NaN)
@@ -29,7 +34,7 @@ enum class MaskReason : std::uint8_t {
 };
 inline constexpr int kMaskReasonCount = 9;
 
-/// "not_sky", "cloud", "blue_sky".
+/// "not_sky", "cloud", "blue_sky", "sky_not_measured".
 std::string ToString(MaskLabel label);
 /// "none", "no_ray", "below_horizon", "overexposed", "bloom", "dark", "colour", "morphology",
 /// "geometry".
@@ -37,5 +42,10 @@ std::string ToString(MaskReason reason);
 
 /// True for the labels that count as sky (every non-zero one).
 inline constexpr bool IsSky(MaskLabel label) { return label != MaskLabel::kNotSky; }
+
+/// True for the sky labels whose radiance the fit, the veil and the dome take (cloud, blue sky).
+inline constexpr bool IsMeasuredSky(MaskLabel label) {
+  return label == MaskLabel::kCloud || label == MaskLabel::kBlueSky;
+}
 
 }  // namespace skydome

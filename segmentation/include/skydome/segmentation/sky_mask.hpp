@@ -78,7 +78,7 @@ struct SkyMask {
   MaskReason ReasonAt(int x, int y) const {
     return static_cast<MaskReason>(reasons[static_cast<std::size_t>(y) * width_px + x]);
   }
-  /// Pixels labelled kCloud or kBlueSky.
+  /// Pixels labelled kCloud or kBlueSky (the measured sky; kSkyNotMeasured is not counted).
   std::size_t SkyCount() const { return label_counts[1] + label_counts[2]; }
 
 };
