@@ -1,6 +1,6 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
-//       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--min-brightness X]
+//       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
 //       [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -32,6 +32,7 @@ struct Tally {
   std::map<std::string, std::size_t> missed_by_geometry;  // the geometry label alone
   std::map<std::string, std::size_t> missed_by_reason;    // the colour mask's reason alone
   std::map<std::string, std::size_t> missed_bloom_by_sun;  // missed bloom pixels by angle to the sun
+  std::size_t margin_truth_sky = 0, margin_truth_not_sky = 0;  // what the margin holds
 };
 
 // Angle of each pixel's ray (given pose) to the sun, degrees; NaN without a ray.
@@ -65,6 +66,9 @@ void Breakdown(Tally& t, const SkyMask& m, const GeometryLabels* g, const std::v
   for (std::size_t i = 0; i < eval.size(); ++i) {
     if (!eval[i]) continue;
     const bool ts = truth_sky[i] != 0, taken = m.labels[i] != 0;
+    if (g != nullptr && static_cast<GeometryLabel>(g->labels[i]) == GeometryLabel::kMargin) {
+      ++(ts ? t.margin_truth_sky : t.margin_truth_not_sky);
+    }
     if (ts == taken) continue;
     const std::string key = (g ? ToString(static_cast<GeometryLabel>(g->labels[i])) : std::string("colour")) + "/" +
                             (colour ? ToString(static_cast<MaskReason>(colour->reasons[i])) + "/" : std::string()) +
@@ -118,6 +122,8 @@ int main(int argc, char** argv) {
       lo.city_only_miss = next() == "unknown" ? CityOnlyMiss::kUnknown : CityOnlyMiss::kOpenSky;
     } else if (arg == "--chroma") {
       fo.open_sky_max_chroma = std::stod(next());
+    } else if (arg == "--max-warmth") {
+      fo.open_sky_max_warmth = std::stod(next());
     } else if (arg == "--max-ratio") {
       fo.open_sky_max_ratio = std::stod(next());
     } else if (arg == "--min-brightness") {
@@ -231,10 +237,12 @@ int main(int argc, char** argv) {
                     100 * f.MissedOfTruthSky(), geometry.load_seconds, rays, cast_s, rays / cast_s / 1e6,
                     geometry.points, geometry.triangles);
         std::printf("   false:%s\n   missed:%s\n   missed by geometry label:%s\n   missed by colour reason:%s\n"
-                    "   missed bloom by angle to the sun:%s\n   volume-blocked %zu, unscanned-top %zu\n",
+                    "   missed bloom by angle to the sun:%s\n   margin pixels: truth sky %zu, truth not sky %zu\n"
+                    "   volume-blocked %zu, unscanned-top %zu\n",
                     Top(tally.false_by).c_str(), Top(tally.missed_by).c_str(),
                     Top(tally.missed_by_geometry, 99).c_str(), Top(tally.missed_by_reason, 99).c_str(),
-                    Top(tally.missed_bloom_by_sun, 99).c_str(), volume, unscanned);
+                    Top(tally.missed_bloom_by_sun, 99).c_str(), tally.margin_truth_sky, tally.margin_truth_not_sky,
+                    volume, unscanned);
         for (const auto& w : geometry.warnings) std::printf("   warning: %s\n", w.c_str());
       }
     }

@@ -25,6 +25,12 @@ double Chroma(const std::array<double, 3>& c) {
   return hi > 0 ? (hi - lo) / hi : 0.0;
 }
 
+/// (R - B) / max: how warm the pixel is, 0 for a grey one, whatever its noise.
+double Warmth(const std::array<double, 3>& c) {
+  const double hi = Brightest(c);
+  return hi > 0 ? (c[0] - c[2]) / hi : 0.0;
+}
+
 /// Eq. 1's ratio (R - B) / (max - min); 0 for a grey pixel.
 double RedBlueRatio(const std::array<double, 3>& c) {
   const double hi = Brightest(c), lo = std::min({c[0], c[1], c[2]});
@@ -56,6 +62,7 @@ void FusionOptions::Check() const {
   };
   if (!(open_sky_max_chroma >= 0.0 && open_sky_max_chroma <= 1.0)) fail("open_sky_max_chroma", open_sky_max_chroma);
   if (!(open_sky_max_ratio >= -1.0 && open_sky_max_ratio <= 1.0)) fail("open_sky_max_ratio", open_sky_max_ratio);
+  if (!(open_sky_max_warmth >= -1.0 && open_sky_max_warmth <= 1.0)) fail("open_sky_max_warmth", open_sky_max_warmth);
   if (!(open_sky_min_relative_brightness >= 0.0 && open_sky_min_relative_brightness <= 10.0)) {
     fail("open_sky_min_relative_brightness", open_sky_min_relative_brightness);
   }
@@ -84,6 +91,8 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
     // Bright enough for c_min but failing the ratio: warm (a lit wall) unless below the relaxed bar.
     if (reason == MaskReason::kColour && !(RedBlueRatio(c) <= options.open_sky_max_ratio)) return false;
+    // Warm like a sunlit wall: the sky is blue or grey.
+    if (!(Warmth(c) <= options.open_sky_max_warmth)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
     return std::isnan(reference) || Brightest(c) >= options.open_sky_min_relative_brightness * reference;

@@ -274,13 +274,11 @@ void PaintMargin(GeometryLabels& out, const std::vector<PixelHits>& hits, const 
                         (y + 1 < h && soft(i + w));
       if (!edge) continue;
       const PixelHits& p = hits[i];
-      // The attitude (and calibration) error and the position (and geometry) error are
-      // independent: their bounds add in quadrature, not linearly.
+      // The two parts add linearly, not in quadrature: the margin's outer ring still holds edges
+      // (docs/geometry_masks.md, "The safety margin"), and the dome is better with it.
       double angle = options.margin_deg * kDegToRad;
       const double m = p.nearest_is_lidar ? options.lidar_margin_m : options.city_margin_m;
-      if (std::isfinite(p.nearest_solid_m) && p.nearest_solid_m > 0.0f) {
-        angle = std::hypot(angle, std::atan(m / p.nearest_solid_m));
-      }
+      if (std::isfinite(p.nearest_solid_m) && p.nearest_solid_m > 0.0f) angle += std::atan(m / p.nearest_solid_m);
       const double r = angle * px_per_rad;
       const int ri = static_cast<int>(std::floor(r));
       for (int dy = -ri; dy <= ri; ++dy) {

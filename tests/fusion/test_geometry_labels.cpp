@@ -145,9 +145,9 @@ TEST(GeometryLabels, DistanceMarginAddsAtanOfMetresOverRange) {
   EXPECT_EQ(g.At(75 - n - 1, 60), GeometryLabel::kOpenSky);
 }
 
-TEST(GeometryLabels, AngularAndDistanceMarginsAddInQuadrature) {
-  // Independent errors: the margin is sqrt(a^2 + atan(m / d)^2), not their sum. 2 deg (3.49 px)
-  // and 1 m at the edge's range (4.8 px) give 5.9 px: 5 pixels, where the sum (8.3 px) would give 8.
+TEST(GeometryLabels, AngularAndDistanceMarginsAddLinearly) {
+  // The margin is a + atan(m / d), bounds summed: 2 deg (3.49 px) and 1 m at the edge's range
+  // (4.8 px) give 8.3 px: 8 pixels, where the quadrature sum (5.9 px) would give 5.
   GeometryLabelOptions o = Exact();
   o.margin_deg = 2.0;
   o.city_margin_m = 1.0;
@@ -155,9 +155,9 @@ TEST(GeometryLabels, AngularAndDistanceMarginsAddInQuadrature) {
   const Eigen::Vector3d d(75 - kCx, kF, kCy - 60);
   const double range = 20.0 * d.norm() / kF;
   const double a = 2.0 * std::numbers::pi / 180.0, b = std::atan(1.0 / range);
-  const int n = static_cast<int>(std::floor(std::sqrt(a * a + b * b) * kF));
-  ASSERT_EQ(n, 5);
-  ASSERT_EQ(static_cast<int>(std::floor((a + b) * kF)), 8);
+  const int n = static_cast<int>(std::floor((a + b) * kF));
+  ASSERT_EQ(n, 8);
+  ASSERT_EQ(static_cast<int>(std::floor(std::sqrt(a * a + b * b) * kF)), 5);
   for (int k = 1; k <= n; ++k) EXPECT_EQ(g.At(75 - k, 60), GeometryLabel::kMargin) << k;
   EXPECT_EQ(g.At(75 - n - 1, 60), GeometryLabel::kOpenSky);
 }

@@ -27,6 +27,13 @@ struct FusionOptions {
   /// overturned only where its ratio is at most this relaxed bar (white-balanced radiance; 0 for
   /// a grey pixel): grey and bluish clouds pass, warm lit walls do not. In [-1, 1]; 1: always.
   double open_sky_max_ratio = 0.0;
+  /// Open sky overturns a colour failure only where the pixel is not warm: (R - B) / max(R, G, B)
+  /// of its white-balanced radiance at most this. The sky is blue or grey (dark clouds, sky that
+  /// c_min throws away: at or below 0 within the noise); a sunlit wall or balcony that neither
+  /// source knows, above a roofline, is warm like the sun that lights it. Unlike eq. 1's ratio
+  /// (R - B) / (max - min) it is stable on grey pixels, so it applies to dark ones too. In
+  /// [-1, 1]; 1: no test. Default 0.1.
+  double open_sky_max_warmth = 0.1;
   /// ... and only where its brightest white-balanced channel is at least this share of the
   /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):
   /// a wall the data does not know, in the shadow of the street, is darker than the sky around

@@ -58,8 +58,8 @@ struct GeometryLabelOptions {
   /// Default 0.2: 3 sigma of the synthetic INS attitude error (0.05 deg per axis) plus 0.05
   /// for the calibration.
   double margin_deg = 0.2;
-  /// A distance part of the margin, metres at the hit: atan(m / distance), added to margin_deg
-  /// in quadrature (the two errors are independent): sqrt(margin^2 + atan(m / d)^2). Lidar:
+  /// A distance part of the margin, metres at the hit: atan(m / distance) is added (linearly:
+  /// bounds summed, docs/geometry_masks.md says why not in quadrature). Lidar:
   /// 3 sigma of the position error (3 cm per axis) and the misregistration (~4 cm); city model:
   /// the same plus LoD2 height errors (+-0.5 m). Defaults 0.12 and 0.6.
   double lidar_margin_m = 0.12;
