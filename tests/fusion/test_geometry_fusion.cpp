@@ -149,6 +149,7 @@ TEST(GeometryFusion, OpenSkyLeavesStronglyColouredPixelsOut) {
     FusionOptions options;
     options.open_sky_min_relative_brightness = 0.0;
     options.open_sky_max_ratio = 1.0;  // the chroma rule alone
+    options.open_sky_max_warmth = 1.0;
     options.open_sky_bloom = FusionOptions::Bloom::kSky;
     const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
     EXPECT_EQ(fused.labels[0], 0);
@@ -173,6 +174,7 @@ TEST(GeometryFusion, ABrightPixelFailingTheRatioIsOverturnedOnlyBelowTheRelaxedR
                                   R::kColour);
   FusionOptions options;
   options.open_sky_min_relative_brightness = 0.0;
+  options.open_sky_max_warmth = 1.0;  // the relaxed ratio alone
   const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
   EXPECT_EQ(fused.labels[0], static_cast<std::uint8_t>(L::kCloud));
   EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kCloud));
@@ -182,6 +184,48 @@ TEST(GeometryFusion, ABrightPixelFailingTheRatioIsOverturnedOnlyBelowTheRelaxedR
   OpenSkyRow dark = MakeOpenSkyRow({{1.0f, 0.8f, 0.7f}}, R::kDark);
   EXPECT_EQ(FuseSkyMask(dark.colour, dark.geometry, nullptr, &dark.radiance, options).labels[0],
             static_cast<std::uint8_t>(L::kCloud));
+}
+
+TEST(GeometryFusion, OpenSkyOverturnsNoWarmPixel) {
+  // (R - B) / max of: blue sky (0.5, 0.75, 1) -0.5, a grey cloud 0, a dark grey one with noise
+  // (0.0625, 0.0615, 0.0605) 0.032, a sunlit wall (1, 0.875, 0.75) 0.25, a pixel at a bar of
+  // 0.125 (1, 0.9375, 0.875) 0.125. Bar 0.125 (at most): all but the wall, whatever the reason;
+  // the bloom becomes sky not measured.
+  for (R reason : {R::kDark, R::kColour, R::kMorphology, R::kBloom}) {
+    SCOPED_TRACE(ToString(reason));
+    OpenSkyRow row = MakeOpenSkyRow({{0.5f, 0.75f, 1.0f}, {0.8f, 0.8f, 0.8f}, {0.0625f, 0.0615f, 0.0605f},
+                                     {1.0f, 0.875f, 0.75f}, {1.0f, 0.9375f, 0.875f}},
+                                    reason);
+    FusionOptions options;
+    options.open_sky_min_relative_brightness = 0.0;
+    options.open_sky_max_ratio = 1.0;  // the warmth rule alone
+    options.open_sky_max_warmth = 0.125;
+    const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
+    const auto sky = static_cast<std::uint8_t>(reason == R::kBloom ? L::kSkyNotMeasured : L::kCloud);
+    EXPECT_EQ(fused.labels[0], sky);
+    EXPECT_EQ(fused.labels[1], sky);
+    EXPECT_EQ(fused.labels[2], sky);
+    EXPECT_EQ(fused.labels[3], 0);
+    EXPECT_EQ(fused.reasons[3], static_cast<std::uint8_t>(reason));
+    EXPECT_EQ(fused.labels[4], sky);
+    options.open_sky_max_warmth = 0.1;  // a lower bar: the last one is too warm now
+    EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options).labels[4], 0);
+    options.open_sky_max_warmth = FusionOptions{}.open_sky_max_warmth;
+    const SkyMask by_default = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
+    EXPECT_EQ(by_default.labels[3], 0);  // the default 0.15: the wall stays out, the rest is sky
+    EXPECT_EQ(by_default.labels[4], sky);
+  }
+  // Read in white-balanced radiance: (0.6, 1, 0.7), -0.1 as stored, is (1.2, 1, 0.84), 0.3, for
+  // gains (2, 1, 1.2) (chroma 0.4 and 0.3: that rule passes both).
+  OpenSkyRow grey = MakeOpenSkyRow({{0.6f, 1.0f, 0.7f}}, R::kDark);
+  FusionOptions options;
+  options.open_sky_min_relative_brightness = 0.0;
+  EXPECT_EQ(FuseSkyMask(grey.colour, grey.geometry, nullptr, &grey.radiance, options).labels[0],
+            static_cast<std::uint8_t>(L::kCloud));
+  options.white_balance = {2.0, 1.0, 1.2};
+  EXPECT_EQ(FuseSkyMask(grey.colour, grey.geometry, nullptr, &grey.radiance, options).labels[0], 0);
+  options.open_sky_max_warmth = 1.5;
+  EXPECT_THROW(FuseSkyMask(grey.colour, grey.geometry, nullptr, &grey.radiance, options), InputError);
 }
 
 TEST(GeometryFusion, ChromaIsReadInWhiteBalancedRadiance) {

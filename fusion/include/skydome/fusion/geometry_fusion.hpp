@@ -32,8 +32,9 @@ struct FusionOptions {
   /// c_min throws away: at or below 0 within the noise); a sunlit wall or balcony that neither
   /// source knows, above a roofline, is warm like the sun that lights it. Unlike eq. 1's ratio
   /// (R - B) / (max - min) it is stable on grey pixels, so it applies to dark ones too. In
-  /// [-1, 1]; 1: no test. Default 0.1.
-  double open_sky_max_warmth = 0.1;
+  /// [-1, 1]; 1: no test. Default 0.15 (dev seeds: sky at most 0.05, the bloom-warmed overcast
+  /// deck up to ~0.15, the walls it let through 0.25-0.37; docs/geometry_masks.md).
+  double open_sky_max_warmth = 0.15;
   /// ... and only where its brightest white-balanced channel is at least this share of the
   /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):
   /// a wall the data does not know, in the shadow of the street, is darker than the sky around
