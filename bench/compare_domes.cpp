@@ -6,7 +6,7 @@
 // and of each over those only it observes, by elevation band, with the signed error
 // sum w (D - T) / sum w T there. `skydome eval`'s observed RMSE is over a set that grows with the
 // mask, so two results' figures do not compare like for like; these do. --map writes the dome
-// grid (north up the middle, zenith at the top) with B's signed relative error where only B
+// grid's upper half (north in the middle, the zenith at the top) with B's signed relative error where only B
 // observes (red: too bright, blue: too dark, full at +-20 %), A's where only A does (the same
 // colours, dimmed), grey where both do, black where neither. Not a benchmark: a tool.
 #include <opencv2/imgcodecs.hpp>
@@ -152,22 +152,21 @@ int main(int argc, char** argv) {
     std::sort(worst.rbegin(), worst.rend());
     // How concentrated B's own error is: the share of sum w |D - T|^2 in its worst 10 and 100 directions.
     {
-      double all = 0, top10 = 0, top100 = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!only_b[i]) continue;
-        double e2 = 0;
-        for (int c = 0; c < 3; ++c) e2 += std::pow(b.dome.rgb[3 * i + c] - truth.rgb[3 * i + c], 2);
-        all += w[i] * e2;
-      }
       std::vector<double> per;
+      double all = 0;
       for (std::size_t i = 0; i < n; ++i) {
         if (!only_b[i]) continue;
         double e2 = 0;
         for (int c = 0; c < 3; ++c) e2 += std::pow(b.dome.rgb[3 * i + c] - truth.rgb[3 * i + c], 2);
         per.push_back(w[i] * e2);
+        all += w[i] * e2;
       }
       std::sort(per.rbegin(), per.rend());
-      for (std::size_t k = 0; k < per.size(); ++k) (k < 10 ? top10 : 0.0), top10 += k < 10 ? per[k] : 0, top100 += k < 100 ? per[k] : 0;
+      double top10 = 0, top100 = 0;
+      for (std::size_t k = 0; k < per.size() && k < 100; ++k) {
+        top100 += per[k];
+        if (k < 10) top10 += per[k];
+      }
       std::printf("  B only: %zu directions; the worst 10 hold %.1f %% of the squared error, the worst 100 %.1f %%\n",
                   per.size(), all > 0 ? 100 * top10 / all : 0.0, all > 0 ? 100 * top100 / all : 0.0);
     }
