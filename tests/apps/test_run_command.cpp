@@ -218,7 +218,8 @@ TEST(RunCommand, MasksHaveTheImageSizesAndTheDocumentedValues) {
     EXPECT_EQ(raw.file_channels, 1);
     for (std::size_t i = 0; i < raw.stored.PixelCount(); ++i) {
       const float v = raw.stored.rgb[3 * i];
-      ASSERT_TRUE(v == 0 || v == 1 || v == 2) << mask << " pixel " << i << ": " << v;
+      // 0 not sky, 1 cloud, 2 blue sky, 3 sky not measured (fused masks: the bloom under open sky).
+      ASSERT_TRUE(v == 0 || v == 1 || v == 2 || v == 3) << mask << " pixel " << i << ": " << v;
     }
   }
 }

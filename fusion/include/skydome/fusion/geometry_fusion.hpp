@@ -5,8 +5,8 @@
 // - geometry open sky: sky even where eq. 1 fails (dark clouds, sky that c_min's brightness rank
 //   throws away, bloom): the colour's label where it says sky, else cloud (bloom: sky not
 //   measured, in the mask but not in the fit); but only where the pixel is plausibly sky by its
-//   colour (not strongly coloured, not much darker than the image's open sky), and never where it
-//   is overexposed;
+//   colour (not warm, not strongly coloured, not much darker than the image's open sky), and
+//   never where it is overexposed;
 // - unknown, foliage (sky through leaves) and not cast: the colour mask as it is.
 #include <array>
 #include <cstddef>
