@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace skydome::fusion_internal {
@@ -13,7 +15,7 @@ namespace {
 // step in depth (one building behind another, with perhaps a slit of sky between) does not.
 constexpr float kDistanceRatio = 1.25f;
 
-bool Agree(const Hit& a, const Hit& b) {
+bool Agree(const SubRayHit& a, const SubRayHit& b) {
   if (a.hit() != b.hit()) return false;
   if (!a.hit()) return true;
   // Foliage is never smooth: leaves and gaps alternate below any step, so it is always refined.
@@ -30,7 +32,7 @@ constexpr std::size_t kChunkPixels = std::size_t{1} << 16;
 
 // Makes and casts the rays of the pixels `ks` (ascending), chunk by chunk, into `hits`.
 std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> ks,
-                        std::size_t s, std::span<Hit> hits) {
+                        std::size_t s, std::span<SubRayHit> hits) {
   std::vector<Ray> rays;
   std::vector<Hit> chunk_hits;
   for (std::size_t begin = 0; begin < ks.size(); begin += kChunkPixels) {
@@ -40,8 +42,7 @@ std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, s
     chunk_hits.assign(rays.size(), Hit{});
     caster.Intersect(rays, chunk_hits);
     for (std::size_t i = 0; i < chunk.size(); ++i) {
-      std::copy_n(chunk_hits.begin() + static_cast<std::ptrdiff_t>(i * s), s,
-                  hits.begin() + static_cast<std::ptrdiff_t>(chunk[i] * s));
+      for (std::size_t j = 0; j < s; ++j) hits[chunk[i] * s + j] = SubRayHit(chunk_hits[i * s + j]);
     }
   }
   return ks.size() * s;
@@ -50,10 +51,13 @@ std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, s
 class CoarseToFine {
  public:
   CoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> pixels, int w,
-               int h, std::size_t s, int step, std::span<Hit> hits)
+               int h, std::size_t s, int step, std::span<SubRayHit> hits)
       : caster_(caster), make_rays_(make_rays), pixels_(pixels), w_(w), h_(h), s_(s), step_(step), hits_(hits),
         slot_(static_cast<std::size_t>(w) * h, -1), state_(pixels.size(), kPending) {
-    for (std::size_t k = 0; k < pixels.size(); ++k) slot_[pixels[k]] = static_cast<std::int64_t>(k);
+    if (pixels.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+      throw std::length_error("CastCoarseToFine: more than 2^31 pixels in one image");
+    }
+    for (std::size_t k = 0; k < pixels.size(); ++k) slot_[pixels[k]] = static_cast<std::int32_t>(k);
   }
 
   CoarseToFineCount Run() {
@@ -91,19 +95,19 @@ class CoarseToFine {
   }
 
  private:
-  std::int64_t Slot(int x, int y) const { return slot_[static_cast<std::size_t>(y) * w_ + x]; }
+  std::int32_t Slot(int x, int y) const { return slot_[static_cast<std::size_t>(y) * w_ + x]; }
 
   void Cast(const std::vector<std::size_t>& ks) { count_.cast += MakeAndCast(caster_, make_rays_, ks, s_, hits_); }
 
   bool CornersAgree(int bx, int by) const {
     const int x0 = bx * step_, y0 = by * step_;
-    const std::int64_t corners[4] = {Slot(x0, y0), Slot(x0 + step_, y0), Slot(x0, y0 + step_),
+    const std::int32_t corners[4] = {Slot(x0, y0), Slot(x0 + step_, y0), Slot(x0, y0 + step_),
                                      Slot(x0 + step_, y0 + step_)};
-    for (std::int64_t c : corners) {
+    for (std::int32_t c : corners) {
       if (c < 0) return false;  // a corner outside the lens or below the horizon
     }
-    const Hit& first = hits_[static_cast<std::size_t>(corners[0]) * s_];
-    for (std::int64_t c : corners) {
+    const SubRayHit& first = hits_[static_cast<std::size_t>(corners[0]) * s_];
+    for (std::int32_t c : corners) {
       for (std::size_t j = 0; j < s_; ++j) {
         if (!Agree(first, hits_[static_cast<std::size_t>(c) * s_ + j])) return false;
       }
@@ -116,7 +120,7 @@ class CoarseToFine {
     const int x0 = bx * step_, y0 = by * step_;
     for (int y = y0; y <= y0 + step_; ++y) {
       for (int x = x0; x <= x0 + step_; ++x) {
-        const std::int64_t k = Slot(x, y);
+        const std::int32_t k = Slot(x, y);
         if (k >= 0 && state_[static_cast<std::size_t>(k)] == kPending) f(x, y, static_cast<std::size_t>(k));
       }
     }
@@ -144,8 +148,8 @@ class CoarseToFine {
   const int w_, h_;
   const std::size_t s_;
   const int step_;
-  std::span<Hit> hits_;
-  std::vector<std::int64_t> slot_;  ///< per image pixel: its index in pixels_, -1 if not cast
+  std::span<SubRayHit> hits_;
+  std::vector<std::int32_t> slot_;  ///< per image pixel: its index in pixels_, -1 if not cast
   std::vector<std::uint8_t> state_;
   CoarseToFineCount count_;
 };
@@ -154,7 +158,7 @@ class CoarseToFine {
 
 CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays,
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
-                                   std::size_t rays_per_pixel, int step_px, std::span<Hit> hits) {
+                                   std::size_t rays_per_pixel, int step_px, std::span<SubRayHit> hits) {
   if (step_px <= 1 || pixels.empty()) {
     std::vector<std::size_t> all(pixels.size());
     for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;

@@ -6,12 +6,26 @@
 // says what it saves and what it costs: an object narrower than the step that falls between
 // four agreeing corners (a post, a cable) is not seen.
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <functional>
 #include <span>
 
 #include "skydome/lidar/ray_caster.hpp"
 
 namespace skydome::fusion_internal {
+
+/// What the labels read of a sub-ray's Hit: less than half its size, since an image holds one
+/// per sub-ray of every cast pixel.
+struct SubRayHit {
+  float distance_m = std::numeric_limits<float>::infinity();
+  std::uint32_t geometry_id = Hit::kNoId;
+  GeometryClass cls = GeometryClass::kUnknown;
+
+  SubRayHit() = default;
+  explicit SubRayHit(const Hit& h) : distance_m(h.distance_m), geometry_id(h.geometry_id), cls(h.cls) {}
+  bool hit() const { return geometry_id != Hit::kNoId; }
+};
 
 struct CoarseToFineCount {
   std::size_t cast = 0;    ///< rays given to the caster
@@ -29,6 +43,6 @@ using SubRayMaker = std::function<void(std::span<const std::size_t> ks, std::spa
 /// the scene alone (not on the thread count).
 CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays,
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
-                                   std::size_t rays_per_pixel, int step_px, std::span<Hit> hits);
+                                   std::size_t rays_per_pixel, int step_px, std::span<SubRayHit> hits);
 
 }  // namespace skydome::fusion_internal

@@ -7,10 +7,10 @@ namespace skydome {
 FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const LinearImage* radiance,
                                      const SegmentGeometry& geometry, const CameraSpec& camera,
                                      const ImageEntry& image, const GeometryLabelOptions& options,
-                                     const FusionOptions& fusion) {
+                                     const FusionOptions& fusion, const CameraCentreRays& centre_rays) {
   FusedImageMask out;
   const Camera cam = Camera::Create(camera.intrinsics, "cameras." + camera.name);
-  out.geometry = ComputeGeometryLabels(geometry, cam, image.pose, options, image.file);
+  out.geometry = ComputeGeometryLabels(geometry, cam, centre_rays, image.pose, options, image.file);
   FusionOptions with_camera = fusion;
   with_camera.white_balance = camera.white_balance;
   out.mask = FuseSkyMask(colour, out.geometry, &out.changes, radiance, with_camera);

@@ -83,10 +83,10 @@ double Elevation(const Eigen::Vector3d& d) { return std::asin(std::clamp(d.z() /
 
 double HorizontalNorm(const Eigen::Vector3d& d) { return std::hypot(d.x(), d.y()); }
 
-/// Per pixel, what its sub-rays met.
+/// Per cast pixel, what its sub-rays met (at most 9 of them: the counts fit a byte).
 struct PixelHits {
-  int solid = 0, vegetation = 0, miss = 0, near = 0;
   float nearest_solid_m = std::numeric_limits<float>::infinity();
+  std::uint8_t solid = 0, vegetation = 0, miss = 0;
   bool nearest_is_lidar = false;
   GeometryClass nearest_class = GeometryClass::kUnknown;
 };
@@ -167,13 +167,28 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
   const double slope = d.z() / h;
   const double step = 0.5 * walls.cell_m;
   const double z_stop = tallest_z + (unseen.on || observed != nullptr ? extra_m : 0.0);
-  for (double t = step; t <= max_range_m; t += step) {
+  // The samples lie at t = k step. With a step of few binary digits (0.5 m on the 1 m walls),
+  // k step is exactly the sum the march would accumulate, so a leap over empty cells lands on
+  // the very samples it would have reached; otherwise step by step.
+  const bool can_leap = step == std::ldexp(std::round(std::ldexp(step, 20)), -20) && max_range_m / step < 1e9;
+  double t = step;
+  for (long long k = 1; t <= max_range_m; t = can_leap ? static_cast<double>(++k) * step : t + step) {
     const double z = c.z() + t * slope;
     if (z > z_stop) break;
     const Eigen::Vector2d xy = c.head<2>() + t * u;
-    if (observed != nullptr && t > full_reach_m && !std::isfinite(observed->MaxZAt(xy))) verdict.over_unobserved = true;
     const double top = walls.MaxZAt(xy);
-    if (!std::isfinite(top)) continue;
+    if (!std::isfinite(top)) {
+      // Nothing happens at an empty sample: leap to the last one sure to be empty. z moves one
+      // way, so checking its stop where the leap lands is checking it on every sample leapt.
+      const double radius = can_leap ? walls.EmptyRadiusAt(xy) : 0.0;
+      const auto leap = static_cast<long long>(std::floor(radius / step));
+      if (leap > 0) {
+        k += leap;
+        t = static_cast<double>(k) * step;
+        if (t > max_range_m || c.z() + t * slope > z_stop) break;
+      }
+      continue;
+    }
     const double top_eff = t > full_reach_m ? std::max(top, tallest_z) : top;
     if (z < top_eff) {
       verdict.blocked_m = t / h;
@@ -181,6 +196,17 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
     }
     if (!verdict.over_unscanned_top && z < top + extra_m && unseen.TopUnseen(top, t, xy)) {
       verdict.over_unscanned_top = true;
+    }
+  }
+  // Not blocked: did the samples the march went through pass, beyond the full reach, over
+  // ground the lidar has no point of? (The same samples and stops as above.)
+  if (observed != nullptr) {
+    for (t = step; t <= max_range_m; t += step) {
+      if (c.z() + t * slope > z_stop) break;
+      if (t > full_reach_m && !std::isfinite(observed->MaxZAt(c.head<2>() + t * u))) {
+        verdict.over_unobserved = true;
+        break;
+      }
     }
   }
   return verdict;
@@ -258,36 +284,36 @@ std::vector<double> ProbeVertical(const SegmentGeometry& geometry, const RayCast
   return found;
 }
 
-void PaintMargin(GeometryLabels& out, const std::vector<PixelHits>& hits, const GeometryLabelOptions& options,
-                 double px_per_rad) {
+// `hits[k]` belongs to pixel `cast[k]`; every solid pixel is a cast one.
+void PaintMargin(GeometryLabels& out, std::span<const std::size_t> cast, const std::vector<PixelHits>& hits,
+                 const GeometryLabelOptions& options, double px_per_rad) {
   const int w = out.width_px, h = out.height_px;
   const std::vector<std::uint8_t> before = out.labels;
   auto soft = [&](std::size_t i) {
     const auto l = static_cast<GeometryLabel>(before[i]);
     return l == GeometryLabel::kOpenSky || l == GeometryLabel::kUnknown || l == GeometryLabel::kFoliage;
   };
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      if (!IsSolid(static_cast<GeometryLabel>(before[i]))) continue;
-      const bool edge = (x > 0 && soft(i - 1)) || (x + 1 < w && soft(i + 1)) || (y > 0 && soft(i - w)) ||
-                        (y + 1 < h && soft(i + w));
-      if (!edge) continue;
-      const PixelHits& p = hits[i];
-      double angle = options.margin_deg * kDegToRad;
-      const double m = p.nearest_is_lidar ? options.lidar_margin_m : options.city_margin_m;
-      if (std::isfinite(p.nearest_solid_m) && p.nearest_solid_m > 0.0f) angle += std::atan(m / p.nearest_solid_m);
-      const double r = angle * px_per_rad;
-      const int ri = static_cast<int>(std::floor(r));
-      for (int dy = -ri; dy <= ri; ++dy) {
-        const int yy = y + dy;
-        if (yy < 0 || yy >= h) continue;
-        for (int dx = -ri; dx <= ri; ++dx) {
-          const int xx = x + dx;
-          if (xx < 0 || xx >= w || dx * dx + dy * dy > r * r) continue;
-          const std::size_t j = static_cast<std::size_t>(yy) * w + xx;
-          if (soft(j)) out.labels[j] = static_cast<std::uint8_t>(GeometryLabel::kMargin);
-        }
+  for (std::size_t k = 0; k < cast.size(); ++k) {
+    const std::size_t i = cast[k];
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+    if (!IsSolid(static_cast<GeometryLabel>(before[i]))) continue;
+    const bool edge = (x > 0 && soft(i - 1)) || (x + 1 < w && soft(i + 1)) || (y > 0 && soft(i - w)) ||
+                      (y + 1 < h && soft(i + w));
+    if (!edge) continue;
+    const PixelHits& p = hits[k];
+    double angle = options.margin_deg * kDegToRad;
+    const double m = p.nearest_is_lidar ? options.lidar_margin_m : options.city_margin_m;
+    if (std::isfinite(p.nearest_solid_m) && p.nearest_solid_m > 0.0f) angle += std::atan(m / p.nearest_solid_m);
+    const double r = angle * px_per_rad;
+    const int ri = static_cast<int>(std::floor(r));
+    for (int dy = -ri; dy <= ri; ++dy) {
+      const int yy = y + dy;
+      if (yy < 0 || yy >= h) continue;
+      for (int dx = -ri; dx <= ri; ++dx) {
+        const int xx = x + dx;
+        if (xx < 0 || xx >= w || dx * dx + dy * dy > r * r) continue;
+        const std::size_t j = static_cast<std::size_t>(yy) * w + xx;
+        if (soft(j)) out.labels[j] = static_cast<std::uint8_t>(GeometryLabel::kMargin);
       }
     }
   }
@@ -301,6 +327,12 @@ bool CameraInsideCityMesh(const SegmentGeometry& geometry, const Eigen::Vector3d
 
 GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera, const Pose& pose,
                                      const GeometryLabelOptions& options, const std::string& where) {
+  return ComputeGeometryLabels(geometry, camera, {}, pose, options, where);
+}
+
+GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera,
+                                     const CameraCentreRays& centre_rays, const Pose& pose,
+                                     const GeometryLabelOptions& options, const std::string& where) {
   options.Check();
   GeometryLabels out;
   const int w = camera.width_px(), h = camera.height_px();
@@ -313,9 +345,18 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   out.margin_px_at_centre = options.margin_deg * kDegToRad * px_per_rad;
 
   // Which pixels can see sky: a ray, above the horizon.
-  std::vector<Eigen::Vector3d> centre_camera;
-  std::vector<std::uint8_t> valid;
-  camera.UnprojectImage(centre_camera, valid);
+  std::vector<Eigen::Vector3d> own_rays;
+  std::vector<std::uint8_t> own_valid;
+  std::span<const Eigen::Vector3d> centre_camera = centre_rays.rays_camera;
+  std::span<const std::uint8_t> valid = centre_rays.valid;
+  if (centre_camera.empty()) {
+    camera.UnprojectImage(own_rays, own_valid);
+    centre_camera = own_rays;
+    valid = own_valid;
+  } else if (centre_camera.size() != n || valid.size() != n) {
+    throw InputError(where + ": " + std::to_string(centre_camera.size()) + " given centre rays for " +
+                     std::to_string(n) + " pixels");
+  }
   const double horizon_rad = options.horizon_deg * kDegToRad;
   std::vector<std::size_t> cast;
   std::vector<Eigen::Vector3d> centre_world;
@@ -359,18 +400,18 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   caster_options.threads = options.threads;
   const RayCaster caster(geometry.scene, caster_options);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Hit> sub_hits(cast.size() * s);
+  std::vector<fusion_internal::SubRayHit> sub_hits(cast.size() * s);
   const fusion_internal::CoarseToFineCount count = fusion_internal::CastCoarseToFine(
       caster, make_rays, cast, w, h, s, options.coarse_step_px, sub_hits);
   out.rays_cast = count.cast;
   out.rays_copied = count.copied;
 
-  std::vector<PixelHits> hits(n);
+  std::vector<PixelHits> hits(cast.size());
   std::size_t near_rays = 0;
   for (std::size_t k = 0; k < cast.size(); ++k) {
-    PixelHits& p = hits[cast[k]];
+    PixelHits& p = hits[k];
     for (std::size_t j = 0; j < s; ++j) {
-      const Hit& hit = sub_hits[k * s + j];
+      const fusion_internal::SubRayHit& hit = sub_hits[k * s + j];
       if (!hit.hit()) {
         ++p.miss;
         continue;
@@ -391,8 +432,10 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   }
 
   // A camera inside a solid sees nothing but it: give the colour the word, and say so.
+  const std::size_t sub_rays = sub_hits.size();
+  std::vector<fusion_internal::SubRayHit>().swap(sub_hits);  // reduced to `hits`
   if (InsideCityMesh(geometry, caster, pose.C_world) ||
-      static_cast<double>(near_rays) > options.inside_hit_share * static_cast<double>(sub_hits.size())) {
+      static_cast<double>(near_rays) > options.inside_hit_share * static_cast<double>(sub_rays)) {
     out.camera_inside = true;
     out.warnings.push_back(where + ": the camera at (" + std::to_string(pose.C_world.x()) + ", " +
                            std::to_string(pose.C_world.y()) + ", " + std::to_string(pose.C_world.z()) +
@@ -424,7 +467,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   std::vector<std::size_t> all_miss;
   for (std::size_t k = 0; k < cast.size(); ++k) {
     const std::size_t i = cast[k];
-    const PixelHits& p = hits[i];
+    const PixelHits& p = hits[k];
     out.sky_coverage[i] = static_cast<float>(p.miss) / static_cast<float>(s);
     GeometryLabel label;
     if (p.solid > 0) {
@@ -498,12 +541,12 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
             : WallVerdict{};
     if (hole[m]) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
-      hits[i].nearest_solid_m = static_cast<float>(hole_depth[m]);
-      hits[i].nearest_is_lidar = true;
+      hits[k].nearest_solid_m = static_cast<float>(hole_depth[m]);
+      hits[k].nearest_is_lidar = true;
     } else if (!std::isnan(wall.blocked_m)) {
       out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
-      hits[i].nearest_solid_m = static_cast<float>(wall.blocked_m);
-      hits[i].nearest_is_lidar = true;
+      hits[k].nearest_solid_m = static_cast<float>(wall.blocked_m);
+      hits[k].nearest_is_lidar = true;
       ++out.volume_blocked;
     } else if (wall.over_unscanned_top || wall.over_unobserved) {
       ++out.unscanned_top;  // stays unknown
@@ -513,7 +556,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   }
   out.cast_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  PaintMargin(out, hits, options, px_per_rad);
+  PaintMargin(out, cast, hits, options, px_per_rad);
   for (auto l : out.labels) ++out.counts[l];
   return out;
 }

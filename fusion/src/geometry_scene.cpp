@@ -45,10 +45,45 @@ double LidarHeightGrid::MaxZWithin(const Eigen::Vector2d& xy, double radius_m) c
   return best;
 }
 
-double LidarHeightGrid::MaxZAt(const Eigen::Vector2d& xy) const {
+double LidarHeightGrid::EmptyRadiusAt(const Eigen::Vector2d& xy) const {
+  if (nx == 0 || ny == 0 || empty_reach_cells.size() != max_z.size()) return 0.0;
+  const double margin = 1e-3 * cell_m;  // far above the rounding of xy and of MaxZAt's floor
+  const Eigen::Vector2d max_xy = min_xy + Eigen::Vector2d(nx, ny) * cell_m;
+  const double outside = std::max({min_xy.x() - xy.x(), xy.x() - max_xy.x(), min_xy.y() - xy.y(), xy.y() - max_xy.y()});
+  if (outside > 0) return std::max(0.0, outside - margin);
   const double fx = std::floor((xy.x() - min_xy.x()) / cell_m), fy = std::floor((xy.y() - min_xy.y()) / cell_m);
-  if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return -std::numeric_limits<double>::infinity();
-  return max_z[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
+  if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return 0.0;  // on the border: no leap
+  const int d = empty_reach_cells[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
+  // A point less than (d - 1) cells away lies at most d - 1 cells over in x and in y.
+  return d <= 1 ? 0.0 : std::max(0.0, (d - 1) * cell_m - margin);
+}
+
+void LidarHeightGrid::IndexEmptyCells() {
+  constexpr int kFar = std::numeric_limits<std::uint16_t>::max();
+  empty_reach_cells.assign(max_z.size(), kFar);
+  if (nx == 0 || ny == 0) return;
+  auto at = [&](int x, int y) -> std::uint16_t& { return empty_reach_cells[static_cast<std::size_t>(y) * nx + x]; };
+  auto relax = [&](int x, int y, int qx, int qy) {
+    if (qx < 0 || qy < 0 || qx >= nx || qy >= ny) return;
+    at(x, y) = static_cast<std::uint16_t>(std::min<int>(at(x, y), std::min(kFar, at(qx, qy) + 1)));
+  };
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x) {
+      if (std::isfinite(max_z[static_cast<std::size_t>(y) * nx + x])) at(x, y) = 0;
+      relax(x, y, x - 1, y);
+      relax(x, y, x - 1, y - 1);
+      relax(x, y, x, y - 1);
+      relax(x, y, x + 1, y - 1);
+    }
+  }
+  for (int y = ny - 1; y >= 0; --y) {
+    for (int x = nx - 1; x >= 0; --x) {
+      relax(x, y, x + 1, y);
+      relax(x, y, x + 1, y + 1);
+      relax(x, y, x, y + 1);
+      relax(x, y, x - 1, y + 1);
+    }
+  }
 }
 
 namespace {
@@ -191,6 +226,7 @@ void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_cloc
   }
   out.lidar_heights = MakeHeightGrid(loader.solid_points, 5.0);
   out.building_heights = MakeHeightGrid(loader.building_points, 1.0);
+  out.building_heights.IndexEmptyCells();
   out.city_heights = MakeFootprintGrid(loader.city_triangles, 1.0);
   out.scene.Commit();
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

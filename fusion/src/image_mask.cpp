@@ -64,7 +64,8 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
     }
   }
   FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
-                                               *context.camera, *context.image, options);
+                                               *context.camera, *context.image, options, {},
+                                               {context.rays_camera, context.ray_valid});
   result.mask = std::move(fused.mask);
   result.warnings = std::move(fused.warnings);
   result.geometry_rays += fused.geometry.rays_cast + fused.geometry.probe_rays;

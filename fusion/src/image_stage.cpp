@@ -39,7 +39,7 @@ ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& spec, const
   const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
   w.rays_world.resize(cam.rays_camera.size());
   for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
-    w.rays_world[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i])
+    w.rays_world[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i].cast<float>())
                                    : Eigen::Vector3f::Constant(std::nanf(""));
   }
   return w;
@@ -111,7 +111,9 @@ CameraTable PrepareCameras(const SegmentManifest& manifest) {
   for (const auto& [name, spec] : manifest.cameras) {
     auto data = std::make_unique<CameraData>(Camera::Create(spec.intrinsics, "cameras." + name));
     data->camera.UnprojectImage(data->rays_camera, data->valid);
-    data->solid_angle_sr = PixelSolidAnglesSr(data->rays_camera, spec.intrinsics.width_px,
+    std::vector<Eigen::Vector3f> rays_float(data->rays_camera.size());
+    for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data->rays_camera[i].cast<float>();
+    data->solid_angle_sr = PixelSolidAnglesSr(rays_float, spec.intrinsics.width_px,
                                               spec.intrinsics.height_px, data->valid);
     if (!spec.flat_field.empty()) {
       data->flat_field = LoadFlatField(spec.flat_field);
@@ -160,6 +162,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   context.flat_field = cam.flat_field ? &*cam.flat_field : nullptr;
   context.rays_world = world.rays_world;
   context.ray_valid = cam.valid;
+  context.rays_camera = cam.rays_camera;
   context.elevation_deg = elevation;
   ImageMask mask = ComputeImageMask(context, settings.mask);
   // The fused -> colour fallback is the whole run's, said once in the report's warnings.

@@ -22,11 +22,12 @@
 namespace skydome::fusion_internal {
 
 /// A camera's rays in its own frame and pixel solid angles (both independent of the pose), and
-/// its flat-field: computed once per camera.
+/// its flat-field: computed once per camera. The rays are kept in double, as the geometry labels
+/// take them (the world rays of the colour tests are their float casts, as before).
 struct CameraData {
   explicit CameraData(Camera c) : camera(std::move(c)) {}
   Camera camera;
-  std::vector<Eigen::Vector3f> rays_camera;
+  std::vector<Eigen::Vector3d> rays_camera;
   std::vector<std::uint8_t> valid;
   std::vector<float> solid_angle_sr;
   std::optional<FlatField> flat_field;

@@ -23,10 +23,10 @@ struct FusedImageMask {
 
 /// Labels `image` (of `camera`) from `geometry` and fuses them with `colour`. The horizon of the
 /// labels is `options.horizon_deg`; give the colour mask's. An empty geometry gives the colour
-/// mask unchanged (all unknown).
+/// mask unchanged (all unknown). `centre_rays`: the camera's, when made beforehand.
 FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const LinearImage* radiance,
                                      const SegmentGeometry& geometry, const CameraSpec& camera,
                                      const ImageEntry& image, const GeometryLabelOptions& options = {},
-                                     const FusionOptions& fusion = {});
+                                     const FusionOptions& fusion = {}, const CameraCentreRays& centre_rays = {});
 
 }  // namespace skydome

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -168,6 +169,19 @@ bool CameraInsideCityMesh(const SegmentGeometry& geometry, const Eigen::Vector3d
 /// The labels of one image of `camera` at `pose` (its given pose) in `geometry`. `where` names
 /// the image in warnings. Throws InputError on bad options.
 GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera, const Pose& pose,
+                                     const GeometryLabelOptions& options = {}, const std::string& where = "image");
+
+/// A camera's pixel-centre rays in its own frame exactly as Camera::UnprojectImage gives them
+/// (double), and their flags: the same for every image of the camera, so a run makes them once.
+struct CameraCentreRays {
+  std::span<const Eigen::Vector3d> rays_camera;  ///< empty: ComputeGeometryLabels makes them
+  std::span<const std::uint8_t> valid;
+};
+
+/// As above, with the camera's centre rays made beforehand (the same labels); InputError when
+/// given ones do not have one per pixel.
+GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Camera& camera,
+                                     const CameraCentreRays& centre_rays, const Pose& pose,
                                      const GeometryLabelOptions& options = {}, const std::string& where = "image");
 
 }  // namespace skydome

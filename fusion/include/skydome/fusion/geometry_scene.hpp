@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,10 +47,25 @@ struct LidarHeightGrid {
   int nx = 0, ny = 0;
   std::vector<float> max_z;  ///< -inf where a cell holds no solid point
 
+  /// Per cell, the chessboard distance in cells to the nearest cell that is not empty (0 for
+  /// those, 65535 at most; all 65535 when every cell is empty); empty until IndexEmptyCells.
+  /// Lets a march along a ray leap over empty space without missing a cell.
+  std::vector<std::uint16_t> empty_reach_cells;
+
   /// Highest solid point within `radius_m` (horizontal) of `xy`, -inf if none.
   double MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const;
   /// The cell holding `xy`, -inf outside the grid or in an empty cell.
-  double MaxZAt(const Eigen::Vector2d& xy) const;
+  double MaxZAt(const Eigen::Vector2d& xy) const {
+    const double fx = std::floor((xy.x() - min_xy.x()) / cell_m), fy = std::floor((xy.y() - min_xy.y()) / cell_m);
+    if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return -std::numeric_limits<double>::infinity();
+    return max_z[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
+  }
+  /// How far (metres, horizontal) from `xy` every point is sure to lie in an empty cell or
+  /// outside the grid, as MaxZAt sees it: 0 in a cell that is not empty, and 0 when
+  /// empty_reach_cells is not indexed. Conservative by a thousandth of a cell for rounding.
+  double EmptyRadiusAt(const Eigen::Vector2d& xy) const;
+  /// Fills empty_reach_cells (two chamfer passes, exact for the chessboard distance).
+  void IndexEmptyCells();
 };
 
 struct SegmentGeometry {

@@ -30,6 +30,9 @@ struct ImageContext {
   std::span<const Eigen::Vector3f> rays_world;
   std::span<const std::uint8_t> ray_valid;
   std::span<const float> elevation_deg;  ///< per pixel, NaN where no ray
+  /// The camera's pixel-centre rays in its frame (double, Camera::UnprojectImage's), made once
+  /// per camera; empty: the fused masks make them again.
+  std::span<const Eigen::Vector3d> rays_camera;
 };
 
 struct MaskSettings {
