@@ -41,8 +41,26 @@ void CountClippedOpenSky(const GeometryLabels& geometry, ImageMask& result) {
   }
 }
 
+// The fused mask from an earlier pass's geometry: what casting again would give.
+void FuseAgain(const ImageContext& context, const ImageMask& earlier, ImageMask& result) {
+  result.used = earlier.used;
+  result.warnings = earlier.warnings;
+  result.geometry_rays = earlier.geometry_rays;
+  result.geometry_cast_seconds = earlier.geometry_cast_seconds;
+  result.rays_skipped_below_horizon = earlier.rays_skipped_below_horizon;
+  result.rays_skipped_no_sky_in_view = earlier.rays_skipped_no_sky_in_view;
+  result.rays_copied_coarse_to_fine = earlier.rays_copied_coarse_to_fine;
+  result.no_sky_in_view = earlier.no_sky_in_view;
+  if (!earlier.geometry) return;  // no sky in view: the colour mask alone
+  FusedImageMask fused = FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry);
+  result.mask = std::move(fused.mask);
+  result.geometry = std::move(fused.geometry);
+  CountClippedOpenSky(*result.geometry, result);
+}
+
 // The fused mask, or the colour mask alone when the image can see no sky (no rays then).
 void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings, ImageMask& result) {
+  if (context.earlier != nullptr) return FuseAgain(context, *context.earlier, result);
   GeometryLabelOptions options = settings.geometry_labels;
   const double horizon_deg = settings.colour.horizon_deg;
   options.horizon_deg = settings.cast_below_horizon ? -90.0 : horizon_deg;
@@ -72,6 +90,8 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
   result.geometry_cast_seconds = fused.geometry.cast_seconds;
   result.rays_copied_coarse_to_fine = fused.geometry.rays_copied;
   CountClippedOpenSky(fused.geometry, result);
+  result.geometry = std::move(fused.geometry);
+  std::vector<float>().swap(result.geometry->sky_coverage);  // the fusion does not read it
 }
 
 }  // namespace

@@ -104,6 +104,21 @@ void SunFacts(const SegmentManifest& manifest, const ImageEntry& image, const Ca
   }
 }
 
+// The geometry part of `mask` (its labels moved out), for a second pass.
+ImageMask GeometryPart(ImageMask& mask) {
+  ImageMask kept;
+  kept.used = mask.used;
+  kept.warnings = mask.warnings;
+  kept.geometry_rays = mask.geometry_rays;
+  kept.geometry_cast_seconds = mask.geometry_cast_seconds;
+  kept.rays_skipped_below_horizon = mask.rays_skipped_below_horizon;
+  kept.rays_skipped_no_sky_in_view = mask.rays_skipped_no_sky_in_view;
+  kept.rays_copied_coarse_to_fine = mask.rays_copied_coarse_to_fine;
+  kept.no_sky_in_view = mask.no_sky_in_view;
+  kept.geometry = std::move(mask.geometry);
+  return kept;
+}
+
 }  // namespace
 
 CameraTable PrepareCameras(const SegmentManifest& manifest) {
@@ -132,7 +147,8 @@ CameraTable PrepareCameras(const SegmentManifest& manifest) {
 }
 
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
-                         const CameraTable& cameras, const ImageStageSettings& settings) {
+                         const CameraTable& cameras, const ImageStageSettings& settings,
+                         const ImageMask* earlier) {
   const ImageEntry& image = manifest.images[index];
   const CameraSpec& spec = manifest.cameras.at(image.camera);
   const CameraData& cam = CameraOf(cameras, image);
@@ -164,7 +180,9 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   context.ray_valid = cam.valid;
   context.rays_camera = cam.rays_camera;
   context.elevation_deg = elevation;
+  context.earlier = earlier;
   ImageMask mask = ComputeImageMask(context, settings.mask);
+  if (settings.keep_geometry && mask.used == MaskSource::kFused) result.geometry_pass = GeometryPart(mask);
   // The fused -> colour fallback is the whole run's, said once in the report's warnings.
   if (mask.used == settings.mask.source) {
     for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));

@@ -43,6 +43,9 @@ struct ImageStageSettings {
   DomeGrid grid;
   DomeSubsamplingOptions subsampling;
   int min_veil_samples = 50;
+  /// Keep each image's geometry labels (ImageResult::geometry_pass), for a second pass with
+  /// other colour options that fuses them again instead of casting again.
+  bool keep_geometry = false;
 };
 
 struct ImageResult {
@@ -59,10 +62,14 @@ struct ImageResult {
   long long clipped_open_sky_pixels = 0;
   std::vector<SkySample> clipped_sky;
   std::optional<DomeAccumulator> raw;
+  /// keep_geometry: the mask's geometry part (labels, counts, warnings), no colour mask.
+  std::optional<ImageMask> geometry_pass;
 };
 
+/// `earlier`: this image's geometry_pass from a first pass (nullptr: cast).
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
-                         const CameraTable& cameras, const ImageStageSettings& settings);
+                         const CameraTable& cameras, const ImageStageSettings& settings,
+                         const ImageMask* earlier = nullptr);
 
 struct VeilResult {
   VeilReport veil;

@@ -92,8 +92,9 @@ struct PhaseOne {
   std::optional<DomeSeamAccumulator> reliable_seams;  ///< the images not affected
 };
 
+// `earlier`: a first pass whose geometry labels (kept) are fused again instead of cast again.
 PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
-                   const ImageStageSettings& settings, int threads) {
+                   const ImageStageSettings& settings, int threads, const PhaseOne* earlier = nullptr) {
   PhaseOne out;
   out.images.resize(m.images.size());
   out.raw_total.emplace(settings.grid);
@@ -104,7 +105,9 @@ PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
   for (std::size_t begin = 0; begin < m.images.size(); begin += batch) {
     const std::size_t end = std::min(m.images.size(), begin + batch);
     tbb::parallel_for(begin, end, [&](std::size_t i) {
-      out.images[i] = fusion_internal::ProcessImage(i, m, cameras, settings);
+      const ImageResult* first = earlier != nullptr ? &earlier->images[i] : nullptr;
+      out.images[i] = fusion_internal::ProcessImage(
+          i, m, cameras, settings, first != nullptr && first->geometry_pass ? &*first->geometry_pass : nullptr);
     });
     for (std::size_t i = begin; i < end; ++i) {
       ImageResult& image = out.images[i];
@@ -218,10 +221,15 @@ class Pipeline {
     Stage stage("images", report_, progress_);
     cameras_ = fusion_internal::PrepareCameras(m_);
     LoadGeometry();
+    settings_.keep_geometry = settings_.mask.source == MaskSource::kFused;
     one_ = RunImages(m_, cameras_, settings_, threads_);
+    settings_.keep_geometry = false;
     if (ChooseColourRegime() == SkyRegime::kOvercast) {
-      one_ = RunImages(m_, cameras_, settings_, threads_);  // the masks again, cloud-accepting
+      // The masks again, cloud-accepting; the geometry does not depend on the colour options.
+      const PhaseOne first = std::move(one_);
+      one_ = RunImages(m_, cameras_, settings_, threads_, &first);
     }
+    for (ImageResult& image : one_.images) image.geometry_pass.reset();
     for (const ImageResult& image : one_.images) {
       const ImageReport& r = image.report;
       report_.geometry.rays += r.geometry_rays;

@@ -24,6 +24,11 @@ struct FusedImageMask {
 /// Labels `image` (of `camera`) from `geometry` and fuses them with `colour`. The horizon of the
 /// labels is `options.horizon_deg`; give the colour mask's. An empty geometry gives the colour
 /// mask unchanged (all unknown). `centre_rays`: the camera's, when made beforehand.
+/// Fuses `colour` with `geometry`, labels made before for this image of `camera` (the fusion
+/// step of ComputeFusedImageMask alone).
+FusedImageMask FuseWithGeometryLabels(const SkyMask& colour, const LinearImage* radiance, const CameraSpec& camera,
+                                      GeometryLabels geometry, const FusionOptions& fusion = {});
+
 FusedImageMask ComputeFusedImageMask(const SkyMask& colour, const LinearImage* radiance,
                                      const SegmentGeometry& geometry, const CameraSpec& camera,
                                      const ImageEntry& image, const GeometryLabelOptions& options = {},

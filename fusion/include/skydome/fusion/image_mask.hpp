@@ -3,6 +3,7 @@
 // that the geometry-fused masks (next issue) slot in here. Today: the colour mask.
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct ImageContext {
   /// The camera's pixel-centre rays in its frame (double, Camera::UnprojectImage's), made once
   /// per camera; empty: the fused masks make them again.
   std::span<const Eigen::Vector3d> rays_camera;
+  /// This image's mask from an earlier pass with other colour options (the first pass of a run
+  /// whose colour regime turned out overcast): its geometry is fused again, not cast again.
+  const struct ImageMask* earlier = nullptr;
 };
 
 struct MaskSettings {
@@ -66,6 +70,9 @@ struct ImageMask {
   /// indices, row-major): lower bounds on the sky (skydome/sky/clipped_sky.hpp).
   std::size_t open_sky_pixels = 0;
   std::vector<std::uint32_t> clipped_open_sky_px;
+  /// kFused, when cast: the geometry labels that were fused (for a later pass: ImageContext::
+  /// earlier), without their sky coverage.
+  std::optional<GeometryLabels> geometry;
 };
 
 /// The labels of `context`'s image. kFused falls back to the colour mask with the warning
