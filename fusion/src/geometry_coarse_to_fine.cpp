@@ -30,11 +30,14 @@ enum State : std::uint8_t { kPending, kCoarse, kRefine, kFilled };
 // so that chunking cuts the packets where one call over all rays would.
 constexpr std::size_t kChunkPixels = std::size_t{1} << 16;
 
-// Makes and casts the rays of the pixels `ks` (ascending), chunk by chunk, into `hits`.
+// Makes and casts the rays of the pixels `ks` (ascending), chunk by chunk, and gives each
+// pixel's hits to `sink`; `keep` (may be empty) then sees them too.
 std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> ks,
-                        std::size_t s, std::span<SubRayHit> hits) {
+                        std::size_t s, const SubHitSink& sink,
+                        const std::function<void(std::size_t k, std::span<const SubRayHit>)>& keep = {}) {
   std::vector<Ray> rays;
   std::vector<Hit> chunk_hits;
+  std::vector<SubRayHit> pixel(s);
   for (std::size_t begin = 0; begin < ks.size(); begin += kChunkPixels) {
     const std::span<const std::size_t> chunk = ks.subspan(begin, std::min(kChunkPixels, ks.size() - begin));
     rays.assign(chunk.size() * s, Ray{});
@@ -42,7 +45,9 @@ std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, s
     chunk_hits.assign(rays.size(), Hit{});
     caster.Intersect(rays, chunk_hits);
     for (std::size_t i = 0; i < chunk.size(); ++i) {
-      for (std::size_t j = 0; j < s; ++j) hits[chunk[i] * s + j] = SubRayHit(chunk_hits[i * s + j]);
+      for (std::size_t j = 0; j < s; ++j) pixel[j] = SubRayHit(chunk_hits[i * s + j]);
+      sink(chunk[i], pixel);
+      if (keep) keep(chunk[i], pixel);
     }
   }
   return ks.size() * s;
@@ -51,8 +56,9 @@ std::size_t MakeAndCast(const RayCaster& caster, const SubRayMaker& make_rays, s
 class CoarseToFine {
  public:
   CoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> pixels, int w,
-               int h, std::size_t s, int step, std::span<SubRayHit> hits)
-      : caster_(caster), make_rays_(make_rays), pixels_(pixels), w_(w), h_(h), s_(s), step_(step), hits_(hits),
+               int h, std::size_t s, int step, const SubHitSink& sink)
+      : caster_(caster), make_rays_(make_rays), pixels_(pixels), w_(w), h_(h), s_(s), step_(step), sink_(sink),
+        corners_w_((w - 1) / step + 1), corner_hits_(static_cast<std::size_t>(corners_w_) * ((h - 1) / step + 1) * s),
         slot_(static_cast<std::size_t>(w) * h, -1), state_(pixels.size(), kPending) {
     if (pixels.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
       throw std::length_error("CastCoarseToFine: more than 2^31 pixels in one image");
@@ -69,7 +75,10 @@ class CoarseToFine {
         coarse.push_back(k);
       }
     }
-    Cast(coarse);
+    count_.cast += MakeAndCast(caster_, make_rays_, coarse, s_, sink_, [&](std::size_t k, std::span<const SubRayHit> hits) {
+      const std::size_t x = pixels_[k] % static_cast<std::size_t>(w_), y = pixels_[k] / static_cast<std::size_t>(w_);
+      std::copy(hits.begin(), hits.end(), CornerHits(static_cast<int>(x), static_cast<int>(y)).begin());
+    });
     const int bw = (w_ - 1) / step_, bh = (h_ - 1) / step_;  // blocks with all four corners inside
     std::vector<std::uint8_t> uniform(static_cast<std::size_t>(bw) * bh, 0);
     for (int by = 0; by < bh; ++by) {
@@ -90,26 +99,30 @@ class CoarseToFine {
     for (std::size_t k = 0; k < pixels_.size(); ++k) {
       if (state_[k] == kPending || state_[k] == kRefine) fine.push_back(k);
     }
-    Cast(fine);
+    count_.cast += MakeAndCast(caster_, make_rays_, fine, s_, sink_);
     return count_;
   }
 
  private:
   std::int32_t Slot(int x, int y) const { return slot_[static_cast<std::size_t>(y) * w_ + x]; }
 
-  void Cast(const std::vector<std::size_t>& ks) { count_.cast += MakeAndCast(caster_, make_rays_, ks, s_, hits_); }
+  // The hits of the coarse corner at pixel (x, y), both multiples of the step.
+  std::span<SubRayHit> CornerHits(int x, int y) {
+    const std::size_t c = static_cast<std::size_t>(y / step_) * corners_w_ + static_cast<std::size_t>(x / step_);
+    return std::span<SubRayHit>(corner_hits_).subspan(c * s_, s_);
+  }
+  std::span<const SubRayHit> CornerHits(int x, int y) const { return const_cast<CoarseToFine*>(this)->CornerHits(x, y); }
 
   bool CornersAgree(int bx, int by) const {
     const int x0 = bx * step_, y0 = by * step_;
-    const std::int32_t corners[4] = {Slot(x0, y0), Slot(x0 + step_, y0), Slot(x0, y0 + step_),
-                                     Slot(x0 + step_, y0 + step_)};
-    for (std::int32_t c : corners) {
-      if (c < 0) return false;  // a corner outside the lens or below the horizon
+    const int xs[4] = {x0, x0 + step_, x0, x0 + step_}, ys[4] = {y0, y0, y0 + step_, y0 + step_};
+    for (int c = 0; c < 4; ++c) {
+      if (Slot(xs[c], ys[c]) < 0) return false;  // a corner outside the lens or below the horizon
     }
-    const SubRayHit& first = hits_[static_cast<std::size_t>(corners[0]) * s_];
-    for (std::int32_t c : corners) {
-      for (std::size_t j = 0; j < s_; ++j) {
-        if (!Agree(first, hits_[static_cast<std::size_t>(c) * s_ + j])) return false;
+    const SubRayHit first = CornerHits(x0, y0)[0];
+    for (int c = 0; c < 4; ++c) {
+      for (const SubRayHit& hit : CornerHits(xs[c], ys[c])) {
+        if (!Agree(first, hit)) return false;
       }
     }
     return true;
@@ -135,8 +148,7 @@ class CoarseToFine {
     ForBlockPixels(bx, by, [&](int x, int y, std::size_t k) {
       const int cx = 2 * (x - x0) <= step_ ? x0 : x0 + step_;
       const int cy = 2 * (y - y0) <= step_ ? y0 : y0 + step_;
-      const auto c = static_cast<std::size_t>(Slot(cx, cy));
-      std::copy_n(hits_.begin() + static_cast<std::ptrdiff_t>(c * s_), s_, hits_.begin() + static_cast<std::ptrdiff_t>(k * s_));
+      sink_(k, CornerHits(cx, cy));
       state_[k] = kFilled;
       count_.copied += s_;
     });
@@ -148,7 +160,9 @@ class CoarseToFine {
   const int w_, h_;
   const std::size_t s_;
   const int step_;
-  std::span<SubRayHit> hits_;
+  const SubHitSink& sink_;
+  const int corners_w_;
+  std::vector<SubRayHit> corner_hits_;  ///< per coarse corner (x, y multiples of the step): its hits
   std::vector<std::int32_t> slot_;  ///< per image pixel: its index in pixels_, -1 if not cast
   std::vector<std::uint8_t> state_;
   CoarseToFineCount count_;
@@ -158,13 +172,13 @@ class CoarseToFine {
 
 CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays,
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
-                                   std::size_t rays_per_pixel, int step_px, std::span<SubRayHit> hits) {
+                                   std::size_t rays_per_pixel, int step_px, const SubHitSink& sink) {
   if (step_px <= 1 || pixels.empty()) {
     std::vector<std::size_t> all(pixels.size());
     for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-    return {MakeAndCast(caster, make_rays, all, rays_per_pixel, hits), 0};
+    return {MakeAndCast(caster, make_rays, all, rays_per_pixel, sink), 0};
   }
-  return CoarseToFine(caster, make_rays, pixels, width_px, height_px, rays_per_pixel, step_px, hits).Run();
+  return CoarseToFine(caster, make_rays, pixels, width_px, height_px, rays_per_pixel, step_px, sink).Run();
 }
 
 }  // namespace skydome::fusion_internal

@@ -37,12 +37,16 @@ struct CoarseToFineCount {
 /// them (the lens model's undistortion) costs about what casting them does.
 using SubRayMaker = std::function<void(std::span<const std::size_t> ks, std::span<Ray> rays)>;
 
-/// Fills `hits` (rays_per_pixel consecutive sub-ray hits per cast pixel): pixel k lies at
-/// row-major index `pixels[k]` of a width_px x height_px image (ascending). step_px 1 casts all.
-/// The rays are made and cast in chunks (bounded memory); the result depends on the rays and
-/// the scene alone (not on the thread count).
+/// Receives the rays_per_pixel sub-ray hits of cast pixel k, once for every k: cast, or copied
+/// from a coarse corner. In no set order, so that only the coarse corners' hits are ever held.
+using SubHitSink = std::function<void(std::size_t k, std::span<const SubRayHit> hits)>;
+
+/// Gives `sink` the hits of each cast pixel: pixel k lies at row-major index `pixels[k]` of a
+/// width_px x height_px image (ascending). step_px 1 casts all. The rays are made and cast in
+/// chunks (bounded memory); the hits depend on the rays and the scene alone (not on the thread
+/// count).
 CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& make_rays,
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
-                                   std::size_t rays_per_pixel, int step_px, std::span<SubRayHit> hits);
+                                   std::size_t rays_per_pixel, int step_px, const SubHitSink& sink);
 
 }  // namespace skydome::fusion_internal

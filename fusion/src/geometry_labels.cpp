@@ -360,6 +360,8 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   const double horizon_rad = options.horizon_deg * kDegToRad;
   std::vector<std::size_t> cast;
   std::vector<Eigen::Vector3d> centre_world;
+  cast.reserve(n);  // address space only: no copy as they grow, pages touched as filled
+  centre_world.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!valid[i]) continue;
     const Eigen::Vector3d d = pose.WorldFromCameraDirection(centre_camera[i]).normalized();
@@ -400,18 +402,11 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   caster_options.threads = options.threads;
   const RayCaster caster(geometry.scene, caster_options);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<fusion_internal::SubRayHit> sub_hits(cast.size() * s);
-  const fusion_internal::CoarseToFineCount count = fusion_internal::CastCoarseToFine(
-      caster, make_rays, cast, w, h, s, options.coarse_step_px, sub_hits);
-  out.rays_cast = count.cast;
-  out.rays_copied = count.copied;
-
   std::vector<PixelHits> hits(cast.size());
   std::size_t near_rays = 0;
-  for (std::size_t k = 0; k < cast.size(); ++k) {
+  const auto reduce = [&](std::size_t k, std::span<const fusion_internal::SubRayHit> sub_hits) {
     PixelHits& p = hits[k];
-    for (std::size_t j = 0; j < s; ++j) {
-      const fusion_internal::SubRayHit& hit = sub_hits[k * s + j];
+    for (const fusion_internal::SubRayHit& hit : sub_hits) {
       if (!hit.hit()) {
         ++p.miss;
         continue;
@@ -429,11 +424,14 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
                                                                                       : hit.cls;
       }
     }
-  }
+  };
+  const fusion_internal::CoarseToFineCount count = fusion_internal::CastCoarseToFine(
+      caster, make_rays, cast, w, h, s, options.coarse_step_px, reduce);
+  out.rays_cast = count.cast;
+  out.rays_copied = count.copied;
+  const std::size_t sub_rays = cast.size() * s;
 
   // A camera inside a solid sees nothing but it: give the colour the word, and say so.
-  const std::size_t sub_rays = sub_hits.size();
-  std::vector<fusion_internal::SubRayHit>().swap(sub_hits);  // reduced to `hits`
   if (InsideCityMesh(geometry, caster, pose.C_world) ||
       static_cast<double>(near_rays) > options.inside_hit_share * static_cast<double>(sub_rays)) {
     out.camera_inside = true;

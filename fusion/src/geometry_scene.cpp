@@ -51,7 +51,7 @@ double LidarHeightGrid::EmptyRadiusAt(const Eigen::Vector2d& xy) const {
   const Eigen::Vector2d max_xy = min_xy + Eigen::Vector2d(nx, ny) * cell_m;
   const double outside = std::max({min_xy.x() - xy.x(), xy.x() - max_xy.x(), min_xy.y() - xy.y(), xy.y() - max_xy.y()});
   if (outside > 0) return std::max(0.0, outside - margin);
-  const double fx = std::floor((xy.x() - min_xy.x()) / cell_m), fy = std::floor((xy.y() - min_xy.y()) / cell_m);
+  const double fx = Floor((xy.x() - min_xy.x()) / cell_m), fy = Floor((xy.y() - min_xy.y()) / cell_m);
   if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return 0.0;  // on the border: no leap
   const int d = empty_reach_cells[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
   // A point less than (d - 1) cells away lies at most d - 1 cells over in x and in y.

@@ -86,14 +86,24 @@ std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
   if (sampling.stride_px < 1) throw InputError("ImageSkySamples: stride must be >= 1");
   const float stride_area = static_cast<float>(sampling.stride_px) * sampling.stride_px;
   const double cos_90 = 0.0;
+  const auto weight_of = [&](std::size_t i) {  // 0 where no sample
+    const std::uint8_t label = labels[i];
+    if (label == 0 || (sampling.only_label != 0 && label != sampling.only_label)) return 0.0f;
+    const float weight = solid_angle_sr[i] * stride_area;
+    if (!(weight > 0.0f) || !std::isfinite(weight) || !rays_world[i].allFinite()) return 0.0f;
+    return weight;
+  };
+  std::size_t count = 0;  // counted first: a million samples grown by doubling copy and fault twice
+  for (int y = 0; y < radiance.height_px; y += sampling.stride_px) {
+    for (int x = 0; x < radiance.width_px; x += sampling.stride_px) count += weight_of(radiance.PixelIndex(x, y)) > 0.0f;
+  }
   std::vector<SkySample> samples;
+  samples.reserve(count);
   for (int y = 0; y < radiance.height_px; y += sampling.stride_px) {
     for (int x = 0; x < radiance.width_px; x += sampling.stride_px) {
       const std::size_t i = radiance.PixelIndex(x, y);
-      const std::uint8_t label = labels[i];
-      if (label == 0 || (sampling.only_label != 0 && label != sampling.only_label)) continue;
-      const float weight = solid_angle_sr[i] * stride_area;
-      if (!(weight > 0.0f) || !std::isfinite(weight) || !rays_world[i].allFinite()) continue;
+      const float weight = weight_of(i);
+      if (!(weight > 0.0f)) continue;
       SkySample s;
       s.dir_enu = rays_world[i].cast<double>();
       for (int c = 0; c < 3; ++c) {

@@ -56,7 +56,7 @@ struct LidarHeightGrid {
   double MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const;
   /// The cell holding `xy`, -inf outside the grid or in an empty cell.
   double MaxZAt(const Eigen::Vector2d& xy) const {
-    const double fx = std::floor((xy.x() - min_xy.x()) / cell_m), fy = std::floor((xy.y() - min_xy.y()) / cell_m);
+    const double fx = Floor((xy.x() - min_xy.x()) / cell_m), fy = Floor((xy.y() - min_xy.y()) / cell_m);
     if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return -std::numeric_limits<double>::infinity();
     return max_z[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
   }
@@ -66,6 +66,14 @@ struct LidarHeightGrid {
   double EmptyRadiusAt(const Eigen::Vector2d& xy) const;
   /// Fills empty_reach_cells (two chamfer passes, exact for the chessboard distance).
   void IndexEmptyCells();
+
+  /// std::floor's value (but 0 for -0), inline: the march along a ray calls it per sample, and
+  /// without SSE4.1 std::floor is a library call.
+  static double Floor(double v) {
+    if (!(std::abs(v) < 4503599627370496.0)) return std::floor(v);  // 2^52: already whole, or NaN
+    const double t = static_cast<double>(static_cast<long long>(v));
+    return t > v ? t - 1.0 : t;
+  }
 };
 
 struct SegmentGeometry {
