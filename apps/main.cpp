@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "heap_reuse.hpp"
 #include "skydome/core/error.hpp"
 
 namespace {
@@ -13,6 +14,7 @@ constexpr int kExitBadInput = 2;
 }  // namespace
 
 int main(int argc, char** argv) {
+  skydome::cli::KeepFreedHeapForReuse();
   skydome::cli::QuietCeresLogging(argv[0]);
   CLI::App app{"skydome: sky illumination domes from mobile-mapping images and lidar"};
   app.require_subcommand(1);

@@ -181,7 +181,7 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
       // Nothing happens at an empty sample: leap to the last one sure to be empty. z moves one
       // way, so checking its stop where the leap lands is checking it on every sample leapt.
       const double radius = can_leap ? walls.EmptyRadiusAt(xy) : 0.0;
-      const auto leap = static_cast<long long>(std::floor(radius / step));
+      const auto leap = static_cast<long long>(radius / step);  // >= 0: truncation is floor
       if (leap > 0) {
         k += leap;
         t = static_cast<double>(k) * step;
