@@ -29,10 +29,10 @@ GeometrySources ParseGeometrySources(const std::string& text, const std::string&
 double LidarHeightGrid::MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const {
   double best = -std::numeric_limits<double>::infinity();
   if (nx == 0 || ny == 0) return best;
-  const int x0 = std::max(0, static_cast<int>(std::floor((xy.x() - radius_m - min_xy.x()) / cell_m)));
-  const int x1 = std::min(nx - 1, static_cast<int>(std::floor((xy.x() + radius_m - min_xy.x()) / cell_m)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((xy.y() - radius_m - min_xy.y()) / cell_m)));
-  const int y1 = std::min(ny - 1, static_cast<int>(std::floor((xy.y() + radius_m - min_xy.y()) / cell_m)));
+  const int x0 = std::max(0, static_cast<int>(Floor(InCells(xy.x() - radius_m - min_xy.x()))));
+  const int x1 = std::min(nx - 1, static_cast<int>(Floor(InCells(xy.x() + radius_m - min_xy.x()))));
+  const int y0 = std::max(0, static_cast<int>(Floor(InCells(xy.y() - radius_m - min_xy.y()))));
+  const int y1 = std::min(ny - 1, static_cast<int>(Floor(InCells(xy.y() + radius_m - min_xy.y()))));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       // The cell's nearest point to xy decides whether it lies within the radius.
@@ -51,7 +51,7 @@ double LidarHeightGrid::EmptyRadiusAt(const Eigen::Vector2d& xy) const {
   const Eigen::Vector2d max_xy = min_xy + Eigen::Vector2d(nx, ny) * cell_m;
   const double outside = std::max({min_xy.x() - xy.x(), xy.x() - max_xy.x(), min_xy.y() - xy.y(), xy.y() - max_xy.y()});
   if (outside > 0) return std::max(0.0, outside - margin);
-  const double fx = Floor((xy.x() - min_xy.x()) / cell_m), fy = Floor((xy.y() - min_xy.y()) / cell_m);
+  const double fx = Floor(InCells(xy.x() - min_xy.x())), fy = Floor(InCells(xy.y() - min_xy.y()));
   if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return 0.0;  // on the border: no leap
   const int d = empty_reach_cells[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
   // A point less than (d - 1) cells away lies at most d - 1 cells over in x and in y.

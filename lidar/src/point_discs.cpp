@@ -3,6 +3,10 @@
 // the result is written by index and does not depend on the thread count).
 #include "skydome/lidar/point_discs.hpp"
 
+// KdTreeFLANN compiled here rather than taken from libpcl_kdtree: the same FLANN search, but
+// without the OpenMP parallel region (of one thread) that the library enters on every query,
+// which cost more than a microsecond per point (this file is not built with OpenMP).
+#define PCL_NO_PRECOMPILE
 #include <pcl/common/centroid.h>
 #include <pcl/common/eigen.h>
 #include <pcl/features/normal_3d.h>

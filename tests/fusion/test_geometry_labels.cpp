@@ -357,6 +357,71 @@ TEST(GeometryLabels, SameLabelsWhateverTheThreadCount) {
   EXPECT_GT(one.counts[static_cast<int>(GeometryLabel::kBuilding)], 1000u);
 }
 
+void ExpectSameLabels(const GeometryLabels& a, const GeometryLabels& b) {
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.counts, b.counts);
+  EXPECT_EQ(a.volume_blocked, b.volume_blocked);
+  EXPECT_EQ(a.unscanned_top, b.unscanned_top);
+  EXPECT_EQ(a.rays_cast, b.rays_cast);
+  ASSERT_EQ(a.sky_coverage.size(), b.sky_coverage.size());
+  for (std::size_t i = 0; i < a.sky_coverage.size(); ++i) {
+    const float x = a.sky_coverage[i], y = b.sky_coverage[i];
+    EXPECT_TRUE((std::isnan(x) && std::isnan(y)) || x == y) << i;
+  }
+}
+
+// Walls near (y = 15, top 5.5 m: unscanned) and far (y = 60, beyond the 30 m reach), with
+// scanned ground along part of the view: the volume, unscanned-top and unobserved rules all
+// decide some misses, and the march crosses long stretches of empty 1 m cells.
+TEST(GeometryLabels, TheWallMarchsLeapsOverEmptyCellsChangeNoLabel) {
+  PointCloud lidar = test::WallGrid(-10, 10, 0, 5.5, 15, 0.1);
+  const PointCloud far = test::WallGrid(-40, -15, 0, 14, 60, 0.25);
+  lidar.xyz.insert(lidar.xyz.end(), far.xyz.begin(), far.xyz.end());
+  lidar.las_class.insert(lidar.las_class.end(), far.las_class.begin(), far.las_class.end());
+  for (double x = 5; x <= 25; x += 2) {
+    for (double y = 20; y <= 110; y += 2) {
+      lidar.xyz.emplace_back(x, y, -0.5);
+      lidar.las_class.push_back(2);
+    }
+  }
+  for (const bool with_city : {false, true}) {
+    SegmentGeometryOptions so;
+    so.sources = with_city ? GeometrySources::kBoth : GeometrySources::kLidar;
+    const std::vector<TriangleMesh> city = {test::MakeBox({-40, 70, 0}, {-20, 80, 25}), Ground(300, -2)};
+    SegmentGeometry g = MakeSegmentGeometry(with_city ? city : std::vector<TriangleMesh>{}, {lidar}, so);
+    ASSERT_EQ(g.building_heights.empty_reach_cells.size(), g.building_heights.max_z.size());
+    EXPECT_GT(g.building_heights.EmptyRadiusAt(Eigen::Vector2d(0, 40)), 5.0);
+    GeometryLabelOptions o;
+    o.rays_per_pixel = 4;
+    const Camera camera = Pinhole(kW, kH, kF);
+    const GeometryLabels leaping = ComputeGeometryLabels(g, camera, LookingNorth({0, 0, 1.5}), o);
+    g.building_heights.empty_reach_cells.clear();  // the plain march, sample by sample
+    const GeometryLabels plain = ComputeGeometryLabels(g, camera, LookingNorth({0, 0, 1.5}), o);
+    ExpectSameLabels(leaping, plain);
+    EXPECT_GT(plain.volume_blocked, 100u) << with_city;
+    EXPECT_GT(plain.counts[static_cast<int>(GeometryLabel::kOpenSky)], 100u) << with_city;
+    if (!with_city) EXPECT_GT(plain.unscanned_top, 100u);
+  }
+}
+
+TEST(GeometryLabels, CentreRaysMadeBeforehandGiveTheSameLabels) {
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kBoth;
+  const SegmentGeometry g =
+      MakeSegmentGeometry({test::MakeBox({-30, 25, 0}, {-15, 35, 20})}, {test::WallWithHoleAndCrown()}, so);
+  const Camera camera = Pinhole(kW, kH, kF);
+  std::vector<Eigen::Vector3d> rays;
+  std::vector<std::uint8_t> valid;
+  camera.UnprojectImage(rays, valid);
+  const GeometryLabels own = ComputeGeometryLabels(g, camera, LookingNorth({0, 0, 1.5}));
+  const GeometryLabels given = ComputeGeometryLabels(g, camera, {rays, valid}, LookingNorth({0, 0, 1.5}));
+  ExpectSameLabels(own, given);
+  EXPECT_GT(own.counts[static_cast<int>(GeometryLabel::kBuilding)], 1000u);
+  rays.pop_back();
+  valid.pop_back();
+  EXPECT_THROW(ComputeGeometryLabels(g, camera, {rays, valid}, LookingNorth({0, 0, 1.5})), InputError);
+}
+
 TEST(GeometryLabels, OptionsOutOfRangeAreRefused) {
   const SegmentGeometry city = BoxCity();
   auto bad = [&](auto change) {

@@ -56,7 +56,7 @@ struct LidarHeightGrid {
   double MaxZWithin(const Eigen::Vector2d& xy, double radius_m) const;
   /// The cell holding `xy`, -inf outside the grid or in an empty cell.
   double MaxZAt(const Eigen::Vector2d& xy) const {
-    const double fx = Floor((xy.x() - min_xy.x()) / cell_m), fy = Floor((xy.y() - min_xy.y()) / cell_m);
+    const double fx = Floor(InCells(xy.x() - min_xy.x())), fy = Floor(InCells(xy.y() - min_xy.y()));
     if (fx < 0 || fy < 0 || fx >= nx || fy >= ny) return -std::numeric_limits<double>::infinity();
     return max_z[static_cast<std::size_t>(fy) * nx + static_cast<std::size_t>(fx)];
   }
@@ -69,6 +69,9 @@ struct LidarHeightGrid {
 
   /// std::floor's value (but 0 for -0), inline: the march along a ray calls it per sample, and
   /// without SSE4.1 std::floor is a library call.
+  /// v / cell_m, without the division on the 1 m grids (where it is v itself).
+  double InCells(double v) const { return cell_m == 1.0 ? v : v / cell_m; }
+
   static double Floor(double v) {
     if (!(std::abs(v) < 4503599627370496.0)) return std::floor(v);  // 2^52: already whole, or NaN
     const double t = static_cast<double>(static_cast<long long>(v));
