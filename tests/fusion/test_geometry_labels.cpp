@@ -399,7 +399,8 @@ TEST(GeometryLabels, TheWallMarchsLeapsOverEmptyCellsChangeNoLabel) {
     const GeometryLabels plain = ComputeGeometryLabels(g, camera, LookingNorth({0, 0, 1.5}), o);
     ExpectSameLabels(leaping, plain);
     EXPECT_GT(plain.volume_blocked, 100u) << with_city;
-    EXPECT_GT(plain.counts[static_cast<int>(GeometryLabel::kOpenSky)], 100u) << with_city;
+    // Lidar alone, every miss crosses unobserved ground or the cut wall's unknown top.
+    if (with_city) EXPECT_GT(plain.counts[static_cast<int>(GeometryLabel::kOpenSky)], 100u);
     if (!with_city) EXPECT_GT(plain.unscanned_top, 100u);
   }
 }

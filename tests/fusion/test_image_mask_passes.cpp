@@ -38,7 +38,7 @@ struct Scene {
     spec.bit_depth = 16;
     image.file = "front.png";
     image.camera = "front";
-    image.pose = test::LookingNorth({0, 0, 1.5});
+    image.pose = test::LookingNorth({0, -200, 1.5});
     image.exposure_s = 1.0;
     const Camera camera = Camera::Create(spec.intrinsics, "front");
     camera.UnprojectImage(rays_camera, valid);
@@ -47,19 +47,22 @@ struct Scene {
       rays_world[i] = image.pose.WorldFromCameraDirection(rays_camera[i]).cast<float>();
     }
     elevation = ElevationsDeg(rays_world, valid);
-    // A grey-white deck above, warmer and darker below the horizon; a box building in front.
+    // A slightly warm white deck above (eq. 1's ratio +1: the clear set refuses it, the overcast
+    // set takes it), dark below the horizon, in DN-scale relative radiance (16-bit full scale).
     for (int y = 0; y < kH; ++y) {
       for (int x = 0; x < kW; ++x) {
         const float e = elevation[radiance.PixelIndex(x, y)];
-        const float grey = e > 0 ? 0.5f + 0.3f * std::sin(0.1f * x) * std::sin(0.13f * y) : 0.1f;
+        const float grey = e > 0 ? 40000.0f + 8000.0f * std::sin(0.1f * x) * std::sin(0.13f * y) : 3000.0f;
         radiance.At(x, y, 0) = grey * 1.02f;
         radiance.At(x, y, 1) = grey;
         radiance.At(x, y, 2) = grey * 0.97f;
       }
     }
+    // A scanned wall and a modelled box 215 m and more away: solid hits, and misses the data
+    // cannot vouch for (beyond the lidar's range), where the colour decides.
     SegmentGeometryOptions so;
     so.sources = GeometrySources::kBoth;
-    geometry = MakeSegmentGeometry({test::MakeBox({-8, 20, -2}, {4, 28, 9})}, {test::WallWithHoleAndCrown()}, so);
+    geometry = MakeSegmentGeometry({test::MakeBox({-60, 30, -2}, {-20, 40, 30})}, {test::WallWithHoleAndCrown()}, so);
   }
 
   ImageContext Context() const {
