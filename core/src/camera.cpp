@@ -144,6 +144,16 @@ std::optional<Eigen::Vector2d> Camera::ProjectPerspective(const Eigen::Vector3d&
                          intrinsics_.fy_px * xy.y() + intrinsics_.cy_px);
 }
 
+bool Camera::MirrorsPixels() const {
+  const auto between_centres = [](double c) {
+    return std::isfinite(c) && std::abs(c) < 1e9 && std::abs(c - std::floor(c) - 0.5) == 0.0;
+  };
+  const bool symmetric_model =
+      intrinsics_.model == CameraModel::kPinhole ||
+      (intrinsics_.model == CameraModel::kOpenCV && coefficients_[2] == 0 && coefficients_[3] == 0);
+  return symmetric_model && between_centres(intrinsics_.cx_px) && between_centres(intrinsics_.cy_px);
+}
+
 std::optional<Eigen::Vector3d> Camera::UnprojectPerspective(const Eigen::Vector2d& pixel_px) const {
   Eigen::Vector2d xy((pixel_px.x() - intrinsics_.cx_px) / intrinsics_.fx_px,
                      (pixel_px.y() - intrinsics_.cy_px) / intrinsics_.fy_px);

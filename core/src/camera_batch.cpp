@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -50,18 +51,46 @@ void Camera::UnprojectMany(std::span<const Eigen::Vector2d> pixels_px,
 
 namespace {
 
+// The pixel a mirror-symmetric camera computes for `x`: itself, or its mirror 2c - x where that
+// is inside the image and lower (`two_c` = 2c, odd, or -1 without symmetry).
+std::size_t Twin(std::size_t x, long two_c, std::size_t size) {
+  if (two_c < 0) return x;
+  const long m = two_c - static_cast<long>(x);
+  return m >= 0 && m < static_cast<long>(x) && static_cast<std::size_t>(m) < size ? static_cast<std::size_t>(m) : x;
+}
+
 template <class Vector3>
 void UnprojectAllPixels(const Camera& camera, std::vector<Vector3>& rays_camera,
                         std::vector<std::uint8_t>& valid) {
   const std::size_t width = static_cast<std::size_t>(camera.width_px());
-  const std::size_t n = width * static_cast<std::size_t>(camera.height_px());
+  const std::size_t height = static_cast<std::size_t>(camera.height_px());
+  const std::size_t n = width * height;
   rays_camera.resize(n);
   valid.resize(n);
+  const bool mirrors = camera.MirrorsPixels();
+  const long two_cx = mirrors ? std::lround(2 * camera.intrinsics().cx_px) : -1;
+  const long two_cy = mirrors ? std::lround(2 * camera.intrinsics().cy_px) : -1;
   ParallelFor(n, [&](std::size_t i) {
-    const Eigen::Vector2d pixel(static_cast<double>(i % width), static_cast<double>(i / width));
+    const std::size_t x = i % width, y = i / width;
+    if (Twin(x, two_cx, width) != x || Twin(y, two_cy, height) != y) return;  // its twin's, below
+    const Eigen::Vector2d pixel(static_cast<double>(x), static_cast<double>(y));
     const std::optional<Eigen::Vector3d> ray = camera.Unproject(pixel);
     rays_camera[i] = ray.value_or(Eigen::Vector3d::Constant(kNaN)).template cast<typename Vector3::Scalar>();
     valid[i] = ray.has_value();
+  });
+  if (!mirrors) return;
+  ParallelFor(n, [&](std::size_t i) {
+    const std::size_t x = i % width, y = i / width;
+    const std::size_t tx = Twin(x, two_cx, width), ty = Twin(y, two_cy, height);
+    if (tx == x && ty == y) return;
+    const std::size_t j = ty * width + tx;
+    Vector3 ray = rays_camera[j];
+    if (valid[j]) {  // NaN stays the NaN constant
+      if (tx != x) ray.x() = -ray.x();
+      if (ty != y) ray.y() = -ray.y();
+    }
+    rays_camera[i] = ray;
+    valid[i] = valid[j];
   });
 }
 

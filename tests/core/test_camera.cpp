@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <opencv2/calib3d.hpp>
 #include <random>
 #include <sstream>
@@ -348,6 +349,55 @@ TEST(CameraBatch, FloatImageIsTheDoubleImageRounded) {
   camera.UnprojectImage(rays_f, valid_f);
   ASSERT_EQ(valid_d, valid_f);
   for (std::size_t i = 0; i < rays_d.size(); ++i) EXPECT_EQ(rays_f[i], rays_d[i].cast<float>());
+}
+
+// The whole-image form takes a mirrored pixel's ray from its twin; it must still be Unproject's
+// ray to the bit, for every pixel, with and without the symmetry (and a fold inside the image).
+TEST(CameraBatch, ImageRaysAreUnprojectToTheBitMirroredOrNot) {
+  struct Case {
+    CameraIntrinsics in;
+    bool mirrors;
+  };
+  std::vector<Case> cases;
+  cases.push_back({Intrinsics(CameraModel::kPinhole, {}, 64, 48), true});
+  cases.push_back({Intrinsics(CameraModel::kOpenCV, {-0.06, 0.01, 0, 0, 0}, 64, 48), true});
+  cases.push_back({Intrinsics(CameraModel::kOpenCV, {-0.4, 0.05, 0, 0, 0.01, 0.1, 0.0, 0.02}, 80, 60), true});
+  cases.push_back({Intrinsics(CameraModel::kOpenCV, {-1.2, 0, 0, 0}, 96, 64), true});  // folds inside
+  cases.push_back({Intrinsics(CameraModel::kOpenCV, {-0.2, 0.0, 1e-3, -2e-3}, 64, 48), false});  // tangential
+  cases.push_back({Intrinsics(CameraModel::kOpenCV, {-0.2, 0.01, 0, 0}, 63, 47), false});  // centre on a pixel
+  Case off = {Intrinsics(CameraModel::kOpenCV, {-0.2, 0.01, 0, 0}, 64, 48), true};
+  off.in.cx_px = 20.5;  // between centres but off the middle: only some pixels have a twin
+  off.in.cy_px = 30.5;
+  cases.push_back(off);
+  Case skew = {Intrinsics(CameraModel::kPinhole, {}, 64, 48), false};
+  skew.in.cx_px = 31.25;
+  cases.push_back(skew);
+  for (Case& c : cases) {
+    c.in.fx_px = c.in.fy_px = 0.8 * c.in.width_px;
+    const Camera camera = Camera::Create(c.in, "test");
+    EXPECT_EQ(camera.MirrorsPixels(), c.mirrors) << c.in.width_px;
+    std::vector<Eigen::Vector3d> rays;
+    std::vector<Eigen::Vector3f> rays_f;
+    std::vector<std::uint8_t> valid, valid_f;
+    camera.UnprojectImage(rays, valid);
+    camera.UnprojectImage(rays_f, valid_f);
+    ASSERT_EQ(valid, valid_f);
+    std::size_t refused = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Eigen::Vector2d pixel(double(i % c.in.width_px), double(i / c.in.width_px));
+      const auto ray = camera.Unproject(pixel);
+      ASSERT_EQ(bool(valid[i]), ray.has_value()) << pixel.transpose();
+      if (!ray) {
+        ++refused;
+        EXPECT_TRUE(rays[i].array().isNaN().all());
+        continue;
+      }
+      EXPECT_EQ(std::memcmp(rays[i].data(), ray->data(), sizeof(double) * 3), 0)
+          << pixel.transpose() << ": " << rays[i].transpose() << " against " << ray->transpose();
+      EXPECT_EQ(rays_f[i], ray->cast<float>());
+    }
+    if (c.in.distortion.size() == 4 && c.in.distortion[0] == -1.2) EXPECT_GT(refused, 100u);
+  }
 }
 
 TEST(CameraBatch, MismatchedSpansThrow) {

@@ -87,9 +87,17 @@ class Camera {
 
   /// Unit rays of all W*H pixel centres, row-major: pixel (x, y), centred at the integer
   /// coordinates (x, y), at index y*W + x. Resizes the outputs; invalid rays are NaN, valid = 0.
+  /// Exactly Unproject's rays; where the model is mirror-symmetric about a principal point
+  /// between pixel centres (MirrorsPixels), a mirrored pixel's ray is its twin's, sign-flipped:
+  /// the same bits, a quarter of the inversions.
   void UnprojectImage(std::vector<Eigen::Vector3d>& rays_camera, std::vector<std::uint8_t>& valid) const;
   /// The same in float (for ray casters), computed in double.
   void UnprojectImage(std::vector<Eigen::Vector3f>& rays_camera, std::vector<std::uint8_t>& valid) const;
+
+  /// True where Unproject at (2 cx - x, y) is Unproject at (x, y) with x negated, and likewise in
+  /// y, to the bit: a pinhole, or an opencv model without tangential terms, whose cx and cy lie
+  /// halfway between pixel centres (no pixel on either axis, where a zero's sign could differ).
+  bool MirrorsPixels() const;
 
  private:
   Camera() = default;
