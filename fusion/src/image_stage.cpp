@@ -39,7 +39,7 @@ ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& spec, const
   const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
   w.rays_world.resize(cam.rays_camera.size());
   for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
-    w.rays_world[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i])
+    w.rays_world[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i].cast<float>())
                                    : Eigen::Vector3f::Constant(std::nanf(""));
   }
   return w;
@@ -106,6 +106,21 @@ void SunFacts(const SegmentManifest& manifest, const ImageEntry& image, const Ca
   }
 }
 
+// The geometry part of `mask` (its labels moved out), for a second pass.
+ImageMask GeometryPart(ImageMask& mask) {
+  ImageMask kept;
+  kept.used = mask.used;
+  kept.warnings = mask.warnings;
+  kept.geometry_rays = mask.geometry_rays;
+  kept.geometry_cast_seconds = mask.geometry_cast_seconds;
+  kept.rays_skipped_below_horizon = mask.rays_skipped_below_horizon;
+  kept.rays_skipped_no_sky_in_view = mask.rays_skipped_no_sky_in_view;
+  kept.rays_copied_coarse_to_fine = mask.rays_copied_coarse_to_fine;
+  kept.no_sky_in_view = mask.no_sky_in_view;
+  kept.geometry = std::move(mask.geometry);
+  return kept;
+}
+
 }  // namespace
 
 CameraTable PrepareCameras(const SegmentManifest& manifest) {
@@ -113,7 +128,9 @@ CameraTable PrepareCameras(const SegmentManifest& manifest) {
   for (const auto& [name, spec] : manifest.cameras) {
     auto data = std::make_unique<CameraData>(Camera::Create(spec.intrinsics, "cameras." + name));
     data->camera.UnprojectImage(data->rays_camera, data->valid);
-    data->solid_angle_sr = PixelSolidAnglesSr(data->rays_camera, spec.intrinsics.width_px,
+    std::vector<Eigen::Vector3f> rays_float(data->rays_camera.size());
+    for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data->rays_camera[i].cast<float>();
+    data->solid_angle_sr = PixelSolidAnglesSr(rays_float, spec.intrinsics.width_px,
                                               spec.intrinsics.height_px, data->valid);
     if (!spec.flat_field.empty()) {
       data->flat_field = LoadFlatField(spec.flat_field);
@@ -132,7 +149,8 @@ CameraTable PrepareCameras(const SegmentManifest& manifest) {
 }
 
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
-                         const CameraTable& cameras, const ImageStageSettings& settings) {
+                         const CameraTable& cameras, const ImageStageSettings& settings,
+                         const ImageMask* earlier) {
   const ImageEntry& image = manifest.images[index];
   const CameraSpec& spec = manifest.cameras.at(image.camera);
   const CameraData& cam = CameraOf(cameras, image);
@@ -162,8 +180,11 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   context.flat_field = cam.flat_field ? &*cam.flat_field : nullptr;
   context.rays_world = world.rays_world;
   context.ray_valid = cam.valid;
+  context.rays_camera = cam.rays_camera;
   context.elevation_deg = elevation;
+  context.earlier = earlier;
   ImageMask mask = ComputeImageMask(context, settings.mask);
+  if (settings.keep_geometry && mask.used == MaskSource::kFused) result.geometry_pass = GeometryPart(mask);
   // The fused -> colour fallback is the whole run's, said once in the report's warnings.
   if (mask.used == settings.mask.source) {
     for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));

@@ -22,11 +22,12 @@
 namespace skydome::fusion_internal {
 
 /// A camera's rays in its own frame and pixel solid angles (both independent of the pose), and
-/// its flat-field: computed once per camera.
+/// its flat-field: computed once per camera. The rays are kept in double, as the geometry labels
+/// take them (the world rays of the colour tests are their float casts, as before).
 struct CameraData {
   explicit CameraData(Camera c) : camera(std::move(c)) {}
   Camera camera;
-  std::vector<Eigen::Vector3f> rays_camera;
+  std::vector<Eigen::Vector3d> rays_camera;
   std::vector<std::uint8_t> valid;
   std::vector<float> solid_angle_sr;
   std::optional<FlatField> flat_field;
@@ -42,6 +43,9 @@ struct ImageStageSettings {
   DomeGrid grid;
   DomeSubsamplingOptions subsampling;
   int min_veil_samples = 50;
+  /// Keep each image's geometry labels (ImageResult::geometry_pass), for a second pass with
+  /// other colour options that fuses them again instead of casting again.
+  bool keep_geometry = false;
 };
 
 struct ImageResult {
@@ -58,10 +62,14 @@ struct ImageResult {
   long long clipped_open_sky_pixels = 0;
   std::vector<SkySample> clipped_sky;
   std::optional<DomeAccumulator> raw;
+  /// keep_geometry: the mask's geometry part (labels, counts, warnings), no colour mask.
+  std::optional<ImageMask> geometry_pass;
 };
 
+/// `earlier`: this image's geometry_pass from a first pass (nullptr: cast).
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
-                         const CameraTable& cameras, const ImageStageSettings& settings);
+                         const CameraTable& cameras, const ImageStageSettings& settings,
+                         const ImageMask* earlier = nullptr);
 
 struct VeilResult {
   VeilReport veil;
