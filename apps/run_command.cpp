@@ -81,15 +81,15 @@ void AddRunCommand(CLI::App& app) {
                   "with fused masks: lidar (point clouds), city (meshes) or both (default)")
       ->check(CLI::IsMember({"lidar", "city", "both"}));
   cmd->add_option("--dome-height", args->dome_height_px,
-                  "Dome height, px (width 2 x height), 8..8192; default: the preset's (balanced 256)");
+                  "Dome height, px (width 2 x height), 8..8192; default 512");
   cmd->add_option("--pixel-stride", args->pixel_stride_px,
                   "Every N-th pixel in x and y is a sky sample, 1..64 (balanced 1)");
   cmd->add_option("--fit-per-cell", args->fit_max_per_cell,
-                  "Fit samples kept per equal-area dome cell (512 cells), 1..4096 (balanced 8)");
+                  "Fit samples kept per equal-area dome cell (512 cells), 1..4096 (balanced 16)");
   cmd->add_option("--fit-starts", args->fit_starts,
                   "Perez starts: all (16) or clear (4: default-clear, CIE 11-13); balanced all");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
-                  "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 4)");
+                  "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,
                   "Fused masks: cast every N-th pixel, then refine near label boundaries; "
                   "1..32, 1 = every pixel (balanced 4)");

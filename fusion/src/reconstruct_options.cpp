@@ -43,7 +43,6 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
   o.preset = preset;
   switch (preset) {
     case Preset::kFast:
-      o.dome_height_px = 128;
       o.pixel_stride_px = 2;
       o.fit_max_per_cell = 4;
       o.fit_all_starts = false;
@@ -53,7 +52,6 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
     case Preset::kBalanced:
       break;
     case Preset::kAccurate:
-      o.dome_height_px = 512;
       o.pixel_stride_px = 1;
       o.fit_max_per_cell = 16;
       o.fit_all_starts = true;

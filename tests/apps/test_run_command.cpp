@@ -68,8 +68,8 @@ TEST(RunCommand, DomesAreOnTheGridFiniteNonNegativeAndZeroBelowTheHorizon) {
   RequireRun();
   for (const char* name : {"dome.exr", "dome_model.exr", "dome_uncorrected.exr"}) {
     const skydome::Dome dome = skydome::ReadDomeExr(kRun / name);
-    ASSERT_EQ(dome.grid.width_px, 512) << name;
-    ASSERT_EQ(dome.grid.height_px, 256) << name;
+    ASSERT_EQ(dome.grid.width_px, 1024) << name;
+    ASSERT_EQ(dome.grid.height_px, 512) << name;
     double upper = 0;
     for (int y = 0; y < dome.grid.height_px; ++y) {
       const bool below = dome.grid.LatitudeRad(y) < 0;
@@ -87,8 +87,8 @@ TEST(RunCommand, DomesAreOnTheGridFiniteNonNegativeAndZeroBelowTheHorizon) {
   }
   int w = 0, h = 0;
   const std::vector<float> coverage = skydome::ReadExrChannel(kRun / "coverage.exr", "Y", &w, &h);
-  EXPECT_EQ(w, 512);
-  EXPECT_EQ(h, 256);
+  EXPECT_EQ(w, 1024);
+  EXPECT_EQ(h, 512);
   std::size_t covered = 0;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -379,7 +379,7 @@ TEST(RunCommand, ImagesLookingDownCastNoGeometryRays) {
     for (json& image : m["images"]) image["rotation_wxyz"] = json::array({0.0, 1.0, 0.0, 0.0});
   });
   // Below-horizon pixels cast too, so that only the no-sky-in-view test can save their rays:
-  // all 6 x 640 x 480 pixels, 4 sub-rays each.
+  // all 6 x 640 x 480 pixels, one ray each (balanced).
   const fs::path out = seg / "out";
   const CliRun run = RunCli("run " + (seg / "segment.json").string() + " -o " + out.string() +
                             " --masks fused --cast-below-horizon");
@@ -387,7 +387,7 @@ TEST(RunCommand, ImagesLookingDownCastNoGeometryRays) {
   const json r = ReadJson(out / "report.json");
   EXPECT_EQ(r["geometry"]["images_no_sky_in_view"].get<int>(), 6);
   EXPECT_EQ(r["geometry"]["rays"].get<long long>(), 0);
-  EXPECT_EQ(r["geometry"]["rays_saved"]["no_sky_in_view"].get<long long>(), 6LL * 640 * 480 * 4);
+  EXPECT_EQ(r["geometry"]["rays_saved"]["no_sky_in_view"].get<long long>(), 6LL * 640 * 480);
   EXPECT_EQ(r["geometry"]["rays_saved"]["below_horizon"].get<long long>(), 0);
   for (const json& image : r["images"]) EXPECT_TRUE(image["no_sky_in_view"].get<bool>());
 }
@@ -458,11 +458,11 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["geometry"]["sources"], "both");
   EXPECT_GT(r["geometry"]["points"].get<long long>(), 100000);
   EXPECT_GT(r["geometry"]["triangles"].get<long long>(), 100);
-  // 6 images of 640 x 480, 4 rays per pixel above the horizon: millions of rays, of which the
+  // 6 images of 640 x 480, a ray per pixel above the horizon: about a million rays, of which the
   // coarse-to-fine casting (balanced: step 4) casts a part and copies the others' hits.
   const long long rays = r["geometry"]["rays"].get<long long>();
   const json& saved = r["geometry"]["rays_saved"];
-  EXPECT_GT(rays + saved["coarse_to_fine"].get<long long>(), 1000000);
+  EXPECT_GT(rays + saved["coarse_to_fine"].get<long long>(), 500000);
   EXPECT_GT(saved["coarse_to_fine"].get<long long>(), rays / 2);
   // The cameras looking sideways see the street below the horizon: not cast.
   EXPECT_GT(saved["below_horizon"].get<long long>(), 100000);

@@ -26,9 +26,12 @@ TEST(Presets, NamesRoundTripAndUnknownOnesListTheValidOnes) {
 }
 
 TEST(Presets, DomeHeightsAreTheDocumentedOnes) {
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).dome_height_px, 128);
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).dome_height_px, 256);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).dome_height_px, 512);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).dome_height_px, 512);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).dome_height_px, 512);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).fit_max_per_cell, 4);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).fit_max_per_cell, 16);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_max_per_cell, 16);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).pixel_stride_px, 2);
   EXPECT_EQ(ReconstructOptions{}.preset, Preset::kBalanced);
   for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
@@ -71,7 +74,7 @@ TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
   const ReconstructOptions balanced = ReconstructOptions::FromPreset(Preset::kBalanced);
   const ReconstructOptions accurate = ReconstructOptions::FromPreset(Preset::kAccurate);
   EXPECT_EQ(fast.rays_per_pixel, 1);
-  EXPECT_EQ(balanced.rays_per_pixel, 4);
+  EXPECT_EQ(balanced.rays_per_pixel, 1);
   EXPECT_EQ(accurate.rays_per_pixel, 4);
   EXPECT_EQ(fast.coarse_step_px, 8);
   EXPECT_EQ(balanced.coarse_step_px, 4);

@@ -39,23 +39,24 @@ struct ReconstructOptions {
   std::optional<MaskSource> masks;
   /// With fused masks: which geometry sources make them (`--geometry`). Default both.
   GeometrySources geometry = GeometrySources::kBoth;
-  /// Height of the dome grid, px (width 2 x height). balanced 256 (fast 128, accurate 512).
-  int dome_height_px = 256;
+  /// Height of the dome grid, px (width 2 x height). 512 in every preset: coarser domes lose the
+  /// clouds' detail (docs/performance.md, "Presets").
+  int dome_height_px = 512;
   /// Every pixel_stride_px-th pixel in x and y becomes a sky sample (its weight is the solid angle
   /// of the stride x stride block). balanced 1 (fast 2, accurate 1). Masks are always full size.
   int pixel_stride_px = 1;
   /// Even subsampling of the fit's samples over the dome: at most this many per equal-area cell
-  /// (512 cells). balanced 8 (fast 4, accurate 16).
-  int fit_max_per_cell = 8;
+  /// (512 cells). balanced 16 (fast 4, accurate 16).
+  int fit_max_per_cell = 16;
   /// Perez starts: all 16 (the CIE skies and a clear one) when true, else only "default-clear"
   /// and the CIE clear skies 11-13. balanced true (fast false, accurate true).
   bool fit_all_starts = true;
 
   // What the geometry labels of fused masks cast (docs/performance.md: each saving has a switch
   // so that what it saves and costs can be measured).
-  /// Sub-pixel rays per pixel: 1, 4 or 9 (GeometryLabelOptions::rays_per_pixel). balanced 4
+  /// Sub-pixel rays per pixel: 1, 4 or 9 (GeometryLabelOptions::rays_per_pixel). balanced 1
   /// (fast 1, accurate 4).
-  int rays_per_pixel = 4;
+  int rays_per_pixel = 1;
   /// Coarse-to-fine casting: every coarse_step_px-th pixel in x and y first, then only the
   /// blocks whose corners disagree at full resolution; 1 casts every pixel. 1..32. balanced 4
   /// (fast 8, accurate 1).
