@@ -127,6 +127,15 @@ TEST(RunCommand, HeaderSunIsSpaAtTheSegmentsOriginAndTime) {
   EXPECT_FALSE(std::get<std::vector<float>>(a.at("skyModelParametersB")).empty());
 }
 
+// The truth at latitude `lat`, longitude `lon` (the contract's lat-long convention): its nearest
+// pixel, since the run's dome (512 rows) is finer than the small segment's truth (256 rows).
+double TruthAt(const skydome::Dome& truth, double lat, double lon, int c) {
+  const int w = truth.grid.width_px, h = truth.grid.height_px;
+  const int x = std::clamp(static_cast<int>(std::lround((kPi - lon) / (2 * kPi) * (w - 1))), 0, w - 1);
+  const int y = std::clamp(static_cast<int>(std::lround((kPi / 2 - lat) / kPi * (h - 1))), 0, h - 1);
+  return truth.rgb[3 * (static_cast<std::size_t>(y) * w + x) + c];
+}
+
 // The contract's measure: sqrt(sum w |D f - T|^2 / sum w |T|^2) over the observed directions
 // (coverage > 0) above the horizon and more than 3 deg from the sun, w = cos(latitude).
 double RelativeRmseObserved(const fs::path& dome_file) {
@@ -150,7 +159,7 @@ double RelativeRmseObserved(const fs::path& dome_file) {
       if (std::acos(std::clamp(d.dot(sun.normalized()), -1.0, 1.0)) < 3 * kPi / 180) continue;
       const double weight = std::cos(lat);
       for (int c = 0; c < 3; ++c) {
-        const double t = truth_dome.rgb[3 * (y * w + x) + c];
+        const double t = TruthAt(truth_dome, lat, lon, c);
         const double e = dome.rgb[3 * (y * w + x) + c] * f[c] - t;
         num += weight * e * e;
         den += weight * t * t;
@@ -189,7 +198,8 @@ TEST(RunCommand, DomeHasTheTruthsUnitsNearTheZenith) {
       if (90.0 * y / ((h - 1) / 2.0) > 30.0) break;  // zenith angle of row y
       for (int x = 0; x < w; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * w + x;
-        if (coverage[i] > 0) ratio.push_back(dome.rgb[3 * i + c] * f[c] / truth_dome.rgb[3 * i + c]);
+        const double lat = kPi / 2 - kPi * y / (h - 1), lon = kPi - 2 * kPi * x / (w - 1);
+        if (coverage[i] > 0) ratio.push_back(dome.rgb[3 * i + c] * f[c] / TruthAt(truth_dome, lat, lon, c));
       }
     }
     ASSERT_GT(ratio.size(), 1000u);
@@ -428,7 +438,7 @@ TEST(RunCommand, GarbageImageIsSkippedWithAWarning) {
   EXPECT_TRUE(Has(r["images"][0]["warnings"][0].get<std::string>(), "skipped")) << r["images"][0];
   EXPECT_TRUE(r["images"][1]["processed"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "dome.exr"));
-  EXPECT_EQ(skydome::ReadDomeExr(out / "dome.exr").grid.height_px, 128);  // the fast preset
+  EXPECT_EQ(skydome::ReadDomeExr(out / "dome.exr").grid.height_px, 512);  // every preset's
   fs::path mask = out / "masks" / bad;
   EXPECT_FALSE(fs::exists(mask.replace_extension(".png")));
 }
@@ -469,7 +479,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(saved["no_sky_in_view"].get<long long>(), 0);
   EXPECT_EQ(r["geometry"]["images_no_sky_in_view"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["coarse_step"].get<int>(), 4);
-  EXPECT_EQ(r["knobs"]["rays_per_pixel"].get<int>(), 4);
+  EXPECT_EQ(r["knobs"]["rays_per_pixel"].get<int>(), 1);
   EXPECT_FALSE(r["knobs"]["cast_below_horizon"].get<bool>());
   EXPECT_GT(r["resources"]["peak_rss_mb"].get<double>(), 10.0);
   EXPECT_GT(r["geometry"]["mrays_per_s"].get<double>(), 0.0);
