@@ -43,14 +43,7 @@ void CountClippedOpenSky(const GeometryLabels& geometry, ImageMask& result) {
 
 // The fused mask from an earlier pass's geometry: what casting again would give.
 void FuseAgain(const ImageContext& context, const ImageMask& earlier, ImageMask& result) {
-  result.used = earlier.used;
-  result.warnings = earlier.warnings;
-  result.geometry_rays = earlier.geometry_rays;
-  result.geometry_cast_seconds = earlier.geometry_cast_seconds;
-  result.rays_skipped_below_horizon = earlier.rays_skipped_below_horizon;
-  result.rays_skipped_no_sky_in_view = earlier.rays_skipped_no_sky_in_view;
-  result.rays_copied_coarse_to_fine = earlier.rays_copied_coarse_to_fine;
-  result.no_sky_in_view = earlier.no_sky_in_view;
+  CopyCastFacts(earlier, result);
   if (!earlier.geometry) return;  // no sky in view: the colour mask alone
   FusedImageMask fused = FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry);
   result.mask = std::move(fused.mask);
@@ -95,6 +88,17 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
 }
 
 }  // namespace
+
+void CopyCastFacts(const ImageMask& from, ImageMask& to) {
+  to.used = from.used;
+  to.warnings = from.warnings;
+  to.geometry_rays = from.geometry_rays;
+  to.geometry_cast_seconds = from.geometry_cast_seconds;
+  to.rays_skipped_below_horizon = from.rays_skipped_below_horizon;
+  to.rays_skipped_no_sky_in_view = from.rays_skipped_no_sky_in_view;
+  to.rays_copied_coarse_to_fine = from.rays_copied_coarse_to_fine;
+  to.no_sky_in_view = from.no_sky_in_view;
+}
 
 ImageMask ComputeImageMask(const ImageContext& context, const MaskSettings& settings) {
   if (context.image == nullptr || context.camera == nullptr || context.radiance == nullptr) {

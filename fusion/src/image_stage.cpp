@@ -109,14 +109,7 @@ void SunFacts(const SegmentManifest& manifest, const ImageEntry& image, const Ca
 // The geometry part of `mask` (its labels moved out), for a second pass.
 ImageMask GeometryPart(ImageMask& mask) {
   ImageMask kept;
-  kept.used = mask.used;
-  kept.warnings = mask.warnings;
-  kept.geometry_rays = mask.geometry_rays;
-  kept.geometry_cast_seconds = mask.geometry_cast_seconds;
-  kept.rays_skipped_below_horizon = mask.rays_skipped_below_horizon;
-  kept.rays_skipped_no_sky_in_view = mask.rays_skipped_no_sky_in_view;
-  kept.rays_copied_coarse_to_fine = mask.rays_copied_coarse_to_fine;
-  kept.no_sky_in_view = mask.no_sky_in_view;
+  CopyCastFacts(mask, kept);
   kept.geometry = std::move(mask.geometry);
   return kept;
 }

@@ -346,9 +346,10 @@ class Pipeline {
   /// most of the open sky clipped (skydome/sky/clipped_sky.hpp). False when it cannot be.
   bool MeetClippedSky() {
     const std::vector<SkySample> bounds = SubsampleEvenlyOverDome(clipped_sky_, settings_.subsampling);
+    const ClippedSkyOptions options;
     ClippedSkyCheck check;
     try {
-      check = CheckAgainstClippedSky(model_.radiance, bounds, open_sky_pixels_, clipped_open_sky_pixels_);
+      check = CheckAgainstClippedSky(model_.radiance, bounds, open_sky_pixels_, clipped_open_sky_pixels_, options);
     } catch (const ProcessingError& e) {
       Fail(rec_, std::string("the sky clipped: ") + e.what());
       return false;
@@ -360,20 +361,19 @@ class Pipeline {
     r.clipped_share = check.clipped_share;
     r.samples = check.samples;
     r.below_share = check.below_share;
-    const ClippedSkyOptions defaults;
     if (report_.model.scored_on != "all sky") {
       r.note = "not applied: the model stands for the blue sky (scored on blue sky), which bright clouds outshine";
       return true;
     }
     if (!check.lifted) {
-      r.note = check.clipped_share < defaults.min_clipped_share
-                   ? "not applied: under " + Fixed(100.0 * defaults.min_clipped_share, 0) + " % of the open sky clipped"
+      r.note = check.clipped_share < options.min_clipped_share
+                   ? "not applied: under " + Fixed(100.0 * options.min_clipped_share, 0) + " % of the open sky clipped"
                    : "not needed: the model meets the clipped values";
       return true;
     }
     r.lift = check.lift;
     r.lifted = true;
-    r.note = "raised to meet the clipped values at " + Fixed(100.0 * defaults.met_share, 0) +
+    r.note = "raised to meet the clipped values at " + Fixed(100.0 * options.met_share, 0) +
              " % of them: the dome is a lower bound";
     model_.radiance = ScaledSkyModel(model_.radiance, check.lift);
     report_.warnings.push_back(

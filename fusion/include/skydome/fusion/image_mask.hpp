@@ -75,6 +75,11 @@ struct ImageMask {
   std::optional<GeometryLabels> geometry;
 };
 
+/// Copies what `from` says about its casting (source used, warnings, ray counts, no sky in view)
+/// into `to`, not its colour mask, geometry labels or clipped pixels: what a second pass over
+/// the same geometry reports as its own.
+void CopyCastFacts(const ImageMask& from, ImageMask& to);
+
 /// The labels of `context`'s image. kFused falls back to the colour mask with the warning
 /// "geometry masks not available yet". Throws InputError on a context whose sizes disagree.
 ImageMask ComputeImageMask(const ImageContext& context, const MaskSettings& settings);
