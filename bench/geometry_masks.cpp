@@ -2,7 +2,7 @@
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
-//       [--per-image] [--preview DIR]
+//       [--no-thin] [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
 #include <chrono>
@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
   FusionOptions fo;
   std::string preview;
   bool per_image = false;
+  bool thin = true;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto next = [&]() -> std::string { return a + 1 < argc ? argv[++a] : ""; };
@@ -144,6 +145,8 @@ int main(int argc, char** argv) {
       lo.lidar_beam_tolerance_m = std::stod(next());
     } else if (arg == "--no-volume") {
       lo.lidar_volume = false;
+    } else if (arg == "--no-thin") {
+      thin = false;
     } else if (arg == "--holes") {
       lo.close_lidar_holes = true;
     } else if (arg == "--per-image") {
@@ -196,6 +199,7 @@ int main(int argc, char** argv) {
         SegmentGeometryOptions go;
         go.sources = mode;
         go.required = true;
+        go.discs.thin_structures = thin;
         const SegmentGeometry geometry = LoadSegmentGeometry(manifest, go);
         Tally tally;
         std::size_t rays = 0;
@@ -232,10 +236,10 @@ int main(int argc, char** argv) {
         }
         const MaskScore& f = tally.score;
         std::printf("%s fused %-5s: false_sky %.4f%% missed_sky %.4f%% (of sky %.2f%%) | load %.2f s, %zu rays, "
-                    "%.2f s cast, %.2f Mrays/s, %zu points %zu triangles\n",
+                    "%.2f s cast, %.2f Mrays/s, %zu points (%zu thin, %zu chain discs) %zu triangles\n",
                     dir.c_str(), ToString(mode).c_str(), 100 * f.FalseSkyRate(), 100 * f.MissedSkyRate(),
                     100 * f.MissedOfTruthSky(), geometry.load_seconds, rays, cast_s, rays / cast_s / 1e6,
-                    geometry.points, geometry.triangles);
+                    geometry.points, geometry.thin_points, geometry.thin_discs, geometry.triangles);
         std::printf("   false:%s\n   missed:%s\n   missed by geometry label:%s\n   missed by colour reason:%s\n"
                     "   missed bloom by angle to the sun:%s\n   margin pixels: truth sky %zu, truth not sky %zu\n"
                     "   volume-blocked %zu, unscanned-top %zu\n",

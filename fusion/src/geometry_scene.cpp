@@ -175,6 +175,8 @@ struct Loader {
     out.points += cloud.size();
     out.discs_oriented += discs.oriented_centres_enu.size();
     out.discs_facing += discs.facing_centres_enu.size();
+    out.thin_points += discs.thin_points;
+    out.thin_discs += discs.thin_discs;
     out.median_spacing_m = discs.median_spacing_m;
     out.has_lidar = true;
     for (auto& w : warnings) out.warnings.push_back(std::move(w));
@@ -224,6 +226,7 @@ void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_cloc
   for (std::uint32_t id = 0; id < out.scene.geometry_count(); ++id) {
     out.is_lidar.push_back(out.scene.geometry_kind(id) != SceneGeometryKind::kTriangles ? 1 : 0);
   }
+
   out.lidar_heights = MakeHeightGrid(loader.solid_points, 5.0);
   out.building_heights = MakeHeightGrid(loader.building_points, 1.0);
   out.building_heights.IndexEmptyCells();

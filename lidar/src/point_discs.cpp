@@ -16,8 +16,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "skydome/core/error.hpp"
@@ -44,6 +46,8 @@ void PointDiscOptions::Check() const {
   if (!(vegetation_max_radius_m > 0.0) || !std::isfinite(vegetation_max_radius_m)) {
     fail("vegetation_max_radius_m", vegetation_max_radius_m);
   }
+  if (!(thin_max_spread >= 0.0) || thin_max_spread > 1.0) fail("thin_max_spread", thin_max_spread);
+  if (!(thin_radius_factor > 0.0) || !std::isfinite(thin_radius_factor)) fail("thin_radius_factor", thin_radius_factor);
 }
 
 namespace {
@@ -76,6 +80,101 @@ LocalShape ShapeOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, const pcl::Indic
   return shape;
 }
 
+bool MayBeThin(GeometryClass cls) {
+  // A lone scan line on a wall or the ground is a line too; the grid and the volume rule close those.
+  return cls != GeometryClass::kBuilding && cls != GeometryClass::kGround && cls != GeometryClass::kVegetation;
+}
+
+/// A neighbourhood as a line: its centroid, direction (the largest principal axis) and spread
+/// across it, in double and two passes: a cable's variance along it is 10^4 times that across
+/// it, which the single-pass float covariance and the closed-form 3x3 solver do not resolve.
+struct LineFit {
+  Eigen::Vector3d centroid_enu = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  double spread = 1.0;          // lambda2 / lambda1: 0 on a line
+  double across_sigma_m = 0.0;  // sqrt(lambda2)
+  bool valid = false;
+};
+
+LineFit FitLine(const std::vector<Eigen::Vector3d>& xyz, std::span<const std::size_t> members) {
+  LineFit fit;
+  if (members.size() < 3) return fit;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i : members) mean += xyz[i];
+  mean /= static_cast<double>(members.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t i : members) {
+    const Eigen::Vector3d d = xyz[i] - mean;
+    covariance += d * d.transpose();
+  }
+  covariance /= static_cast<double>(members.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  if (solver.info() != Eigen::Success) return fit;
+  const Eigen::Vector3d lambdas = solver.eigenvalues();  // ascending
+  if (!(lambdas[2] > 0.0)) return fit;
+  fit.centroid_enu = mean;
+  fit.axis = solver.eigenvectors().col(2).normalized();
+  fit.spread = std::max(0.0, lambdas[1]) / lambdas[2];
+  fit.across_sigma_m = std::sqrt(std::max(0.0, lambdas[1]));
+  fit.valid = fit.axis.allFinite() && std::isfinite(fit.spread);
+  return fit;
+}
+
+bool IsThin(const LineFit& line, GeometryClass cls, const PointDiscOptions& o) {
+  return o.thin_structures && line.valid && MayBeThin(cls) && line.spread < o.thin_max_spread;
+}
+
+/// A thin point as a chain of view-facing discs of radius `r` on its neighbourhood's line (the
+/// point projected onto it, not the point: a post's points lie on its surface, a from the axis),
+/// from -half_length to +half_length along it, one every r at most: consecutive discs overlap, so
+/// the chain blocks every ray within r sqrt(3) / 2 of the line (between two centres r apart a ray
+/// passes r / 2 from each along the line) and none beyond r.
+void AddThinChain(PointDiscs& out, const Eigen::Vector3d& p, const LineFit& line, double half_length, double r,
+                  GeometryClass cls) {
+  const Eigen::Vector3d on_line = line.centroid_enu + (p - line.centroid_enu).dot(line.axis) * line.axis;
+  const int gaps = std::max(1, static_cast<int>(std::ceil(2.0 * half_length / r)));
+  for (int j = 0; j <= gaps; ++j) {
+    const double t = -half_length + 2.0 * half_length * j / gaps;
+    out.thin_centres_enu.push_back(on_line + t * line.axis);
+    out.thin_radii_m.push_back(static_cast<float>(r));
+    out.thin_classes.push_back(cls);
+  }
+  out.thin_discs += static_cast<std::size_t>(gaps) + 1;
+}
+
+/// Each candidate point's neighbourhood as a line, among the candidates only (the points that
+/// may be thin structures): a cable's nearest points in the whole cloud are the facades it hangs
+/// from, a post's the ground at its foot, and a line among them is not a line any more. Others
+/// get an invalid fit.
+std::vector<LineFit> LinesAmong(const PointCloud& cloud, const pcl::PointCloud<pcl::PointXYZ>& local,
+                                const std::vector<std::uint8_t>& candidate, int neighbours) {
+  std::vector<LineFit> fits(cloud.size());
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (candidate[i]) index.push_back(i);
+  }
+  if (index.size() < 3) return fits;
+  auto subset = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  subset->resize(index.size());
+  for (std::size_t j = 0; j < index.size(); ++j) (*subset)[j] = local[index[j]];
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setSortedResults(true);
+  tree.setInputCloud(subset);
+  const int k = std::min<int>(neighbours, static_cast<int>(index.size()));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, index.size(), 1024), [&](const auto& range) {
+    pcl::Indices found;
+    std::vector<float> sq_distances;
+    std::vector<std::size_t> members;
+    for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      tree.nearestKSearch((*subset)[j], k, found, sq_distances);
+      members.clear();
+      for (const auto f : found) members.push_back(index[static_cast<std::size_t>(f)]);
+      fits[index[j]] = FitLine(cloud.xyz, members);
+    }
+  });
+  return fits;
+}
+
 }  // namespace
 
 PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options,
@@ -97,6 +196,7 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
   out.radius_m.assign(n, static_cast<float>(options.min_radius_m));
   out.curvature.assign(n, 1.0f / 3.0f);
   out.classes.assign(n, GeometryClass::kUnknown);
+  out.thin.assign(n, 0);
   if (n == 0) return out;
 
   // Float coordinates relative to the centre of the bounds (PCL works in float).
@@ -135,6 +235,15 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
     });
   }
 
+  // Lines among the points that may be thin (by their LAS class; without classes, all of them).
+  std::vector<LineFit> lines;
+  if (options.thin_structures && n >= 3) {
+    std::vector<std::uint8_t> candidate(n, 1);
+    if (classes_given) {
+      for (std::size_t i = 0; i < n; ++i) candidate[i] = MayBeThin(GeometryClassFromLasCode(cloud.las_class[i])) ? 1 : 0;
+    }
+    lines = LinesAmong(cloud, *pcl_cloud, candidate, options.normal_neighbours);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const LocalShape& s = shapes[i];
     GeometryClass cls = GeometryClass::kUnknown;
@@ -148,9 +257,18 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
                                options.max_radius_m);
     if (cls == GeometryClass::kVegetation) radius = std::min(radius, options.vegetation_max_radius_m);
     radius = std::max(radius, options.min_radius_m);
-    out.radius_m[i] = static_cast<float>(radius);
     out.curvature[i] = s.curvature;
     out.classes[i] = cls;
+    if (!lines.empty() && IsThin(lines[i], cls, options)) {
+      const double across =
+          std::clamp(options.thin_radius_factor * lines[i].across_sigma_m, options.min_radius_m, radius);
+      out.radius_m[i] = static_cast<float>(across);
+      out.thin[i] = 1;
+      ++out.thin_points;
+      AddThinChain(out, cloud.xyz[i], lines[i], radius, across, cls);
+      continue;
+    }
+    out.radius_m[i] = static_cast<float>(radius);
     const bool planar = s.valid && cls != GeometryClass::kVegetation &&
                         s.curvature <= options.max_planar_curvature && s.spread >= options.min_planar_spread;
     if (planar) {
@@ -177,6 +295,8 @@ std::vector<std::uint32_t> AddPointDiscs(RayScene& scene, const PointDiscs& disc
                                discs.oriented_classes, name + " (oriented discs)"));
   ids.push_back(scene.AddDiscs(discs.facing_centres_enu, discs.facing_radii_m, {}, discs.facing_classes,
                                name + " (view-facing discs)"));
+  ids.push_back(scene.AddDiscs(discs.thin_centres_enu, discs.thin_radii_m, {}, discs.thin_classes,
+                               name + " (thin structures)"));
   return ids;
 }
 

@@ -1,6 +1,6 @@
 // Points as discs against closed forms: the radius on a square grid, gaps when discs are too
 // small (uncovered share 1 - pi r^2 / s^2), a crown's transmission (Beer-Lambert over a ball),
-// vegetation from the shape where classes are absent.
+// vegetation from the shape where classes are absent, thin structures as wide as they are.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -163,6 +163,117 @@ TEST(PointDiscs, VegetationFromTheShapeWhereClassesAreAbsent) {
   for (auto c : as_building.classes) EXPECT_EQ(c, GeometryClass::kBuilding);
 }
 
+// A sparse scan of a vertical post of radius a (a lamp post): rings every `dz` up the axis, one
+// point per ring, the angle turning by 2 pi / 8 from ring to ring. Any 16 consecutive points make
+// two whole turns, so their spread across the axis is exactly a^2 / 2 in every direction.
+PointCloud SparsePost(double a, double dz, double x, double y, double z0, double z1, std::uint8_t las_code = 1) {
+  PointCloud c;
+  for (int j = 0; z0 + j * dz <= z1 + 1e-9; ++j) {
+    const double t = 2.0 * std::numbers::pi * (j % 8) / 8.0;
+    c.xyz.emplace_back(x + a * std::cos(t), y + a * std::sin(t), z0 + j * dz);
+    c.las_class.push_back(las_code);
+  }
+  return c;
+}
+
+TEST(PointDiscs, ASparsePostGetsDiscsAsWideAsThePost) {
+  const double a = 0.09, dz = 0.35;  // the synthetic lamp post; rings 0.35 m apart
+  const PointCloud post = SparsePost(a, dz, 0, 10, 0, 7);
+  const PointDiscs discs = MakePointDiscs(post);
+  std::size_t interior = 0;
+  for (std::size_t i = 0; i < post.size(); ++i) {
+    if (post.xyz[i].z() < 3.0 || post.xyz[i].z() > 4.5) continue;  // 16 consecutive neighbours
+    ++interior;
+    EXPECT_EQ(discs.thin[i], 1u) << i;
+    // sqrt 2 x the spread across, sqrt(a^2 / 2): the post's own radius.
+    EXPECT_NEAR(discs.radius_m[i], a, 1e-4) << i;
+  }
+  EXPECT_GE(interior, 4u);
+  EXPECT_EQ(discs.thin_points, post.size());
+  EXPECT_GT(discs.thin_discs, post.size());
+  // Without the rule the same points make discs of the spacing's radius, the 0.6 m ceiling here
+  // (8 nearest on a line: mean 2.5 dz, x 0.85 = 0.74 m): 13 times the post.
+  PointDiscOptions off;
+  off.thin_structures = false;
+  const PointDiscs blobs = MakePointDiscs(post, off);
+  for (std::size_t i = 0; i < post.size(); ++i) {
+    if (post.xyz[i].z() >= 3.0 && post.xyz[i].z() <= 4.5) EXPECT_NEAR(blobs.radius_m[i], 0.6, 1e-6);
+  }
+  EXPECT_EQ(blobs.thin_points, 0u);
+  // Classed as a building, the same line is a wall's scan line: no chain.
+  const PointDiscs wall_line = MakePointDiscs(SparsePost(a, dz, 0, 10, 0, 7, 6));
+  EXPECT_EQ(wall_line.thin_points, 0u);
+}
+
+TEST(PointDiscs, RaysPastASparsePostHitOnlyWithinItsRadius) {
+  const double a = 0.09;
+  const SegmentGeometry g = Lidar(SparsePost(a, 0.35, 0, 10, 0, 7));
+  // Horizontal rays north at offset b from the axis, heights between the rings: a chain of discs
+  // of radius r = a, one every r at most, blocks every ray within r sqrt(3) / 2 and none beyond r.
+  std::vector<Ray> rays;
+  std::vector<double> offsets;
+  for (int i = 0; i <= 400; ++i) {
+    const double b = -0.3 + 0.6 * i / 400.0;
+    for (int k = 0; k < 25; ++k) {
+      Ray r;
+      r.origin_enu = Eigen::Vector3d(b, 0, 2.0 + 3.0 * k / 25.0 + 0.0137);
+      r.direction = Eigen::Vector3f::UnitY();
+      rays.push_back(r);
+      offsets.push_back(b);
+    }
+  }
+  std::vector<Hit> hits(rays.size());
+  RayCaster(g.scene).Intersect(rays, hits);
+  std::size_t hit = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const double b = std::abs(offsets[i]);
+    // Less the chains' wander (here the ring angle and the height correlate over 16 neighbours,
+    // which tilts the fitted line and moves the chains up to 11 mm off the axis).
+    if (b < a * std::sqrt(3.0) / 2.0 - 0.015) EXPECT_TRUE(hits[i].hit()) << offsets[i];
+    if (b > a + 0.012) EXPECT_FALSE(hits[i].hit()) << offsets[i];
+    hit += hits[i].hit() ? 1 : 0;
+  }
+  // The blocked share of the 0.6 m window lies between the two bounds: sqrt 3 a / 0.6 and 2 a / 0.6.
+  const double share = static_cast<double>(hit) / rays.size();
+  EXPECT_GE(share, std::sqrt(3.0) * a / 0.6 - 0.01);
+  EXPECT_LE(share, 2.0 * a / 0.6 + 0.01);
+}
+
+TEST(PointDiscs, ACameraSeesASparsePostAsWideAsItIs) {
+  const double a = 0.09, d = 10.0, f = 400.0;
+  const SegmentGeometry g = Lidar(SparsePost(a, 0.35, 0, d, 0, 7));
+  GeometryLabelOptions o;
+  o.rays_per_pixel = 1;
+  o.margin_deg = 0;
+  o.lidar_margin_m = 0;
+  const GeometryLabels labels = ComputeGeometryLabels(g, test::Pinhole(101, 400, f), test::LookingNorth({0, 0, 1}), o);
+  // Rows seeing the post between 2 and 5 m up (1 to 4 m above the camera): its image is
+  // 2 a f / d = 7.2 px wide (the chain blocks between sqrt 3 a and 2 a of it; a pixel is solid
+  // when its centre ray is blocked). Without the rule: 2 x 0.6 m, 48 px.
+  const double cy = 199.5;
+  for (int v = static_cast<int>(cy - 4.0 / d * f); v <= static_cast<int>(cy - 1.0 / d * f); ++v) {
+    int solid = 0;
+    for (int u = 0; u < 101; ++u) solid += IsSolid(labels.At(u, v)) ? 1 : 0;
+    EXPECT_GE(solid, std::floor(std::sqrt(3.0) * a * f / d)) << v;
+    EXPECT_LE(solid, std::ceil(2.0 * a * f / d)) << v;
+  }
+}
+
+TEST(PointDiscs, AThinWireGetsTheFloorRadius) {
+  // A 3 cm cable (a = 1.5 cm) scanned every 0.3 m across a street: thinner than the disc floor.
+  PointCloud wire;
+  for (int j = 0; j <= 40; ++j) {
+    const double t = 2.0 * std::numbers::pi * (j % 8) / 8.0;
+    wire.xyz.emplace_back(-6.0 + 0.3 * j, 12.0 + 0.015 * std::cos(t), 8.0 + 0.015 * std::sin(t));
+    wire.las_class.push_back(1);
+  }
+  const PointDiscs discs = MakePointDiscs(wire);
+  for (std::size_t i = 10; i <= 30; ++i) {
+    EXPECT_EQ(discs.thin[i], 1u);
+    EXPECT_NEAR(discs.radius_m[i], 0.02, 1e-6);  // min_radius_m, above a = 0.015
+  }
+}
+
 TEST(PointDiscs, BadInputIsRefused) {
   PointCloud c = test::WallGrid(0, 1, 0, 1, 5, 0.1);
   c.xyz[7].y() = std::nan("");
@@ -181,6 +292,12 @@ TEST(PointDiscs, BadInputIsRefused) {
   EXPECT_THROW(MakePointDiscs(test::WallGrid(0, 1, 0, 1, 5, 0.1), bad), InputError);
   bad = {};
   bad.max_radius_m = 0.001;
+  EXPECT_THROW(bad.Check(), InputError);
+  bad = {};
+  bad.thin_radius_factor = std::nan("");
+  EXPECT_THROW(bad.Check(), InputError);
+  bad = {};
+  bad.thin_max_spread = -0.1;
   EXPECT_THROW(bad.Check(), InputError);
   // Two points: spacing from the one neighbour, facing discs.
   PointCloud two;

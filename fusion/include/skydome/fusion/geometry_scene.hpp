@@ -95,6 +95,7 @@ struct SegmentGeometry {
   std::vector<std::string> sources_used; ///< files in the scene
   std::vector<std::string> warnings;     ///< sources dropped, CRS notes, degenerate triangles
   std::size_t points = 0, discs_oriented = 0, discs_facing = 0, triangles = 0;
+  std::size_t thin_points = 0, thin_discs = 0;  ///< PointDiscs::thin_points, thin_discs
   double median_spacing_m = 0.0;
   double load_seconds = 0.0;
 

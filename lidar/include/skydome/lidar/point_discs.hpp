@@ -48,6 +48,17 @@ struct PointDiscOptions {
   double vegetation_max_radius_m = 0.15;
   /// Use LAS classes when the cloud has them (else the shape decides). Default on.
   bool use_las_classes = true;
+  /// Thin structures (cables, posts, ropes): a point that is not building, ground or vegetation
+  /// and whose neighbourhood is a line (lambda2 / lambda1 below `thin_max_spread`) becomes a
+  /// chain of view-facing discs along the line: as long as its spacing disc (+-radius along the
+  /// line's direction), as wide as the line's cross-section, radius thin_radius_factor x
+  /// sqrt(lambda2) clamped to [min_radius_m, spacing radius]. A sparse scan of a 3 cm cable
+  /// otherwise gets discs of up to max_radius_m, 40 times the cable (docs/geometry_masks.md).
+  /// sqrt 2: the points of a cylinder of radius a, around it or on the side a scanner sees,
+  /// spread with a standard deviation a / sqrt 2 across it. Defaults on, 0.05, sqrt 2.
+  bool thin_structures = true;
+  double thin_max_spread = 0.05;
+  double thin_radius_factor = 1.4142135623730951;
 
   /// Throws InputError naming the field when a value is out of range.
   void Check() const;
@@ -65,13 +76,22 @@ struct PointDiscs {
   std::vector<float> facing_radii_m;
   std::vector<GeometryClass> facing_classes;
 
-  /// Per input point, in cloud order: spacing (m), radius (m), surface variation, class.
+  /// The thin structures' chains (view-facing discs; PointDiscOptions::thin_structures).
+  std::vector<Eigen::Vector3d> thin_centres_enu;
+  std::vector<float> thin_radii_m;
+  std::vector<GeometryClass> thin_classes;
+
+  /// Per input point, in cloud order: spacing (m), radius (m; a thin point's: its chain's
+  /// cross-section), surface variation, class, whether it is a thin structure's.
   std::vector<float> spacing_m;
   std::vector<float> radius_m;
   std::vector<float> curvature;
   std::vector<GeometryClass> classes;
+  std::vector<std::uint8_t> thin;
 
   std::size_t vegetation_from_shape = 0;  ///< points called vegetation by their shape
+  std::size_t thin_points = 0;            ///< points made chains (thin_structures)
+  std::size_t thin_discs = 0;             ///< discs of those chains (the thin set)
   double median_spacing_m = 0.0;
 
   std::size_t size() const { return spacing_m.size(); }
@@ -84,7 +104,8 @@ struct PointDiscs {
 PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options = {},
                           std::string_view source = "point cloud");
 
-/// Adds both disc sets to `scene` (oriented first) and returns their geometry ids.
+/// Adds the disc sets to `scene` (oriented, facing, thin chains) and returns their geometry ids
+/// in that order.
 std::vector<std::uint32_t> AddPointDiscs(RayScene& scene, const PointDiscs& discs,
                                          std::string_view source = "point cloud");
 
