@@ -155,6 +155,7 @@ TEST(PointDiscs, VegetationFromTheShapeWhereClassesAreAbsent) {
   wall.las_class.clear();
   const PointDiscs plane = MakePointDiscs(wall);
   EXPECT_EQ(plane.vegetation_from_shape, 0u);
+  EXPECT_EQ(plane.thin_points, 0u);  // every point a thin candidate without classes; a plane is no line
   // With classes present and used, the class wins over the shape.
   PointCloud mixed = test::Crown({0, 15, 5}, 2.0, 500, 11, false);
   mixed.las_class.assign(mixed.size(), 6);
