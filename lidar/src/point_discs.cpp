@@ -211,6 +211,11 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
   }
 
   std::vector<LocalShape> shapes(n);
+  // Lines of the thin-structure rule: without classes every point may be thin, and its
+  // neighbours among all points are those of the search below.
+  std::vector<LineFit> lines;
+  const bool lines_of_all = options.thin_structures && !classes_given && n >= 3;
+  if (lines_of_all) lines.resize(n);
   if (n >= 3) {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     tree.setSortedResults(true);
@@ -220,6 +225,7 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
       pcl::Indices indices;
       std::vector<float> sq_distances;
+      std::vector<std::size_t> members;
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         const int found = tree.nearestKSearch((*pcl_cloud)[i], k_query, indices, sq_distances);
         // indices[0] is the point itself (distance 0) or a duplicate of it: both count as 0.
@@ -231,17 +237,17 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
           indices.resize(options.normal_neighbours);
         }
         shapes[i] = ShapeOf(*pcl_cloud, indices);
+        if (lines_of_all) {
+          members.assign(indices.begin(), indices.end());
+          lines[i] = FitLine(cloud.xyz, members);
+        }
       }
     });
   }
-
-  // Lines among the points that may be thin (by their LAS class; without classes, all of them).
-  std::vector<LineFit> lines;
-  if (options.thin_structures && n >= 3) {
-    std::vector<std::uint8_t> candidate(n, 1);
-    if (classes_given) {
-      for (std::size_t i = 0; i < n; ++i) candidate[i] = MayBeThin(GeometryClassFromLasCode(cloud.las_class[i])) ? 1 : 0;
-    }
+  // With LAS classes, lines among the points that may be thin only (a second search).
+  if (options.thin_structures && classes_given && n >= 3) {
+    std::vector<std::uint8_t> candidate(n, 0);
+    for (std::size_t i = 0; i < n; ++i) candidate[i] = MayBeThin(GeometryClassFromLasCode(cloud.las_class[i])) ? 1 : 0;
     lines = LinesAmong(cloud, *pcl_cloud, candidate, options.normal_neighbours);
   }
   for (std::size_t i = 0; i < n; ++i) {
