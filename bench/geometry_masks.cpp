@@ -1,8 +1,9 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
-//       [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X] [--profiled-deg X] [--beam-tol-m X]
-//       [--no-thin] [--per-image] [--preview DIR]
+//       [--no-city-only-checks] [--city-min-brightness X] [--city-sky-to-wall X] [--city-vote-radius N]
+//       [--city-vote-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X]
+//       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
 #include <chrono>
@@ -129,6 +130,16 @@ int main(int argc, char** argv) {
       fo.open_sky_max_ratio = std::stod(next());
     } else if (arg == "--min-brightness") {
       fo.open_sky_min_relative_brightness = std::stod(next());
+    } else if (arg == "--no-city-only-checks") {
+      fo.city_only.on = false;
+    } else if (arg == "--city-min-brightness") {
+      fo.city_only.min_relative_brightness = std::stod(next());
+    } else if (arg == "--city-sky-to-wall") {
+      fo.city_only.min_sky_to_wall = std::stod(next());
+    } else if (arg == "--city-vote-radius") {
+      fo.city_only.vote_radius_px = std::stoi(next());
+    } else if (arg == "--city-vote-share") {
+      fo.city_only.vote_min_share = std::stod(next());
     } else if (arg == "--no-bloom") {
       fo.open_sky_bloom = FusionOptions::Bloom::kNotSky;
     } else if (arg == "--bloom") {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "city_only_checks.hpp"
 #include "skydome/core/error.hpp"
 
 namespace skydome {
@@ -66,6 +67,13 @@ void FusionOptions::Check() const {
   if (!(open_sky_min_relative_brightness >= 0.0 && open_sky_min_relative_brightness <= 10.0)) {
     fail("open_sky_min_relative_brightness", open_sky_min_relative_brightness);
   }
+  const CityOnly& co = city_only;
+  if (!(co.min_relative_brightness >= 0.0 && co.min_relative_brightness <= 10.0)) {
+    fail("city_only.min_relative_brightness", co.min_relative_brightness);
+  }
+  if (!(co.min_sky_to_wall >= 0.0 && co.min_sky_to_wall <= 10.0)) fail("city_only.min_sky_to_wall", co.min_sky_to_wall);
+  if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
+  if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
   for (int c = 0; c < 3; ++c) {
     if (!std::isfinite(white_balance[c]) || !(white_balance[c] > 0.0)) fail("white_balance", white_balance[c]);
   }
@@ -83,9 +91,16 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
                      std::to_string(colour.height_px) + " and geometry labels " + std::to_string(geometry.width_px) +
                      "x" + std::to_string(geometry.height_px) + " differ in size");
   }
-  const double reference = radiance != nullptr && options.open_sky_min_relative_brightness > 0.0
-                               ? OpenSkyReference(colour, geometry, *radiance, options)
-                               : std::nan("");
+  const bool city_only = geometry.open_sky_city_only && options.city_only.on && radiance != nullptr;
+  const double min_relative_brightness =
+      city_only ? options.city_only.min_relative_brightness : options.open_sky_min_relative_brightness;
+  double reference = std::nan("");
+  if (radiance != nullptr && min_relative_brightness > 0.0) {
+    reference = city_only ? fusion_internal::CensoredMedianBrightness(colour, geometry, GeometryLabel::kOpenSky,
+                                                                      *radiance, options.white_balance,
+                                                                      options.open_sky_reference_min_pixels)
+                          : OpenSkyReference(colour, geometry, *radiance, options);
+  }
   auto plausible_sky = [&](std::size_t i, MaskReason reason) {
     if (radiance == nullptr) return true;
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
@@ -95,10 +110,40 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     if (!(Warmth(c) <= options.open_sky_max_warmth)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
-    return std::isnan(reference) || Brightest(c) >= options.open_sky_min_relative_brightness * reference;
+    return std::isnan(reference) || Brightest(c) >= min_relative_brightness * reference;
   };
-  SkyMask fused = colour;
+  const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
+  auto colour_failure = [&](MaskReason reason) {
+    return reason == MaskReason::kDark || reason == MaskReason::kColour || reason == MaskReason::kMorphology ||
+           (reason == MaskReason::kBloom && bloom_taken);
+  };
   FusionCounts local;
+  // What the colour says of each open-sky pixel, for the city-only checks (votes) and the overturns.
+  fusion_internal::SkyVotes votes(colour.labels.size(), -1);
+  for (std::size_t i = 0; i < votes.size(); ++i) {
+    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) continue;
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
+      votes[i] = 1;
+    } else if (colour_failure(reason)) {
+      votes[i] = plausible_sky(i, reason) ? 1 : 0;
+    }
+  }
+  std::vector<std::uint8_t> holds;
+  if (city_only) {
+    const double walls = options.city_only.min_sky_to_wall > 0.0
+                             ? fusion_internal::CensoredMedianBrightness(colour, geometry, GeometryLabel::kBuilding,
+                                                                         *radiance, options.white_balance,
+                                                                         options.open_sky_reference_min_pixels)
+                             : std::nan("");
+    // Sky lights the walls: an image whose "open sky" is far darker than its walls sees a wall.
+    local.city_only_darker_than_walls = reference < options.city_only.min_sky_to_wall * walls;
+    if (options.city_only.vote_min_share > 0.0) {
+      holds = fusion_internal::NeighbourhoodHolds(votes, colour.width_px, colour.height_px,
+                                                  options.city_only.vote_radius_px, options.city_only.vote_min_share);
+    }
+  }
+  SkyMask fused = colour;
   for (std::size_t i = 0; i < fused.labels.size(); ++i) {
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
     const bool colour_sky = IsSky(static_cast<MaskLabel>(colour.labels[i]));
@@ -112,18 +157,18 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
           reason == MaskReason::kMorphology) {
         fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
       }
-    } else if (g == GeometryLabel::kOpenSky && !colour_sky) {
-      const bool bloom = reason == MaskReason::kBloom && options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
-      const bool colour_failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
-                                  reason == MaskReason::kMorphology || bloom;
-      if (colour_failure && plausible_sky(i, reason)) {
-        // The bloom's values carry a clipped neighbour's spill: sky, but not a measurement of it.
-        const bool measured = !bloom || options.open_sky_bloom == FusionOptions::Bloom::kSky;
-        fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
-        fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
-        ++local.made_sky;
-        local.made_sky_not_measured += measured ? 0 : 1;
+    } else if (g == GeometryLabel::kOpenSky && !colour_sky && colour_failure(reason) && votes[i] == 1) {
+      if (local.city_only_darker_than_walls) continue;
+      if (!holds.empty() && holds[i] == 0) {
+        ++local.city_only_vote_refused;
+        continue;
       }
+      // The bloom's values carry a clipped neighbour's spill: sky, but not a measurement of it.
+      const bool measured = reason != MaskReason::kBloom || options.open_sky_bloom == FusionOptions::Bloom::kSky;
+      fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
+      fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
+      ++local.made_sky;
+      local.made_sky_not_measured += measured ? 0 : 1;
     }
   }
   fused.label_counts = {};

@@ -7,7 +7,9 @@
 //   measured, in the mask but not in the fit); but only where the pixel is plausibly sky by its
 //   colour (not warm, not strongly coloured, not much darker than the image's open sky), and
 //   never where it is overexposed;
-// - unknown, foliage (sky through leaves) and not cast: the colour mask as it is.
+// - unknown, foliage (sky through leaves) and not cast: the colour mask as it is;
+// - open sky from a city model alone (GeometryLabels::open_sky_city_only) must pass stricter
+//   colour checks (FusionOptions::CityOnly): the model lacks trees, cranes and whole buildings.
 #include <array>
 #include <cstddef>
 
@@ -50,6 +52,32 @@ struct FusionOptions {
   /// colour said.
   enum class Bloom { kNotSky, kSkyNotMeasured, kSky };
   Bloom open_sky_bloom = Bloom::kSkyNotMeasured;
+  /// Open sky that a city model alone vouches for (GeometryLabels::open_sky_city_only; never
+  /// with lidar in the scene): a city model is incomplete by nature (LoD1/LoD2, buildings
+  /// missing, no trees or cranes), so its open sky is weaker evidence and the colour must agree
+  /// more (docs/geometry_masks.md, "City model alone"). Needs the radiance.
+  struct CityOnly {
+    bool on = true;
+    /// The brightness test's share, in place of open_sky_min_relative_brightness, against a
+    /// reference that keeps the image's clipped open sky at its stored values (a lower bound:
+    /// where the true sky clips, the unclipped "open sky" left is mostly what the model lacks,
+    /// and the sky must not be measured against the wall). Dev seeds: the overturns between 0.5
+    /// and 0.7 of the reference were 95 % walls. Default 0.7.
+    double min_relative_brightness = 0.7;
+    /// The image's open sky is not taken at all (the colour decides) where its reference is
+    /// below this share of the median of the pixels the model calls building (bloom left out,
+    /// clipped at stored values): sky lights the walls, and a surface lit by the sun and the sky
+    /// is at most a few times brighter than the sky (dev seeds: real sky 0.24-16 x the walls, a
+    /// missing building filling a side camera's open sky 0.08). 0: no test. Default 0.15.
+    double min_sky_to_wall = 0.15;
+    /// A pixel is overturned only where at least `vote_min_share` of the open-sky pixels (not
+    /// overexposed) within `vote_radius_px` (a square window) are sky by the colour or pass the
+    /// checks: a sky region passes as a whole, a textured wall the model lacks here and there.
+    /// Defaults 2 (5 x 5) and 1/3 (dev seeds: 1/2 lost 5 % of the overturned overcast deck).
+    int vote_radius_px = 2;
+    double vote_min_share = 1.0 / 3.0;
+  };
+  CityOnly city_only;
   /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance
   /// before the colour plausibility: relative radiance is the sensor's colour space, where a grey
   /// wall is not neutral. ComputeFusedImageMask sets it from the camera.
@@ -62,6 +90,10 @@ struct FusionCounts {
   std::size_t made_not_sky = 0;  ///< colour said sky, geometry solid
   std::size_t made_sky = 0;      ///< colour said not sky, geometry open sky (measured or not)
   std::size_t made_sky_not_measured = 0;  ///< of them, sky not measured (the bloom)
+  /// City model alone: open-sky pixels not overturned by the neighbourhood vote alone, and
+  /// whether the whole image's open sky was set aside as darker than its walls.
+  std::size_t city_only_vote_refused = 0;
+  bool city_only_darker_than_walls = false;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

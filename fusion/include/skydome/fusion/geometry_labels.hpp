@@ -152,6 +152,9 @@ struct GeometryLabels {
   double cast_seconds = 0.0;   ///< wall time of the casting alone
   double margin_px_at_centre = 0.0;  ///< the angular margin in pixels at the image centre
   bool camera_inside = false;  ///< the camera looked inside a solid: all unknown
+  /// The open sky was vouched for by a city model with no lidar in the scene: the fusion's
+  /// city-only checks apply (FusionOptions::CityOnly).
+  bool open_sky_city_only = false;
   std::vector<std::string> warnings;
 
   GeometryLabel At(int x, int y) const {
