@@ -333,6 +333,20 @@ TEST(GeometryLabels, ACityModelBuildingExplainsAnUnscannedTop) {
   EXPECT_EQ(labels.unscanned_top, 0u);
 }
 
+TEST(GeometryLabels, OnlyACityModelWithoutLidarMakesItsOpenSkyCityOnly) {
+  // The fusion's city-only checks (FusionOptions::CityOnly) key on this flag: set for the city
+  // model alone, never where lidar is in the scene.
+  const Camera camera = Pinhole(kW, kH, kF);
+  const Pose pose = LookingNorth({0, 0, 1.5});
+  EXPECT_TRUE(ComputeGeometryLabels(BoxCity(), camera, pose, Exact()).open_sky_city_only);
+  EXPECT_FALSE(ComputeGeometryLabels(LidarWall(), camera, pose, Exact()).open_sky_city_only);
+  SegmentGeometryOptions so;
+  so.sources = GeometrySources::kBoth;
+  const SegmentGeometry both = MakeSegmentGeometry({test::MakeBox({-5, 20, -10}, {5, 30, 8}), Ground(300, -2)},
+                                                   {test::WallGrid(-10, 10, 0, 5.5, 15, 0.1)}, so);
+  EXPECT_FALSE(ComputeGeometryLabels(both, camera, pose, Exact()).open_sky_city_only);
+}
+
 TEST(GeometryLabels, CameraInsideABuildingWarnsAndLeavesTheColour) {
   SegmentGeometryOptions so;
   so.sources = GeometrySources::kCity;

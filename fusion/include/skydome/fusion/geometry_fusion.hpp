@@ -73,8 +73,8 @@ struct FusionOptions {
     /// A pixel is overturned only where at least `vote_min_share` of the open-sky pixels (not
     /// overexposed) within `vote_radius_px` (a square window) are sky by the colour or pass the
     /// checks: a sky region passes as a whole, a textured wall the model lacks here and there.
-    /// Defaults 2 (5 x 5) and 1/3 (dev seeds: 1/2 lost 5 % of the overturned overcast deck).
-    int vote_radius_px = 2;
+    /// Defaults 3 (7 x 7) and 1/3 (dev seeds: 1/2 lost 5 % of the overturned overcast deck).
+    int vote_radius_px = 3;
     double vote_min_share = 1.0 / 3.0;
   };
   CityOnly city_only;
