@@ -2,6 +2,7 @@
 #include "skydome/fusion/image_mask.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_image_mask.hpp"
@@ -79,6 +80,13 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
                                                {context.rays_camera, context.ray_valid});
   result.mask = std::move(fused.mask);
   result.warnings = std::move(fused.warnings);
+  if (fused.changes.city_only_darker_than_walls) {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.2f", FusionOptions{}.city_only.min_sky_to_wall);
+    result.warnings.push_back(context.image->file + ": the city model's open sky is far darker than its walls (below " +
+                              share + " of their median): taken for a building the model lacks, the colour mask "
+                              "decides there");
+  }
   result.geometry_rays += fused.geometry.rays_cast + fused.geometry.probe_rays;
   result.geometry_cast_seconds = fused.geometry.cast_seconds;
   result.rays_copied_coarse_to_fine = fused.geometry.rays_copied;
