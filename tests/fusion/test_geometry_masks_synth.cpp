@@ -102,7 +102,8 @@ TEST(GeometryMasksSynth, LidarAloneCutsFalseSkyButLeavesUnscannedWallsToColour) 
 // fused, the geometry's open sky gives back half of that, and the colour plausibility keeps out
 // most of what neither source knows (a dropped building's lit walls, the crane): measured
 // 0.16 % false, 4.09 % missed (both), 0.39 % / 3.66 % (city). Before (2026-12-14): 0.46 % /
-// 4.05 % and 0.69 % / 3.66 %.
+// 4.05 % and 0.69 % / 3.66 %. With the city-only checks (2026-12-18 night; main before them:
+// 0.072 % / 2.41 %): city 0.012 % / 2.80 %, both 0.028 % / 2.85 %.
 TEST(GeometryMasksSynth, WithTheTunedColourMasksFusionGivesBackMissedSky) {
   const Scores both = Measure(GeometrySources::kBoth, SkyMaskOptions{});
   EXPECT_LE(both.colour.FalseSkyRate(), 0.001);
