@@ -5,9 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <span>
 
 #include "geometry_coarse_to_fine.hpp"
+#include "geometry_miss_rules.hpp"
+#include "height_within_bounds.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_caster.hpp"
 
@@ -79,7 +82,24 @@ std::vector<Eigen::Vector2d> SubPixelOffsets(int rays_per_pixel) {
   return grid;
 }
 
-double Elevation(const Eigen::Vector3d& d) { return std::asin(std::clamp(d.z() / d.norm(), -1.0, 1.0)); }
+/// asin(d.z() / |d|) < horizon_rad, without asin for all but the rays within 1e-9 of the
+/// horizon's sine: asin rises at least as fast as its argument and errs by less than an ulp (and
+/// the sine's rounding moves the horizon by ~1e-16 / cos of it, against a band of 1e-9 / cos),
+/// so farther off than that comparing the sines decides the same as comparing the angles.
+class BelowHorizon {
+ public:
+  explicit BelowHorizon(double horizon_rad) : horizon_rad_(horizon_rad), sine_(std::sin(horizon_rad)) {}
+  bool operator()(const Eigen::Vector3d& d) const {
+    const double s = std::clamp(d.z() / d.norm(), -1.0, 1.0);
+    if (s < sine_ - kBand) return true;
+    if (s > sine_ + kBand) return false;
+    return std::asin(s) < horizon_rad_;
+  }
+
+ private:
+  static constexpr double kBand = 1e-9;
+  double horizon_rad_, sine_;
+};
 
 double HorizontalNorm(const Eigen::Vector3d& d) { return std::hypot(d.x(), d.y()); }
 
@@ -141,13 +161,23 @@ struct UnscannedTops {
   bool on = false;
   double z_cam = 0, tan_beam = 0, tolerance_m = 0, tan_profiled = 0;
   const LidarHeightGrid* city = nullptr;  // nullptr: no city model
+  const fusion_internal::HeightWithinBounds* city_bounds = nullptr;  // of city at kFootprintRadiusM
+
+  static constexpr double kFootprintRadiusM = 1.5;
 
   bool TopUnseen(double top, double t, const Eigen::Vector2d& xy) const {
     if (!on || t <= 0) return false;
     if (top < z_cam + t * tan_beam - tolerance_m) return false;  // the top beam passed above it
     if (top > z_cam + t * tan_profiled) return false;           // swept by something steeper
     // A column inside a modelled building: the model knows how tall it is.
-    return city == nullptr || !(city->MaxZWithin(xy, 1.5) >= top - 1.0);
+    if (city == nullptr) return true;
+    const double needed = top - 1.0;
+    double lower = 0, upper = 0;
+    if (city_bounds != nullptr && city_bounds->At(xy, lower, upper)) {
+      if (lower >= needed) return false;
+      if (!(upper >= needed)) return true;
+    }
+    return !(city->MaxZWithin(xy, kFootprintRadiusM) >= needed);
   }
 };
 
@@ -360,7 +390,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     throw InputError(where + ": " + std::to_string(centre_camera.size()) + " given centre rays for " +
                      std::to_string(n) + " pixels");
   }
-  const double horizon_rad = options.horizon_deg * kDegToRad;
+  const BelowHorizon below_horizon(options.horizon_deg * kDegToRad);
   std::vector<std::size_t> cast;
   std::vector<Eigen::Vector3d> centre_world;
   cast.reserve(n);  // address space only: no copy as they grow, pages touched as filled
@@ -368,7 +398,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   for (std::size_t i = 0; i < n; ++i) {
     if (!valid[i]) continue;
     const Eigen::Vector3d d = pose.WorldFromCameraDirection(centre_camera[i]).normalized();
-    if (Elevation(d) < horizon_rad) continue;
+    if (below_horizon(d)) continue;
     cast.push_back(i);
     centre_world.push_back(d);
   }
@@ -527,9 +557,19 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   unseen.tolerance_m = options.lidar_beam_tolerance_m;
   unseen.tan_profiled = std::tan(std::min(89.0, options.lidar_beam_top_deg + options.lidar_profiled_above_deg) * kDegToRad);
   unseen.city = geometry.has_city ? &geometry.city_heights : nullptr;
+  std::optional<fusion_internal::HeightWithinBounds> city_bounds;
+  if (unseen.on && unseen.city != nullptr && geometry.has_lidar && options.lidar_volume) {
+    unseen.city_bounds = &city_bounds.emplace(geometry.city_heights, UnscannedTops::kFootprintRadiusM);
+  }
+  // The wall march and the trust rules, for the all-miss pixels that are not holes.
+  std::vector<std::size_t> ruled, ruled_px;  // index m into all_miss, and its pixel
   for (std::size_t m = 0; m < all_miss.size(); ++m) {
-    const std::size_t k = all_miss[m];
-    const std::size_t i = cast[k];
+    if (hole[m]) continue;
+    ruled.push_back(m);
+    ruled_px.push_back(cast[all_miss[m]]);
+  }
+  const auto decide = [&](std::size_t r) {
+    const std::size_t k = all_miss[ruled[r]];
     const WallVerdict wall =
         geometry.has_lidar && options.lidar_volume
             ? LidarWallVerdict(geometry.building_heights, pose.C_world, centre_world[k],
@@ -540,19 +580,42 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
                                !geometry.has_city && options.lidar_unobserved_unknown ? &geometry.lidar_heights
                                                                                         : nullptr)
             : WallVerdict{};
-    if (hole[m]) {
-      out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
-      hits[k].nearest_solid_m = static_cast<float>(hole_depth[m]);
-      hits[k].nearest_is_lidar = true;
-    } else if (!std::isnan(wall.blocked_m)) {
-      out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
-      hits[k].nearest_solid_m = static_cast<float>(wall.blocked_m);
-      hits[k].nearest_is_lidar = true;
-      ++out.volume_blocked;
+    fusion_internal::MissVerdict v;
+    if (!std::isnan(wall.blocked_m)) {
+      v.kind = fusion_internal::MissVerdict::kBlocked;
+      v.blocked_m = static_cast<float>(wall.blocked_m);
     } else if (wall.over_unscanned_top || wall.over_unobserved) {
-      ++out.unscanned_top;  // stays unknown
+      v.kind = fusion_internal::MissVerdict::kUnscannedTop;
     } else if (trust.OpenSky(centre_world[k])) {
-      out.labels[i] = static_cast<std::uint8_t>(GeometryLabel::kOpenSky);
+      v.kind = fusion_internal::MissVerdict::kOpenSky;
+    }
+    return v;
+  };
+  std::vector<fusion_internal::MissVerdict> verdicts(ruled.size());
+  out.misses_decided = fusion_internal::DecideMisses(
+      ruled_px, w, h, options.coarse_miss_rules ? options.coarse_step_px : 1, decide, verdicts);
+  for (std::size_t m = 0; m < all_miss.size(); ++m) {
+    if (!hole[m]) continue;
+    const std::size_t k = all_miss[m];
+    out.labels[cast[k]] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
+    hits[k].nearest_solid_m = static_cast<float>(hole_depth[m]);
+    hits[k].nearest_is_lidar = true;
+  }
+  for (std::size_t r = 0; r < ruled.size(); ++r) {
+    const std::size_t k = all_miss[ruled[r]];
+    const fusion_internal::MissVerdict& v = verdicts[r];
+    switch (v.kind) {
+      case fusion_internal::MissVerdict::kBlocked:
+        out.labels[cast[k]] = static_cast<std::uint8_t>(GeometryLabel::kBuilding);
+        hits[k].nearest_solid_m = v.blocked_m;
+        hits[k].nearest_is_lidar = true;
+        ++out.volume_blocked;
+        break;
+      case fusion_internal::MissVerdict::kUnscannedTop: ++out.unscanned_top; break;  // stays unknown
+      case fusion_internal::MissVerdict::kOpenSky:
+        out.labels[cast[k]] = static_cast<std::uint8_t>(GeometryLabel::kOpenSky);
+        break;
+      case fusion_internal::MissVerdict::kUnknown: break;
     }
   }
   out.cast_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -132,6 +132,11 @@ struct GeometryLabelOptions {
   /// resolution only in the blocks whose corners disagree; the others copy their nearest
   /// corner's hits. 1 (default): every pixel cast. 1..32.
   int coarse_step_px = 1;
+  /// With coarse_step_px > 1, the label rules of the pixels whose rays all missed (the lidar
+  /// wall march, the trust rules) are decided coarse-to-fine on the same grid: full resolution
+  /// only where a block's corners disagree (docs/performance.md). Default false: every such
+  /// pixel decided.
+  bool coarse_miss_rules = false;
 
   /// Throws InputError naming the field when a value is out of range.
   void Check() const;
@@ -149,6 +154,9 @@ struct GeometryLabels {
   std::size_t probe_rays = 0;  ///< hole probes
   std::size_t volume_blocked = 0;  ///< misses made building by the lidar's volume rule
   std::size_t unscanned_top = 0;   ///< misses made unknown by the lidar's unscanned-top or unobserved rule
+  /// All-miss pixels whose wall march and trust rules ran (the others copied a coarse corner's
+  /// verdict: coarse_miss_rules); the holes are not counted.
+  std::size_t misses_decided = 0;
   double cast_seconds = 0.0;   ///< wall time of the casting alone
   double margin_px_at_centre = 0.0;  ///< the angular margin in pixels at the image centre
   bool camera_inside = false;  ///< the camera looked inside a solid: all unknown
