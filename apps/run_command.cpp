@@ -27,6 +27,7 @@ struct RunArgs {
   std::optional<int> coarse_step_px;
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
+  bool exact_miss_rules = false;
 };
 
 // The knobs given on the command line over the preset's values.
@@ -44,6 +45,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.coarse_step_px) o.coarse_step_px = *a.coarse_step_px;
   if (a.cast_below_horizon) o.cast_below_horizon = true;
   if (a.cast_skyless_images) o.cast_skyless_images = true;
+  if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
 void Run(const RunArgs& a) {
@@ -97,6 +99,9 @@ void AddRunCommand(CLI::App& app) {
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,
                 "Fused masks: cast images with no sky in view too (off: none for them)");
+  cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
+                "Fused masks: decide the wall march and trust rules of every all-miss pixel "
+                "(off: coarse-to-fine with --coarse-step)");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -78,7 +78,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.dome_height_px = o.dome_height_px;
   r.pixel_stride_px = o.pixel_stride_px;
   r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
-             o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images};
+             o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
+             o.coarse_miss_rules};
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -166,6 +167,7 @@ class Pipeline {
     settings_.min_veil_samples = o_.min_veil_samples;
     settings_.mask.geometry_labels.rays_per_pixel = o_.rays_per_pixel;
     settings_.mask.geometry_labels.coarse_step_px = o_.coarse_step_px;
+    settings_.mask.geometry_labels.coarse_miss_rules = o_.coarse_miss_rules;
     settings_.mask.cast_below_horizon = o_.cast_below_horizon;
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
   }

@@ -61,6 +61,11 @@ struct ReconstructOptions {
   /// blocks whose corners disagree at full resolution; 1 casts every pixel. 1..32. balanced 4
   /// (fast 8, accurate 1).
   int coarse_step_px = 4;
+  /// With coarse_step_px > 1, the label rules of the pixels whose rays all missed (the wall
+  /// march, the trust rules) are decided on the same coarse grid first, pixel by pixel only
+  /// where a block's corners disagree (GeometryLabelOptions::coarse_miss_rules). Default true;
+  /// accurate casts every pixel, so it decides every one.
+  bool coarse_miss_rules = true;
   /// Cast the pixels below the horizon too (they are never sky; default false: no rays for them).
   bool cast_below_horizon = false;
   /// Cast images with no sky in view too: no pixel at or above the horizon, or the camera inside

@@ -176,6 +176,7 @@ struct KnobsReport {
   int coarse_step_px = 1;
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
+  bool coarse_miss_rules = true;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
