@@ -5,6 +5,7 @@
 #include <array>
 
 #include "skydome/segmentation/colour_tests.hpp"
+#include "srgb_float_encoder.hpp"
 
 namespace skydome {
 
@@ -14,8 +15,9 @@ namespace skydome {
 inline std::array<float, 3> DisplayEncode(const std::array<float, 3>& radiance) {
   const float peak = std::max({radiance[0], radiance[1], radiance[2]});
   if (!(peak > 0.0f)) return {0.0f, 0.0f, 0.0f};
+  const SrgbFloatEncoder& encode = SrgbFloatEncoder::Get();
   std::array<float, 3> out{};
-  for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(SrgbEncode(radiance[c] / peak));
+  for (int c = 0; c < 3; ++c) out[c] = encode(radiance[c] / peak);
   return out;
 }
 

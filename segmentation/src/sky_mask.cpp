@@ -79,13 +79,18 @@ std::array<float, 3> BalancedAt(const LinearImage& image, const MaskInputs& inpu
 }
 
 // Eq. 2 on the whole image: one cvtColor call (the one-pixel test uses the same encoding).
+// Only where `read` is set: elsewhere no test reads the result, and it is left false.
 std::vector<std::uint8_t> BlueSkyPixels(const LinearImage& image, const MaskInputs& inputs,
-                                        const BlueSkyOptions& options) {
+                                        const BlueSkyOptions& options, const std::vector<std::uint8_t>& read) {
   const std::size_t n = image.PixelCount();
   if (n == 0) return {};
   cv::Mat encoded(image.height_px, image.width_px, CV_32FC3);
   auto* out = encoded.ptr<float>();
   for (std::size_t i = 0; i < n; ++i) {
+    if (!read[i]) {
+      std::fill(out + 3 * i, out + 3 * i + 3, 0.0f);  // black: not blue
+      continue;
+    }
     const std::array<float, 3> l = BalancedAt(image, inputs, i);
     const std::array<float, 3> e = options.display_encoded ? DisplayEncode(l) : l;
     std::copy(e.begin(), e.end(), out + 3 * i);
@@ -218,7 +223,15 @@ SkyMask ComputeColourSkyMask(const LinearImage& radiance, const MaskInputs& inpu
 
   const std::vector<std::uint8_t> overexposed = OverexposedPixels(radiance);
   const std::vector<std::uint8_t> bloom = GrowOverexposure(overexposed, w, h, options.bloom_radius_px);
-  const std::vector<std::uint8_t> blue = BlueSkyPixels(radiance, inputs, options.blue_sky);
+  // Eq. 2 is read (labels, closing, the regime's counts) only where a ray above the horizon
+  // meets a pixel not overexposed.
+  std::vector<std::uint8_t> read(n, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool no_ray_or_below =
+        !inputs.elevation_deg.empty() && !(static_cast<double>(inputs.elevation_deg[i]) >= options.horizon_deg);
+    read[i] = !no_ray_or_below && !overexposed[i];
+  }
+  const std::vector<std::uint8_t> blue = BlueSkyPixels(radiance, inputs, options.blue_sky, read);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       MaskReason reason = MaskReason::kNone;
