@@ -25,6 +25,7 @@ struct RunArgs {
   std::string fit_starts;
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
+  std::optional<double> lidar_voxel_m;
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
   bool exact_miss_rules = false;
@@ -43,6 +44,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   }
   if (a.rays_per_pixel) o.rays_per_pixel = *a.rays_per_pixel;
   if (a.coarse_step_px) o.coarse_step_px = *a.coarse_step_px;
+  if (a.lidar_voxel_m) o.lidar_voxel_m = *a.lidar_voxel_m;
   if (a.cast_below_horizon) o.cast_below_horizon = true;
   if (a.cast_skyless_images) o.cast_skyless_images = true;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
@@ -95,6 +97,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--coarse-step", args->coarse_step_px,
                   "Fused masks: cast every N-th pixel, then refine near label boundaries; "
                   "1..32, 1 = every pixel (balanced 4)");
+  cmd->add_option("--lidar-voxel", args->lidar_voxel_m,
+                  "Fused masks: lidar thinned to one point per voxel of this edge, metres, before "
+                  "the discs are made; 0..1, 0 = every point (balanced 0)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,

@@ -1,5 +1,9 @@
 // Crs text forms and the conversion of source coordinates into the ENU world frame.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -115,12 +119,26 @@ Eigen::Vector3d EnuFromCrs(const EnuFrame& frame, const Crs& crs, const Eigen::V
 void EnuFromCrs(const EnuFrame& frame, const Crs& crs, std::span<const Eigen::Vector3d> in,
                 double height_offset_m, std::vector<Eigen::Vector3d>& out) {
   out.resize(in.size());
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    try {
-      out[i] = EnuFromCrs(frame, crs, in[i], height_offset_m);
-    } catch (const InputError& e) {
-      throw InputError("point " + std::to_string(i) + ": " + e.what());
+  // Points are independent and written by index; the message names the first bad point, as
+  // a serial loop would, whatever the threads.
+  std::atomic<std::size_t> first_bad{in.size()};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, in.size(), 8192), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      try {
+        out[i] = EnuFromCrs(frame, crs, in[i], height_offset_m);
+      } catch (const InputError&) {
+        std::size_t seen = first_bad.load();
+        while (i < seen && !first_bad.compare_exchange_weak(seen, i)) {
+        }
+      }
     }
+  });
+  const std::size_t bad = first_bad.load();
+  if (bad == in.size()) return;
+  try {
+    EnuFromCrs(frame, crs, in[bad], height_offset_m);
+  } catch (const InputError& e) {
+    throw InputError("point " + std::to_string(bad) + ": " + e.what());
   }
 }
 

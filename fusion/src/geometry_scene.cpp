@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "skydome/core/error.hpp"
+#include "skydome/lidar/point_thinning.hpp"
 
 namespace skydome {
 
@@ -154,15 +157,21 @@ struct Loader {
     for (auto& w : warnings) out.warnings.push_back(std::move(w));
   }
 
-  void AddCloud(const PointCloud& cloud, const std::string& name) {
+  void AddCloud(const PointCloud& read, const std::string& name) {
     std::vector<std::string> warnings;
-    if (cloud.size() == 0) throw InputError(name + ": the point cloud holds no points");
+    if (read.size() == 0) throw InputError(name + ": the point cloud holds no points");
+    std::optional<PointCloud> thinned;
+    if (options.lidar_voxel_m > 0) thinned = ThinToVoxels(read, options.lidar_voxel_m, name);
+    const PointCloud& cloud = thinned ? *thinned : read;
     if (cloud.dropped_non_finite > 0) {
       warnings.push_back(name + ": " + std::to_string(cloud.dropped_non_finite) +
                          " points with non-finite coordinates dropped");
     }
     PointDiscs discs = MakePointDiscs(cloud, options.discs, name);
     AddPointDiscs(out.scene, discs, name);
+    // Room for every point: pages that stay unused are never touched, regrowth copies them all.
+    solid_points.reserve(solid_points.size() + cloud.size());
+    building_points.reserve(building_points.size() + cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const GeometryClass c = discs.classes[i];
       if (c != GeometryClass::kVegetation) solid_points.push_back(cloud.xyz[i]);
@@ -173,6 +182,7 @@ struct Loader {
       }
     }
     out.points += cloud.size();
+    out.points_read += read.size();
     out.discs_oriented += discs.oriented_centres_enu.size();
     out.discs_facing += discs.facing_centres_enu.size();
     out.thin_points += discs.thin_points;
@@ -221,6 +231,12 @@ struct Loader {
   }
 };
 
+void CheckOptions(const SegmentGeometryOptions& options) {
+  options.discs.Check();
+  // The voxel checked before any source is read: a bad value must not pass as a bad source.
+  ThinToVoxels(PointCloud{}, options.lidar_voxel_m, "SegmentGeometryOptions.lidar_voxel_m");
+}
+
 void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_clock::time_point start) {
   // Which geometry came from a point cloud, by its kind (robust to a source that failed halfway).
   for (std::uint32_t id = 0; id < out.scene.geometry_count(); ++id) {
@@ -239,7 +255,7 @@ void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_cloc
 
 SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest, const SegmentGeometryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  options.discs.Check();
+  CheckOptions(options);
   SegmentGeometry out;
   out.scene = RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
                                        .build_threads = options.build_threads});
@@ -268,7 +284,7 @@ SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
                                     const std::vector<PointCloud>& clouds_enu,
                                     const SegmentGeometryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  options.discs.Check();
+  CheckOptions(options);
   SegmentGeometry out;
   out.scene = RayScene(RaySceneOptions{.local_origin_enu = Eigen::Vector3d::Zero(),
                                        .build_threads = options.build_threads});

@@ -2,8 +2,10 @@
 #include "skydome/fusion/reconstruct_options.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "skydome/core/error.hpp"
+#include "skydome/lidar/point_thinning.hpp"
 
 namespace skydome {
 
@@ -81,6 +83,11 @@ void ReconstructOptions::Check() const {
   if (coarse_step_px < 1 || coarse_step_px > 32) {
     throw InputError("--coarse-step " + std::to_string(coarse_step_px) +
                      " is outside 1..32 (1: every pixel cast)");
+  }
+  if (!std::isfinite(lidar_voxel_m) || lidar_voxel_m < 0 || lidar_voxel_m > kMaxThinVoxelM) {
+    std::ostringstream s;
+    s << "--lidar-voxel " << lidar_voxel_m << " is outside 0.." << kMaxThinVoxelM << " m (0: every lidar point kept)";
+    throw InputError(s.str());
   }
   if (min_fit_samples < 6) {
     throw InputError("min_fit_samples must be >= 6 (the Perez model's parameters per channel)");

@@ -79,7 +79,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.pixel_stride_px = o.pixel_stride_px;
   r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
-             o.coarse_miss_rules};
+             o.coarse_miss_rules, o.lidar_voxel_m};
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -201,6 +201,7 @@ class Pipeline {
     go.sources = o_.geometry;
     go.required = o_.masks.has_value();
     go.build_threads = threads_;
+    go.lidar_voxel_m = o_.lidar_voxel_m;
     geometry_.emplace(LoadSegmentGeometry(m_, go));
     for (const std::string& w : geometry_->warnings) report_.warnings.push_back("geometry: " + w);
     if (geometry_->empty()) {
@@ -214,6 +215,7 @@ class Pipeline {
     report_.masks_used = ToString(MaskSource::kFused);
     report_.geometry.sources = ToString(o_.geometry);
     report_.geometry.points = static_cast<long long>(geometry_->points);
+    report_.geometry.points_read = static_cast<long long>(geometry_->points_read);
     report_.geometry.triangles = static_cast<long long>(geometry_->triangles);
     report_.geometry.load_s = geometry_->load_seconds;
   }

@@ -1,6 +1,7 @@
 // Discs from points: k-nearest neighbours by PCL's KdTreeFLANN, normals and curvature by PCL's
 // covariance plane fit (the maths of pcl::NormalEstimation, run here per point in a TBB loop so
-// the result is written by index and does not depend on the thread count).
+// the result is written by index and does not depend on the thread count; the points are
+// visited in Morton order for the caches, which changes no result).
 #include "skydome/lidar/point_discs.hpp"
 
 // KdTreeFLANN compiled here rather than taken from libpcl_kdtree: the same FLANN search, but
@@ -15,12 +16,17 @@
 #include <pcl/point_types.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_scene.hpp"
@@ -175,16 +181,71 @@ std::vector<LineFit> LinesAmong(const PointCloud& cloud, const pcl::PointCloud<p
   return fits;
 }
 
+std::size_t FirstNonFinite(const std::vector<Eigen::Vector3d>& xyz) {
+  std::atomic<std::size_t> first{xyz.size()};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, xyz.size(), 65536), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      if (xyz[i].allFinite()) continue;
+      std::size_t seen = first.load();
+      while (i < seen && !first.compare_exchange_weak(seen, i)) {
+      }
+      return;  // the rest of this range comes later
+    }
+  });
+  return first.load();
+}
+
+Eigen::AlignedBox3d BoundsOf(const std::vector<Eigen::Vector3d>& xyz) {
+  // min and max are exact, so the split over threads does not show in the result.
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, xyz.size(), 65536), Eigen::AlignedBox3d(),
+      [&](const auto& range, Eigen::AlignedBox3d box) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) box.extend(xyz[i]);
+        return box;
+      },
+      [](Eigen::AlignedBox3d a, const Eigen::AlignedBox3d& b) { return a.extend(b); });
+}
+
+/// The 21 low bits of v spread to every third bit (bit k to bit 3k).
+std::uint64_t SpreadBits21(std::uint64_t v) {
+  v &= 0x1FFFFF;
+  v = (v | v << 32) & 0x1F00000000FFFFull;
+  v = (v | v << 16) & 0x1F0000FF0000FFull;
+  v = (v | v << 8) & 0x100F00F00F00F00Full;
+  v = (v | v << 4) & 0x10C30C30C30C30C3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+/// Point indices along the Z-order (Morton) curve over `box`, 2^21 steps per axis; ties (one
+/// cell) in index order, so the order is one whatever the threads.
+std::vector<std::uint32_t> MortonOrder(const std::vector<Eigen::Vector3d>& xyz, const Eigen::AlignedBox3d& box) {
+  const Eigen::Vector3d size = box.sizes().cwiseMax(1e-9);
+  const Eigen::Vector3d steps = Eigen::Vector3d::Constant(double((1 << 21) - 1)).cwiseQuotient(size);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(xyz.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, xyz.size(), 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const Eigen::Vector3d c = (xyz[i] - box.min()).cwiseProduct(steps);
+      const auto cell = [&](int a) { return static_cast<std::uint64_t>(std::clamp(c[a], 0.0, double((1 << 21) - 1))); };
+      keyed[i] = {SpreadBits21(cell(0)) | SpreadBits21(cell(1)) << 1 | SpreadBits21(cell(2)) << 2,
+                  static_cast<std::uint32_t>(i)};
+    }
+  });
+  tbb::parallel_sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(xyz.size());
+  for (std::size_t r = 0; r < keyed.size(); ++r) order[r] = keyed[r].second;
+  return order;
+}
+
 }  // namespace
 
 PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options,
                           std::string_view source) {
   options.Check();
   const std::size_t n = cloud.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!cloud.xyz[i].allFinite()) {
-      throw InputError(std::string(source) + ": non-finite coordinate at point " + std::to_string(i));
-    }
+  const std::size_t bad = FirstNonFinite(cloud.xyz);
+  if (bad < n) {
+    throw InputError(std::string(source) + ": non-finite coordinate at point " + std::to_string(bad));
   }
   const bool classes_given = options.use_las_classes && cloud.has_classes();
   if (classes_given && cloud.las_class.size() != n) {
@@ -200,15 +261,16 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
   if (n == 0) return out;
 
   // Float coordinates relative to the centre of the bounds (PCL works in float).
-  Eigen::AlignedBox3d box;
-  for (const auto& p : cloud.xyz) box.extend(p);
+  const Eigen::AlignedBox3d box = BoundsOf(cloud.xyz);
   const Eigen::Vector3d centre = box.center();
   auto pcl_cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pcl_cloud->resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f q = (cloud.xyz[i] - centre).cast<float>();
-    (*pcl_cloud)[i] = pcl::PointXYZ(q.x(), q.y(), q.z());
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const Eigen::Vector3f q = (cloud.xyz[i] - centre).cast<float>();
+      (*pcl_cloud)[i] = pcl::PointXYZ(q.x(), q.y(), q.z());
+    }
+  });
 
   std::vector<LocalShape> shapes(n);
   // Lines of the thin-structure rule: without classes every point may be thin, and its
@@ -219,14 +281,21 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
   if (n >= 3) {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     tree.setSortedResults(true);
-    tree.setInputCloud(pcl_cloud);
+    std::vector<std::uint32_t> query_order;
+    // The tree (one thread in FLANN) and the query order at once.
+    tbb::parallel_invoke([&] { tree.setInputCloud(pcl_cloud); },
+                         [&] { query_order = MortonOrder(cloud.xyz, box); });
     const int k_spacing = std::min<int>(options.spacing_neighbours, static_cast<int>(n) - 1);
     const int k_query = std::max(k_spacing + 1, std::min<int>(options.normal_neighbours, static_cast<int>(n)));
+    // Queries in space-filling-curve order, so that neighbouring queries walk the same tree
+    // nodes and points while they are in cache; each query's result is its own (the tree does
+    // not change), written by index: the same discs as in cloud order.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
       pcl::Indices indices;
       std::vector<float> sq_distances;
       std::vector<std::size_t> members;
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      for (std::size_t r = range.begin(); r != range.end(); ++r) {
+        const std::size_t i = query_order[r];
         const int found = tree.nearestKSearch((*pcl_cloud)[i], k_query, indices, sq_distances);
         // indices[0] is the point itself (distance 0) or a duplicate of it: both count as 0.
         double sum = 0;

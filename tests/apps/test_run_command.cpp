@@ -347,7 +347,8 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
       {"--preset quick", "fast, balanced, accurate"}, {"--masks geometry", "colour, fused"},
       {"--threads -2", ""},                          {"--coarse-step 0", "1..32"},
       {"--rays-per-pixel 3", "1, 4, 9"},             {"--fit-starts some", "all, clear"},
-      {"--fit-per-cell 0", "1..4096"},
+      {"--fit-per-cell 0", "1..4096"},              {"--lidar-voxel 2", "0..1 m"},
+      {"--lidar-voxel -0.5", "0..1 m"},
   };
   for (const auto& [option, valid] : cases) {
     const CliRun bad = RunCli("run " + seg + " -o " + out.string() + " " + option);

@@ -2,6 +2,7 @@
 // small (uncovered share 1 - pi r^2 / s^2), a crown's transmission (Beer-Lambert over a ball),
 // vegetation from the shape where classes are absent, thin structures as wide as they are.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
 #include "skydome/lidar/point_discs.hpp"
+#include "skydome/lidar/point_thinning.hpp"
 #include "skydome/lidar/ray_caster.hpp"
 
 namespace skydome {
@@ -273,6 +275,101 @@ TEST(PointDiscs, AThinWireGetsTheFloorRadius) {
     EXPECT_EQ(discs.thin[i], 1u);
     EXPECT_NEAR(discs.radius_m[i], 0.02, 1e-6);  // min_radius_m, above a = 0.015
   }
+}
+
+
+// A cloud without distance ties (random points on a noisy wall and in a crown), so that every
+// point's neighbours are one set in one order however the search visits them.
+PointCloud TieFreeCloud() {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  PointCloud c;
+  for (int i = 0; i < 6000; ++i) {
+    c.xyz.emplace_back(-3 + 6 * u(rng), 15 + noise(rng), 6 * u(rng));
+    c.las_class.push_back(6);
+  }
+  const PointCloud crown = test::Crown({0, 12, 4}, 1.5, 1500, 23, /*classes=*/false);
+  c.xyz.insert(c.xyz.end(), crown.xyz.begin(), crown.xyz.end());
+  c.las_class.clear();  // the shape decides: the features are exercised too
+  return c;
+}
+
+template <class T>
+void ExpectPermuted(const std::vector<T>& a, const std::vector<T>& b, const std::vector<std::size_t>& perm,
+                    const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  std::size_t differ = 0;
+  for (std::size_t r = 0; r < perm.size(); ++r) differ += !(b[r] == a[perm[r]]);
+  EXPECT_EQ(differ, 0u) << what;
+}
+
+TEST(PointDiscs, SpacingIsTheMeanDistanceToTheEightNearestByBruteForce) {
+  const PointCloud c = TieFreeCloud();
+  const PointDiscs d = MakePointDiscs(c);
+  // Every 37th point against all others, in double.
+  for (std::size_t i = 0; i < c.size(); i += 37) {
+    std::vector<double> dist;
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      if (j != i) dist.push_back((c.xyz[j] - c.xyz[i]).norm());
+    }
+    std::partial_sort(dist.begin(), dist.begin() + 8, dist.end());
+    double mean = 0;
+    for (int k = 0; k < 8; ++k) mean += dist[k] / 8;
+    EXPECT_NEAR(d.spacing_m[i], mean, 2e-6 + 1e-5 * mean) << i;
+  }
+}
+
+TEST(PointDiscs, TheSameDiscsWhateverTheThreadsAndTheInputOrder) {
+  const PointCloud c = TieFreeCloud();
+  PointDiscs one, two;
+  tbb::task_arena(1).execute([&] { one = MakePointDiscs(c); });
+  tbb::task_arena(2).execute([&] { two = MakePointDiscs(c); });
+  std::vector<std::size_t> identity(c.size());
+  for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = i;
+  ExpectPermuted(one.spacing_m, two.spacing_m, identity, "spacing, 1 and 2 threads");
+  ExpectPermuted(one.curvature, two.curvature, identity, "curvature, 1 and 2 threads");
+  EXPECT_EQ(one.oriented_normals, two.oriented_normals);
+  EXPECT_EQ(one.facing_centres_enu, two.facing_centres_enu);
+  // Shuffled and sorted (by x) input: each point's disc is the one it had in cloud order.
+  std::vector<std::size_t> shuffled = identity, by_x = identity;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(5));
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return c.xyz[a].x() < c.xyz[b].x(); });
+  for (const auto* perm : {&shuffled, &by_x}) {
+    PointCloud p;
+    for (std::size_t i : *perm) p.xyz.push_back(c.xyz[i]);
+    const PointDiscs d = MakePointDiscs(p);
+    ExpectPermuted(one.spacing_m, d.spacing_m, *perm, "spacing");
+    ExpectPermuted(one.radius_m, d.radius_m, *perm, "radius");
+    ExpectPermuted(one.curvature, d.curvature, *perm, "curvature");
+    ExpectPermuted(one.classes, d.classes, *perm, "class");
+    EXPECT_EQ(one.oriented_centres_enu.size(), d.oriented_centres_enu.size());
+    EXPECT_EQ(one.vegetation_from_shape, d.vegetation_from_shape);
+  }
+}
+
+TEST(PointDiscs, AThinnedPlaneGetsTheSpacingAndRadiusOfTheVoxel) {
+  // A 2 cm grid on a 6 x 6 m wall thinned to 10 cm voxels keeps the point nearest each voxel's
+  // centre: a 10 cm grid again, so spacing (4 + 4 sqrt 2) / 8 x 0.1 m and radius 0.85 x that.
+  const PointCloud fine = test::WallGrid(-2.995, 2.995, 0.005, 5.995, 15.005, 0.02);
+  SegmentGeometryOptions o;
+  o.sources = GeometrySources::kLidar;
+  o.lidar_voxel_m = 0.1;
+  const SegmentGeometry g = MakeSegmentGeometry({}, {fine}, o);
+  EXPECT_EQ(g.points_read, 300u * 300u);
+  EXPECT_EQ(g.points, 60u * 60u);
+  const double spacing = (4.0 + 4.0 * kSqrt2) / 8.0 * 0.1;
+  EXPECT_NEAR(g.median_spacing_m, spacing, 1e-5);
+  EXPECT_GT(g.discs_oriented, g.points * 9 / 10);
+  // The thinned wall still stops every ray (discs of 1.03 x the 10 cm step).
+  EXPECT_EQ(MissShare(g, -2.5, 2.5, 0.5, 5.5, 20000, 4), 0.0);
+  // The radius: the discs of the thinned cloud directly.
+  const PointDiscs d = MakePointDiscs(ThinToVoxels(fine, 0.1));
+  std::vector<float> r = d.radius_m;
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  EXPECT_NEAR(r[r.size() / 2], 0.85 * spacing, 1e-5);
+  o.lidar_voxel_m = -1;
+  EXPECT_THROW(MakeSegmentGeometry({}, {fine}, o), InputError);
 }
 
 TEST(PointDiscs, BadInputIsRefused) {

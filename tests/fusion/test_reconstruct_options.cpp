@@ -1,6 +1,8 @@
 // Presets, --masks and the options' checks.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/reconstruct_options.hpp"
 
@@ -108,6 +110,17 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
   o = {};
   o.coarse_step_px = 32;
   EXPECT_NO_THROW(o.Check());
+  o = {};
+  o.lidar_voxel_m = 1.5;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--lidar-voxel 1.5 is outside 0..1 m"), std::string::npos);
+  o.lidar_voxel_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--lidar-voxel nan"), std::string::npos);
+  o.lidar_voxel_m = -0.01;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("outside 0..1 m"), std::string::npos);
+  for (double ok : {0.0, 0.05, 1.0}) {
+    o.lidar_voxel_m = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
 }
 
 }  // namespace

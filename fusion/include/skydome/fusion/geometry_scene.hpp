@@ -38,6 +38,10 @@ struct SegmentGeometryOptions {
   SourceEnuOptions enu;
   /// Threads for the BVH build; 0 = TBB's default.
   int build_threads = 0;
+  /// Point clouds thinned to one point per voxel of this edge, metres, before the discs are
+  /// made (ThinToVoxels, lidar/point_thinning.hpp); 0 keeps every point. 0..kMaxThinVoxelM.
+  /// Default 0.
+  double lidar_voxel_m = 0.0;
 };
 
 /// The solid lidar points' heights on a coarse horizontal grid, for the lidar trust rule.
@@ -96,6 +100,7 @@ struct SegmentGeometry {
   std::vector<std::string> warnings;     ///< sources dropped, CRS notes, degenerate triangles
   std::size_t points = 0, discs_oriented = 0, discs_facing = 0, triangles = 0;
   std::size_t thin_points = 0, thin_discs = 0;  ///< PointDiscs::thin_points, thin_discs
+  std::size_t points_read = 0;           ///< lidar points in the sources, before the thinning
   double median_spacing_m = 0.0;
   double load_seconds = 0.0;
 

@@ -156,6 +156,7 @@ struct StageTiming {
 struct GeometryReport {
   std::string sources;             ///< "lidar", "city", "both"; empty: no fused masks
   long long points = 0, triangles = 0;
+  long long points_read = 0;  ///< lidar points in the sources; `points` after the thinning
   double load_s = 0;               ///< reading, discs, BVH
   long long rays = 0;              ///< over all images
   double cast_s = 0;               ///< casting time summed over images
@@ -177,6 +178,7 @@ struct KnobsReport {
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
   bool coarse_miss_rules = true;
+  double lidar_voxel_m = 0;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
