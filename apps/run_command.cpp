@@ -99,7 +99,7 @@ void AddRunCommand(CLI::App& app) {
                   "1..32, 1 = every pixel (balanced 4)");
   cmd->add_option("--lidar-voxel", args->lidar_voxel_m,
                   "Fused masks: lidar thinned to one point per voxel of this edge, metres, before "
-                  "the discs are made; 0..1, 0 = every point (balanced 0)");
+                  "the discs are made; 0..1, 0 = every point (balanced 0, fast 0.1)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,

@@ -50,6 +50,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.fit_all_starts = false;
       o.rays_per_pixel = 1;
       o.coarse_step_px = 8;
+      o.lidar_voxel_m = 0.1;
       break;
     case Preset::kBalanced:
       break;

@@ -81,6 +81,9 @@ TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
   EXPECT_EQ(fast.coarse_step_px, 8);
   EXPECT_EQ(balanced.coarse_step_px, 4);
   EXPECT_EQ(accurate.coarse_step_px, 1);
+  EXPECT_EQ(fast.lidar_voxel_m, 0.1);
+  EXPECT_EQ(balanced.lidar_voxel_m, 0.0);
+  EXPECT_EQ(accurate.lidar_voxel_m, 0.0);
   for (const ReconstructOptions& o : {fast, balanced, accurate}) {
     EXPECT_FALSE(o.cast_below_horizon);  // the savings are on in every preset
     EXPECT_FALSE(o.cast_skyless_images);

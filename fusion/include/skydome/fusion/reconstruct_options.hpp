@@ -72,7 +72,7 @@ struct ReconstructOptions {
   /// the geometry (default false: such an image gets its colour mask and no rays).
   bool cast_skyless_images = false;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
-  /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0 (fast 0,
+  /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0 (fast 0.1,
   /// accurate 0).
   double lidar_voxel_m = 0.0;
   /// The Perez fit is made only with at least this many blue-sky samples of reliable images
