@@ -7,13 +7,14 @@
 
 namespace skydome::fusion_internal {
 
-double CensoredMedianBrightness(const SkyMask& colour, const GeometryLabels& geometry, GeometryLabel label,
-                                const LinearImage& radiance, const std::array<double, 3>& white_balance,
-                                std::size_t min_pixels) {
+double MedianBrightness(const SkyMask& colour, const GeometryLabels& geometry, GeometryLabel label,
+                        const LinearImage& radiance, const std::array<double, 3>& white_balance,
+                        std::size_t min_pixels, bool censored) {
   std::vector<double> v;
   for (std::size_t i = 0; i < geometry.labels.size(); ++i) {
     if (static_cast<GeometryLabel>(geometry.labels[i]) != label) continue;
-    if (static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom) continue;
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    if (reason == MaskReason::kBloom || (!censored && reason == MaskReason::kOverexposed)) continue;
     const float* p = &radiance.rgb[3 * i];
     double hi = 0.0;
     for (int c = 0; c < 3; ++c) hi = std::max(hi, std::max(0.0, double{p[c]}) * white_balance[c]);

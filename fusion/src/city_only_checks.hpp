@@ -16,12 +16,13 @@
 namespace skydome::fusion_internal {
 
 /// The median brightest white-balanced channel of the pixels the geometry labels `label`,
-/// bloom left out (its values carry a clipped neighbour's spill), the overexposed ones kept at
-/// their stored values: a clipped value is a lower bound of the true one, so the median is
-/// never above the true median. NaN when fewer than `min_pixels` (or none).
-double CensoredMedianBrightness(const SkyMask& colour, const GeometryLabels& geometry, GeometryLabel label,
-                                const LinearImage& radiance, const std::array<double, 3>& white_balance,
-                                std::size_t min_pixels);
+/// bloom left out (its values carry a clipped neighbour's spill). The overexposed ones are left
+/// out too unless `censored`; then they count at their stored values: a clipped value is a lower
+/// bound of the true one, so the median is never above the true median. NaN when fewer than
+/// `min_pixels` (or none).
+double MedianBrightness(const SkyMask& colour, const GeometryLabels& geometry, GeometryLabel label,
+                        const LinearImage& radiance, const std::array<double, 3>& white_balance,
+                        std::size_t min_pixels, bool censored);
 
 /// Per pixel, what the colour says of an open-sky pixel: -1 not counted (not open sky, or
 /// overexposed), 0 implausible as sky, 1 sky by the colour or plausibly sky.

@@ -38,23 +38,6 @@ double RedBlueRatio(const std::array<double, 3>& c) {
   return hi - lo > 1e-9 * hi && hi > 0 ? (c[0] - c[2]) / (hi - lo) : 0.0;
 }
 
-/// The median brightest channel of the image's open-sky pixels that are not overexposed: what
-/// the sky looks like in this image. NaN when fewer than `min_pixels`.
-double OpenSkyReference(const SkyMask& colour, const GeometryLabels& geometry, const LinearImage& radiance,
-                        const FusionOptions& options) {
-  std::vector<double> v;
-  for (std::size_t i = 0; i < geometry.labels.size(); ++i) {
-    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) continue;
-    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
-    if (reason == MaskReason::kOverexposed || reason == MaskReason::kBloom) continue;
-    v.push_back(Brightest(Balanced(radiance, i, options.white_balance)));
-  }
-  if (v.size() < options.open_sky_reference_min_pixels || v.empty()) return std::nan("");
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 }  // namespace
 
 void FusionOptions::Check() const {
@@ -96,10 +79,10 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
       city_only ? options.city_only.min_relative_brightness : options.open_sky_min_relative_brightness;
   double reference = std::nan("");
   if (radiance != nullptr && min_relative_brightness > 0.0) {
-    reference = city_only ? fusion_internal::CensoredMedianBrightness(colour, geometry, GeometryLabel::kOpenSky,
-                                                                      *radiance, options.white_balance,
-                                                                      options.open_sky_reference_min_pixels)
-                          : OpenSkyReference(colour, geometry, *radiance, options);
+    // What the sky looks like in this image; the city-only checks count its clipped part too.
+    reference = fusion_internal::MedianBrightness(colour, geometry, GeometryLabel::kOpenSky, *radiance,
+                                                  options.white_balance, options.open_sky_reference_min_pixels,
+                                                  /*censored=*/city_only);
   }
   auto plausible_sky = [&](std::size_t i, MaskReason reason) {
     if (radiance == nullptr) return true;
@@ -132,9 +115,10 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
   std::vector<std::uint8_t> holds;
   if (city_only) {
     const double walls = options.city_only.min_sky_to_wall > 0.0
-                             ? fusion_internal::CensoredMedianBrightness(colour, geometry, GeometryLabel::kBuilding,
-                                                                         *radiance, options.white_balance,
-                                                                         options.open_sky_reference_min_pixels)
+                             ? fusion_internal::MedianBrightness(colour, geometry, GeometryLabel::kBuilding, *radiance,
+                                                                 options.white_balance,
+                                                                 options.open_sky_reference_min_pixels,
+                                                                 /*censored=*/true)
                              : std::nan("");
     // Sky lights the walls: an image whose "open sky" is far darker than its walls sees a wall.
     local.city_only_darker_than_walls = reference < options.city_only.min_sky_to_wall * walls;
