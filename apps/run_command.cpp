@@ -26,6 +26,7 @@ struct RunArgs {
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
   std::optional<double> lidar_voxel_m;
+  std::optional<int> image_downsample;
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
   bool exact_miss_rules = false;
@@ -45,6 +46,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.rays_per_pixel) o.rays_per_pixel = *a.rays_per_pixel;
   if (a.coarse_step_px) o.coarse_step_px = *a.coarse_step_px;
   if (a.lidar_voxel_m) o.lidar_voxel_m = *a.lidar_voxel_m;
+  if (a.image_downsample) o.image_downsample = *a.image_downsample;
   if (a.cast_below_horizon) o.cast_below_horizon = true;
   if (a.cast_skyless_images) o.cast_skyless_images = true;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
@@ -100,6 +102,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--lidar-voxel", args->lidar_voxel_m,
                   "Fused masks: lidar thinned to one point per voxel of this edge, metres, before "
                   "the discs are made; 0..1, 0 = every point (balanced 0, fast 0.1)");
+  cmd->add_option("--image-downsample", args->image_downsample,
+                  "Process every image at 1/N of its size (N x N blocks averaged; masks written "
+                  "at full size); 1..8 (balanced 1, fast 2)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,

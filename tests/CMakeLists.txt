@@ -6,6 +6,7 @@ set(SKYDOME_FIXTURES_fusion_test_geometry_masks_synth synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_geometry_run synth_clear_small)
 # One name only (gtest discovery passes a single value); run_clear_small itself requires the segment.
 set(SKYDOME_FIXTURES_apps_test_run_command run_clear_small)
+set(SKYDOME_FIXTURES_apps_test_run_downsample run_clear_small)
 set(SKYDOME_FIXTURES_simulation_test_street_light synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_eval_light synth_clear_small)
 set(SKYDOME_FIXTURES_apps_test_run_extremes run_extremes)

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "skydome/core/error.hpp"
+#include "skydome/core/image_downsample.hpp"
 #include "skydome/core/image_io.hpp"
 #include "skydome/core/segment_images.hpp"
 #include "skydome/core/solar_position.hpp"
@@ -30,12 +31,13 @@ const CameraData& CameraOf(const CameraTable& cameras, const ImageEntry& image) 
   return *cameras.at(image.camera);
 }
 
-// Throws InputError (the image is then skipped) when the file cannot be read.
-ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& spec, const CameraData& cam) {
+// Throws InputError (the image is then skipped) when the file cannot be read. `stored` is the
+// manifest's camera, whose size the file has.
+ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
   ImageWorld w;
   w.stored_type = ReadImageInfo(image.path).stored_type;
-  w.radiance = ReadRelativeRadiance(image, spec,
-                                    cam.flat_field ? &*cam.flat_field : nullptr);
+  w.radiance = ReadRelativeRadiance(image, stored, cam.stored_flat_field ? &*cam.stored_flat_field : nullptr);
+  if (cam.downsample > 1) w.radiance = DownsampleBlocks(w.radiance, cam.downsample);
   const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
   w.rays_world.resize(cam.rays_camera.size());
   for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
@@ -106,6 +108,20 @@ void SunFacts(const SegmentManifest& manifest, const ImageEntry& image, const Ca
   }
 }
 
+// The colour tests' radii are the paper's, in pixels of the stored image: at 1/F of its size
+// they cover the same angles at 1/F of the pixels (at least one where they were on).
+MaskSettings MaskSettingsAt(const MaskSettings& stored_size, int downsample) {
+  MaskSettings s = stored_size;
+  if (downsample == 1) return s;
+  const auto scaled = [downsample](int radius_px) {
+    return radius_px > 0 ? std::max(1, static_cast<int>(std::lround(static_cast<double>(radius_px) / downsample))) : 0;
+  };
+  s.colour.bloom_radius_px = scaled(s.colour.bloom_radius_px);
+  s.colour.morphology.opening_radius_px = scaled(s.colour.morphology.opening_radius_px);
+  s.colour.morphology.closing_radius_px = scaled(s.colour.morphology.closing_radius_px);
+  return s;
+}
+
 // The geometry part of `mask` (its labels moved out), for a second pass.
 ImageMask GeometryPart(ImageMask& mask) {
   ImageMask kept;
@@ -116,25 +132,31 @@ ImageMask GeometryPart(ImageMask& mask) {
 
 }  // namespace
 
-CameraTable PrepareCameras(const SegmentManifest& manifest) {
+CameraTable PrepareCameras(const SegmentManifest& manifest, int downsample) {
   CameraTable table;
-  for (const auto& [name, spec] : manifest.cameras) {
-    auto data = std::make_unique<CameraData>(Camera::Create(spec.intrinsics, "cameras." + name));
+  for (const auto& [name, stored] : manifest.cameras) {
+    const std::string where = "cameras." + name;
+    const int factor = stored.intrinsics.model == CameraModel::kEquirectangular ? 1 : downsample;
+    CameraSpec spec = stored;
+    spec.intrinsics = DownsampledIntrinsics(stored.intrinsics, factor, where);
+    Camera camera = Camera::Create(spec.intrinsics, where);
+    auto data = std::make_unique<CameraData>(std::move(spec), std::move(camera));
+    data->downsample = factor;
     data->camera.UnprojectImage(data->rays_camera, data->valid);
     std::vector<Eigen::Vector3f> rays_float(data->rays_camera.size());
     for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data->rays_camera[i].cast<float>();
-    data->solid_angle_sr = PixelSolidAnglesSr(rays_float, spec.intrinsics.width_px,
-                                              spec.intrinsics.height_px, data->valid);
-    if (!spec.flat_field.empty()) {
-      data->flat_field = LoadFlatField(spec.flat_field);
-      if (data->flat_field->width_px != spec.intrinsics.width_px ||
-          data->flat_field->height_px != spec.intrinsics.height_px) {
-        throw InputError("cameras." + name + ".flat_field: " + spec.flat_field.string() + " is " +
-                         std::to_string(data->flat_field->width_px) + " x " +
-                         std::to_string(data->flat_field->height_px) + " but the camera is " +
-                         std::to_string(spec.intrinsics.width_px) + " x " +
-                         std::to_string(spec.intrinsics.height_px));
+    data->solid_angle_sr = PixelSolidAnglesSr(rays_float, data->spec.intrinsics.width_px,
+                                              data->spec.intrinsics.height_px, data->valid);
+    if (!stored.flat_field.empty()) {
+      FlatField flat = LoadFlatField(stored.flat_field);
+      if (flat.width_px != stored.intrinsics.width_px || flat.height_px != stored.intrinsics.height_px) {
+        throw InputError(where + ".flat_field: " + stored.flat_field.string() + " is " +
+                         std::to_string(flat.width_px) + " x " + std::to_string(flat.height_px) +
+                         " but the camera is " + std::to_string(stored.intrinsics.width_px) + " x " +
+                         std::to_string(stored.intrinsics.height_px));
       }
+      data->flat_field = DownsampleBlocks(flat, factor);
+      data->stored_flat_field = std::move(flat);
     }
     table.emplace(name, std::move(data));
   }
@@ -145,19 +167,20 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
                          const CameraTable& cameras, const ImageStageSettings& settings,
                          const ImageMask* earlier) {
   const ImageEntry& image = manifest.images[index];
-  const CameraSpec& spec = manifest.cameras.at(image.camera);
+  const CameraSpec& stored = manifest.cameras.at(image.camera);
   const CameraData& cam = CameraOf(cameras, image);
+  const CameraSpec& spec = cam.spec;
   ImageResult result;
   ImageReport& r = result.report;
   r.file = image.file;
   r.camera = image.camera;
-  r.width_px = spec.intrinsics.width_px;
-  r.height_px = spec.intrinsics.height_px;
+  r.width_px = stored.intrinsics.width_px;
+  r.height_px = stored.intrinsics.height_px;
   SunFacts(manifest, image, spec, r);
 
   ImageWorld world;
   try {
-    world = ReadImageWorld(image, spec, cam);
+    world = ReadImageWorld(image, stored, cam);
   } catch (const InputError& e) {
     r.warnings.push_back(std::string("skipped: cannot be read: ") + e.what());
     return result;
@@ -176,7 +199,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   context.rays_camera = cam.rays_camera;
   context.elevation_deg = elevation;
   context.earlier = earlier;
-  ImageMask mask = ComputeImageMask(context, settings.mask);
+  ImageMask mask = ComputeImageMask(context, MaskSettingsAt(settings.mask, cam.downsample));
   if (settings.keep_geometry && mask.used == MaskSource::kFused) result.geometry_pass = GeometryPart(mask);
   // The fused -> colour fallback is the whole run's, said once in the report's warnings.
   if (mask.used == settings.mask.source) {
@@ -195,6 +218,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   result.overexposed_above_horizon = static_cast<long long>(
       mask.mask.reason_counts[static_cast<int>(MaskReason::kOverexposed)]);
   result.labels = std::move(mask.mask.labels);
+  result.labels_downsample = cam.downsample;
   result.open_sky_pixels = static_cast<long long>(mask.open_sky_pixels);
   result.clipped_open_sky_pixels = static_cast<long long>(mask.clipped_open_sky_px.size());
   result.clipped_sky = SubsampleEvenlyOverDome(
@@ -223,12 +247,12 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
                             const CameraTable& cameras, const ImageStageSettings& settings,
                             const ImageResult& phase_one, const SkyModelRgb& model) {
   const ImageEntry& image = manifest.images[index];
-  const CameraSpec& spec = manifest.cameras.at(image.camera);
   const CameraData& cam = CameraOf(cameras, image);
+  const CameraSpec& spec = cam.spec;
   VeilResult result;
   ImageWorld world;
   try {
-    world = ReadImageWorld(image, spec, cam);
+    world = ReadImageWorld(image, manifest.cameras.at(image.camera), cam);
   } catch (const InputError& e) {
     throw ProcessingError(image.file + ": read in the first pass, not in the veil pass (was it "
                           "changed during the run?): " + e.what());

@@ -24,18 +24,24 @@ namespace skydome::fusion_internal {
 /// A camera's rays in its own frame and pixel solid angles (both independent of the pose), and
 /// its flat-field: computed once per camera. The rays are kept in double, as the geometry labels
 /// take them (the world rays of the colour tests are their float casts, as before).
+/// With --image-downsample F > 1 every image is processed at 1/F of its size: `spec` and
+/// `camera` are then those of the downsampled image (image_downsample.hpp).
 struct CameraData {
-  explicit CameraData(Camera c) : camera(std::move(c)) {}
+  CameraData(CameraSpec s, Camera c) : spec(std::move(s)), camera(std::move(c)) {}
+  CameraSpec spec;  ///< the manifest's, with the intrinsics of the processed image
   Camera camera;
+  int downsample = 1;
   std::vector<Eigen::Vector3d> rays_camera;
   std::vector<std::uint8_t> valid;
   std::vector<float> solid_angle_sr;
-  std::optional<FlatField> flat_field;
+  std::optional<FlatField> stored_flat_field;  ///< at the image's size, applied when reading
+  std::optional<FlatField> flat_field;         ///< at the processed size, for the colour tests
 };
 using CameraTable = std::map<std::string, std::unique_ptr<CameraData>>;
 
-/// Loads the flat-fields (InputError naming the camera on a bad one) and computes the rays.
-CameraTable PrepareCameras(const SegmentManifest& manifest);
+/// Loads the flat-fields (InputError naming the camera on a bad one) and computes the rays, at
+/// 1/`downsample` of each camera's size.
+CameraTable PrepareCameras(const SegmentManifest& manifest, int downsample = 1);
 
 struct ImageStageSettings {
   MaskSettings mask;
@@ -50,7 +56,8 @@ struct ImageStageSettings {
 
 struct ImageResult {
   ImageReport report;
-  std::vector<std::uint8_t> labels;
+  std::vector<std::uint8_t> labels;  ///< at the processed size (CameraData::spec)
+  int labels_downsample = 1;         ///< the image's size over the labels' (CameraData::downsample)
   long long lit_pixels = 0;         ///< for the colour regime switch (SkyMask)
   long long blue_light_pixels = 0;
   long long overexposed_above_horizon = 0;  ///< for the failure line when no sky is left

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "skydome/core/error.hpp"
+#include "skydome/core/image_downsample.hpp"
 #include "skydome/lidar/point_thinning.hpp"
 
 namespace skydome {
@@ -51,6 +52,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.rays_per_pixel = 1;
       o.coarse_step_px = 8;
       o.lidar_voxel_m = 0.1;
+      o.image_downsample = 2;
       break;
     case Preset::kBalanced:
       break;
@@ -89,6 +91,10 @@ void ReconstructOptions::Check() const {
     std::ostringstream s;
     s << "--lidar-voxel " << lidar_voxel_m << " is outside 0.." << kMaxThinVoxelM << " m (0: every lidar point kept)";
     throw InputError(s.str());
+  }
+  if (image_downsample < 1 || image_downsample > kMaxImageDownsample) {
+    throw InputError("--image-downsample " + std::to_string(image_downsample) + " is outside 1.." +
+                     std::to_string(kMaxImageDownsample) + " (1: every image at its own size)");
   }
   if (min_fit_samples < 6) {
     throw InputError("min_fit_samples must be >= 6 (the Perez model's parameters per channel)");

@@ -12,6 +12,7 @@
 
 #include "image_stage.hpp"
 #include "skydome/core/error.hpp"
+#include "skydome/core/image_downsample.hpp"
 #include "skydome/core/solar_position.hpp"
 #include "skydome/fusion/sky_model_choice.hpp"
 #include "skydome/segmentation/sky_regime.hpp"
@@ -79,7 +80,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.pixel_stride_px = o.pixel_stride_px;
   r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
-             o.coarse_miss_rules, o.lidar_voxel_m};
+             o.coarse_miss_rules, o.lidar_voxel_m,     o.image_downsample};
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -223,7 +224,12 @@ class Pipeline {
   /// False when no dome can be made (the report says why).
   bool Images() {
     Stage stage("images", report_, progress_);
-    cameras_ = fusion_internal::PrepareCameras(m_);
+    cameras_ = fusion_internal::PrepareCameras(m_, o_.image_downsample);
+    for (const auto& [name, camera] : cameras_) {
+      if (camera->downsample == o_.image_downsample) continue;
+      report_.warnings.push_back("--image-downsample " + std::to_string(o_.image_downsample) + ": cameras." + name +
+                                 " is equirectangular and is processed at its own size");
+    }
     LoadGeometry();
     settings_.keep_geometry = settings_.mask.source == MaskSource::kFused;
     one_ = RunImages(m_, cameras_, settings_, threads_);
@@ -250,7 +256,10 @@ class Pipeline {
       if (r.processed) {
         ++processed;
         if (!r.affected) r.veil.note = "reliable: not corrected";
-        rec_.masks.push_back({r.file, r.width_px, r.height_px, image.labels});
+        rec_.masks.push_back({r.file, r.width_px, r.height_px,
+                              image.labels_downsample == 1
+                                  ? image.labels
+                                  : UpsampleLabels(image.labels, image.labels_downsample, r.width_px, r.height_px)});
       }
       choice_.sky_pixels += r.sky_pixels;
       choice_.blue_sky_pixels += r.blue_sky_pixels;

@@ -75,6 +75,10 @@ struct ReconstructOptions {
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0 (fast 0.1,
   /// accurate 0).
   double lidar_voxel_m = 0.0;
+  /// Every image processed at 1/F of its size (F x F blocks averaged, the camera's intrinsics
+  /// scaled: image_downsample.hpp): masks, rays, samples and the veil pass all cost about 1/F^2.
+  /// The masks are written back at the image's size. 1..8. balanced 1 (fast 2, accurate 1).
+  int image_downsample = 1;
   /// The Perez fit is made only with at least this many blue-sky samples of reliable images
   /// after subsampling (the model has 6 parameters per channel). Default 60.
   int min_fit_samples = 60;

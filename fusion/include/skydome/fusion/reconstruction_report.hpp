@@ -179,6 +179,7 @@ struct KnobsReport {
   bool cast_skyless_images = false;
   bool coarse_miss_rules = true;
   double lidar_voxel_m = 0;
+  int image_downsample = 1;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

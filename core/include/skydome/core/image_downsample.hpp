@@ -1,0 +1,44 @@
+#pragma once
+// Images and cameras at 1/F of their size (`skydome run --image-downsample F`): each F x F block
+// of pixels becomes one pixel, the mean of the block, and the camera is the one whose pixels those
+// blocks are. The per-image work then costs about 1/F^2; the masks go back to the image's size.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skydome/core/camera_intrinsics.hpp"
+#include "skydome/core/linear_image.hpp"
+#include "skydome/core/radiometry.hpp"
+
+namespace skydome {
+
+inline constexpr int kMaxImageDownsample = 8;
+
+/// The downsampled size: floor(W / F) x floor(H / F). The last W mod F columns and H mod F rows
+/// belong to no block.
+int DownsampledSize(int full_px, int factor);
+
+/// The intrinsics of the downsampled image. Pixel (x', y') is the block whose centre at full size
+/// is (F x' + (F - 1) / 2, F y' + (F - 1) / 2) (OpenCV's convention: pixel centres at integers),
+/// so fx' = fx / F, fy' = fy / F, cx' = (cx - (F - 1) / 2) / F, cy' likewise; the distortion,
+/// applied to normalised coordinates, is unchanged. Throws InputError naming `where` (e.g.
+/// "cameras.left") for F outside 1..kMaxImageDownsample, an image smaller than F, or an
+/// equirectangular image with F > 1 (its pixel centres span the poles and both 180° columns
+/// inclusive, so its blocks are not the pixels of a smaller equirectangular image).
+CameraIntrinsics DownsampledIntrinsics(const CameraIntrinsics& full, int factor, const std::string& where);
+
+/// Block means of every channel (OpenCV's area resampling, which at an integer factor is the
+/// block mean). A block with any channel clipped in any pixel is clipped in that channel: its mean
+/// is then a lower bound, as a clipped pixel's value is. Factor 1 returns a copy.
+LinearImage DownsampleBlocks(const LinearImage& full, int factor);
+
+/// The flat-field's block means, for the downsampled pixels.
+FlatField DownsampleBlocks(const FlatField& full, int factor);
+
+/// Per-pixel labels of the downsampled image back at full size: every pixel of a block takes the
+/// block's label, the pixels of no block get 0 (not sky). Throws std::invalid_argument when
+/// `labels` is not DownsampledSize(full_width) x DownsampledSize(full_height).
+std::vector<std::uint8_t> UpsampleLabels(const std::vector<std::uint8_t>& labels, int factor, int full_width_px,
+                                         int full_height_px);
+
+}  // namespace skydome

@@ -1,0 +1,96 @@
+// Images and cameras at 1/F of their size (image_downsample.hpp).
+#include "skydome/core/image_downsample.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "skydome/core/error.hpp"
+
+namespace skydome {
+namespace {
+
+// The block means of an interleaved float image of `channels` channels.
+std::vector<float> BlockMeans(const std::vector<float>& values, int width, int height, int channels, int factor) {
+  const int w = DownsampledSize(width, factor);
+  const int h = DownsampledSize(height, factor);
+  // OpenCV reads the buffer without copying it; the ROI drops the columns and rows of no block.
+  const cv::Mat full(height, width, CV_32FC(channels), const_cast<float*>(values.data()));
+  std::vector<float> out(static_cast<std::size_t>(w) * h * channels);
+  cv::Mat small(h, w, CV_32FC(channels), out.data());
+  cv::resize(full(cv::Rect(0, 0, w * factor, h * factor)), small, small.size(), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+}  // namespace
+
+int DownsampledSize(int full_px, int factor) { return factor >= 1 ? full_px / factor : 0; }
+
+CameraIntrinsics DownsampledIntrinsics(const CameraIntrinsics& full, int factor, const std::string& where) {
+  if (factor < 1 || factor > kMaxImageDownsample) {
+    throw InputError("--image-downsample " + std::to_string(factor) + " is outside 1.." +
+                     std::to_string(kMaxImageDownsample));
+  }
+  if (full.width_px < factor || full.height_px < factor) {
+    throw InputError(where + ": the image, " + std::to_string(full.width_px) + " x " + std::to_string(full.height_px) +
+                     " px, is smaller than --image-downsample " + std::to_string(factor));
+  }
+  if (full.model == CameraModel::kEquirectangular && factor > 1) {
+    throw InputError(where + ": an equirectangular image cannot be downsampled: its pixel centres include both "
+                     "poles and both 180 deg columns, so a block of its pixels is no pixel of a smaller "
+                     "equirectangular image");
+  }
+  CameraIntrinsics small = full;
+  small.width_px = DownsampledSize(full.width_px, factor);
+  small.height_px = DownsampledSize(full.height_px, factor);
+  const double f = factor;
+  const double half_block = (f - 1.0) / 2.0;
+  small.fx_px = full.fx_px / f;
+  small.fy_px = full.fy_px / f;
+  small.cx_px = (full.cx_px - half_block) / f;
+  small.cy_px = (full.cy_px - half_block) / f;
+  return small;
+}
+
+LinearImage DownsampleBlocks(const LinearImage& full, int factor) {
+  if (factor == 1) return full;
+  LinearImage small;
+  small.width_px = DownsampledSize(full.width_px, factor);
+  small.height_px = DownsampledSize(full.height_px, factor);
+  small.rgb = BlockMeans(full.rgb, full.width_px, full.height_px, 3, factor);
+  small.saturated.assign(small.PixelCount(), 0);
+  for (int y = 0; y < small.height_px * factor; ++y) {
+    const std::uint8_t* row = full.saturated.data() + full.PixelIndex(0, y);
+    std::uint8_t* out = small.saturated.data() + small.PixelIndex(0, y / factor);
+    for (int x = 0; x < small.width_px * factor; ++x) out[x / factor] |= row[x];
+  }
+  return small;
+}
+
+FlatField DownsampleBlocks(const FlatField& full, int factor) {
+  if (factor == 1) return full;
+  FlatField small;
+  small.width_px = DownsampledSize(full.width_px, factor);
+  small.height_px = DownsampledSize(full.height_px, factor);
+  small.rgb = BlockMeans(full.rgb, full.width_px, full.height_px, 3, factor);
+  small.source = full.source;
+  return small;
+}
+
+std::vector<std::uint8_t> UpsampleLabels(const std::vector<std::uint8_t>& labels, int factor, int full_width_px,
+                                         int full_height_px) {
+  const int w = DownsampledSize(full_width_px, factor);
+  const int h = DownsampledSize(full_height_px, factor);
+  if (labels.size() != static_cast<std::size_t>(w) * h) {
+    throw std::invalid_argument("UpsampleLabels: " + std::to_string(labels.size()) + " labels for a " +
+                                std::to_string(w) + " x " + std::to_string(h) + " image");
+  }
+  std::vector<std::uint8_t> full(static_cast<std::size_t>(full_width_px) * full_height_px, 0);
+  for (int y = 0; y < h * factor; ++y) {
+    const std::uint8_t* in = labels.data() + static_cast<std::size_t>(y / factor) * w;
+    std::uint8_t* out = full.data() + static_cast<std::size_t>(y) * full_width_px;
+    for (int x = 0; x < w * factor; ++x) out[x] = in[x / factor];
+  }
+  return full;
+}
+
+}  // namespace skydome

@@ -1,0 +1,94 @@
+// `skydome run --image-downsample F` on the synthetic small clear segment: every image processed
+// at 1/F of its size, against the fixture's run at full size (run_clear_small), both scored
+// against the segment's truth by `skydome eval`. The masks stay at the image's size.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "apps/cli_run.hpp"
+#include "skydome/core/image_io.hpp"
+#include "support/scratch.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using skydome::test::CliRun;
+using skydome::test::RunCli;
+
+const fs::path kSegment = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "clear_small";
+const fs::path kRun = fs::path(SKYDOME_BINARY_DIR) / "fixtures" / "run_clear_small";
+
+json ReadJson(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return json::parse(std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()));
+}
+
+json Eval(const fs::path& out) {
+  const CliRun eval = RunCli("eval --truth '" + (kSegment / "truth").string() + "' --result '" + out.string() +
+                             "' --json --no-light");
+  EXPECT_EQ(eval.exit_code, 0) << eval.output;
+  return json::parse(eval.output.substr(eval.output.find('{')));
+}
+
+fs::path RunDownsampled(int factor) {
+  const fs::path out = skydome::test::ScratchDir() / ("downsample_" + std::to_string(factor));
+  const CliRun run = RunCli("run " + (kSegment / "segment.json").string() + " -o " + out.string() +
+                            " --threads 2 --image-downsample " + std::to_string(factor));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  return out;
+}
+
+TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
+  if (!fs::exists(kRun / "report.json")) GTEST_FAIL() << "fixture run_clear_small not made";
+  const fs::path out = RunDownsampled(2);
+  const json full_report = ReadJson(kRun / "report.json");
+  const json report = ReadJson(out / "report.json");
+  EXPECT_EQ(report["knobs"]["image_downsample"], 2);
+  EXPECT_EQ(full_report["knobs"]["image_downsample"], 1);
+  const double rays = report["geometry"]["rays"].get<double>();
+  const double full_rays = full_report["geometry"]["rays"].get<double>();
+  EXPECT_LT(rays, 0.35 * full_rays) << rays << " against " << full_rays;
+  EXPECT_GT(rays, 0.15 * full_rays) << rays << " against " << full_rays;
+
+  const json half = Eval(out);
+  const json full = Eval(kRun);
+  const double mask_error = half["mask"]["error_rate"].get<double>();
+  const double full_mask_error = full["mask"]["error_rate"].get<double>();
+  const double dome_error = half["dome"]["rmse_rel_observed"].get<double>();
+  const double full_dome_error = full["dome"]["rmse_rel_observed"].get<double>();
+  std::cout << "mask error " << mask_error << " (full size " << full_mask_error << "), dome error "
+            << dome_error << " (" << full_dome_error << ")\n";
+  // Block edges cost boundary pixels: measured 0.2 points; the fast criterion for the dome.
+  EXPECT_LT(mask_error, full_mask_error + 0.01);
+  EXPECT_LT(dome_error, 1.5 * full_dome_error);
+}
+
+TEST(RunDownsample, MasksKeepTheImageSizeAndTheLastPartialBlockIsNotSky) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const json manifest = ReadJson(kSegment / "segment.json");
+  const fs::path out = RunDownsampled(3);
+  for (const json& image : manifest["images"]) {
+    fs::path mask = out / "masks" / image["file"].get<std::string>();
+    mask.replace_extension(".png");
+    const skydome::RawImage raw = skydome::ReadImage(mask);
+    const json camera = manifest["cameras"][image["camera"].get<std::string>()];
+    const int w = camera["width"].get<int>(), h = camera["height"].get<int>();
+    ASSERT_EQ(raw.stored.width_px, w);
+    ASSERT_EQ(raw.stored.height_px, h);
+    // Columns and rows past the last whole block of 3 belong to no block: not sky.
+    for (int y = 0; y < h; ++y) {
+      for (int x = w / 3 * 3; x < w; ++x) ASSERT_EQ(raw.stored.rgb[3 * (y * w + x)], 0.0f) << mask;
+    }
+    for (int y = h / 3 * 3; y < h; ++y) {
+      for (int x = 0; x < w; ++x) ASSERT_EQ(raw.stored.rgb[3 * (y * w + x)], 0.0f) << mask;
+    }
+  }
+}
+
+}  // namespace

@@ -1,0 +1,155 @@
+// Images and cameras at 1/F of their size: the downsampled camera sees each point at the centre
+// of the block that held it at full size (the pixel convention's closed form), block means of
+// a linear ramp are its value at the block's centre, and a clipped pixel clips its block.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "skydome/core/camera.hpp"
+#include "skydome/core/error.hpp"
+#include "skydome/core/image_downsample.hpp"
+
+namespace skydome {
+namespace {
+
+CameraIntrinsics Perspective(CameraModel model, std::vector<double> distortion) {
+  CameraIntrinsics in;
+  in.model = model;
+  in.width_px = 2048;
+  in.height_px = 1537;  // an odd height: the last row belongs to no block at F = 2
+  in.fx_px = 1100.0;
+  in.fy_px = 1090.0;
+  in.cx_px = 1021.3;
+  in.cy_px = 770.6;
+  in.distortion = std::move(distortion);
+  return in;
+}
+
+std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Full-size pixel u of a point, and u' of the downsampled camera: u = F u' + (F - 1) / 2.
+void ExpectBlockCentres(const CameraIntrinsics& full, int factor, double max_angle_rad) {
+  const Camera big = Camera::Create(full, "full");
+  const Camera small = Camera::Create(DownsampledIntrinsics(full, factor, "small"), "small");
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(0.0, max_angle_rad), azimuth(-M_PI, M_PI);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = angle(rng), p = azimuth(rng);
+    const Eigen::Vector3d ray(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+    const auto u = big.Project(ray);
+    const auto u_small = small.Project(ray);
+    ASSERT_EQ(u.has_value(), u_small.has_value());
+    if (!u) continue;
+    const Eigen::Vector2d expected = (*u - Eigen::Vector2d::Constant((factor - 1) / 2.0)) / factor;
+    EXPECT_NEAR((*u_small - expected).norm(), 0.0, 1e-9) << ToString(full.model) << " F " << factor;
+    const auto back = small.Unproject(expected);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_NEAR((*back - ray.normalized()).norm(), 0.0, 1e-9);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(DownsampledIntrinsics, EveryModelSeesAPointAtItsBlocksCentre) {
+  for (int factor : {1, 2, 3, 4}) {
+    ExpectBlockCentres(Perspective(CameraModel::kPinhole, {}), factor, 0.7);
+    ExpectBlockCentres(Perspective(CameraModel::kOpenCV, {-0.06, 0.01, 0.001, -0.0005, 0.002}), factor, 0.7);
+    ExpectBlockCentres(Perspective(CameraModel::kFisheye, {0.02, -0.003, 0.001, 0.0}), factor, 1.2);
+  }
+}
+
+TEST(DownsampledIntrinsics, SizesDropThePartialBlocks) {
+  const CameraIntrinsics small = DownsampledIntrinsics(Perspective(CameraModel::kPinhole, {}), 2, "c");
+  EXPECT_EQ(small.width_px, 1024);
+  EXPECT_EQ(small.height_px, 768);
+  EXPECT_EQ(DownsampledSize(1537, 4), 384);
+}
+
+TEST(DownsampledIntrinsics, BadFactorsAndImagesNameTheProblem) {
+  const CameraIntrinsics in = Perspective(CameraModel::kPinhole, {});
+  EXPECT_NE(MessageOf([&] { DownsampledIntrinsics(in, 0, "cameras.left"); }).find("--image-downsample 0 is outside 1..8"),
+            std::string::npos);
+  EXPECT_NE(MessageOf([&] { DownsampledIntrinsics(in, 9, "cameras.left"); }).find("outside 1..8"), std::string::npos);
+  CameraIntrinsics tiny = in;
+  tiny.width_px = 3;
+  EXPECT_NE(MessageOf([&] { DownsampledIntrinsics(tiny, 4, "cameras.left"); }).find("cameras.left: the image, 3 x 1537"),
+            std::string::npos);
+  CameraIntrinsics pano;
+  pano.model = CameraModel::kEquirectangular;
+  pano.width_px = 2 * 720;
+  pano.height_px = 720;
+  EXPECT_NE(MessageOf([&] { DownsampledIntrinsics(pano, 2, "cameras.pano"); }).find("cameras.pano: an equirectangular"),
+            std::string::npos);
+  EXPECT_EQ(DownsampledIntrinsics(pano, 1, "cameras.pano").width_px, 1440);
+}
+
+TEST(DownsampleBlocks, ALinearRampAveragesToItsValueAtTheBlockCentre) {
+  LinearImage full(13, 7);
+  for (int y = 0; y < 7; ++y) {
+    for (int x = 0; x < 13; ++x) {
+      for (int c = 0; c < 3; ++c) full.At(x, y, c) = 0.5f + 0.25f * x - 0.125f * y + c;
+    }
+  }
+  for (int factor : {2, 3}) {
+    const LinearImage small = DownsampleBlocks(full, factor);
+    ASSERT_EQ(small.width_px, 13 / factor);
+    ASSERT_EQ(small.height_px, 7 / factor);
+    for (int y = 0; y < small.height_px; ++y) {
+      for (int x = 0; x < small.width_px; ++x) {
+        const double xc = factor * x + (factor - 1) / 2.0, yc = factor * y + (factor - 1) / 2.0;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(small.At(x, y, c), 0.5 + 0.25 * xc - 0.125 * yc + c, 1e-5);
+      }
+    }
+  }
+}
+
+TEST(DownsampleBlocks, AClippedPixelClipsItsBlockInItsChannel) {
+  LinearImage full(4, 4);
+  full.saturated[full.PixelIndex(3, 0)] = kSaturatedG;
+  full.saturated[full.PixelIndex(2, 1)] = kSaturatedR;
+  full.saturated[full.PixelIndex(0, 3)] = kSaturatedB;
+  const LinearImage small = DownsampleBlocks(full, 2);
+  EXPECT_EQ(small.saturated[small.PixelIndex(1, 0)], kSaturatedG | kSaturatedR);
+  EXPECT_EQ(small.saturated[small.PixelIndex(0, 0)], 0);
+  EXPECT_EQ(small.saturated[small.PixelIndex(0, 1)], kSaturatedB);
+  EXPECT_EQ(small.saturated[small.PixelIndex(1, 1)], 0);
+}
+
+TEST(DownsampleBlocks, TheFlatFieldIsAveragedToo) {
+  FlatField full;
+  full.width_px = 4;
+  full.height_px = 2;
+  full.rgb = {1, 1, 1, 3, 3, 3, 2, 2, 2, 2, 2, 2, 1, 1, 1, 3, 3, 3, 4, 4, 4, 8, 8, 8};
+  const FlatField small = DownsampleBlocks(full, 2);
+  ASSERT_EQ(small.rgb.size(), 6u);
+  EXPECT_FLOAT_EQ(small.rgb[0], 2.0f);
+  EXPECT_FLOAT_EQ(small.rgb[3], 4.0f);
+}
+
+TEST(UpsampleLabels, EveryPixelTakesItsBlocksLabelAndTheMarginIsNotSky) {
+  const std::vector<std::uint8_t> small = {1, 2, 3, 4, 5, 6};  // 3 x 2 at F = 2 of 7 x 5
+  const std::vector<std::uint8_t> full = UpsampleLabels(small, 2, 7, 5);
+  ASSERT_EQ(full.size(), 35u);
+  EXPECT_EQ(full[0], 1);
+  EXPECT_EQ(full[1 * 7 + 1], 1);
+  EXPECT_EQ(full[0 * 7 + 5], 3);
+  EXPECT_EQ(full[3 * 7 + 2], 5);
+  EXPECT_EQ(full[0 * 7 + 6], 0);  // column 6 belongs to no block
+  EXPECT_EQ(full[4 * 7 + 0], 0);  // nor does row 4
+  EXPECT_THROW(UpsampleLabels(small, 2, 8, 5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace skydome
