@@ -26,11 +26,27 @@ struct RunArgs {
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
   std::optional<double> lidar_voxel_m;
-  std::optional<int> image_downsample;
+  std::string image_downsample;
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
   bool exact_miss_rules = false;
 };
+
+// "auto" or an integer; the range is ReconstructOptions::Check's.
+int ParseImageDownsample(const std::string& text) {
+  if (text == "auto") return kAutoImageDownsample;
+  std::size_t used = 0;
+  int factor = -1;
+  try {
+    factor = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || used == 0 || factor == kAutoImageDownsample) {
+    throw InputError("--image-downsample '" + text + "' is not auto or an integer in 1..8");
+  }
+  return factor;
+}
 
 // The knobs given on the command line over the preset's values.
 void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
@@ -46,7 +62,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.rays_per_pixel) o.rays_per_pixel = *a.rays_per_pixel;
   if (a.coarse_step_px) o.coarse_step_px = *a.coarse_step_px;
   if (a.lidar_voxel_m) o.lidar_voxel_m = *a.lidar_voxel_m;
-  if (a.image_downsample) o.image_downsample = *a.image_downsample;
+  if (!a.image_downsample.empty()) o.image_downsample = ParseImageDownsample(a.image_downsample);
   if (a.cast_below_horizon) o.cast_below_horizon = true;
   if (a.cast_skyless_images) o.cast_skyless_images = true;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
@@ -104,7 +120,8 @@ void AddRunCommand(CLI::App& app) {
                   "the discs are made; 0..1, 0 = every point (balanced 0, fast 0.1)");
   cmd->add_option("--image-downsample", args->image_downsample,
                   "Process every image at 1/N of its size (N x N blocks averaged; masks written "
-                  "at full size); 1..8 (balanced 1, fast 2)");
+                  "at full size); 1..8, or auto: per camera, about two processed pixels per dome "
+                  "row (balanced 1, fast auto)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,

@@ -1,6 +1,8 @@
 // Images and cameras at 1/F of their size (image_downsample.hpp).
 #include "skydome/core/image_downsample.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -49,6 +51,17 @@ CameraIntrinsics DownsampledIntrinsics(const CameraIntrinsics& full, int factor,
   small.cx_px = (full.cx_px - half_block) / f;
   small.cy_px = (full.cy_px - half_block) / f;
   return small;
+}
+
+int DownsampleForPixelAngle(const CameraIntrinsics& full, double max_pixel_angle_rad) {
+  if (!std::isfinite(max_pixel_angle_rad) || !(max_pixel_angle_rad > 0.0)) {
+    throw InputError("the processed pixel angle must be finite and > 0, got " + std::to_string(max_pixel_angle_rad));
+  }
+  if (full.model == CameraModel::kEquirectangular) return 1;
+  const double px_per_rad = std::max(full.fx_px, full.fy_px);
+  if (!std::isfinite(px_per_rad) || !(px_per_rad > 0.0)) return 1;  // Camera::Create names the fault
+  const double factor = std::floor(max_pixel_angle_rad * px_per_rad);
+  return static_cast<int>(std::clamp(factor, 1.0, static_cast<double>(kMaxImageDownsample)));
 }
 
 LinearImage DownsampleBlocks(const LinearImage& full, int factor) {

@@ -132,11 +132,12 @@ ImageMask GeometryPart(ImageMask& mask) {
 
 }  // namespace
 
-CameraTable PrepareCameras(const SegmentManifest& manifest, int downsample) {
+CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample) {
   CameraTable table;
   for (const auto& [name, stored] : manifest.cameras) {
     const std::string where = "cameras." + name;
-    const int factor = stored.intrinsics.model == CameraModel::kEquirectangular ? 1 : downsample;
+    const auto given = downsample.find(name);
+    const int factor = given == downsample.end() ? 1 : given->second;
     CameraSpec spec = stored;
     spec.intrinsics = DownsampledIntrinsics(stored.intrinsics, factor, where);
     Camera camera = Camera::Create(spec.intrinsics, where);

@@ -40,8 +40,8 @@ struct CameraData {
 using CameraTable = std::map<std::string, std::unique_ptr<CameraData>>;
 
 /// Loads the flat-fields (InputError naming the camera on a bad one) and computes the rays, at
-/// 1/`downsample` of each camera's size.
-CameraTable PrepareCameras(const SegmentManifest& manifest, int downsample = 1);
+/// 1/F of each camera's size, F its entry in `downsample` (1 where it has none).
+CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample = {});
 
 struct ImageStageSettings {
   MaskSettings mask;

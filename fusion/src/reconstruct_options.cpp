@@ -2,6 +2,7 @@
 #include "skydome/fusion/reconstruct_options.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "skydome/core/error.hpp"
@@ -36,6 +37,17 @@ Preset ParsePreset(const std::string& text) {
   throw InputError("--preset '" + text + "' is not one of: fast, balanced, accurate");
 }
 
+int ImageDownsampleFor(const CameraIntrinsics& camera, const ReconstructOptions& options) {
+  if (camera.model == CameraModel::kEquirectangular) return 1;
+  if (options.image_downsample != kAutoImageDownsample) return options.image_downsample;
+  const double dome_row_rad = std::numbers::pi / options.dome_height_px;
+  return DownsampleForPixelAngle(camera, dome_row_rad / kProcessedPixelsPerDomeRow);
+}
+
+std::string ImageDownsampleText(int image_downsample) {
+  return image_downsample == kAutoImageDownsample ? "auto" : std::to_string(image_downsample);
+}
+
 MaskSource ResolvedMaskSource(const ReconstructOptions& options, bool has_geometry) {
   if (options.masks) return *options.masks;
   return has_geometry ? MaskSource::kFused : MaskSource::kColour;
@@ -52,7 +64,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.rays_per_pixel = 1;
       o.coarse_step_px = 8;
       o.lidar_voxel_m = 0.1;
-      o.image_downsample = 2;
+      o.image_downsample = kAutoImageDownsample;
       break;
     case Preset::kBalanced:
       break;
@@ -92,8 +104,8 @@ void ReconstructOptions::Check() const {
     s << "--lidar-voxel " << lidar_voxel_m << " is outside 0.." << kMaxThinVoxelM << " m (0: every lidar point kept)";
     throw InputError(s.str());
   }
-  if (image_downsample < 1 || image_downsample > kMaxImageDownsample) {
-    throw InputError("--image-downsample " + std::to_string(image_downsample) + " is outside 1.." +
+  if (image_downsample != kAutoImageDownsample && (image_downsample < 1 || image_downsample > kMaxImageDownsample)) {
+    throw InputError("--image-downsample " + std::to_string(image_downsample) + " is not auto or in 1.." +
                      std::to_string(kMaxImageDownsample) + " (1: every image at its own size)");
   }
   if (min_fit_samples < 6) {

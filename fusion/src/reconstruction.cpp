@@ -1,6 +1,7 @@
 // The stages of a run (docs/pipeline.md): sun, images, fit, veil, aggregate.
 #include "skydome/fusion/reconstruction.hpp"
 
+#include <map>
 #include <optional>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -80,7 +81,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.pixel_stride_px = o.pixel_stride_px;
   r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
-             o.coarse_miss_rules, o.lidar_voxel_m,     o.image_downsample};
+             o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample)};
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -221,15 +222,25 @@ class Pipeline {
     report_.geometry.load_s = geometry_->load_seconds;
   }
 
+  /// Each camera's --image-downsample factor, in the report.
+  std::map<std::string, int> ImageDownsampleByCamera() {
+    std::map<std::string, int> factors;
+    for (const auto& [name, camera] : m_.cameras) {
+      const int f = ImageDownsampleFor(camera.intrinsics, o_);
+      factors[name] = f;
+      report_.knobs.image_downsample_by_camera[name] = f;
+      if (f == 1 && o_.image_downsample > 1) {
+        report_.warnings.push_back("--image-downsample " + std::to_string(o_.image_downsample) + ": cameras." + name +
+                                   " is equirectangular and is processed at its own size");
+      }
+    }
+    return factors;
+  }
+
   /// False when no dome can be made (the report says why).
   bool Images() {
     Stage stage("images", report_, progress_);
-    cameras_ = fusion_internal::PrepareCameras(m_, o_.image_downsample);
-    for (const auto& [name, camera] : cameras_) {
-      if (camera->downsample == o_.image_downsample) continue;
-      report_.warnings.push_back("--image-downsample " + std::to_string(o_.image_downsample) + ": cameras." + name +
-                                 " is equirectangular and is processed at its own size");
-    }
+    cameras_ = fusion_internal::PrepareCameras(m_, ImageDownsampleByCamera());
     LoadGeometry();
     settings_.keep_geometry = settings_.mask.source == MaskSource::kFused;
     one_ = RunImages(m_, cameras_, settings_, threads_);

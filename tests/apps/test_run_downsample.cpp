@@ -36,21 +36,22 @@ json Eval(const fs::path& out) {
   return json::parse(eval.output.substr(eval.output.find('{')));
 }
 
-fs::path RunDownsampled(int factor) {
-  const fs::path out = skydome::test::ScratchDir() / ("downsample_" + std::to_string(factor));
+fs::path RunDownsampled(const std::string& factor, const std::string& more = "") {
+  const fs::path out = skydome::test::ScratchDir() / ("downsample_" + factor);
   const CliRun run = RunCli("run " + (kSegment / "segment.json").string() + " -o " + out.string() +
-                            " --threads 2 --image-downsample " + std::to_string(factor));
+                            " --threads 2 --image-downsample " + factor + " " + more);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return out;
 }
 
 TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
   if (!fs::exists(kRun / "report.json")) GTEST_FAIL() << "fixture run_clear_small not made";
-  const fs::path out = RunDownsampled(2);
+  const fs::path out = RunDownsampled("2");
   const json full_report = ReadJson(kRun / "report.json");
   const json report = ReadJson(out / "report.json");
-  EXPECT_EQ(report["knobs"]["image_downsample"], 2);
-  EXPECT_EQ(full_report["knobs"]["image_downsample"], 1);
+  EXPECT_EQ(report["knobs"]["image_downsample"], "2");
+  EXPECT_EQ(full_report["knobs"]["image_downsample"], "1");
+  for (const auto& [camera, factor] : report["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 2) << camera;
   const double rays = report["geometry"]["rays"].get<double>();
   const double full_rays = full_report["geometry"]["rays"].get<double>();
   EXPECT_LT(rays, 0.35 * full_rays) << rays << " against " << full_rays;
@@ -72,7 +73,7 @@ TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
 TEST(RunDownsample, MasksKeepTheImageSizeAndTheLastPartialBlockIsNotSky) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
   const json manifest = ReadJson(kSegment / "segment.json");
-  const fs::path out = RunDownsampled(3);
+  const fs::path out = RunDownsampled("3");
   for (const json& image : manifest["images"]) {
     fs::path mask = out / "masks" / image["file"].get<std::string>();
     mask.replace_extension(".png");
@@ -89,6 +90,19 @@ TEST(RunDownsample, MasksKeepTheImageSizeAndTheLastPartialBlockIsNotSky) {
       for (int x = 0; x < w; ++x) ASSERT_EQ(raw.stored.rgb[3 * (y * w + x)], 0.0f) << mask;
     }
   }
+}
+
+// auto: the largest F with F / fx <= (pi / dome rows) / 2. The fixture's cameras have fx = 320 px:
+// at 512 rows 0.98 -> 1 (the images at their size), at 128 rows 3.93 -> 3.
+TEST(RunDownsample, AutoKeepsTwoProcessedPixelsPerDomeRow) {
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const json manifest = ReadJson(kSegment / "segment.json");
+  for (const auto& [name, camera] : manifest["cameras"].items()) ASSERT_NEAR(camera["fx"].get<double>(), 320.0, 1e-9) << name;
+  const json at512 = ReadJson(RunDownsampled("auto", "--preset fast") / "report.json");
+  EXPECT_EQ(at512["knobs"]["image_downsample"], "auto");
+  for (const auto& [camera, factor] : at512["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 1) << camera;
+  const json at128 = ReadJson(RunDownsampled("auto", "--dome-height 128") / "report.json");
+  for (const auto& [camera, factor] : at128["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 3) << camera;
 }
 
 }  // namespace

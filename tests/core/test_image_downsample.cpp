@@ -95,6 +95,28 @@ TEST(DownsampledIntrinsics, BadFactorsAndImagesNameTheProblem) {
   EXPECT_EQ(DownsampledIntrinsics(pano, 1, "cameras.pano").width_px, 1440);
 }
 
+TEST(DownsampleForPixelAngle, TheLargestFactorWhosePixelsSpanAtMostTheAngle) {
+  // Two processed pixels per row of a 512-row dome: pi / 1024 rad. F <= angle * fx.
+  const double angle = M_PI / 1024.0;
+  CameraIntrinsics in = Perspective(CameraModel::kOpenCV, {-0.06, 0.01, 0, 0, 0});
+  in.fx_px = in.fy_px = 1024.0;  // 3.14 -> 3
+  EXPECT_EQ(DownsampleForPixelAngle(in, angle), 3);
+  in.fx_px = in.fy_px = 320.0;  // 0.98 -> 1 (never below)
+  EXPECT_EQ(DownsampleForPixelAngle(in, angle), 1);
+  in.fx_px = 2000.0;  // max(fx, fy): 6.1 -> 6
+  in.fy_px = 1900.0;
+  EXPECT_EQ(DownsampleForPixelAngle(in, angle), 6);
+  in.fx_px = in.fy_px = 1e5;  // clamped
+  EXPECT_EQ(DownsampleForPixelAngle(in, angle), kMaxImageDownsample);
+  CameraIntrinsics pano;
+  pano.model = CameraModel::kEquirectangular;
+  pano.width_px = 8192;
+  pano.height_px = 4096;
+  EXPECT_EQ(DownsampleForPixelAngle(pano, angle), 1);
+  EXPECT_THROW(DownsampleForPixelAngle(in, 0.0), InputError);
+  EXPECT_THROW(DownsampleForPixelAngle(in, std::nan("")), InputError);
+}
+
 TEST(DownsampleBlocks, ALinearRampAveragesToItsValueAtTheBlockCentre) {
   LinearImage full(13, 7);
   for (int y = 0; y < 7; ++y) {

@@ -27,6 +27,12 @@ int DownsampledSize(int full_px, int factor);
 /// inclusive, so its blocks are not the pixels of a smaller equirectangular image).
 CameraIntrinsics DownsampledIntrinsics(const CameraIntrinsics& full, int factor, const std::string& where);
 
+/// The largest factor F in 1..kMaxImageDownsample whose downsampled pixels, at the image's centre,
+/// span at most `max_pixel_angle_rad`: F / max(fx, fy) <= the angle (fx, fy in pixels per radian
+/// there, for the perspective and fisheye models). Equirectangular images get 1 (they cannot be
+/// downsampled). Throws InputError for an angle that is not finite and > 0.
+int DownsampleForPixelAngle(const CameraIntrinsics& full, double max_pixel_angle_rad);
+
 /// Block means of every channel (OpenCV's area resampling, which at an integer factor is the
 /// block mean). A block with any channel clipped in any pixel is clipped in that channel: its mean
 /// is then a lower bound, as a clipped pixel's value is. Factor 1 returns a copy.

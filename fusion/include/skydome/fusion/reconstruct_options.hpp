@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "skydome/core/camera_intrinsics.hpp"
 #include "skydome/fusion/geometry_scene.hpp"
 #include <vector>
 
@@ -22,6 +23,13 @@ std::string ToString(MaskSource source);
 MaskSource ParseMaskSource(const std::string& text);
 
 enum class Preset { kFast, kBalanced, kAccurate };
+
+/// ReconstructOptions::image_downsample: a factor per camera from its focal length and the dome.
+inline constexpr int kAutoImageDownsample = 0;
+/// Auto: processed pixels per dome row kept at the image's centre. The dev seeds' 640 x 480
+/// cameras (fx 320) have 2 at full size on a 512-row dome, and halving them cost up to 1.7x
+/// accurate's dome error (docs/performance.md, "Images at 1/F of their size").
+inline constexpr double kProcessedPixelsPerDomeRow = 2.0;
 
 /// "fast", "balanced", "accurate".
 std::string ToString(Preset preset);
@@ -77,7 +85,9 @@ struct ReconstructOptions {
   double lidar_voxel_m = 0.0;
   /// Every image processed at 1/F of its size (F x F blocks averaged, the camera's intrinsics
   /// scaled: image_downsample.hpp): masks, rays, samples and the veil pass all cost about 1/F^2.
-  /// The masks are written back at the image's size. 1..8. balanced 1 (fast 2, accurate 1).
+  /// The masks are written back at the image's size. 1..8, or kAutoImageDownsample: per camera
+  /// the largest F that keeps kProcessedPixelsPerDomeRow processed pixels per dome row at the
+  /// image's centre (AutoImageDownsample). balanced 1 (fast auto, accurate 1).
   int image_downsample = 1;
   /// The Perez fit is made only with at least this many blue-sky samples of reliable images
   /// after subsampling (the model has 6 parameters per channel). Default 60.
@@ -100,6 +110,14 @@ struct ReconstructOptions {
   /// Throws InputError naming the field (as its command-line option where it has one).
   void Check() const;
 };
+
+/// The factor of `camera`: options.image_downsample, or with kAutoImageDownsample the largest that
+/// keeps kProcessedPixelsPerDomeRow pixels per dome row (rows of pi / dome_height_px rad) at the
+/// image's centre. Equirectangular cameras get 1 (image_downsample.hpp).
+int ImageDownsampleFor(const CameraIntrinsics& camera, const ReconstructOptions& options);
+
+/// "auto" or the factor.
+std::string ImageDownsampleText(int image_downsample);
 
 /// `options.masks`, or its default for a manifest with (`has_geometry`) or without geometry.
 MaskSource ResolvedMaskSource(const ReconstructOptions& options, bool has_geometry);

@@ -3,6 +3,7 @@
 // ReportJson (reconstruction.hpp). docs/pipeline.md lists the keys.
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -179,7 +180,8 @@ struct KnobsReport {
   bool cast_skyless_images = false;
   bool coarse_miss_rules = true;
   double lidar_voxel_m = 0;
-  int image_downsample = 1;
+  std::string image_downsample = "1";                      ///< "auto" or the factor asked for
+  std::map<std::string, int> image_downsample_by_camera;  ///< the factor each camera got
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
