@@ -31,19 +31,31 @@ const CameraData& CameraOf(const CameraTable& cameras, const ImageEntry& image) 
   return *cameras.at(image.camera);
 }
 
-// Throws InputError (the image is then skipped) when the file cannot be read. `stored` is the
+// The processed radiance: throws InputError when the file cannot be read. `stored` is the
 // manifest's camera, whose size the file has.
+LinearImage ReadRadiance(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
+  LinearImage radiance =
+      ReadRelativeRadiance(image, stored, cam.stored_flat_field ? &*cam.stored_flat_field : nullptr);
+  return cam.downsample > 1 ? DownsampleBlocks(radiance, cam.downsample) : radiance;
+}
+
+// The pixels' rays in the world for the image's pose; NaN where the lens gives none.
+std::vector<Eigen::Vector3f> WorldRays(const ImageEntry& image, const CameraData& cam) {
+  const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
+  std::vector<Eigen::Vector3f> rays(cam.rays_camera.size());
+  for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
+    rays[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i].cast<float>())
+                           : Eigen::Vector3f::Constant(std::nanf(""));
+  }
+  return rays;
+}
+
+// Throws InputError (the image is then skipped) when the file cannot be read.
 ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
   ImageWorld w;
   w.stored_type = ReadImageInfo(image.path).stored_type;
-  w.radiance = ReadRelativeRadiance(image, stored, cam.stored_flat_field ? &*cam.stored_flat_field : nullptr);
-  if (cam.downsample > 1) w.radiance = DownsampleBlocks(w.radiance, cam.downsample);
-  const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
-  w.rays_world.resize(cam.rays_camera.size());
-  for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
-    w.rays_world[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i].cast<float>())
-                                   : Eigen::Vector3f::Constant(std::nanf(""));
-  }
+  w.radiance = ReadRadiance(image, stored, cam);
+  w.rays_world = WorldRays(image, cam);
   return w;
 }
 
@@ -241,7 +253,18 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
                                                 cam.solid_angle_sr, blue_sampling);
   result.blue_fit = SubsampleKeepingReliabilityApart(blue, settings.subsampling);
   result.sky_fit = SubsampleEvenlyOverDome(samples, settings.subsampling);
+  if (settings.keep_affected_radiance && r.affected) result.radiance = std::move(world.radiance);
   return result;
+}
+
+std::size_t ProcessedRadianceBytes(const SegmentManifest& manifest, const CameraTable& cameras) {
+  std::size_t bytes = 0;
+  for (const ImageEntry& image : manifest.images) {
+    const CameraIntrinsics& in = CameraOf(cameras, image).spec.intrinsics;
+    bytes += static_cast<std::size_t>(in.width_px) * static_cast<std::size_t>(in.height_px) *
+             (3 * sizeof(float) + sizeof(std::uint8_t));
+  }
+  return bytes;
 }
 
 VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
@@ -251,17 +274,21 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   const CameraData& cam = CameraOf(cameras, image);
   const CameraSpec& spec = cam.spec;
   VeilResult result;
-  ImageWorld world;
-  try {
-    world = ReadImageWorld(image, manifest.cameras.at(image.camera), cam);
-  } catch (const InputError& e) {
-    throw ProcessingError(image.file + ": read in the first pass, not in the veil pass (was it "
-                          "changed during the run?): " + e.what());
+  std::optional<LinearImage> read_again;
+  if (!phase_one.radiance) {
+    try {
+      read_again = ReadRadiance(image, manifest.cameras.at(image.camera), cam);
+    } catch (const InputError& e) {
+      throw ProcessingError(image.file + ": read in the first pass, not in the veil pass (was it "
+                            "changed during the run?): " + e.what());
+    }
   }
+  const LinearImage& radiance = phase_one.radiance ? *phase_one.radiance : *read_again;
+  const std::vector<Eigen::Vector3f> rays_world = WorldRays(image, cam);
   ImageSampling sampling = SamplingOf(index, phase_one.report, settings, spec);
   sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
-  const std::vector<SkySample> blue = ImageSkySamples(world.radiance, phase_one.labels,
-                                                      world.rays_world, cam.solid_angle_sr, sampling);
+  const std::vector<SkySample> blue = ImageSkySamples(radiance, phase_one.labels,
+                                                      rays_world, cam.solid_angle_sr, sampling);
   const VeilCorrectionResult veil = CorrectVeil(blue, model, {sampling.source_id});
   const int n = veil.offsets.empty() ? 0 : veil.offsets.front().sample_count;
   result.veil.sample_count = n;
@@ -277,7 +304,7 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
                        std::to_string(settings.min_veil_samples) + ")";
   }
   sampling.only_label = 0;
-  const std::vector<SkySample> shifted = ImageSkySamples(world.radiance, phase_one.labels, world.rays_world,
+  const std::vector<SkySample> shifted = ImageSkySamples(radiance, phase_one.labels, rays_world,
                                                          cam.solid_angle_sr, sampling, &result.veil.clamped_values);
   if (result.veil.applied && result.veil.clamped_values > 0) {
     result.warning = "veil correction: " + std::to_string(result.veil.clamped_values) + " of " +

@@ -52,7 +52,19 @@ struct ImageStageSettings {
   /// Keep each image's geometry labels (ImageResult::geometry_pass), for a second pass with
   /// other colour options that fuses them again instead of casting again.
   bool keep_geometry = false;
+  /// Keep the processed radiance of the images affected by the sun (ImageResult::radiance) for
+  /// the veil pass, instead of reading and decoding them again. The run sets it when all its
+  /// processed images together stay within kKeptRadianceBudgetBytes.
+  bool keep_affected_radiance = false;
 };
+
+/// What keeping every image's processed radiance may cost (13 bytes per pixel: R, G, B in float
+/// and the saturation byte). The full-size segment's 12 images of 2048 x 1536 take 490 MB, half
+/// their size 123 MB.
+inline constexpr std::size_t kKeptRadianceBudgetBytes = std::size_t{256} << 20;
+
+/// The bytes that keeping the processed radiance of every image of `manifest` takes.
+std::size_t ProcessedRadianceBytes(const SegmentManifest& manifest, const CameraTable& cameras);
 
 struct ImageResult {
   ImageReport report;
@@ -71,6 +83,8 @@ struct ImageResult {
   std::optional<DomeAccumulator> raw;
   /// keep_geometry: the mask's geometry part (labels, counts, warnings), no colour mask.
   std::optional<ImageMask> geometry_pass;
+  /// keep_affected_radiance and the image affected: its processed radiance, for the veil pass.
+  std::optional<LinearImage> radiance;
 };
 
 /// `earlier`: this image's geometry_pass from a first pass (nullptr: cast).

@@ -241,6 +241,8 @@ class Pipeline {
   bool Images() {
     Stage stage("images", report_, progress_);
     cameras_ = fusion_internal::PrepareCameras(m_, ImageDownsampleByCamera());
+    settings_.keep_affected_radiance =
+        fusion_internal::ProcessedRadianceBytes(m_, cameras_) <= fusion_internal::kKeptRadianceBudgetBytes;
     LoadGeometry();
     settings_.keep_geometry = settings_.mask.source == MaskSource::kFused;
     one_ = RunImages(m_, cameras_, settings_, threads_);
@@ -431,6 +433,7 @@ class Pipeline {
         corrected_total_->Merge(*veils[k].corrected);
         corrected_seams_->AddImage(*veils[k].corrected);
         veils[k].corrected.reset();
+        one_.images[affected[k]].radiance.reset();
       }
     }
     int applied = 0;

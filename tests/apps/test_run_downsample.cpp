@@ -92,9 +92,9 @@ TEST(RunDownsample, MasksKeepTheImageSizeAndTheLastPartialBlockIsNotSky) {
   }
 }
 
-// auto: the largest F with F / fx <= (pi / dome rows) / 2. The fixture's cameras have fx = 320 px:
-// at 512 rows 0.98 -> 1 (the images at their size), at 128 rows 3.93 -> 3.
-TEST(RunDownsample, AutoKeepsTwoProcessedPixelsPerDomeRow) {
+// auto: the largest F with F / fx <= (pi / dome rows) / 3. The fixture's cameras have fx = 320 px:
+// at 512 rows 0.65 -> 1 (the images at their size), at 128 rows 2.62 -> 2, at 64 rows 5.24 -> 5.
+TEST(RunDownsample, AutoKeepsThreeProcessedPixelsPerDomeRow) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
   const json manifest = ReadJson(kSegment / "segment.json");
   for (const auto& [name, camera] : manifest["cameras"].items()) ASSERT_NEAR(camera["fx"].get<double>(), 320.0, 1e-9) << name;
@@ -102,7 +102,9 @@ TEST(RunDownsample, AutoKeepsTwoProcessedPixelsPerDomeRow) {
   EXPECT_EQ(at512["knobs"]["image_downsample"], "auto");
   for (const auto& [camera, factor] : at512["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 1) << camera;
   const json at128 = ReadJson(RunDownsampled("auto", "--dome-height 128") / "report.json");
-  for (const auto& [camera, factor] : at128["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 3) << camera;
+  for (const auto& [camera, factor] : at128["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 2) << camera;
+  const json at64 = ReadJson(RunDownsampled("auto", "--dome-height 64") / "report.json");
+  for (const auto& [camera, factor] : at64["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 5) << camera;
 }
 
 }  // namespace

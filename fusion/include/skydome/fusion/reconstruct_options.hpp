@@ -28,8 +28,9 @@ enum class Preset { kFast, kBalanced, kAccurate };
 inline constexpr int kAutoImageDownsample = 0;
 /// Auto: processed pixels per dome row kept at the image's centre. The dev seeds' 640 x 480
 /// cameras (fx 320) have 2 at full size on a 512-row dome, and halving them cost up to 1.7x
-/// accurate's dome error (docs/performance.md, "Images at 1/F of their size").
-inline constexpr double kProcessedPixelsPerDomeRow = 2.0;
+/// accurate's dome error; the full segment's (fx 1024) at 1/3 (2 per row) lost 0.8 points of
+/// dome error against 1/2 (3 per row) for 1.3 s of CPU (docs/performance.md).
+inline constexpr double kProcessedPixelsPerDomeRow = 3.0;
 
 /// "fast", "balanced", "accurate".
 std::string ToString(Preset preset);
