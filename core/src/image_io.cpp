@@ -2,6 +2,7 @@
 // tested on the stored integers.
 #include "skydome/core/image_io.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -106,6 +107,23 @@ int EffectiveBitDepth(const std::filesystem::path& path, int container_bits, int
   return bit_depth;
 }
 
+// The first value of row y above the bit depth's maximum, named.
+template <typename T>
+[[noreturn]] void ThrowAboveBitDepth(const cv::Mat& mat, const std::filesystem::path& path, int y, int channels,
+                                     const std::array<int, 3>& source_of, double max_value, const T* row) {
+  for (int x = 0; x < mat.cols; ++x) {
+    for (int c = 0; c < 3; ++c) {
+      const double value = row[x * channels + source_of[c]];
+      if (value <= max_value) continue;
+      std::ostringstream message;
+      message << path.string() << ": pixel (" << x << ", " << y << ") holds " << value << ", above the " << max_value
+              << " of its bit_depth";
+      throw InputError(message.str());
+    }
+  }
+  throw InputError(path.string() + ": row " + std::to_string(y) + " holds a value above its bit_depth");
+}
+
 template <typename T>
 void CopyStoredValues(const cv::Mat& mat, const std::filesystem::path& path, double max_value,
                       double saturation, LinearImage& image) {
@@ -115,21 +133,20 @@ void CopyStoredValues(const cv::Mat& mat, const std::filesystem::path& path, dou
       channels >= 3 ? std::array<int, 3>{2, 1, 0} : std::array<int, 3>{0, 0, 0};
   for (int y = 0; y < mat.rows; ++y) {
     const T* row = mat.ptr<T>(y);
+    float* out = image.rgb.data() + 3 * image.PixelIndex(0, y);
+    std::uint8_t* flags = image.saturated.data() + image.PixelIndex(0, y);
+    T row_max = 0;
     for (int x = 0; x < mat.cols; ++x) {
-      std::uint8_t flags = 0;
+      std::uint8_t f = 0;
       for (int c = 0; c < 3; ++c) {
-        const double value = row[x * channels + source_of[c]];
-        if (value > max_value) {
-          std::ostringstream message;
-          message << path.string() << ": pixel (" << x << ", " << y << ") holds " << value
-                  << ", above the " << max_value << " of its bit_depth";
-          throw InputError(message.str());
-        }
-        image.At(x, y, c) = static_cast<float>(value);
-        if (value >= saturation) flags |= std::uint8_t(1u << c);
+        const T value = row[x * channels + source_of[c]];
+        row_max = std::max(row_max, value);
+        out[3 * x + c] = static_cast<float>(value);
+        f |= static_cast<std::uint8_t>(static_cast<double>(value) >= saturation) << c;
       }
-      image.saturated[image.PixelIndex(x, y)] = flags;
+      flags[x] = f;
     }
+    if (row_max > max_value) ThrowAboveBitDepth(mat, path, y, channels, source_of, max_value, row);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "skydome/core/radiometry.hpp"
 
 #include <cmath>
+#include <utility>
 #include <sstream>
 
 #include "skydome/core/error.hpp"
@@ -43,7 +44,7 @@ FlatField LoadFlatField(const std::filesystem::path& path) {
   return flat;
 }
 
-LinearImage ToRelativeRadiance(const RawImage& raw, const ExposureSettings& settings,
+LinearImage ToRelativeRadiance(RawImage raw, const ExposureSettings& settings,
                                const FlatField* flat_field) {
   const LinearImage& in = raw.stored;
   for (int c = 0; c < 3; ++c) {
@@ -60,15 +61,22 @@ LinearImage ToRelativeRadiance(const RawImage& raw, const ExposureSettings& sett
             << in.width_px << "x" << in.height_px;
     throw InputError(message.str());
   }
-  LinearImage out = in;  // keeps the flags of the stored values
+  LinearImage out = std::move(raw.stored);  // keeps the flags of the stored values
   std::array<double, 3> scale{};
   for (int c = 0; c < 3; ++c) {
     scale[c] = 1.0 / (settings.white_balance[c] * settings.exposure_s * settings.gain);
   }
-  for (std::size_t i = 0; i < out.rgb.size(); ++i) {
-    double value = static_cast<double>(in.rgb[i]) * scale[i % 3];
-    if (flat_field) value /= flat_field->rgb[i];
-    out.rgb[i] = static_cast<float>(value);
+  float* v = out.rgb.data();
+  const std::size_t pixels = out.PixelCount();
+  if (flat_field) {
+    const float* flat = flat_field->rgb.data();
+    for (std::size_t i = 0; i < 3 * pixels; i += 3) {
+      for (int c = 0; c < 3; ++c) v[i + c] = static_cast<float>(static_cast<double>(v[i + c]) * scale[c] / flat[i + c]);
+    }
+  } else {
+    for (std::size_t i = 0; i < 3 * pixels; i += 3) {
+      for (int c = 0; c < 3; ++c) v[i + c] = static_cast<float>(static_cast<double>(v[i + c]) * scale[c]);
+    }
   }
   return out;
 }

@@ -25,8 +25,7 @@ LinearImage ReadRelativeRadiance(const ImageEntry& image, const CameraSpec& came
     throw InputError(image.path.string() + ": camera \"" + camera.name + "\" has flat-field " +
                      camera.flat_field.string() + " but none was given");
   }
-  const RawImage raw = ReadImage(image.path, ReadOptionsFor(camera));
-  return ToRelativeRadiance(raw, ExposureFor(camera, image), flat_field);
+  return ToRelativeRadiance(ReadImage(image.path, ReadOptionsFor(camera)), ExposureFor(camera, image), flat_field);
 }
 
 }  // namespace skydome

@@ -34,8 +34,9 @@ struct ExposureSettings {
 
 /// Applies the contract's formula. `flat_field` (nullptr: none) must have the image's size.
 /// Throws InputError naming the files on a size mismatch, or on a non-finite or non-positive
-/// white balance, exposure or gain. The result keeps `raw`'s saturation flags.
-LinearImage ToRelativeRadiance(const RawImage& raw, const ExposureSettings& settings,
+/// white balance, exposure or gain. The result keeps `raw`'s saturation flags. `raw` is taken by
+/// value: a moved image is converted in place (a 2048 x 1536 image is 38 MB of floats).
+LinearImage ToRelativeRadiance(RawImage raw, const ExposureSettings& settings,
                                const FlatField* flat_field = nullptr);
 
 }  // namespace skydome
