@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "skydome/core/error.hpp"
@@ -11,21 +10,27 @@
 namespace skydome {
 namespace {
 
-// The block means of an interleaved float image of `channels` channels.
-std::vector<float> BlockMeans(const std::vector<float>& values, int width, int height, int channels, int factor) {
+// Each block's representing pixel of an interleaved float image of 3 channels.
+std::vector<float> PickedPixels(const std::vector<float>& values, int width, int height, int factor) {
   const int w = DownsampledSize(width, factor);
   const int h = DownsampledSize(height, factor);
-  // OpenCV reads the buffer without copying it; the ROI drops the columns and rows of no block.
-  const cv::Mat full(height, width, CV_32FC(channels), const_cast<float*>(values.data()));
-  std::vector<float> out(static_cast<std::size_t>(w) * h * channels);
-  cv::Mat small(h, w, CV_32FC(channels), out.data());
-  cv::resize(full(cv::Rect(0, 0, w * factor, h * factor)), small, small.size(), 0, 0, cv::INTER_AREA);
+  const int o = BlockPixelOffset(factor);
+  std::vector<float> out(static_cast<std::size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    const float* row = values.data() + (static_cast<std::size_t>(factor) * y + o) * width * 3;
+    float* picked = out.data() + static_cast<std::size_t>(y) * w * 3;
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) picked[3 * x + c] = row[3 * (factor * x + o) + c];
+    }
+  }
   return out;
 }
 
 }  // namespace
 
 int DownsampledSize(int full_px, int factor) { return factor >= 1 ? full_px / factor : 0; }
+
+int BlockPixelOffset(int factor) { return factor / 2; }
 
 CameraIntrinsics DownsampledIntrinsics(const CameraIntrinsics& full, int factor, const std::string& where) {
   if (factor < 1 || factor > kMaxImageDownsample) {
@@ -45,11 +50,11 @@ CameraIntrinsics DownsampledIntrinsics(const CameraIntrinsics& full, int factor,
   small.width_px = DownsampledSize(full.width_px, factor);
   small.height_px = DownsampledSize(full.height_px, factor);
   const double f = factor;
-  const double half_block = (f - 1.0) / 2.0;
+  const double offset = BlockPixelOffset(factor);
   small.fx_px = full.fx_px / f;
   small.fy_px = full.fy_px / f;
-  small.cx_px = (full.cx_px - half_block) / f;
-  small.cy_px = (full.cy_px - half_block) / f;
+  small.cx_px = (full.cx_px - offset) / f;
+  small.cy_px = (full.cy_px - offset) / f;
   return small;
 }
 
@@ -69,7 +74,7 @@ LinearImage DownsampleBlocks(const LinearImage& full, int factor) {
   LinearImage small;
   small.width_px = DownsampledSize(full.width_px, factor);
   small.height_px = DownsampledSize(full.height_px, factor);
-  small.rgb = BlockMeans(full.rgb, full.width_px, full.height_px, 3, factor);
+  small.rgb = PickedPixels(full.rgb, full.width_px, full.height_px, factor);
   small.saturated.assign(small.PixelCount(), 0);
   for (int y = 0; y < small.height_px * factor; ++y) {
     const std::uint8_t* row = full.saturated.data() + full.PixelIndex(0, y);
@@ -84,7 +89,7 @@ FlatField DownsampleBlocks(const FlatField& full, int factor) {
   FlatField small;
   small.width_px = DownsampledSize(full.width_px, factor);
   small.height_px = DownsampledSize(full.height_px, factor);
-  small.rgb = BlockMeans(full.rgb, full.width_px, full.height_px, 3, factor);
+  small.rgb = PickedPixels(full.rgb, full.width_px, full.height_px, factor);
   small.source = full.source;
   return small;
 }

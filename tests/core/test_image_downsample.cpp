@@ -1,6 +1,6 @@
-// Images and cameras at 1/F of their size: the downsampled camera sees each point at the centre
-// of the block that held it at full size (the pixel convention's closed form), block means of
-// a linear ramp are its value at the block's centre, and a clipped pixel clips its block.
+// Images and cameras at 1/F of their size: the downsampled camera sees each point where the full
+// camera does, in the downsampled pixel grid (u = F u' + o, the pixel convention's closed form),
+// each block keeps its picked pixel's values exactly, and a clipped pixel clips its block.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,7 +38,7 @@ std::string MessageOf(const std::function<void()>& f) {
   return "";
 }
 
-// Full-size pixel u of a point, and u' of the downsampled camera: u = F u' + (F - 1) / 2.
+// Full-size pixel u of a point, and u' of the downsampled camera: u = F u' + floor(F / 2).
 void ExpectBlockCentres(const CameraIntrinsics& full, int factor, double max_angle_rad) {
   const Camera big = Camera::Create(full, "full");
   const Camera small = Camera::Create(DownsampledIntrinsics(full, factor, "small"), "small");
@@ -52,7 +52,7 @@ void ExpectBlockCentres(const CameraIntrinsics& full, int factor, double max_ang
     const auto u_small = small.Project(ray);
     ASSERT_EQ(u.has_value(), u_small.has_value());
     if (!u) continue;
-    const Eigen::Vector2d expected = (*u - Eigen::Vector2d::Constant((factor - 1) / 2.0)) / factor;
+    const Eigen::Vector2d expected = (*u - Eigen::Vector2d::Constant(factor / 2)) / factor;
     EXPECT_NEAR((*u_small - expected).norm(), 0.0, 1e-9) << ToString(full.model) << " F " << factor;
     const auto back = small.Unproject(expected);
     ASSERT_TRUE(back.has_value());
@@ -62,7 +62,11 @@ void ExpectBlockCentres(const CameraIntrinsics& full, int factor, double max_ang
   EXPECT_GT(checked, 1000);
 }
 
-TEST(DownsampledIntrinsics, EveryModelSeesAPointAtItsBlocksCentre) {
+TEST(DownsampledIntrinsics, EveryModelSeesAPointWhereTheFullCameraDoes) {
+  EXPECT_EQ(BlockPixelOffset(1), 0);
+  EXPECT_EQ(BlockPixelOffset(2), 1);
+  EXPECT_EQ(BlockPixelOffset(3), 1);  // the centre
+  EXPECT_EQ(BlockPixelOffset(4), 2);
   for (int factor : {1, 2, 3, 4}) {
     ExpectBlockCentres(Perspective(CameraModel::kPinhole, {}), factor, 0.7);
     ExpectBlockCentres(Perspective(CameraModel::kOpenCV, {-0.06, 0.01, 0.001, -0.0005, 0.002}), factor, 0.7);
@@ -117,7 +121,7 @@ TEST(DownsampleForPixelAngle, TheLargestFactorWhosePixelsSpanAtMostTheAngle) {
   EXPECT_THROW(DownsampleForPixelAngle(in, std::nan("")), InputError);
 }
 
-TEST(DownsampleBlocks, ALinearRampAveragesToItsValueAtTheBlockCentre) {
+TEST(DownsampleBlocks, EachBlockKeepsItsPickedPixelExactly) {
   LinearImage full(13, 7);
   for (int y = 0; y < 7; ++y) {
     for (int x = 0; x < 13; ++x) {
@@ -130,8 +134,8 @@ TEST(DownsampleBlocks, ALinearRampAveragesToItsValueAtTheBlockCentre) {
     ASSERT_EQ(small.height_px, 7 / factor);
     for (int y = 0; y < small.height_px; ++y) {
       for (int x = 0; x < small.width_px; ++x) {
-        const double xc = factor * x + (factor - 1) / 2.0, yc = factor * y + (factor - 1) / 2.0;
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(small.At(x, y, c), 0.5 + 0.25 * xc - 0.125 * yc + c, 1e-5);
+        const int xp = factor * x + factor / 2, yp = factor * y + factor / 2;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(small.At(x, y, c), full.At(xp, yp, c));
       }
     }
   }
@@ -149,15 +153,15 @@ TEST(DownsampleBlocks, AClippedPixelClipsItsBlockInItsChannel) {
   EXPECT_EQ(small.saturated[small.PixelIndex(1, 1)], 0);
 }
 
-TEST(DownsampleBlocks, TheFlatFieldIsAveragedToo) {
+TEST(DownsampleBlocks, TheFlatFieldIsPickedAtTheSamePixels) {
   FlatField full;
   full.width_px = 4;
   full.height_px = 2;
   full.rgb = {1, 1, 1, 3, 3, 3, 2, 2, 2, 2, 2, 2, 1, 1, 1, 3, 3, 3, 4, 4, 4, 8, 8, 8};
   const FlatField small = DownsampleBlocks(full, 2);
   ASSERT_EQ(small.rgb.size(), 6u);
-  EXPECT_FLOAT_EQ(small.rgb[0], 2.0f);
-  EXPECT_FLOAT_EQ(small.rgb[3], 4.0f);
+  EXPECT_FLOAT_EQ(small.rgb[0], 3.0f);  // pixel (1, 1) of block 0
+  EXPECT_FLOAT_EQ(small.rgb[3], 8.0f);  // pixel (3, 1) of block 1
 }
 
 TEST(UpsampleLabels, EveryPixelTakesItsBlocksLabelAndTheMarginIsNotSky) {
