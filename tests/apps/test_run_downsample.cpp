@@ -44,10 +44,13 @@ fs::path RunDownsampled(const std::string& factor, const std::string& more = "")
   return out;
 }
 
+// At 128 dome rows, where auto halves these 640 x 480 images (three processed pixels per dome row
+// are left), against the same run at full size.
 TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
-  if (!fs::exists(kRun / "report.json")) GTEST_FAIL() << "fixture run_clear_small not made";
-  const fs::path out = RunDownsampled("2");
-  const json full_report = ReadJson(kRun / "report.json");
+  if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
+  const fs::path out = RunDownsampled("2", "--dome-height 128");
+  const fs::path full_out = RunDownsampled("1", "--dome-height 128");
+  const json full_report = ReadJson(full_out / "report.json");
   const json report = ReadJson(out / "report.json");
   EXPECT_EQ(report["knobs"]["image_downsample"], "2");
   EXPECT_EQ(full_report["knobs"]["image_downsample"], "1");
@@ -58,14 +61,15 @@ TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
   EXPECT_GT(rays, 0.15 * full_rays) << rays << " against " << full_rays;
 
   const json half = Eval(out);
-  const json full = Eval(kRun);
+  const json full = Eval(full_out);
   const double mask_error = half["mask"]["error_rate"].get<double>();
   const double full_mask_error = full["mask"]["error_rate"].get<double>();
   const double dome_error = half["dome"]["rmse_rel_observed"].get<double>();
   const double full_dome_error = full["dome"]["rmse_rel_observed"].get<double>();
   std::cout << "mask error " << mask_error << " (full size " << full_mask_error << "), dome error "
             << dome_error << " (" << full_dome_error << ")\n";
-  // Block edges cost boundary pixels: measured 0.2 points; the fast criterion for the dome.
+  // Measured: mask error 2.76 % against 2.65 %, dome error 0.230 against 0.157 (1.46x): within
+  // one point, and within the 1.5x for fast.
   EXPECT_LT(mask_error, full_mask_error + 0.01);
   EXPECT_LT(dome_error, 1.5 * full_dome_error);
 }
