@@ -181,6 +181,25 @@ struct UnscannedTops {
   }
 };
 
+/// The unobserved rule's ground (GeometryLabelOptions::lidar_unobserved_unknown): a place
+/// beyond the full reach is observed where the lidar has a point in its 5 m cell, or, with a
+/// city model, where the model stands a building above the camera's eye (its 1 m footprint
+/// cell). With a city model, only places behind a scanned wall taller than the camera count
+/// (the march says which): a scanner on the street gets no return from ground in a wall's
+/// shadow, so the model's empty ground there is its word alone (models drop buildings), while
+/// in the scanner's line of sight a building would have returned pulses.
+struct ObservedGround {
+  const LidarHeightGrid* lidar = nullptr;  // nullptr: the rule is off
+  const LidarHeightGrid* city = nullptr;   // footprints; nullptr: no city model
+  double reach_m = 0, z_cam = 0;
+  double z_stop = std::numeric_limits<double>::infinity();  // no building rises above this
+
+  bool Seen(const Eigen::Vector2d& xy) const {
+    if (std::isfinite(lidar->MaxZAt(xy))) return true;
+    return city != nullptr && city->MaxZAt(xy) > z_cam;
+  }
+};
+
 /// The lidar's volume rule: the scanned walls as a height field (1 m cells). A ray that passes a
 /// wall cell below its top is inside the wall (a window, a gap between scan lines): blocked.
 /// Cells farther than `full_reach_m` were seen only by the scanner's top beam, so their true top
@@ -189,14 +208,14 @@ struct UnscannedTops {
 /// wall's unscanned upper floors.
 WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
                              double full_reach_m, double max_range_m, double tallest_z, const UnscannedTops& unseen,
-                             double extra_m, const LidarHeightGrid* observed) {
+                             double extra_m, const ObservedGround& observed) {
   WallVerdict verdict;
   const double h = HorizontalNorm(d);
   if (h < 1e-6 || !std::isfinite(tallest_z)) return verdict;
   const Eigen::Vector2d u = d.head<2>() / h;
   const double slope = d.z() / h;
   const double step = 0.5 * walls.cell_m;
-  const double z_stop = tallest_z + (unseen.on || observed != nullptr ? extra_m : 0.0);
+  const double z_stop = tallest_z + (unseen.on || observed.lidar != nullptr ? extra_m : 0.0);
   // The samples lie at t = k step. With a step of few binary digits (0.5 m on the 1 m walls),
   // k step is exactly the sum the march would accumulate, so a leap over empty cells lands on
   // the very samples it would have reached; otherwise step by step.
@@ -229,11 +248,14 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
     }
   }
   // Not blocked: did the samples the march went through pass, beyond the full reach, over
-  // ground the lidar has no point of? (The same samples and stops as above.)
-  if (observed != nullptr) {
+  // ground that nothing observed? (The same samples and stops as above.)
+  if (observed.lidar != nullptr) {
+    bool shadowed = observed.city == nullptr;  // lidar alone: every empty cell is unobserved
     for (t = step; t <= max_range_m; t += step) {
-      if (c.z() + t * slope > z_stop) break;
-      if (t > full_reach_m && !std::isfinite(observed->MaxZAt(c.head<2>() + t * u))) {
+      if (c.z() + t * slope > std::min(z_stop, observed.z_stop)) break;
+      const Eigen::Vector2d xy = c.head<2>() + t * u;
+      if (!shadowed && walls.MaxZAt(xy) > c.z()) shadowed = true;
+      if (shadowed && t > observed.reach_m && !observed.Seen(xy)) {
         verdict.over_unobserved = true;
         break;
       }
@@ -561,6 +583,19 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   if (unseen.on && unseen.city != nullptr && geometry.has_lidar && options.lidar_volume) {
     unseen.city_bounds = &city_bounds.emplace(geometry.city_heights, UnscannedTops::kFootprintRadiusM);
   }
+  ObservedGround observed;
+  if (options.lidar_unobserved_unknown && (!geometry.has_city || options.lidar_unobserved_with_city)) {
+    observed.lidar = &geometry.lidar_heights;
+    observed.city = geometry.has_city ? &geometry.city_heights : nullptr;
+    observed.reach_m = options.lidar_full_reach_m;
+    observed.z_cam = pose.C_world.z();
+    if (geometry.has_city) {
+      // A building the model dropped is one of the city's: no taller than the tallest the model
+      // or the scanner knows within the scanner's range, plus the reach rule's allowance.
+      const double city_top = geometry.city_heights.MaxZWithin(pose.C_world.head<2>(), options.lidar_max_range_m);
+      observed.z_stop = std::max(tallest_wall, city_top) + options.lidar_top_allowance_m;
+    }
+  }
   // The wall march and the trust rules, for the all-miss pixels that are not holes.
   std::vector<std::size_t> ruled, ruled_px;  // index m into all_miss, and its pixel
   for (std::size_t m = 0; m < all_miss.size(); ++m) {
@@ -577,8 +612,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
                                geometry.has_city ? std::numeric_limits<double>::infinity()
                                                  : options.lidar_full_reach_m,
                                options.lidar_max_range_m, tallest_wall, unseen, options.lidar_unscanned_extra_m,
-                               !geometry.has_city && options.lidar_unobserved_unknown ? &geometry.lidar_heights
-                                                                                        : nullptr)
+                               observed)
             : WallVerdict{};
     fusion_internal::MissVerdict v;
     if (!std::isnan(wall.blocked_m)) {

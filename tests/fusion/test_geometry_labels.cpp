@@ -328,7 +328,11 @@ TEST(GeometryLabels, ACityModelBuildingExplainsAnUnscannedTop) {
   so.sources = GeometrySources::kBoth;
   const SegmentGeometry g = MakeSegmentGeometry(city, {test::WallGrid(-10, 10, 0, 5.5, 15, 0.1)}, so);
   const int u = 100, v = static_cast<int>(std::lround(kCy - kF * 8.0 / 15.0));
-  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), Exact());
+  // The unobserved rule, which the same counter counts, is off as in LabelOverWall: nothing was
+  // scanned beyond the wall (rays grazing the model's sides pass over that ground).
+  GeometryLabelOptions o = Exact();
+  o.lidar_unobserved_unknown = false;
+  const GeometryLabels labels = ComputeGeometryLabels(g, Pinhole(kW, kH, kF), LookingNorth({0, 0, 1.5}), o);
   EXPECT_EQ(labels.At(u, v), GeometryLabel::kOpenSky);
   EXPECT_EQ(labels.unscanned_top, 0u);
 }

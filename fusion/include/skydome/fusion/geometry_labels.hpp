@@ -114,6 +114,14 @@ struct GeometryLabelOptions {
   /// point at all (ground or wall: the scanner never saw there; a building hidden from the
   /// street) is unknown. Default on.
   bool lidar_unobserved_unknown = true;
+  /// The same with a city model (docs/geometry_masks.md, "ground neither source saw"): the rule
+  /// looks only at cells behind a scanned wall taller than the camera along the ray (in the
+  /// scanner's shadow; in its line of sight a building would have returned pulses), a cell
+  /// counts as observed also where the model stands a building taller than the camera (its 1 m
+  /// footprint), and only up to the tallest wall or model building within lidar_max_range_m plus
+  /// lidar_top_allowance_m (a dropped building is one of the city's). The model's empty ground
+  /// is not an observation: models drop buildings. Default on.
+  bool lidar_unobserved_with_city = true;
 
   /// City trust: a city-model miss counts only if the ray is above the model's top by the time
   /// it leaves the model's horizontal extent; beyond it the model says nothing.
