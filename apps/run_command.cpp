@@ -120,7 +120,7 @@ void AddRunCommand(CLI::App& app) {
                   "the discs are made; 0..1, 0 = every point (balanced 0, fast 0.1)");
   cmd->add_option("--image-downsample", args->image_downsample,
                   "Process every image at 1/N of its size (N x N blocks averaged; masks written "
-                  "at full size); 1..8, or auto: per camera, about three processed pixels per dome "
+                  "at full size); 1..8, or auto: per camera, about two processed pixels per dome "
                   "row (balanced 1, fast auto)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");

@@ -2,7 +2,7 @@
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-city-only-checks] [--city-min-brightness X] [--city-sky-to-wall X] [--city-vote-radius N]
-//       [--city-vote-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--no-unobserved-city] [--top-allowance-m X] [--beam-deg X]
+//       [--city-vote-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--unobserved-city | --no-unobserved-city] [--top-allowance-m X] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
@@ -150,6 +150,8 @@ int main(int argc, char** argv) {
       lo.lidar_top_allowance_m = std::stod(next());
     } else if (arg == "--no-unobserved-city") {
       lo.lidar_unobserved_with_city = false;
+    } else if (arg == "--unobserved-city") {
+      lo.lidar_unobserved_with_city = true;
     } else if (arg == "--no-unscanned") {
       lo.lidar_unscanned_tops = false;
     } else if (arg == "--beam-deg") {

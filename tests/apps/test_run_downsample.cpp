@@ -44,8 +44,8 @@ fs::path RunDownsampled(const std::string& factor, const std::string& more = "")
   return out;
 }
 
-// At 128 dome rows, where auto halves these 640 x 480 images (three processed pixels per dome row
-// are left), against the same run at full size.
+// Halved at 128 dome rows (four processed pixels per dome row are left), against the same run at
+// full size.
 TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
   const fs::path out = RunDownsampled("2", "--dome-height 128");
@@ -96,9 +96,9 @@ TEST(RunDownsample, MasksKeepTheImageSizeAndTheLastPartialBlockIsNotSky) {
   }
 }
 
-// auto: the largest F with F / fx <= (pi / dome rows) / 3. The fixture's cameras have fx = 320 px:
-// at 512 rows 0.65 -> 1 (the images at their size), at 128 rows 2.62 -> 2, at 64 rows 5.24 -> 5.
-TEST(RunDownsample, AutoKeepsThreeProcessedPixelsPerDomeRow) {
+// auto: the largest F with F / fx <= (pi / dome rows) / 2. The fixture's cameras have fx = 320 px:
+// at 512 rows 0.98 -> 1 (the images at their size), at 128 rows 3.93 -> 3, at 64 rows 7.85 -> 7.
+TEST(RunDownsample, AutoKeepsTwoProcessedPixelsPerDomeRow) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
   const json manifest = ReadJson(kSegment / "segment.json");
   for (const auto& [name, camera] : manifest["cameras"].items()) ASSERT_NEAR(camera["fx"].get<double>(), 320.0, 1e-9) << name;
@@ -106,9 +106,9 @@ TEST(RunDownsample, AutoKeepsThreeProcessedPixelsPerDomeRow) {
   EXPECT_EQ(at512["knobs"]["image_downsample"], "auto");
   for (const auto& [camera, factor] : at512["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 1) << camera;
   const json at128 = ReadJson(RunDownsampled("auto", "--dome-height 128") / "report.json");
-  for (const auto& [camera, factor] : at128["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 2) << camera;
+  for (const auto& [camera, factor] : at128["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 3) << camera;
   const json at64 = ReadJson(RunDownsampled("auto", "--dome-height 64") / "report.json");
-  for (const auto& [camera, factor] : at64["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 5) << camera;
+  for (const auto& [camera, factor] : at64["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 7) << camera;
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ const Eigen::Vector3d kCamera(0, 0, 1.5);
 
 GeometryLabelOptions Exact() {
   GeometryLabelOptions o;
+  o.lidar_unobserved_with_city = true;  // the rule under test (off by default)
   o.rays_per_pixel = 1;
   o.margin_deg = 0;
   o.city_margin_m = 0;

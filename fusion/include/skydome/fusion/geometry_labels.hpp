@@ -120,8 +120,12 @@ struct GeometryLabelOptions {
   /// counts as observed also where the model stands a building taller than the camera (its 1 m
   /// footprint), and only up to the tallest wall or model building within lidar_max_range_m plus
   /// lidar_top_allowance_m (a dropped building is one of the city's). The model's empty ground
-  /// is not an observation: models drop buildings. Default on.
-  bool lidar_unobserved_with_city = true;
+  /// is not an observation: models drop buildings. Default off: on the development seeds it
+  /// took the false sky of the dropped buildings from 0.47 to 0.09 %, but on the held-out seeds
+  /// it cost missed sky (clear 22: 3.37 -> 5.64 %) and two domes (worn-sensor 21: 6.78 -> 9.36 %)
+  /// for one better (cloudy 21: 3.89 -> 0.97 %), so it is a switch for models known to drop
+  /// buildings, not the default.
+  bool lidar_unobserved_with_city = false;
 
   /// City trust: a city-model miss counts only if the ray is above the model's top by the time
   /// it leaves the model's horizontal extent; beyond it the model says nothing.

@@ -27,10 +27,10 @@ enum class Preset { kFast, kBalanced, kAccurate };
 /// ReconstructOptions::image_downsample: a factor per camera from its focal length and the dome.
 inline constexpr int kAutoImageDownsample = 0;
 /// Auto: processed pixels per dome row kept at the image's centre. The dev seeds' 640 x 480
-/// cameras (fx 320) have 2 at full size on a 512-row dome, and halving them cost up to 1.7x
-/// accurate's dome error; the full segment's (fx 1024) at 1/3 (2 per row) lost 0.8 points of
-/// dome error against 1/2 (3 per row) for 1.3 s of CPU (docs/performance.md).
-inline constexpr double kProcessedPixelsPerDomeRow = 3.0;
+/// cameras (fx 320) have 1.96 at full size on a 512-row dome, and halving them (0.98) cost up
+/// to 1.5x accurate's dome error; the full segment's (fx 1024) at 1/3 (2.09) kept it within
+/// 2 % (docs/performance.md, "Images at 1/F of their size").
+inline constexpr double kProcessedPixelsPerDomeRow = 2.0;
 
 /// "fast", "balanced", "accurate".
 std::string ToString(Preset preset);
