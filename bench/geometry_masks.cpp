@@ -2,7 +2,7 @@
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-city-only-checks] [--city-min-brightness X] [--city-sky-to-wall X] [--city-vote-radius N]
-//       [--city-vote-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X]
+//       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
@@ -140,6 +140,8 @@ int main(int argc, char** argv) {
       fo.city_only.vote_radius_px = std::stoi(next());
     } else if (arg == "--city-vote-share") {
       fo.city_only.vote_min_share = std::stod(next());
+    } else if (arg == "--city-morphology-share") {
+      fo.city_only.morphology_min_component_fraction = std::stod(next());
     } else if (arg == "--no-bloom") {
       fo.open_sky_bloom = FusionOptions::Bloom::kNotSky;
     } else if (arg == "--bloom") {

@@ -7,6 +7,7 @@
 
 #include "city_only_checks.hpp"
 #include "skydome/core/error.hpp"
+#include "skydome/segmentation/morphology.hpp"
 
 namespace skydome {
 
@@ -38,6 +39,42 @@ double RedBlueRatio(const std::array<double, 3>& c) {
   return hi - lo > 1e-9 * hi && hi > 0 ? (c[0] - c[2]) / (hi - lo) : 0.0;
 }
 
+/// City alone: 1 where the colour's morphology removed a pixel under open sky that is plausibly
+/// sky (`plausible`) and lies in an 8-connected component of at least the options' share of the
+/// image's pixels of the fused sky before the morphology's removals are taken (the colour's sky
+/// where the geometry is not solid, the other overturns that pass the vote), these candidates
+/// included: the morphology's own small-component test asked again of the fused sky. A window
+/// mirroring the sky stays an island in its wall; the eroded rim of a sky region and the sky
+/// speckled around c_min, which the opening broke up, join the region the fusion made whole.
+template <typename Plausible, typename Failure>
+std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const GeometryLabels& geometry,
+                                             const fusion_internal::SkyVotes& votes,
+                                             const std::vector<std::uint8_t>& holds,
+                                             const FusionOptions::CityOnly& options, const Plausible& plausible,
+                                             const Failure& colour_failure) {
+  const std::size_t n = colour.labels.size();
+  std::vector<std::uint8_t> sky(n, 0), candidate(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+    if (IsSolid(g)) continue;
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
+      sky[i] = 1;
+    } else if (g != GeometryLabel::kOpenSky) {
+      continue;
+    } else if (reason == MaskReason::kMorphology) {
+      candidate[i] = sky[i] = plausible(i, reason) ? 1 : 0;
+    } else if (colour_failure(reason) && votes[i] == 1 && (holds.empty() || holds[i] != 0)) {
+      sky[i] = 1;
+    }
+  }
+  const std::vector<std::uint8_t> kept =
+      KeepLargeComponents(sky, colour.width_px, colour.height_px,
+                          options.morphology_min_component_fraction * static_cast<double>(n));
+  for (std::size_t i = 0; i < n; ++i) candidate[i] = candidate[i] != 0 && kept[i] != 0 ? 1 : 0;
+  return candidate;
+}
+
 }  // namespace
 
 void FusionOptions::Check() const {
@@ -57,6 +94,9 @@ void FusionOptions::Check() const {
   if (!(co.min_sky_to_wall >= 0.0 && co.min_sky_to_wall <= 10.0)) fail("city_only.min_sky_to_wall", co.min_sky_to_wall);
   if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
   if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
+  if (!(co.morphology_min_component_fraction >= 0.0 && co.morphology_min_component_fraction <= 1.0)) {
+    fail("city_only.morphology_min_component_fraction", co.morphology_min_component_fraction);
+  }
   for (int c = 0; c < 3; ++c) {
     if (!std::isfinite(white_balance[c]) || !(white_balance[c] > 0.0)) fail("white_balance", white_balance[c]);
   }
@@ -96,9 +136,11 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     return std::isnan(reference) || Brightest(c) >= min_relative_brightness * reference;
   };
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
+  // City alone: the morphology's removals wait for the component test below.
+  const bool morphology_taken = !city_only;
   auto colour_failure = [&](MaskReason reason) {
-    return reason == MaskReason::kDark || reason == MaskReason::kColour || reason == MaskReason::kMorphology ||
-           (reason == MaskReason::kBloom && bloom_taken);
+    return reason == MaskReason::kDark || reason == MaskReason::kColour ||
+           (reason == MaskReason::kMorphology && morphology_taken) || (reason == MaskReason::kBloom && bloom_taken);
   };
   FusionCounts local;
   // What the colour says of each open-sky pixel, for the city-only checks (votes) and the overturns.
@@ -123,6 +165,17 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     // Sky lights the walls: an image whose "open sky" is far darker than its walls sees a wall.
     local.city_only_darker_than_walls = reference < options.city_only.min_sky_to_wall * walls;
     if (options.city_only.vote_min_share > 0.0) {
+      holds = fusion_internal::NeighbourhoodHolds(votes, colour.width_px, colour.height_px,
+                                                  options.city_only.vote_radius_px, options.city_only.vote_min_share);
+    }
+  }
+  std::vector<std::uint8_t> morphology_admitted;
+  if (city_only && !local.city_only_darker_than_walls) {
+    morphology_admitted = AdmittedMorphology(colour, geometry, votes, holds, options.city_only, plausible_sky,
+                                             colour_failure);
+    // An admitted removal is the sky's colour in a sky region: evidence for its neighbours' vote.
+    if (!holds.empty()) {
+      for (std::size_t i = 0; i < votes.size(); ++i) votes[i] = morphology_admitted[i] ? 1 : votes[i];
       holds = fusion_internal::NeighbourhoodHolds(votes, colour.width_px, colour.height_px,
                                                   options.city_only.vote_radius_px, options.city_only.vote_min_share);
     }
@@ -153,6 +206,14 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
       fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
       ++local.made_sky;
       local.made_sky_not_measured += measured ? 0 : 1;
+    } else if (!morphology_admitted.empty() && morphology_admitted[i] != 0) {
+      if (!holds.empty() && holds[i] == 0) {
+        ++local.city_only_vote_refused;
+        continue;
+      }
+      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
+      fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
+      ++local.made_sky;
     }
   }
   fused.label_counts = {};

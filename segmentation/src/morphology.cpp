@@ -34,6 +34,21 @@ void Dilate(cv::Mat& image, const cv::Mat& kernel) {
   cv::dilate(image, image, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
 }
 
+// Components (8-connected) of the 0/1 `image` with fewer than `min_pixels` pixels set to 0.
+void RemoveSmallComponents(cv::Mat& image, double min_pixels) {
+  cv::Mat component, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(image, component, stats, centroids, 8, CV_32S);
+  std::vector<std::uint8_t> keep(static_cast<std::size_t>(count), 0);
+  for (int c = 1; c < count; ++c) {
+    keep[c] = static_cast<double>(stats.at<int>(c, cv::CC_STAT_AREA)) >= min_pixels ? 1 : 0;
+  }
+  for (int y = 0; y < image.rows; ++y) {
+    const int* row = component.ptr<int>(y);
+    std::uint8_t* out = image.ptr<std::uint8_t>(y);
+    for (int x = 0; x < image.cols; ++x) out[x] = keep[row[x]];
+  }
+}
+
 }  // namespace
 
 void MorphologyOptions::Check() const {
@@ -80,17 +95,21 @@ void FilterSkyMorphology(std::vector<std::uint8_t>& sky, int width_px, int heigh
   }
   const double min_pixels = options.min_component_fraction * static_cast<double>(sky.size());
   if (min_pixels <= 1.0) return;
-  cv::Mat component, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(image, component, stats, centroids, 8, CV_32S);
-  std::vector<std::uint8_t> keep(static_cast<std::size_t>(count), 0);
-  for (int c = 1; c < count; ++c) {
-    keep[c] = static_cast<double>(stats.at<int>(c, cv::CC_STAT_AREA)) >= min_pixels ? 1 : 0;
+  RemoveSmallComponents(image, min_pixels);
+}
+
+std::vector<std::uint8_t> KeepLargeComponents(const std::vector<std::uint8_t>& set, int width_px,
+                                              int height_px, double min_pixels) {
+  CheckSize(set, width_px, height_px, "KeepLargeComponents");
+  if (!(min_pixels >= 0.0)) {
+    throw InputError("KeepLargeComponents: min_pixels " + std::to_string(min_pixels) + " < 0");
   }
-  for (int y = 0; y < height_px; ++y) {
-    const int* row = component.ptr<int>(y);
-    std::uint8_t* out = image.ptr<std::uint8_t>(y);
-    for (int x = 0; x < width_px; ++x) out[x] = keep[row[x]];
-  }
+  std::vector<std::uint8_t> kept(set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) kept[i] = set[i] != 0 ? 1 : 0;
+  if (min_pixels <= 1.0 || set.empty()) return kept;
+  cv::Mat image(height_px, width_px, CV_8U, kept.data());
+  RemoveSmallComponents(image, min_pixels);
+  return kept;
 }
 
 std::vector<std::uint8_t> CloseSet(const std::vector<std::uint8_t>& set, int width_px,

@@ -82,6 +82,24 @@ TEST(Morphology, ClosingFillsANarrowGap) {
   EXPECT_EQ(Count(closed, 0, 60, kW, kH), 0);
 }
 
+TEST(Morphology, KeepLargeComponentsJoinsDiagonalsAndKeepsTheInput) {
+  // Two 2 x 2 blocks touching at a corner are one 8-connected component of 8 pixels: kept at 8,
+  // gone at 9. A lone pixel of value 7 counts as set and comes back as 1. The input is not touched.
+  std::vector<std::uint8_t> set(kW * kH, 0);
+  for (int y = 10; y < 12; ++y)
+    for (int x = 10; x < 12; ++x) set[y * kW + x] = 1, set[(y + 2) * kW + x + 2] = 1;
+  set[100 * kW + 100] = 7;
+  const auto kept8 = KeepLargeComponents(set, kW, kH, 8.0);
+  EXPECT_EQ(Count(kept8, 0, 0, kW, kH), 8);
+  EXPECT_EQ(Count(KeepLargeComponents(set, kW, kH, 9.0), 0, 0, kW, kH), 0);
+  const auto all = KeepLargeComponents(set, kW, kH, 1.0);  // every component has 1 pixel or more
+  EXPECT_EQ(Count(all, 0, 0, kW, kH), 9);
+  EXPECT_EQ(all[100 * kW + 100], 1);
+  EXPECT_EQ(set[100 * kW + 100], 7);
+  EXPECT_THROW(KeepLargeComponents(set, kW, kH, -1.0), InputError);
+  EXPECT_THROW(KeepLargeComponents(set, kW, kH - 1, 8.0), InputError);
+}
+
 TEST(Morphology, BadInput) {
   std::vector<std::uint8_t> sky(10, 1);
   EXPECT_THROW(FilterSkyMorphology(sky, 3, 3, {}), InputError);

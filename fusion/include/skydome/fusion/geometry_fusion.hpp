@@ -9,7 +9,8 @@
 //   never where it is overexposed;
 // - unknown, foliage (sky through leaves) and not cast: the colour mask as it is;
 // - open sky from a city model alone (GeometryLabels::open_sky_city_only) must pass stricter
-//   colour checks (FusionOptions::CityOnly): the model lacks trees, cranes and whole buildings.
+//   colour checks (FusionOptions::CityOnly): the model lacks trees, cranes and whole buildings;
+//   what the colour's morphology removed is taken there only inside a large fused sky region.
 #include <array>
 #include <cstddef>
 
@@ -76,6 +77,17 @@ struct FusionOptions {
     /// Defaults 3 (7 x 7) and 1/3 (dev seeds: 1/2 lost 5 % of the overturned overcast deck).
     int vote_radius_px = 3;
     double vote_min_share = 1.0 / 3.0;
+    /// What the colour's morphology removed (sky colour too thin for its opening or in a
+    /// component too small: a window mirroring the sky, or the rim and speckle of a sky region)
+    /// is overturned, where it passes the checks above, only inside an 8-connected component of
+    /// the fused sky (the colour's sky, the other overturns and these candidates) of at least
+    /// this share of the image's pixels: the morphology's own small-component test, asked again
+    /// of the fused sky. A window of a building the model lacks stays an island in its wall; the
+    /// eroded corner of a sky region, and sky speckled around c_min that the opening broke up,
+    /// join the region the fusion made whole. A removal counts in the neighbourhood vote only
+    /// once admitted (a window must not vouch for its wall). Default 0.01, MorphologyOptions'
+    /// min_component_fraction. 0: every candidate (the rule before); 1: none but a whole-image sky.
+    double morphology_min_component_fraction = 0.01;
   };
   CityOnly city_only;
   /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance

@@ -28,6 +28,12 @@ std::vector<std::uint8_t> DiscKernel(int radius_px);
 void FilterSkyMorphology(std::vector<std::uint8_t>& sky, int width_px, int height_px,
                          const MorphologyOptions& options);
 
+/// `set` (non-zero = in it) with its 8-connected components of fewer than `min_pixels` pixels
+/// removed: 1 kept, 0 not (the small-component half of FilterSkyMorphology). Throws InputError
+/// if the sizes disagree or `min_pixels` is negative or NaN.
+std::vector<std::uint8_t> KeepLargeComponents(const std::vector<std::uint8_t>& set, int width_px,
+                                              int height_px, double min_pixels);
+
 /// `set` closed by a disc of `radius_px` (dilate, then erode); 1 inside, 0 outside. Pixels
 /// beyond the image border count as outside.
 std::vector<std::uint8_t> CloseSet(const std::vector<std::uint8_t>& set, int width_px,
