@@ -121,7 +121,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--image-downsample", args->image_downsample,
                   "Process every image at 1/N of its size (N x N blocks averaged; masks written "
                   "at full size); 1..8, or auto: per camera, about two processed pixels per dome "
-                  "row (balanced 1, fast auto)");
+                  "row (fast and balanced auto, accurate 1)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,

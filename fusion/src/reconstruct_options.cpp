@@ -68,6 +68,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.image_downsample = kAutoImageDownsample;
       break;
     case Preset::kBalanced:
+      o.image_downsample = kAutoImageDownsample;
       break;
     case Preset::kAccurate:
       o.pixel_stride_px = 1;
@@ -75,6 +76,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.fit_all_starts = true;
       o.rays_per_pixel = 4;
       o.coarse_step_px = 1;
+      o.image_downsample = 1;
       break;
   }
   return o;

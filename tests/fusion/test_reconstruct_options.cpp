@@ -85,7 +85,7 @@ TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
   EXPECT_EQ(balanced.lidar_voxel_m, 0.0);
   EXPECT_EQ(accurate.lidar_voxel_m, 0.0);
   EXPECT_EQ(fast.image_downsample, kAutoImageDownsample);
-  EXPECT_EQ(balanced.image_downsample, 1);
+  EXPECT_EQ(balanced.image_downsample, kAutoImageDownsample);
   EXPECT_EQ(accurate.image_downsample, 1);
   for (const ReconstructOptions& o : {fast, balanced, accurate}) {
     EXPECT_FALSE(o.cast_below_horizon);  // the savings are on in every preset

@@ -88,8 +88,8 @@ struct ReconstructOptions {
   /// scaled: image_downsample.hpp): masks, rays, samples and the veil pass all cost about 1/F^2.
   /// The masks are written back at the image's size. 1..8, or kAutoImageDownsample: per camera
   /// the largest F that keeps kProcessedPixelsPerDomeRow processed pixels per dome row at the
-  /// image's centre (AutoImageDownsample). balanced 1 (fast auto, accurate 1).
-  int image_downsample = 1;
+  /// image's centre (ImageDownsampleFor). balanced auto (fast auto, accurate 1).
+  int image_downsample = kAutoImageDownsample;
   /// The Perez fit is made only with at least this many blue-sky samples of reliable images
   /// after subsampling (the model has 6 parameters per channel). Default 60.
   int min_fit_samples = 60;
