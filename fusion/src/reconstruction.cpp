@@ -81,7 +81,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.pixel_stride_px = o.pixel_stride_px;
   r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
-             o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample)};
+             o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample), {}};
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
