@@ -13,6 +13,7 @@
 
 #include "exr_internal.hpp"
 #include "skydome/core/error.hpp"
+#include "skydome/core/image_downsample.hpp"
 
 namespace skydome {
 namespace {
@@ -150,6 +151,50 @@ void CopyStoredValues(const cv::Mat& mat, const std::filesystem::path& path, dou
   }
 }
 
+// CopyStoredValues for F > 1: the picked pixel of each block, the flags of all its pixels OR-ed
+// (the bit-depth check still covers every value).
+template <typename T>
+void CopyPickedStoredValues(const cv::Mat& mat, const std::filesystem::path& path, double max_value,
+                            double saturation, int factor, LinearImage& image) {
+  const int channels = mat.channels();
+  const std::array<int, 3> source_of =
+      channels >= 3 ? std::array<int, 3>{2, 1, 0} : std::array<int, 3>{0, 0, 0};
+  const int o = BlockPixelOffset(factor);
+  for (int y = 0; y < image.height_px * factor; ++y) {
+    const T* row = mat.ptr<T>(y);
+    const bool picked_row = y % factor == o;
+    float* out = image.rgb.data() + 3 * image.PixelIndex(0, y / factor);
+    std::uint8_t* flags = image.saturated.data() + image.PixelIndex(0, y / factor);
+    T row_max = 0;
+    for (int x = 0; x < image.width_px * factor; ++x) {
+      std::uint8_t f = 0;
+      for (int c = 0; c < 3; ++c) {
+        const T value = row[x * channels + source_of[c]];
+        row_max = std::max(row_max, value);
+        f |= static_cast<std::uint8_t>(static_cast<double>(value) >= saturation) << c;
+      }
+      flags[x / factor] |= f;
+      if (picked_row && x % factor == o) {
+        for (int c = 0; c < 3; ++c) out[3 * (x / factor) + c] = static_cast<float>(row[x * channels + source_of[c]]);
+      }
+    }
+    if (row_max > max_value) ThrowAboveBitDepth(mat, path, y, channels, source_of, max_value, row);
+  }
+  // The rows and columns of no block hold no sample, but a value above the bit depth is still
+  // an unreadable file.
+  for (int y = 0; y < mat.rows; ++y) {
+    const T* row = mat.ptr<T>(y);
+    const int x_begin = y < image.height_px * factor ? image.width_px * factor : 0;
+    for (int x = x_begin; x < mat.cols; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        if (static_cast<double>(row[x * channels + source_of[c]]) > max_value) {
+          ThrowAboveBitDepth(mat, path, y, channels, source_of, max_value, row);
+        }
+      }
+    }
+  }
+}
+
 RawImage ReadIntegerImage(const std::filesystem::path& path, const ReadImageOptions& options) {
   const cv::Mat mat = DecodeWithOpenCV(path);
   RawImage raw;
@@ -164,8 +209,13 @@ RawImage ReadIntegerImage(const std::filesystem::path& path, const ReadImageOpti
   const int bits = EffectiveBitDepth(path, container_bits, options.bit_depth);
   const double max_value = std::ldexp(1.0, bits) - 1.0;
   const double saturation = options.saturation.value_or(max_value);
-  raw.stored = LinearImage(mat.cols, mat.rows);
-  if (raw.stored_type == StoredType::kUint8) {
+  const int f = options.downsample;
+  raw.stored = LinearImage(DownsampledSize(mat.cols, f), DownsampledSize(mat.rows, f));
+  if (f > 1 && raw.stored_type == StoredType::kUint8) {
+    CopyPickedStoredValues<std::uint8_t>(mat, path, max_value, saturation, f, raw.stored);
+  } else if (f > 1) {
+    CopyPickedStoredValues<std::uint16_t>(mat, path, max_value, saturation, f, raw.stored);
+  } else if (raw.stored_type == StoredType::kUint8) {
     CopyStoredValues<std::uint8_t>(mat, path, max_value, saturation, raw.stored);
   } else {
     CopyStoredValues<std::uint16_t>(mat, path, max_value, saturation, raw.stored);
@@ -209,7 +259,15 @@ RawImage ReadImage(const std::filesystem::path& path, const ReadImageOptions& op
   if (options.saturation && !std::isfinite(*options.saturation)) {
     throw InputError(path.string() + ": saturation is not finite");
   }
-  if (detail::IsExrFile(path)) return detail::ReadExrImage(path, options);
+  if (options.downsample < 1 || options.downsample > kMaxImageDownsample) {
+    throw InputError(path.string() + ": downsampling factor " + std::to_string(options.downsample) +
+                     " is outside 1.." + std::to_string(kMaxImageDownsample));
+  }
+  if (detail::IsExrFile(path)) {
+    RawImage raw = detail::ReadExrImage(path, options);
+    if (options.downsample > 1) raw.stored = DownsampleBlocks(raw.stored, options.downsample);
+    return raw;
+  }
   return ReadIntegerImage(path, options);
 }
 

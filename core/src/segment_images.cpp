@@ -20,12 +20,14 @@ ExposureSettings ExposureFor(const CameraSpec& camera, const ImageEntry& image) 
 }
 
 LinearImage ReadRelativeRadiance(const ImageEntry& image, const CameraSpec& camera,
-                                 const FlatField* flat_field) {
+                                 const FlatField* flat_field, int downsample) {
   if (!camera.flat_field.empty() && !flat_field) {
     throw InputError(image.path.string() + ": camera \"" + camera.name + "\" has flat-field " +
                      camera.flat_field.string() + " but none was given");
   }
-  return ToRelativeRadiance(ReadImage(image.path, ReadOptionsFor(camera)), ExposureFor(camera, image), flat_field);
+  ReadImageOptions options = ReadOptionsFor(camera);
+  options.downsample = downsample;
+  return ToRelativeRadiance(ReadImage(image.path, options), ExposureFor(camera, image), flat_field);
 }
 
 }  // namespace skydome

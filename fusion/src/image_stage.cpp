@@ -34,9 +34,7 @@ const CameraData& CameraOf(const CameraTable& cameras, const ImageEntry& image) 
 // The processed radiance: throws InputError when the file cannot be read. `stored` is the
 // manifest's camera, whose size the file has.
 LinearImage ReadRadiance(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
-  LinearImage radiance =
-      ReadRelativeRadiance(image, stored, cam.stored_flat_field ? &*cam.stored_flat_field : nullptr);
-  return cam.downsample > 1 ? DownsampleBlocks(radiance, cam.downsample) : radiance;
+  return ReadRelativeRadiance(image, stored, cam.flat_field ? &*cam.flat_field : nullptr, cam.downsample);
 }
 
 // The pixels' rays in the world for the image's pose; NaN where the lens gives none.
@@ -169,7 +167,6 @@ CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::
                          std::to_string(stored.intrinsics.height_px));
       }
       data->flat_field = DownsampleBlocks(flat, factor);
-      data->stored_flat_field = std::move(flat);
     }
     table.emplace(name, std::move(data));
   }

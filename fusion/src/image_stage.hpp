@@ -34,8 +34,7 @@ struct CameraData {
   std::vector<Eigen::Vector3d> rays_camera;
   std::vector<std::uint8_t> valid;
   std::vector<float> solid_angle_sr;
-  std::optional<FlatField> stored_flat_field;  ///< at the image's size, applied when reading
-  std::optional<FlatField> flat_field;         ///< at the processed size, for the colour tests
+  std::optional<FlatField> flat_field;  ///< at the processed size
 };
 using CameraTable = std::map<std::string, std::unique_ptr<CameraData>>;
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,8 @@
 #include "skydome/core/camera.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_downsample.hpp"
+#include "skydome/core/image_io.hpp"
+#include "support/scratch.hpp"
 
 namespace skydome {
 namespace {
@@ -162,6 +165,40 @@ TEST(DownsampleBlocks, TheFlatFieldIsPickedAtTheSamePixels) {
   ASSERT_EQ(small.rgb.size(), 6u);
   EXPECT_FLOAT_EQ(small.rgb[0], 3.0f);  // pixel (1, 1) of block 0
   EXPECT_FLOAT_EQ(small.rgb[3], 8.0f);  // pixel (3, 1) of block 1
+}
+
+// Reading at 1/F while copying the decoded values gives what picking from the full-size image
+// gives, to the bit; the bit-depth check still covers the pixels of no block.
+TEST(ReadImageDownsampled, IsTheFullSizeImagePickedAndTheMarginIsStillChecked) {
+  cv::Mat bgr(9, 11, CV_16UC3);
+  for (int y = 0; y < bgr.rows; ++y) {
+    for (int x = 0; x < bgr.cols; ++x) bgr.at<cv::Vec3w>(y, x) = cv::Vec3w(37 * x + y, 100 + 13 * y, 7 * x * y % 4000);
+  }
+  bgr.at<cv::Vec3w>(2, 5) = cv::Vec3w(4095, 10, 10);  // clipped blue, not at a picked pixel of F = 2
+  const std::filesystem::path path = test::ScratchDir() / "downsampled_read.png";
+  ASSERT_TRUE(cv::imwrite(path.string(), bgr));
+  ReadImageOptions options;
+  options.bit_depth = 12;
+  const RawImage full = ReadImage(path, options);
+  for (int factor : {2, 3, 4}) {
+    options.downsample = factor;
+    const RawImage small = ReadImage(path, options);
+    const LinearImage picked = DownsampleBlocks(full.stored, factor);
+    ASSERT_EQ(small.stored.width_px, picked.width_px);
+    ASSERT_EQ(small.stored.height_px, picked.height_px);
+    EXPECT_EQ(small.stored.rgb, picked.rgb) << factor;
+    EXPECT_EQ(small.stored.saturated, picked.saturated) << factor;
+  }
+  const RawImage by4 = ReadImage(path, options);  // F = 4: pixel (5, 2) is in block (1, 0)
+  EXPECT_EQ(by4.stored.saturated[1], kSaturatedB);
+  EXPECT_EQ(by4.stored.saturated[0], 0);
+  options.downsample = 2;  // block (2, 1) of a 5-block row
+  EXPECT_EQ(ReadImage(path, options).stored.saturated[1 * 5 + 2], kSaturatedB);
+  bgr.at<cv::Vec3w>(8, 10) = cv::Vec3w(5000, 0, 0);  // above 12 bits, in the last row: no block
+  ASSERT_TRUE(cv::imwrite(path.string(), bgr));
+  EXPECT_THROW(ReadImage(path, options), InputError);
+  options.downsample = 0;
+  EXPECT_THROW(ReadImage(path, options), InputError);
 }
 
 TEST(UpsampleLabels, EveryPixelTakesItsBlocksLabelAndTheMarginIsNotSky) {

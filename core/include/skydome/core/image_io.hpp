@@ -43,6 +43,11 @@ struct ReadImageOptions {
   /// Stored value at or above which a channel is clipped. Absent (default): 2^bit_depth - 1 for
   /// integer files; for float EXR no channel is ever flagged without it.
   std::optional<double> saturation;
+  /// 1 (default): every pixel. F > 1: only each F x F block's picked pixel is kept, its clipping
+  /// flags OR-ed over the block (DownsampleBlocks, image_downsample.hpp, applied while copying
+  /// the decoded values: the full-size float image is never made); the stored image is then
+  /// DownsampledSize(W, F) x DownsampledSize(H, F).
+  int downsample = 1;
 };
 
 /// An image as stored: the values of the file as float (not scaled: a 12-bit 4095 reads 4095.0)

@@ -15,8 +15,10 @@ ExposureSettings ExposureFor(const CameraSpec& camera, const ImageEntry& image);
 
 /// Reads `image` and converts it to relative radiance. `flat_field` is the camera's, loaded once by
 /// the caller with LoadFlatField (nullptr when the camera has none). Throws InputError naming the
-/// file on any problem, or if the camera has a flat-field and none is given.
+/// file on any problem, or if the camera has a flat-field and none is given. With `downsample`
+/// F > 1 the image is read at 1/F of its size (ReadImageOptions::downsample) and `flat_field`
+/// must be at that size too (DownsampleBlocks of the camera's).
 LinearImage ReadRelativeRadiance(const ImageEntry& image, const CameraSpec& camera,
-                                 const FlatField* flat_field);
+                                 const FlatField* flat_field, int downsample = 1);
 
 }  // namespace skydome
