@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "skydome/core/error.hpp"
+#include "skydome/core/image_downsample.hpp"
 #include "skydome/fusion/reconstruction.hpp"
 
 namespace skydome::cli {
@@ -43,7 +44,8 @@ int ParseImageDownsample(const std::string& text) {
     used = 0;
   }
   if (used != text.size() || used == 0 || factor == kAutoImageDownsample) {
-    throw InputError("--image-downsample '" + text + "' is not auto or an integer in 1..8");
+    throw InputError("--image-downsample '" + text + "' is not auto or an integer in 1.." +
+                     std::to_string(kMaxImageDownsample));
   }
   return factor;
 }
@@ -119,7 +121,7 @@ void AddRunCommand(CLI::App& app) {
                   "Fused masks: lidar thinned to one point per voxel of this edge, metres, before "
                   "the discs are made; 0..1, 0 = every point (balanced 0, fast 0.1)");
   cmd->add_option("--image-downsample", args->image_downsample,
-                  "Process every image at 1/N of its size (N x N blocks averaged; masks written "
+                  "Process every image at 1/N of its size (one pixel of each N x N block; masks written "
                   "at full size); 1..8, or auto: per camera, about two processed pixels per dome "
                   "row (fast and balanced auto, accurate 1)");
   cmd->add_flag("--cast-below-horizon", args->cast_below_horizon,

@@ -1,7 +1,6 @@
 // Presets and the checks of the reconstruction's options.
 #include "skydome/fusion/reconstruct_options.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>

@@ -229,7 +229,7 @@ class Pipeline {
       const int f = ImageDownsampleFor(camera.intrinsics, o_);
       factors[name] = f;
       report_.knobs.image_downsample_by_camera[name] = f;
-      if (f == 1 && o_.image_downsample > 1) {
+      if (camera.intrinsics.model == CameraModel::kEquirectangular && o_.image_downsample > 1) {
         report_.warnings.push_back("--image-downsample " + std::to_string(o_.image_downsample) + ": cameras." + name +
                                    " is equirectangular and is processed at its own size");
       }

@@ -84,8 +84,8 @@ struct ReconstructOptions {
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0 (fast 0.1,
   /// accurate 0).
   double lidar_voxel_m = 0.0;
-  /// Every image processed at 1/F of its size (F x F blocks averaged, the camera's intrinsics
-  /// scaled: image_downsample.hpp): masks, rays, samples and the veil pass all cost about 1/F^2.
+  /// Every image processed at 1/F of its size (one picked pixel per F x F block, the camera's
+  /// intrinsics scaled: image_downsample.hpp): masks, rays, samples and the veil pass all cost about 1/F^2.
   /// The masks are written back at the image's size. 1..8, or kAutoImageDownsample: per camera
   /// the largest F that keeps kProcessedPixelsPerDomeRow processed pixels per dome row at the
   /// image's centre (ImageDownsampleFor). balanced auto (fast auto, accurate 1).
