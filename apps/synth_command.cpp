@@ -55,7 +55,7 @@ void AddSynthCommand(CLI::App& app) {
                                      "and its ground truth (DIR/truth)");
   cmd->add_option("--out", args->out, "Output folder (created; made whole or not at all)")->required();
   cmd->add_option("--preset", args->preset,
-                  "clear, cloudy, overcast, low-sun, high-sun, canyon or worn-sensor (default clear)");
+                  "clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor or glass-facades (default clear)");
   cmd->add_option("--size", args->size,
                   "small (seconds, for tests), full (benchmarks) or sample (a few MB, to commit); default small");
   cmd->add_option("--seed", args->seed, "Seed of every random choice; the same seed gives the same files");

@@ -147,6 +147,7 @@ class Synthesizer {
     RenderOptions ro;
     ro.samples_per_pixel = o_.samples_per_pixel;
     ro.bounces = o_.bounces;
+    ro.window_normal_reflectance = o_.window_normal_reflectance;
     ro.seed = o_.seed;
     ro.threads = o_.threads;
     json images = json::array();

@@ -37,12 +37,27 @@ void WallRect(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, doubl
   bld.Quad(w.P(s0, z0, off), w.P(s1, z0, off), w.P(s1, z1, off), w.P(s0, z1, off), m, obj);
 }
 
+/// The glass of a facade cell: its inset from the cell's sides (margin), bottom (sill) and top
+/// (lintel), and how far it sits behind the wall's face.
+struct Glazing {
+  double margin_m, sill_m, lintel_m, recess_m;
+};
+
+/// A punched window: 56 % of the bay's width, sill and lintel from the floor's height.
+Glazing PunchedWindow(double s0, double s1, double z0, double z1, double recess_m) {
+  return {0.22 * (s1 - s0), std::min(0.9, 0.3 * (z1 - z0)), std::min(0.45, 0.15 * (z1 - z0)), recess_m};
+}
+
+/// A curtain wall's pane: all of the cell but a mullion each side and a spandrel above and below.
+Glazing CurtainPane(const StreetSceneOptions& o) {
+  return {o.curtain_mullion_m, o.curtain_spandrel_m, o.curtain_spandrel_m, o.curtain_recess_m};
+}
+
 /// A facade cell with a recessed window: four wall strips, the glass, four reveals.
-void WindowCell(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, double z0, double z1, double recess_m,
+void WindowCell(StreetMeshBuilder& bld, const Wall& w, double s0, double s1, double z0, double z1, const Glazing& g,
                 const Materials& mat, std::uint32_t obj) {
-  const double margin = 0.22 * (s1 - s0);
-  const double sill = std::min(0.9, 0.3 * (z1 - z0)), lintel = std::min(0.45, 0.15 * (z1 - z0));
-  const double ws0 = s0 + margin, ws1 = s1 - margin, wz0 = z0 + sill, wz1 = z1 - lintel;
+  const double recess_m = g.recess_m;
+  const double ws0 = s0 + g.margin_m, ws1 = s1 - g.margin_m, wz0 = z0 + g.sill_m, wz1 = z1 - g.lintel_m;
   WallRect(bld, w, s0, s1, z0, wz0, 0, mat.wall, obj);
   WallRect(bld, w, s0, s1, wz1, z1, 0, mat.wall, obj);
   WallRect(bld, w, s0, ws0, wz0, wz1, 0, mat.wall, obj);
@@ -66,7 +81,28 @@ void Facade(StreetMeshBuilder& bld, const Wall& w, double height_m, double windo
     for (int f = 0; f < floors; ++f) {
       const double s0 = i * bay, s1 = (i + 1) * bay, z0 = f * floor, z1 = (f + 1) * floor;
       if (column && rng.Bernoulli(0.85) && bay > 1.2 && floor > 2.0) {
-        WindowCell(bld, w, s0, s1, z0, z1, o.window_recess_m, mat, obj);
+        WindowCell(bld, w, s0, s1, z0, z1, PunchedWindow(s0, s1, z0, z1, o.window_recess_m), mat, obj);
+      } else {
+        WallRect(bld, w, s0, s1, z0, z1, 0, mat.wall, obj);
+      }
+    }
+  }
+}
+
+/// A curtain wall: every cell glazed, no random choice (a glazing system is uniform).
+void CurtainFacade(StreetMeshBuilder& bld, const Wall& w, double height_m, const StreetSceneOptions& o,
+                   const Materials& mat, std::uint32_t obj) {
+  const int bays = std::max(1, static_cast<int>(std::lround(w.length / o.bay_width_m)));
+  const int floors = std::max(1, static_cast<int>(std::lround(height_m / o.floor_height_m)));
+  const double bay = w.length / bays, floor = height_m / floors;
+  const Glazing pane = CurtainPane(o);
+  // Cells too small for a pane (a narrow gable) stay wall, as the punched facade's do.
+  const bool glazed = bay > 2 * pane.margin_m + 0.3 && floor > pane.sill_m + pane.lintel_m + 0.5;
+  for (int i = 0; i < bays; ++i) {
+    for (int f = 0; f < floors; ++f) {
+      const double s0 = i * bay, s1 = (i + 1) * bay, z0 = f * floor, z1 = (f + 1) * floor;
+      if (glazed) {
+        WindowCell(bld, w, s0, s1, z0, z1, pane, mat, obj);
       } else {
         WallRect(bld, w, s0, s1, z0, z1, 0, mat.wall, obj);
       }
@@ -154,9 +190,18 @@ void AddBuildingMesh(StreetMeshBuilder& bld, const Building& b, const StreetScen
   const BuildingBox x = StreetBox(b);
   const Eigen::Vector2d c[4] = {{x.x0, x.y0}, {x.x1, x.y0}, {x.x1, x.y1}, {x.x0, x.y1}};
   const double share = std::clamp(o.window_fraction + rng.Uniform(-0.15, 0.15), 0.0, 1.0);
-  for (int i = 0; i < 4; ++i) Facade(bld, MakeWall(c[i], c[(i + 1) % 4]), b.eave_height_m, share, o, mat, obj, rng);
+  // Drawn only where curtain walls are asked for: the other presets' streets stay as they were.
+  const bool curtain = o.curtain_wall_probability > 0 && rng.Bernoulli(o.curtain_wall_probability);
+  for (int i = 0; i < 4; ++i) {
+    const Wall wall = MakeWall(c[i], c[(i + 1) % 4]);
+    if (curtain) {
+      CurtainFacade(bld, wall, b.eave_height_m, o, mat, obj);
+    } else {
+      Facade(bld, wall, b.eave_height_m, share, o, mat, obj, rng);
+    }
+  }
   Roof(bld, b, x, mat, obj);
-  if (b.balconies) Balconies(bld, b, x, o, mat, obj, rng);
+  if (b.balconies && !curtain) Balconies(bld, b, x, o, mat, obj, rng);
   RoofClutter(bld, b, x, mat, obj, rng);
 }
 

@@ -97,6 +97,10 @@ void StreetSceneOptions::Check() const {
       {"bay_width_m", bay_width_m},
       {"window_fraction", window_fraction},
       {"window_recess_m", window_recess_m},
+      {"curtain_wall_probability", curtain_wall_probability},
+      {"curtain_mullion_m", curtain_mullion_m},
+      {"curtain_spandrel_m", curtain_spandrel_m},
+      {"curtain_recess_m", curtain_recess_m},
       {"min_wall_albedo", min_wall_albedo},
       {"max_wall_albedo", max_wall_albedo},
       {"bright_wall_probability", bright_wall_probability},
@@ -126,11 +130,17 @@ void StreetSceneOptions::Check() const {
   Require(floor_height_m >= 2.2 && bay_width_m >= 1.0, "floor_height_m/bay_width_m",
           "need floors >= 2.2 m, bays >= 1 m");
   Require(window_recess_m >= 0 && window_recess_m < 1, "window_recess_m", "must be in [0, 1) m");
+  Require(curtain_mullion_m >= 0 && 2 * curtain_mullion_m < 0.5 * bay_width_m, "curtain_mullion_m",
+          "must be >= 0 and leave at least half of a bay glass");
+  Require(curtain_spandrel_m >= 0 && 2 * curtain_spandrel_m < 0.5 * floor_height_m, "curtain_spandrel_m",
+          "must be >= 0 and leave at least half of a floor glass");
+  Require(curtain_recess_m >= 0 && curtain_recess_m < 1, "curtain_recess_m", "must be in [0, 1) m");
   Require(min_wall_albedo >= 0 && max_wall_albedo <= 1 && min_wall_albedo <= max_wall_albedo, "min/max_wall_albedo",
           "need 0 <= min <= max <= 1");
   const std::pair<const char*, double> shares[] = {{"setback_probability", setback_probability},
                                                    {"alley_probability", alley_probability},
                                                    {"window_fraction", window_fraction},
+                                                   {"curtain_wall_probability", curtain_wall_probability},
                                                    {"bright_wall_probability", bright_wall_probability},
                                                    {"gabled_roof_probability", gabled_roof_probability},
                                                    {"balcony_probability", balcony_probability},
@@ -152,6 +162,17 @@ StreetSceneOptions StreetSceneOptions::Canyon() {
   o.trees = 0;
   o.cars = 6;
   o.cables = 4;
+  return o;
+}
+
+StreetSceneOptions StreetSceneOptions::GlassFacades() {
+  StreetSceneOptions o;
+  o.curtain_wall_probability = 0.8;
+  // Curtain walls are framed in light aluminium or stone; the older buildings left are rendered
+  // light too: the sunlit walls that the paper says pass the colour tests.
+  o.min_wall_albedo = 0.55;
+  o.max_wall_albedo = 0.8;
+  o.bright_wall_probability = 0.5;
   return o;
 }
 

@@ -103,6 +103,17 @@ json OptionsJson(const SynthOptions& o) {
                  {"cables", st.cables},
                  {"crane", st.crane},
                  {"seed", st.seed}};
+  // Only a street with glass facades records them: the other presets' truth.json stay as they were.
+  if (st.curtain_wall_probability > 0 || o.window_normal_reflectance != SynthOptions{}.window_normal_reflectance) {
+    street["glass_facades"] = {{"curtain_wall_probability", st.curtain_wall_probability},
+                               {"curtain_mullion_m", st.curtain_mullion_m},
+                               {"curtain_spandrel_m", st.curtain_spandrel_m},
+                               {"curtain_recess_m", st.curtain_recess_m},
+                               {"window_normal_reflectance", o.window_normal_reflectance},
+                               {"min_wall_albedo", st.min_wall_albedo},
+                               {"max_wall_albedo", st.max_wall_albedo},
+                               {"bright_wall_probability", st.bright_wall_probability}};
+  }
   return {{"preset", o.preset},
           {"size", ToString(o.size)},
           {"seed", o.seed},

@@ -13,6 +13,10 @@ namespace skydome {
 namespace {
 
 constexpr double kResponseScale = 2000.0;
+/// Reflective solar-control glass, as curtain walls are glazed: a metal-oxide coating raises the
+/// outside visible reflectance from clear glass's 0.04 per face (0.15 for a double-glazed unit's
+/// four faces) to 0.2-0.45 (docs/synth.md, "glass-facades").
+constexpr double kCoatedGlassNormalReflectance = 0.35;
 /// Lowest sun accepted: a sun just under the horizon still gives a twilight sky.
 constexpr double kMinSunElevation_deg = -2.0;
 
@@ -115,8 +119,8 @@ SynthSize ParseSynthSize(const std::string& text) {
 }
 
 const std::vector<std::string>& SynthPresetNames() {
-  static const std::vector<std::string> names{"clear",    "cloudy", "overcast",   "low-sun",
-                                              "high-sun", "canyon", "worn-sensor"};
+  static const std::vector<std::string> names{"clear",  "cloudy",      "overcast",     "low-sun",
+                                              "high-sun", "canyon", "worn-sensor", "glass-facades"};
   return names;
 }
 
@@ -144,6 +148,12 @@ SynthOptions SynthOptions::FromPreset(const std::string& preset, SynthSize size,
     const double heading = o.street.street_heading_deg;
     o.street = StreetSceneOptions::Canyon();
     o.street.street_heading_deg = heading;
+  }
+  if (preset == "glass-facades") {
+    const double heading = o.street.street_heading_deg;
+    o.street = StreetSceneOptions::GlassFacades();
+    o.street.street_heading_deg = heading;
+    o.window_normal_reflectance = kCoatedGlassNormalReflectance;
   }
   if (preset == "worn-sensor") {
     o.sensor = SensorOptions::Worn();
@@ -181,6 +191,9 @@ void SynthOptions::Check() const {
   sky.Validate();
   sensor.Check();
   if (samples_per_pixel < 1) throw InputError("SynthOptions.samples_per_pixel must be >= 1");
+  if (!(window_normal_reflectance >= 0 && window_normal_reflectance <= 1)) {
+    throw InputError("SynthOptions.window_normal_reflectance must be in [0, 1]");
+  }
   if (bounces < 0) throw InputError("SynthOptions.bounces must be >= 0");
   if (!(exposure_quantile > 0 && exposure_quantile < 1)) {
     throw InputError("SynthOptions.exposure_quantile must lie in (0, 1)");

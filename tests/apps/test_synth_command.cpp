@@ -39,7 +39,7 @@ void ExpectBadInput(const std::string& name, const std::string& args, const std:
 
 TEST(SynthCommand, UnknownPresetListsTheValidOnes) {
   ExpectBadInput("preset", "--preset foggy",
-                 "unknown preset 'foggy' (valid: clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor)");
+                 "unknown preset 'foggy' (valid: clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor, glass-facades)");
 }
 
 TEST(SynthCommand, BadSiteSizeAndTime) {

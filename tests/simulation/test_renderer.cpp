@@ -245,10 +245,10 @@ TEST(Renderer, IndirectFilterLowersTheNoiseNotTheMean) {
   EXPECT_NEAR(mean_filtered, mean_raw, 4 * sd_raw / 24 + 0.002);
 }
 
-TEST(Renderer, WindowIsASchlickMirrorOverADarkInterior) {
-  // A vertical glass wall facing south, nothing else, no far ground: the view ray is mirrored to
-  // the sky (R L, Schlick R) and the interior, a Lambertian of the glass's albedo, sees the upper
-  // half of its hemisphere: (1 - R) a L / 2.
+/// A vertical glass wall facing south, nothing else, no far ground: the view ray is mirrored to
+/// the sky (R L, Schlick R) and the interior, a Lambertian of the glass's albedo, sees the upper
+/// half of its hemisphere: (1 - R) a L / 2. Returns the rendered and the expected mean.
+std::pair<double, double> GlassWall(double normal_reflectance) {
   World w;
   const float glass = 0.08f;
   w.Quad({-200, 0, -50}, {0, 0, 200}, {400, 0, 0}, w.Material(MaterialKind::kWindow, glass, true));
@@ -259,20 +259,36 @@ TEST(Renderer, WindowIsASchlickMirrorOverADarkInterior) {
   RenderOptions o;
   o.samples_per_pixel = 64;
   o.far_ground_albedo = 0;
+  o.window_normal_reflectance = normal_reflectance;
   const double f0 = o.window_normal_reflectance;
   const RenderedImage im = r.Render(cam, pose, o, 0);
   double rendered = 0, expected = 0;
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 16; ++x) {
-      ASSERT_EQ(im.label[y * 16 + x], TruthLabel::kWindow);
+      EXPECT_EQ(im.label[y * 16 + x], TruthLabel::kWindow);
       const Eigen::Vector3d d = pose.WorldFromCameraDirection(*cam.Unproject(Eigen::Vector2d(x, y)));
       const double cos_i = d.normalized().y();  // the glass's normal is -y
       const double refl = f0 + (1 - f0) * std::pow(1 - cos_i, 5);
       expected += refl + (1 - refl) * glass * 0.5;
       rendered += Radiance(im, x, y).x();
     }
+  return {rendered / 256, expected / 256};
+}
+
+TEST(Renderer, WindowIsASchlickMirrorOverADarkInterior) {
   // Interior term ~0.07 L with Bernoulli(1/2) sky rays over 256 pixels x 128: sigma ~ 2e-4 L.
-  EXPECT_NEAR(rendered / 256, expected / 256, 2e-3);
+  const auto [rendered, expected] = GlassWall(RenderOptions{}.window_normal_reflectance);
+  EXPECT_NEAR(rendered, expected, 2e-3);
+}
+
+TEST(Renderer, CoatedGlassMirrorsMoreSky) {
+  // The glass-facades preset's coated glass, R0 = 0.35: the same closed form, above R0 by the
+  // interior's share and Schlick's rise at oblique incidence (the view rays meet it at 0-70 deg).
+  const auto [rendered, expected] = GlassWall(0.35);
+  EXPECT_NEAR(rendered, expected, 2e-3);
+  EXPECT_GT(expected, 0.35 + (1 - 0.35) * 0.08 * 0.5);
+  const auto [clear_rendered, clear_expected] = GlassWall(0.15);
+  EXPECT_GT(rendered, clear_rendered + 0.15);  // 0.2 more of the sky, less 0.2 of a dim interior
 }
 
 TEST(Renderer, PixelOnTheSunIsLabelledSunAndShowsTheDisk) {

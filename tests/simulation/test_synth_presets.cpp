@@ -14,8 +14,8 @@ using skydome::SynthSize;
 
 TEST(SynthPresets, EveryContractPresetIsValid) {
   // The contract's list, written out here independently of SynthPresetNames().
-  const std::vector<std::string> contract{"clear",    "cloudy", "overcast",   "low-sun",
-                                          "high-sun", "canyon", "worn-sensor"};
+  const std::vector<std::string> contract{"clear",    "cloudy", "overcast",    "low-sun",
+                                          "high-sun", "canyon", "worn-sensor", "glass-facades"};
   EXPECT_EQ(skydome::SynthPresetNames(), contract);
   for (const auto& name : contract) {
     for (const SynthSize size : {SynthSize::kSmall, SynthSize::kFull}) {
@@ -33,7 +33,7 @@ TEST(SynthPresets, UnknownPresetNamesTheValidOnes) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("foggy"), std::string::npos) << m;
-    EXPECT_NE(m.find("clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor"), std::string::npos) << m;
+    EXPECT_NE(m.find("clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor, glass-facades"), std::string::npos) << m;
   }
   EXPECT_THROW(SynthOptions::FromPreset(""), InputError);
   EXPECT_THROW(SynthOptions::FromPreset("Clear"), InputError);

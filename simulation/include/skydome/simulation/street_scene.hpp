@@ -39,6 +39,13 @@ struct StreetSceneOptions {
   double bay_width_m = 2.7;       ///< window spacing along a facade
   double window_fraction = 0.65;  ///< mean share of facade cells with a window
   double window_recess_m = 0.18;  ///< glass set back into the wall (a recess LoD2 lacks)
+  /// Curtain walls (the glass-facades preset; 0 in the others): the share of buildings glazed
+  /// from mullion to mullion and slab to slab on every facade, with no balconies. Their cells
+  /// are all glass but for a mullion each side and an opaque spandrel above and below.
+  double curtain_wall_probability = 0.0;
+  double curtain_mullion_m = 0.06;   ///< frame each side of a bay's glass (0.12 m between two panes)
+  double curtain_spandrel_m = 0.4;   ///< opaque band above and below a floor's glass (0.8 m at a slab)
+  double curtain_recess_m = 0.08;    ///< glass set behind the mullions' face
   double min_wall_albedo = 0.2;   ///< grey-ish walls: albedo uniform in [min, max]
   double max_wall_albedo = 0.6;
   double bright_wall_probability = 0.2;  ///< share of bright walls (albedo 0.8-0.9, white render)
@@ -60,6 +67,10 @@ struct StreetSceneOptions {
 
   /// A narrow, tall street: 11 m facade to facade, buildings 18-40 m, few trees.
   static StreetSceneOptions Canyon();
+
+  /// A modern street: most buildings curtain-walled (curtain_wall_probability 0.8), light walls
+  /// (albedo 0.55-0.8, half of them white, 0.8-0.9); everything else the default street's.
+  static StreetSceneOptions GlassFacades();
 };
 
 /// One building as a simple solid: what the LoD2 model is derived from (the true mesh adds the

@@ -1,6 +1,6 @@
 #pragma once
 // What `skydome synth` makes: the options of a synthetic segment, gathered from a named preset
-// (clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor), a size (small for tests, full
+// (clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor, glass-facades), a size (small for tests, full
 // for benchmarks), a seed and the user's overrides. docs/synth.md describes the presets.
 #include <cstdint>
 #include <filesystem>
@@ -59,6 +59,9 @@ struct SynthOptions {
   TrueSkyOptions sky;
   SensorOptions sensor;
   int samples_per_pixel = 4;  ///< of the renderer
+  /// The glass's Schlick reflectance at normal incidence (RenderOptions::window_normal_reflectance):
+  /// 0.15, double glazing of clear float glass, except glass-facades' 0.35, reflective coated glass.
+  double window_normal_reflectance = 0.15;
   int bounces = 1;
   /// Auto-exposure: the `exposure_quantile` of an image's green radiance lands at `target_dn`.
   double exposure_quantile = 0.5;
