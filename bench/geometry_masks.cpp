@@ -35,7 +35,19 @@ struct Tally {
   std::map<std::string, std::size_t> missed_by_reason;    // the colour mask's reason alone
   std::map<std::string, std::size_t> missed_bloom_by_sun;  // missed bloom pixels by angle to the sun
   std::size_t margin_truth_sky = 0, margin_truth_not_sky = 0;  // what the margin holds
+  std::map<std::string, std::size_t> windows_by_reason;  // truth-window pixels: the colour's verdict
 };
+
+// What the colour tests said of the glass (truth label window): "sky" where taken, else the
+// reason (which of eq. 1's tests, the morphology, ... rejected the reflection).
+void TallyWindows(Tally& t, const SkyMask& m, const std::vector<std::uint8_t>& truth,
+                  const std::vector<std::uint8_t>& eval) {
+  constexpr std::uint8_t kTruthWindow = 5;
+  for (std::size_t i = 0; i < eval.size(); ++i) {
+    if (!eval[i] || truth[i] != kTruthWindow) continue;
+    ++t.windows_by_reason[m.labels[i] != 0 ? std::string("sky") : ToString(static_cast<MaskReason>(m.reasons[i]))];
+  }
+}
 
 // Angle of each pixel's ray (given pose) to the sun, degrees; NaN without a ray.
 std::vector<float> SunAnglesDeg(const Camera& camera, const ImageEntry& image, const Geodetic& origin) {
@@ -208,13 +220,15 @@ int main(int argc, char** argv) {
         d.truth = ReadLabelPng(labels, spec.intrinsics.width_px, spec.intrinsics.height_px);
         colour_tally.score += ScoreSkyMask(d.colour.labels, d.truth_sky, d.eval);
         Breakdown(colour_tally, d.colour, nullptr, d.truth_sky, d.truth, d.eval);
+        TallyWindows(colour_tally, d.colour, d.truth, d.eval);
         images.push_back(std::move(d));
       }
       const MaskScore& c = colour_tally.score;
       std::printf("%s colour: evaluated %zu truth_sky %zu false_sky %.4f%% missed_sky %.4f%% (of sky %.2f%%)\n",
                   dir.c_str(), c.evaluated, c.truth_sky, 100 * c.FalseSkyRate(), 100 * c.MissedSkyRate(),
                   100 * c.MissedOfTruthSky());
-      std::printf("   false:%s\n   missed:%s\n", Top(colour_tally.false_by).c_str(), Top(colour_tally.missed_by).c_str());
+      std::printf("   false:%s\n   missed:%s\n   windows by colour reason:%s\n", Top(colour_tally.false_by).c_str(),
+                  Top(colour_tally.missed_by).c_str(), Top(colour_tally.windows_by_reason).c_str());
       for (GeometrySources mode : modes) {
         SegmentGeometryOptions go;
         go.sources = mode;
