@@ -242,7 +242,8 @@ TEST(GeometryFusion, ChromaIsReadInWhiteBalancedRadiance) {
 
 TEST(GeometryFusion, OpenSkyMuchDarkerThanTheImagesOpenSkyIsNotTaken) {
   // Ten grey open-sky pixels of brightness 1..10: median (the 6th smallest) 6. With the share
-  // 0.5 the bar is 3: brightness 3 and above are taken, 1 and 2 are not (a wall in shadow).
+  // 0.7 the bar is 4.2: brightness 5 and above are taken, 1 to 4 are not (a wall in shadow, glass
+  // mirroring the sky at 0.35-0.6 of it); at 0.5 the bar is 3, exactly met by 3.
   std::vector<std::array<float, 3>> rgb;
   for (int k = 1; k <= 10; ++k) rgb.push_back({float(k), float(k), float(k)});
   OpenSkyRow row = MakeOpenSkyRow(rgb, R::kDark);
@@ -250,15 +251,19 @@ TEST(GeometryFusion, OpenSkyMuchDarkerThanTheImagesOpenSkyIsNotTaken) {
   options.open_sky_reference_min_pixels = 10;
   FusionCounts counts;
   const SkyMask fused = FuseSkyMask(row.colour, row.geometry, &counts, &row.radiance, options);
-  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused.labels[k - 1])), k >= 3) << k;
-  EXPECT_EQ(counts.made_sky, 8u);
+  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused.labels[k - 1])), k >= 5) << k;
+  EXPECT_EQ(counts.made_sky, 6u);
+  FusionOptions half = options;
+  half.open_sky_min_relative_brightness = 0.5;
+  const SkyMask fused_half = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, half);
+  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused_half.labels[k - 1])), k >= 3) << k;
   // Overexposed pixels do not count in the reference: two more, bright, change nothing.
   rgb.push_back({100, 100, 100});
   rgb.push_back({100, 100, 100});
   OpenSkyRow with_sun = MakeOpenSkyRow(rgb, R::kDark);
   with_sun.colour.reasons[10] = with_sun.colour.reasons[11] = static_cast<std::uint8_t>(R::kOverexposed);
   const SkyMask fused2 = FuseSkyMask(with_sun.colour, with_sun.geometry, nullptr, &with_sun.radiance, options);
-  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused2.labels[k - 1])), k >= 3) << k;
+  for (int k = 1; k <= 10; ++k) EXPECT_EQ(IsSky(static_cast<L>(fused2.labels[k - 1])), k >= 5) << k;
   // Too few open-sky pixels for a reference: no brightness test.
   options.open_sky_reference_min_pixels = 11;
   EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options).SkyCount(), 10u);

@@ -82,11 +82,14 @@ TEST(CityOnlyFusion, AllClippedOrNoneClipped) {
   EXPECT_EQ(fused.reason_counts[static_cast<int>(R::kOverexposed)], 1000u);
   // None clipped: the reference is the plain median. Brightness k / 10 in ten bands of rows
   // (100 pixels each, k = 1..10): median 0.6 (the 501st smallest). Bar 0.7 x 0.6 = 0.42: bands
-  // 5..10 pass; the lidar's 0.5 x 0.6 = 0.3 takes bands 3..10.
+  // 5..10 pass; the lidar's labels, with a share of 0.5 (its own option), 0.5 x 0.6 = 0.3: bands
+  // 3..10.
   auto bands = [](int, int y) { return Pixel{G::kOpenSky, R::kDark, static_cast<float>(y / 2 + 1) / 10.0f}; };
   const Image city = MakeImage(50, 20, bands);
   const Image lidar = MakeImage(50, 20, bands, false);
-  const SkyMask c = Fuse(city), l = Fuse(lidar);
+  FusionOptions half;
+  half.open_sky_min_relative_brightness = 0.5;
+  const SkyMask c = Fuse(city, half), l = Fuse(lidar, half);
   for (int y = 0; y < 20; ++y) {
     const int k = y / 2 + 1;
     EXPECT_EQ(SkyAt(c, 25, y), k >= 5) << k;

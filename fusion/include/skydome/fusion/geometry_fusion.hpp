@@ -41,9 +41,12 @@ struct FusionOptions {
   /// ... and only where its brightest white-balanced channel is at least this share of the
   /// median of the image's open-sky pixels (those the geometry calls open sky, not overexposed):
   /// a wall the data does not know, in the shadow of the street, is darker than the sky around
-  /// it; a dark cloud is not that much darker. 0: no brightness test. Fewer than
-  /// `open_sky_reference_min_pixels` open-sky pixels in the image: no test. Default 0.5.
-  double open_sky_min_relative_brightness = 0.5;
+  /// it; a dark cloud is not that much darker; glass mirrors the sky at its reflectance (coated
+  /// curtain-wall glass, R0 0.35: under 0.5 of the sky up to 75 deg of incidence). 0: no
+  /// brightness test. Fewer than `open_sky_reference_min_pixels` open-sky pixels in the image: no
+  /// test. Default 0.7, the city-only share (0.5 until session 7; docs/geometry_masks.md, "Glass
+  /// facades").
+  double open_sky_min_relative_brightness = 0.7;
   std::size_t open_sky_reference_min_pixels = 500;
   /// What open sky makes of the bloom (pixels within the bloom radius of an overexposed one, not
   /// overexposed themselves) where the colour plausibility holds. kSkyNotMeasured (default): sky
