@@ -119,7 +119,7 @@ SynthSize ParseSynthSize(const std::string& text) {
 }
 
 const std::vector<std::string>& SynthPresetNames() {
-  static const std::vector<std::string> names{"clear",  "cloudy",      "overcast",     "low-sun",
+  static const std::vector<std::string> names{"clear",  "cloudy", "overcast",    "low-sun",
                                               "high-sun", "canyon", "worn-sensor", "glass-facades"};
   return names;
 }

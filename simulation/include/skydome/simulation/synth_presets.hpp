@@ -1,7 +1,8 @@
 #pragma once
 // What `skydome synth` makes: the options of a synthetic segment, gathered from a named preset
-// (clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor, glass-facades), a size (small for tests, full
-// for benchmarks), a seed and the user's overrides. docs/synth.md describes the presets.
+// (clear, cloudy, overcast, low-sun, high-sun, canyon, worn-sensor, glass-facades), a size (small
+// for tests, full for benchmarks), a seed and the user's overrides. docs/synth.md describes the
+// presets.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
