@@ -10,6 +10,7 @@
 
 #include "skydome/core/error.hpp"
 #include "skydome/sky/cie_standard_skies.hpp"
+#include "skydome/sky/dome_subsampling.hpp"
 #include "skydome/sky/scale_fit.hpp"
 #include "sample_hash.hpp"
 #include "sky_sample_checks.hpp"
@@ -17,24 +18,35 @@
 namespace skydome {
 namespace {
 
-// Held back by the sample's content, so the split does not depend on the input order. Salted, so
-// it is not the hash the dome subsampling already ranked these samples by.
-bool IsHeldBack(const SkySample& s, const ModelSelectionOptions& o) {
+// Held back by the sample's content (or its dome cell's index), so the split does not depend on
+// the input order. Salted, so it is not the hash the dome subsampling already ranked these
+// samples by.
+bool IsHeldBack(const SkySample& s, const ModelSelectionOptions& o, bool by_cell, int fold) {
   constexpr std::uint64_t kHoldoutSalt = 0x486f6c644261636bULL;  // "HoldBack"
-  return detail::SampleContentHash(s, o.seed ^ kHoldoutSalt) % static_cast<std::uint64_t>(o.holdout_every) == 0;
+  const auto every = static_cast<std::uint64_t>(o.holdout_every);
+  const auto residue = static_cast<std::uint64_t>(fold);
+  if (by_cell) {
+    const auto cell = static_cast<std::uint64_t>(DomeCellIndex(s.dir_enu, DomeSubsamplingOptions{}));
+    return detail::SplitMix64(detail::SplitMix64(o.seed ^ kHoldoutSalt) ^ cell) % every == residue;
+  }
+  return detail::SampleContentHash(s, o.seed ^ kHoldoutSalt) % every == residue;
 }
 
 struct Split {
   std::vector<SkySample> train, test;
 };
 
-Split SplitSamples(const std::vector<SkySample>& samples, const ModelSelectionOptions& o,
-                   const char* what) {
+bool HasReliable(const std::vector<SkySample>& samples) {
+  return std::any_of(samples.begin(), samples.end(), [](const SkySample& s) { return s.reliable; });
+}
+
+Split SplitSamples(const std::vector<SkySample>& samples, const ModelSelectionOptions& o, bool by_cell,
+                   int fold, const char* what) {
   Split split;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     detail::CheckSkySample(samples[i], i, what);
     if (!detail::IsUpperHemisphere(samples[i])) continue;
-    (IsHeldBack(samples[i], o) ? split.test : split.train).push_back(samples[i]);
+    (IsHeldBack(samples[i], o, by_cell, fold) ? split.test : split.train).push_back(samples[i]);
   }
   return split;
 }
@@ -46,40 +58,42 @@ std::vector<SkySample> ReliableOnly(const std::vector<SkySample>& samples) {
   return out;
 }
 
-std::vector<SkySample> Concatenate(const Split& split) {
-  std::vector<SkySample> all = split.train;
-  all.insert(all.end(), split.test.begin(), split.test.end());
-  return all;
-}
-
 using Offsets = std::map<std::uint32_t, Eigen::Vector3d>;
+
+// The held-back residuals of one candidate, summed over the splits it was scored on.
+struct Tally {
+  double sum_w = 0, sum_wr2 = 0;
+  int count = 0;
+};
 
 // Residuals relative to the observation, with a floor so a black pixel stays usable, winsorised
 // so an outlier (a cloud in the blue set) costs every candidate the same bounded amount.
-CandidateScore Score(const std::string& name, int parameter_count, const SkyModelRgb& model,
-                     const Offsets& offsets, const std::vector<SkySample>& test,
-                     const Eigen::Vector3d& floor_rgb, double cap) {
-  CandidateScore score;
-  score.name = name;
-  score.parameter_count = parameter_count;
-  score.heldout_count = static_cast<int>(test.size());
-  double sum_w = 0, sum_wr2 = 0;
+void Accumulate(const SkyModelRgb& model, const Offsets& offsets, const std::vector<SkySample>& test,
+                const Eigen::Vector3d& floor_rgb, double cap, Tally& tally) {
   for (const SkySample& s : test) {
     Eigen::Vector3d predicted = model(s.dir_enu);
     if (auto it = offsets.find(s.source_id); it != offsets.end()) predicted += it->second;
     for (int c = 0; c < 3; ++c) {
       const double y = s.rgb[c];
       const double r = std::clamp((predicted[c] - y) / std::max(y, floor_rgb[c]), -cap, cap);
-      sum_wr2 += s.weight * r * r;
+      tally.sum_wr2 += s.weight * r * r;
     }
-    sum_w += 3.0 * s.weight;
+    tally.sum_w += 3.0 * s.weight;
   }
+  tally.count += static_cast<int>(test.size());
+}
+
+CandidateScore Finish(const std::string& name, int parameter_count, const Tally& tally) {
+  CandidateScore score;
+  score.name = name;
+  score.parameter_count = parameter_count;
+  score.heldout_count = tally.count;
   // A floor under the mean square: exact data must not make ln() -inf; below it, only the
   // parameter count decides, so a perfect fit by a simpler model wins.
   constexpr double kMeanSquareFloor = 1e-12;
-  const double mean_square = sum_w > 0 ? sum_wr2 / sum_w : 0.0;
+  const double mean_square = tally.sum_w > 0 ? tally.sum_wr2 / tally.sum_w : 0.0;
   score.heldout_rms_relative = std::sqrt(mean_square);
-  const double n = 3.0 * static_cast<double>(test.size());
+  const double n = 3.0 * static_cast<double>(tally.count);
   score.bic = n * std::log(std::max(mean_square, kMeanSquareFloor)) +
               parameter_count * std::log(std::max(n, 1.0));
   return score;
@@ -135,10 +149,6 @@ std::vector<std::uint32_t> AffectedSources(const std::vector<SkySample>& samples
   return {ids.begin(), ids.end()};
 }
 
-bool HasReliable(const std::vector<SkySample>& samples) {
-  return std::any_of(samples.begin(), samples.end(), [](const SkySample& s) { return s.reliable; });
-}
-
 std::string Describe(const std::vector<CandidateScore>& scores) {
   std::string out;
   char line[160];
@@ -158,6 +168,67 @@ std::size_t BestIndex(const std::vector<CandidateScore>& scores) {
   return best;
 }
 
+// The candidates in the order tried, with their parameter counts and held-back residuals.
+struct Candidates {
+  std::vector<std::string> names;
+  std::vector<int> parameter_counts;
+  std::vector<Tally> tallies;
+  Tally& At(std::size_t i, const std::string& name, int parameter_count) {
+    if (i == names.size()) {
+      names.push_back(name);
+      parameter_counts.push_back(parameter_count);
+      tallies.emplace_back();
+    }
+    return tallies[i];
+  }
+};
+
+// What every split of one selection shares.
+struct SelectionSetup {
+  Eigen::Vector3d sun;
+  bool perez = false;  ///< clear enough: Perez is a candidate, scored on blue sky
+  std::vector<std::uint32_t> affected;  ///< veil candidates when not empty
+  Eigen::Vector3d floor_rgb;
+};
+
+// Every candidate fitted on the split's training share and tallied on its held-back share.
+void ScoreSplit(const Split& scored, const Split& blue, const SelectionSetup& setup,
+                const ModelSelectionOptions& o, Candidates& out) {
+  std::size_t i = 0;
+  const auto add = [&](const std::string& name, int k, const SkyModelRgb& f, const Offsets& offsets) {
+    Accumulate(f, offsets, scored.test, setup.floor_rgb, o.residual_cap, out.At(i++, name, k));
+  };
+  // The veil stage corrects the affected images against whichever model is chosen, so each
+  // candidate is also scored as it will be used: with the affected images' offsets.
+  const auto add_with_veil = [&](const std::string& name, int k, const SkyModelRgb& f) {
+    add(name, k, f, {});
+    if (setup.affected.empty()) return;
+    Offsets offsets;
+    for (const VeilOffset& v : CorrectVeil(blue.train, f, setup.affected).offsets) offsets[v.source_id] = v.offset;
+    add(name + "+veil", k + 3 * static_cast<int>(setup.affected.size()), f, offsets);
+  };
+  const std::vector<SkySample> scale_train = ReliableOnly(scored.train);
+  std::vector<int> scale_types{0};
+  if (o.try_cie)
+    for (int t = 1; t <= kCieSkyTypeCount; ++t) scale_types.push_back(t);
+  for (int t : scale_types) {
+    const SkyModel m = FitScaleModel(t, scale_train, setup.sun);
+    add_with_veil(m.Name(), 3, AsFunction(m, setup.sun));
+  }
+  if (!setup.perez) return;
+  const PerezFitResult fit = FitPerezSky(ReliableOnly(blue.train), setup.sun, o.perez);
+  add_with_veil("perez", o.perez.shared_shape ? 8 : 18, [&](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); });
+}
+
+std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, const char* what) {
+  std::vector<SkySample> out;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    detail::CheckSkySample(samples[i], i, what);
+    if (detail::IsUpperHemisphere(samples[i])) out.push_back(samples[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 void ModelSelectionOptions::Check() const {
@@ -169,76 +240,80 @@ void ModelSelectionOptions::Check() const {
     throw InputError("ModelSelectionOptions.residual_cap must be finite and > 0");
 }
 
-ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky,
-                                    const std::vector<SkySample>& blue,
+ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
+                                    const std::vector<SkySample>& blue_in,
                                     const Eigen::Vector3d& sun_dir_enu,
                                     const ModelSelectionOptions& options) {
   options.Check();
   if (!sun_dir_enu.allFinite() || sun_dir_enu.squaredNorm() == 0)
     throw InputError("SelectSkyModel: the sun direction must be finite and non-zero");
-  const Eigen::Vector3d sun = sun_dir_enu.normalized();
-  const Split sky_split = SplitSamples(sky, options, "SelectSkyModel (sky)");
-  const Split blue_split = SplitSamples(blue, options, "SelectSkyModel (blue)");
-  if (!HasReliable(sky_split.train) && !HasReliable(blue_split.train))
+  const std::vector<SkySample> sky = UpperHemisphere(sky_in, "SelectSkyModel (sky)");
+  const std::vector<SkySample> blue = UpperHemisphere(blue_in, "SelectSkyModel (blue)");
+  if (!HasReliable(sky) && !HasReliable(blue))
     throw InputError("SelectSkyModel: no reliable sky sample above the horizon");
 
   ModelSelectionResult result;
-  const std::vector<SkySample> blue_train_reliable = ReliableOnly(blue_split.train);
-  const double sky_count = static_cast<double>(sky_split.train.size() + sky_split.test.size());
-  const double blue_count = static_cast<double>(blue_split.train.size() + blue_split.test.size());
-  const bool clear_enough = options.try_perez &&
-                            static_cast<int>(blue_train_reliable.size()) >= options.min_perez_samples &&
-                            blue_count >= options.min_blue_share * sky_count && !blue_split.test.empty();
-  const Split& scored = clear_enough ? blue_split : sky_split;
-  result.scored_on = clear_enough ? "blue sky" : "all sky";
-  if (!clear_enough) {
-    result.reason = "no Perez fit: " + std::to_string(blue_train_reliable.size()) +
-                    " reliable blue-sky training samples, blue share " +
-                    std::to_string(sky_count > 0 ? blue_count / sky_count : 0.0) +
+  SelectionSetup setup;
+  setup.sun = sun_dir_enu.normalized();
+  const std::size_t blue_reliable = ReliableOnly(blue).size();
+  const double training_share = 1.0 - 1.0 / options.holdout_every;
+  setup.perez = options.try_perez && blue_reliable * training_share >= options.min_perez_samples &&
+                blue.size() >= options.min_blue_share * sky.size();
+  const std::vector<SkySample>& scored_set = setup.perez ? blue : sky;
+  result.scored_on = setup.perez ? "blue sky" : "all sky";
+  if (!setup.perez) {
+    result.reason = "no Perez fit: " + std::to_string(blue_reliable) + " reliable blue-sky samples, blue share " +
+                    std::to_string(sky.empty() ? 0.0 : double(blue.size()) / double(sky.size())) +
                     " (overcast or too little blue sky); ";
   }
-  const std::vector<SkySample> scale_train = ReliableOnly(scored.train);
-  if (scale_train.empty() || scored.test.empty())
-    throw InputError("SelectSkyModel: too few samples to hold some back (" +
-                     std::to_string(scored.train.size() + scored.test.size()) + ")");
-  const Eigen::Vector3d floor_rgb = ResidualFloor(scored.test);
-  const Offsets no_offsets;
+  if (setup.perez && options.try_perez_veil) setup.affected = AffectedSources(blue);
+  setup.floor_rgb = ResidualFloor(scored_set);
 
-  std::vector<int> scale_types{0};
-  if (options.try_cie)
-    for (int t = 1; t <= kCieSkyTypeCount; ++t) scale_types.push_back(t);
-  for (int t : scale_types) {
-    const SkyModel m = FitScaleModel(t, scale_train, sun);
-    result.scores.push_back(Score(m.Name(), 3, AsFunction(m, sun), no_offsets, scored.test,
-                                  floor_rgb, options.residual_cap));
-  }
-  std::optional<PerezFitResult> perez_train;
-  if (clear_enough) {
-    perez_train = FitPerezSky(blue_train_reliable, sun, options.perez);
-    const SkyModelRgb f = [&](const Eigen::Vector3d& d) { return perez_train->RadianceEnu(d); };
-    const int k = options.perez.shared_shape ? 8 : 18;
-    result.scores.push_back(Score("perez", k, f, no_offsets, scored.test, floor_rgb, options.residual_cap));
-    const std::vector<std::uint32_t> affected = AffectedSources(blue_split.train);
-    if (options.try_perez_veil && !affected.empty()) {
-      const VeilCorrectionResult veil = CorrectVeil(blue_split.train, *perez_train, affected);
-      Offsets offsets;
-      for (const VeilOffset& v : veil.offsets) offsets[v.source_id] = v.offset;
-      result.scores.push_back(Score("perez+veil", k + 3 * static_cast<int>(offsets.size()), f, offsets,
-                                    scored.test, floor_rgb, options.residual_cap));
+  // Held back by dome cell where the cells allow it, else by sample; every fold once when
+  // cross-validating, else the first.
+  const int folds = options.cross_validate ? options.holdout_every : 1;
+  const auto usable = [&](const Split& scored, const Split& blue_split) {
+    return HasReliable(scored.train) && !scored.test.empty() &&
+           (!setup.perez || static_cast<int>(ReliableOnly(blue_split.train).size()) >= options.min_perez_samples);
+  };
+  const auto score_folds = [&](bool by_cell, Candidates& candidates) {
+    int used = 0;
+    for (int fold = 0; fold < folds; ++fold) {
+      const Split scored = SplitSamples(scored_set, options, by_cell, fold, "SelectSkyModel");
+      const Split blue_split = setup.perez ? scored : SplitSamples(blue, options, by_cell, fold, "SelectSkyModel");
+      if (!usable(scored, blue_split)) continue;
+      ScoreSplit(scored, blue_split, setup, options, candidates);
+      ++used;
     }
+    return used;
+  };
+  Candidates candidates;
+  bool by_cell = options.holdout_by_cell;
+  int folds_used = score_folds(by_cell, candidates);
+  if (folds_used == 0 && by_cell) {
+    by_cell = false;
+    folds_used = score_folds(by_cell, candidates);
   }
+  if (folds_used == 0)
+    throw InputError("SelectSkyModel: too few samples to hold some back (" + std::to_string(scored_set.size()) + ")");
+  for (std::size_t i = 0; i < candidates.names.size(); ++i)
+    result.scores.push_back(Finish(candidates.names[i], candidates.parameter_counts[i], candidates.tallies[i]));
 
   const CandidateScore& best = result.scores[BestIndex(result.scores)];
   result.chosen = best.name;
   result.reason += "chose " + best.name + " (lowest BIC on " + std::to_string(best.heldout_count) +
-                   " held-back " + result.scored_on + " samples): " + Describe(result.scores);
-  if (best.name == "perez" || best.name == "perez+veil") {
-    result.perez = FitPerezSky(ReliableOnly(Concatenate(blue_split)), sun, options.perez);
+                   " held-back " + result.scored_on + " samples, " + std::to_string(folds_used) +
+                   (folds_used == 1 ? " split" : " folds") + (by_cell ? " by dome cell" : " by sample") +
+                   "): " + Describe(result.scores);
+  const std::string veil_suffix = "+veil";
+  result.veil_chosen = best.name.ends_with(veil_suffix);
+  const std::string family = result.veil_chosen ? best.name.substr(0, best.name.size() - veil_suffix.size()) : best.name;
+  if (family == "perez") {
+    result.perez = FitPerezSky(ReliableOnly(blue), setup.sun, options.perez);
     result.model = SkyModelFromPerez(*result.perez);
-    result.veil_chosen = best.name == "perez+veil";
   } else {
-    const int type = best.name == "uniform" ? 0 : std::stoi(best.name.substr(4));
-    result.scale = FitScale(type, ReliableOnly(Concatenate(scored)), sun);
+    const int type = family == "uniform" ? 0 : std::stoi(family.substr(4));
+    result.scale = FitScale(type, ReliableOnly(scored_set), setup.sun);
     result.model = ScaledSky(type, *result.scale);
   }
   return result;

@@ -156,10 +156,13 @@ TEST_F(KnownSky, ReliabilityIsTheSunBehindTheCamera) {
   }
 }
 
-TEST_F(KnownSky, PerezFitGivesTheSkyBack) {
+TEST_F(KnownSky, TheFitGivesTheSkyBack) {
   const Reconstruction& r = *result_;
   ASSERT_TRUE(r.ok());
-  EXPECT_EQ(r.report.model.name, "perez") << r.report.model.reason;
+  // The true sky is ISO 15469 type 12 and the veiled images carry a veil: with its veil
+  // candidate the generating model wins over Perez's extra freedom.
+  EXPECT_EQ(r.report.model.name, "cie:12") << r.report.model.reason;
+  EXPECT_NE(r.report.model.reason.find("chose cie:12+veil"), std::string::npos) << r.report.model.reason;
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(r.report.model.channels[c].values[0], kZenithRgb[c], 0.02 * kZenithRgb[c]) << c;
   }

@@ -147,6 +147,63 @@ TEST(ModelSelection, VeiledImagesChoosePerezPlusVeilOnlyWhenTheVeilIsThere) {
   EXPECT_FALSE(without.veil_chosen);
 }
 
+TEST(ModelSelection, AVeiledCieSkyChoosesTheCieSkyPlusVeil) {
+  // The veil stage corrects the affected images against whichever sky is chosen, so a CIE sky
+  // gets its veil candidate too; without it, the veil alone would make Perez's extra freedom pay.
+  const Eigen::Vector3d sun = SunAt(35, 200);
+  const auto veiled = Observe(CieType1({1.0, 1.2, 1.5}), 1800, 0.02, 10, 6, 2, {0.15, 0.2, 0.3});
+  const ModelSelectionResult r = SelectSkyModel(veiled, veiled, sun);
+  ASSERT_EQ(r.chosen, "cie:1+veil") << r.reason;
+  EXPECT_TRUE(r.veil_chosen);
+  EXPECT_EQ(ScoreOf(r, "cie:1+veil").parameter_count, 3 + 3 * 2);
+  EXPECT_LT(ScoreOf(r, "cie:1+veil").bic, ScoreOf(r, "perez+veil").bic);
+  // Refitted on the reliable images only: the veil does not lift the scale.
+  EXPECT_EQ(r.model.kind, SkyModel::Kind::kCie);
+  EXPECT_NEAR(r.model.zenith_radiance_rgb[2], 1.5, 1.5 * 0.01);
+}
+
+// `per_cell` samples in each of `cells` dome cells (DomeSubsamplingOptions' grid: 16 bands equal
+// in cos zenith, 32 sectors), spread inside the cell.
+std::vector<SkySample> InCells(int cells, int per_cell) {
+  std::vector<SkySample> out;
+  for (int c = 0; c < cells; ++c) {
+    const int band = 2 + c % 8, sector = 3 * c % 32;
+    for (int i = 0; i < per_cell; ++i) {
+      const double cz = 1 - (band + (i + 0.5) / per_cell) / 16, sz = std::sqrt(1 - cz * cz);
+      const double phi = 2 * kPi * (sector + 0.5) / 32;
+      SkySample s;
+      s.dir_enu = {sz * std::sin(phi), sz * std::cos(phi), cz};
+      s.source_id = static_cast<std::uint32_t>(i % 3);
+      s.rgb = Eigen::Vector3f(1.0f, 1.0f, 1.0f) * static_cast<float>(1 + 0.01 * ((i * 7 + c) % 5));
+      s.weight = 1;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+TEST(ModelSelection, HeldBackByDomeCellOrCrossValidatedWhenAsked) {
+  constexpr int kCells = 24, kPerCell = 50;
+  const auto sky = InCells(kCells, kPerCell);
+  ModelSelectionOptions cells;
+  cells.holdout_by_cell = true;
+  const int held = SelectSkyModel(sky, {}, SunAt(40, 0), cells).scores.front().heldout_count;
+  EXPECT_GT(held, 0);
+  EXPECT_LT(held, kCells * kPerCell);
+  EXPECT_EQ(held % kPerCell, 0) << held << " held back: a cell was split";
+  const int scattered = SelectSkyModel(sky, {}, SunAt(40, 0)).scores.front().heldout_count;
+  EXPECT_NE(scattered % kPerCell, 0) << scattered;
+  // Cross-validated, every sample is held back once.
+  ModelSelectionOptions folds = cells;
+  folds.cross_validate = true;
+  EXPECT_EQ(SelectSkyModel(sky, {}, SunAt(40, 0), folds).scores.front().heldout_count, kCells * kPerCell);
+  // One cell only: holding it back would leave nothing to fit, so single samples are held back.
+  const auto one = InCells(1, kPerCell);
+  const int fallback = SelectSkyModel(one, {}, SunAt(40, 0), cells).scores.front().heldout_count;
+  EXPECT_GT(fallback, 0);
+  EXPECT_LT(fallback, kPerCell);
+}
+
 TEST(ModelSelection, ExactUniformDataChoosesUniformOverItsTwinCieType5) {
   // CIE type 5 is the uniform sky: equal residuals, the simpler candidate (tried first) wins.
   const auto sky = Observe([](const Eigen::Vector3d&) { return Eigen::Vector3d(3, 2, 1); }, 800, 0, 5);

@@ -22,6 +22,18 @@ struct ModelSelectionOptions {
   /// is held back for scoring. Default 4 (25 %). Must be >= 2.
   int holdout_every = 4;
   std::uint64_t seed = 0;
+  /// Hold back whole cells of the dome (DomeSubsamplingOptions' 512 equal-area cells, one cell in
+  /// `holdout_every` by a seeded hash of its index) rather than single samples. Default true: the
+  /// model fills the dome where no camera saw the sky, so it is scored on directions it was not
+  /// fitted near; a sample held back between its training neighbours only scores interpolation,
+  /// which a flexible model wins even where it extrapolates badly. Falls back to single samples
+  /// when the cells leave no training or no held-back sample.
+  bool holdout_by_cell = false;
+  /// Score every candidate on each of the `holdout_every` folds in turn (each fitted on the other
+  /// folds), summing the held-back residuals, rather than on the first fold alone: every sample
+  /// is held back once, so the choice does not hang on which cells one split happened to hold
+  /// back. Costs `holdout_every` fits per candidate. Default false.
+  bool cross_validate = false;
   /// The Perez candidates need at least this many training samples and this share of blue sky
   /// among all sky samples; below either, the sky is treated as overcast and only the scale
   /// models compete. Defaults 60 and 0.05.
