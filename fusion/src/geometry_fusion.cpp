@@ -92,6 +92,12 @@ void FusionOptions::Check() const {
     fail("city_only.min_relative_brightness", co.min_relative_brightness);
   }
   if (!(co.min_sky_to_wall >= 0.0 && co.min_sky_to_wall <= 10.0)) fail("city_only.min_sky_to_wall", co.min_sky_to_wall);
+  if (!(open_sky_min_segment_share >= 0.0 && open_sky_min_segment_share <= 1.0)) {
+    fail("open_sky_min_segment_share", open_sky_min_segment_share);
+  }
+  if (!std::isnan(segment_sky_brightness) && !(std::isfinite(segment_sky_brightness) && segment_sky_brightness > 0.0)) {
+    fail("segment_sky_brightness", segment_sky_brightness);
+  }
   if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
   if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
   if (!(co.morphology_min_component_fraction >= 0.0 && co.morphology_min_component_fraction <= 1.0)) {
@@ -133,6 +139,13 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     if (!(Warmth(c) <= options.open_sky_max_warmth)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
+    // Far below the sky every other image sees: a wall, whatever this image's open sky says.
+    if (!std::isnan(options.segment_sky_brightness)) {
+      const float* v = &radiance->rgb[3 * i];
+      if (!(std::max({v[0], v[1], v[2]}) >= options.open_sky_min_segment_share * options.segment_sky_brightness)) {
+        return false;
+      }
+    }
     return std::isnan(reference) || Brightest(c) >= min_relative_brightness * reference;
   };
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;

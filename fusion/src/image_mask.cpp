@@ -43,10 +43,12 @@ void CountClippedOpenSky(const GeometryLabels& geometry, ImageMask& result) {
 }
 
 // The fused mask from an earlier pass's geometry: what casting again would give.
-void FuseAgain(const ImageContext& context, const ImageMask& earlier, ImageMask& result) {
+void FuseAgain(const ImageContext& context, const MaskSettings& settings, const ImageMask& earlier,
+               ImageMask& result) {
   CopyCastFacts(earlier, result);
   if (!earlier.geometry) return;  // no sky in view: the colour mask alone
-  FusedImageMask fused = FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry);
+  FusedImageMask fused =
+      FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry, settings.fusion);
   result.mask = std::move(fused.mask);
   result.geometry = std::move(fused.geometry);
   CountClippedOpenSky(*result.geometry, result);
@@ -54,7 +56,7 @@ void FuseAgain(const ImageContext& context, const ImageMask& earlier, ImageMask&
 
 // The fused mask, or the colour mask alone when the image can see no sky (no rays then).
 void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings, ImageMask& result) {
-  if (context.earlier != nullptr) return FuseAgain(context, *context.earlier, result);
+  if (context.earlier != nullptr) return FuseAgain(context, settings, *context.earlier, result);
   GeometryLabelOptions options = settings.geometry_labels;
   const double horizon_deg = settings.colour.horizon_deg;
   options.horizon_deg = settings.cast_below_horizon ? -90.0 : horizon_deg;
@@ -76,13 +78,13 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
     }
   }
   FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
-                                               *context.camera, *context.image, options, {},
+                                               *context.camera, *context.image, options, settings.fusion,
                                                {context.rays_camera, context.ray_valid});
   result.mask = std::move(fused.mask);
   result.warnings = std::move(fused.warnings);
   if (fused.changes.city_only_darker_than_walls) {
     char share[32];
-    std::snprintf(share, sizeof share, "%.2f", FusionOptions{}.city_only.min_sky_to_wall);
+    std::snprintf(share, sizeof share, "%.2f", settings.fusion.city_only.min_sky_to_wall);
     result.warnings.push_back(context.image->file + ": the city model's open sky is far darker than its walls (below " +
                               share + " of their median): taken for a building the model lacks, the colour mask "
                               "decides there");

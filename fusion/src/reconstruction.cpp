@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -125,6 +126,19 @@ PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
     }
   }
   return out;
+}
+
+// The segment's sky brightness after a first pass (FusionOptions::segment_sky_brightness): the
+// median brightest channel of every image's sky samples; NaN with fewer than 100 of them.
+double SegmentSkyBrightness(const PhaseOne& first) {
+  std::vector<double> brightest;
+  for (const ImageResult& image : first.images)
+    for (const SkySample& s : image.sky_fit) brightest.push_back(s.rgb.cast<double>().maxCoeff());
+  constexpr std::size_t kMinSamples = 100;
+  if (brightest.size() < kMinSamples) return std::nan("");
+  const auto middle = brightest.begin() + static_cast<std::ptrdiff_t>(brightest.size() / 2);
+  std::nth_element(brightest.begin(), middle, brightest.end());
+  return *middle > 0.0 ? *middle : std::nan("");
 }
 
 Dome RenderModel(const SkyModelRgb& model, const DomeGrid& grid) {
@@ -250,6 +264,7 @@ class Pipeline {
     if (ChooseColourRegime() == SkyRegime::kOvercast) {
       // The masks again, cloud-accepting; the geometry does not depend on the colour options.
       const PhaseOne first = std::move(one_);
+      settings_.mask.fusion.segment_sky_brightness = SegmentSkyBrightness(first);
       one_ = RunImages(m_, cameras_, settings_, threads_, &first);
     }
     for (ImageResult& image : one_.images) image.geometry_pass.reset();

@@ -1,9 +1,12 @@
 // The city-only checks of the fusion (FusionOptions::CityOnly) on hand-made images whose right
 // answer follows from their construction: the censored sky reference, the walls check and the
-// neighbourhood vote, each with its extremes, and that labels from lidar never meet them.
+// neighbourhood vote, each with its extremes, and that labels from lidar never meet them; and the
+// segment-wide sky brightness, which every source meets.
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
+#include <string>
 
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_fusion.hpp"
@@ -183,6 +186,38 @@ TEST(CityOnlyFusion, OptionsOutOfRangeAreRefused) {
   refused([](FusionOptions::CityOnly& c) { c.min_sky_to_wall = -1.0; });
   refused([](FusionOptions::CityOnly& c) { c.vote_radius_px = -1; });
   refused([](FusionOptions::CityOnly& c) { c.vote_min_share = 1.5; });
+}
+
+TEST(SegmentSkyFusion, OpenSkyFarBelowTheSegmentsSkyIsAWallWhateverThisImageSays) {
+  // All of the image is open sky by the lidar, a grey wall at 1 that the colour called dark: it
+  // is its own reference (median 1), so the relative test passes it. The segment's other images
+  // see the sky at 8: 1 is 1/8 of it, below the share 0.2, so nothing is overturned; at 4 it is
+  // 1/4, above the share, and all 1,200 pixels are.
+  const Image wall = MakeImage(40, 30, [](int, int) { return Pixel{G::kOpenSky, R::kDark, 1.0f}; }, false);
+  EXPECT_EQ(Fuse(wall).SkyCount(), 1200u);
+  FusionOptions segment;
+  segment.segment_sky_brightness = 8.0;
+  EXPECT_EQ(Fuse(wall, segment).SkyCount(), 0u);
+  segment.segment_sky_brightness = 4.0;
+  EXPECT_EQ(Fuse(wall, segment).SkyCount(), 1200u);
+  // The colour's own sky is the colour's: the test only bounds what the geometry overturns.
+  const Image cloud = MakeImage(40, 30, [](int, int) { return Pixel{G::kOpenSky, R::kNone, 1.0f}; }, false);
+  segment.segment_sky_brightness = 8.0;
+  EXPECT_EQ(Fuse(cloud, segment).SkyCount(), 1200u);
+  // Bad values are refused, naming the field.
+  for (double bad : {-1.0, 0.0, std::numeric_limits<double>::infinity()}) {
+    FusionOptions o;
+    o.segment_sky_brightness = bad;
+    EXPECT_THROW(Fuse(wall, o), InputError) << bad;
+  }
+  FusionOptions share;
+  share.open_sky_min_segment_share = 1.5;
+  try {
+    Fuse(wall, share);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("open_sky_min_segment_share"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 //   what the colour's morphology removed is taken there only inside a large fused sky region.
 #include <array>
 #include <cstddef>
+#include <limits>
 
 #include "skydome/core/linear_image.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
@@ -45,6 +46,16 @@ struct FusionOptions {
   /// `open_sky_reference_min_pixels` open-sky pixels in the image: no test. Default 0.5.
   double open_sky_min_relative_brightness = 0.5;
   std::size_t open_sky_reference_min_pixels = 500;
+  /// ... and at least `open_sky_min_segment_share` of the segment's sky brightness, where it is
+  /// known: the median of the brightest radiance channel (not white-balanced) over every image's
+  /// sky samples of a first pass (the run's second, cloud-accepting pass under an overcast sky
+  /// has it). The sky is one sky for every image: a wall neither source knows can be all of a
+  /// side camera's open sky, and so its own reference above, but it stays far below the sky the
+  /// other images see (development seed cloudy 104: a shaded far wall at 1/20 of it). A cloud's
+  /// base or the horizon's deck under the zenith's is a few times darker, not ten. NaN (default):
+  /// unknown, no test. Share default 0.1.
+  double segment_sky_brightness = std::numeric_limits<double>::quiet_NaN();
+  double open_sky_min_segment_share = 0.2;
   /// What open sky makes of the bloom (pixels within the bloom radius of an overexposed one, not
   /// overexposed themselves) where the colour plausibility holds. kSkyNotMeasured (default): sky
   /// in the mask (the rule: only overexposure is kept out), reason kept as kBloom, its

@@ -12,6 +12,7 @@
 #include "skydome/core/linear_image.hpp"
 #include "skydome/core/radiometry.hpp"
 #include "skydome/core/segment_manifest.hpp"
+#include "skydome/fusion/geometry_fusion.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
 #include "skydome/fusion/reconstruct_options.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
@@ -51,6 +52,8 @@ struct MaskSettings {
   /// images with no sky in view too (sky_in_view.hpp).
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
+  /// The fusion's options (the run sets the segment's sky brightness for a second pass).
+  FusionOptions fusion;
 };
 
 struct ImageMask {
