@@ -21,11 +21,11 @@ void RequirePositive(const std::filesystem::path& image, const std::string& what
 
 FlatField LoadFlatField(const std::filesystem::path& path) {
   // ReadImage already rejects non-finite values and turns a single Y into R = G = B.
-  const RawImage raw = ReadImage(path);
+  RawImage raw = ReadImage(path);
   FlatField flat;
   flat.width_px = raw.stored.width_px;
   flat.height_px = raw.stored.height_px;
-  flat.rgb = raw.stored.rgb;
+  flat.rgb = std::move(raw.stored.rgb);
   flat.source = path;
   if (raw.stored_type != StoredType::kHalf && raw.stored_type != StoredType::kFloat) {
     throw InputError(path.string() + ": a flat-field must be a float EXR, not " +

@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <span>
+#include <utility>
+
+#include <tbb/parallel_for.h>
 
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_downsample.hpp"
@@ -142,34 +146,124 @@ ImageMask GeometryPart(ImageMask& mask) {
 
 }  // namespace
 
-CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample) {
-  CameraTable table;
-  for (const auto& [name, stored] : manifest.cameras) {
-    const std::string where = "cameras." + name;
-    const auto given = downsample.find(name);
-    const int factor = given == downsample.end() ? 1 : given->second;
-    CameraSpec spec = stored;
-    spec.intrinsics = DownsampledIntrinsics(stored.intrinsics, factor, where);
-    Camera camera = Camera::Create(spec.intrinsics, where);
-    auto data = std::make_unique<CameraData>(std::move(spec), std::move(camera));
-    data->downsample = factor;
-    data->camera.UnprojectImage(data->rays_camera, data->valid);
-    std::vector<Eigen::Vector3f> rays_float(data->rays_camera.size());
-    for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data->rays_camera[i].cast<float>();
-    data->solid_angle_sr = PixelSolidAnglesSr(rays_float, data->spec.intrinsics.width_px,
-                                              data->spec.intrinsics.height_px, data->valid);
-    if (!stored.flat_field.empty()) {
-      FlatField flat = LoadFlatField(stored.flat_field);
-      if (flat.width_px != stored.intrinsics.width_px || flat.height_px != stored.intrinsics.height_px) {
-        throw InputError(where + ".flat_field: " + stored.flat_field.string() + " is " +
-                         std::to_string(flat.width_px) + " x " + std::to_string(flat.height_px) +
-                         " but the camera is " + std::to_string(stored.intrinsics.width_px) + " x " +
-                         std::to_string(stored.intrinsics.height_px));
-      }
-      data->flat_field = DownsampleBlocks(flat, factor);
-    }
-    table.emplace(name, std::move(data));
+namespace {
+
+bool SameIntrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
+  return a.model == b.model && a.width_px == b.width_px && a.height_px == b.height_px &&
+         a.fx_px == b.fx_px && a.fy_px == b.fy_px && a.cx_px == b.cx_px && a.cy_px == b.cy_px &&
+         a.distortion == b.distortion;
+}
+
+// The rays and solid angles depend on the intrinsics alone: a rig's cameras share them.
+void ComputeRays(CameraData& data) {
+  data.camera.UnprojectImage(data.rays_camera, data.valid);
+  std::vector<Eigen::Vector3f> rays_float(data.rays_camera.size());
+  for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data.rays_camera[i].cast<float>();
+  data.solid_angle_sr = PixelSolidAnglesSr(rays_float, data.spec.intrinsics.width_px,
+                                           data.spec.intrinsics.height_px, data.valid);
+}
+
+FlatField LoadCameraFlatField(const std::string& where, const CameraSpec& stored, int factor) {
+  FlatField flat = LoadFlatField(stored.flat_field);
+  if (flat.width_px != stored.intrinsics.width_px || flat.height_px != stored.intrinsics.height_px) {
+    throw InputError(where + ".flat_field: " + stored.flat_field.string() + " is " +
+                     std::to_string(flat.width_px) + " x " + std::to_string(flat.height_px) +
+                     " but the camera is " + std::to_string(stored.intrinsics.width_px) + " x " +
+                     std::to_string(stored.intrinsics.height_px));
   }
+  return DownsampleBlocks(flat, factor);
+}
+
+// Runs work(k) for k in [0, n) on the arena's threads; the first failing k's exception (in k
+// order, as a serial loop would throw it) is rethrown, whatever the thread count.
+template <class Work>
+void ForEachInOrderOfErrors(std::size_t n, std::vector<std::exception_ptr>& errors, const Work& work) {
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) {
+    if (errors[k]) return;
+    try {
+      work(k);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  });
+}
+
+}  // namespace
+
+// The cameras in parallel (the flat-fields' decoding was most of a small segment's serial
+// start), each camera's steps in the serial order, and the error of the first camera in the
+// manifest's order that has one: the table and the error are those of a serial loop.
+CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample) {
+  std::vector<std::pair<const std::string*, const CameraSpec*>> stored;
+  for (const auto& [name, spec] : manifest.cameras) stored.emplace_back(&name, &spec);
+  const std::size_t n = stored.size();
+  std::vector<std::unique_ptr<CameraData>> data(n);
+  std::vector<int> factors(n, 1);
+  std::vector<std::exception_ptr> errors(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string where = "cameras." + *stored[k].first;
+    const auto given = downsample.find(*stored[k].first);
+    factors[k] = given == downsample.end() ? 1 : given->second;
+    try {
+      CameraSpec spec = *stored[k].second;
+      spec.intrinsics = DownsampledIntrinsics(stored[k].second->intrinsics, factors[k], where);
+      Camera camera = Camera::Create(spec.intrinsics, where);
+      data[k] = std::make_unique<CameraData>(std::move(spec), std::move(camera));
+      data[k]->downsample = factors[k];
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  }
+  // Each camera takes the rays of the first with the same processed intrinsics.
+  std::vector<std::size_t> source(n);
+  std::vector<std::size_t> firsts;
+  for (std::size_t k = 0; k < n; ++k) {
+    source[k] = k;
+    if (errors[k]) continue;
+    for (std::size_t f : firsts) {
+      if (SameIntrinsics(data[f]->spec.intrinsics, data[k]->spec.intrinsics)) {
+        source[k] = f;
+        break;
+      }
+    }
+    if (source[k] == k) firsts.push_back(k);
+  }
+  // And the flat-field of the first that names the same file at the same size and factor (a
+  // failing first camera's error is thrown before any later one's matters).
+  std::vector<std::size_t> flat_source(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    flat_source[k] = k;
+    const CameraSpec& a = *stored[k].second;
+    for (std::size_t f = 0; f < k && !a.flat_field.empty(); ++f) {
+      const CameraSpec& b = *stored[f].second;
+      if (flat_source[f] == f && b.flat_field == a.flat_field && factors[f] == factors[k] &&
+          b.intrinsics.width_px == a.intrinsics.width_px && b.intrinsics.height_px == a.intrinsics.height_px) {
+        flat_source[k] = f;
+        break;
+      }
+    }
+  }
+  ForEachInOrderOfErrors(n, errors, [&](std::size_t k) {
+    if (source[k] == k) ComputeRays(*data[k]);
+    const CameraSpec& spec = *stored[k].second;
+    if (!spec.flat_field.empty() && flat_source[k] == k) {
+      data[k]->flat_field = LoadCameraFlatField("cameras." + *stored[k].first, spec, factors[k]);
+    }
+  });
+  for (std::size_t k = 0; k < n; ++k) {
+    if (errors[k]) std::rethrow_exception(errors[k]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (source[k] != k) {
+      const CameraData& from = *data[source[k]];
+      data[k]->rays_camera = from.rays_camera;
+      data[k]->valid = from.valid;
+      data[k]->solid_angle_sr = from.solid_angle_sr;
+    }
+    if (flat_source[k] != k) data[k]->flat_field = data[flat_source[k]]->flat_field;
+  }
+  CameraTable table;
+  for (std::size_t k = 0; k < n; ++k) table.emplace(*stored[k].first, std::move(data[k]));
   return table;
 }
 
