@@ -141,12 +141,14 @@ struct ChannelSource {
 
 /// Writes under a temporary name, then renames: never a half-written file under `path`.
 void WriteExrWhole(const std::filesystem::path& path, int width, int height,
-                   const std::vector<ChannelSource>& channels, const ExrAttributes& attributes) {
+                   const std::vector<ChannelSource>& channels, const ExrAttributes& attributes,
+                   ExrCompression compression) {
   if (width <= 0 || height <= 0) {
     throw InputError(Quoted(path) + ": cannot write an empty image");
   }
   Imf::Header header(width, height);
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() =
+      compression == ExrCompression::kRle ? Imf::RLE_COMPRESSION : Imf::ZIP_COMPRESSION;
   for (const auto& [name, value] : attributes) InsertAttribute(header, name, value);
   Imf::FrameBuffer frame;
   for (const ChannelSource& channel : channels) {
@@ -318,7 +320,7 @@ std::vector<float> ReadExrChannel(const std::filesystem::path& path,
 }
 
 void WriteExr(const std::filesystem::path& path, const LinearImage& image,
-              const ExrAttributes& attributes) {
+              const ExrAttributes& attributes, ExrCompression compression) {
   if (image.rgb.size() != image.PixelCount() * 3) {
     throw InputError(Quoted(path) + ": image holds " + std::to_string(image.rgb.size()) +
                      " values, not 3 x " + std::to_string(image.width_px) + " x " +
@@ -326,18 +328,19 @@ void WriteExr(const std::filesystem::path& path, const LinearImage& image,
   }
   const float* data = image.rgb.data();
   WriteExrWhole(path, image.width_px, image.height_px,
-                {{"R", data, 3}, {"G", data + 1, 3}, {"B", data + 2, 3}}, attributes);
+                {{"R", data, 3}, {"G", data + 1, 3}, {"B", data + 2, 3}}, attributes, compression);
 }
 
 void WriteExrSingleChannel(const std::filesystem::path& path, int width_px, int height_px,
                            std::span<const float> values, const ExrAttributes& attributes,
-                           const std::string& channel_name) {
+                           const std::string& channel_name, ExrCompression compression) {
   if (width_px < 0 || height_px < 0 ||
       values.size() != static_cast<std::size_t>(width_px) * height_px) {
     throw InputError(Quoted(path) + ": " + std::to_string(values.size()) + " values for a " +
                      std::to_string(width_px) + " x " + std::to_string(height_px) + " image");
   }
-  WriteExrWhole(path, width_px, height_px, {{channel_name, values.data(), 1}}, attributes);
+  WriteExrWhole(path, width_px, height_px, {{channel_name, values.data(), 1}}, attributes,
+                compression);
 }
 
 }  // namespace skydome

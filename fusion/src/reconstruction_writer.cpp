@@ -1,8 +1,13 @@
 // The outputs of `skydome run` (CONTRACT.md), staged and moved into place when whole.
 #include <sys/resource.h>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <chrono>
+#include <exception>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <system_error>
 
@@ -69,6 +74,26 @@ DomeAttributes DomeHeader(const Reconstruction& rec, const std::string& kind) {
   return h;
 }
 
+// RLE: the same values as ZIP for a fraction of its time (image_io.hpp's ExrCompression).
+constexpr ExrCompression kCompression = ExrCompression::kRle;
+
+void RunInParallel(const std::vector<std::function<void()>>& jobs, int threads) {
+  std::vector<std::exception_ptr> errors(jobs.size());
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t k) {
+      try {
+        jobs[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    });
+  });
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
 void WriteText(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp";
   {
@@ -91,6 +116,9 @@ void WriteReconstruction(const fs::path& out_dir, Reconstruction& rec,
   const fs::path& partial = staged.partial_dir();
   report.outputs.clear();
 
+  // The files are independent: written in parallel (on the run's thread count), the first
+  // failure in the serial order of the files thrown.
+  std::vector<std::function<void()>> writes;
   for (std::size_t i = 0, m = 0; i < report.images.size(); ++i) {
     ImageReport& image = report.images[i];
     if (!image.processed) {
@@ -100,30 +128,41 @@ void WriteReconstruction(const fs::path& out_dir, Reconstruction& rec,
     const ImageLabels& labels = rec.masks.at(m++);
     const fs::path relative = MaskPath(labels.file);
     fs::create_directories((partial / relative).parent_path());
-    SkyMask mask;
-    mask.width_px = labels.width_px;
-    mask.height_px = labels.height_px;
-    mask.labels = labels.labels;
-    WriteMaskPng(partial / relative, mask);
+    writes.push_back([&labels, path = partial / relative] {
+      SkyMask mask;
+      mask.width_px = labels.width_px;
+      mask.height_px = labels.height_px;
+      mask.labels = labels.labels;
+      WriteMaskPng(path, mask);
+    });
     image.mask_file = relative.generic_string();
     report.outputs.push_back(image.mask_file);
   }
 
   if (rec.ok()) {
-    WriteDomeExr(partial / "dome.exr", *rec.dome, DomeHeader(rec, "corrected"));
-    WriteDomeExr(partial / "dome_model.exr", *rec.dome_model, DomeHeader(rec, "model"));
-    WriteDomeExr(partial / "dome_uncorrected.exr", *rec.dome_uncorrected,
-                 DomeHeader(rec, "uncorrected"));
-    ExrAttributes coverage_header{
-        {"envmap", ExrEnvmap::kLatLong},
-        {"units", std::string("sr: summed solid angle of the sky samples splatted into the "
-                              "pixel (0: not observed, filled from the model)")},
-        {"sunDirectionEnu", report.sun.direction_enu},
-        {"timeUtc", rec.time_utc}};
-    WriteExrSingleChannel(partial / "coverage.exr", rec.dome->grid.width_px,
-                          rec.dome->grid.height_px, rec.coverage, coverage_header, "Y");
+    writes.push_back([&] {
+      WriteDomeExr(partial / "dome.exr", *rec.dome, DomeHeader(rec, "corrected"), kCompression);
+    });
+    writes.push_back([&] {
+      WriteDomeExr(partial / "dome_model.exr", *rec.dome_model, DomeHeader(rec, "model"), kCompression);
+    });
+    writes.push_back([&] {
+      WriteDomeExr(partial / "dome_uncorrected.exr", *rec.dome_uncorrected,
+                   DomeHeader(rec, "uncorrected"), kCompression);
+    });
+    writes.push_back([&] {
+      ExrAttributes coverage_header{
+          {"envmap", ExrEnvmap::kLatLong},
+          {"units", std::string("sr: summed solid angle of the sky samples splatted into the "
+                                "pixel (0: not observed, filled from the model)")},
+          {"sunDirectionEnu", report.sun.direction_enu},
+          {"timeUtc", rec.time_utc}};
+      WriteExrSingleChannel(partial / "coverage.exr", rec.dome->grid.width_px,
+                            rec.dome->grid.height_px, rec.coverage, coverage_header, "Y", kCompression);
+    });
     for (const char* name : kDomeNames) report.outputs.push_back(name);
   }
+  RunInParallel(writes, report.threads);
   report.outputs.push_back("report.json");
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -30,7 +30,7 @@ void CheckRgbSize(const Dome& dome, const std::string& where) {
 }  // namespace
 
 void WriteDomeExr(const std::filesystem::path& path, const Dome& dome,
-                  const DomeAttributes& attributes) {
+                  const DomeAttributes& attributes, ExrCompression compression) {
   const std::string where = "dome " + path.string();
   dome.grid.Validate();
   CheckRgbSize(dome, where);
@@ -53,7 +53,7 @@ void WriteDomeExr(const std::filesystem::path& path, const Dome& dome,
     std::visit([&header, &name](const auto& v) { header[name] = v; }, value);
   }
   header["envmap"] = ExrEnvmap::kLatLong;
-  WriteExr(path, image, header);
+  WriteExr(path, image, header, compression);
 }
 
 Dome ReadDomeExr(const std::filesystem::path& path) {

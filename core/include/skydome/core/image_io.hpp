@@ -78,18 +78,25 @@ using ExrAttributes = std::map<std::string, ExrAttribute>;
 /// (chromaticities, boxes, the channel list...) are left out. Throws InputError naming the file.
 ExrAttributes ReadExrAttributes(const std::filesystem::path& path);
 
-/// Writes a float32 RGB EXR (ZIP-compressed) of `image.rgb` with `attributes` in its header. The
+/// The lossless compression of a written EXR. ZIP is the smaller; RLE, which packs only runs of
+/// equal bytes (a dome's zero lower half), writes a 1024 x 512 float dome about 8x faster for
+/// about 10 % more bytes: `skydome run` writes its outputs with it (docs/performance.md).
+enum class ExrCompression { kZip, kRle };
+
+/// Writes a float32 RGB EXR (ZIP-compressed unless `compression` says otherwise) of `image.rgb` with `attributes` in its header. The
 /// file is written under a temporary name in the same folder and renamed when whole: on failure
 /// no file is left under `path` (an older one there is kept) and ProcessingError names the file.
 /// InputError if `image.rgb` does not hold 3 * width * height values or an attribute name is a
 /// standard one the writer owns (channels, dataWindow, compression ...).
 void WriteExr(const std::filesystem::path& path, const LinearImage& image,
-              const ExrAttributes& attributes = {});
+              const ExrAttributes& attributes = {},
+              ExrCompression compression = ExrCompression::kZip);
 
 /// Writes a float32 single-channel EXR (e.g. a coverage map), same rules as WriteExr.
 void WriteExrSingleChannel(const std::filesystem::path& path, int width_px, int height_px,
                            std::span<const float> values, const ExrAttributes& attributes = {},
-                           const std::string& channel_name = "Y");
+                           const std::string& channel_name = "Y",
+                           ExrCompression compression = ExrCompression::kZip);
 
 /// Reads one channel of an EXR as float (all of it, row-major). Throws InputError naming the file
 /// and the channels it has if `channel_name` is not among them.

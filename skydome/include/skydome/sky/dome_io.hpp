@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "skydome/core/image_io.hpp"
 #include "skydome/sky/dome_grid.hpp"
 #include "skydome/sky/sky_model.hpp"
 
@@ -23,9 +24,10 @@ using DomeAttributes = std::map<std::string, DomeAttribute>;
 /// name renamed when whole (core's WriteExr). Rows strictly below the horizon are written as zero
 /// whatever the dome holds there, as the contract requires. Throws InputError on a bad grid, an
 /// rgb of the wrong size, a non-finite value in the upper hemisphere or an attribute named
-/// "envmap"; ProcessingError when the file cannot be written.
+/// "envmap"; ProcessingError when the file cannot be written. `compression`: core's WriteExr.
 void WriteDomeExr(const std::filesystem::path& path, const Dome& dome,
-                  const DomeAttributes& attributes = {});
+                  const DomeAttributes& attributes = {},
+                  ExrCompression compression = ExrCompression::kZip);
 
 /// Reads a dome EXR. Throws InputError naming the file: unreadable, not W = 2 H (the message
 /// gives both sizes), an envmap attribute other than latlong, or a non-zero value below the
