@@ -127,17 +127,6 @@ PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
   return out;
 }
 
-Dome RenderModel(const SkyModelRgb& model, const DomeGrid& grid) {
-  Dome dome(grid);
-  for (int y = 0; y < grid.height_px; ++y) {
-    if (grid.LatitudeRad(y) < 0) continue;
-    for (int x = 0; x < grid.width_px; ++x) {
-      dome.Set(x, y, model(grid.DirectionEnu(x, y)).cast<float>());
-    }
-  }
-  return dome;
-}
-
 void RequireFiniteNonNegative(const Dome& dome, const std::string& name) {
   for (float v : dome.rgb) {
     if (!std::isfinite(v) || v < 0) {
@@ -451,9 +440,14 @@ class Pipeline {
     Stage stage("aggregate", report_, progress_);
     HoleFillingOptions filling;
     filling.blend_width_deg = o_.blend_width_deg;
-    AggregatedDome uncorrected = FillHolesFromModel(*one_.raw_total, model_.radiance, filling);
-    AggregatedDome corrected = FillHolesFromModel(*corrected_total_, model_.radiance, filling);
-    Dome model_dome = RenderModel(model_.radiance, settings_.grid);
+    // The model on the grid once for both domes and the model dome (the same values as three
+    // evaluations); the uncorrected and corrected domes side by side.
+    const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);
+    std::vector<AggregatedDome> domes =
+        FillHolesFromModel({&*one_.raw_total, &*corrected_total_}, model_on_dome, filling);
+    AggregatedDome& uncorrected = domes[0];
+    AggregatedDome& corrected = domes[1];
+    Dome model_dome = ModelDome(model_on_dome, model_.radiance);
     RequireFiniteNonNegative(corrected.dome, "dome");
     RequireFiniteNonNegative(uncorrected.dome, "dome_uncorrected");
     RequireFiniteNonNegative(model_dome, "dome_model");

@@ -24,10 +24,14 @@ void CheckSample(const SkySample& s) {
 
 }  // namespace
 
+// The upper rows 0 .. (H - 1) / 2 only: Add never splats below them (a sample is held at the
+// last sky row, whose lower neighbours then get a zero share), so the sums of the lower rows are
+// zero and are not stored (half the memory to clear per image and per total).
 DomeAccumulator::DomeAccumulator(const DomeGrid& grid) : grid_(grid) {
   grid_.Validate();
-  weight_.assign(std::size_t(grid_.PixelCount()), 0.0);
-  weighted_rgb_.assign(std::size_t(3) * grid_.PixelCount(), 0.0);
+  const std::size_t stored = std::size_t((grid_.height_px - 1) / 2 + 1) * grid_.width_px;
+  weight_.assign(stored, 0.0);
+  weighted_rgb_.assign(3 * stored, 0.0);
 }
 
 void DomeAccumulator::Add(const SkySample& sample) {
@@ -85,6 +89,7 @@ double DomeAccumulator::WeightAt(int x, int y) const {
                      std::to_string(y) + ") is outside the grid");
   }
   const std::size_t row = std::size_t(y) * grid_.width_px;
+  if (row >= weight_.size()) return 0.0;  // below the stored rows: nothing splatted there
   if (x == 0 || x == grid_.width_px - 1) return weight_[row] + weight_[row + grid_.width_px - 1];
   return weight_[row + x];
 }
@@ -92,6 +97,7 @@ double DomeAccumulator::WeightAt(int x, int y) const {
 Eigen::Vector3d DomeAccumulator::WeightedSumAt(int x, int y) const {
   WeightAt(x, y);  // the range check
   const std::size_t row = std::size_t(y) * grid_.width_px;
+  if (row >= weight_.size()) return Eigen::Vector3d::Zero();
   const auto at = [&](std::size_t i) {
     return Eigen::Vector3d(weighted_rgb_[3 * i], weighted_rgb_[3 * i + 1], weighted_rgb_[3 * i + 2]);
   };
@@ -102,7 +108,8 @@ Eigen::Vector3d DomeAccumulator::WeightedSumAt(int x, int y) const {
 Dome DomeAccumulator::Mean() const {
   Dome dome(grid_);
   const int w = grid_.width_px;
-  for (int y = 0; y < grid_.height_px; ++y) {
+  const int rows = static_cast<int>(weight_.size() / std::size_t(w));
+  for (int y = 0; y < rows; ++y) {
     const std::size_t row = std::size_t(y) * w;
     for (int x = 0; x < w; ++x) {
       const std::size_t i = row + x;
@@ -121,8 +128,9 @@ Dome DomeAccumulator::Mean() const {
 }
 
 std::vector<float> DomeAccumulator::Coverage() const {
-  std::vector<float> coverage(weight_.size());
-  for (int y = 0; y < grid_.height_px; ++y) {
+  std::vector<float> coverage(std::size_t(grid_.PixelCount()), 0.0f);
+  const int rows = static_cast<int>(weight_.size() / std::size_t(grid_.width_px));
+  for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < grid_.width_px; ++x) {
       coverage[std::size_t(y) * grid_.width_px + x] = static_cast<float>(WeightAt(x, y));
     }

@@ -6,6 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
 #include "dome_aggregation_distance.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/sky/dome_aggregation.hpp"
@@ -18,36 +21,12 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // The upper-hemisphere rows: 0 .. LastSkyRow (the horizon row of an odd H included).
 int LastSkyRow(const DomeGrid& g) { return (g.height_px - 1) / 2; }
 
-// The model at the pixel centres of the sky rows, checked.
-struct ModelOnGrid {
-  std::vector<Eigen::Vector3d> dirs_enu;
-  std::vector<Eigen::Vector3d> rgb;
+// The first bad value of a row, as the message names it.
+struct BadModelValue {
+  int x = -1;
+  Eigen::Vector3d d;
+  Eigen::Vector3d v;
 };
-
-ModelOnGrid EvaluateModel(const DomeGrid& g, const SkyModelRgb& model) {
-  if (!model) throw InputError("FillHolesFromModel: the sky model is empty");
-  const int last = LastSkyRow(g);
-  ModelOnGrid m;
-  m.dirs_enu.reserve(std::size_t(last + 1) * g.width_px);
-  m.rgb.reserve(m.dirs_enu.capacity());
-  for (int y = 0; y <= last; ++y) {
-    for (int x = 0; x < g.width_px; ++x) {
-      Eigen::Vector3d d = g.DirectionEnu(x, y);
-      if (d.z() < 0) d.z() = 0;  // the horizon row of an odd H: rounding must not zero it
-      const Eigen::Vector3d v = model(d);
-      if (!v.allFinite() || (v.array() < 0).any()) {
-        std::ostringstream msg;
-        msg << "FillHolesFromModel: the sky model gives (" << v.transpose() << ") at pixel (" << x
-            << ", " << y << "), ENU direction (" << d.transpose()
-            << "); model values must be finite and >= 0";
-        throw InputError(msg.str());
-      }
-      m.dirs_enu.push_back(d);
-      m.rgb.push_back(v);
-    }
-  }
-  return m;
-}
 
 // Observed: summed weight above min_relative_coverage x the median of the positive sky weights.
 std::vector<char> ObservedMask(const DomeAccumulator& acc, const HoleFillingOptions& o) {
@@ -97,23 +76,37 @@ struct EdgeCorrection {
   int count = 0;
 };
 
+// Each pixel's nearest observed pixel and nearest hole: the two searches, side by side.
+struct EdgeSeeds {
+  detail::NearestSeeds to_observed;
+  detail::NearestSeeds to_hole;
+};
+
+EdgeSeeds FindEdgeSeeds(const DomeGrid& g, const ModelOnDome& model, const std::vector<char>& observed) {
+  std::vector<char> hole(observed.size());
+  for (std::size_t i = 0; i < hole.size(); ++i) hole[i] = !observed[i];
+  const int last = LastSkyRow(g);
+  EdgeSeeds seeds;
+  tbb::parallel_invoke(
+      [&] { seeds.to_observed = detail::NearestSeedOnSphere(g, last, model.dirs_enu, observed); },
+      [&] { seeds.to_hole = detail::NearestSeedOnSphere(g, last, model.dirs_enu, hole); });
+  return seeds;
+}
+
 class Filler {
  public:
-  Filler(const DomeAccumulator& acc, const ModelOnGrid& model, const std::vector<char>& observed,
+  Filler(const DomeAccumulator& acc, const ModelOnDome& model, const std::vector<char>& observed,
          const HoleFillingOptions& o)
       : g_(acc.grid()), mean_(acc.Mean()), model_(model), observed_(observed),
         blend_rad_(o.blend_width_deg * kDegToRad), row_step_rad_(g_.RowStepRad()) {}
 
-  AggregatedDome Run(std::vector<float> coverage) {
+  AggregatedDome Run(std::vector<float> coverage, const EdgeSeeds& seeds) {
     AggregatedDome out;
     out.dome = Dome(g_);
     out.coverage = std::move(coverage);
-    std::vector<char> hole(observed_.size());
-    for (std::size_t i = 0; i < hole.size(); ++i) hole[i] = !observed_[i];
     const int last = LastSkyRow(g_);
-    const detail::NearestSeeds to_observed =
-        detail::NearestSeedOnSphere(g_, last, model_.dirs_enu, observed_);
-    const detail::NearestSeeds to_hole = detail::NearestSeedOnSphere(g_, last, model_.dirs_enu, hole);
+    const detail::NearestSeeds& to_observed = seeds.to_observed;
+    const detail::NearestSeeds& to_hole = seeds.to_hole;
     for (int y = 0; y <= last; ++y) {
       for (int x = 0; x < g_.width_px; ++x) {
         const std::size_t i = std::size_t(y) * g_.width_px + x;
@@ -183,7 +176,7 @@ class Filler {
 
   const DomeGrid& g_;
   Dome mean_;
-  const ModelOnGrid& model_;
+  const ModelOnDome& model_;
   const std::vector<char>& observed_;
   double blend_rad_;
   double row_step_rad_;
@@ -202,13 +195,104 @@ void HoleFillingOptions::Check() const {
   }
 }
 
+ModelOnDome EvaluateModelOnDome(const DomeGrid& g, const SkyModelRgb& model) {
+  if (!model) throw InputError("FillHolesFromModel: the sky model is empty");
+  g.Validate();
+  const int last = LastSkyRow(g);
+  const std::size_t w = std::size_t(g.width_px);
+  ModelOnDome m;
+  m.grid = g;
+  m.dirs_enu.resize(std::size_t(last + 1) * w);
+  m.rgb.resize(m.dirs_enu.size());
+  std::vector<BadModelValue> bad(std::size_t(last + 1));
+  tbb::parallel_for(0, last + 1, [&](int y) {
+    for (int x = 0; x < g.width_px; ++x) {
+      Eigen::Vector3d d = g.DirectionEnu(x, y);
+      if (d.z() < 0) d.z() = 0;  // the horizon row of an odd H: rounding must not zero it
+      const Eigen::Vector3d v = model(d);
+      if (!v.allFinite() || (v.array() < 0).any()) {
+        bad[std::size_t(y)] = {x, d, v};
+        return;
+      }
+      m.dirs_enu[std::size_t(y) * w + x] = d;
+      m.rgb[std::size_t(y) * w + x] = v;
+    }
+  });
+  for (int y = 0; y <= last; ++y) {
+    const BadModelValue& b = bad[std::size_t(y)];
+    if (b.x < 0) continue;
+    std::ostringstream msg;
+    msg << "FillHolesFromModel: the sky model gives (" << b.v.transpose() << ") at pixel (" << b.x
+        << ", " << y << "), ENU direction (" << b.d.transpose()
+        << "); model values must be finite and >= 0";
+    throw InputError(msg.str());
+  }
+  return m;
+}
+
+std::vector<AggregatedDome> FillHolesFromModel(const std::vector<const DomeAccumulator*>& accumulators,
+                                               const ModelOnDome& model,
+                                               const HoleFillingOptions& options) {
+  options.Check();
+  const std::size_t n = accumulators.size();
+  std::vector<std::vector<char>> observed(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const DomeGrid& g = accumulators[k]->grid();
+    if (g.width_px != model.grid.width_px || g.height_px != model.grid.height_px) {
+      throw InputError("FillHolesFromModel: accumulator grid " + std::to_string(g.width_px) + " x " +
+                       std::to_string(g.height_px) + " differs from the model's " +
+                       std::to_string(model.grid.width_px) + " x " + std::to_string(model.grid.height_px));
+    }
+    observed[k] = ObservedMask(*accumulators[k], options);
+  }
+  // The searches depend on the observed pixels alone: once per distinct set.
+  std::vector<std::size_t> seeds_of(n);
+  std::vector<std::size_t> distinct;
+  for (std::size_t k = 0; k < n; ++k) {
+    seeds_of[k] = k;
+    for (std::size_t f : distinct) {
+      if (observed[f] == observed[k]) {
+        seeds_of[k] = f;
+        break;
+      }
+    }
+    if (seeds_of[k] == k) distinct.push_back(k);
+  }
+  std::vector<EdgeSeeds> seeds(n);
+  tbb::parallel_for(std::size_t{0}, distinct.size(), [&](std::size_t j) {
+    const std::size_t k = distinct[j];
+    seeds[k] = FindEdgeSeeds(model.grid, model, observed[k]);
+  });
+  std::vector<AggregatedDome> out(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) {
+    Filler filler(*accumulators[k], model, observed[k], options);
+    out[k] = filler.Run(accumulators[k]->Coverage(), seeds[seeds_of[k]]);
+  });
+  return out;
+}
+
 AggregatedDome FillHolesFromModel(const DomeAccumulator& accumulator, const SkyModelRgb& model,
                                   const HoleFillingOptions& options) {
   options.Check();
-  const ModelOnGrid model_on_grid = EvaluateModel(accumulator.grid(), model);
-  const std::vector<char> observed = ObservedMask(accumulator, options);
-  Filler filler(accumulator, model_on_grid, observed, options);
-  return filler.Run(accumulator.Coverage());
+  const ModelOnDome on_dome = EvaluateModelOnDome(accumulator.grid(), model);
+  return std::move(FillHolesFromModel({&accumulator}, on_dome, options).front());
+}
+
+Dome ModelDome(const ModelOnDome& model, const SkyModelRgb& radiance) {
+  const DomeGrid& g = model.grid;
+  Dome dome(g);
+  const int last = LastSkyRow(g);
+  tbb::parallel_for(0, g.height_px, [&](int y) {
+    if (g.LatitudeRad(y) < 0) return;
+    for (int x = 0; x < g.width_px; ++x) {
+      const Eigen::Vector3d d = g.DirectionEnu(x, y);
+      const std::size_t i = std::size_t(y) * g.width_px + x;
+      // Where EvaluateModelOnDome kept the direction as it is, its value is this one's.
+      const bool same = y <= last && d == model.dirs_enu[i];
+      dome.Set(x, y, (same ? model.rgb[i] : radiance(d)).cast<float>());
+    }
+  });
+  return dome;
 }
 
 }  // namespace skydome

@@ -20,7 +20,9 @@ void SeamOptions::Check() const {
 
 DomeSeamAccumulator::DomeSeamAccumulator(const DomeGrid& grid) : grid_(grid) {
   grid_.Validate();
-  const std::size_t n = std::size_t(grid_.PixelCount());
+  // The rows with an upper-hemisphere share, 0 .. (H - 1) / 2: the only ones AddImage and
+  // Measure look at.
+  const std::size_t n = std::size_t((grid_.height_px - 1) / 2 + 1) * grid_.width_px;
   weight_.assign(n, 0.0);
   weighted_rgb_.assign(3 * n, 0.0);
   square_.assign(n, 0.0);

@@ -47,8 +47,8 @@ class DomeAccumulator {
 
  private:
   DomeGrid grid_;
-  std::vector<double> weight_;        // W H
-  std::vector<double> weighted_rgb_;  // 3 W H
+  std::vector<double> weight_;        // W per upper row, rows 0 .. (H - 1) / 2
+  std::vector<double> weighted_rgb_;  // 3 W per upper row
   std::size_t sample_count_ = 0;
 };
 
@@ -79,5 +79,31 @@ struct AggregatedDome {
 /// value that is not finite or negative.
 AggregatedDome FillHolesFromModel(const DomeAccumulator& accumulator, const SkyModelRgb& model,
                                   const HoleFillingOptions& options = {});
+
+/// A sky model at the pixel centres of a dome's upper rows 0 .. (H - 1) / 2 (the horizon row of
+/// an odd H included, its direction's up component raised to 0 where rounding made it negative),
+/// row-major, W per row: evaluated once for several fills and the model dome.
+struct ModelOnDome {
+  DomeGrid grid;
+  std::vector<Eigen::Vector3d> dirs_enu;
+  std::vector<Eigen::Vector3d> rgb;
+};
+
+/// The model on `grid`'s upper rows, the rows on the current TBB arena's threads (the values do
+/// not depend on their count). Throws InputError on an empty model, or naming the first pixel in
+/// row-major order whose value is not finite or negative (the message FillHolesFromModel gives).
+ModelOnDome EvaluateModelOnDome(const DomeGrid& grid, const SkyModelRgb& model);
+
+/// FillHolesFromModel of each accumulator (all on `model.grid`) against the model evaluated once;
+/// those whose observed pixels are the same share the nearest-edge searches, which run on the
+/// current TBB arena's threads. Each dome is bit for bit the one FillHolesFromModel gives alone.
+std::vector<AggregatedDome> FillHolesFromModel(const std::vector<const DomeAccumulator*>& accumulators,
+                                               const ModelOnDome& model,
+                                               const HoleFillingOptions& options = {});
+
+/// The model dome of `model` (RenderModelDome's layout: zero below the horizon): the model's
+/// value at every pixel centre of latitude >= 0, cast to float, evaluated again only where
+/// EvaluateModelOnDome raised the direction.
+Dome ModelDome(const ModelOnDome& model, const SkyModelRgb& radiance);
 
 }  // namespace skydome

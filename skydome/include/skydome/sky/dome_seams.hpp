@@ -50,8 +50,8 @@ class DomeSeamAccumulator {
 
  private:
   DomeGrid grid_;
-  std::vector<double> weight_;        // W_p, W H (columns 0 .. W-2 used)
-  std::vector<double> weighted_rgb_;  // S_p, 3 W H
+  std::vector<double> weight_;        // W_p, W per row 0 .. (H - 1) / 2 (columns 0 .. W-2 used)
+  std::vector<double> weighted_rgb_;  // S_p, 3 per pixel
   std::vector<double> square_;        // sum_i |S_ip|^2 / W_ip
   std::vector<int> images_;           // images with W_ip > 0
   int image_count_ = 0;
