@@ -235,7 +235,9 @@ RawImage ReadExrImage(const std::filesystem::path& path, const ReadImageOptions&
     for (auto it = channels.begin(); it != channels.end(); ++it) ++count;
     raw.file_channels = count;
     raw.stored = LinearImage(window.width, window.height);
-    ReadChannelsAsFloat(file, window, names, values);
+    // R, G, B interleaved is the image's own layout: read in place (no second buffer to fault
+    // in and copy); a single Y is spread to R = G = B below.
+    ReadChannelsAsFloat(file, window, names, grey ? values : raw.stored.rgb);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -246,14 +248,14 @@ RawImage ReadExrImage(const std::filesystem::path& path, const ReadImageOptions&
   for (std::size_t i = 0; i < pixels; ++i) {
     std::uint8_t flags = 0;
     for (int c = 0; c < 3; ++c) {
-      const float v = grey ? values[i] : values[i * 3 + c];
+      const float v = grey ? values[i] : image.rgb[i * 3 + c];
       if (!std::isfinite(v)) {
         std::ostringstream message;
         message << Quoted(path) << ": pixel (" << i % image.width_px << ", " << i / image.width_px
                 << ") is not finite";
         throw InputError(message.str());
       }
-      image.rgb[i * 3 + c] = v;
+      if (grey) image.rgb[i * 3 + c] = v;
       if (options.saturation && v >= *options.saturation) flags |= std::uint8_t(1u << c);
     }
     image.saturated[i] = flags;

@@ -38,15 +38,16 @@ const CameraData& CameraOf(const CameraTable& cameras, const ImageEntry& image) 
 // The processed radiance: throws InputError when the file cannot be read. `stored` is the
 // manifest's camera, whose size the file has.
 LinearImage ReadRadiance(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
-  return ReadRelativeRadiance(image, stored, cam.flat_field ? &*cam.flat_field : nullptr, cam.downsample);
+  return ReadRelativeRadiance(image, stored, cam.flat_field.get(), cam.downsample);
 }
 
 // The pixels' rays in the world for the image's pose; NaN where the lens gives none.
 std::vector<Eigen::Vector3f> WorldRays(const ImageEntry& image, const CameraData& cam) {
   const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
-  std::vector<Eigen::Vector3f> rays(cam.rays_camera.size());
-  for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
-    rays[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i].cast<float>())
+  const CameraRays& camera_rays = *cam.rays;
+  std::vector<Eigen::Vector3f> rays(camera_rays.rays_camera.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    rays[i] = camera_rays.valid[i] ? Eigen::Vector3f(R * camera_rays.rays_camera[i].cast<float>())
                            : Eigen::Vector3f::Constant(std::nanf(""));
   }
   return rays;
@@ -155,15 +156,17 @@ bool SameIntrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
 }
 
 // The rays and solid angles depend on the intrinsics alone: a rig's cameras share them.
-void ComputeRays(CameraData& data) {
-  data.camera.UnprojectImage(data.rays_camera, data.valid);
-  std::vector<Eigen::Vector3f> rays_float(data.rays_camera.size());
-  for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data.rays_camera[i].cast<float>();
-  data.solid_angle_sr = PixelSolidAnglesSr(rays_float, data.spec.intrinsics.width_px,
-                                           data.spec.intrinsics.height_px, data.valid);
+std::shared_ptr<const CameraRays> ComputeRays(const CameraData& data) {
+  auto rays = std::make_shared<CameraRays>();
+  data.camera.UnprojectImage(rays->rays_camera, rays->valid);
+  std::vector<Eigen::Vector3f> rays_float(rays->rays_camera.size());
+  for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = rays->rays_camera[i].cast<float>();
+  rays->solid_angle_sr = PixelSolidAnglesSr(rays_float, data.spec.intrinsics.width_px,
+                                            data.spec.intrinsics.height_px, rays->valid);
+  return rays;
 }
 
-FlatField LoadCameraFlatField(const std::string& where, const CameraSpec& stored, int factor) {
+std::shared_ptr<const FlatField> LoadCameraFlatField(const std::string& where, const CameraSpec& stored, int factor) {
   FlatField flat = LoadFlatField(stored.flat_field);
   if (flat.width_px != stored.intrinsics.width_px || flat.height_px != stored.intrinsics.height_px) {
     throw InputError(where + ".flat_field: " + stored.flat_field.string() + " is " +
@@ -171,7 +174,8 @@ FlatField LoadCameraFlatField(const std::string& where, const CameraSpec& stored
                      " but the camera is " + std::to_string(stored.intrinsics.width_px) + " x " +
                      std::to_string(stored.intrinsics.height_px));
   }
-  return DownsampleBlocks(flat, factor);
+  if (factor == 1) return std::make_shared<const FlatField>(std::move(flat));
+  return std::make_shared<const FlatField>(DownsampleBlocks(flat, factor));
 }
 
 // Runs work(k) for k in [0, n) on the arena's threads; the first failing k's exception (in k
@@ -244,7 +248,7 @@ CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::
     }
   }
   ForEachInOrderOfErrors(n, errors, [&](std::size_t k) {
-    if (source[k] == k) ComputeRays(*data[k]);
+    if (source[k] == k) data[k]->rays = ComputeRays(*data[k]);
     const CameraSpec& spec = *stored[k].second;
     if (!spec.flat_field.empty() && flat_source[k] == k) {
       data[k]->flat_field = LoadCameraFlatField("cameras." + *stored[k].first, spec, factors[k]);
@@ -254,12 +258,7 @@ CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::
     if (errors[k]) std::rethrow_exception(errors[k]);
   }
   for (std::size_t k = 0; k < n; ++k) {
-    if (source[k] != k) {
-      const CameraData& from = *data[source[k]];
-      data[k]->rays_camera = from.rays_camera;
-      data[k]->valid = from.valid;
-      data[k]->solid_angle_sr = from.solid_angle_sr;
-    }
+    if (source[k] != k) data[k]->rays = data[source[k]]->rays;
     if (flat_source[k] != k) data[k]->flat_field = data[flat_source[k]]->flat_field;
   }
   CameraTable table;
@@ -290,17 +289,17 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
     return result;
   }
   r.processed = true;
-  const std::vector<float> elevation = ElevationsDeg(world.rays_world, cam.valid);
+  const std::vector<float> elevation = ElevationsDeg(world.rays_world, cam.rays->valid);
   ImageContext context;
   context.index = index;
   context.image = &image;
   context.camera = &spec;
   context.radiance = &world.radiance;
   context.stored_type = world.stored_type;
-  context.flat_field = cam.flat_field ? &*cam.flat_field : nullptr;
+  context.flat_field = cam.flat_field.get();
   context.rays_world = world.rays_world;
-  context.ray_valid = cam.valid;
-  context.rays_camera = cam.rays_camera;
+  context.ray_valid = cam.rays->valid;
+  context.rays_camera = cam.rays->rays_camera;
   context.elevation_deg = elevation;
   context.earlier = earlier;
   ImageMask mask = ComputeImageMask(context, MaskSettingsAt(settings.mask, cam.downsample));
@@ -326,12 +325,12 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   result.open_sky_pixels = static_cast<long long>(mask.open_sky_pixels);
   result.clipped_open_sky_pixels = static_cast<long long>(mask.clipped_open_sky_px.size());
   result.clipped_sky = SubsampleEvenlyOverDome(
-      ClippedSkySamples(world.radiance, mask.clipped_open_sky_px, world.rays_world, cam.solid_angle_sr),
+      ClippedSkySamples(world.radiance, mask.clipped_open_sky_px, world.rays_world, cam.rays->solid_angle_sr),
       settings.subsampling);
 
   const ImageSampling sampling = SamplingOf(index, r, settings, spec);
   const std::vector<SkySample> samples =
-      ImageSkySamples(world.radiance, result.labels, world.rays_world, cam.solid_angle_sr, sampling);
+      ImageSkySamples(world.radiance, result.labels, world.rays_world, cam.rays->solid_angle_sr, sampling);
   r.samples = static_cast<long long>(samples.size());
   result.raw.emplace(settings.grid);
   result.raw->Add(samples);
@@ -341,7 +340,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   // Reliable and affected directions apart, so that neither crowds the other out of a dome cell:
   // the fit takes the reliable ones, the model selection scores the veil on the affected ones.
   std::vector<SkySample> blue = ImageSkySamples(world.radiance, result.labels, world.rays_world,
-                                                cam.solid_angle_sr, blue_sampling);
+                                                cam.rays->solid_angle_sr, blue_sampling);
   result.blue_fit = SubsampleKeepingReliabilityApart(blue, settings.subsampling);
   result.sky_fit = SubsampleEvenlyOverDome(samples, settings.subsampling);
   if (settings.keep_affected_radiance && r.affected) result.radiance = std::move(world.radiance);
@@ -379,7 +378,7 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   ImageSampling sampling = SamplingOf(index, phase_one.report, settings, spec);
   sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
   const std::vector<SkySample> blue = ImageSkySamples(radiance, phase_one.labels,
-                                                      rays_world, cam.solid_angle_sr, sampling);
+                                                      rays_world, cam.rays->solid_angle_sr, sampling);
   const VeilCorrectionResult veil = CorrectVeil(blue, model, {sampling.source_id});
   const int n = veil.offsets.empty() ? 0 : veil.offsets.front().sample_count;
   result.veil.sample_count = n;
@@ -396,7 +395,7 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   }
   sampling.only_label = 0;
   const std::vector<SkySample> shifted = ImageSkySamples(radiance, phase_one.labels, rays_world,
-                                                         cam.solid_angle_sr, sampling, &result.veil.clamped_values);
+                                                         cam.rays->solid_angle_sr, sampling, &result.veil.clamped_values);
   if (result.veil.applied && result.veil.clamped_values > 0) {
     result.warning = "veil correction: " + std::to_string(result.veil.clamped_values) + " of " +
                      std::to_string(3 * shifted.size()) +

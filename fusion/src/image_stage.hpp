@@ -26,15 +26,20 @@ namespace skydome::fusion_internal {
 /// take them (the world rays of the colour tests are their float casts, as before).
 /// With --image-downsample F > 1 every image is processed at 1/F of its size: `spec` and
 /// `camera` are then those of the downsampled image (image_downsample.hpp).
+struct CameraRays {
+  std::vector<Eigen::Vector3d> rays_camera;
+  std::vector<std::uint8_t> valid;
+  std::vector<float> solid_angle_sr;
+};
+/// The rays and the flat-field are shared by the cameras that have the same (a rig's cameras of
+/// one lens, one flat-field file named by several cameras): made and held once.
 struct CameraData {
   CameraData(CameraSpec s, Camera c) : spec(std::move(s)), camera(std::move(c)) {}
   CameraSpec spec;  ///< the manifest's, with the intrinsics of the processed image
   Camera camera;
   int downsample = 1;
-  std::vector<Eigen::Vector3d> rays_camera;
-  std::vector<std::uint8_t> valid;
-  std::vector<float> solid_angle_sr;
-  std::optional<FlatField> flat_field;  ///< at the processed size
+  std::shared_ptr<const CameraRays> rays;
+  std::shared_ptr<const FlatField> flat_field;  ///< at the processed size; null: none
 };
 using CameraTable = std::map<std::string, std::unique_ptr<CameraData>>;
 
