@@ -141,12 +141,14 @@ struct ChannelSource {
 
 /// Writes under a temporary name, then renames: never a half-written file under `path`.
 void WriteExrWhole(const std::filesystem::path& path, int width, int height,
-                   const std::vector<ChannelSource>& channels, const ExrAttributes& attributes) {
+                   const std::vector<ChannelSource>& channels, const ExrAttributes& attributes,
+                   ExrCompression compression) {
   if (width <= 0 || height <= 0) {
     throw InputError(Quoted(path) + ": cannot write an empty image");
   }
   Imf::Header header(width, height);
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() =
+      compression == ExrCompression::kRle ? Imf::RLE_COMPRESSION : Imf::ZIP_COMPRESSION;
   for (const auto& [name, value] : attributes) InsertAttribute(header, name, value);
   Imf::FrameBuffer frame;
   for (const ChannelSource& channel : channels) {
@@ -233,7 +235,9 @@ RawImage ReadExrImage(const std::filesystem::path& path, const ReadImageOptions&
     for (auto it = channels.begin(); it != channels.end(); ++it) ++count;
     raw.file_channels = count;
     raw.stored = LinearImage(window.width, window.height);
-    ReadChannelsAsFloat(file, window, names, values);
+    // R, G, B interleaved is the image's own layout: read in place (no second buffer to fault
+    // in and copy); a single Y is spread to R = G = B below.
+    ReadChannelsAsFloat(file, window, names, grey ? values : raw.stored.rgb);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -244,14 +248,14 @@ RawImage ReadExrImage(const std::filesystem::path& path, const ReadImageOptions&
   for (std::size_t i = 0; i < pixels; ++i) {
     std::uint8_t flags = 0;
     for (int c = 0; c < 3; ++c) {
-      const float v = grey ? values[i] : values[i * 3 + c];
+      const float v = grey ? values[i] : image.rgb[i * 3 + c];
       if (!std::isfinite(v)) {
         std::ostringstream message;
         message << Quoted(path) << ": pixel (" << i % image.width_px << ", " << i / image.width_px
                 << ") is not finite";
         throw InputError(message.str());
       }
-      image.rgb[i * 3 + c] = v;
+      if (grey) image.rgb[i * 3 + c] = v;
       if (options.saturation && v >= *options.saturation) flags |= std::uint8_t(1u << c);
     }
     image.saturated[i] = flags;
@@ -318,7 +322,7 @@ std::vector<float> ReadExrChannel(const std::filesystem::path& path,
 }
 
 void WriteExr(const std::filesystem::path& path, const LinearImage& image,
-              const ExrAttributes& attributes) {
+              const ExrAttributes& attributes, ExrCompression compression) {
   if (image.rgb.size() != image.PixelCount() * 3) {
     throw InputError(Quoted(path) + ": image holds " + std::to_string(image.rgb.size()) +
                      " values, not 3 x " + std::to_string(image.width_px) + " x " +
@@ -326,18 +330,19 @@ void WriteExr(const std::filesystem::path& path, const LinearImage& image,
   }
   const float* data = image.rgb.data();
   WriteExrWhole(path, image.width_px, image.height_px,
-                {{"R", data, 3}, {"G", data + 1, 3}, {"B", data + 2, 3}}, attributes);
+                {{"R", data, 3}, {"G", data + 1, 3}, {"B", data + 2, 3}}, attributes, compression);
 }
 
 void WriteExrSingleChannel(const std::filesystem::path& path, int width_px, int height_px,
                            std::span<const float> values, const ExrAttributes& attributes,
-                           const std::string& channel_name) {
+                           const std::string& channel_name, ExrCompression compression) {
   if (width_px < 0 || height_px < 0 ||
       values.size() != static_cast<std::size_t>(width_px) * height_px) {
     throw InputError(Quoted(path) + ": " + std::to_string(values.size()) + " values for a " +
                      std::to_string(width_px) + " x " + std::to_string(height_px) + " image");
   }
-  WriteExrWhole(path, width_px, height_px, {{channel_name, values.data(), 1}}, attributes);
+  WriteExrWhole(path, width_px, height_px, {{channel_name, values.data(), 1}}, attributes,
+                compression);
 }
 
 }  // namespace skydome

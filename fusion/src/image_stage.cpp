@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <span>
+#include <utility>
+
+#include <tbb/parallel_for.h>
 
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_downsample.hpp"
@@ -34,15 +38,16 @@ const CameraData& CameraOf(const CameraTable& cameras, const ImageEntry& image) 
 // The processed radiance: throws InputError when the file cannot be read. `stored` is the
 // manifest's camera, whose size the file has.
 LinearImage ReadRadiance(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
-  return ReadRelativeRadiance(image, stored, cam.flat_field ? &*cam.flat_field : nullptr, cam.downsample);
+  return ReadRelativeRadiance(image, stored, cam.flat_field.get(), cam.downsample);
 }
 
 // The pixels' rays in the world for the image's pose; NaN where the lens gives none.
 std::vector<Eigen::Vector3f> WorldRays(const ImageEntry& image, const CameraData& cam) {
   const Eigen::Matrix3f R = image.pose.R_world_from_camera.toRotationMatrix().cast<float>();
-  std::vector<Eigen::Vector3f> rays(cam.rays_camera.size());
-  for (std::size_t i = 0; i < cam.rays_camera.size(); ++i) {
-    rays[i] = cam.valid[i] ? Eigen::Vector3f(R * cam.rays_camera[i].cast<float>())
+  const CameraRays& camera_rays = *cam.rays;
+  std::vector<Eigen::Vector3f> rays(camera_rays.rays_camera.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    rays[i] = camera_rays.valid[i] ? Eigen::Vector3f(R * camera_rays.rays_camera[i].cast<float>())
                            : Eigen::Vector3f::Constant(std::nanf(""));
   }
   return rays;
@@ -142,34 +147,122 @@ ImageMask GeometryPart(ImageMask& mask) {
 
 }  // namespace
 
-CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample) {
-  CameraTable table;
-  for (const auto& [name, stored] : manifest.cameras) {
-    const std::string where = "cameras." + name;
-    const auto given = downsample.find(name);
-    const int factor = given == downsample.end() ? 1 : given->second;
-    CameraSpec spec = stored;
-    spec.intrinsics = DownsampledIntrinsics(stored.intrinsics, factor, where);
-    Camera camera = Camera::Create(spec.intrinsics, where);
-    auto data = std::make_unique<CameraData>(std::move(spec), std::move(camera));
-    data->downsample = factor;
-    data->camera.UnprojectImage(data->rays_camera, data->valid);
-    std::vector<Eigen::Vector3f> rays_float(data->rays_camera.size());
-    for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = data->rays_camera[i].cast<float>();
-    data->solid_angle_sr = PixelSolidAnglesSr(rays_float, data->spec.intrinsics.width_px,
-                                              data->spec.intrinsics.height_px, data->valid);
-    if (!stored.flat_field.empty()) {
-      FlatField flat = LoadFlatField(stored.flat_field);
-      if (flat.width_px != stored.intrinsics.width_px || flat.height_px != stored.intrinsics.height_px) {
-        throw InputError(where + ".flat_field: " + stored.flat_field.string() + " is " +
-                         std::to_string(flat.width_px) + " x " + std::to_string(flat.height_px) +
-                         " but the camera is " + std::to_string(stored.intrinsics.width_px) + " x " +
-                         std::to_string(stored.intrinsics.height_px));
-      }
-      data->flat_field = DownsampleBlocks(flat, factor);
-    }
-    table.emplace(name, std::move(data));
+namespace {
+
+bool SameIntrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
+  return a.model == b.model && a.width_px == b.width_px && a.height_px == b.height_px &&
+         a.fx_px == b.fx_px && a.fy_px == b.fy_px && a.cx_px == b.cx_px && a.cy_px == b.cy_px &&
+         a.distortion == b.distortion;
+}
+
+// The rays and solid angles depend on the intrinsics alone: a rig's cameras share them.
+std::shared_ptr<const CameraRays> ComputeRays(const CameraData& data) {
+  auto rays = std::make_shared<CameraRays>();
+  data.camera.UnprojectImage(rays->rays_camera, rays->valid);
+  std::vector<Eigen::Vector3f> rays_float(rays->rays_camera.size());
+  for (std::size_t i = 0; i < rays_float.size(); ++i) rays_float[i] = rays->rays_camera[i].cast<float>();
+  rays->solid_angle_sr = PixelSolidAnglesSr(rays_float, data.spec.intrinsics.width_px,
+                                            data.spec.intrinsics.height_px, rays->valid);
+  return rays;
+}
+
+std::shared_ptr<const FlatField> LoadCameraFlatField(const std::string& where, const CameraSpec& stored, int factor) {
+  FlatField flat = LoadFlatField(stored.flat_field);
+  if (flat.width_px != stored.intrinsics.width_px || flat.height_px != stored.intrinsics.height_px) {
+    throw InputError(where + ".flat_field: " + stored.flat_field.string() + " is " +
+                     std::to_string(flat.width_px) + " x " + std::to_string(flat.height_px) +
+                     " but the camera is " + std::to_string(stored.intrinsics.width_px) + " x " +
+                     std::to_string(stored.intrinsics.height_px));
   }
+  if (factor == 1) return std::make_shared<const FlatField>(std::move(flat));
+  return std::make_shared<const FlatField>(DownsampleBlocks(flat, factor));
+}
+
+// Runs work(k) for k in [0, n) on the arena's threads; the first failing k's exception (in k
+// order, as a serial loop would throw it) is rethrown, whatever the thread count.
+template <class Work>
+void ForEachInOrderOfErrors(std::size_t n, std::vector<std::exception_ptr>& errors, const Work& work) {
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) {
+    if (errors[k]) return;
+    try {
+      work(k);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  });
+}
+
+}  // namespace
+
+// The cameras in parallel (the flat-fields' decoding was most of a small segment's serial
+// start), each camera's steps in the serial order, and the error of the first camera in the
+// manifest's order that has one: the table and the error are those of a serial loop.
+CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample) {
+  std::vector<std::pair<const std::string*, const CameraSpec*>> stored;
+  for (const auto& [name, spec] : manifest.cameras) stored.emplace_back(&name, &spec);
+  const std::size_t n = stored.size();
+  std::vector<std::unique_ptr<CameraData>> data(n);
+  std::vector<int> factors(n, 1);
+  std::vector<std::exception_ptr> errors(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string where = "cameras." + *stored[k].first;
+    const auto given = downsample.find(*stored[k].first);
+    factors[k] = given == downsample.end() ? 1 : given->second;
+    try {
+      CameraSpec spec = *stored[k].second;
+      spec.intrinsics = DownsampledIntrinsics(stored[k].second->intrinsics, factors[k], where);
+      Camera camera = Camera::Create(spec.intrinsics, where);
+      data[k] = std::make_unique<CameraData>(std::move(spec), std::move(camera));
+      data[k]->downsample = factors[k];
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  }
+  // Each camera takes the rays of the first with the same processed intrinsics.
+  std::vector<std::size_t> source(n);
+  std::vector<std::size_t> firsts;
+  for (std::size_t k = 0; k < n; ++k) {
+    source[k] = k;
+    if (errors[k]) continue;
+    for (std::size_t f : firsts) {
+      if (SameIntrinsics(data[f]->spec.intrinsics, data[k]->spec.intrinsics)) {
+        source[k] = f;
+        break;
+      }
+    }
+    if (source[k] == k) firsts.push_back(k);
+  }
+  // And the flat-field of the first that names the same file at the same size and factor (a
+  // failing first camera's error is thrown before any later one's matters).
+  std::vector<std::size_t> flat_source(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    flat_source[k] = k;
+    const CameraSpec& a = *stored[k].second;
+    for (std::size_t f = 0; f < k && !a.flat_field.empty(); ++f) {
+      const CameraSpec& b = *stored[f].second;
+      if (flat_source[f] == f && b.flat_field == a.flat_field && factors[f] == factors[k] &&
+          b.intrinsics.width_px == a.intrinsics.width_px && b.intrinsics.height_px == a.intrinsics.height_px) {
+        flat_source[k] = f;
+        break;
+      }
+    }
+  }
+  ForEachInOrderOfErrors(n, errors, [&](std::size_t k) {
+    if (source[k] == k) data[k]->rays = ComputeRays(*data[k]);
+    const CameraSpec& spec = *stored[k].second;
+    if (!spec.flat_field.empty() && flat_source[k] == k) {
+      data[k]->flat_field = LoadCameraFlatField("cameras." + *stored[k].first, spec, factors[k]);
+    }
+  });
+  for (std::size_t k = 0; k < n; ++k) {
+    if (errors[k]) std::rethrow_exception(errors[k]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (source[k] != k) data[k]->rays = data[source[k]]->rays;
+    if (flat_source[k] != k) data[k]->flat_field = data[flat_source[k]]->flat_field;
+  }
+  CameraTable table;
+  for (std::size_t k = 0; k < n; ++k) table.emplace(*stored[k].first, std::move(data[k]));
   return table;
 }
 
@@ -196,17 +289,17 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
     return result;
   }
   r.processed = true;
-  const std::vector<float> elevation = ElevationsDeg(world.rays_world, cam.valid);
+  const std::vector<float> elevation = ElevationsDeg(world.rays_world, cam.rays->valid);
   ImageContext context;
   context.index = index;
   context.image = &image;
   context.camera = &spec;
   context.radiance = &world.radiance;
   context.stored_type = world.stored_type;
-  context.flat_field = cam.flat_field ? &*cam.flat_field : nullptr;
+  context.flat_field = cam.flat_field.get();
   context.rays_world = world.rays_world;
-  context.ray_valid = cam.valid;
-  context.rays_camera = cam.rays_camera;
+  context.ray_valid = cam.rays->valid;
+  context.rays_camera = cam.rays->rays_camera;
   context.elevation_deg = elevation;
   context.earlier = earlier;
   ImageMask mask = ComputeImageMask(context, MaskSettingsAt(settings.mask, cam.downsample));
@@ -232,12 +325,12 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   result.open_sky_pixels = static_cast<long long>(mask.open_sky_pixels);
   result.clipped_open_sky_pixels = static_cast<long long>(mask.clipped_open_sky_px.size());
   result.clipped_sky = SubsampleEvenlyOverDome(
-      ClippedSkySamples(world.radiance, mask.clipped_open_sky_px, world.rays_world, cam.solid_angle_sr),
+      ClippedSkySamples(world.radiance, mask.clipped_open_sky_px, world.rays_world, cam.rays->solid_angle_sr),
       settings.subsampling);
 
   const ImageSampling sampling = SamplingOf(index, r, settings, spec);
   const std::vector<SkySample> samples =
-      ImageSkySamples(world.radiance, result.labels, world.rays_world, cam.solid_angle_sr, sampling);
+      ImageSkySamples(world.radiance, result.labels, world.rays_world, cam.rays->solid_angle_sr, sampling);
   r.samples = static_cast<long long>(samples.size());
   result.raw.emplace(settings.grid);
   result.raw->Add(samples);
@@ -247,7 +340,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   // Reliable and affected directions apart, so that neither crowds the other out of a dome cell:
   // the fit takes the reliable ones, the model selection scores the veil on the affected ones.
   std::vector<SkySample> blue = ImageSkySamples(world.radiance, result.labels, world.rays_world,
-                                                cam.solid_angle_sr, blue_sampling);
+                                                cam.rays->solid_angle_sr, blue_sampling);
   result.blue_fit = SubsampleKeepingReliabilityApart(blue, settings.subsampling);
   result.sky_fit = SubsampleEvenlyOverDome(samples, settings.subsampling);
   if (settings.keep_affected_radiance && r.affected) result.radiance = std::move(world.radiance);
@@ -285,7 +378,7 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   ImageSampling sampling = SamplingOf(index, phase_one.report, settings, spec);
   sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
   const std::vector<SkySample> blue = ImageSkySamples(radiance, phase_one.labels,
-                                                      rays_world, cam.solid_angle_sr, sampling);
+                                                      rays_world, cam.rays->solid_angle_sr, sampling);
   const VeilCorrectionResult veil = CorrectVeil(blue, model, {sampling.source_id});
   const int n = veil.offsets.empty() ? 0 : veil.offsets.front().sample_count;
   result.veil.sample_count = n;
@@ -302,7 +395,7 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   }
   sampling.only_label = 0;
   const std::vector<SkySample> shifted = ImageSkySamples(radiance, phase_one.labels, rays_world,
-                                                         cam.solid_angle_sr, sampling, &result.veil.clamped_values);
+                                                         cam.rays->solid_angle_sr, sampling, &result.veil.clamped_values);
   if (result.veil.applied && result.veil.clamped_values > 0) {
     result.warning = "veil correction: " + std::to_string(result.veil.clamped_values) + " of " +
                      std::to_string(3 * shifted.size()) +
