@@ -173,8 +173,6 @@ struct Candidates {
   std::vector<std::string> names;
   std::vector<int> parameter_counts;
   std::vector<Tally> tallies;
-  /// The first split's Perez fit on its training share: where the refit on every sample starts.
-  std::optional<PerezFitResult> first_perez;
   Tally& At(std::size_t i, const std::string& name, int parameter_count) {
     if (i == names.size()) {
       names.push_back(name);
@@ -220,19 +218,6 @@ void ScoreSplit(const Split& scored, const Split& blue, const SelectionSetup& se
   if (!setup.perez) return;
   const PerezFitResult fit = FitPerezSky(ReliableOnly(blue.train), setup.sun, o.perez);
   add_with_veil("perez", o.perez.shared_shape ? 8 : 18, [&](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); });
-  if (!out.first_perez) out.first_perez = fit;
-}
-
-// The refit on every sample starts from the training fit's shapes (one per channel): the starts'
-// search was made on three quarters of the same samples, and the optimum moves little when the
-// held-back quarter joins.
-PerezFitOptions RefitOptions(const PerezFitOptions& fitted_with, const std::optional<PerezFitResult>& training) {
-  PerezFitOptions refit = fitted_with;
-  if (!training) return refit;
-  refit.starts.clear();
-  const char* names[3] = {"training-R", "training-G", "training-B"};
-  for (int c = 0; c < 3; ++c) refit.starts.push_back({names[c], training->channels[c].k});
-  return refit;
 }
 
 std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, const char* what) {
@@ -324,7 +309,7 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
   result.veil_chosen = best.name.ends_with(veil_suffix);
   const std::string family = result.veil_chosen ? best.name.substr(0, best.name.size() - veil_suffix.size()) : best.name;
   if (family == "perez") {
-    result.perez = FitPerezSky(ReliableOnly(blue), setup.sun, RefitOptions(options.perez, candidates.first_perez));
+    result.perez = FitPerezSky(ReliableOnly(blue), setup.sun, options.perez);
     result.model = SkyModelFromPerez(*result.perez);
   } else {
     const int type = family == "uniform" ? 0 : std::stoi(family.substr(4));

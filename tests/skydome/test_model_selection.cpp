@@ -125,8 +125,6 @@ TEST(ModelSelection, AClearPerezSkyChoosesPerez) {
   ASSERT_EQ(r.chosen, "perez") << r.reason;
   ASSERT_TRUE(r.perez.has_value());
   EXPECT_LT(ScoreOf(r, "perez").heldout_rms_relative, 0.015);
-  // The refit on every sample starts from the scored training fit (its basin), not afresh.
-  for (int c = 0; c < 3; ++c) EXPECT_EQ(r.perez->channels[c].start_name.rfind("training-", 0), 0u) << c;
   // The chosen model is the truth over the dome to about the noise.
   for (double zen : {0.0, 30.0, 60.0, 85.0}) {
     const Eigen::Vector3d d = SunAt(zen, 300);
