@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <map>
 #include <set>
 
@@ -40,14 +39,10 @@ bool HasReliable(const std::vector<SkySample>& samples) {
   return std::any_of(samples.begin(), samples.end(), [](const SkySample& s) { return s.reliable; });
 }
 
-Split SplitSamples(const std::vector<SkySample>& samples, const ModelSelectionOptions& o, bool by_cell,
-                   int fold, const char* what) {
+// `samples` are checked and above the horizon already (UpperHemisphere).
+Split SplitSamples(const std::vector<SkySample>& samples, const ModelSelectionOptions& o, bool by_cell, int fold) {
   Split split;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    detail::CheckSkySample(samples[i], i, what);
-    if (!detail::IsUpperHemisphere(samples[i])) continue;
-    (IsHeldBack(samples[i], o, by_cell, fold) ? split.test : split.train).push_back(samples[i]);
-  }
+  for (const SkySample& s : samples) (IsHeldBack(s, o, by_cell, fold) ? split.test : split.train).push_back(s);
   return split;
 }
 
@@ -279,8 +274,8 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
   const auto score_folds = [&](bool by_cell, Candidates& candidates) {
     int used = 0;
     for (int fold = 0; fold < folds; ++fold) {
-      const Split scored = SplitSamples(scored_set, options, by_cell, fold, "SelectSkyModel");
-      const Split blue_split = setup.perez ? scored : SplitSamples(blue, options, by_cell, fold, "SelectSkyModel");
+      const Split scored = SplitSamples(scored_set, options, by_cell, fold);
+      const Split blue_split = setup.perez ? scored : SplitSamples(blue, options, by_cell, fold);
       if (!usable(scored, blue_split)) continue;
       ScoreSplit(scored, blue_split, setup, options, candidates);
       ++used;
