@@ -5,6 +5,8 @@
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
 //       [--unobserved-city | --no-unobserved-city] [--top-allowance-m X] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
+//       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
+//   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
 #include <chrono>
@@ -133,6 +135,12 @@ int main(int argc, char** argv) {
       lo.rays_per_pixel = std::stoi(next());
     } else if (arg == "--reach-m") {
       lo.lidar_full_reach_m = std::stod(next());
+    } else if (arg == "--trust-reach-m") {
+      lo.lidar_alone_trust_reach_m = std::stod(next());
+    } else if (arg == "--extrude") {
+      lo.lidar_alone_extrude_far_walls = true;
+    } else if (arg == "--unobserved-everywhere") {
+      lo.lidar_alone_unobserved_shadow_only = false;
     } else if (arg == "--city-miss") {
       lo.city_only_miss = next() == "unknown" ? CityOnlyMiss::kUnknown : CityOnlyMiss::kOpenSky;
     } else if (arg == "--chroma") {

@@ -47,6 +47,9 @@ void GeometryLabelOptions::Check() const {
   if (!(foliage_min_sky >= 0.0 && foliage_min_sky <= 1.0)) fail("foliage_min_sky", foliage_min_sky);
   if (!std::isfinite(lidar_full_reach_m) || !(lidar_full_reach_m > 0.0)) fail("lidar_full_reach_m", lidar_full_reach_m);
   if (!std::isfinite(lidar_max_range_m) || !(lidar_max_range_m > 0.0)) fail("lidar_max_range_m", lidar_max_range_m);
+  if (!std::isfinite(lidar_alone_trust_reach_m) || !(lidar_alone_trust_reach_m > 0.0)) {
+    fail("lidar_alone_trust_reach_m", lidar_alone_trust_reach_m);
+  }
   finite_at_least("lidar_top_allowance_m", lidar_top_allowance_m, 0.0);
   if (!(hole_max_angle_deg > 0.0 && hole_max_angle_deg <= 45.0)) fail("hole_max_angle_deg", hole_max_angle_deg);
   finite_at_least("hole_depth_tolerance", hole_depth_tolerance, 0.0);
@@ -184,15 +187,17 @@ struct UnscannedTops {
 /// The unobserved rule's ground (GeometryLabelOptions::lidar_unobserved_unknown): a place
 /// beyond the full reach is observed where the lidar has a point in its 5 m cell, or, with a
 /// city model, where the model stands a building above the camera's eye (its 1 m footprint
-/// cell). With a city model, only places behind a scanned wall taller than the camera count
-/// (the march says which): a scanner on the street gets no return from ground in a wall's
-/// shadow, so the model's empty ground there is its word alone (models drop buildings), while
-/// in the scanner's line of sight a building would have returned pulses.
+/// cell). Only places behind a scanned wall taller than the camera count (the march says
+/// which; lidar alone, every place unless `shadow_only` is off): a scanner on the street gets
+/// no return from ground in a wall's shadow, so empty ground there says nothing (and the
+/// model's is its word alone: models drop buildings), while in the scanner's line of sight a
+/// building would have returned pulses.
 struct ObservedGround {
   const LidarHeightGrid* lidar = nullptr;  // nullptr: the rule is off
   const LidarHeightGrid* city = nullptr;   // footprints; nullptr: no city model
   double reach_m = 0, z_cam = 0;
   double z_stop = std::numeric_limits<double>::infinity();  // no building rises above this
+  bool shadow_only = true;
 
   bool Seen(const Eigen::Vector2d& xy) const {
     if (std::isfinite(lidar->MaxZAt(xy))) return true;
@@ -250,7 +255,7 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
   // Not blocked: did the samples the march went through pass, beyond the full reach, over
   // ground that nothing observed? (The same samples and stops as above.)
   if (observed.lidar != nullptr) {
-    bool shadowed = observed.city == nullptr;  // lidar alone: every empty cell is unobserved
+    bool shadowed = !observed.shadow_only;
     for (t = step; t <= max_range_m; t += step) {
       if (c.z() + t * slope > std::min(z_stop, observed.z_stop)) break;
       const Eigen::Vector2d xy = c.head<2>() + t * u;
@@ -507,7 +512,10 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   if (geometry.has_lidar) {
     const double top = geometry.lidar_heights.MaxZWithin(pose.C_world.head<2>(), options.lidar_max_range_m);
     if (std::isfinite(top)) {
-      trust.lidar_min_tan = (top + options.lidar_top_allowance_m - pose.C_world.z()) / options.lidar_full_reach_m;
+      // With a city model the lidar vouches as before, within its full reach; alone, it vouches
+      // out to its range (GeometryLabelOptions::lidar_alone_trust_reach_m).
+      const double reach = geometry.has_city ? options.lidar_full_reach_m : options.lidar_alone_trust_reach_m;
+      trust.lidar_min_tan = (top + options.lidar_top_allowance_m - pose.C_world.z()) / reach;
     }
   }
   if (geometry.has_city && !geometry.city_bounds_enu.isEmpty()) {
@@ -589,6 +597,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     observed.city = geometry.has_city ? &geometry.city_heights : nullptr;
     observed.reach_m = options.lidar_full_reach_m;
     observed.z_cam = pose.C_world.z();
+    observed.shadow_only = geometry.has_city || options.lidar_alone_unobserved_shadow_only;
     if (geometry.has_city) {
       // A building the model dropped is one of the city's: no taller than the tallest the model
       // or the scanner knows within the scanner's range, plus the reach rule's allowance.
@@ -609,8 +618,9 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
         geometry.has_lidar && options.lidar_volume
             ? LidarWallVerdict(geometry.building_heights, pose.C_world, centre_world[k],
                                // With a city model, it knows the far walls' heights: no extrusion.
-                               geometry.has_city ? std::numeric_limits<double>::infinity()
-                                                 : options.lidar_full_reach_m,
+                               geometry.has_city || !options.lidar_alone_extrude_far_walls
+                                   ? std::numeric_limits<double>::infinity()
+                                   : options.lidar_full_reach_m,
                                options.lidar_max_range_m, tallest_wall, unseen, options.lidar_unscanned_extra_m,
                                observed)
             : WallVerdict{};

@@ -172,7 +172,7 @@ SegmentGeometry LidarWall(const Eigen::AlignedBox2d& hole = Eigen::AlignedBox2d(
 TEST(GeometryLabels, LidarMissIsUnknownBeyondTheScannersReach) {
   const SegmentGeometry wall = LidarWall();
   GeometryLabelOptions o = Exact();
-  o.lidar_full_reach_m = 10.0;
+  o.lidar_alone_trust_reach_m = 10.0;  // lidar alone; with a city model lidar_full_reach_m
   o.close_lidar_holes = false;
   o.lidar_volume = false;  // the reach rule alone
   const int w = 200, h = 300;

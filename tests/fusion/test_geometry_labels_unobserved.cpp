@@ -102,12 +102,16 @@ TEST(GeometryLabelsUnobserved, GroundTheScannerCoveredBehindTheRowIsOpenSky) {
 TEST(GeometryLabelsUnobserved, UnscannedGroundInTheScannersLineOfSightIsOpenSkyWithAModel) {
   // The front row moved east, x in [20, 40]: no wall between the camera and the ground along the
   // ray, so a building there would have returned pulses. With the model: open sky. Lidar alone
-  // nothing says the ground is empty: unknown, as before.
+  // the same (session 8, lidar_alone_unobserved_shadow_only); before, every empty cell beyond the
+  // reach was unobserved: unknown.
   Street s;
   s.wall_x0 = 20;
   s.wall_x1 = 40;
   EXPECT_EQ(LabelOfTheRay(s, GeometrySources::kBoth), GeometryLabel::kOpenSky);
-  EXPECT_EQ(LabelOfTheRay(s, GeometrySources::kLidar), GeometryLabel::kUnknown);
+  EXPECT_EQ(LabelOfTheRay(s, GeometrySources::kLidar), GeometryLabel::kOpenSky);
+  GeometryLabelOptions everywhere = Exact();
+  everywhere.lidar_alone_unobserved_shadow_only = false;
+  EXPECT_EQ(LabelOfTheRay(s, GeometrySources::kLidar, everywhere), GeometryLabel::kUnknown);
 }
 
 TEST(GeometryLabelsUnobserved, AboveTheTallestKnownBuildingTheShadowDoesNotMatter) {

@@ -78,6 +78,12 @@ struct GeometryLabelOptions {
   double lidar_full_reach_m = 30.0;
   double lidar_max_range_m = 120.0;
   double lidar_top_allowance_m = 2.0;
+  /// Lidar alone (no city model): the reach rule's distance instead of lidar_full_reach_m. What
+  /// the scan missed within the scanner's range, the volume, unscanned-top and unobserved rules
+  /// say per ray; the reach rule only has to guard against what lies beyond that range (a
+  /// building there no taller than the highest point the scanner saw, plus the allowance).
+  /// Default 120 m, the scanner's range (docs/geometry_masks.md, "Lidar alone").
+  double lidar_alone_trust_reach_m = 120.0;
 
   /// Holes in scanned facades (glass returns nothing): a lidar miss whose vertical neighbours,
   /// probed up and down by up to hole_max_angle_deg, both hit solid lidar geometry at
@@ -90,9 +96,13 @@ struct GeometryLabelOptions {
 
   /// The lidar's volume rule: the scanned walls (building and unclassified points) as a height
   /// field of 1 m cells; a miss that passes a wall cell below its top is inside the wall (glass,
-  /// gaps between scan lines): building. Cells beyond lidar_full_reach_m count as tall as the
-  /// tallest wall near the camera (their tops were beyond the scanner's top beam). Default on.
+  /// gaps between scan lines): building. Default on.
   bool lidar_volume = true;
+  /// Lidar alone: in the volume rule, wall cells beyond lidar_full_reach_m count as tall as the
+  /// tallest wall near the camera (their tops may lie above the scanner's top beam). Default off:
+  /// it blocked real sky over every far wall whose top the scanner did see, and the
+  /// unscanned-top rule already leaves unknown the columns whose top it did not.
+  bool lidar_alone_extrude_far_walls = false;
 
   /// The lidar's unscanned-top rule: a rotating head's beams stop at its top beam, so a facade
   /// column (a 1 m cell of the wall height field) whose highest point lies where that beam,
@@ -114,6 +124,12 @@ struct GeometryLabelOptions {
   /// point at all (ground or wall: the scanner never saw there; a building hidden from the
   /// street) is unknown. Default on.
   bool lidar_unobserved_unknown = true;
+  /// Lidar alone, the unobserved rule counts only cells in the scanner's shadow, as it does with
+  /// a city model: once the ray has passed over a scanned wall column taller than the camera. In
+  /// the scanner's line of sight an empty cell is empty: a building there would have returned
+  /// pulses from its street face (a rotating head's beams near the horizontal reach 120 m).
+  /// Default on; off counts every empty cell beyond the full reach (the rule before).
+  bool lidar_alone_unobserved_shadow_only = true;
   /// The same with a city model (docs/geometry_masks.md, "ground neither source saw"): the rule
   /// looks only at cells behind a scanned wall taller than the camera along the ray (in the
   /// scanner's shadow; in its line of sight a building would have returned pulses), a cell
