@@ -74,7 +74,8 @@ struct GeometryLabelOptions {
   /// all heights (a mobile mapper's tilted heads and profilers); beyond it a scanner reaches
   /// only its top beam. A lidar miss is open sky only if the ray is above the highest solid
   /// lidar point near the camera (within lidar_max_range_m, plus lidar_top_allowance_m) by the
-  /// time it leaves this range. Defaults 30 m, 120 m, 2 m.
+  /// time it leaves this range (with a city model; lidar alone, lidar_alone_trust_reach_m).
+  /// Defaults 30 m, 120 m, 2 m.
   double lidar_full_reach_m = 30.0;
   double lidar_max_range_m = 120.0;
   double lidar_top_allowance_m = 2.0;
@@ -122,7 +123,7 @@ struct GeometryLabelOptions {
   /// Lidar alone (no city model): a miss that passes, beyond lidar_full_reach_m and within
   /// lidar_unscanned_extra_m above the tallest scanned wall, over a 5 m cell holding no lidar
   /// point at all (ground or wall: the scanner never saw there; a building hidden from the
-  /// street) is unknown. Default on.
+  /// street) is unknown, in the scanner's shadow (lidar_alone_unobserved_shadow_only). Default on.
   bool lidar_unobserved_unknown = true;
   /// Lidar alone, the unobserved rule counts only cells in the scanner's shadow, as it does with
   /// a city model: once the ray has passed over a scanned wall column taller than the camera. In
