@@ -30,6 +30,7 @@ struct RunArgs {
   std::string image_downsample;
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
+  bool discs_out_of_reach = false;
   bool exact_miss_rules = false;
 };
 
@@ -67,6 +68,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (!a.image_downsample.empty()) o.image_downsample = ParseImageDownsample(a.image_downsample);
   if (a.cast_below_horizon) o.cast_below_horizon = true;
   if (a.cast_skyless_images) o.cast_skyless_images = true;
+  if (a.discs_out_of_reach) o.discs_out_of_reach = true;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
@@ -128,6 +130,9 @@ void AddRunCommand(CLI::App& app) {
                 "Fused masks: cast the pixels below the horizon too (off: no rays for them)");
   cmd->add_flag("--cast-skyless-images", args->cast_skyless_images,
                 "Fused masks: cast images with no sky in view too (off: none for them)");
+  cmd->add_flag("--discs-out-of-reach", args->discs_out_of_reach,
+                "Fused masks: make discs for the lidar points below every cast ray's reach too "
+                "(off: the ground and lower floors below the cameras get none)");
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");

@@ -167,7 +167,7 @@ struct Loader {
       warnings.push_back(name + ": " + std::to_string(cloud.dropped_non_finite) +
                          " points with non-finite coordinates dropped");
     }
-    PointDiscs discs = MakePointDiscs(cloud, options.discs, name);
+    PointDiscs discs = MakePointDiscs(cloud, options.discs, name, options.cast_rays ? &*options.cast_rays : nullptr);
     AddPointDiscs(out.scene, discs, name);
     // Room for every point: pages that stay unused are never touched, regrowth copies them all.
     solid_points.reserve(solid_points.size() + cloud.size());
@@ -183,6 +183,7 @@ struct Loader {
     }
     out.points += cloud.size();
     out.points_read += read.size();
+    out.points_unreached += discs.unreached_points;
     out.discs_oriented += discs.oriented_centres_enu.size();
     out.discs_facing += discs.facing_centres_enu.size();
     out.thin_points += discs.thin_points;

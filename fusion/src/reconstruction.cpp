@@ -16,6 +16,7 @@
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_downsample.hpp"
 #include "skydome/core/solar_position.hpp"
+#include "skydome/fusion/mask_rays_reach.hpp"
 #include "skydome/fusion/sky_model_choice.hpp"
 #include "skydome/segmentation/sky_regime.hpp"
 #include "skydome/sky/clipped_sky.hpp"
@@ -83,6 +84,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs = {o.dome_height_px,  o.pixel_stride_px, o.fit_max_per_cell,   o.fit_all_starts,
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
              o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample), {}};
+  r.knobs.discs_out_of_reach = o.discs_out_of_reach;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -207,6 +209,7 @@ class Pipeline {
     go.required = o_.masks.has_value();
     go.build_threads = threads_;
     go.lidar_voxel_m = o_.lidar_voxel_m;
+    if (!o_.discs_out_of_reach) go.cast_rays = MaskRaysReach(m_, settings_.mask, ProcessedIntrinsics());
     geometry_.emplace(LoadSegmentGeometry(m_, go));
     for (const std::string& w : geometry_->warnings) report_.warnings.push_back("geometry: " + w);
     if (geometry_->empty()) {
@@ -221,8 +224,18 @@ class Pipeline {
     report_.geometry.sources = ToString(o_.geometry);
     report_.geometry.points = static_cast<long long>(geometry_->points);
     report_.geometry.points_read = static_cast<long long>(geometry_->points_read);
+    report_.geometry.points_unreached = static_cast<long long>(geometry_->points_unreached);
     report_.geometry.triangles = static_cast<long long>(geometry_->triangles);
     report_.geometry.load_s = geometry_->load_seconds;
+  }
+
+  /// Each camera's intrinsics as the masks process them (at its --image-downsample factor).
+  std::map<std::string, CameraIntrinsics> ProcessedIntrinsics() const {
+    std::map<std::string, CameraIntrinsics> processed;
+    for (const auto& [name, camera] : m_.cameras) {
+      processed[name] = DownsampledIntrinsics(camera.intrinsics, ImageDownsampleFor(camera.intrinsics, o_), "cameras." + name);
+    }
+    return processed;
   }
 
   /// Each camera's --image-downsample factor, in the report.

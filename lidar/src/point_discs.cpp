@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <numbers>
 #include <span>
 #include <string>
 #include <utility>
@@ -237,10 +238,38 @@ std::vector<std::uint32_t> MortonOrder(const std::vector<Eigen::Vector3d>& xyz, 
   return order;
 }
 
+/// Per point, 1 where a cast ray may meet its disc. A thin structure's chain runs along its
+/// neighbours' line, farther than its radius from the point, so candidates always count as
+/// reached; the others' discs lie within max_radius_m of them.
+std::vector<std::uint8_t> ReachedPoints(const PointCloud& cloud, const PointDiscOptions& options,
+                                        const CastRays& cast) {
+  std::vector<std::uint8_t> reached(cloud.size(), 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cloud.size(), 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      if (options.thin_structures && MayBeThin(GeometryClassFromLasCode(cloud.las_class[i]))) continue;
+      reached[i] = cast.CanReach(cloud.xyz[i], options.max_radius_m) ? 1 : 0;
+    }
+  });
+  return reached;
+}
+
 }  // namespace
 
-PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options,
-                          std::string_view source) {
+bool CastRays::CanReach(const Eigen::Vector3d& p_enu, double extent_m) const {
+  // float discs in the BVH, float ray directions: a centimetre of slack against their rounding.
+  constexpr double kSlackM = 0.01;
+  if (!(min_elevation_rad > -0.5 * std::numbers::pi + 1e-9)) return true;
+  const double dip = std::min(0.0, std::tan(min_elevation_rad));  // height per metre, <= 0
+  const double top = p_enu.z() + extent_m + kSlackM;
+  for (const Eigen::Vector3d& c : origins_enu) {
+    const double rho = (p_enu.head<2>() - c.head<2>()).norm() + extent_m;
+    if (top >= c.z() + dip * rho) return true;
+  }
+  return false;
+}
+
+PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options, std::string_view source,
+                          const CastRays* cast) {
   options.Check();
   const std::size_t n = cloud.size();
   const std::size_t bad = FirstNonFinite(cloud.xyz);
@@ -252,6 +281,9 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
     throw InputError(std::string(source) + ": " + std::to_string(cloud.las_class.size()) +
                      " classification codes for " + std::to_string(n) + " points");
   }
+  const std::vector<std::uint8_t> reached =
+      cast != nullptr && classes_given ? ReachedPoints(cloud, options, *cast) : std::vector<std::uint8_t>{};
+  const auto is_reached = [&](std::size_t i) { return reached.empty() || reached[i] != 0; };
   PointDiscs out;
   out.spacing_m.assign(n, 0.0f);
   out.radius_m.assign(n, static_cast<float>(options.min_radius_m));
@@ -284,13 +316,16 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
     std::vector<std::uint32_t> query_order;
     // The tree (one thread in FLANN) and the query order at once.
     tbb::parallel_invoke([&] { tree.setInputCloud(pcl_cloud); },
-                         [&] { query_order = MortonOrder(cloud.xyz, box); });
+                         [&] {
+                           query_order = MortonOrder(cloud.xyz, box);
+                           if (!reached.empty()) std::erase_if(query_order, [&](std::uint32_t i) { return !reached[i]; });
+                         });
     const int k_spacing = std::min<int>(options.spacing_neighbours, static_cast<int>(n) - 1);
     const int k_query = std::max(k_spacing + 1, std::min<int>(options.normal_neighbours, static_cast<int>(n)));
     // Queries in space-filling-curve order, so that neighbouring queries walk the same tree
     // nodes and points while they are in cache; each query's result is its own (the tree does
     // not change), written by index: the same discs as in cloud order.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, query_order.size(), 4096), [&](const auto& range) {
       pcl::Indices indices;
       std::vector<float> sq_distances;
       std::vector<std::size_t> members;
@@ -328,6 +363,11 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
       cls = GeometryClass::kVegetation;
       ++out.vegetation_from_shape;
     }
+    if (!is_reached(i)) {
+      out.classes[i] = cls;
+      ++out.unreached_points;
+      continue;
+    }
     double radius = std::clamp(options.radius_factor * out.spacing_m[i], options.min_radius_m,
                                options.max_radius_m);
     if (cls == GeometryClass::kVegetation) radius = std::min(radius, options.vegetation_max_radius_m);
@@ -357,9 +397,15 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
       out.facing_classes.push_back(cls);
     }
   }
-  std::vector<float> sorted = out.spacing_m;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
-  out.median_spacing_m = sorted[n / 2];
+  std::vector<float> sorted;
+  sorted.reserve(n - out.unreached_points);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_reached(i)) sorted.push_back(out.spacing_m[i]);
+  }
+  if (sorted.empty()) return out;
+  const std::size_t mid = sorted.size() / 2;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
+  out.median_spacing_m = sorted[mid];
   return out;
 }
 

@@ -483,6 +483,12 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["coarse_step"].get<int>(), 4);
   EXPECT_EQ(r["knobs"]["rays_per_pixel"].get<int>(), 1);
   EXPECT_FALSE(r["knobs"]["cast_below_horizon"].get<bool>());
+  // The street's ground and the walls' lowest metre or so lie below every camera's horizon
+  // (cameras 2.5 m up): a good part of the lidar gets no disc, but never all of it.
+  EXPECT_FALSE(r["knobs"]["discs_out_of_reach"].get<bool>());
+  const long long unreached = r["geometry"]["points_unreached"].get<long long>();
+  EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
+  EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());
   EXPECT_GT(r["resources"]["peak_rss_mb"].get<double>(), 10.0);
   EXPECT_GT(r["geometry"]["mrays_per_s"].get<double>(), 0.0);
   const double share = r["geometry"]["share_of_run"].get<double>();

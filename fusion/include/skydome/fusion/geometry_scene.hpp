@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct SegmentGeometryOptions {
   /// made (ThinToVoxels, lidar/point_thinning.hpp); 0 keeps every point. 0..kMaxThinVoxelM.
   /// Default 0.
   double lidar_voxel_m = 0.0;
+  /// Where every ray the masks will cast starts and how low it may dip (CastRays,
+  /// lidar/point_discs.hpp): lidar points out of their reach get no disc. Unset (the default):
+  /// every point gets one, as a caller that casts anywhere needs.
+  std::optional<CastRays> cast_rays;
 };
 
 /// The solid lidar points' heights on a coarse horizontal grid, for the lidar trust rule.
@@ -101,6 +106,7 @@ struct SegmentGeometry {
   std::size_t points = 0, discs_oriented = 0, discs_facing = 0, triangles = 0;
   std::size_t thin_points = 0, thin_discs = 0;  ///< PointDiscs::thin_points, thin_discs
   std::size_t points_read = 0;           ///< lidar points in the sources, before the thinning
+  std::size_t points_unreached = 0;      ///< of `points`, those out of the cast rays' reach: no disc
   double median_spacing_m = 0.0;
   double load_seconds = 0.0;
 

@@ -80,6 +80,9 @@ struct ReconstructOptions {
   /// Cast images with no sky in view too: no pixel at or above the horizon, or the camera inside
   /// the geometry (default false: such an image gets its colour mask and no rays).
   bool cast_skyless_images = false;
+  /// Make discs for the lidar points no cast ray can reach too (MaskRaysReach; default false: the
+  /// ground and lower floors below the cameras get none). Implied by cast_below_horizon.
+  bool discs_out_of_reach = false;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0 (fast 0.1,
   /// accurate 0).

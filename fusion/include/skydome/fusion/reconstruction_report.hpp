@@ -158,6 +158,7 @@ struct GeometryReport {
   std::string sources;             ///< "lidar", "city", "both"; empty: no fused masks
   long long points = 0, triangles = 0;
   long long points_read = 0;  ///< lidar points in the sources; `points` after the thinning
+  long long points_unreached = 0;  ///< of `points`, out of every cast ray's reach: no disc made
   double load_s = 0;               ///< reading, discs, BVH
   long long rays = 0;              ///< over all images
   double cast_s = 0;               ///< casting time summed over images
@@ -182,6 +183,7 @@ struct KnobsReport {
   double lidar_voxel_m = 0;
   std::string image_downsample = "1";                      ///< "auto" or the factor asked for
   std::map<std::string, int> image_downsample_by_camera;  ///< the factor each camera got
+  bool discs_out_of_reach = false;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

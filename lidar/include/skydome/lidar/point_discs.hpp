@@ -93,16 +93,37 @@ struct PointDiscs {
   std::size_t thin_points = 0;            ///< points made chains (thin_structures)
   std::size_t thin_discs = 0;             ///< discs of those chains (the thin set)
   double median_spacing_m = 0.0;
+  /// Points that got no disc because no cast ray can reach them (CastRays); their class is the
+  /// LAS's, their spacing 0. Zero without CastRays.
+  std::size_t unreached_points = 0;
 
   std::size_t size() const { return spacing_m.size(); }
+};
+
+/// What the caller knows of every ray it will cast into the discs: each starts at one of
+/// `origins_enu` and rises at least `min_elevation_rad` (negative: dips at most that far) above
+/// the horizontal. A mask's rays leave the cameras at or above the horizon, so the ground and
+/// the lower floors below the cameras are out of their reach.
+struct CastRays {
+  std::vector<Eigen::Vector3d> origins_enu;
+  double min_elevation_rad = 0.0;
+
+  /// False where no such ray can meet any point within `extent_m` of `p_enu`.
+  bool CanReach(const Eigen::Vector3d& p_enu, double extent_m) const;
 };
 
 /// Discs for every point of `cloud` (ENU metres). Needs at least 3 points when the cloud is not
 /// empty (fewer: every point a facing disc of min_radius); an empty cloud gives empty discs.
 /// Throws InputError naming `source` on a non-finite coordinate or bad options. Deterministic:
 /// the same output whatever the thread count.
+///
+/// With `cast` and LAS classes, a point that none of the rays can reach (its disc, or its thin
+/// chain, cannot extend into their reach) gets no disc and no neighbourhood search: the other
+/// points' neighbourhoods are searched among all points, so their discs are those made without
+/// `cast`. Without LAS classes `cast` is not used: every point's class (vegetation or not)
+/// comes from its neighbourhood, and the height grids need it.
 PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& options = {},
-                          std::string_view source = "point cloud");
+                          std::string_view source = "point cloud", const CastRays* cast = nullptr);
 
 /// Adds the disc sets to `scene` (oriented, facing, thin chains) and returns their geometry ids
 /// in that order.
