@@ -23,11 +23,12 @@ struct ModelSelectionOptions {
   int holdout_every = 4;
   std::uint64_t seed = 0;
   /// Hold back whole cells of the dome (DomeSubsamplingOptions' 512 equal-area cells, one cell in
-  /// `holdout_every` by a seeded hash of its index) rather than single samples. Default true: the
-  /// model fills the dome where no camera saw the sky, so it is scored on directions it was not
-  /// fitted near; a sample held back between its training neighbours only scores interpolation,
-  /// which a flexible model wins even where it extrapolates badly. Falls back to single samples
-  /// when the cells leave no training or no held-back sample.
+  /// `holdout_every` by a seeded hash of its index) rather than single samples, so that the model,
+  /// which fills the dome where no camera saw the sky, is scored on directions it was not fitted
+  /// near: a sample held back between its training neighbours only scores interpolation, which a
+  /// flexible model wins even where it extrapolates badly. Falls back to single samples when the
+  /// cells leave no training or no held-back sample. Default false: on the development segments
+  /// it changed only overcast 103, for the worse (docs/model_selection.md).
   bool holdout_by_cell = false;
   /// Score every candidate on each of the `holdout_every` folds in turn (each fitted on the other
   /// folds), summing the held-back residuals, rather than on the first fold alone: every sample
