@@ -121,7 +121,7 @@ void AddRunCommand(CLI::App& app) {
                   "1..32, 1 = every pixel (balanced 4)");
   cmd->add_option("--lidar-voxel", args->lidar_voxel_m,
                   "Fused masks: lidar thinned to one point per voxel of this edge, metres, before "
-                  "the discs are made; 0..1, 0 = every point (balanced 0, fast 0.1)");
+                  "the discs are made; 0..1, 0 = every point (fast 0.1, balanced 0.05, accurate 0)");
   cmd->add_option("--image-downsample", args->image_downsample,
                   "Process every image at 1/N of its size (one pixel of each N x N block; masks written "
                   "at full size); 1..8, or auto: per camera, about two processed pixels per dome "

@@ -67,6 +67,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.image_downsample = kAutoImageDownsample;
       break;
     case Preset::kBalanced:
+      o.lidar_voxel_m = 0.05;
       o.image_downsample = kAutoImageDownsample;
       break;
     case Preset::kAccurate:

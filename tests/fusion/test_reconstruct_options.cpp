@@ -82,7 +82,7 @@ TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
   EXPECT_EQ(balanced.coarse_step_px, 4);
   EXPECT_EQ(accurate.coarse_step_px, 1);
   EXPECT_EQ(fast.lidar_voxel_m, 0.1);
-  EXPECT_EQ(balanced.lidar_voxel_m, 0.0);
+  EXPECT_EQ(balanced.lidar_voxel_m, 0.05);
   EXPECT_EQ(accurate.lidar_voxel_m, 0.0);
   EXPECT_EQ(fast.image_downsample, kAutoImageDownsample);
   EXPECT_EQ(balanced.image_downsample, kAutoImageDownsample);

@@ -84,7 +84,7 @@ struct ReconstructOptions {
   /// ground and lower floors below the cameras get none). Implied by cast_below_horizon.
   bool discs_out_of_reach = false;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
-  /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0 (fast 0.1,
+  /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).
   double lidar_voxel_m = 0.0;
   /// Every image processed at 1/F of its size (one picked pixel per F x F block, the camera's
