@@ -26,7 +26,7 @@ double MaxPixelAngleRad(const Camera& camera) {
       const Eigen::Vector2d p(w * i / kSteps, h * j / kSteps);
       const auto centre = camera.Unproject(p);
       if (!centre) continue;
-      for (const Eigen::Vector2d step : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(-1, 0),
+      for (const Eigen::Vector2d& step : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(-1, 0),
                                          Eigen::Vector2d(0, -1)}) {
         const auto next = camera.Unproject(p + step);
         if (next) widest = std::max(widest, AngleBetween(*centre, *next));
