@@ -21,9 +21,11 @@
 #include <tbb/parallel_sort.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <string>
@@ -238,16 +240,49 @@ std::vector<std::uint32_t> MortonOrder(const std::vector<Eigen::Vector3d>& xyz, 
   return order;
 }
 
+// float discs in the BVH, float ray directions: a centimetre of slack against their rounding.
+constexpr double kReachSlackM = 0.01;
+
+double DiscTop(const Eigen::Vector3d& p_enu, double extent_m) { return p_enu.z() + extent_m + kReachSlackM; }
+
+/// Whether rays may dip below the horizontal at all, and how steeply (height per metre, <= 0).
+bool RaysMayGoAnywhere(const CastRays& cast) { return !(cast.min_elevation_rad > -0.5 * std::numbers::pi + 1e-9); }
+double Dip(const CastRays& cast) { return std::min(0.0, std::tan(cast.min_elevation_rad)); }
+
 /// Per point, 1 where a cast ray may meet its disc. A thin structure's chain runs along its
 /// neighbours' line, farther than its radius from the point, so candidates always count as
-/// reached; the others' discs lie within max_radius_m of them.
+/// reached; the others' discs lie within max_radius_m of them. CanReach loops over every
+/// origin; two bounds from the lowest origin and the circle around them all decide most points
+/// without the loop (a long trajectory has hundreds of images), with the same answers.
 std::vector<std::uint8_t> ReachedPoints(const PointCloud& cloud, const PointDiscOptions& options,
                                         const CastRays& cast) {
   std::vector<std::uint8_t> reached(cloud.size(), 1);
+  if (RaysMayGoAnywhere(cast)) return reached;
+  if (cast.origins_enu.empty()) return std::vector<std::uint8_t>(cloud.size(), 0);
+  double z_low = std::numeric_limits<double>::infinity();
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector3d& c : cast.origins_enu) {
+    z_low = std::min(z_low, c.z());
+    box.extend(c.head<2>());
+  }
+  const Eigen::Vector2d centre = box.center();
+  const double spread_m = 0.5 * box.diagonal().norm();  // every origin within it of the centre
+  const double dip = Dip(cast);
+  const double extent = options.max_radius_m;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cloud.size(), 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       if (options.thin_structures && MayBeThin(GeometryClassFromLasCode(cloud.las_class[i]))) continue;
-      reached[i] = cast.CanReach(cloud.xyz[i], options.max_radius_m) ? 1 : 0;
+      const Eigen::Vector3d& p = cloud.xyz[i];
+      const double top = DiscTop(p, extent);
+      if (top >= z_low) continue;  // the lowest origin's level ray reaches it
+      // Every origin's lowest ray lies above z_low + dip * (its distance + extent): no farther
+      // than the centre's distance plus the spread.
+      const double far_m = (p.head<2>() - centre).norm() + spread_m + extent;
+      if (top < z_low + dip * far_m) {
+        reached[i] = 0;
+        continue;
+      }
+      reached[i] = cast.CanReach(p, extent) ? 1 : 0;
     }
   });
   return reached;
@@ -256,11 +291,9 @@ std::vector<std::uint8_t> ReachedPoints(const PointCloud& cloud, const PointDisc
 }  // namespace
 
 bool CastRays::CanReach(const Eigen::Vector3d& p_enu, double extent_m) const {
-  // float discs in the BVH, float ray directions: a centimetre of slack against their rounding.
-  constexpr double kSlackM = 0.01;
-  if (!(min_elevation_rad > -0.5 * std::numbers::pi + 1e-9)) return true;
-  const double dip = std::min(0.0, std::tan(min_elevation_rad));  // height per metre, <= 0
-  const double top = p_enu.z() + extent_m + kSlackM;
+  if (RaysMayGoAnywhere(*this)) return true;
+  const double dip = Dip(*this);
+  const double top = DiscTop(p_enu, extent_m);
   for (const Eigen::Vector3d& c : origins_enu) {
     const double rho = (p_enu.head<2>() - c.head<2>()).norm() + extent_m;
     if (top >= c.z() + dip * rho) return true;

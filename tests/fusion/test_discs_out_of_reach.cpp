@@ -80,6 +80,20 @@ TEST(CastRays, PointsBelowEveryRayGetNoDiscAndTheOthersKeepTheirs) {
             all.oriented_centres_enu.size() + all.facing_centres_enu.size());
 }
 
+TEST(CastRays, TheDiscsLeftOutAreThoseNoOriginReachesWhateverTheirNumber) {
+  // A trajectory of 60 images at 1.5-2.7 m along the street and rays dipping 2 deg: the points
+  // left out are those CanReach, looping over every origin, says no ray reaches.
+  CastRays cast;
+  for (int k = 0; k < 60; ++k) cast.origins_enu.emplace_back(-9.0 + 0.3 * k, 3.0 + 0.1 * (k % 7), 1.5 + 0.02 * k);
+  cast.min_elevation_rad = -2.0 * kDeg;
+  const PointCloud street = Street();
+  std::size_t expected = 0;
+  for (const Eigen::Vector3d& p : street.xyz) expected += cast.CanReach(p, PointDiscOptions{}.max_radius_m) ? 0 : 1;
+  EXPECT_GT(expected, 1000u);
+  EXPECT_LT(expected, street.size());
+  EXPECT_EQ(MakePointDiscs(street, {}, "street", &cast).unreached_points, expected);
+}
+
 TEST(CastRays, RaysAboveTheHorizonHitWhatTheyHitInTheWholeCloud) {
   SegmentGeometryOptions full_options, cut_options;
   full_options.sources = cut_options.sources = GeometrySources::kLidar;
