@@ -31,6 +31,7 @@ struct RunArgs {
   bool cast_below_horizon = false;
   bool cast_skyless_images = false;
   bool discs_out_of_reach = false;
+  bool no_unknown_growth = false;
   bool exact_miss_rules = false;
 };
 
@@ -69,6 +70,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.cast_below_horizon) o.cast_below_horizon = true;
   if (a.cast_skyless_images) o.cast_skyless_images = true;
   if (a.discs_out_of_reach) o.discs_out_of_reach = true;
+  if (a.no_unknown_growth) o.unknown_growth = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
@@ -133,6 +135,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--discs-out-of-reach", args->discs_out_of_reach,
                 "Fused masks: make discs for the lidar points below every cast ray's reach too "
                 "(off: the ground and lower floors below the cameras get none)");
+  cmd->add_flag("--no-unknown-growth", args->no_unknown_growth,
+                "Fused masks: leave the pixels the geometry cannot tell to the colour alone (off: "
+                "those plausibly sky and joined smoothly to the geometry's open sky are sky)");
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");

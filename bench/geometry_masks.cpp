@@ -163,6 +163,12 @@ int main(int argc, char** argv) {
       fo.city_only.vote_min_share = std::stod(next());
     } else if (arg == "--city-morphology-share") {
       fo.city_only.morphology_min_component_fraction = std::stod(next());
+    } else if (arg == "--no-growth") {
+      fo.unknown_growth = false;
+    } else if (arg == "--growth-bloom") {
+      fo.unknown_growth_bloom = true;
+    } else if (arg == "--growth-step") {
+      fo.unknown_growth_max_step = std::stod(next());
     } else if (arg == "--no-bloom") {
       fo.open_sky_bloom = FusionOptions::Bloom::kNotSky;
     } else if (arg == "--bloom") {

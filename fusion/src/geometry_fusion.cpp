@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "city_only_checks.hpp"
+#include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
 
@@ -97,6 +98,9 @@ void FusionOptions::Check() const {
   }
   if (!std::isnan(segment_sky_brightness) && !(std::isfinite(segment_sky_brightness) && segment_sky_brightness > 0.0)) {
     fail("segment_sky_brightness", segment_sky_brightness);
+  }
+  if (!(unknown_growth_max_step >= 0.0 && unknown_growth_max_step <= 1.0)) {
+    fail("unknown_growth_max_step", unknown_growth_max_step);
   }
   if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
   if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
@@ -227,6 +231,33 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
       fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
       fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
       ++local.made_sky;
+    }
+  }
+  if (options.unknown_growth && !city_only) {
+    std::vector<fusion_internal::GrowthRole> roles(fused.labels.size(), fusion_internal::GrowthRole::kNone);
+    for (std::size_t i = 0; i < roles.size(); ++i) {
+      const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      if (g == GeometryLabel::kOpenSky && IsSky(static_cast<MaskLabel>(fused.labels[i]))) {
+        roles[i] = fusion_internal::GrowthRole::kSeed;
+      } else if (g == GeometryLabel::kUnknown &&
+                 (IsSky(static_cast<MaskLabel>(colour.labels[i])) ||
+                  (colour_failure(reason) && (reason != MaskReason::kBloom || options.unknown_growth_bloom) &&
+                   plausible_sky(i, reason)))) {
+        roles[i] = fusion_internal::GrowthRole::kCandidate;
+      }
+    }
+    const std::vector<std::uint8_t> grown = fusion_internal::GrowFromSeeds(
+        roles, colour.width_px, colour.height_px, radiance, options.unknown_growth_max_step);
+    for (std::size_t i = 0; i < grown.size(); ++i) {
+      if (grown[i] == 0 || IsSky(static_cast<MaskLabel>(colour.labels[i]))) continue;
+      const bool measured = colour.reasons[i] != static_cast<std::uint8_t>(MaskReason::kBloom) ||
+                            options.open_sky_bloom == FusionOptions::Bloom::kSky;
+      fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
+      fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
+      ++local.made_sky;
+      ++local.grown_into_unknown;
+      local.made_sky_not_measured += measured ? 0 : 1;
     }
   }
   fused.label_counts = {};

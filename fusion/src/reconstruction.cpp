@@ -85,6 +85,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
              o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample), {}};
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
+  r.knobs.unknown_growth = o.unknown_growth;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -177,6 +178,7 @@ class Pipeline {
     settings_.mask.geometry_labels.coarse_miss_rules = o_.coarse_miss_rules;
     settings_.mask.cast_below_horizon = o_.cast_below_horizon;
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
+    settings_.mask.fusion.unknown_growth = o_.unknown_growth;
   }
 
   /// False at night: the sun more than 6 deg below the horizon (beyond civil twilight) lights no

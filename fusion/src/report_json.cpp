@@ -217,6 +217,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"cast_below_horizon", r.knobs.cast_below_horizon},
                  {"cast_skyless_images", r.knobs.cast_skyless_images},
                  {"discs_out_of_reach", r.knobs.discs_out_of_reach},
+                 {"unknown_growth", r.knobs.unknown_growth},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},
                  {"lidar_voxel_m", Number(r.knobs.lidar_voxel_m)},
                  {"image_downsample", r.knobs.image_downsample},

@@ -104,6 +104,16 @@ struct FusionOptions {
     double morphology_min_component_fraction = 0.01;
   };
   CityOnly city_only;
+  /// Unknown pixels that failed the colour tests but are plausibly sky (the checks above) are
+  /// sky where they join, 4-connected through such pixels and the colour's sky, the open sky the
+  /// geometry vouches for, each step between two pixels whose brightest channels differ by at
+  /// most `unknown_growth_max_step` of the larger (0: any step): the sky is one smooth region,
+  /// and a roof line the data missed stands out of it by its colour or its edge. Not where a city
+  /// model alone vouches for the open sky (weaker evidence). docs/geometry_masks.md, "Sky grown
+  /// into the unknown".
+  bool unknown_growth = true;
+  double unknown_growth_max_step = 0.05;
+  bool unknown_growth_bloom = false;
   /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance
   /// before the colour plausibility: relative radiance is the sensor's colour space, where a grey
   /// wall is not neutral. ComputeFusedImageMask sets it from the camera.
@@ -116,6 +126,7 @@ struct FusionCounts {
   std::size_t made_not_sky = 0;  ///< colour said sky, geometry solid
   std::size_t made_sky = 0;      ///< colour said not sky, geometry open sky (measured or not)
   std::size_t made_sky_not_measured = 0;  ///< of them, sky not measured (the bloom)
+  std::size_t grown_into_unknown = 0;     ///< of them, unknown pixels grown from open sky
   /// City model alone: open-sky pixels not overturned by the neighbourhood vote alone, and
   /// whether the whole image's open sky was set aside as darker than its walls.
   std::size_t city_only_vote_refused = 0;

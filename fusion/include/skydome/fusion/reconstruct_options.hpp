@@ -83,6 +83,10 @@ struct ReconstructOptions {
   /// Make discs for the lidar points no cast ray can reach too (MaskRaysReach; default false: the
   /// ground and lower floors below the cameras get none). Implied by cast_below_horizon.
   bool discs_out_of_reach = false;
+  /// Fused masks: unknown pixels that are plausibly sky and join the geometry's open sky
+  /// smoothly are sky (FusionOptions::unknown_growth; docs/geometry_masks.md, "Sky grown into
+  /// the unknown"). Default true in every preset; false leaves the unknown to the colour alone.
+  bool unknown_growth = true;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).

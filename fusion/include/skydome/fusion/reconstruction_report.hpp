@@ -184,6 +184,7 @@ struct KnobsReport {
   std::string image_downsample = "1";                      ///< "auto" or the factor asked for
   std::map<std::string, int> image_downsample_by_camera;  ///< the factor each camera got
   bool discs_out_of_reach = false;
+  bool unknown_growth = true;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
