@@ -165,6 +165,10 @@ int main(int argc, char** argv) {
       fo.city_only.morphology_min_component_fraction = std::stod(next());
     } else if (arg == "--no-growth") {
       fo.unknown_growth = false;
+    } else if (arg == "--bloom-any-source") {
+      fo.city_only.bloom_needs_source = false;
+    } else if (arg == "--sun-glare-deg") {
+      fo.sun_glare_deg = std::stod(next());
     } else if (arg == "--growth-bloom") {
       fo.unknown_growth_bloom = true;
     } else if (arg == "--growth-step") {
@@ -259,8 +263,11 @@ int main(int argc, char** argv) {
           const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
           const GeometryLabels g = ComputeGeometryLabels(geometry, camera, image.pose, lo, image.file);
           for (const auto& w : g.warnings) std::printf("   warning: %s\n", w.c_str());
+          const std::vector<float> sun_deg = SunAnglesDeg(camera, image, manifest.origin);
           FusionOptions camera_fo = fo;
           camera_fo.white_balance = spec.white_balance;
+          camera_fo.sun_angle_deg = sun_deg;
+          camera_fo.bloom_radius_px = SkyMaskOptions{}.bloom_radius_px;
           const SkyMask fused = FuseSkyMask(images[k].colour, g, nullptr, &images[k].radiance, camera_fo);
           const MaskScore one = ScoreSkyMask(fused.labels, images[k].truth_sky, images[k].eval);
           tally.score += one;
@@ -268,7 +275,6 @@ int main(int argc, char** argv) {
             std::printf("   %-5s %s: false_sky %.4f%% missed_sky %.4f%%\n", ToString(mode).c_str(), image.file.c_str(),
                         100 * one.FalseSkyRate(), 100 * one.MissedSkyRate());
           }
-          const std::vector<float> sun_deg = SunAnglesDeg(camera, image, manifest.origin);
           Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval, &images[k].colour, &sun_deg);
           rays += g.rays_cast + g.probe_rays;
           volume += g.volume_blocked;

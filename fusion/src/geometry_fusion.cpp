@@ -9,6 +9,7 @@
 #include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
+#include "skydome/segmentation/overexposure.hpp"
 
 namespace skydome {
 
@@ -76,6 +77,22 @@ std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const Geomet
   return candidate;
 }
 
+/// City alone: 1 within the bloom radius of an overexposed pixel whose glare the data explains
+/// (not open sky by the geometry, or near the sun); empty when the rule is off or cannot apply.
+std::vector<std::uint8_t> ExplainedBloom(const SkyMask& colour, const GeometryLabels& geometry,
+                                         const FusionOptions& options) {
+  const std::size_t n = colour.labels.size();
+  if (!options.city_only.bloom_needs_source || options.sun_angle_deg.size() != n) return {};
+  std::vector<std::uint8_t> explained(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kOverexposed) continue;
+    const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+    const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg;
+    explained[i] = (g != GeometryLabel::kOpenSky || near_sun) ? 1 : 0;
+  }
+  return GrowOverexposure(explained, colour.width_px, colour.height_px, options.bloom_radius_px);
+}
+
 }  // namespace
 
 void FusionOptions::Check() const {
@@ -102,6 +119,8 @@ void FusionOptions::Check() const {
   if (!(unknown_growth_max_step >= 0.0 && unknown_growth_max_step <= 1.0)) {
     fail("unknown_growth_max_step", unknown_growth_max_step);
   }
+  if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
+  if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
   if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
   if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
   if (!(co.morphology_min_component_fraction >= 0.0 && co.morphology_min_component_fraction <= 1.0)) {
@@ -153,6 +172,8 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     return std::isnan(reference) || Brightest(c) >= min_relative_brightness * reference;
   };
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
+  const std::vector<std::uint8_t> explained_bloom =
+      city_only ? ExplainedBloom(colour, geometry, options) : std::vector<std::uint8_t>{};
   // City alone: the morphology's removals wait for the component test below.
   const bool morphology_taken = !city_only;
   auto colour_failure = [&](MaskReason reason) {
@@ -167,6 +188,8 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     const auto reason = static_cast<MaskReason>(colour.reasons[i]);
     if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
       votes[i] = 1;
+    } else if (reason == MaskReason::kBloom && !explained_bloom.empty() && explained_bloom[i] == 0) {
+      votes[i] = 0;  // the ring of a glare the data cannot explain
     } else if (colour_failure(reason)) {
       votes[i] = plausible_sky(i, reason) ? 1 : 0;
     }

@@ -1,6 +1,7 @@
 // The per-image label source: the colour mask, fused with the geometry labels for --masks fused.
 #include "skydome/fusion/image_mask.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -30,6 +31,29 @@ std::size_t PixelsWithRay(const ImageContext& context, double horizon_deg, bool 
   return n;
 }
 
+// Per pixel, the angle between its ray and the sun, degrees (180 where the camera has no ray);
+// empty where the sun is unknown.
+std::vector<float> SunAnglesDeg(const ImageContext& context) {
+  const Eigen::Vector3d& sun = context.sun_direction_enu;
+  if (!sun.allFinite()) return {};
+  const Eigen::Vector3f s = sun.normalized().cast<float>();
+  std::vector<float> deg(context.rays_world.size(), 180.0f);
+  for (std::size_t i = 0; i < deg.size(); ++i) {
+    if (!context.ray_valid[i]) continue;
+    const float c = std::clamp(context.rays_world[i].dot(s), -1.0f, 1.0f);
+    deg[i] = static_cast<float>(std::acos(c) * 180.0 / 3.14159265358979323846);
+  }
+  return deg;
+}
+
+// The fusion's options for this image: the sun's angles and the colour's bloom radius.
+FusionOptions FusionFor(const MaskSettings& settings, std::span<const float> sun_angle_deg) {
+  FusionOptions o = settings.fusion;
+  o.sun_angle_deg = sun_angle_deg;
+  o.bloom_radius_px = settings.colour.bloom_radius_px;
+  return o;
+}
+
 // The open sky of the geometry, and where it clipped: the reasons are the fused mask's.
 void CountClippedOpenSky(const GeometryLabels& geometry, ImageMask& result) {
   const std::vector<std::uint8_t>& reasons = result.mask.reasons;
@@ -47,8 +71,9 @@ void FuseAgain(const ImageContext& context, const MaskSettings& settings, const 
                ImageMask& result) {
   CopyCastFacts(earlier, result);
   if (!earlier.geometry) return;  // no sky in view: the colour mask alone
-  FusedImageMask fused =
-      FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry, settings.fusion);
+  const std::vector<float> sun_deg = SunAnglesDeg(context);
+  FusedImageMask fused = FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry,
+                                                FusionFor(settings, sun_deg));
   result.mask = std::move(fused.mask);
   result.geometry = std::move(fused.geometry);
   CountClippedOpenSky(*result.geometry, result);
@@ -77,8 +102,9 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
       return;
     }
   }
+  const std::vector<float> sun_deg = SunAnglesDeg(context);
   FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
-                                               *context.camera, *context.image, options, settings.fusion,
+                                               *context.camera, *context.image, options, FusionFor(settings, sun_deg),
                                                {context.rays_camera, context.ray_valid});
   result.mask = std::move(fused.mask);
   result.warnings = std::move(fused.warnings);

@@ -302,6 +302,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   context.rays_camera = cam.rays->rays_camera;
   context.elevation_deg = elevation;
   context.earlier = earlier;
+  context.sun_direction_enu = r.sun_direction_enu;
   ImageMask mask = ComputeImageMask(context, MaskSettingsAt(settings.mask, cam.downsample));
   if (settings.keep_geometry && mask.used == MaskSource::kFused) result.geometry_pass = GeometryPart(mask);
   // The fused -> colour fallback is the whole run's, said once in the report's warnings.

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <span>
 
 #include "skydome/core/linear_image.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
@@ -102,6 +103,15 @@ struct FusionOptions {
     /// once admitted (a window must not vouch for its wall). Default 0.01, MorphologyOptions'
     /// min_component_fraction. 0: every candidate (the rule before); 1: none but a whole-image sky.
     double morphology_min_component_fraction = 0.01;
+    /// The bloom under the model's open sky is taken (as sky not measured) only within the bloom
+    /// radius of an overexposed pixel whose glare the data explains: one the model calls solid
+    /// (a clipped wall, a glint on glass it knows) or one within `sun_glare_deg` of the sun. An
+    /// overexposed "open sky" pixel far from the sun may be a glint on the glass of a building
+    /// the model dropped, and the ring around it is that building. It may also be clipped sky (a
+    /// bright cloud, the overcast deck): that ring is lost, sky not measured either way, so the
+    /// dome does not change, only the mask. Needs FusionOptions::sun_angle_deg (empty: off).
+    /// docs/geometry_masks.md, "City model alone: the bloom's source".
+    bool bloom_needs_source = true;
   };
   CityOnly city_only;
   /// Unknown pixels that failed the colour tests but are plausibly sky (the checks above) are
@@ -114,6 +124,12 @@ struct FusionOptions {
   bool unknown_growth = true;
   double unknown_growth_max_step = 0.05;
   bool unknown_growth_bloom = false;
+  /// For CityOnly::bloom_needs_source: per pixel, the angle between its ray and the sun, degrees
+  /// (empty: unknown, the rule is off); overexposed pixels within `sun_glare_deg` of the sun are
+  /// its own; the colour mask's bloom radius (SkyMaskOptions::bloom_radius_px at the image's size).
+  std::span<const float> sun_angle_deg;
+  double sun_glare_deg = 60.0;
+  int bloom_radius_px = 16;
   /// The camera's white balance (CameraSpec::white_balance), applied to the relative radiance
   /// before the colour plausibility: relative radiance is the sensor's colour space, where a grey
   /// wall is not neutral. ComputeFusedImageMask sets it from the camera.

@@ -3,6 +3,7 @@
 // that the geometry-fused masks (next issue) slot in here. Today: the colour mask.
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -38,6 +39,8 @@ struct ImageContext {
   /// This image's mask from an earlier pass with other colour options (the first pass of a run
   /// whose colour regime turned out overcast): its geometry is fused again, not cast again.
   const struct ImageMask* earlier = nullptr;
+  /// The sun at the image's time (unit, ENU); NaN: unknown (the fusion's bloom-source rule is off).
+  Eigen::Vector3d sun_direction_enu = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 struct MaskSettings {
