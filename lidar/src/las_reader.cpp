@@ -1,18 +1,24 @@
 #include "skydome/lidar/las_reader.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <vector>
 
 #include "file_extension.hpp"
 #include "las_bytes.hpp"
 #include "skydome/core/error.hpp"
+#include "skydome/core/huge_pages.hpp"
 
 namespace skydome {
 namespace {
@@ -38,9 +44,9 @@ constexpr std::uint16_t kUserDefinedGeoKeyValue = 32767;
                  "), decompress it first (laszip -i in.laz -o out.las, or pdal translate in.laz out.las)");
 }
 
-std::vector<unsigned char> ReadBytes(std::ifstream& in, const std::string& path, std::uint64_t offset,
-                                     std::uint64_t size, const std::string& what) {
-  std::vector<unsigned char> bytes(size);
+void ReadBytesInto(std::ifstream& in, const std::string& path, std::uint64_t offset, std::uint64_t size,
+                   const std::string& what, std::vector<unsigned char>& bytes) {
+  bytes.resize(size);
   in.clear();
   in.seekg(static_cast<std::streamoff>(offset));
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
@@ -48,6 +54,12 @@ std::vector<unsigned char> ReadBytes(std::ifstream& in, const std::string& path,
     Fail(path, "truncated: " + what + " needs " + std::to_string(size) + " bytes at offset " +
                    std::to_string(offset));
   }
+}
+
+std::vector<unsigned char> ReadBytes(std::ifstream& in, const std::string& path, std::uint64_t offset,
+                                     std::uint64_t size, const std::string& what) {
+  std::vector<unsigned char> bytes;
+  ReadBytesInto(in, path, offset, size, what, bytes);
   return bytes;
 }
 
@@ -236,7 +248,8 @@ std::uint64_t FileSize(const std::string& path) {
   return size;
 }
 
-/// Decodes one record into the cloud. Field offsets are the ASPRS tables' for each format.
+/// Decodes records into the cloud by index, so that any number of threads may decode at once.
+/// Field offsets are the ASPRS tables' for each format.
 class RecordDecoder {
  public:
   RecordDecoder(const LasHeader& header, PointCloud& cloud) : h_(header), cloud_(cloud) {
@@ -246,45 +259,67 @@ class RecordDecoder {
     gps_offset_ = extended_ ? 22 : (f == 1 || f == 3 || f == 4 || f == 5) ? 20 : -1;
   }
 
-  void Reserve(std::size_t n) {
-    cloud_.xyz.reserve(n);
-    cloud_.las_class.reserve(n);
-    cloud_.intensity.reserve(n);
-    cloud_.return_number.reserve(n);
-    cloud_.number_of_returns.reserve(n);
-    cloud_.scan_angle_deg.reserve(n);
-    if (gps_offset_ >= 0) cloud_.gps_time_s.reserve(n);
+  void Resize(std::size_t n) {
+    Resize(cloud_.xyz, n);
+    Resize(cloud_.las_class, n);
+    Resize(cloud_.intensity, n);
+    Resize(cloud_.return_number, n);
+    Resize(cloud_.number_of_returns, n);
+    Resize(cloud_.scan_angle_deg, n);
+    if (gps_offset_ >= 0) Resize(cloud_.gps_time_s, n);
   }
 
-  void Decode(const unsigned char* r, const std::string& path, std::uint64_t index) {
+  /// Point `index` from record `r`; false when a coordinate is not finite (a huge scale).
+  bool Decode(const unsigned char* r, std::size_t index) {
     Eigen::Vector3d p;
     for (int a = 0; a < 3; ++a) p[a] = Get<std::int32_t>(r, 4 * a) * h_.scale[a] + h_.offset[a];
-    if (!p.allFinite()) {
-      Fail(path, "point " + std::to_string(index) + " has a non-finite coordinate");
-    }
-    cloud_.xyz.push_back(p);
-    cloud_.intensity.push_back(Get<std::uint16_t>(r, 12));
+    cloud_.xyz[index] = p;
+    cloud_.intensity[index] = Get<std::uint16_t>(r, 12);
     const std::uint8_t returns = r[14];
     if (extended_) {
-      cloud_.return_number.push_back(returns & 0x0F);
-      cloud_.number_of_returns.push_back(returns >> 4);
-      cloud_.las_class.push_back(r[16]);
-      cloud_.scan_angle_deg.push_back(static_cast<float>(Get<std::int16_t>(r, 18) * 0.006));
+      cloud_.return_number[index] = returns & 0x0F;
+      cloud_.number_of_returns[index] = returns >> 4;
+      cloud_.las_class[index] = r[16];
+      cloud_.scan_angle_deg[index] = static_cast<float>(Get<std::int16_t>(r, 18) * 0.006);
     } else {
-      cloud_.return_number.push_back(returns & 0x07);
-      cloud_.number_of_returns.push_back((returns >> 3) & 0x07);
-      cloud_.las_class.push_back(r[15] & 0x1F);
-      cloud_.scan_angle_deg.push_back(static_cast<float>(Get<std::int8_t>(r, 16)));
+      cloud_.return_number[index] = returns & 0x07;
+      cloud_.number_of_returns[index] = (returns >> 3) & 0x07;
+      cloud_.las_class[index] = r[15] & 0x1F;
+      cloud_.scan_angle_deg[index] = static_cast<float>(Get<std::int8_t>(r, 16));
     }
-    if (gps_offset_ >= 0) cloud_.gps_time_s.push_back(Get<double>(r, static_cast<std::size_t>(gps_offset_)));
+    if (gps_offset_ >= 0) cloud_.gps_time_s[index] = Get<double>(r, static_cast<std::size_t>(gps_offset_));
+    return p.allFinite();
   }
 
  private:
+  template <class T>
+  static void Resize(std::vector<T>& v, std::size_t n) {
+    ReserveOnHugePages(v, n);
+    v.resize(n);
+  }
+
   const LasHeader& h_;
   PointCloud& cloud_;
   bool extended_ = false;
   int gps_offset_ = -1;
 };
+
+/// Decodes records [first, first + n) from `bytes` in parallel; the lowest index with a
+/// non-finite coordinate, or none.
+std::optional<std::uint64_t> DecodeChunk(RecordDecoder& decoder, const std::vector<unsigned char>& bytes,
+                                         std::uint64_t first, std::uint64_t n, std::size_t record_length) {
+  std::atomic<std::uint64_t> bad{UINT64_MAX};
+  tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, n, 8192), [&](const auto& range) {
+    for (std::uint64_t i = range.begin(); i != range.end(); ++i) {
+      if (decoder.Decode(bytes.data() + i * record_length, first + i)) continue;
+      std::uint64_t seen = bad.load();
+      while (first + i < seen && !bad.compare_exchange_weak(seen, first + i)) {
+      }
+    }
+  });
+  if (bad.load() == UINT64_MAX) return std::nullopt;
+  return bad.load();
+}
 
 std::string CrsNote(const LasHeader& header) {
   // Some writers leave a placeholder record (e.g. "''"): text without a bracket is no WKT.
@@ -336,15 +371,18 @@ PointCloud ReadLas(const std::string& path, LasHeader* header_out) {
   cloud.crs_note = CrsNote(header);
   cloud.crs_epsg = header.epsg;
   RecordDecoder decoder(header, cloud);
-  decoder.Reserve(header.point_count);
+  decoder.Resize(header.point_count);
 
-  constexpr std::uint64_t kChunkPoints = 1 << 16;  // bounded memory for big files
+  constexpr std::uint64_t kChunkPoints = 1 << 18;  // bounded memory for big files
+  std::vector<unsigned char> bytes;
   for (std::uint64_t first = 0; first < header.point_count; first += kChunkPoints) {
     const std::uint64_t n = std::min(kChunkPoints, header.point_count - first);
-    const auto bytes = ReadBytes(in, path, header.offset_to_points + first * header.record_length,
-                                 n * header.record_length, "points " + std::to_string(first) + ".." +
-                                                               std::to_string(first + n - 1));
-    for (std::uint64_t i = 0; i < n; ++i) decoder.Decode(bytes.data() + i * header.record_length, path, first + i);
+    ReadBytesInto(in, path, header.offset_to_points + first * header.record_length, n * header.record_length,
+                  "points " + std::to_string(first) + ".." + std::to_string(first + n - 1), bytes);
+    // The first bad point of the file: chunks come in order, DecodeChunk gives its lowest.
+    if (const auto bad = DecodeChunk(decoder, bytes, first, n, header.record_length)) {
+      Fail(path, "point " + std::to_string(*bad) + " has a non-finite coordinate");
+    }
   }
   if (header_out != nullptr) *header_out = header;
   return cloud;
