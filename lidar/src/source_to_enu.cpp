@@ -152,26 +152,38 @@ std::optional<Crs> CrsFromEpsg(int epsg) {
   return std::nullopt;
 }
 
-void ConvertToEnu(const std::string& source, std::vector<Eigen::Vector3d>& xyz, const Crs& crs, double height_offset_m,
-                  const EnuFrame& frame, int file_epsg, std::vector<std::string>* warnings,
-                  const SourceEnuOptions& options) {
+namespace {
+
+/// ConvertToEnu, but in place as it goes: `xyz` is left half converted on an error. For the
+/// loaders, whose data is dropped then: no second copy of a big cloud to allocate and fill.
+void ConvertToEnuInPlace(const std::string& source, std::vector<Eigen::Vector3d>& xyz, const Crs& crs,
+                         double height_offset_m, const EnuFrame& frame, int file_epsg,
+                         std::vector<std::string>* warnings, const SourceEnuOptions& options) {
   if (!std::isfinite(height_offset_m)) throw InputError(source + ": height_offset is not finite");
   WarnOnDisagreement(source, crs, file_epsg, warnings);
   if (xyz.empty()) return;
   const Eigen::Vector3d raw_centroid = Mean(xyz);
-  std::vector<Eigen::Vector3d> enu;
   try {
-    EnuFromCrs(frame, crs, xyz, height_offset_m, enu);
+    EnuFromCrs(frame, crs, xyz, height_offset_m, xyz);
   } catch (const InputError& e) {
     FailFar(source, raw_centroid, crs, frame, file_epsg, height_offset_m,
             std::string("the coordinates are outside the crs's domain (") + e.what() + ")");
   }
-  const double distance_m = Mean(enu).norm();
+  const double distance_m = Mean(xyz).norm();
   if (!(distance_m <= options.max_centroid_distance_m)) {
     FailFar(source, raw_centroid, crs, frame, file_epsg, height_offset_m,
             "its centroid lands " + Km(distance_m) + " from the origin (more than " +
                 Km(options.max_centroid_distance_m) + ")");
   }
+}
+
+}  // namespace
+
+void ConvertToEnu(const std::string& source, std::vector<Eigen::Vector3d>& xyz, const Crs& crs, double height_offset_m,
+                  const EnuFrame& frame, int file_epsg, std::vector<std::string>* warnings,
+                  const SourceEnuOptions& options) {
+  std::vector<Eigen::Vector3d> enu = xyz;  // xyz stays as it was on an error
+  ConvertToEnuInPlace(source, enu, crs, height_offset_m, frame, file_epsg, warnings, options);
   xyz = std::move(enu);
 }
 
@@ -180,7 +192,7 @@ PointCloud LoadPointCloudEnu(const std::string& path, const Crs& crs, double hei
   PointCloud cloud = ReadPointCloud(path);
   const std::vector<Eigen::Vector3d> raw = cloud.normals.empty() ? std::vector<Eigen::Vector3d>() : cloud.xyz;
   const std::string source = "point cloud '" + path + "'";
-  ConvertToEnu(source, cloud.xyz, crs, height_offset_m, frame, cloud.crs_epsg, warnings, options);
+  ConvertToEnuInPlace(source, cloud.xyz, crs, height_offset_m, frame, cloud.crs_epsg, warnings, options);
   ConvertNormals(source, raw, cloud, crs, height_offset_m, frame, warnings);
   return cloud;
 }
@@ -188,7 +200,7 @@ PointCloud LoadPointCloudEnu(const std::string& path, const Crs& crs, double hei
 TriangleMesh LoadMeshEnu(const std::string& path, const Crs& crs, double height_offset_m, const EnuFrame& frame,
                          std::vector<std::string>* warnings, const SourceEnuOptions& options) {
   TriangleMesh mesh = ReadMesh(path);
-  ConvertToEnu("mesh '" + path + "'", mesh.vertices, crs, height_offset_m, frame, mesh.crs_epsg, warnings, options);
+  ConvertToEnuInPlace("mesh '" + path + "'", mesh.vertices, crs, height_offset_m, frame, mesh.crs_epsg, warnings, options);
   return mesh;
 }
 

@@ -70,7 +70,8 @@ Eigen::Vector3d EnuFromCrs(const EnuFrame& frame, const Crs& crs, const Eigen::V
                            double height_offset_m);
 
 /// Batch form of EnuFromCrs, same rules; `out` is resized to `in.size()`. The error message of a
-/// bad point names its index.
+/// bad point names its index. `in` may be `out`'s own data (in place; on an error the points
+/// before the bad one, and some after it, are converted, the bad one is not).
 void EnuFromCrs(const EnuFrame& frame, const Crs& crs, std::span<const Eigen::Vector3d> in,
                 double height_offset_m, std::vector<Eigen::Vector3d>& out);
 

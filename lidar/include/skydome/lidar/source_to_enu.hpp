@@ -38,7 +38,7 @@ TriangleMesh LoadMeshEnu(const std::string& path, const Crs& crs, double height_
 
 /// The in-memory step of the two above: converts `xyz` (in place) from `crs` to ENU and checks
 /// the centroid. `source` names the data in messages; `file_epsg` (0 if none) is what the file
-/// says, for the warning and the suggestion.
+/// says, for the warning and the suggestion. On an error `xyz` is left as it was.
 void ConvertToEnu(const std::string& source, std::vector<Eigen::Vector3d>& xyz, const Crs& crs, double height_offset_m,
                   const EnuFrame& frame, int file_epsg, std::vector<std::string>* warnings,
                   const SourceEnuOptions& options = {});
