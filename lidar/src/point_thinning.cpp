@@ -6,18 +6,20 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "skydome/core/error.hpp"
+#include "skydome/core/huge_pages.hpp"
 
 namespace skydome {
 namespace {
@@ -25,8 +27,103 @@ namespace {
 template <class T>
 void KeepIndices(const std::vector<T>& in, const std::vector<std::uint32_t>& kept, std::vector<T>& out) {
   if (in.empty()) return;
+  ReserveOnHugePages(out, kept.size());
   out.resize(kept.size());
-  for (std::size_t r = 0; r < kept.size(); ++r) out[r] = in[kept[r]];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept.size(), 16384), [&](const auto& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r) out[r] = in[kept[r]];
+  });
+}
+
+Eigen::Array3d VoxelOf(const Eigen::Vector3d& p, double voxel_m) { return (p.array() / voxel_m).floor(); }
+
+/// The lowest and highest voxel index per axis; min and max are exact, so the split over
+/// threads does not show. Non-finite coordinates make them non-finite.
+std::pair<Eigen::Array3d, Eigen::Array3d> VoxelBounds(const std::vector<Eigen::Vector3d>& xyz, double voxel_m) {
+  using Bounds = std::pair<Eigen::Array3d, Eigen::Array3d>;
+  const Eigen::Array3d inf = Eigen::Array3d::Constant(std::numeric_limits<double>::infinity());
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, xyz.size(), 65536), Bounds(inf, -inf),
+      [&](const auto& range, Bounds b) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const Eigen::Array3d c = VoxelOf(xyz[i], voxel_m);
+          if (!c.allFinite()) return Bounds(c, c);  // NaN or inf: reported by the caller
+          b.first = b.first.min(c);
+          b.second = b.second.max(c);
+        }
+        return b;
+      },
+      [](const Bounds& a, const Bounds& b) {
+        if (!a.first.allFinite() || !a.second.allFinite()) return a;
+        if (!b.first.allFinite() || !b.second.allFinite()) return b;
+        return Bounds(a.first.min(b.first), a.second.max(b.second));
+      });
+}
+
+struct Keyed {
+  std::uint64_t voxel;
+  std::uint32_t index;
+  bool operator<(const Keyed& o) const { return voxel != o.voxel ? voxel < o.voxel : index < o.index; }
+};
+
+// Voxels spread over buckets by a hash of their key, each bucket sorted alone: every point of a
+// voxel lands in the same bucket, and a bucket of ~10^4 points sorts in cache.
+constexpr int kBucketBits = 8;
+constexpr std::size_t kBuckets = std::size_t{1} << kBucketBits;
+constexpr std::size_t kScatterBlock = 65536;  // fixed, so the scatter is one whatever the threads
+
+std::size_t BucketOf(std::uint64_t voxel) { return static_cast<std::size_t>((voxel * 0x9E3779B97F4A7C15ull) >> (64 - kBucketBits)); }
+
+/// The points grouped by bucket, in index order within each, and where each bucket begins
+/// (kBuckets + 1 offsets): a counting sort by blocks of kScatterBlock points.
+std::unique_ptr<Keyed[]> ByBucket(const std::uint64_t* voxels, std::size_t n, std::vector<std::size_t>& begin) {
+  const std::size_t blocks = (n + kScatterBlock - 1) / kScatterBlock;
+  std::vector<std::size_t> counts(blocks * kBuckets, 0);  // [block][bucket]
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::size_t* c = &counts[b * kBuckets];
+    for (std::size_t i = b * kScatterBlock; i < std::min(n, (b + 1) * kScatterBlock); ++i) ++c[BucketOf(voxels[i])];
+  });
+  begin.assign(kBuckets + 1, 0);
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < kBuckets; ++k) {  // offsets bucket-major, block order within
+    begin[k] = at;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t c = counts[b * kBuckets + k];
+      counts[b * kBuckets + k] = at;
+      at += c;
+    }
+  }
+  begin[kBuckets] = at;
+  auto keyed = std::make_unique_for_overwrite<Keyed[]>(n);  // every entry written below
+  AdviseHugePages(keyed.get(), n * sizeof(Keyed));
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::size_t* next = &counts[b * kBuckets];
+    for (std::size_t i = b * kScatterBlock; i < std::min(n, (b + 1) * kScatterBlock); ++i) {
+      keyed[next[BucketOf(voxels[i])]++] = {voxels[i], static_cast<std::uint32_t>(i)};
+    }
+  });
+  return keyed;
+}
+
+/// Marks in `keep` the point of each voxel in keyed[begin, end) (sorted) nearest its centre;
+/// ties keep the lower index (the group is in index order, strict < keeps the first).
+void KeepNearestCentres(const PointCloud& cloud, double voxel_m, const Keyed* keyed, std::size_t count,
+                        std::vector<std::uint8_t>& keep) {
+  for (std::size_t first = 0; first < count;) {
+    std::size_t end = first + 1;
+    while (end < count && keyed[end].voxel == keyed[first].voxel) ++end;
+    const Eigen::Vector3d centre = ((VoxelOf(cloud.xyz[keyed[first].index], voxel_m) + 0.5).matrix() * voxel_m);
+    std::uint32_t best = keyed[first].index;
+    double best_d2 = (cloud.xyz[best] - centre).squaredNorm();
+    for (std::size_t r = first + 1; r < end; ++r) {
+      const double d2 = (cloud.xyz[keyed[r].index] - centre).squaredNorm();
+      if (d2 < best_d2) {
+        best = keyed[r].index;
+        best_d2 = d2;
+      }
+    }
+    keep[best] = 1;
+    first = end;
+  }
 }
 
 }  // namespace
@@ -43,48 +140,45 @@ PointCloud ThinToVoxels(const PointCloud& cloud, double voxel_m, std::string_vie
   if (n > UINT32_MAX) throw InputError(name + ": more than 2^32 points cannot be thinned");
   // Voxel indices per axis, relative to the lowest: 21 bits each, packed into one key.
   constexpr double kMaxSpan = double(1 << 21);
-  Eigen::Array3d low = Eigen::Array3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Array3d high = -low;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Array3d c = (cloud.xyz[i].array() / voxel_m).floor();
-    if (!c.allFinite()) throw InputError(name + ": non-finite coordinate at point " + std::to_string(i));
-    low = low.min(c);
-    high = high.max(c);
+  const auto [low, high] = VoxelBounds(cloud.xyz, voxel_m);
+  if (!low.allFinite() || !high.allFinite()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!VoxelOf(cloud.xyz[i], voxel_m).allFinite()) {
+        throw InputError(name + ": non-finite coordinate at point " + std::to_string(i));
+      }
+    }
   }
   if (((high - low) >= kMaxSpan).any()) {
     std::ostringstream s;
     s << name << ": the cloud spans more than 2^21 voxels of " << voxel_m << " m along an axis";
     throw InputError(s.str());
   }
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  // Left uninitialised (every entry written below): zeroing it first costs a serial pass.
+  const auto voxels = std::make_unique_for_overwrite<std::uint64_t[]>(n);
+  AdviseHugePages(voxels.get(), n * sizeof(std::uint64_t));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const Eigen::Array3d c = (cloud.xyz[i].array() / voxel_m).floor() - low;
-      keyed[i] = {static_cast<std::uint64_t>(c[0]) | static_cast<std::uint64_t>(c[1]) << 21 |
-                      static_cast<std::uint64_t>(c[2]) << 42,
-                  static_cast<std::uint32_t>(i)};
+      const Eigen::Array3d c = VoxelOf(cloud.xyz[i], voxel_m) - low;
+      voxels[i] = static_cast<std::uint64_t>(c[0]) | static_cast<std::uint64_t>(c[1]) << 21 |
+                  static_cast<std::uint64_t>(c[2]) << 42;
     }
   });
-  // Keys are unique (the index is in them): the sorted order is one, whatever the threads.
-  tbb::parallel_sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> begin;
+  const std::unique_ptr<Keyed[]> keyed = ByBucket(voxels.get(), n, begin);
+  std::vector<std::uint8_t> keep;
+  ReserveOnHugePages(keep, n);
+  keep.assign(n, 0);
+  // Each bucket alone: its voxels are nobody else's, and (voxel, index) pairs are unique, so the
+  // sorted order and the kept points are one whatever the threads.
+  tbb::parallel_for(std::size_t{0}, kBuckets, [&](std::size_t k) {
+    std::sort(keyed.get() + begin[k], keyed.get() + begin[k + 1]);
+    KeepNearestCentres(cloud, voxel_m, keyed.get() + begin[k], begin[k + 1] - begin[k], keep);
+  });
   std::vector<std::uint32_t> kept;
-  for (std::size_t begin = 0; begin < n;) {
-    std::size_t end = begin + 1;
-    while (end < n && keyed[end].first == keyed[begin].first) ++end;
-    const Eigen::Vector3d centre = ((cloud.xyz[keyed[begin].second].array() / voxel_m).floor() + 0.5).matrix() * voxel_m;
-    std::uint32_t best = keyed[begin].second;
-    double best_d2 = (cloud.xyz[best] - centre).squaredNorm();
-    for (std::size_t r = begin + 1; r < end; ++r) {  // in index order: strict < keeps the lower
-      const double d2 = (cloud.xyz[keyed[r].second] - centre).squaredNorm();
-      if (d2 < best_d2) {
-        best = keyed[r].second;
-        best_d2 = d2;
-      }
-    }
-    kept.push_back(best);
-    begin = end;
+  ReserveOnHugePages(kept, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i]) kept.push_back(static_cast<std::uint32_t>(i));
   }
-  std::sort(kept.begin(), kept.end());
 
   PointCloud out;
   out.crs_note = cloud.crs_note;

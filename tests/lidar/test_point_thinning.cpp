@@ -3,11 +3,16 @@
 // in tests/fusion/test_geometry_point_discs.cpp); ties, duplicates, empty and degenerate clouds,
 // and the bad values.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <random>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/point_thinning.hpp"
@@ -119,6 +124,72 @@ TEST(ThinToVoxels, BadValuesAreRefusedNamingTheSource) {
   far.xyz = {{0, 0, 0}, {30000, 0, 0}};
   EXPECT_NE(MessageOf(far, 0.01).find("2^21"), std::string::npos);
   EXPECT_EQ(ThinToVoxels(far, 0.1).size(), 2u);
+}
+
+// The rule itself, one point at a time: per voxel (floor of x / v per axis) the lowest squared
+// distance to the voxel's centre, the first such point on a tie; kept indices ascending.
+std::vector<std::size_t> ThinByDefinition(const PointCloud& c, double v) {
+  std::map<std::tuple<double, double, double>, std::pair<double, std::size_t>> best;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Eigen::Vector3d cell = (c.xyz[i] / v).array().floor().matrix();
+    const double d2 = (c.xyz[i] - (cell.array() + 0.5).matrix() * v).squaredNorm();
+    const auto key = std::make_tuple(cell.x(), cell.y(), cell.z());
+    const auto it = best.find(key);
+    if (it == best.end() || d2 < it->second.first) best[key] = {d2, i};
+  }
+  std::vector<std::size_t> kept;
+  for (const auto& [key, value] : best) kept.push_back(value.second);
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+TEST(ThinToVoxels, ABigCloudKeepsWhatTheRuleKeepsWhateverTheThreads) {
+  // 200 000 random points in a 4 x 4 x 2 m box, 1/8 m voxels (16 384 of them, ~12 points each,
+  // over every bucket of the grouping), and on purpose: exact duplicates of earlier points and
+  // pairs mirrored about a voxel centre (1/8 m and 1/32 m are exact in binary), both ties that
+  // keep the lower index. The index rides in gps_time_s.
+  constexpr double kVoxel = 0.125;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  PointCloud c;
+  for (int i = 0; i < 200000; ++i) c.xyz.emplace_back(u(rng), u(rng), 0.5 * u(rng));
+  for (int i = 0; i < 3000; ++i) c.xyz.push_back(c.xyz[static_cast<std::size_t>(i * 61)]);
+  for (int k = 0; k < 500; ++k) {
+    const Eigen::Vector3d centre = ((Eigen::Vector3d(u(rng), u(rng), 0.5 * u(rng)) / kVoxel).array().floor() + 0.5).matrix() * kVoxel;
+    c.xyz.push_back(centre + Eigen::Vector3d(1.0 / 32, 0, 0));
+    c.xyz.push_back(centre - Eigen::Vector3d(1.0 / 32, 0, 0));
+  }
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    c.gps_time_s.push_back(static_cast<double>(i));
+    c.las_class.push_back(static_cast<std::uint8_t>(i % 23));
+  }
+  const std::vector<std::size_t> want = ThinByDefinition(c, kVoxel);
+  ASSERT_GT(want.size(), 10000u);
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    tbb::task_arena arena(threads);
+    PointCloud thin;
+    arena.execute([&] { thin = ThinToVoxels(c, kVoxel); });
+    ASSERT_EQ(thin.size(), want.size());
+    for (std::size_t r = 0; r < want.size(); ++r) {
+      ASSERT_EQ(thin.gps_time_s[r], static_cast<double>(want[r])) << r;
+      ASSERT_EQ(thin.xyz[r], c.xyz[want[r]]) << r;
+      ASSERT_EQ(thin.las_class[r], c.las_class[want[r]]) << r;
+    }
+  }
+}
+
+TEST(ThinToVoxels, TheFirstNonFiniteCoordinateIsNamed) {
+  PointCloud c = PlaneGrid(500, 400, 0.01, 0, 0, 0);  // 200 000 points: many blocks
+  c.xyz[150000].x() = std::numeric_limits<double>::infinity();
+  c.xyz[70001].y() = std::numeric_limits<double>::quiet_NaN();
+  c.xyz[199999].z() = -std::numeric_limits<double>::infinity();
+  for (int threads : {1, 2}) {
+    tbb::task_arena arena(threads);
+    std::string m;
+    arena.execute([&] { m = MessageOf(c, 0.1); });
+    EXPECT_NE(m.find("non-finite coordinate at point 70001"), std::string::npos) << threads << ": " << m;
+  }
 }
 
 }  // namespace
