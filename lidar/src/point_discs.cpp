@@ -32,6 +32,7 @@
 #include <utility>
 
 #include "skydome/core/error.hpp"
+#include "skydome/core/huge_pages.hpp"
 #include "skydome/lidar/ray_scene.hpp"
 
 namespace skydome {
@@ -60,6 +61,12 @@ void PointDiscOptions::Check() const {
 }
 
 namespace {
+
+template <class T>
+void AssignOnHugePages(std::vector<T>& v, std::size_t n, const T& value) {
+  ReserveOnHugePages(v, n);
+  v.assign(n, value);
+}
 
 struct LocalShape {
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();
@@ -151,18 +158,41 @@ void AddThinChain(PointDiscs& out, const Eigen::Vector3d& p, const LineFit& line
   out.thin_discs += static_cast<std::size_t>(gaps) + 1;
 }
 
+/// Line fits of some of the points: fits[r] is point points[r]'s (ascending), or, with `all`,
+/// fits[i] is point i's. Only the points that may be thin get one: a fit per point of the cloud
+/// (72 bytes) would be most of the memory the discs touch.
+struct PointLines {
+  std::vector<std::uint32_t> points;
+  std::vector<LineFit> fits;
+  bool all = false;
+
+  /// Where the points from `i` on begin in `points` (for a walk in ascending order).
+  std::size_t CursorAt(std::size_t i) const {
+    return static_cast<std::size_t>(std::lower_bound(points.begin(), points.end(), i) - points.begin());
+  }
+  /// Point i's fit or nullptr; i ascending from the CursorAt that gave `cursor`.
+  const LineFit* Of(std::size_t i, std::size_t& cursor) const {
+    if (all) return i < fits.size() ? &fits[i] : nullptr;
+    while (cursor < points.size() && points[cursor] < i) ++cursor;
+    return cursor < points.size() && points[cursor] == i ? &fits[cursor] : nullptr;
+  }
+};
+
 /// Each candidate point's neighbourhood as a line, among the candidates only (the points that
 /// may be thin structures): a cable's nearest points in the whole cloud are the facades it hangs
 /// from, a post's the ground at its foot, and a line among them is not a line any more. Others
-/// get an invalid fit.
-std::vector<LineFit> LinesAmong(const PointCloud& cloud, const pcl::PointCloud<pcl::PointXYZ>& local,
-                                const std::vector<std::uint8_t>& candidate, int neighbours) {
-  std::vector<LineFit> fits(cloud.size());
-  std::vector<std::size_t> index;
+/// get no fit (fewer than 3 candidates: none gets one).
+PointLines LinesAmongCandidates(const PointCloud& cloud, const pcl::PointCloud<pcl::PointXYZ>& local, int neighbours) {
+  PointLines lines;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (candidate[i]) index.push_back(i);
+    if (MayBeThin(GeometryClassFromLasCode(cloud.las_class[i]))) lines.points.push_back(static_cast<std::uint32_t>(i));
   }
-  if (index.size() < 3) return fits;
+  const std::vector<std::uint32_t>& index = lines.points;
+  if (index.size() < 3) {
+    lines.points.clear();
+    return lines;
+  }
+  lines.fits.resize(index.size());
   auto subset = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   subset->resize(index.size());
   for (std::size_t j = 0; j < index.size(); ++j) (*subset)[j] = local[index[j]];
@@ -178,10 +208,10 @@ std::vector<LineFit> LinesAmong(const PointCloud& cloud, const pcl::PointCloud<p
       tree.nearestKSearch((*subset)[j], k, found, sq_distances);
       members.clear();
       for (const auto f : found) members.push_back(index[static_cast<std::size_t>(f)]);
-      fits[index[j]] = FitLine(cloud.xyz, members);
+      lines.fits[j] = FitLine(cloud.xyz, members);
     }
   });
-  return fits;
+  return lines;
 }
 
 std::size_t FirstNonFinite(const std::vector<Eigen::Vector3d>& xyz) {
@@ -225,7 +255,9 @@ std::uint64_t SpreadBits21(std::uint64_t v) {
 std::vector<std::uint32_t> MortonOrder(const std::vector<Eigen::Vector3d>& xyz, const Eigen::AlignedBox3d& box) {
   const Eigen::Vector3d size = box.sizes().cwiseMax(1e-9);
   const Eigen::Vector3d steps = Eigen::Vector3d::Constant(double((1 << 21) - 1)).cwiseQuotient(size);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(xyz.size());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  ReserveOnHugePages(keyed, xyz.size());
+  keyed.resize(xyz.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, xyz.size(), 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       const Eigen::Vector3d c = (xyz[i] - box.min()).cwiseProduct(steps);
@@ -235,7 +267,9 @@ std::vector<std::uint32_t> MortonOrder(const std::vector<Eigen::Vector3d>& xyz, 
     }
   });
   tbb::parallel_sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(xyz.size());
+  std::vector<std::uint32_t> order;
+  ReserveOnHugePages(order, xyz.size());
+  order.resize(xyz.size());
   for (std::size_t r = 0; r < keyed.size(); ++r) order[r] = keyed[r].second;
   return order;
 }
@@ -288,6 +322,97 @@ std::vector<std::uint8_t> ReachedPoints(const PointCloud& cloud, const PointDisc
   return reached;
 }
 
+/// The points' classes and discs from [begin, end): per point into `out` by index, the disc
+/// lists and the counts into `part` (appended in point order).
+void ClassifyBlock(const PointCloud& cloud, const PointDiscOptions& options, bool classes_given,
+                   const std::vector<LocalShape>& shapes, const PointLines& lines,
+                   const std::vector<std::uint8_t>& reached, std::size_t begin, std::size_t end, PointDiscs& out,
+                   PointDiscs& part) {
+  std::size_t cursor = lines.CursorAt(begin);
+  for (std::size_t i = begin; i < end; ++i) {
+    const LocalShape& s = shapes[i];
+    GeometryClass cls = GeometryClass::kUnknown;
+    if (classes_given) {
+      cls = GeometryClassFromLasCode(cloud.las_class[i]);
+    } else if (s.valid && s.scattering >= options.vegetation_min_scattering) {
+      cls = GeometryClass::kVegetation;
+      ++part.vegetation_from_shape;
+    }
+    const LineFit* line = lines.Of(i, cursor);
+    if (!reached.empty() && reached[i] == 0) {
+      out.classes[i] = cls;
+      ++part.unreached_points;
+      continue;
+    }
+    double radius = std::clamp(options.radius_factor * out.spacing_m[i], options.min_radius_m,
+                               options.max_radius_m);
+    if (cls == GeometryClass::kVegetation) radius = std::min(radius, options.vegetation_max_radius_m);
+    radius = std::max(radius, options.min_radius_m);
+    out.curvature[i] = s.curvature;
+    out.classes[i] = cls;
+    if (line != nullptr && IsThin(*line, cls, options)) {
+      const double across =
+          std::clamp(options.thin_radius_factor * line->across_sigma_m, options.min_radius_m, radius);
+      out.radius_m[i] = static_cast<float>(across);
+      out.thin[i] = 1;
+      ++part.thin_points;
+      AddThinChain(part, cloud.xyz[i], *line, radius, across, cls);
+      continue;
+    }
+    out.radius_m[i] = static_cast<float>(radius);
+    const bool planar = s.valid && cls != GeometryClass::kVegetation &&
+                        s.curvature <= options.max_planar_curvature && s.spread >= options.min_planar_spread;
+    if (planar) {
+      part.oriented_centres_enu.push_back(cloud.xyz[i]);
+      part.oriented_radii_m.push_back(out.radius_m[i]);
+      part.oriented_normals.push_back(s.normal);
+      part.oriented_classes.push_back(cls);
+    } else {
+      part.facing_centres_enu.push_back(cloud.xyz[i]);
+      part.facing_radii_m.push_back(out.radius_m[i]);
+      part.facing_classes.push_back(cls);
+    }
+  }
+}
+
+template <class T>
+void AppendAll(std::vector<T>& to, const std::vector<PointDiscs>& parts, std::vector<T> PointDiscs::*list) {
+  std::size_t total = to.size();
+  for (const PointDiscs& p : parts) total += (p.*list).size();
+  if (to.empty()) ReserveOnHugePages(to, total);
+  for (const PointDiscs& p : parts) to.insert(to.end(), (p.*list).begin(), (p.*list).end());
+}
+
+/// ClassifyBlock over blocks of a fixed size, in parallel, and the blocks' lists joined in block
+/// order: the same lists as one loop over the points, whatever the threads.
+void ClassifyPoints(const PointCloud& cloud, const PointDiscOptions& options, bool classes_given,
+                    const std::vector<LocalShape>& shapes, const PointLines& lines,
+                    const std::vector<std::uint8_t>& reached, PointDiscs& out) {
+  constexpr std::size_t kBlock = 32768;
+  const std::size_t n = cloud.size();
+  std::vector<PointDiscs> parts((n + kBlock - 1) / kBlock);
+  tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t b) {
+    ClassifyBlock(cloud, options, classes_given, shapes, lines, reached, b * kBlock, std::min(n, (b + 1) * kBlock),
+                  out, parts[b]);
+  });
+  AppendAll(out.oriented_centres_enu, parts, &PointDiscs::oriented_centres_enu);
+  AppendAll(out.oriented_radii_m, parts, &PointDiscs::oriented_radii_m);
+  AppendAll(out.oriented_normals, parts, &PointDiscs::oriented_normals);
+  AppendAll(out.oriented_classes, parts, &PointDiscs::oriented_classes);
+  AppendAll(out.facing_centres_enu, parts, &PointDiscs::facing_centres_enu);
+  AppendAll(out.facing_radii_m, parts, &PointDiscs::facing_radii_m);
+  AppendAll(out.facing_classes, parts, &PointDiscs::facing_classes);
+  AppendAll(out.thin_centres_enu, parts, &PointDiscs::thin_centres_enu);
+  AppendAll(out.thin_radii_m, parts, &PointDiscs::thin_radii_m);
+  AppendAll(out.thin_classes, parts, &PointDiscs::thin_classes);
+  for (const PointDiscs& p : parts) {
+    out.vegetation_from_shape += p.vegetation_from_shape;
+    out.unreached_points += p.unreached_points;
+    out.thin_points += p.thin_points;
+    out.thin_discs += p.thin_discs;
+  }
+}
+
 }  // namespace
 
 bool CastRays::CanReach(const Eigen::Vector3d& p_enu, double extent_m) const {
@@ -318,17 +443,18 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
       cast != nullptr && classes_given ? ReachedPoints(cloud, options, *cast) : std::vector<std::uint8_t>{};
   const auto is_reached = [&](std::size_t i) { return reached.empty() || reached[i] != 0; };
   PointDiscs out;
-  out.spacing_m.assign(n, 0.0f);
-  out.radius_m.assign(n, static_cast<float>(options.min_radius_m));
-  out.curvature.assign(n, 1.0f / 3.0f);
-  out.classes.assign(n, GeometryClass::kUnknown);
-  out.thin.assign(n, 0);
+  AssignOnHugePages(out.spacing_m, n, 0.0f);
+  AssignOnHugePages(out.radius_m, n, static_cast<float>(options.min_radius_m));
+  AssignOnHugePages(out.curvature, n, 1.0f / 3.0f);
+  AssignOnHugePages(out.classes, n, GeometryClass::kUnknown);
+  AssignOnHugePages(out.thin, n, std::uint8_t{0});
   if (n == 0) return out;
 
   // Float coordinates relative to the centre of the bounds (PCL works in float).
   const Eigen::AlignedBox3d box = BoundsOf(cloud.xyz);
   const Eigen::Vector3d centre = box.center();
   auto pcl_cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  ReserveOnHugePages(pcl_cloud->points, n);
   pcl_cloud->resize(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -337,21 +463,31 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
     }
   });
 
-  std::vector<LocalShape> shapes(n);
+  std::vector<LocalShape> shapes;
+  AssignOnHugePages(shapes, n, LocalShape{});
   // Lines of the thin-structure rule: without classes every point may be thin, and its
   // neighbours among all points are those of the search below.
-  std::vector<LineFit> lines;
-  const bool lines_of_all = options.thin_structures && !classes_given && n >= 3;
-  if (lines_of_all) lines.resize(n);
+  PointLines lines;
+  lines.all = options.thin_structures && !classes_given && n >= 3;
+  if (lines.all) {
+    ReserveOnHugePages(lines.fits, n);
+    lines.fits.resize(n);
+  }
   if (n >= 3) {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     tree.setSortedResults(true);
     std::vector<std::uint32_t> query_order;
-    // The tree (one thread in FLANN) and the query order at once.
+    // The tree (one thread in FLANN), the query order and, with LAS classes, the lines among
+    // the points that may be thin (a second search, in a tree of its own) at once.
     tbb::parallel_invoke([&] { tree.setInputCloud(pcl_cloud); },
                          [&] {
                            query_order = MortonOrder(cloud.xyz, box);
                            if (!reached.empty()) std::erase_if(query_order, [&](std::uint32_t i) { return !reached[i]; });
+                         },
+                         [&] {
+                           if (options.thin_structures && classes_given) {
+                             lines = LinesAmongCandidates(cloud, *pcl_cloud, options.normal_neighbours);
+                           }
                          });
     const int k_spacing = std::min<int>(options.spacing_neighbours, static_cast<int>(n) - 1);
     const int k_query = std::max(k_spacing + 1, std::min<int>(options.normal_neighbours, static_cast<int>(n)));
@@ -374,62 +510,14 @@ PointDiscs MakePointDiscs(const PointCloud& cloud, const PointDiscOptions& optio
           indices.resize(options.normal_neighbours);
         }
         shapes[i] = ShapeOf(*pcl_cloud, indices);
-        if (lines_of_all) {
+        if (lines.all) {
           members.assign(indices.begin(), indices.end());
-          lines[i] = FitLine(cloud.xyz, members);
+          lines.fits[i] = FitLine(cloud.xyz, members);
         }
       }
     });
   }
-  // With LAS classes, lines among the points that may be thin only (a second search).
-  if (options.thin_structures && classes_given && n >= 3) {
-    std::vector<std::uint8_t> candidate(n, 0);
-    for (std::size_t i = 0; i < n; ++i) candidate[i] = MayBeThin(GeometryClassFromLasCode(cloud.las_class[i])) ? 1 : 0;
-    lines = LinesAmong(cloud, *pcl_cloud, candidate, options.normal_neighbours);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const LocalShape& s = shapes[i];
-    GeometryClass cls = GeometryClass::kUnknown;
-    if (classes_given) {
-      cls = GeometryClassFromLasCode(cloud.las_class[i]);
-    } else if (s.valid && s.scattering >= options.vegetation_min_scattering) {
-      cls = GeometryClass::kVegetation;
-      ++out.vegetation_from_shape;
-    }
-    if (!is_reached(i)) {
-      out.classes[i] = cls;
-      ++out.unreached_points;
-      continue;
-    }
-    double radius = std::clamp(options.radius_factor * out.spacing_m[i], options.min_radius_m,
-                               options.max_radius_m);
-    if (cls == GeometryClass::kVegetation) radius = std::min(radius, options.vegetation_max_radius_m);
-    radius = std::max(radius, options.min_radius_m);
-    out.curvature[i] = s.curvature;
-    out.classes[i] = cls;
-    if (!lines.empty() && IsThin(lines[i], cls, options)) {
-      const double across =
-          std::clamp(options.thin_radius_factor * lines[i].across_sigma_m, options.min_radius_m, radius);
-      out.radius_m[i] = static_cast<float>(across);
-      out.thin[i] = 1;
-      ++out.thin_points;
-      AddThinChain(out, cloud.xyz[i], lines[i], radius, across, cls);
-      continue;
-    }
-    out.radius_m[i] = static_cast<float>(radius);
-    const bool planar = s.valid && cls != GeometryClass::kVegetation &&
-                        s.curvature <= options.max_planar_curvature && s.spread >= options.min_planar_spread;
-    if (planar) {
-      out.oriented_centres_enu.push_back(cloud.xyz[i]);
-      out.oriented_radii_m.push_back(out.radius_m[i]);
-      out.oriented_normals.push_back(s.normal);
-      out.oriented_classes.push_back(cls);
-    } else {
-      out.facing_centres_enu.push_back(cloud.xyz[i]);
-      out.facing_radii_m.push_back(out.radius_m[i]);
-      out.facing_classes.push_back(cls);
-    }
-  }
+  ClassifyPoints(cloud, options, classes_given, shapes, lines, reached, out);
   std::vector<float> sorted;
   sorted.reserve(n - out.unreached_points);
   for (std::size_t i = 0; i < n; ++i) {
