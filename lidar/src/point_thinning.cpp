@@ -62,11 +62,10 @@ std::pair<Eigen::Array3d, Eigen::Array3d> VoxelBounds(const std::vector<Eigen::V
 struct Keyed {
   std::uint64_t voxel;
   std::uint32_t index;
-  bool operator<(const Keyed& o) const { return voxel != o.voxel ? voxel < o.voxel : index < o.index; }
 };
 
-// Voxels spread over buckets by a hash of their key, each bucket sorted alone: every point of a
-// voxel lands in the same bucket, and a bucket of ~10^4 points sorts in cache.
+// Voxels spread over buckets by a hash of their key, each bucket grouped alone: every point of a
+// voxel lands in the same bucket, and a bucket of ~10^4 points is grouped in cache.
 constexpr int kBucketBits = 8;
 constexpr std::size_t kBuckets = std::size_t{1} << kBucketBits;
 constexpr std::size_t kScatterBlock = 65536;  // fixed, so the scatter is one whatever the threads
@@ -104,25 +103,39 @@ std::unique_ptr<Keyed[]> ByBucket(const std::uint64_t* voxels, std::size_t n, st
   return keyed;
 }
 
-/// Marks in `keep` the point of each voxel in keyed[begin, end) (sorted) nearest its centre;
-/// ties keep the lower index (the group is in index order, strict < keeps the first).
+/// Marks in `keep` the point of each voxel among keyed[0, count) nearest the voxel's centre, ties
+/// the lower index: the points come in index order (ByBucket keeps it) and a strict < keeps the
+/// first, as a pass over each voxel's points in index order does. The bucket's voxels in an
+/// open-addressing table, which stays in cache, instead of sorting its points.
 void KeepNearestCentres(const PointCloud& cloud, double voxel_m, const Keyed* keyed, std::size_t count,
                         std::vector<std::uint8_t>& keep) {
-  for (std::size_t first = 0; first < count;) {
-    std::size_t end = first + 1;
-    while (end < count && keyed[end].voxel == keyed[first].voxel) ++end;
-    const Eigen::Vector3d centre = ((VoxelOf(cloud.xyz[keyed[first].index], voxel_m) + 0.5).matrix() * voxel_m);
-    std::uint32_t best = keyed[first].index;
-    double best_d2 = (cloud.xyz[best] - centre).squaredNorm();
-    for (std::size_t r = first + 1; r < end; ++r) {
-      const double d2 = (cloud.xyz[keyed[r].index] - centre).squaredNorm();
-      if (d2 < best_d2) {
-        best = keyed[r].index;
-        best_d2 = d2;
-      }
+  constexpr std::uint32_t kEmpty = UINT32_MAX;
+  struct Slot {
+    std::uint64_t voxel = 0;
+    std::uint32_t best = kEmpty;
+    double best_d2 = 0;
+  };
+  int bits = 4;
+  while ((std::size_t{1} << bits) < 2 * count) ++bits;
+  std::vector<Slot> table(std::size_t{1} << bits);
+  const std::size_t mask = table.size() - 1;
+  for (std::size_t r = 0; r < count; ++r) {
+    const Keyed& k = keyed[r];
+    const Eigen::Vector3d& p = cloud.xyz[k.index];
+    // Another multiplier than BucketOf's: the bucket's voxels share that hash's top bits.
+    std::size_t at = static_cast<std::size_t>((k.voxel * 0xD6E8FEB86659FD93ull) >> (64 - bits));
+    while (table[at].best != kEmpty && table[at].voxel != k.voxel) at = (at + 1) & mask;
+    const double d2 = (p - ((VoxelOf(p, voxel_m) + 0.5).matrix() * voxel_m)).squaredNorm();
+    Slot& slot = table[at];
+    if (slot.best == kEmpty) {
+      slot = {k.voxel, k.index, d2};
+    } else if (d2 < slot.best_d2) {
+      slot.best = k.index;
+      slot.best_d2 = d2;
     }
-    keep[best] = 1;
-    first = end;
+  }
+  for (const Slot& slot : table) {
+    if (slot.best != kEmpty) keep[slot.best] = 1;
   }
 }
 
@@ -168,10 +181,9 @@ PointCloud ThinToVoxels(const PointCloud& cloud, double voxel_m, std::string_vie
   std::vector<std::uint8_t> keep;
   ReserveOnHugePages(keep, n);
   keep.assign(n, 0);
-  // Each bucket alone: its voxels are nobody else's, and (voxel, index) pairs are unique, so the
-  // sorted order and the kept points are one whatever the threads.
+  // Each bucket alone: its voxels are nobody else's, so the kept points are one whatever the
+  // threads.
   tbb::parallel_for(std::size_t{0}, kBuckets, [&](std::size_t k) {
-    std::sort(keyed.get() + begin[k], keyed.get() + begin[k + 1]);
     KeepNearestCentres(cloud, voxel_m, keyed.get() + begin[k], begin[k + 1] - begin[k], keep);
   });
   std::vector<std::uint32_t> kept;
