@@ -24,6 +24,9 @@ struct RunArgs {
   std::optional<int> pixel_stride_px;
   std::optional<int> fit_max_per_cell;
   std::string fit_starts;
+  std::optional<int> selection_folds;
+  std::optional<double> min_covered_share;
+  std::string selection_holdout;
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
   std::optional<double> lidar_voxel_m;
@@ -62,6 +65,14 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
       throw InputError("--fit-starts '" + a.fit_starts + "' is not one of: all, clear");
     }
     o.fit_all_starts = a.fit_starts == "all";
+  }
+  if (a.selection_folds) o.selection_folds = *a.selection_folds;
+  if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
+  if (!a.selection_holdout.empty()) {
+    if (a.selection_holdout != "sample" && a.selection_holdout != "cell") {
+      throw InputError("--selection-holdout '" + a.selection_holdout + "' is not one of: sample, cell");
+    }
+    o.selection_by_cell = a.selection_holdout == "cell";
   }
   if (a.rays_per_pixel) o.rays_per_pixel = *a.rays_per_pixel;
   if (a.coarse_step_px) o.coarse_step_px = *a.coarse_step_px;
@@ -116,6 +127,16 @@ void AddRunCommand(CLI::App& app) {
                   "Fit samples kept per equal-area dome cell (512 cells), 1..4096 (balanced 16)");
   cmd->add_option("--fit-starts", args->fit_starts,
                   "Perez starts: all (16) or clear (4: default-clear, CIE 11-13); balanced all");
+  cmd->add_option("--selection-folds", args->selection_folds,
+                  "Model selection scored on 1 split (a quarter of the fit samples held back) or "
+                  "on 4 folds (every sample held back once); balanced 1");
+  cmd->add_option("--selection-holdout", args->selection_holdout,
+                  "Model selection holds back single samples (sample, default) or whole dome "
+                  "cells (cell)");
+  cmd->add_option("--min-covered-share", args->min_covered_share,
+                  "A dome pixel is observed when the images cover at least this share of its solid "
+                  "angle, else filled from the model; 0..1, 0 = the older rule (5 % of the median "
+                  "weight); default 0.25");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,

@@ -95,6 +95,9 @@ void ReconstructOptions::Check() const {
   if (fit_max_per_cell < 1 || fit_max_per_cell > 4096) {
     throw InputError("--fit-per-cell " + std::to_string(fit_max_per_cell) + " is outside 1..4096");
   }
+  if (selection_folds != 1 && selection_folds != 4) {
+    throw InputError("--selection-folds " + std::to_string(selection_folds) + " is not one of: 1, 4");
+  }
   if (rays_per_pixel != 1 && rays_per_pixel != 4 && rays_per_pixel != 9) {
     throw InputError("--rays-per-pixel " + std::to_string(rays_per_pixel) + " is not one of: 1, 4, 9");
   }
@@ -118,6 +121,9 @@ void ReconstructOptions::Check() const {
   if (min_fit_cells < 1) throw InputError("min_fit_cells must be >= 1");
   if (!std::isfinite(min_blue_share) || min_blue_share < 0 || min_blue_share > 1) {
     throw InputError("min_blue_share must be in [0, 1]");
+  }
+  if (!std::isfinite(min_covered_share) || min_covered_share < 0 || min_covered_share > 1) {
+    throw InputError("min_covered_share must be in [0, 1]");
   }
   if (!std::isfinite(blend_width_deg) || blend_width_deg < 0 || blend_width_deg > 45) {
     throw InputError("blend_width_deg must be in [0, 45]");

@@ -86,6 +86,9 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
              o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample), {}};
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
   r.knobs.unknown_growth = o.unknown_growth;
+  r.knobs.selection_folds = o.selection_folds;
+  r.knobs.selection_by_cell = o.selection_by_cell;
+  r.knobs.min_covered_share = o.min_covered_share;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -470,6 +473,7 @@ class Pipeline {
     Stage stage("aggregate", report_, progress_);
     HoleFillingOptions filling;
     filling.blend_width_deg = o_.blend_width_deg;
+    filling.min_covered_share = o_.min_covered_share;
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);

@@ -154,6 +154,8 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.perez.num_threads = std::max(1, options.threads);
   selection_options.min_blue_share = 0;  // the caller's gate has decided
   selection_options.try_perez = offer_perez;
+  selection_options.cross_validate = options.selection_folds > 1;
+  selection_options.holdout_by_cell = options.selection_by_cell;
   try {
     const ModelSelectionResult selection = SelectSkyModel(
         sky, offer_perez ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);

@@ -28,7 +28,26 @@ struct BadModelValue {
   Eigen::Vector3d v;
 };
 
-// Observed: summed weight above min_relative_coverage x the median of the positive sky weights.
+// Observed by the share of each pixel's own solid angle the splats cover: unlike a share of the
+// median weight, it does not depend on the pixel's latitude (the lat-long pixels shrink as
+// cos(elevation)) nor on how many images overlap elsewhere on the dome.
+std::vector<char> CoveredMask(const DomeAccumulator& acc, const std::vector<double>& weights, double min_share) {
+  const DomeGrid& g = acc.grid();
+  std::vector<char> observed(weights.size(), 0);
+  for (int y = 0; y <= LastSkyRow(g); ++y) {
+    // Columns 0 and W-1 each stand for half a pixel but report the pair's summed weight: an
+    // inner column's solid angle is the whole pixel's.
+    const double pixel_sr = g.PixelSolidAngleSr(1, y);
+    for (int x = 0; x < g.width_px; ++x) {
+      const std::size_t i = std::size_t(y) * g.width_px + x;
+      observed[i] = weights[i] > 0 && weights[i] >= min_share * pixel_sr;
+    }
+  }
+  return observed;
+}
+
+// Observed: summed weight above min_relative_coverage x the median of the positive sky weights,
+// or, with min_covered_share set, CoveredMask.
 std::vector<char> ObservedMask(const DomeAccumulator& acc, const HoleFillingOptions& o) {
   const DomeGrid& g = acc.grid();
   const int last = LastSkyRow(g);
@@ -43,6 +62,7 @@ std::vector<char> ObservedMask(const DomeAccumulator& acc, const HoleFillingOpti
   }
   std::vector<char> observed(weights.size(), 0);
   if (positive.empty()) return observed;
+  if (o.min_covered_share > 0) return CoveredMask(acc, weights, o.min_covered_share);
   const auto mid = positive.begin() + positive.size() / 2;
   std::nth_element(positive.begin(), mid, positive.end());
   const double threshold = o.min_relative_coverage * *mid;
@@ -185,6 +205,10 @@ class Filler {
 }  // namespace
 
 void HoleFillingOptions::Check() const {
+  if (!std::isfinite(min_covered_share) || min_covered_share < 0) {
+    throw InputError("HoleFillingOptions: min_covered_share must be finite and >= 0, got " +
+                     std::to_string(min_covered_share));
+  }
   if (!std::isfinite(min_relative_coverage) || min_relative_coverage < 0) {
     throw InputError("HoleFillingOptions: min_relative_coverage must be finite and >= 0, got " +
                      std::to_string(min_relative_coverage));

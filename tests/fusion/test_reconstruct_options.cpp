@@ -93,6 +93,32 @@ TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
   }
 }
 
+TEST(Presets, EveryPresetFillsRimPixelsAndScoresOneSplit) {
+  for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
+    const ReconstructOptions o = ReconstructOptions::FromPreset(p);
+    EXPECT_EQ(o.min_covered_share, 0.25) << ToString(p);
+    EXPECT_EQ(o.selection_folds, 1) << ToString(p);
+    EXPECT_FALSE(o.selection_by_cell) << ToString(p);
+  }
+}
+
+TEST(ReconstructOptionsCheck, SelectionFoldsAndCoveredShareListTheValidValues) {
+  ReconstructOptions o;
+  o.selection_folds = 2;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--selection-folds 2 is not one of: 1, 4"), std::string::npos);
+  o.selection_folds = 4;
+  EXPECT_NO_THROW(o.Check());
+  o = {};
+  for (double bad : {-0.01, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
+    o.min_covered_share = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("min_covered_share"), std::string::npos) << bad;
+  }
+  for (double ok : {0.0, 0.5, 1.0}) {
+    o.min_covered_share = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
+}
+
 TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
   ReconstructOptions o;
   o.rays_per_pixel = 2;

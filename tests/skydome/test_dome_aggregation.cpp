@@ -465,6 +465,61 @@ TEST(FillHolesFromModel, ZeroModelFillsWithoutNaN) {
   }
 }
 
+// The solid angle of an inner pixel of row y, written here from CONTRACT.md's grid (latitude
+// pi/2 - pi y / (H-1), columns 2 pi / (W-1) apart) and docs/dome_grid.md's quadrature:
+// cos(lat) dlon 2 tan(dlat / 2).
+double RowPixelSr(const DomeGrid& g, int y) {
+  const double dlat = kPi / (g.height_px - 1), dlon = 2 * kPi / (g.width_px - 1);
+  return std::cos(kPi / 2 - y * dlat) * dlon * 2 * std::tan(dlat / 2);
+}
+
+// One sample at a pixel's centre lands on that pixel alone (SampleAtAPixelCentreLandsOnThatPixelOnly),
+// so its weight is the pixel's covered share times the pixel's solid angle.
+void Cover(DomeAccumulator& acc, int x, int y, double share, const Eigen::Vector3f& rgb) {
+  const DomeGrid& g = acc.grid();
+  acc.Add(Sample(g.DirectionEnu(x, y), rgb, static_cast<float>(share * RowPixelSr(g, y))));
+}
+
+TEST(FillHolesFromModel, CoveredShareDecidesWhatIsObservedAtEveryLatitude) {
+  const DomeGrid g = DomeGrid::FromHeight(128);
+  const Eigen::Vector3f seen(5, 6, 7);
+  const Eigen::Vector3d model(1, 2, 3);
+  DomeAccumulator acc(g);
+  const int horizon_row = LastSkyRow(g), zenith_row = 1, mid_row = 30;
+  // The horizon row seen whole, once: its weight sets the median.
+  int horizon_pixels = 0;  // every other one, off the meridian columns 0 and W-1
+  for (int x = 2; x < g.width_px - 2; x += 2, ++horizon_pixels) Cover(acc, x, horizon_row, 1.0, seen);
+  Cover(acc, 11, zenith_row, 1.0, seen);   // seen whole, but its pixel is 1/40 of a horizon pixel
+  Cover(acc, 21, mid_row, 0.3, seen);      // more than a quarter seen
+  Cover(acc, 41, mid_row, 0.2, seen);      // a rim pixel: less than a quarter
+  HoleFillingOptions o;
+  o.blend_width_deg = 0;  // observed pixels keep their mean, holes get the model: exact values
+  o.min_covered_share = 0.25;
+  const AggregatedDome covered = FillHolesFromModel(acc, Constant(model), o);
+  const auto near = [](const Eigen::Vector3f& a, const Eigen::Vector3f& b) { return (a - b).norm() < 1e-5f; };
+  EXPECT_EQ(covered.observed_pixels, std::size_t(horizon_pixels + 2));
+  EXPECT_TRUE(near(covered.dome.At(11, zenith_row), seen));
+  EXPECT_TRUE(near(covered.dome.At(21, mid_row), seen));
+  EXPECT_TRUE(near(covered.dome.At(41, mid_row), model.cast<float>()));
+  EXPECT_TRUE(near(covered.dome.At(10, horizon_row), seen));
+  EXPECT_TRUE(near(covered.dome.At(11, horizon_row), model.cast<float>()));
+  // The older rule, 5 % of the median weight, drops the whole pixel near the zenith (cos 88.6 deg:
+  // 0.025 of a horizon pixel's weight) and keeps the rim pixel.
+  o.min_covered_share = 0;
+  const AggregatedDome by_median = FillHolesFromModel(acc, Constant(model), o);
+  ASSERT_LT(RowPixelSr(g, zenith_row), 0.05 * RowPixelSr(g, horizon_row));
+  EXPECT_EQ(by_median.observed_pixels, std::size_t(horizon_pixels + 2));
+  EXPECT_TRUE(near(by_median.dome.At(11, zenith_row), model.cast<float>()));
+  EXPECT_TRUE(near(by_median.dome.At(41, mid_row), seen));
+  // Coverage is the summed weight either way (the contract's coverage.exr).
+  EXPECT_NEAR(covered.coverage[std::size_t(mid_row) * g.width_px + 41], 0.2 * RowPixelSr(g, mid_row), 1e-9);
+  EXPECT_EQ(covered.coverage, by_median.coverage);
+  o.min_covered_share = -0.1;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("min_covered_share"), std::string::npos);
+  o.min_covered_share = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(o.Check(), InputError);
+}
+
 TEST(FillHolesFromModel, BadModelOrOptionsThrowInputError) {
   const DomeGrid g = DomeGrid::FromHeight(16);
   const DomeAccumulator acc(g);

@@ -60,6 +60,13 @@ struct ReconstructOptions {
   /// Perez starts: all 16 (the CIE skies and a clear one) when true, else only "default-clear"
   /// and the CIE clear skies 11-13. balanced true (fast false, accurate true).
   bool fit_all_starts = true;
+  /// The model selection's held-back scoring (ModelSelectionOptions): over this many folds,
+  /// every fit sample held back once (1: one split, a quarter held back; else 4, the selection's
+  /// holdout_every). 1 or 4. balanced 1 (fast 1, accurate 1).
+  int selection_folds = 1;
+  /// Hold back whole dome cells rather than single samples (ModelSelectionOptions::holdout_by_cell).
+  /// Default false in every preset.
+  bool selection_by_cell = false;
 
   // What the geometry labels of fused masks cast (docs/performance.md: each saving has a switch
   // so that what it saves and costs can be measured).
@@ -109,6 +116,12 @@ struct ReconstructOptions {
   /// The veil offset of an affected image is estimated and applied only with at least this many
   /// blue-sky samples in it (the mean of a few pixels is noise). Default 50.
   int min_veil_samples = 50;
+  /// A dome pixel counts as observed when the images' samples cover at least this share of its
+  /// solid angle (HoleFillingOptions::min_covered_share); below, it is filled from the model like
+  /// a hole. 0..1; 0 is the older rule (5 % of the median weight). Default 0.25 in every preset:
+  /// the rim pixels were what made accurate's dome worse than fast's on the noisy development
+  /// segments (docs/performance.md, "Accurate against the others, session 9").
+  double min_covered_share = 0.25;
   /// Hole filling: width of the blend at the edge of the observed sky, deg. Default 5.
   double blend_width_deg = 5.0;
 

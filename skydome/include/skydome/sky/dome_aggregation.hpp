@@ -56,6 +56,14 @@ struct HoleFillingOptions {
   /// A pixel counts as observed when its summed weight exceeds this share of the median summed
   /// weight of the observed pixels (so one stray splat corner does not count). Default 0.05.
   double min_relative_coverage = 0.05;
+  /// When > 0, replaces min_relative_coverage: a pixel counts as observed when its summed weight
+  /// (sr: the samples' solid angles) is at least this share of the pixel's own solid angle, i.e.
+  /// the images cover at least that share of it (one image seen through it whole: 1). A pixel at
+  /// the rim of an image's sky, fed by a few splat corners, is then a hole filled from the model
+  /// pulled to its observed neighbours. Default 0 (off); the run uses 0.25
+  /// (ReconstructOptions::min_covered_share, docs/performance.md "Accurate against the others,
+  /// session 9").
+  double min_covered_share = 0.0;
   /// Angular width (degrees) of the band around the observed sky over which the filled model is
   /// pulled towards the observations (and, inside the observed area, over which observation and
   /// model are blended), so that no step shows at the edge. Default 5 deg.
