@@ -136,7 +136,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--min-covered-share", args->min_covered_share,
                   "A dome pixel is observed when the images cover at least this share of its solid "
                   "angle, else filled from the model; 0..1, 0 = the older rule (5 % of the median "
-                  "weight); default 0.25");
+                  "weight, the default)");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,

@@ -93,10 +93,10 @@ TEST(Presets, SavingsKnobsAreTheDocumentedOnes) {
   }
 }
 
-TEST(Presets, EveryPresetFillsRimPixelsAndScoresOneSplit) {
+TEST(Presets, EveryPresetKeepsTheMedianRuleAndScoresOneSplit) {
   for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
     const ReconstructOptions o = ReconstructOptions::FromPreset(p);
-    EXPECT_EQ(o.min_covered_share, 0.25) << ToString(p);
+    EXPECT_EQ(o.min_covered_share, 0.0) << ToString(p);
     EXPECT_EQ(o.selection_folds, 1) << ToString(p);
     EXPECT_FALSE(o.selection_by_cell) << ToString(p);
   }

@@ -118,10 +118,10 @@ struct ReconstructOptions {
   int min_veil_samples = 50;
   /// A dome pixel counts as observed when the images' samples cover at least this share of its
   /// solid angle (HoleFillingOptions::min_covered_share); below, it is filled from the model like
-  /// a hole. 0..1; 0 is the older rule (5 % of the median weight). Default 0.25 in every preset:
-  /// the rim pixels were what made accurate's dome worse than fast's on the noisy development
-  /// segments (docs/performance.md, "Accurate against the others, session 9").
-  double min_covered_share = 0.25;
+  /// a hole. 0..1; 0 (default, every preset) is the older rule, 5 % of the median weight. 0.25
+  /// took accurate past fast on 3 more of the 23 development segments but gained nothing on the
+  /// held-out seeds (docs/performance.md, "Accurate against the others, session 9").
+  double min_covered_share = 0.0;
   /// Hole filling: width of the blend at the edge of the observed sky, deg. Default 5.
   double blend_width_deg = 5.0;
 

@@ -60,8 +60,8 @@ struct HoleFillingOptions {
   /// (sr: the samples' solid angles) is at least this share of the pixel's own solid angle, i.e.
   /// the images cover at least that share of it (one image seen through it whole: 1). A pixel at
   /// the rim of an image's sky, fed by a few splat corners, is then a hole filled from the model
-  /// pulled to its observed neighbours. Default 0 (off); the run uses 0.25
-  /// (ReconstructOptions::min_covered_share, docs/performance.md "Accurate against the others,
+  /// pulled to its observed neighbours. Default 0 (off), as in every preset of the run
+  /// (`skydome run --min-covered-share`; docs/performance.md "Accurate against the others,
   /// session 9").
   double min_covered_share = 0.0;
   /// Angular width (degrees) of the band around the observed sky over which the filled model is
