@@ -94,6 +94,9 @@ struct ReconstructOptions {
   /// smoothly are sky (FusionOptions::unknown_growth; docs/geometry_masks.md, "Sky grown into
   /// the unknown"). Default true in every preset; false leaves the unknown to the colour alone.
   bool unknown_growth = true;
+  /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
+  /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
+  bool city_bloom_needs_source = true;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).
