@@ -221,6 +221,15 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     }
   }
   SkyMask fused = colour;
+  // A colour failure overturned: cloud, or sky not measured for the bloom (its values carry a
+  // clipped neighbour's spill: sky, but not a measurement of it).
+  auto take_as_sky = [&](std::size_t i, MaskReason reason) {
+    const bool measured = reason != MaskReason::kBloom || options.open_sky_bloom == FusionOptions::Bloom::kSky;
+    fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
+    fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
+    ++local.made_sky;
+    local.made_sky_not_measured += measured ? 0 : 1;
+  };
   for (std::size_t i = 0; i < fused.labels.size(); ++i) {
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
     const bool colour_sky = IsSky(static_cast<MaskLabel>(colour.labels[i]));
@@ -240,12 +249,7 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
         ++local.city_only_vote_refused;
         continue;
       }
-      // The bloom's values carry a clipped neighbour's spill: sky, but not a measurement of it.
-      const bool measured = reason != MaskReason::kBloom || options.open_sky_bloom == FusionOptions::Bloom::kSky;
-      fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
-      fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
-      ++local.made_sky;
-      local.made_sky_not_measured += measured ? 0 : 1;
+      take_as_sky(i, reason);
     } else if (!morphology_admitted.empty() && morphology_admitted[i] != 0) {
       if (!holds.empty() && holds[i] == 0) {
         ++local.city_only_vote_refused;
@@ -274,13 +278,8 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
         roles, colour.width_px, colour.height_px, radiance, options.unknown_growth_max_step);
     for (std::size_t i = 0; i < grown.size(); ++i) {
       if (grown[i] == 0 || IsSky(static_cast<MaskLabel>(colour.labels[i]))) continue;
-      const bool measured = colour.reasons[i] != static_cast<std::uint8_t>(MaskReason::kBloom) ||
-                            options.open_sky_bloom == FusionOptions::Bloom::kSky;
-      fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
-      fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
-      ++local.made_sky;
+      take_as_sky(i, static_cast<MaskReason>(colour.reasons[i]));
       ++local.grown_into_unknown;
-      local.made_sky_not_measured += measured ? 0 : 1;
     }
   }
   fused.label_counts = {};

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_image_mask.hpp"
@@ -31,17 +32,21 @@ std::size_t PixelsWithRay(const ImageContext& context, double horizon_deg, bool 
   return n;
 }
 
-// Per pixel, the angle between its ray and the sun, degrees (180 where the camera has no ray);
-// empty where the sun is unknown.
-std::vector<float> SunAnglesDeg(const ImageContext& context) {
+// Per pixel, the angle between its ray and the sun, degrees (180 where the camera has no ray),
+// for the city-alone bloom rule; empty where the sun is unknown or the rule cannot apply (it is
+// off, or lidar is in the scene: no open sky is the city model's alone).
+std::vector<float> SunAnglesDeg(const ImageContext& context, const MaskSettings& settings) {
+  const FusionOptions::CityOnly& city_only = settings.fusion.city_only;
+  const bool rule_applies = city_only.on && city_only.bloom_needs_source && settings.geometry != nullptr &&
+                            settings.geometry->has_city && !settings.geometry->has_lidar;
   const Eigen::Vector3d& sun = context.sun_direction_enu;
-  if (!sun.allFinite()) return {};
+  if (!rule_applies || !sun.allFinite()) return {};
   const Eigen::Vector3f s = sun.normalized().cast<float>();
   std::vector<float> deg(context.rays_world.size(), 180.0f);
   for (std::size_t i = 0; i < deg.size(); ++i) {
     if (!context.ray_valid[i]) continue;
     const float c = std::clamp(context.rays_world[i].dot(s), -1.0f, 1.0f);
-    deg[i] = static_cast<float>(std::acos(c) * 180.0 / 3.14159265358979323846);
+    deg[i] = static_cast<float>(std::acos(c) * 180.0 / std::numbers::pi);
   }
   return deg;
 }
@@ -71,7 +76,7 @@ void FuseAgain(const ImageContext& context, const MaskSettings& settings, const 
                ImageMask& result) {
   CopyCastFacts(earlier, result);
   if (!earlier.geometry) return;  // no sky in view: the colour mask alone
-  const std::vector<float> sun_deg = SunAnglesDeg(context);
+  const std::vector<float> sun_deg = SunAnglesDeg(context, settings);
   FusedImageMask fused = FuseWithGeometryLabels(result.mask, context.radiance, *context.camera, *earlier.geometry,
                                                 FusionFor(settings, sun_deg));
   result.mask = std::move(fused.mask);
@@ -102,7 +107,7 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
       return;
     }
   }
-  const std::vector<float> sun_deg = SunAnglesDeg(context);
+  const std::vector<float> sun_deg = SunAnglesDeg(context, settings);
   FusedImageMask fused = ComputeFusedImageMask(result.mask, context.radiance, *settings.geometry,
                                                *context.camera, *context.image, options, FusionFor(settings, sun_deg),
                                                {context.rays_camera, context.ray_valid});
