@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "enu_grid.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/core/geodesy.hpp"
 
@@ -118,6 +119,13 @@ Eigen::Vector3d EnuFromCrs(const EnuFrame& frame, const Crs& crs, const Eigen::V
 
 void EnuFromCrs(const EnuFrame& frame, const Crs& crs, std::span<const Eigen::Vector3d> in,
                 double height_offset_m, std::vector<Eigen::Vector3d>& out) {
+  if (const auto grid = core_internal::EnuGrid::Build(frame, crs, in, height_offset_m)) {
+    out.resize(in.size());  // `in` may be `out`'s data: the same size, no reallocation
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, in.size(), 65536), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) out[i] = grid->Enu(in[i]);
+    });
+    return;
+  }
   out.resize(in.size());
   // Points are independent and written by index; the message names the first bad point, as
   // a serial loop would, whatever the threads.
