@@ -35,6 +35,7 @@ struct RunArgs {
   bool cast_skyless_images = false;
   bool discs_out_of_reach = false;
   bool no_unknown_growth = false;
+  bool no_growth_bloom = false;
   bool bloom_any_source = false;
   bool exact_miss_rules = false;
 };
@@ -83,6 +84,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.cast_skyless_images) o.cast_skyless_images = true;
   if (a.discs_out_of_reach) o.discs_out_of_reach = true;
   if (a.no_unknown_growth) o.unknown_growth = false;
+  if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
@@ -161,6 +163,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-unknown-growth", args->no_unknown_growth,
                 "Fused masks: leave the pixels the geometry cannot tell to the colour alone (off: "
                 "those plausibly sky and joined smoothly to the geometry's open sky are sky)");
+  cmd->add_flag("--no-growth-bloom", args->no_growth_bloom,
+                "Fused masks, lidar alone: keep the bloom out of the sky grown into the unknown (off: "
+                "bloom joined smoothly to the lidar's open sky is sky not measured)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare and what the model calls solid)");

@@ -261,26 +261,36 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     }
   }
   if (options.unknown_growth && !city_only) {
-    std::vector<fusion_internal::GrowthRole> roles(fused.labels.size(), fusion_internal::GrowthRole::kNone);
-    for (std::size_t i = 0; i < roles.size(); ++i) {
-      const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+    // The measured sky first, then the bloom from all of it: a path through the bloom would
+    // reach sky beyond it that the measured growth did not join (the bloom's values are a
+    // clipped neighbour's spill, not the sky's steps), and that would change the dome.
+    const auto unknown_candidate = [&](std::size_t i, bool bloom) {
       const auto reason = static_cast<MaskReason>(colour.reasons[i]);
-      if (g == GeometryLabel::kOpenSky && IsSky(static_cast<MaskLabel>(fused.labels[i]))) {
-        roles[i] = fusion_internal::GrowthRole::kSeed;
-      } else if (g == GeometryLabel::kUnknown &&
-                 (IsSky(static_cast<MaskLabel>(colour.labels[i])) ||
-                  (colour_failure(reason) && (reason != MaskReason::kBloom || options.unknown_growth_bloom) &&
-                   plausible_sky(i, reason)))) {
-        roles[i] = fusion_internal::GrowthRole::kCandidate;
+      if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kUnknown) return false;
+      if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) return true;
+      return colour_failure(reason) && (reason == MaskReason::kBloom) == bloom && plausible_sky(i, reason);
+    };
+    const auto grow = [&](bool bloom) {
+      std::vector<fusion_internal::GrowthRole> roles(fused.labels.size(), fusion_internal::GrowthRole::kNone);
+      for (std::size_t i = 0; i < roles.size(); ++i) {
+        const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+        const bool sky = IsSky(static_cast<MaskLabel>(fused.labels[i]));
+        if (sky && (g == GeometryLabel::kOpenSky || (bloom && fused.labels[i] != colour.labels[i]))) {
+          roles[i] = fusion_internal::GrowthRole::kSeed;
+        } else if (unknown_candidate(i, bloom)) {
+          roles[i] = fusion_internal::GrowthRole::kCandidate;
+        }
       }
-    }
-    const std::vector<std::uint8_t> grown = fusion_internal::GrowFromSeeds(
-        roles, colour.width_px, colour.height_px, radiance, options.unknown_growth_max_step);
-    for (std::size_t i = 0; i < grown.size(); ++i) {
-      if (grown[i] == 0 || IsSky(static_cast<MaskLabel>(colour.labels[i]))) continue;
-      take_as_sky(i, static_cast<MaskReason>(colour.reasons[i]));
-      ++local.grown_into_unknown;
-    }
+      const std::vector<std::uint8_t> grown = fusion_internal::GrowFromSeeds(
+          roles, colour.width_px, colour.height_px, radiance, options.unknown_growth_max_step);
+      for (std::size_t i = 0; i < grown.size(); ++i) {
+        if (grown[i] == 0 || IsSky(static_cast<MaskLabel>(fused.labels[i]))) continue;
+        take_as_sky(i, static_cast<MaskReason>(colour.reasons[i]));
+        ++local.grown_into_unknown;
+      }
+    };
+    grow(/*bloom=*/false);
+    if (options.unknown_growth_bloom) grow(/*bloom=*/true);
   }
   fused.label_counts = {};
   fused.reason_counts = {};

@@ -226,6 +226,10 @@ class Pipeline {
       return;
     }
     settings_.mask.geometry = &*geometry_;
+    // Bloom grown only from the lidar's open sky: a city model's may lie over a building it dropped.
+    settings_.mask.fusion.unknown_growth_bloom =
+        o_.unknown_growth && o_.unknown_growth_bloom && geometry_->has_lidar && !geometry_->has_city;
+    report_.knobs.unknown_growth_bloom = settings_.mask.fusion.unknown_growth_bloom;
     settings_.mask.geometry_labels.threads = 1;  // images already run in parallel
     report_.masks_used = ToString(MaskSource::kFused);
     report_.geometry.sources = ToString(o_.geometry);

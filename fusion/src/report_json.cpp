@@ -221,6 +221,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"cast_skyless_images", r.knobs.cast_skyless_images},
                  {"discs_out_of_reach", r.knobs.discs_out_of_reach},
                  {"unknown_growth", r.knobs.unknown_growth},
+                 {"unknown_growth_bloom", r.knobs.unknown_growth_bloom},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},
                  {"lidar_voxel_m", Number(r.knobs.lidar_voxel_m)},

@@ -141,6 +141,42 @@ TEST(SkyGrowth, ImplausiblePixelsAndTheBloomAreNotGrownInto) {
   EXPECT_FALSE(IsSkyAt(s.Fuse(), 1));
 }
 
+TEST(SkyGrowth, NoMeasuredSkyIsReachedThroughTheBloom) {
+  // One row: open sky, a bloom pixel, dark sky behind it (reached only through the bloom), then
+  // grey unknown sky joined to the open sky at the far end, a bloom pixel beside that and one
+  // more bloom pixel beyond: the bloom pass takes both bloom runs (each joined to the sky, the
+  // first to the open sky, the second through the measured growth), as sky not measured, but
+  // not the dark pixel, which only the bloom joins.
+  Scene s(7, 1);
+  s.Set(0, 0, G::kOpenSky, 1.0f);
+  s.Set(1, 0, G::kUnknown, 1.0f);
+  s.colour.reasons[1] = static_cast<std::uint8_t>(R::kBloom);
+  s.Set(2, 0, G::kUnknown, 1.0f);  // dark: reason kDark, plausible, joined only through x = 1
+  s.Set(3, 0, G::kUnknown, 1.0f);
+  s.colour.reasons[3] = static_cast<std::uint8_t>(R::kBloom);
+  s.Set(4, 0, G::kUnknown, 1.0f);
+  s.Set(5, 0, G::kUnknown, 1.0f);
+  s.Set(6, 0, G::kOpenSky, 1.0f);
+  FusionOptions bloom;
+  bloom.unknown_growth_bloom = true;
+  FusionCounts counts;
+  const SkyMask fused = FuseSkyMask(s.colour, s.geometry, &counts, &s.radiance, bloom);
+  const std::uint8_t not_measured = static_cast<std::uint8_t>(L::kSkyNotMeasured);
+  const std::uint8_t cloud = static_cast<std::uint8_t>(L::kCloud);
+  EXPECT_EQ(fused.labels[1], not_measured);
+  EXPECT_EQ(fused.labels[3], not_measured);  // between the dark pixel and the grown sky at x = 4
+  EXPECT_EQ(fused.labels[4], cloud);
+  EXPECT_EQ(fused.labels[5], cloud);
+  // The dark pixel touches only bloom: the single pass of session 9 took it as measured sky.
+  EXPECT_EQ(fused.labels[2], static_cast<std::uint8_t>(L::kNotSky));
+  EXPECT_EQ(counts.grown_into_unknown, 4u);
+  // Without the bloom pass the measured growth is the same.
+  const SkyMask measured_only = s.Fuse();
+  for (int x : {2, 4, 5}) EXPECT_EQ(measured_only.labels[x], fused.labels[x]) << x;
+  EXPECT_FALSE(IsSkyAt(measured_only, 1));
+  EXPECT_FALSE(IsSkyAt(measured_only, 3));
+}
+
 TEST(SkyGrowth, NotFromOpenSkyThatACityModelAloneVouchesFor) {
   Scene s(4, 4);
   for (int y = 0; y < 4; ++y) {

@@ -185,6 +185,7 @@ struct KnobsReport {
   std::map<std::string, int> image_downsample_by_camera;  ///< the factor each camera got
   bool discs_out_of_reach = false;
   bool unknown_growth = true;
+  bool unknown_growth_bloom = false;  ///< as applied: on only with the lidar alone
   bool city_bloom_needs_source = true;
   int selection_folds = 1;
   bool selection_by_cell = false;
