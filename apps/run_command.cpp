@@ -37,6 +37,8 @@ struct RunArgs {
   bool no_unknown_growth = false;
   bool no_growth_bloom = false;
   bool bloom_any_source = false;
+  bool no_unobserved_city = false;
+  std::optional<double> unobserved_city_allowance_m;
   bool exact_miss_rules = false;
 };
 
@@ -86,6 +88,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_unknown_growth) o.unknown_growth = false;
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
+  if (a.no_unobserved_city) o.unobserved_with_city = false;
+  if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
@@ -169,6 +173,13 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare and what the model calls solid)");
+  cmd->add_flag("--no-unobserved-city", args->no_unobserved_city,
+                "Fused masks, lidar and city model: take the model's empty ground in the scanner's "
+                "shadow as observed (off: it is not; models drop buildings)");
+  cmd->add_option("--unobserved-city-allowance-m", args->unobserved_city_allowance_m,
+                  "Fused masks, lidar and city model: a building the model dropped is taken as at most "
+                  "this many metres taller than the tallest one the two sources know nearby; 0..200 "
+                  "(default 20)");
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");

@@ -3,7 +3,7 @@
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-city-only-checks] [--city-min-brightness X] [--city-sky-to-wall X] [--city-vote-radius N]
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
-//       [--unobserved-city | --no-unobserved-city] [--top-allowance-m X] [--beam-deg X]
+//       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
@@ -183,6 +183,8 @@ int main(int argc, char** argv) {
       lo.lidar_top_allowance_m = std::stod(next());
     } else if (arg == "--no-unobserved-city") {
       lo.lidar_unobserved_with_city = false;
+    } else if (arg == "--unobserved-city-allowance-m") {
+      lo.lidar_unobserved_city_allowance_m = std::stod(next());
     } else if (arg == "--unobserved-city") {
       lo.lidar_unobserved_with_city = true;
     } else if (arg == "--no-unscanned") {

@@ -61,6 +61,7 @@ void GeometryLabelOptions::Check() const {
     fail("lidar_profiled_above_deg", lidar_profiled_above_deg);
   }
   finite_at_least("lidar_unscanned_extra_m", lidar_unscanned_extra_m, 0.0);
+  finite_at_least("lidar_unobserved_city_allowance_m", lidar_unobserved_city_allowance_m, 0.0);
   if (threads < 0) fail("threads", threads);
   if (coarse_step_px < 1 || coarse_step_px > 32) fail("coarse_step_px", coarse_step_px);
 }
@@ -600,9 +601,9 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     observed.shadow_only = geometry.has_city || options.lidar_alone_unobserved_shadow_only;
     if (geometry.has_city) {
       // A building the model dropped is one of the city's: no taller than the tallest the model
-      // or the scanner knows within the scanner's range, plus the reach rule's allowance.
+      // or the scanner knows within the scanner's range, plus lidar_unobserved_city_allowance_m.
       const double city_top = geometry.city_heights.MaxZWithin(pose.C_world.head<2>(), options.lidar_max_range_m);
-      observed.z_stop = std::max(tallest_wall, city_top) + options.lidar_top_allowance_m;
+      observed.z_stop = std::max(tallest_wall, city_top) + options.lidar_unobserved_city_allowance_m;
     }
   }
   // The wall march and the trust rules, for the all-miss pixels that are not holes.

@@ -1,6 +1,7 @@
 #include "skydome/fusion/geometry_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -110,26 +111,61 @@ LidarHeightGrid MakeHeightGrid(const std::vector<Eigen::Vector3d>& solid_points,
   return grid;
 }
 
-/// Each box (horizontal bounds, top) rasterised onto `cell_m` cells keeping the highest top.
-LidarHeightGrid MakeFootprintGrid(const std::vector<std::pair<Eigen::AlignedBox2d, double>>& boxes, double cell_m) {
+/// A city-model triangle's horizontal projection (a wall's is a segment) and its highest vertex.
+struct FootprintTriangle {
+  std::array<Eigen::Vector2d, 3> xy;
+  double top = 0;
+};
+
+/// The closed triangle `t` (possibly flat: a segment) and the closed box [lo, hi] overlap: no
+/// separating axis among the box's two and the triangle's edge normals (2-D SAT). Touching counts.
+bool Overlaps(const FootprintTriangle& t, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  for (int e = 0; e < 3; ++e) {
+    const Eigen::Vector2d edge = t.xy[(e + 1) % 3] - t.xy[e];
+    const Eigen::Vector2d n(-edge.y(), edge.x());
+    if (n.squaredNorm() == 0.0) continue;  // a repeated vertex: the other edges decide
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo;
+    for (const auto& v : t.xy) {
+      t_lo = std::min(t_lo, n.dot(v));
+      t_hi = std::max(t_hi, n.dot(v));
+    }
+    // The box's extent along n: its centre's projection +- the half-sizes' projections.
+    const Eigen::Vector2d c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    const double reach = std::abs(n.x()) * half.x() + std::abs(n.y()) * half.y();
+    if (n.dot(c) - reach > t_hi || n.dot(c) + reach < t_lo) return false;
+  }
+  return true;  // the box axes: the triangle's bounds, which the caller's cells lie within
+}
+
+/// The triangles rasterised onto `cell_m` cells, each cell keeping the highest top of those whose
+/// horizontal projection touches it. Not their bounding boxes: a wall of a street that does not
+/// run north-south or east-west has a box metres wide, and a roof's box covers the ground beside
+/// a rotated building, where the model has nothing (a building it dropped may stand there).
+LidarHeightGrid MakeFootprintGrid(const std::vector<FootprintTriangle>& triangles, double cell_m) {
   LidarHeightGrid grid;
   grid.cell_m = cell_m;
-  if (boxes.empty()) return grid;
+  if (triangles.empty()) return grid;
   Eigen::AlignedBox2d all;
-  for (const auto& [box, top] : boxes) all.extend(box);
+  for (const FootprintTriangle& t : triangles) {
+    for (const auto& v : t.xy) all.extend(v);
+  }
   grid.min_xy = all.min();
   grid.nx = static_cast<int>(std::floor(all.sizes().x() / cell_m)) + 1;
   grid.ny = static_cast<int>(std::floor(all.sizes().y() / cell_m)) + 1;
   grid.max_z.assign(static_cast<std::size_t>(grid.nx) * grid.ny, -std::numeric_limits<float>::infinity());
-  for (const auto& [box, top] : boxes) {
+  for (const FootprintTriangle& t : triangles) {
+    Eigen::AlignedBox2d box;
+    for (const auto& v : t.xy) box.extend(v);
     const int x0 = static_cast<int>((box.min().x() - grid.min_xy.x()) / cell_m);
     const int y0 = static_cast<int>((box.min().y() - grid.min_xy.y()) / cell_m);
     const int x1 = std::min(grid.nx - 1, static_cast<int>((box.max().x() - grid.min_xy.x()) / cell_m));
     const int y1 = std::min(grid.ny - 1, static_cast<int>((box.max().y() - grid.min_xy.y()) / cell_m));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d lo = grid.min_xy + cell_m * Eigen::Vector2d(x, y);
+        if (!Overlaps(t, lo, lo + Eigen::Vector2d::Constant(cell_m))) continue;
         float& z = grid.max_z[static_cast<std::size_t>(y) * grid.nx + x];
-        z = std::max(z, static_cast<float>(top));
+        z = std::max(z, static_cast<float>(t.top));
       }
     }
   }
@@ -147,7 +183,7 @@ struct Loader {
   SegmentGeometry& out;
   std::vector<Eigen::Vector3d> solid_points;
   std::vector<Eigen::Vector3d> building_points;
-  std::vector<std::pair<Eigen::AlignedBox2d, double>> city_triangles;  // horizontal bounds, top
+  std::vector<FootprintTriangle> city_triangles;
 
   void AddCloud(const GeometrySource& source) {
     std::vector<std::string> warnings;
@@ -217,14 +253,14 @@ struct Loader {
     out.scene.AddMesh(mesh, GeometryClass::kBuilding, name);
     for (const auto& v : mesh.vertices) out.city_bounds_enu.extend(v);
     for (const auto& t : mesh.triangles) {
-      Eigen::AlignedBox2d box;
-      double top = -std::numeric_limits<double>::infinity();
+      FootprintTriangle f;
+      f.top = -std::numeric_limits<double>::infinity();
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d& v = mesh.vertices[t[k]];
-        box.extend(v.head<2>());
-        top = std::max(top, v.z());
+        f.xy[k] = v.head<2>();
+        f.top = std::max(f.top, v.z());
       }
-      city_triangles.emplace_back(box, top);
+      city_triangles.push_back(f);
     }
     out.triangles += mesh.triangle_count();
     out.has_city = true;

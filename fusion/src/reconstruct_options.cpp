@@ -110,6 +110,12 @@ void ReconstructOptions::Check() const {
     s << "--lidar-voxel " << lidar_voxel_m << " is outside 0.." << kMaxThinVoxelM << " m (0: every lidar point kept)";
     throw InputError(s.str());
   }
+  if (!std::isfinite(unobserved_city_allowance_m) || unobserved_city_allowance_m < 0 ||
+      unobserved_city_allowance_m > 200) {
+    std::ostringstream s;
+    s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
+    throw InputError(s.str());
+  }
   if (image_downsample != kAutoImageDownsample && (image_downsample < 1 || image_downsample > kMaxImageDownsample)) {
     throw InputError("--image-downsample " + std::to_string(image_downsample) + " is not auto or in 1.." +
                      std::to_string(kMaxImageDownsample) + " (1: every image at its own size)");

@@ -87,6 +87,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
   r.knobs.unknown_growth = o.unknown_growth;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
+  r.knobs.unobserved_with_city = o.unobserved_with_city;
+  r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
@@ -180,6 +182,8 @@ class Pipeline {
     settings_.mask.geometry_labels.rays_per_pixel = o_.rays_per_pixel;
     settings_.mask.geometry_labels.coarse_step_px = o_.coarse_step_px;
     settings_.mask.geometry_labels.coarse_miss_rules = o_.coarse_miss_rules;
+    settings_.mask.geometry_labels.lidar_unobserved_with_city = o_.unobserved_with_city;
+    settings_.mask.geometry_labels.lidar_unobserved_city_allowance_m = o_.unobserved_city_allowance_m;
     settings_.mask.cast_below_horizon = o_.cast_below_horizon;
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;

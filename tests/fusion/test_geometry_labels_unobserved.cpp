@@ -33,7 +33,10 @@ const Eigen::Vector3d kCamera(0, 0, 1.5);
 
 GeometryLabelOptions Exact() {
   GeometryLabelOptions o;
-  o.lidar_unobserved_with_city = true;  // the rule under test (off by default)
+  o.lidar_unobserved_with_city = true;  // the rule under test (on by default since session 10)
+  // The bound these cases were made for: the tallest known building + 2 m (the default is 20 m
+  // since session 10; test_city_footprints.cpp and AnAllowanceOf20mReachesATallerDroppedBuilding).
+  o.lidar_unobserved_city_allowance_m = 2.0;
   o.rays_per_pixel = 1;
   o.margin_deg = 0;
   o.city_margin_m = 0;
@@ -142,6 +145,22 @@ TEST(GeometryLabelsUnobserved, AModelledBuildingBehindTheRowIsTheModelsWord) {
   const GeometryLabels known =
       ComputeGeometryLabels(MakeSegmentGeometry(city, {Lidar({})}, so), camera, test::LookingNorth(kCamera), Exact());
   EXPECT_EQ(known.At(kU, kV), GeometryLabel::kOpenSky);
+}
+
+TEST(GeometryLabelsUnobserved, AnAllowanceOf20mReachesATallerDroppedBuilding) {
+  // Without the tower the tallest known building is the 10 m front row. Beyond the 30 m reach the
+  // ray is 1.5 + 30 x 0.625 = 20.3 m up: above a 10 + 2 m bound (open sky, the case above), below
+  // a 10 + 20 m one, which it passes only at y = (30 - 1.5) / 0.625 = 45.6 m, so the ground it
+  // crosses at y in (30, 45.6), where the dropped 25 m building stands unseen, makes it unknown.
+  Street s;
+  s.tower = false;
+  GeometryLabelOptions o = Exact();
+  o.lidar_unobserved_city_allowance_m = 20.0;
+  EXPECT_EQ(LabelOfTheRay(s, GeometrySources::kBoth, o), GeometryLabel::kUnknown);
+  EXPECT_EQ(LabelOfTheRay(s, GeometrySources::kBoth), GeometryLabel::kOpenSky);  // the 2 m bound
+  // The default is the rule on with 20 m.
+  EXPECT_TRUE(GeometryLabelOptions{}.lidar_unobserved_with_city);
+  EXPECT_EQ(GeometryLabelOptions{}.lidar_unobserved_city_allowance_m, 20.0);
 }
 
 }  // namespace

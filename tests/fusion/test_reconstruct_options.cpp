@@ -153,6 +153,18 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
     o.lidar_voxel_m = ok;
     EXPECT_NO_THROW(o.Check());
   }
+  o = {};
+  EXPECT_TRUE(o.unobserved_with_city);
+  EXPECT_EQ(o.unobserved_city_allowance_m, 20.0);
+  o.unobserved_city_allowance_m = -1;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--unobserved-city-allowance-m -1 is outside 0..200 m"),
+            std::string::npos);
+  o.unobserved_city_allowance_m = std::numeric_limits<double>::infinity();
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--unobserved-city-allowance-m inf"), std::string::npos);
+  for (double ok : {0.0, 2.0, 200.0}) {
+    o.unobserved_city_allowance_m = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
 }
 
 }  // namespace

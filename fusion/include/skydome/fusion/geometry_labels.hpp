@@ -136,13 +136,19 @@ struct GeometryLabelOptions {
   /// scanner's shadow; in its line of sight a building would have returned pulses), a cell
   /// counts as observed also where the model stands a building taller than the camera (its 1 m
   /// footprint), and only up to the tallest wall or model building within lidar_max_range_m plus
-  /// lidar_top_allowance_m (a dropped building is one of the city's). The model's empty ground
-  /// is not an observation: models drop buildings. Default off: on the development seeds it
-  /// took the false sky of the dropped buildings from 0.47 to 0.09 %, but on the held-out seeds
-  /// it cost missed sky (clear 22: 3.37 -> 5.64 %) and two domes (worn-sensor 21: 6.78 -> 9.36 %)
-  /// for one better (cloudy 21: 3.89 -> 0.97 %), so it is a switch for models known to drop
-  /// buildings, not the default.
-  bool lidar_unobserved_with_city = false;
+  /// lidar_unobserved_city_allowance_m (a dropped building is one of the city's). The model's
+  /// empty ground is not an observation: models drop buildings. Default on since session 10
+  /// (off before): with the sky grown into the unknown (FusionOptions::unknown_growth) winning
+  /// back what it leaves to the colour, it took the development seeds' domes with both sources
+  /// from worse than lidar alone on 8 segments (clear 103 6.28 % against 1.21 %) to 3
+  /// (docs/geometry_masks.md, "Both sources against lidar alone"). Session 6's measurement
+  /// without the growth, off: held-out missed sky (clear 22 3.37 -> 5.64 %).
+  bool lidar_unobserved_with_city = true;
+  /// The unobserved rule's bound with a city model, metres above the tallest scanned wall or model
+  /// building within lidar_max_range_m (never above the lidar-alone band, lidar_unscanned_extra_m
+  /// above the tallest wall). Default 20 (2 until session 10: the reach rule's allowance, which let
+  /// dropped buildings taller than their neighbours through; development seeds, 2/5/10/20/30 m).
+  double lidar_unobserved_city_allowance_m = 20.0;
 
   /// City trust: a city-model miss counts only if the ray is above the model's top by the time
   /// it leaves the model's horizontal extent; beyond it the model says nothing.

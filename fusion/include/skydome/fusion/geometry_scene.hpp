@@ -97,8 +97,10 @@ struct SegmentGeometry {
   /// Building (and unclassified) lidar points on 1 m cells: the scanned walls as a height field,
   /// for the lidar's volume rule (a ray under a scanned wall's top is inside it).
   LidarHeightGrid building_heights;
-  /// The city meshes' footprints on 1 m cells (each triangle's horizontal bounds, its highest
-  /// vertex): where the model has a building, for the lidar's unscanned-top rule.
+  /// The city meshes' footprints on 1 m cells (the cells each triangle's horizontal projection
+  /// touches, a wall's a segment, at its highest vertex; not its bounding box, which for a street
+  /// at an angle to the grid covers ground beside the building): where the model has a building,
+  /// for the lidar's unscanned-top and unobserved rules.
   LidarHeightGrid city_heights;
   Eigen::AlignedBox3d city_bounds_enu;   ///< bounds of the meshes, empty when none
   std::vector<std::string> sources_used; ///< files in the scene

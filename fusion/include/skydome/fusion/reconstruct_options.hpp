@@ -102,6 +102,14 @@ struct ReconstructOptions {
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;
+  /// Fused masks with lidar and a city model: the unobserved rule runs with the model too, so the
+  /// model's empty ground in the scanner's shadow is not taken as observed
+  /// (GeometryLabelOptions::lidar_unobserved_with_city; docs/geometry_masks.md, "Ground neither
+  /// source saw"). Default true in every preset (false before session 10).
+  bool unobserved_with_city = true;
+  /// Its bound: metres above the tallest known building within the scanner's range
+  /// (GeometryLabelOptions::lidar_unobserved_city_allowance_m). 0..200, default 20.
+  double unobserved_city_allowance_m = 20.0;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).
