@@ -45,11 +45,14 @@ fs::path RunDownsampled(const std::string& factor, const std::string& more = "")
 }
 
 // Halved at 128 dome rows (four processed pixels per dome row are left), against the same run at
-// full size.
+// full size. Both without the unobserved rule with a city model (on by default since session 10):
+// it takes the full-size dome from 0.152 to 0.148 and leaves the half-size one at 0.224-0.226, so
+// with it the ratio is 1.52x, a better reference rather than a worse downsample; this test is
+// about the downsample.
 TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
   if (!fs::exists(kSegment / "segment.json")) GTEST_FAIL() << "fixture not made";
-  const fs::path out = RunDownsampled("2", "--dome-height 128");
-  const fs::path full_out = RunDownsampled("1", "--dome-height 128");
+  const fs::path out = RunDownsampled("2", "--dome-height 128 --no-unobserved-city");
+  const fs::path full_out = RunDownsampled("1", "--dome-height 128 --no-unobserved-city");
   const json full_report = ReadJson(full_out / "report.json");
   const json report = ReadJson(out / "report.json");
   EXPECT_EQ(report["knobs"]["image_downsample"], "2");

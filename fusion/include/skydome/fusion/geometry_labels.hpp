@@ -141,8 +141,9 @@ struct GeometryLabelOptions {
   /// (off before): with the sky grown into the unknown (FusionOptions::unknown_growth) winning
   /// back what it leaves to the colour, it took the development seeds' domes with both sources
   /// from worse than lidar alone on 8 segments (clear 103 6.28 % against 1.21 %) to 3
-  /// (docs/geometry_masks.md, "Both sources against lidar alone"). Session 6's measurement
-  /// without the growth, off: held-out missed sky (clear 22 3.37 -> 5.64 %).
+  /// (docs/geometry_masks.md, "Both sources against lidar alone"). Its cost is missed sky: on the
+  /// held-out seeds, measured once, over 3 % on 3 of 12 (clear 22 2.74 -> 4.22 %), while the
+  /// domes of cloudy, canyon and glass-facades 21 came back to lidar alone's.
   bool lidar_unobserved_with_city = true;
   /// The unobserved rule's bound with a city model, metres above the tallest scanned wall or model
   /// building within lidar_max_range_m (never above the lidar-alone band, lidar_unscanned_extra_m
