@@ -168,8 +168,8 @@ void AddRunCommand(CLI::App& app) {
                 "Fused masks: leave the pixels the geometry cannot tell to the colour alone (off: "
                 "those plausibly sky and joined smoothly to the geometry's open sky are sky)");
   cmd->add_flag("--no-growth-bloom", args->no_growth_bloom,
-                "Fused masks, lidar alone: keep the bloom out of the sky grown into the unknown (off: "
-                "bloom joined smoothly to the lidar's open sky is sky not measured)");
+                "Fused masks with lidar: keep the bloom out of the sky grown into the unknown (off: "
+                "bloom joined smoothly to the open sky is sky not measured)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare and what the model calls solid)");

@@ -230,9 +230,9 @@ class Pipeline {
       return;
     }
     settings_.mask.geometry = &*geometry_;
-    // Bloom grown only from the lidar's open sky: a city model's may lie over a building it dropped.
-    settings_.mask.fusion.unknown_growth_bloom =
-        o_.unknown_growth && o_.unknown_growth_bloom && geometry_->has_lidar && !geometry_->has_city;
+    // Not with the city model alone: its open sky may lie over a building it dropped, and only the
+    // lidar's unobserved rule (both sources) leaves such a building unknown.
+    settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth && o_.unknown_growth_bloom && geometry_->has_lidar;
     report_.knobs.unknown_growth_bloom = settings_.mask.fusion.unknown_growth_bloom;
     settings_.mask.geometry_labels.threads = 1;  // images already run in parallel
     report_.masks_used = ToString(MaskSource::kFused);

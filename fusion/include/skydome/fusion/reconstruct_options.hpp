@@ -94,10 +94,10 @@ struct ReconstructOptions {
   /// smoothly are sky (FusionOptions::unknown_growth; docs/geometry_masks.md, "Sky grown into
   /// the unknown"). Default true in every preset; false leaves the unknown to the colour alone.
   bool unknown_growth = true;
-  /// The growth takes the bloom too (as sky not measured) where the lidar is the only source
-  /// (FusionOptions::unknown_growth_bloom; docs/geometry_masks.md, "Sky grown into the unknown").
-  /// With a city model it stays off: the model's open sky over a building it dropped would seed
-  /// the glare ring of that building's glass. Default true; false keeps the bloom out everywhere.
+  /// The growth takes the bloom too (as sky not measured) where there is lidar, alone or with a
+  /// city model (FusionOptions::unknown_growth_bloom; docs/geometry_masks.md, "Sky grown into the
+  /// unknown"). The growth does not run with the city model alone. Default true; false keeps the
+  /// bloom out everywhere.
   bool unknown_growth_bloom = true;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
