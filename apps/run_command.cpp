@@ -37,6 +37,7 @@ struct RunArgs {
   bool no_unknown_growth = false;
   bool no_growth_bloom = false;
   bool bloom_any_source = false;
+  bool bloom_no_clipped_sky = false;
   bool exact_miss_rules = false;
 };
 
@@ -86,6 +87,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_unknown_growth) o.unknown_growth = false;
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
+  if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
@@ -168,7 +170,10 @@ void AddRunCommand(CLI::App& app) {
                 "bloom joined smoothly to the lidar's open sky is sky not measured)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
-                "clipped pixel (off: only around the sun's glare and what the model calls solid)");
+                "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");
+  cmd->add_flag("--bloom-no-clipped-sky", args->bloom_no_clipped_sky,
+                "Fused masks, city model alone: do not take the bloom around a clipped blob surrounded by "
+                "sky (session 9's rule: only around the sun's glare and what the model calls solid)");
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");

@@ -3,6 +3,8 @@
 //       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-city-only-checks] [--city-min-brightness X] [--city-sky-to-wall X] [--city-vote-radius N]
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
+//       [--bloom-any-source] [--no-bloom-sky-surround] [--bloom-surround-px N] [--bloom-surround-share X]
+//       [--bloom-surround-coverage X] [--bloom-surround-min N] [--sun-glare-deg X]
 //       [--unobserved-city | --no-unobserved-city] [--top-allowance-m X] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
@@ -167,6 +169,16 @@ int main(int argc, char** argv) {
       fo.unknown_growth = false;
     } else if (arg == "--bloom-any-source") {
       fo.city_only.bloom_needs_source = false;
+    } else if (arg == "--no-bloom-sky-surround") {
+      fo.city_only.bloom_sky_surround = false;
+    } else if (arg == "--bloom-surround-px") {
+      fo.city_only.bloom_surround_px = std::stoi(next());
+    } else if (arg == "--bloom-surround-share") {
+      fo.city_only.bloom_surround_min_sky_share = std::stod(next());
+    } else if (arg == "--bloom-surround-coverage") {
+      fo.city_only.bloom_surround_min_coverage = std::stod(next());
+    } else if (arg == "--bloom-surround-min") {
+      fo.city_only.bloom_surround_min_pixels = std::stoul(next());
     } else if (arg == "--sun-glare-deg") {
       fo.sun_glare_deg = std::stod(next());
     } else if (arg == "--growth-bloom") {

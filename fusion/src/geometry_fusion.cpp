@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "bloom_source.hpp"
 #include "city_only_checks.hpp"
 #include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
@@ -77,12 +79,16 @@ std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const Geomet
   return candidate;
 }
 
-/// City alone: 1 within the bloom radius of an overexposed pixel whose glare the data explains
-/// (not open sky by the geometry, or near the sun); empty when the rule is off or cannot apply.
-std::vector<std::uint8_t> ExplainedBloom(const SkyMask& colour, const GeometryLabels& geometry,
-                                         const FusionOptions& options) {
+/// City alone, per pixel, why the bloom there may be taken: kExplained within the bloom radius
+/// of an overexposed pixel whose glare the data explains (not open sky by the geometry, or near
+/// the sun), else kClippedSky within it of a blob surrounded by sky, else kUnexplained; empty when
+/// the rule is off or cannot apply.
+enum BloomSource : std::uint8_t { kUnexplained = 0, kExplained = 1, kClippedSky = 2 };
+std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabels& geometry,
+                                       const fusion_internal::SkyVotes& votes, const FusionOptions& options) {
   const std::size_t n = colour.labels.size();
-  if (!options.city_only.bloom_needs_source || options.sun_angle_deg.size() != n) return {};
+  const FusionOptions::CityOnly& co = options.city_only;
+  if (!co.bloom_needs_source || options.sun_angle_deg.size() != n) return {};
   std::vector<std::uint8_t> explained(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kOverexposed) continue;
@@ -90,7 +96,20 @@ std::vector<std::uint8_t> ExplainedBloom(const SkyMask& colour, const GeometryLa
     const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg;
     explained[i] = (g != GeometryLabel::kOpenSky || near_sun) ? 1 : 0;
   }
-  return GrowOverexposure(explained, colour.width_px, colour.height_px, options.bloom_radius_px);
+  std::vector<std::uint8_t> source = GrowOverexposure(explained, colour.width_px, colour.height_px,
+                                                      options.bloom_radius_px);
+  if (!co.bloom_sky_surround) return source;
+  const auto blobs =
+      fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px);
+  const std::vector<std::uint8_t> clipped_sky =
+      GrowOverexposure(fusion_internal::SkySurroundedOverexposure(blobs, co.bloom_surround_min_pixels,
+                                                                  co.bloom_surround_min_coverage,
+                                                                  co.bloom_surround_min_sky_share),
+                       colour.width_px, colour.height_px, options.bloom_radius_px);
+  for (std::size_t i = 0; i < n; ++i) {
+    source[i] = source[i] != 0 ? kExplained : clipped_sky[i] != 0 ? kClippedSky : kUnexplained;
+  }
+  return source;
 }
 
 }  // namespace
@@ -121,6 +140,15 @@ void FusionOptions::Check() const {
   }
   if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
   if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
+  if (co.bloom_surround_px < 0 || co.bloom_surround_px > 1024) {
+    fail("city_only.bloom_surround_px", co.bloom_surround_px);
+  }
+  if (!(co.bloom_surround_min_sky_share >= 0.0 && co.bloom_surround_min_sky_share <= 1.0)) {
+    fail("city_only.bloom_surround_min_sky_share", co.bloom_surround_min_sky_share);
+  }
+  if (!(co.bloom_surround_min_coverage >= 0.0 && co.bloom_surround_min_coverage <= 100.0)) {
+    fail("city_only.bloom_surround_min_coverage", co.bloom_surround_min_coverage);
+  }
   if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
   if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
   if (!(co.morphology_min_component_fraction >= 0.0 && co.morphology_min_component_fraction <= 1.0)) {
@@ -172,8 +200,6 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     return std::isnan(reference) || Brightest(c) >= min_relative_brightness * reference;
   };
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
-  const std::vector<std::uint8_t> explained_bloom =
-      city_only ? ExplainedBloom(colour, geometry, options) : std::vector<std::uint8_t>{};
   // City alone: the morphology's removals wait for the component test below.
   const bool morphology_taken = !city_only;
   auto colour_failure = [&](MaskReason reason) {
@@ -188,10 +214,28 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     const auto reason = static_cast<MaskReason>(colour.reasons[i]);
     if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
       votes[i] = 1;
-    } else if (reason == MaskReason::kBloom && !explained_bloom.empty() && explained_bloom[i] == 0) {
-      votes[i] = 0;  // the ring of a glare the data cannot explain
     } else if (colour_failure(reason)) {
       votes[i] = plausible_sky(i, reason) ? 1 : 0;
+    }
+  }
+  // The blobs' surrounds are read from the votes beyond the bloom, which the bloom rule leaves be.
+  const std::vector<std::uint8_t> bloom_source =
+      city_only ? BloomSources(colour, geometry, votes, options) : std::vector<std::uint8_t>{};
+  // A ring taken for the sky around its blob does not count in the neighbourhood vote: its values
+  // are the glare's, and it must not vouch for the pixels next to it (dev seeds: counted, the
+  // glass next to glass-facades 104's rings came in, 0.29 -> 0.38 % false sky). Its own vote is
+  // kept for the overturns, which still need the vote of the sky beyond it.
+  std::vector<std::pair<std::size_t, std::int8_t>> silent_votes;
+  for (std::size_t i = 0; i < votes.size() && !bloom_source.empty(); ++i) {
+    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky ||
+        static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kBloom) {
+      continue;
+    }
+    if (bloom_source[i] == kUnexplained) {
+      votes[i] = 0;  // the ring of a glare the data cannot explain
+    } else if (bloom_source[i] == kClippedSky) {
+      silent_votes.emplace_back(i, votes[i]);
+      votes[i] = -1;
     }
   }
   std::vector<std::uint8_t> holds;
@@ -220,6 +264,7 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
                                                   options.city_only.vote_radius_px, options.city_only.vote_min_share);
     }
   }
+  for (const auto& [i, vote] : silent_votes) votes[i] = vote;
   SkyMask fused = colour;
   // A colour failure overturned: cloud, or sky not measured for the bloom (its values carry a
   // clipped neighbour's spill: sky, but not a measurement of it).

@@ -87,6 +87,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
   r.knobs.unknown_growth = o.unknown_growth;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
+  r.knobs.city_bloom_clipped_sky = o.city_bloom_clipped_sky;
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
@@ -184,6 +185,7 @@ class Pipeline {
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
+    settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
   }
 
   /// False at night: the sun more than 6 deg below the horizon (beyond civil twilight) lights no

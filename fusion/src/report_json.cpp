@@ -223,6 +223,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unknown_growth", r.knobs.unknown_growth},
                  {"unknown_growth_bloom", r.knobs.unknown_growth_bloom},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
+                 {"city_bloom_clipped_sky", r.knobs.city_bloom_clipped_sky},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},
                  {"lidar_voxel_m", Number(r.knobs.lidar_voxel_m)},
                  {"image_downsample", r.knobs.image_downsample},

@@ -488,6 +488,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_FALSE(r["knobs"]["discs_out_of_reach"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unknown_growth"].get<bool>());  // every preset grows the sky into the unknown
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
+  EXPECT_TRUE(r["knobs"]["city_bloom_clipped_sky"].get<bool>());
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());

@@ -58,10 +58,13 @@ Image MakeImage(G blob_label, float sun_angle_deg, bool city_only = true) {
   return im;
 }
 
+// Session 9's rule alone: the image is sky all around the blob, so the per-blob rule
+// (test_geometry_fusion_bloom_ring_source.cpp) would take every ring.
 SkyMask Fuse(const Image& im, bool with_sun = true) {
   FusionOptions options;
   options.bloom_radius_px = kRadius;
   options.city_only.vote_min_share = 0.0;
+  options.city_only.bloom_sky_surround = false;
   if (with_sun) options.sun_angle_deg = im.sun_deg;
   return FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, options);
 }

@@ -112,6 +112,21 @@ struct FusionOptions {
     /// dome does not change, only the mask. Needs FusionOptions::sun_angle_deg (empty: off).
     /// docs/geometry_masks.md, "City model alone: the bloom's source".
     bool bloom_needs_source = true;
+    /// With bloom_needs_source, a second source the data explains: clipped sky. An 8-connected
+    /// blob of overexposed pixels whose surround (the open-sky pixels beyond the bloom radius,
+    /// within `bloom_surround_px` more, nearer to it than to any other blob) holds at least
+    /// `bloom_surround_min_pixels` pixels and `bloom_surround_min_coverage` times its ring's,
+    /// and is sky by the votes (the colour's sky, or a failure plausibly sky) for at least
+    /// `bloom_surround_min_sky_share` of them, has its ring taken: a bright cloud or the deck
+    /// sits in sky, a glint on the glass of a dropped building in its facade. Those ring pixels
+    /// do not count in the neighbourhood vote (their values are the glare's). Defaults 16 px
+    /// (the bloom radius), 16, 0.5, 0.95. docs/geometry_masks.md, "City model alone: the ring's
+    /// source per blob".
+    bool bloom_sky_surround = true;
+    int bloom_surround_px = 16;
+    std::size_t bloom_surround_min_pixels = 16;
+    double bloom_surround_min_coverage = 0.5;
+    double bloom_surround_min_sky_share = 0.95;
   };
   CityOnly city_only;
   /// Unknown pixels that failed the colour tests but are plausibly sky (the checks above) are

@@ -102,6 +102,9 @@ struct ReconstructOptions {
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;
+  /// With it, the bloom around a clipped blob surrounded by sky is taken too
+  /// (FusionOptions::CityOnly::bloom_sky_surround). Default true; false: session 9's rule.
+  bool city_bloom_clipped_sky = true;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).

@@ -187,6 +187,7 @@ struct KnobsReport {
   bool unknown_growth = true;
   bool unknown_growth_bloom = false;  ///< as applied: on only with the lidar alone
   bool city_bloom_needs_source = true;
+  bool city_bloom_clipped_sky = true;
   int selection_folds = 1;
   bool selection_by_cell = false;
   double min_covered_share = 0;
