@@ -39,6 +39,7 @@ struct RunArgs {
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
+  bool bloom_no_clipped_sky = false;
   bool exact_miss_rules = false;
 };
 
@@ -90,6 +91,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
+  if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
@@ -172,7 +174,7 @@ void AddRunCommand(CLI::App& app) {
                 "bloom joined smoothly to the open sky is sky not measured)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
-                "clipped pixel (off: only around the sun's glare and what the model calls solid)");
+                "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");
   cmd->add_flag("--no-unobserved-city", args->no_unobserved_city,
                 "Fused masks, lidar and city model: take the model's empty ground in the scanner's "
                 "shadow as observed (off: it is not; models drop buildings)");
@@ -180,6 +182,9 @@ void AddRunCommand(CLI::App& app) {
                   "Fused masks, lidar and city model: a building the model dropped is taken as at most "
                   "this many metres taller than the tallest one the two sources know nearby; 0..200 "
                   "(default 20)");
+  cmd->add_flag("--bloom-no-clipped-sky", args->bloom_no_clipped_sky,
+                "Fused masks, city model alone: do not take the bloom around a clipped blob surrounded by "
+                "sky (session 9's rule: only around the sun's glare and what the model calls solid)");
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");

@@ -89,6 +89,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
+  r.knobs.city_bloom_clipped_sky = o.city_bloom_clipped_sky;
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
@@ -188,6 +189,7 @@ class Pipeline {
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
+    settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
   }
 
   /// False at night: the sun more than 6 deg below the horizon (beyond civil twilight) lights no

@@ -110,6 +110,9 @@ struct ReconstructOptions {
   /// Its bound: metres above the tallest known building within the scanner's range
   /// (GeometryLabelOptions::lidar_unobserved_city_allowance_m). 0..200, default 20.
   double unobserved_city_allowance_m = 20.0;
+  /// With it, the bloom around a clipped blob surrounded by sky is taken too
+  /// (FusionOptions::CityOnly::bloom_sky_surround). Default true; false: session 9's rule.
+  bool city_bloom_clipped_sky = true;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).

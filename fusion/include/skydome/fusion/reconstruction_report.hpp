@@ -189,6 +189,7 @@ struct KnobsReport {
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
+  bool city_bloom_clipped_sky = true;
   int selection_folds = 1;
   bool selection_by_cell = false;
   double min_covered_share = 0;
