@@ -13,6 +13,20 @@
 //       clear (header) set, then a grid over the switch and eq. 1's overcast set (c_b, c_min,
 //       grey, neutral saturation; bloom and morphology the header's), each segment scored with the set its share
 //       gives it.
+//   bench_tune_colour_masks --front CSV [--per-segment CSV] [--fused CSV] [--c-b LIST] [--c-min LIST]
+//       [--grey LIST] [--neutral LIST] [--bloom LIST] [--opening LIST] [--min-component LIST]
+//       [--closing LIST] SEGMENT_DIR...
+//       the false-sky / missed-sky trade-off (docs/results.md, "Fused against the colour-only
+//       front"): every setting of the full product of the lists (neutral: the header's unless
+//       given), pooled over the segments (counts summed), written to CSV with its Pareto front
+//       flagged, the pipeline's own colour masks (header sets, regime per segment) as one more
+//       row; --per-segment writes each setting's counts per segment. --fused (rows source,
+//       segment,counted,false_px,missed_px: other masks on the same segments) puts those masks on
+//       the front, pooled and per preset (the segment name less its _sN): the colour front's
+//       least false sky at their missed sky and least missed sky at their false sky, for one
+//       setting on all segments and per regime (one setting on the segments the pipeline classes
+//       clear, another on those it classes overcast). Pass short lists: the built-in ones make
+//       165,888 settings (~0.25 s each on 72 images of 640 x 480, 2 threads).
 //   bench_tune_colour_masks --evaluate [--preview-dir DIR] SEGMENT_DIR...
 //       the header defaults only, through ComputeColourSkyMask itself, with the regime the
 //       pipeline would choose per segment: per segment regime, error rate, false and missed sky,
@@ -50,6 +64,8 @@
 #include "skydome/segmentation/overexposure.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
 #include "skydome/segmentation/sky_regime.hpp"
+
+#include "pareto_front.hpp"
 
 namespace {
 
@@ -643,6 +659,322 @@ int RunEvaluate(const std::vector<TuneSegment>& segments, const fs::path& previe
   return 0;
 }
 
+
+// --front: the trade-off curve of the colour thresholds, and other masks placed on it.
+std::vector<double> kFrontNeutral = {SkyMaskOptions{}.sky.neutral_saturation_max};
+
+std::vector<Score> FullGrid(const std::vector<TuneSegment>& segments) {
+  std::vector<Score> scores;
+  for (double c_b : kCb)
+    for (double c_min : kCMin)
+      for (double grey : kGrey)
+        for (double neutral : kFrontNeutral)
+          for (int bloom : kBloom)
+            for (int opening : kOpening)
+              for (double min_component : kMinComponent)
+                for (int closing : kClosing) {
+                  SkyMaskOptions o;
+                  o.sky.c_b = c_b;
+                  o.sky.c_min_fraction = c_min;
+                  o.sky.grey_noise_fraction = grey;
+                  o.sky.neutral_saturation_max = neutral;
+                  o.bloom_radius_px = bloom;
+                  o.morphology.opening_radius_px = opening;
+                  o.morphology.min_component_fraction = min_component;
+                  o.morphology.closing_radius_px = closing;
+                  scores.push_back(ScoreSetting(segments, o, 0.0));
+                  if (scores.size() % 100 == 0) std::fprintf(stderr, "front: %zu settings\n", scores.size());
+                }
+  return scores;
+}
+
+// The pipeline's colour-only masks, per segment: the header sets with the regime it would choose,
+// through ComputeColourSkyMask itself (as --evaluate).
+std::vector<Counts> PipelineCounts(const std::vector<TuneSegment>& segments,
+                                   std::vector<bool>& overcast) {
+  const skydome::SkyRegimeOptions regimes;
+  std::vector<Counts> per_segment;
+  overcast.clear();
+  for (const auto& segment : segments) {
+    const skydome::SkyRegime regime = skydome::ChooseSkyRegime(CountBlueSky(segment), regimes);
+    overcast.push_back(regime == skydome::SkyRegime::kOvercast);
+    const SkyMaskOptions options = WithColour(skydome::ColourOptionsFor(regime, regimes));
+    Counts seg;
+    for (const auto& image : segment.images) {
+      const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, options);
+      std::vector<std::uint8_t> sky(mask.labels.size());
+      for (std::size_t i = 0; i < sky.size(); ++i) sky[i] = mask.labels[i] != 0;
+      seg.Add(CountAgainstTruth(image, sky));
+    }
+    per_segment.push_back(seg);
+  }
+  return per_segment;
+}
+
+Counts PooledOver(const std::vector<Counts>& per_segment, const std::vector<std::size_t>& which) {
+  Counts all;
+  for (std::size_t s : which) all.Add(per_segment[s]);
+  return all;
+}
+
+// Other masks' counts per source and segment (index into the loaded segments).
+using FusedCounts = std::map<std::string, std::map<std::size_t, Counts>>;
+
+FusedCounts ReadFused(const fs::path& file, const std::vector<TuneSegment>& segments) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read");
+  std::map<std::string, std::size_t> index_of;
+  for (std::size_t s = 0; s < segments.size(); ++s) index_of[segments[s].name] = s;
+  FusedCounts fused;
+  std::string line;
+  for (int row = 1; std::getline(in, line); ++row) {
+    if (line.empty() || line.rfind("source,", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    while (start <= line.size()) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      cells.push_back(line.substr(start, comma - start));
+      start = comma + 1;
+    }
+    const std::string where = file.string() + ":" + std::to_string(row);
+    if (cells.size() != 5) throw std::runtime_error(where + ": not source,segment,counted,false_px,missed_px");
+    if (!index_of.count(cells[1])) throw std::runtime_error(where + ": segment " + cells[1] + " not loaded");
+    Counts c;
+    try {
+      c.counted = std::stoll(cells[2]);
+      c.false_sky = std::stoll(cells[3]);
+      c.missed_sky = std::stoll(cells[4]);
+    } catch (const std::exception&) {
+      throw std::runtime_error(where + ": counted, false_px, missed_px must be integers");
+    }
+    fused[cells[0]][index_of[cells[1]]] = c;
+  }
+  return fused;
+}
+
+// Segments grouped for the table: all of them, then per preset (the name less its "_sN").
+std::vector<std::pair<std::string, std::vector<std::size_t>>> TableGroups(
+    const std::vector<TuneSegment>& segments) {
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> groups = {{"pooled", {}}};
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    groups[0].second.push_back(s);
+    const std::string& name = segments[s].name;
+    const std::size_t cut = name.rfind("_s");
+    const std::string preset = cut == std::string::npos ? name : name.substr(0, cut);
+    auto it = std::find_if(groups.begin() + 1, groups.end(), [&](const auto& g) { return g.first == preset; });
+    if (it == groups.end()) groups.push_back({preset, {s}});
+    else it->second.push_back(s);
+  }
+  if (groups.size() == 2 && groups[1].second.size() == segments.size()) groups.pop_back();
+  return groups;
+}
+
+std::vector<skydome::bench::TradeOff> TradeOffs(const std::vector<Score>& grid,
+                                                const std::vector<std::size_t>& which) {
+  std::vector<skydome::bench::TradeOff> points;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const Counts c = PooledOver(grid[k].per_segment, which);
+    points.push_back({c.FalseRate(), c.MissedRate(), k});
+  }
+  return points;
+}
+
+std::string Percent(double share, int decimals) {
+  if (std::isnan(share)) return "none";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, 100.0 * share);
+  return text;
+}
+
+std::string Ratio(double colour, double other) {
+  if (std::isnan(colour)) return "-";
+  if (other <= 0.0) return colour > 0.0 ? "inf" : "1";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", colour / other);
+  return text;
+}
+
+// The colour settings' trade-off over some segments: one setting for all of them, and (the
+// pipeline's two regimes) one setting for the segments it classes clear and another for those it
+// classes overcast, each free in the grid.
+struct ColourCurve {
+  std::vector<skydome::bench::TradeOff> one_setting;  // every setting
+  std::vector<skydome::bench::TradeOff> per_regime;   // the front; index clear, second_index overcast
+};
+
+ColourCurve CurveOver(const std::vector<Score>& grid, const std::vector<std::size_t>& which,
+                      const std::vector<bool>& overcast, const std::vector<Counts>& pipeline) {
+  ColourCurve curve;
+  curve.one_setting = TradeOffs(grid, which);
+  std::vector<std::size_t> clear_part, overcast_part;
+  for (std::size_t s : which) (overcast[s] ? overcast_part : clear_part).push_back(s);
+  if (clear_part.empty() || overcast_part.empty()) {
+    curve.per_regime = skydome::bench::ParetoFront(curve.one_setting);
+    for (auto& p : curve.per_regime) p.second_index = p.index;
+    return curve;
+  }
+  curve.per_regime = skydome::bench::CombineFronts(
+      skydome::bench::ParetoFront(TradeOffs(grid, clear_part)), double(PooledOver(pipeline, clear_part).counted),
+      skydome::bench::ParetoFront(TradeOffs(grid, overcast_part)),
+      double(PooledOver(pipeline, overcast_part).counted));
+  return curve;
+}
+
+// "false / missed bounds" of masks with shares (f, m) on a curve: three table cells.
+std::string AgainstCurve(const std::vector<skydome::bench::TradeOff>& points, double f, double m) {
+  const double colour_false = skydome::bench::LeastFalseAtMissedAtMost(points, m);
+  const double colour_missed = skydome::bench::LeastMissedAtFalseAtMost(points, f);
+  return Percent(colour_false, 4) + " | " + Ratio(colour_false, f) + " | " + Percent(colour_missed, 2);
+}
+
+// The settings behind the bounds (stderr).
+void PrintBoundSettings(const std::string& masks, const std::vector<skydome::bench::TradeOff>& points,
+                        double f, double m, const std::vector<Score>& grid, bool pair) {
+  const double colour_false = skydome::bench::LeastFalseAtMissedAtMost(points, m);
+  const double colour_missed = skydome::bench::LeastMissedAtFalseAtMost(points, f);
+  auto describe = [&](const skydome::bench::TradeOff& p) {
+    std::string text = Describe(grid[p.index].options);
+    if (pair) text = "clear " + text + ", overcast " + Describe(grid[p.second_index].options);
+    return text;
+  };
+  for (const auto& p : points) {
+    if (p.false_sky == colour_false && p.missed_sky <= m) {
+      std::fprintf(stderr, "  %s: least false at missed <= %s %%%s: %s\n", masks.c_str(),
+                   Percent(m, 2).c_str(), pair ? " (per regime)" : "", describe(p).c_str());
+      break;
+    }
+  }
+  for (const auto& p : points) {
+    if (p.missed_sky == colour_missed && p.false_sky <= f) {
+      std::fprintf(stderr, "  %s: least missed at false <= %s %%%s: %s\n", masks.c_str(),
+                   Percent(f, 4).c_str(), pair ? " (per regime)" : "", describe(p).c_str());
+      break;
+    }
+  }
+}
+
+// One table row: masks with (false, missed) against the colour settings' curves.
+void PrintAgainstFront(const std::string& group, const std::string& masks, const Counts& c,
+                       const ColourCurve& curve, const std::vector<Score>& grid) {
+  const double f = c.FalseRate(), m = c.MissedRate();
+  std::printf("| %s | %s | %s | %s | %s | %s |\n", group.c_str(), masks.c_str(), Percent(f, 4).c_str(),
+              Percent(m, 2).c_str(), AgainstCurve(curve.one_setting, f, m).c_str(),
+              AgainstCurve(curve.per_regime, f, m).c_str());
+  PrintBoundSettings(group + ", " + masks, curve.one_setting, f, m, grid, false);
+  PrintBoundSettings(group + ", " + masks, curve.per_regime, f, m, grid, true);
+}
+
+void WriteFrontCsv(const fs::path& file, const std::vector<Score>& grid,
+                   const std::vector<std::size_t>& all, const std::vector<bool>& on_front,
+                   const std::vector<skydome::bench::TradeOff>& per_regime, const Counts& pipeline,
+                   const FusedCounts& fused) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out << "group,label,index,c_b,c_min,grey,neutral,bloom,opening,min_component,closing,counted,"
+         "false_px,missed_px,false_sky_pct,missed_sky_pct,on_front\n";
+  char text[400];
+  auto counts = [&](const Counts& c) {
+    std::snprintf(text, sizeof text, "%lld,%lld,%lld,%.6g,%.6g", c.counted, c.false_sky, c.missed_sky,
+                  100.0 * c.FalseRate(), 100.0 * c.MissedRate());
+    return std::string(text);
+  };
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const SkyMaskOptions& o = grid[k].options;
+    std::snprintf(text, sizeof text, "colour grid,,%zu,%g,%g,%g,%g,%d,%d,%g,%d,", k, o.sky.c_b,
+                  o.sky.c_min_fraction, o.sky.grey_noise_fraction, o.sky.neutral_saturation_max,
+                  o.bloom_radius_px, o.morphology.opening_radius_px,
+                  o.morphology.min_component_fraction, o.morphology.closing_radius_px);
+    out << text << counts(PooledOver(grid[k].per_segment, all)) << "," << (on_front[k] ? 1 : 0) << "\n";
+  }
+  for (const auto& p : per_regime) {  // shares only: the pair's counts are not one setting's
+    std::snprintf(text, sizeof text, "colour front per regime,,%zu+%zu,,,,,,,,,,,,%.6g,%.6g,1\n", p.index,
+                  p.second_index, 100.0 * p.false_sky, 100.0 * p.missed_sky);
+    out << text;
+  }
+  out << "colour default,default,,,,,,,,,,";
+  out << counts(pipeline) << ",\n";
+  for (const auto& [source, per_segment] : fused) {
+    Counts c;
+    for (const auto& [s, counts_s] : per_segment) c.Add(counts_s);
+    out << source << "," << source << ",,,,,,,,,," << counts(c) << ",\n";
+  }
+}
+
+void WritePerSegmentCsv(const fs::path& file, const std::vector<TuneSegment>& segments,
+                        const std::vector<Score>& grid) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out << "index,segment,counted,false_px,missed_px\n";
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      const Counts& c = grid[k].per_segment[s];
+      out << k << "," << segments[s].name << "," << c.counted << "," << c.false_sky << ","
+          << c.missed_sky << "\n";
+    }
+  }
+}
+
+int RunFront(const std::vector<TuneSegment>& segments, const fs::path& csv,
+             const fs::path& per_segment_csv, const fs::path& fused_csv) {
+  const long long differ = CheckFastPath(segments);
+  std::printf("fast path vs ComputeColourSkyMask at the defaults: %lld pixels differ\n", differ);
+  if (differ != 0) return 1;
+  const FusedCounts fused = fused_csv.empty() ? FusedCounts{} : ReadFused(fused_csv, segments);
+  const std::vector<Score> grid = FullGrid(segments);
+  std::vector<bool> overcast;
+  const std::vector<Counts> pipeline = PipelineCounts(segments, overcast);
+  const auto groups = TableGroups(segments);
+  const std::vector<std::size_t>& all = groups.front().second;
+  // The other masks must count the pixels the tuner counts (same truth horizon, same overexposure).
+  for (const auto& [source, per_segment] : fused) {
+    for (const auto& [s, c] : per_segment) {
+      if (c.counted != pipeline[s].counted) {
+        std::printf("warning: %s on %s counts %lld pixels, the tuner %lld\n", source.c_str(),
+                    segments[s].name.c_str(), c.counted, pipeline[s].counted);
+      }
+    }
+  }
+  const auto points = TradeOffs(grid, all);
+  const auto front = skydome::bench::ParetoFront(points);
+  std::vector<bool> on_front(grid.size(), false);
+  for (const auto& p : front) on_front[p.index] = true;
+  std::printf("\n%zu settings, %zu on the pooled front (c_b c_min grey neutral bloom opening mincomp closing):\n",
+              grid.size(), front.size());
+  std::printf("| setting | false sky %% | missed sky %% |\n| --- | --- | --- |\n");
+  for (const auto& p : front) {
+    std::printf("| %s | %s | %s |\n", Describe(grid[p.index].options).c_str(),
+                Percent(p.false_sky, 4).c_str(), Percent(p.missed_sky, 2).c_str());
+  }
+  std::printf("\nregimes the pipeline chooses (per regime: one setting each):");
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    std::printf(" %s %s", segments[s].name.c_str(), overcast[s] ? "overcast" : "clear");
+  }
+  const ColourCurve pooled = CurveOver(grid, all, overcast, pipeline);
+  std::printf("\n%zu points on the pooled front per regime\n", pooled.per_regime.size());
+  std::printf("\nColour: least false sky at missed <= the masks' (ratio: that / the masks' false "
+              "sky), least missed sky at false <= the masks'; one setting for all segments, then "
+              "one per regime. Shares of the counted pixels, %%.\n\n"
+              "| segments | masks | false sky | missed sky | one setting: least false | ratio | "
+              "least missed | per regime: least false | ratio | least missed |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const auto& [group, which] : groups) {
+    const ColourCurve curve = CurveOver(grid, which, overcast, pipeline);
+    PrintAgainstFront(group, "colour default", PooledOver(pipeline, which), curve, grid);
+    for (const auto& [source, per_segment] : fused) {
+      Counts c;
+      bool complete = true;
+      for (std::size_t s : which) {
+        if (per_segment.count(s)) c.Add(per_segment.at(s));
+        else complete = false;
+      }
+      if (complete) PrintAgainstFront(group, source, c, curve, grid);
+    }
+  }
+  WriteFrontCsv(csv, grid, all, on_front, pooled.per_regime, PooledOver(pipeline, all), fused);
+  if (!per_segment_csv.empty()) WritePerSegmentCsv(per_segment_csv, segments, grid);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -652,7 +984,7 @@ int main(int argc, char** argv) {
   bool evaluate = false;
   bool regime = false;
   bool class_stats = false;
-  fs::path preview_dir;
+  fs::path preview_dir, front_csv, per_segment_csv, fused_csv;
   std::vector<fs::path> dirs;
   try {
     for (int k = 1; k < argc; ++k) {
@@ -667,7 +999,10 @@ int main(int argc, char** argv) {
       else if (arg == "--evaluate") evaluate = true;
       else if (arg == "--regime") regime = true;
       else if (arg == "--switch") kSwitch = ParseList<double>(next());
-      else if (arg == "--neutral") kOvercastNeutral = ParseList<double>(next());
+      else if (arg == "--neutral") kOvercastNeutral = kFrontNeutral = ParseList<double>(next());
+      else if (arg == "--front") front_csv = next();
+      else if (arg == "--per-segment") per_segment_csv = next();
+      else if (arg == "--fused") fused_csv = next();
       else if (arg == "--class-stats") class_stats = true;
       else if (arg == "--c-b") kCb = kOvercastCb = ParseList<double>(next());
       else if (arg == "--c-min") kCMin = kOvercastCMin = ParseList<double>(next());
@@ -689,6 +1024,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "loaded %s (%zu images)\n", dir.c_str(), segments.back().images.size());
     }
     if (evaluate) return RunEvaluate(segments, preview_dir, class_stats);
+    if (!front_csv.empty()) return RunFront(segments, front_csv, per_segment_csv, fused_csv);
     if (regime) return RunRegime(segments, false_weight, top);
     return RunGrid(segments, false_weight, top);
   } catch (const std::exception& e) {

@@ -13,6 +13,8 @@ set(SKYDOME_FIXTURES_apps_test_run_extremes run_extremes)
 set(SKYDOME_FIXTURES_apps_test_run_clipped_sky synth_overcast_sample)
 skydome_add_tests(core skydome::core ${OpenCV_LIBS} GeographicLib::GeographicLib OpenEXR::OpenEXR
   nlohmann_json::nlohmann_json)
+# bench/'s header-only helpers (no library needed).
+skydome_add_tests(bench)
 skydome_add_tests(lidar skydome::lidar embree GeographicLib::GeographicLib TBB::tbb)
 # Test folders mirror the source folders; skydome/ holds the target skydome::sky.
 foreach(pair segmentation:segmentation skydome:sky fusion:fusion simulation:simulation)
