@@ -386,9 +386,10 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   if (n >= settings.min_veil_samples) {
     const VeilOffset& offset = veil.offsets.front();
     result.veil.applied = true;
-    result.veil.offset = offset.offset;
+    // A channel whose blue sky is darker than the model is left as measured (PhysicalVeil).
+    result.veil.offset = PhysicalVeil(offset.offset, &result.veil.negative_channels);
     result.veil.standard_error = offset.standard_error;
-    sampling.shift = -offset.offset.cast<float>();
+    sampling.shift = -result.veil.offset.cast<float>();
   } else {
     result.veil.note = "not applied: " + std::to_string(n) +
                        " blue-sky samples above the horizon in this image (need " +

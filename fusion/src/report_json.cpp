@@ -133,7 +133,8 @@ json ImageJson(const ImageReport& r) {
             {"standard_error", Vec(r.veil.standard_error)},
             {"sample_count", r.veil.sample_count},
             {"note", r.veil.note},
-            {"clamped_values", r.veil.clamped_values}}},
+            {"clamped_values", r.veil.clamped_values},
+            {"negative_channels", r.veil.negative_channels}}},
           {"warnings", r.warnings}};
 }
 

@@ -88,4 +88,9 @@ std::string VeilCorrectionResult::Report() const {
   return out;
 }
 
+Eigen::Vector3d PhysicalVeil(const Eigen::Vector3d& offset, int* negative_channels) {
+  if (negative_channels != nullptr) *negative_channels = static_cast<int>((offset.array() < 0.0).count());
+  return offset.cwiseMax(0.0);
+}
+
 }  // namespace skydome

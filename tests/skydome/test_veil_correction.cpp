@@ -69,6 +69,25 @@ TEST(VeilCorrection, RecoversAddedOffsetsWithinTheirStandardError) {
   EXPECT_NE(r.Report().find("source 3"), std::string::npos);
 }
 
+TEST(VeilCorrection, AVeilOnlyAdds) {
+  // An image 0.04 darker than the model in R and G and veiled by 0.03 in B: the mean offset is
+  // (-0.04, -0.04, 0.03) within its standard error; as a veil only its B channel stands.
+  const std::vector<Eigen::Vector3d> offsets{{-0.04, -0.04, 0.03}};
+  const double sigma = 0.005;
+  const VeilCorrectionResult r = CorrectVeil(Images(1, 400, sigma, 3, offsets), Model, {0});
+  ASSERT_EQ(r.offsets.size(), 1u);
+  const double se = sigma / std::sqrt(400.0);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.offsets[0].offset[c], offsets[0][c], 4 * se);
+  int negative = -1;
+  const Eigen::Vector3d veil = PhysicalVeil(r.offsets[0].offset, &negative);
+  EXPECT_EQ(negative, 2);
+  EXPECT_EQ(veil[0], 0.0);
+  EXPECT_EQ(veil[1], 0.0);
+  EXPECT_EQ(veil[2], r.offsets[0].offset[2]);
+  EXPECT_EQ(PhysicalVeil({0.0, 1e-9, 2.0}), Eigen::Vector3d(0.0, 1e-9, 2.0));
+  EXPECT_EQ(PhysicalVeil({-0.0, -1e-300, -5.0}), Eigen::Vector3d::Zero());
+}
+
 TEST(VeilCorrection, WeightsGiveTheWeightedMeanAndEffectiveCount) {
   std::vector<SkySample> samples(4);
   const double d[4] = {0.1, 0.2, 0.3, 0.6};

@@ -112,6 +112,9 @@ struct VeilReport {
   /// Corrected sample values (one per channel) that fell below zero and were read as zero: the
   /// offset is above the darkest sky of the image. Said in the image's warnings when > 0.
   long long clamped_values = 0;
+  /// Channels whose mean offset came out negative (the blue sky darker than the model): a veil
+  /// only adds light, so their applied offset is 0 (docs/pipeline.md, the veil stage).
+  int negative_channels = 0;
 };
 
 struct ImageReport {

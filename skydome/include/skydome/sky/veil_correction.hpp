@@ -35,6 +35,12 @@ struct VeilCorrectionResult {
   std::string Report() const;
 };
 
+/// The offset a lens veil can be: light scattered in the lens only adds, so each channel is at
+/// least 0. A negative mean offset says the model is brighter than the image's blue sky (a model
+/// fitted on veiled images, or on little sky), not that the lens took light away. Returns the
+/// offset with its negative channels set to 0; `negative_channels` (if given) their count.
+Eigen::Vector3d PhysicalVeil(const Eigen::Vector3d& offset, int* negative_channels = nullptr);
+
 /// Throws InputError on a non-finite sample or model value, or a weight <= 0.
 VeilCorrectionResult CorrectVeil(const std::vector<SkySample>& samples, const SkyModelRgb& model,
                                  const std::vector<std::uint32_t>& affected_sources);
