@@ -482,6 +482,18 @@ SkyMaskOptions WithColour(const skydome::SkyColourOptions& sky) {
   return o;
 }
 
+// The colour options the pipeline runs a segment of this regime with.
+SkyMaskOptions PipelineOptions(skydome::SkyRegime regime, const skydome::SkyRegimeOptions& regimes) {
+  return WithColour(skydome::ColourOptionsFor(regime, regimes));
+}
+
+// A mask's sky set (every sky label), as the truth counts take it.
+std::vector<std::uint8_t> SkySet(const skydome::SkyMask& mask) {
+  std::vector<std::uint8_t> sky(mask.labels.size());
+  for (std::size_t i = 0; i < sky.size(); ++i) sky[i] = mask.labels[i] != 0;
+  return sky;
+}
+
 std::vector<double> kSwitch = {0.0001, 0.0003, 0.001, 0.003, 0.01, 0.03};
 std::vector<double> kOvercastCb = {-0.9, 0.0, 0.5, 1.0};
 std::vector<double> kOvercastCMin = {0.05, 0.08, 0.10, 0.12, 0.15, 0.20, 0.25};
@@ -626,12 +638,11 @@ int RunEvaluate(const std::vector<TuneSegment>& segments, const fs::path& previe
     if (class_stats) PrintClassStats(segment);
     const skydome::BlueSkyCount blue = CountBlueSky(segment);
     const skydome::SkyRegime regime = skydome::ChooseSkyRegime(blue, regimes);
-    const SkyMaskOptions options = WithColour(skydome::ColourOptionsFor(regime, regimes));
+    const SkyMaskOptions options = PipelineOptions(regime, regimes);
     Counts seg;
     for (const auto& image : segment.images) {
       const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, options);
-      std::vector<std::uint8_t> sky(mask.labels.size());
-      for (std::size_t i = 0; i < sky.size(); ++i) sky[i] = mask.labels[i] != 0;
+      const std::vector<std::uint8_t> sky = SkySet(mask);
       Counts c = CountAgainstTruth(image, sky);
       for (std::size_t i = 0; i < sky.size(); ++i) {
         if (!image.counted[i] || mask.labels[i] != 2) continue;
@@ -698,13 +709,10 @@ std::vector<Counts> PipelineCounts(const std::vector<TuneSegment>& segments,
   for (const auto& segment : segments) {
     const skydome::SkyRegime regime = skydome::ChooseSkyRegime(CountBlueSky(segment), regimes);
     overcast.push_back(regime == skydome::SkyRegime::kOvercast);
-    const SkyMaskOptions options = WithColour(skydome::ColourOptionsFor(regime, regimes));
+    const SkyMaskOptions options = PipelineOptions(regime, regimes);
     Counts seg;
     for (const auto& image : segment.images) {
-      const skydome::SkyMask mask = skydome::ComputeColourSkyMask(image.radiance, image.inputs, options);
-      std::vector<std::uint8_t> sky(mask.labels.size());
-      for (std::size_t i = 0; i < sky.size(); ++i) sky[i] = mask.labels[i] != 0;
-      seg.Add(CountAgainstTruth(image, sky));
+      seg.Add(CountAgainstTruth(image, SkySet(skydome::ComputeColourSkyMask(image.radiance, image.inputs, options))));
     }
     per_segment.push_back(seg);
   }

@@ -120,6 +120,7 @@ struct FootprintTriangle {
 /// The closed triangle `t` (possibly flat: a segment) and the closed box [lo, hi] overlap: no
 /// separating axis among the box's two and the triangle's edge normals (2-D SAT). Touching counts.
 bool Overlaps(const FootprintTriangle& t, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  const Eigen::Vector2d c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
   for (int e = 0; e < 3; ++e) {
     const Eigen::Vector2d edge = t.xy[(e + 1) % 3] - t.xy[e];
     const Eigen::Vector2d n(-edge.y(), edge.x());
@@ -130,7 +131,6 @@ bool Overlaps(const FootprintTriangle& t, const Eigen::Vector2d& lo, const Eigen
       t_hi = std::max(t_hi, n.dot(v));
     }
     // The box's extent along n: its centre's projection +- the half-sizes' projections.
-    const Eigen::Vector2d c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
     const double reach = std::abs(n.x()) * half.x() + std::abs(n.y()) * half.y();
     if (n.dot(c) - reach > t_hi || n.dot(c) + reach < t_lo) return false;
   }

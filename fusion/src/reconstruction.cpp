@@ -86,6 +86,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
              o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample), {}};
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
   r.knobs.unknown_growth = o.unknown_growth;
+  r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -188,6 +189,7 @@ class Pipeline {
     settings_.mask.cast_below_horizon = o_.cast_below_horizon;
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;
+    settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
   }
@@ -232,10 +234,6 @@ class Pipeline {
       return;
     }
     settings_.mask.geometry = &*geometry_;
-    // Not with the city model alone: its open sky may lie over a building it dropped, and only the
-    // lidar's unobserved rule (both sources) leaves such a building unknown.
-    settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth && o_.unknown_growth_bloom && geometry_->has_lidar;
-    report_.knobs.unknown_growth_bloom = settings_.mask.fusion.unknown_growth_bloom;
     settings_.mask.geometry_labels.threads = 1;  // images already run in parallel
     report_.masks_used = ToString(MaskSource::kFused);
     report_.geometry.sources = ToString(o_.geometry);

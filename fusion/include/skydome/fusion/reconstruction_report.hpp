@@ -188,7 +188,7 @@ struct KnobsReport {
   std::map<std::string, int> image_downsample_by_camera;  ///< the factor each camera got
   bool discs_out_of_reach = false;
   bool unknown_growth = true;
-  bool unknown_growth_bloom = false;  ///< as applied: on only where there is lidar
+  bool unknown_growth_bloom = true;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
