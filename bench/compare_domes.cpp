@@ -119,8 +119,9 @@ int main(int argc, char** argv) {
     const Result a = Load(a_dir, dome_file, e.relative_to_truth, truth.grid);
     const Result b = Load(b_dir, dome_file, e.relative_to_truth, truth.grid);
     const std::size_t n = w.size();
-    std::vector<std::uint8_t> both(n), only_a(n), only_b(n);
+    std::vector<std::uint8_t> both(n), only_a(n), only_b(n), neither(n), all(n, 1);
     for (std::size_t i = 0; i < n; ++i) {
+      neither[i] = !a.observed[i] && !b.observed[i];
       both[i] = a.observed[i] && b.observed[i];
       only_a[i] = a.observed[i] && !b.observed[i];
       only_b[i] = !a.observed[i] && b.observed[i];
@@ -134,12 +135,15 @@ int main(int argc, char** argv) {
       Print("A over A only", a.dome, truth, w, only_a, lo, hi);
       Print("B over B only", b.dome, truth, w, only_b, lo, hi);
     }
-    const double sun_bands[] = {0, 10, 20, 40, 181};
-    for (int k = 0; k < 4; ++k) {
+    const double sun_bands[] = {0, 10, 20, 40, 60, 181};
+    for (int k = 0; k < 5; ++k) {
       Print("A over both observed", a.dome, truth, w, both, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
       Print("B over both observed", b.dome, truth, w, both, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
       Print("A over A only", a.dome, truth, w, only_a, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
       Print("B over B only", b.dome, truth, w, only_b, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
+      Print("A over neither observed", a.dome, truth, w, neither, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
+      Print("B over neither observed", b.dome, truth, w, neither, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
+      Print("B over the hemisphere", b.dome, truth, w, all, sun_bands[k], sun_bands[k + 1], &e.sun_dir_enu);
     }
     // The worst directions only B observes: where B's error comes from.
     std::vector<std::pair<double, std::size_t>> worst;
