@@ -134,6 +134,7 @@ int main(int argc, char** argv) {
       Print("B over both observed", b.dome, truth, w, both, lo, hi);
       Print("A over A only", a.dome, truth, w, only_a, lo, hi);
       Print("B over B only", b.dome, truth, w, only_b, lo, hi);
+      Print("B over neither observed", b.dome, truth, w, neither, lo, hi);
     }
     const double sun_bands[] = {0, 10, 20, 40, 60, 181};
     for (int k = 0; k < 5; ++k) {
