@@ -22,10 +22,14 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 // Box bounds of the fitted shape block (a, log(-b), c, log(-d), e). a >= -1 keeps the gradation
-// 1 + a exp(b / cos theta) > 0 (exp(b / cos theta) < 1 for b < 0); the others only keep the
-// solver out of overflow.
-constexpr double kLower[5] = {-1.0, -9.2, -100.0, -9.2, -100.0};  // -9.2: |b|, |d| >= 1e-4
-constexpr double kUpper[5] = {100.0, 4.6, 100.0, 4.6, 100.0};     // 4.6: |b|, |d| <= 100
+// 1 + a exp(b / cos theta) > 0 (exp(b / cos theta) < 1 for b < 0). |b| >= 0.15, the steepest
+// gradation of the CIE standard (group VI), keeps the horizon within 1 / (1 - exp(-0.15)) = 7.18
+// times the zenith: with a -> -1 and b -> 0 the gradation tends to -b / cos theta, which sky seen
+// only near the zenith (a canyon, a cloud gap) cannot tell from a real sky, and whose horizon is
+// thousands of times the zenith (docs/perez_fit.md, "The gradation's bound"). The others only keep
+// the solver out of overflow.
+const double kLower[5] = {-1.0, std::log(kPerezMinGradationSteepness), -100.0, -9.2, -100.0};  // -9.2: |d| >= 1e-4
+constexpr double kUpper[5] = {100.0, 4.6, 100.0, 4.6, 100.0};  // 4.6: |b|, |d| <= 100
 // The indicatrix must stay above this on the sky's gamma range (penalty, see docs/perez_fit.md).
 constexpr double kMinIndicatrix = 1e-3;
 constexpr int kPenaltyGammaCount = 181;

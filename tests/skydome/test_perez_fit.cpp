@@ -390,7 +390,6 @@ TEST(PerezFit, BadInputIsRejected) {
   EXPECT_THROW(FitPerezSky(samples, sun), InputError);
   EXPECT_THROW(PerezFittedFromParameters(Eigen::Matrix<double, 6, 1>(1, 0, 0.1, 0, -1, 0)), InputError);
 }
-
 }  // namespace
 }  // namespace skydome
 
@@ -438,6 +437,40 @@ TEST(PerezFitGuards, ASkyDarkerAtTheZenithThanAnyPerezSkyPutsAAtItsBound) {
   for (const auto& w : fit.Warnings()) said |= w.find("a at its bound") != std::string::npos;
   EXPECT_TRUE(said);
   for (const auto& d : HemisphereDirections(200)) EXPECT_GE(fit.RadianceEnu(d).minCoeff(), 0.0);
+}
+
+TEST(PerezFitGuards, SkySeenOnlyNearTheZenithCannotPutTheHorizonBeyondTheSteepestCieGradation) {
+  // A canyon's view: sky only within 30 deg of the zenith, of a sky whose gradation is the
+  // a -> -1, b -> 0 limit of Perez's, 1 / cos theta (a flat indicatrix). Without the bound on b the
+  // fit follows it to |b| = 1e-4, and its horizon is 1 / (1 - exp(-1e-4)) = 10^4 times its zenith.
+  const Eigen::Vector3d sun = SunEnu(35, 200);
+  std::vector<SkySample> samples;
+  for (const auto& d : HemisphereDirections(4000)) {
+    if (d.z() < std::cos(30 * kPi / 180)) continue;
+    SkySample s;
+    s.dir_enu = d;
+    s.rgb = Eigen::Vector3f(1.0f, 1.2f, 1.6f) / static_cast<float>(d.z());
+    samples.push_back(s);
+  }
+  ASSERT_GT(samples.size(), 400u);
+  const PerezFitResult fit = FitPerezSky(samples, sun);
+  const double steepest = 1.0 / (1.0 - std::exp(-kPerezMinGradationSteepness));  // 7.18
+  EXPECT_NEAR(steepest, 7.1792, 1e-4);
+  for (const auto& ch : fit.channels) {
+    EXPECT_LE(ch.k.b, -kPerezMinGradationSteepness + 1e-9) << fit.Report();
+    EXPECT_NEAR(ch.k.b, -kPerezMinGradationSteepness, 1e-6) << "the data pull b to its bound";
+    EXPECT_NE(std::find(ch.parameters_at_bound.begin(), ch.parameters_at_bound.end(), "log(-b)"),
+              ch.parameters_at_bound.end());
+    EXPECT_LE(1.0 / (1.0 + ch.k.a * std::exp(ch.k.b)), steepest + 1e-6);
+  }
+  // Whatever the indicatrix, the horizon stays within the gradation's 7.18 times the zenith's times
+  // what the indicatrix can add: the model 1 deg above the horizon, anywhere, is finite and bounded.
+  const Eigen::Vector3d zenith = fit.RadianceEnu({0, 0, 1});
+  for (double az = 0; az < 360; az += 15) {
+    const double el = 1 * kPi / 180, a = az * kPi / 180;
+    const Eigen::Vector3d v = fit.RadianceEnu({std::cos(el) * std::sin(a), std::cos(el) * std::cos(a), std::sin(el)});
+    for (int c = 0; c < 3; ++c) EXPECT_LT(v[c] / zenith[c], 50.0) << "azimuth " << az << " channel " << c;
+  }
 }
 
 }  // namespace

@@ -14,6 +14,11 @@ namespace skydome {
 
 enum class PerezFitLoss { kL2, kHuber, kCauchy };
 
+/// The fit keeps |b| at least this: the steepest gradation of the CIE standard skies (group VI,
+/// b = -0.15), so that the horizon is at most 1 / (1 - exp(-0.15)) = 7.18 times the zenith
+/// (docs/perez_fit.md, "The gradation's bound").
+inline constexpr double kPerezMinGradationSteepness = 0.15;
+
 /// A named starting shape; its Lz start is the closed-form scale of that shape.
 struct PerezStart {
   std::string name;
