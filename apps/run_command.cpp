@@ -26,6 +26,7 @@ struct RunArgs {
   std::string fit_starts;
   std::optional<int> selection_folds;
   std::optional<double> min_covered_share;
+  std::string fill_scale;
   std::string selection_holdout;
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
@@ -73,6 +74,12 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   }
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
+  if (!a.fill_scale.empty()) {
+    if (a.fill_scale != "observed" && a.fill_scale != "none") {
+      throw InputError("--fill-scale '" + a.fill_scale + "' is not one of: observed, none");
+    }
+    o.fill_scale_to_observed = a.fill_scale == "observed";
+  }
   if (!a.selection_holdout.empty()) {
     if (a.selection_holdout != "sample" && a.selection_holdout != "cell") {
       throw InputError("--selection-holdout '" + a.selection_holdout + "' is not one of: sample, cell");
@@ -147,6 +154,9 @@ void AddRunCommand(CLI::App& app) {
                   "A dome pixel is observed when the images cover at least this share of its solid "
                   "angle, else filled from the model; 0..1, 0 = the older rule (5 % of the median "
                   "weight, the default)");
+  cmd->add_option("--fill-scale", args->fill_scale,
+                  "The model that fills the dome's holes: scaled per channel to the observed sky's "
+                  "mean (observed) or as fitted (none)");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,

@@ -94,6 +94,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
+  r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -484,6 +485,7 @@ class Pipeline {
     HoleFillingOptions filling;
     filling.blend_width_deg = o_.blend_width_deg;
     filling.min_covered_share = o_.min_covered_share;
+    filling.scale_model_to_observed = o_.fill_scale_to_observed;
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);
@@ -497,6 +499,7 @@ class Pipeline {
     RequireFiniteNonNegative(model_dome, "dome_model");
     report_.observed_dome_pixels = static_cast<long long>(corrected.observed_pixels);
     report_.filled_dome_pixels = static_cast<long long>(corrected.filled_pixels);
+    report_.fill_scale = corrected.fill_scale;
     rec_.coverage = std::move(corrected.coverage);
     ZeroBelowHorizon(settings_.grid, rec_.coverage);
     rec_.dome = std::move(corrected.dome);

@@ -202,6 +202,30 @@ class Filler {
   double row_step_rad_;
 };
 
+// Per channel, sum w M / sum w m over the observed pixels, w their solid angles (columns 0 and
+// W-1 are one meridian: the last column is left out). 1 where nothing is observed or the model
+// is zero there.
+Eigen::Vector3d ObservedToModelRatio(const DomeAccumulator& acc, const ModelOnDome& model,
+                                     const std::vector<char>& observed) {
+  const DomeGrid& g = model.grid;
+  const Dome mean = acc.Mean();
+  Eigen::Vector3d observed_sum = Eigen::Vector3d::Zero(), model_sum = Eigen::Vector3d::Zero();
+  for (int y = 0; y <= LastSkyRow(g); ++y) {
+    const double w = g.PixelSolidAngleSr(1, y);
+    for (int x = 0; x + 1 < g.width_px; ++x) {
+      const std::size_t i = std::size_t(y) * g.width_px + x;
+      if (!observed[i]) continue;
+      observed_sum += w * mean.At(x, y).cast<double>();
+      model_sum += w * model.rgb[i];
+    }
+  }
+  Eigen::Vector3d ratio = Eigen::Vector3d::Ones();
+  for (int c = 0; c < 3; ++c) {
+    if (model_sum[c] > 0 && std::isfinite(observed_sum[c] / model_sum[c])) ratio[c] = observed_sum[c] / model_sum[c];
+  }
+  return ratio;
+}
+
 }  // namespace
 
 void HoleFillingOptions::Check() const {
@@ -287,10 +311,20 @@ std::vector<AggregatedDome> FillHolesFromModel(const std::vector<const DomeAccum
     const std::size_t k = distinct[j];
     seeds[k] = FindEdgeSeeds(model.grid, model, observed[k]);
   });
+  std::vector<Eigen::Vector3d> scale(n, Eigen::Vector3d::Ones());
+  std::vector<ModelOnDome> scaled(n);
+  if (options.scale_model_to_observed) {
+    for (std::size_t k = 0; k < n; ++k) {
+      scale[k] = ObservedToModelRatio(*accumulators[k], model, observed[k]);
+      scaled[k] = model;
+      for (Eigen::Vector3d& v : scaled[k].rgb) v = v.cwiseProduct(scale[k]);
+    }
+  }
   std::vector<AggregatedDome> out(n);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) {
-    Filler filler(*accumulators[k], model, observed[k], options);
+    Filler filler(*accumulators[k], options.scale_model_to_observed ? scaled[k] : model, observed[k], options);
     out[k] = filler.Run(accumulators[k]->Coverage(), seeds[seeds_of[k]]);
+    out[k].fill_scale = scale[k];
   });
   return out;
 }

@@ -350,6 +350,7 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
       {"--fit-per-cell 0", "1..4096"},              {"--lidar-voxel 2", "0..1 m"},
       {"--lidar-voxel -0.5", "0..1 m"},           {"--image-downsample 0", "1..8"},
       {"--image-downsample 9", "1..8"},          {"--image-downsample half", "auto or an integer in 1..8"},
+      {"--fill-scale mean", "observed, none"},
   };
   for (const auto& [option, valid] : cases) {
     const CliRun bad = RunCli("run " + seg + " -o " + out.string() + " " + option);

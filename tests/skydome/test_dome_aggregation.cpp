@@ -447,6 +447,50 @@ TEST(FillHolesFromModel, VaryingModelIsExactFarAwayAndBetweenModelAndObservation
   }
 }
 
+TEST(FillHolesFromModel, ScaledToTheObservedSkyTheHolesTakeTheObservedToModelRatio) {
+  // A cap seen at (2, 1, 0.5) x the model per channel: the ratio of the observed sky to the
+  // model over the observed pixels is that factor (to the splat's rounding of a smooth model),
+  // and far from the cap the holes are the model times it, bit for bit; off, they are the model.
+  const CapCase cap;
+  const DomeGrid& g = cap.grid;
+  const Eigen::Vector3d factor(2.0, 1.0, 0.5);
+  DomeAccumulator acc(g);
+  const double step = 0.1 * kDeg;
+  for (double zen = step / 2; zen < kPi / 2; zen += step) {
+    for (double az = step / 2; az < 2 * kPi; az += step) {
+      const Eigen::Vector3d d = EnuFromZenithAzimuth(zen, az);
+      if (AngleBetweenRad(d, cap.centre) > cap.radius_rad) continue;
+      acc.Add(Sample(d, Gradient(d).cwiseProduct(factor).cast<float>(), float(std::sin(zen) * step * step)));
+    }
+  }
+  HoleFillingOptions options;
+  const AggregatedDome plain = FillHolesFromModel(acc, Gradient, options);
+  EXPECT_EQ(plain.fill_scale, Eigen::Vector3d::Ones());
+  options.scale_model_to_observed = true;
+  const AggregatedDome scaled = FillHolesFromModel(acc, Gradient, options);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(scaled.fill_scale[c], factor[c], 2e-3 * factor[c]) << c;
+  EXPECT_EQ(scaled.observed_pixels, plain.observed_pixels);
+  const double far = cap.radius_rad + options.blend_width_deg * kDeg + 3 * g.RowStepRad();
+  int holes = 0;
+  for (int y = 0; y <= LastSkyRow(g); ++y) {
+    for (int x = 0; x + 1 < g.width_px; ++x) {
+      const Eigen::Vector3d d = g.DirectionEnu(x, y);
+      if (AngleBetweenRad(d, cap.centre) < far) continue;
+      ++holes;
+      ASSERT_EQ(plain.dome.At(x, y), Gradient(d).cast<float>()) << x << " " << y;
+      ASSERT_EQ(scaled.dome.At(x, y), Gradient(d).cwiseProduct(scaled.fill_scale).cast<float>()) << x << " " << y;
+    }
+  }
+  EXPECT_GT(holes, 10000);
+  // Inside the cap, away from its edge, the observations are kept as they are.
+  const Eigen::Vector2d c = g.PixelFromDirectionEnu(cap.centre);
+  const int cx = int(std::lround(c.x())), cy = int(std::lround(c.y()));
+  EXPECT_EQ(scaled.dome.At(cx, cy), plain.dome.At(cx, cy));
+  // Nothing observed: nothing to scale by.
+  const AggregatedDome empty = FillHolesFromModel(DomeAccumulator(g), Gradient, options);
+  EXPECT_EQ(empty.fill_scale, Eigen::Vector3d::Ones());
+}
+
 TEST(FillHolesFromModel, ZeroModelFillsWithoutNaN) {
   const DomeGrid g = DomeGrid::FromHeight(64);
   const Eigen::Vector3d centre = EnuFromZenithAzimuth(40 * kDeg, 0);

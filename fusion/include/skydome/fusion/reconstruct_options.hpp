@@ -143,6 +143,9 @@ struct ReconstructOptions {
   double min_covered_share = 0.0;
   /// Hole filling: width of the blend at the edge of the observed sky, deg. Default 5.
   double blend_width_deg = 5.0;
+  /// Hole filling: the model scaled per channel to the observed sky's mean before it fills the
+  /// holes (HoleFillingOptions::scale_model_to_observed; `--fill-scale observed|none`).
+  bool fill_scale_to_observed = false;
 
   /// The options of a preset (threads and masks at their defaults).
   static ReconstructOptions FromPreset(Preset preset);

@@ -196,6 +196,7 @@ struct KnobsReport {
   int selection_folds = 1;
   bool selection_by_cell = false;
   double min_covered_share = 0;
+  bool fill_scale_to_observed = false;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
@@ -257,6 +258,7 @@ struct ReconstructionReport {
   std::vector<ImageReport> images;
   long long observed_dome_pixels = 0;  ///< upper-hemisphere pixels observed (not filled)
   long long filled_dome_pixels = 0;    ///< filled from the model
+  Eigen::Vector3d fill_scale = Eigen::Vector3d::Ones();  ///< R, G, B factor of the filling model
   GeometryReport geometry;
   KnobsReport knobs;
   ResourcesReport resources;

@@ -68,6 +68,12 @@ struct HoleFillingOptions {
   /// pulled towards the observations (and, inside the observed area, over which observation and
   /// model are blended), so that no step shows at the edge. Default 5 deg.
   double blend_width_deg = 5.0;
+  /// When true, the model that fills the holes is first scaled per channel by the ratio of the
+  /// observed sky to the model over the observed pixels (solid-angle weighted): a model fitted to
+  /// the blue sky alone lies under a cloudy sky everywhere, and the directions no image saw are
+  /// likelier to look like those seen than like the blue patches (docs/dome_aggregation.md, "The
+  /// fill scaled to the observed sky"). Default false.
+  bool scale_model_to_observed = false;
   void Check() const;
 };
 
@@ -79,6 +85,9 @@ struct AggregatedDome {
   /// Upper-hemisphere pixels that count as observed, and those filled from the model.
   std::size_t observed_pixels = 0;
   std::size_t filled_pixels = 0;
+  /// Per channel, the factor the filling model was scaled by (HoleFillingOptions::
+  /// scale_model_to_observed; 1 when off, with no observed pixel, or a zero model there).
+  Eigen::Vector3d fill_scale = Eigen::Vector3d::Ones();
 };
 
 /// The aggregated dome: the accumulator's mean where observed, `model` in the holes, with no
