@@ -41,6 +41,7 @@ struct RunArgs {
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
   bool bloom_no_clipped_sky = false;
+  bool no_dark_blue_sky = false;
   bool exact_miss_rules = false;
 };
 
@@ -99,6 +100,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
+  if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
 }
 
@@ -195,6 +197,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--bloom-no-clipped-sky", args->bloom_no_clipped_sky,
                 "Fused masks, city model alone: do not take the bloom around a clipped blob surrounded by "
                 "sky (session 9's rule: only around the sun's glare and what the model calls solid)");
+  cmd->add_flag("--no-dark-blue-sky", args->no_dark_blue_sky,
+                "Fused masks, city model alone: do not take the dark blue sky beside a bright cloud that "
+                "only the brightness share refused (session 10's rule)");
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bloom_source.hpp"
+#include "city_dark_blue.hpp"
 #include "city_only_checks.hpp"
 #include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
@@ -149,6 +150,15 @@ void FusionOptions::Check() const {
   if (!(co.bloom_surround_min_coverage >= 0.0 && co.bloom_surround_min_coverage <= 100.0)) {
     fail("city_only.bloom_surround_min_coverage", co.bloom_surround_min_coverage);
   }
+  if (!(co.dark_blue_max_warmth >= -1.0 && co.dark_blue_max_warmth <= 1.0)) {
+    fail("city_only.dark_blue_max_warmth", co.dark_blue_max_warmth);
+  }
+  if (!(co.dark_blue_min_relative_brightness >= 0.0 && co.dark_blue_min_relative_brightness <= 10.0)) {
+    fail("city_only.dark_blue_min_relative_brightness", co.dark_blue_min_relative_brightness);
+  }
+  if (!(co.dark_blue_min_component_fraction >= 0.0 && co.dark_blue_min_component_fraction <= 1.0)) {
+    fail("city_only.dark_blue_min_component_fraction", co.dark_blue_min_component_fraction);
+  }
   if (co.vote_radius_px < 0 || co.vote_radius_px > 64) fail("city_only.vote_radius_px", co.vote_radius_px);
   if (!(co.vote_min_share >= 0.0 && co.vote_min_share <= 1.0)) fail("city_only.vote_min_share", co.vote_min_share);
   if (!(co.morphology_min_component_fraction >= 0.0 && co.morphology_min_component_fraction <= 1.0)) {
@@ -181,7 +191,8 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
                                                   options.white_balance, options.open_sky_reference_min_pixels,
                                                   /*censored=*/city_only);
   }
-  auto plausible_sky = [&](std::size_t i, MaskReason reason) {
+  // Every plausibility check but the brightness share against the image's open sky.
+  auto plausible_colour = [&](std::size_t i, MaskReason reason) {
     if (radiance == nullptr) return true;
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
     // Bright enough for c_min but failing the ratio: warm (a lit wall) unless below the relaxed bar.
@@ -197,7 +208,14 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
         return false;
       }
     }
-    return std::isnan(reference) || Brightest(c) >= min_relative_brightness * reference;
+    return true;
+  };
+  auto bright_enough = [&](std::size_t i) {
+    return radiance == nullptr || std::isnan(reference) ||
+           Brightest(Balanced(*radiance, i, options.white_balance)) >= min_relative_brightness * reference;
+  };
+  auto plausible_sky = [&](std::size_t i, MaskReason reason) {
+    return plausible_colour(i, reason) && bright_enough(i);
   };
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
   // City alone: the morphology's removals wait for the component test below.
@@ -303,6 +321,29 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
       fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kCloud);
       fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kNone);
       ++local.made_sky;
+    }
+  }
+  if (city_only && options.city_only.dark_blue_sky && !local.city_only_darker_than_walls) {
+    // The open sky refused for its brightness alone: eq. 1 said dark (or failed its ratio), the
+    // fusion left it, every other plausibility check passes.
+    std::vector<std::uint8_t> candidates(fused.labels.size(), 0);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      candidates[i] = static_cast<GeometryLabel>(geometry.labels[i]) == GeometryLabel::kOpenSky &&
+                              (reason == MaskReason::kDark || reason == MaskReason::kColour) &&
+                              !IsSky(static_cast<MaskLabel>(fused.labels[i])) && plausible_colour(i, reason) &&
+                              !bright_enough(i)
+                          ? 1
+                          : 0;
+    }
+    const FusionOptions::CityOnly& co = options.city_only;
+    const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
+        candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
+        {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});
+    for (std::size_t i = 0; i < blue.size(); ++i) {
+      if (blue[i] == 0) continue;
+      take_as_sky(i, static_cast<MaskReason>(colour.reasons[i]));
+      ++local.city_only_dark_blue;
     }
   }
   if (options.unknown_growth && !city_only) {

@@ -91,6 +91,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
   r.knobs.city_bloom_clipped_sky = o.city_bloom_clipped_sky;
+  r.knobs.city_dark_blue_sky = o.city_dark_blue_sky;
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
@@ -193,6 +194,7 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
+    settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;
   }
 
   /// False at night: the sun more than 6 deg below the horizon (beyond civil twilight) lights no

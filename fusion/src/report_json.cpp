@@ -228,6 +228,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},
                  {"city_bloom_clipped_sky", r.knobs.city_bloom_clipped_sky},
+                 {"city_dark_blue_sky", r.knobs.city_dark_blue_sky},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},
                  {"lidar_voxel_m", Number(r.knobs.lidar_voxel_m)},
                  {"image_downsample", r.knobs.image_downsample},

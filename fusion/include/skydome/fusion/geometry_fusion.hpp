@@ -127,6 +127,20 @@ struct FusionOptions {
     std::size_t bloom_surround_min_pixels = 16;
     double bloom_surround_min_coverage = 0.5;
     double bloom_surround_min_sky_share = 0.95;
+    /// Dark blue sky: an open-sky pixel that eq. 1 failed as dark (or by its ratio) and that
+    /// passes every check above but the brightness share is sky where it is blue (white-balanced
+    /// (R - B) / max(R, G, B) at most `dark_blue_max_warmth`), at least
+    /// `dark_blue_min_relative_brightness` of the reference, and in an 8-connected component of
+    /// such pixels of at least `dark_blue_min_component_fraction` of the image. A bright or
+    /// clipped cloud sets the exposure and the reference; the blue sky beside it is dark and
+    /// deep blue. A wall is grey or warm, or, lit by the blue sky alone, far darker (dev seeds:
+    /// at most 0.07 of the reference); a pane of glass mirroring the sky is small. Not in an
+    /// image whose open sky is darker than its walls. Defaults on, -0.3, 0.2, 0.01
+    /// (docs/geometry_masks.md, "City model alone: dark blue sky").
+    bool dark_blue_sky = true;
+    double dark_blue_max_warmth = -0.3;
+    double dark_blue_min_relative_brightness = 0.2;
+    double dark_blue_min_component_fraction = 0.01;
   };
   CityOnly city_only;
   /// Unknown pixels that failed the colour tests but are plausibly sky (the checks above) are
@@ -162,6 +176,8 @@ struct FusionCounts {
   /// whether the whole image's open sky was set aside as darker than its walls.
   std::size_t city_only_vote_refused = 0;
   bool city_only_darker_than_walls = false;
+  /// City model alone: of made_sky, the dark blue sky (CityOnly::dark_blue_sky).
+  std::size_t city_only_dark_blue = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

@@ -113,6 +113,11 @@ struct ReconstructOptions {
   /// With it, the bloom around a clipped blob surrounded by sky is taken too
   /// (FusionOptions::CityOnly::bloom_sky_surround). Default true; false: session 9's rule.
   bool city_bloom_clipped_sky = true;
+  /// Fused masks, city model alone: the dark blue sky beside a bright cloud, refused for its
+  /// brightness alone, is taken where it is deep blue and one large region
+  /// (FusionOptions::CityOnly::dark_blue_sky; docs/geometry_masks.md, "City model alone: dark
+  /// blue sky"). Default true; false: session 10's rule.
+  bool city_dark_blue_sky = true;
   /// Lidar thinned to one point per voxel of this edge, metres, before the discs are made
   /// (SegmentGeometryOptions::lidar_voxel_m); 0 keeps every point. 0..1. balanced 0.05 (fast 0.1,
   /// accurate 0).

@@ -193,6 +193,7 @@ struct KnobsReport {
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
   bool city_bloom_clipped_sky = true;
+  bool city_dark_blue_sky = true;
   int selection_folds = 1;
   bool selection_by_cell = false;
   double min_covered_share = 0;
