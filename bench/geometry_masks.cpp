@@ -5,7 +5,7 @@
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
 //       [--bloom-any-source] [--no-bloom-sky-surround] [--bloom-surround-px N] [--bloom-surround-share X]
 //       [--bloom-surround-coverage X] [--bloom-surround-min N] [--sun-glare-deg X]
-//       [--no-dark-blue-sky] [--dark-blue-warmth X] [--dark-blue-min-brightness X] [--dark-blue-share X]
+//       [--no-dark-blue-sky] [--dark-blue-no-bloom] [--dark-blue-warmth X] [--dark-blue-min-brightness X] [--dark-blue-share X]
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
@@ -182,6 +182,8 @@ int main(int argc, char** argv) {
       fo.city_only.bloom_surround_min_pixels = std::stoul(next());
     } else if (arg == "--no-dark-blue-sky") {
       fo.city_only.dark_blue_sky = false;
+    } else if (arg == "--dark-blue-no-bloom") {
+      fo.city_only.dark_blue_bloom = false;
     } else if (arg == "--dark-blue-warmth") {
       fo.city_only.dark_blue_max_warmth = std::stod(next());
     } else if (arg == "--dark-blue-min-brightness") {

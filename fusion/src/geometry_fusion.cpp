@@ -324,19 +324,22 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     }
   }
   if (city_only && options.city_only.dark_blue_sky && !local.city_only_darker_than_walls) {
-    // The open sky refused for its brightness alone: eq. 1 said dark (or failed its ratio), the
-    // fusion left it, every other plausibility check passes.
+    const FusionOptions::CityOnly& co = options.city_only;
+    // The open sky the fusion left that passes every plausibility check but the brightness share:
+    // eq. 1 said dark (or failed its ratio) and the share refused it; or the bloom, refused for
+    // its brightness or its glare's source (whether a glint or the sky's own clip lit it, a blue
+    // ring pixel in a region of the sky's size is sky).
     std::vector<std::uint8_t> candidates(fused.labels.size(), 0);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const auto reason = static_cast<MaskReason>(colour.reasons[i]);
-      candidates[i] = static_cast<GeometryLabel>(geometry.labels[i]) == GeometryLabel::kOpenSky &&
-                              (reason == MaskReason::kDark || reason == MaskReason::kColour) &&
-                              !IsSky(static_cast<MaskLabel>(fused.labels[i])) && plausible_colour(i, reason) &&
-                              !bright_enough(i)
-                          ? 1
-                          : 0;
+      if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky ||
+          IsSky(static_cast<MaskLabel>(fused.labels[i])) || !plausible_colour(i, reason)) {
+        continue;
+      }
+      const bool dark = (reason == MaskReason::kDark || reason == MaskReason::kColour) && !bright_enough(i);
+      const bool bloom = co.dark_blue_bloom && bloom_taken && reason == MaskReason::kBloom;
+      candidates[i] = dark || bloom ? 1 : 0;
     }
-    const FusionOptions::CityOnly& co = options.city_only;
     const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
         candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
         {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});

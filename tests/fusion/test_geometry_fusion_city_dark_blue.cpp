@@ -2,13 +2,15 @@
 // hand-made images whose answer follows from their construction: a clipped cloud sets the
 // reference (its stored 10 counts in the city-only median), blue sky beside it at a third of that
 // fails the 0.7 share and is taken by the rule; a grey wall, a wall lit by the blue sky alone
-// (below 0.2 of the reference) and a pane of glass smaller than 1 % of the image are not; with
-// the lidar's labels the mask is the same with the rule on or off.
+// (below 0.2 of the reference) and a pane of glass smaller than 1 % of the image are not; blue
+// bloom is taken as sky not measured; with the lidar's labels the mask is the same with the rule
+// on or off.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include "../../fusion/src/city_dark_blue.hpp"
 #include "skydome/core/error.hpp"
@@ -148,9 +150,33 @@ TEST(CityDarkBlueSky, NotInAnImageWhoseOpenSkyIsFarDarkerThanItsWalls) {
   EXPECT_TRUE(counts.city_only_darker_than_walls);
 }
 
-TEST(CityDarkBlueSky, TheBloomAndTheUnknownAreNotCandidates) {
-  // Blue bloom (its values are a clipped neighbour's spill) and blue under unknown: not this rule's.
-  EXPECT_EQ(SkyIn(Fuse(CloudBeside({G::kOpenSky, R::kBloom, kDarkBlue})), 60, kW), 0u);
+TEST(CityDarkBlueSky, BlueBloomIsTakenAsSkyNotMeasuredWhateverItsSource) {
+  // The right 40 columns bloom (a clipped neighbour's spill), blue. Dark (3.3 < 7): the share
+  // refused it; bright (8) with every pixel 90 deg from the sun: the glare's source is not
+  // explained (CityOnly::bloom_needs_source) and the source rule refused it. Either way a blue
+  // ring pixel in a region of the sky's size is taken, as sky not measured (its values are not
+  // the sky's); with dark_blue_bloom off, or grey, it is not.
+  const std::vector<float> far_from_sun(kW * kH, 90.0f);
+  for (const Rgb& rgb : {kDarkBlue, Rgb{2.4f, 4.8f, 8.0f}}) {
+    const Image im = CloudBeside({G::kOpenSky, R::kBloom, rgb});
+    FusionOptions o;
+    o.sun_angle_deg = far_from_sun;
+    FusionCounts counts;
+    const SkyMask fused = FuseSkyMask(im.colour, im.geometry, &counts, &im.radiance, o);
+    EXPECT_EQ(SkyIn(fused, 60, kW), 2000u) << rgb[2];
+    EXPECT_EQ(fused.LabelAt(80, 20), L::kSkyNotMeasured);
+    EXPECT_EQ(fused.ReasonAt(80, 20), R::kBloom);
+    EXPECT_EQ(counts.made_sky_not_measured, 2000u);
+    o.city_only.dark_blue_bloom = false;
+    EXPECT_EQ(FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o).SkyCount(), 0u) << rgb[2];
+    o.city_only.dark_blue_bloom = true;
+    o.city_only.dark_blue_sky = false;  // the rule's switch turns both off
+    EXPECT_EQ(FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o).SkyCount(), 0u) << rgb[2];
+  }
+  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kBloom, {3.3f, 3.3f, 3.3f}})).SkyCount(), 0u);
+}
+
+TEST(CityDarkBlueSky, TheUnknownIsNotACandidate) {
   EXPECT_EQ(SkyIn(Fuse(CloudBeside({G::kUnknown, R::kDark, kDarkBlue})), 60, kW), 0u);
 }
 

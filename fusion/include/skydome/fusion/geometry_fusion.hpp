@@ -135,9 +135,13 @@ struct FusionOptions {
     /// clipped cloud sets the exposure and the reference; the blue sky beside it is dark and
     /// deep blue. A wall is grey or warm, or, lit by the blue sky alone, far darker (dev seeds:
     /// at most 0.07 of the reference); a pane of glass mirroring the sky is small. Not in an
-    /// image whose open sky is darker than its walls. Defaults on, -0.3, 0.2, 0.01
-    /// (docs/geometry_masks.md, "City model alone: dark blue sky").
+    /// image whose open sky is darker than its walls. With `dark_blue_bloom` the bloom the rules
+    /// above left (for its brightness or its glare's source) is a candidate too and is taken as
+    /// sky not measured: a blue ring pixel in a region of the sky's size is sky, whatever lit it.
+    /// Defaults on, -0.3, 0.2, 0.01, on (docs/geometry_masks.md, "City model alone: dark blue
+    /// sky").
     bool dark_blue_sky = true;
+    bool dark_blue_bloom = true;
     double dark_blue_max_warmth = -0.3;
     double dark_blue_min_relative_brightness = 0.2;
     double dark_blue_min_component_fraction = 0.01;
