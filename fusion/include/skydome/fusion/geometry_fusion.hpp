@@ -10,7 +10,9 @@
 // - unknown, foliage (sky through leaves) and not cast: the colour mask as it is;
 // - open sky from a city model alone (GeometryLabels::open_sky_city_only) must pass stricter
 //   colour checks (FusionOptions::CityOnly): the model lacks trees, cranes and whole buildings;
-//   what the colour's morphology removed is taken there only inside a large fused sky region.
+//   what the colour's morphology removed is taken there only inside a large fused sky region;
+//   dark blue sky (and blue bloom) that only the brightness or the glare's source refused is
+//   taken there where it forms a large region (CityOnly::dark_blue_sky).
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -134,10 +136,11 @@ struct FusionOptions {
     /// such pixels of at least `dark_blue_min_component_fraction` of the image. A bright or
     /// clipped cloud sets the exposure and the reference; the blue sky beside it is dark and
     /// deep blue. A wall is grey or warm, or, lit by the blue sky alone, far darker (dev seeds:
-    /// at most 0.07 of the reference); a pane of glass mirroring the sky is small. Not in an
-    /// image whose open sky is darker than its walls. With `dark_blue_bloom` the bloom the rules
-    /// above left (for its brightness or its glare's source) is a candidate too and is taken as
-    /// sky not measured: a blue ring pixel in a region of the sky's size is sky, whatever lit it.
+    /// 99 % of such wall pixels below 0.07 of the reference); a pane of glass mirroring the sky
+    /// is small. Not in an image whose open sky is darker than its walls. With `dark_blue_bloom`
+    /// the bloom the rules above left (for its brightness or its glare's source) is a candidate
+    /// too and is taken as sky not measured: a blue ring pixel in a region of the sky's size is
+    /// sky, whatever lit it.
     /// Defaults on, -0.3, 0.2, 0.01, on (docs/geometry_masks.md, "City model alone: dark blue
     /// sky").
     bool dark_blue_sky = true;
