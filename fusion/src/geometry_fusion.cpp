@@ -136,6 +136,12 @@ void FusionOptions::Check() const {
   if (!std::isnan(segment_sky_brightness) && !(std::isfinite(segment_sky_brightness) && segment_sky_brightness > 0.0)) {
     fail("segment_sky_brightness", segment_sky_brightness);
   }
+  if (!(unknown_growth_dim_min_relative_brightness >= 0.0 && unknown_growth_dim_min_relative_brightness <= 10.0)) {
+    fail("unknown_growth_dim_min_relative_brightness", unknown_growth_dim_min_relative_brightness);
+  }
+  if (!(unknown_growth_dim_max_spread >= 0.0 && unknown_growth_dim_max_spread <= 1.0)) {
+    fail("unknown_growth_dim_max_spread", unknown_growth_dim_max_spread);
+  }
   if (!(unknown_growth_max_step >= 0.0 && unknown_growth_max_step <= 1.0)) {
     fail("unknown_growth_max_step", unknown_growth_max_step);
   }
@@ -293,11 +299,18 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     ++local.made_sky;
     local.made_sky_not_measured += measured ? 0 : 1;
   };
+  const bool margin_sky_not_measured = options.margin_colour_sky_not_measured && !geometry.open_sky_city_only;
   for (std::size_t i = 0; i < fused.labels.size(); ++i) {
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
     const bool colour_sky = IsSky(static_cast<MaskLabel>(colour.labels[i]));
     const auto reason = static_cast<MaskReason>(colour.reasons[i]);
-    if (IsSolid(g)) {
+    if (g == GeometryLabel::kMargin && colour_sky && margin_sky_not_measured) {
+      // The colour's sky in the safety margin: sky in the mask, not in the fit (its edge may be a
+      // wall's, which is why the margin is there).
+      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+      fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
+      ++local.margin_sky_not_measured;
+    } else if (IsSolid(g)) {
       if (colour_sky) ++local.made_not_sky;
       fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kNotSky);
       // Keep the colour's own reason where it already said not sky for a radiometric or
@@ -353,18 +366,28 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     // The measured sky first, then the bloom from all of it: a path through the bloom would
     // reach sky beyond it that the measured growth did not join (the bloom's values are a
     // clipped neighbour's spill, not the sky's steps), and that would change the dome.
+    // Dim smooth sky: the measured growth's candidates that fail only the brightness floor.
+    const bool dim = options.unknown_growth_dim && radiance != nullptr && !std::isnan(reference);
+    const std::vector<float> spread = dim ? fusion_internal::LocalSpread(*radiance) : std::vector<float>{};
+    const auto dim_smooth_sky = [&](std::size_t i, MaskReason reason) {
+      return dim && spread[i] <= options.unknown_growth_dim_max_spread && plausible_colour(i, reason) &&
+             Brightest(Balanced(*radiance, i, options.white_balance)) >=
+                 options.unknown_growth_dim_min_relative_brightness * reference;
+    };
     const auto unknown_candidate = [&](std::size_t i, bool bloom) {
       const auto reason = static_cast<MaskReason>(colour.reasons[i]);
       if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kUnknown) return false;
       if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) return true;
-      return colour_failure(reason) && (reason == MaskReason::kBloom) == bloom && plausible_sky(i, reason);
+      if (!colour_failure(reason) || (reason == MaskReason::kBloom) != bloom) return false;
+      return plausible_sky(i, reason) || (!bloom && dim_smooth_sky(i, reason));
     };
     const auto grow = [&](bool bloom) {
       std::vector<fusion_internal::GrowthRole> roles(fused.labels.size(), fusion_internal::GrowthRole::kNone);
       for (std::size_t i = 0; i < roles.size(); ++i) {
         const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
         const bool sky = IsSky(static_cast<MaskLabel>(fused.labels[i]));
-        if (sky && (g == GeometryLabel::kOpenSky || (bloom && fused.labels[i] != colour.labels[i]))) {
+        const bool overturned = fused.labels[i] != colour.labels[i] && g != GeometryLabel::kMargin;
+        if (sky && (g == GeometryLabel::kOpenSky || (bloom && overturned))) {
           roles[i] = fusion_internal::GrowthRole::kSeed;
         } else if (unknown_candidate(i, bloom)) {
           roles[i] = fusion_internal::GrowthRole::kCandidate;

@@ -87,6 +87,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
   r.knobs.unknown_growth = o.unknown_growth;
   r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
+  r.knobs.unknown_growth_dim = o.unknown_growth_dim;
+  r.knobs.margin_colour_sky = o.margin_colour_sky;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -192,6 +194,8 @@ class Pipeline {
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
+    settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
+    settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

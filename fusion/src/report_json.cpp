@@ -224,6 +224,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"discs_out_of_reach", r.knobs.discs_out_of_reach},
                  {"unknown_growth", r.knobs.unknown_growth},
                  {"unknown_growth_bloom", r.knobs.unknown_growth_bloom},
+                 {"unknown_growth_dim", r.knobs.unknown_growth_dim},
+                 {"margin_colour_sky", r.knobs.margin_colour_sky},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

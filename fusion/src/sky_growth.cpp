@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace skydome::fusion_internal {
 
@@ -45,6 +46,25 @@ std::vector<std::uint8_t> GrowFromSeeds(const std::vector<GrowthRole>& roles, in
     if (y + 1 < h) visit(p + w);
   }
   return grown;
+}
+
+std::vector<float> LocalSpread(const LinearImage& radiance) {
+  const int w = radiance.width_px, h = radiance.height_px;
+  std::vector<float> spread(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 1.0f);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      float lo = std::numeric_limits<float>::max(), hi = 0.0f;
+      for (int v = std::max(0, y - 1); v <= std::min(h - 1, y + 1); ++v) {
+        for (int u = std::max(0, x - 1); u <= std::min(w - 1, x + 1); ++u) {
+          const float b = Brightest(radiance, static_cast<std::size_t>(v) * w + u);
+          lo = std::min(lo, b);
+          hi = std::max(hi, b);
+        }
+      }
+      if (hi > 0.0f) spread[static_cast<std::size_t>(y) * w + x] = (hi - lo) / hi;
+    }
+  }
+  return spread;
 }
 
 }  // namespace skydome::fusion_internal

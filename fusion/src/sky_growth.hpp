@@ -24,4 +24,9 @@ enum class GrowthRole : std::uint8_t { kNone = 0, kCandidate = 1, kSeed = 2 };
 std::vector<std::uint8_t> GrowFromSeeds(const std::vector<GrowthRole>& roles, int width_px, int height_px,
                                         const LinearImage* radiance, double max_step);
 
+/// Per pixel, (max - min) / max of the brightest channel over its 3x3 neighbourhood (clipped at
+/// the image's border; 1 where all are dark): the sky's is its noise, a few per cent; a textured
+/// wall's, tens of per cent.
+std::vector<float> LocalSpread(const LinearImage& radiance);
+
 }  // namespace skydome::fusion_internal

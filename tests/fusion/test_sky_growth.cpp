@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "../../fusion/src/sky_growth.hpp"
@@ -196,6 +197,133 @@ TEST(SkyGrowth, TheStepBarIsChecked) {
   options.unknown_growth_max_step = 1.5;
   EXPECT_THROW(s.Fuse(options), InputError);
   options.unknown_growth_max_step = -0.1;
+  EXPECT_THROW(s.Fuse(options), InputError);
+}
+
+// Dim smooth sky (FusionOptions::unknown_growth_dim, docs/geometry_masks.md "The fusion" and
+// "Dim smooth sky and the margin's sky"): rows 0-1 open sky at 1.0 (the image's open-sky median), then unknown sky
+// falling 0.021 a row, L(y) = 1 - 0.021 (y - 1): each step under 5 % of the larger (at most
+// 0.021 / 0.517 = 4.1 %), the 3x3 spread at most 0.042 / 0.538 = 7.8 %. Rows 2-15 (L >= 0.706)
+// pass the 0.7 floor; rows 16-24 (0.685 down to 0.517) only the dim floor 0.5; rows 25-29
+// (0.496 and below) neither. The image's 8 open-sky pixels are its reference (the run asks 500).
+Scene DimRamp() {
+  Scene s(4, 30);
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 0; x < 4; ++x) s.Set(x, y, y < 2 ? G::kOpenSky : G::kUnknown, y < 2 ? 1.0f : 1.0f - 0.021f * (y - 1));
+  }
+  return s;
+}
+
+FusionOptions Reference(bool dim) {
+  FusionOptions options;
+  options.open_sky_reference_min_pixels = 8;
+  options.unknown_growth_dim = dim;
+  return options;
+}
+
+TEST(SkyGrowth, DimSmoothSkyIsTakenOnlyWithTheSwitch) {
+  const Scene s = DimRamp();
+  const SkyMask floor_only = s.Fuse(Reference(false));
+  FusionOptions dim = Reference(true);
+  const SkyMask with_dim = s.Fuse(dim);
+  for (int y = 2; y < 30; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      EXPECT_EQ(IsSkyAt(floor_only, s.At(x, y)), y <= 15) << x << "," << y;
+      EXPECT_EQ(IsSkyAt(with_dim, s.At(x, y)), y <= 24) << x << "," << y;
+    }
+  }
+  // Dim sky is measured sky (cloud), as any the growth takes.
+  EXPECT_EQ(with_dim.labels[s.At(1, 20)], static_cast<std::uint8_t>(L::kCloud));
+  // The smoothness bar is what admits it: at 5 % the ramp's 3x3 spread (4-7.8 % below the 0.7
+  // floor: 0.042 / 0.706 = 5.9 % at row 16) fails from row 16 on.
+  dim.unknown_growth_dim_max_spread = 0.05;
+  const SkyMask strict = s.Fuse(dim);
+  EXPECT_TRUE(IsSkyAt(strict, s.At(0, 15)));
+  EXPECT_FALSE(IsSkyAt(strict, s.At(0, 16)));
+}
+
+TEST(SkyGrowth, ADimWallBehindAStepIsNotTakenWithTheSwitch) {
+  // The ramp as above down to row 9 (0.832), then a shaded wall at 0.6: smooth (3x3 spread 0
+  // inside it) and above the dim floor, but 28 % below the sky in one step.
+  Scene s = DimRamp();
+  for (int y = 10; y < 30; ++y) {
+    for (int x = 0; x < 4; ++x) s.Set(x, y, G::kUnknown, 0.6f);
+  }
+  FusionOptions dim = Reference(true);
+  const SkyMask fused = s.Fuse(dim);
+  EXPECT_TRUE(IsSkyAt(fused, s.At(2, 9)));
+  for (int y = 10; y < 30; ++y) {
+    for (int x = 0; x < 4; ++x) EXPECT_FALSE(IsSkyAt(fused, s.At(x, y))) << x << "," << y;
+  }
+}
+
+TEST(SkyGrowth, ATexturedDimWallIsNotTakenWithTheSwitch) {
+  // Below row 15 (the last row above the 0.7 floor) a dim wall whose brightness alternates
+  // 0.68 / 0.60 column by column: plausible and above the dim floor, but every pixel's 3x3
+  // spread is 0.08 / 0.68 = 11.8 %, over the 10 % bar; the step bar alone (any step) would let
+  // it in.
+  Scene s = DimRamp();
+  for (int y = 16; y < 30; ++y) {
+    for (int x = 0; x < 4; ++x) s.Set(x, y, G::kUnknown, x % 2 == 0 ? 0.68f : 0.60f);
+  }
+  FusionOptions dim = Reference(true);
+  dim.unknown_growth_max_step = 0.0;
+  const SkyMask fused = s.Fuse(dim);
+  for (int y = 17; y < 30; ++y) {
+    for (int x = 0; x < 4; ++x) EXPECT_FALSE(IsSkyAt(fused, s.At(x, y))) << x << "," << y;
+  }
+  // The smoothness bar is what keeps it out: at 20 % (above the junction's 0.106 / 0.706 = 15 %)
+  // it comes in.
+  dim.unknown_growth_dim_max_spread = 0.2;
+  EXPECT_TRUE(IsSkyAt(s.Fuse(dim), s.At(1, 29)));
+}
+
+TEST(SkyGrowth, LocalSpreadIsTheNeighbourhoodsRange) {
+  // A step from 1.0 (x < 3) to 0.6 (x >= 3): pixels within one of the edge see both (spread
+  // 0.4), the others none; an all-dark image is 1 everywhere.
+  LinearImage step(6, 3);
+  step.rgb.assign(3 * 6 * 3, 0.0f);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 6; ++x) {
+      for (int c = 0; c < 3; ++c) step.rgb[3 * step.PixelIndex(x, y) + c] = x < 3 ? 1.0f : 0.6f;
+    }
+  }
+  step.rgb[3 * step.PixelIndex(0, 0) + 2] = 0.5f;  // not the brightest channel: no effect
+  const std::vector<float> spread = fusion_internal::LocalSpread(step);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 6; ++x) {
+      EXPECT_NEAR(spread[step.PixelIndex(x, y)], x == 2 || x == 3 ? 0.4f : 0.0f, 1e-6f) << x << "," << y;
+    }
+  }
+  LinearImage dark(2, 2);
+  dark.rgb.assign(12, 0.0f);
+  for (float v : fusion_internal::LocalSpread(dark)) EXPECT_EQ(v, 1.0f);
+}
+
+TEST(SkyGrowth, DimGrowthIsTheSameWhateverTheThreads) {
+  // Eight copies of the ramp with the wall of the test above, fused one after the other and on
+  // eight threads at once: the same masks.
+  Scene s = DimRamp();
+  for (int y = 16; y < 30; ++y) s.Set(1, y, G::kUnknown, 0.62f);
+  FusionOptions dim = Reference(true);
+  const SkyMask serial = s.Fuse(dim);
+  std::vector<SkyMask> parallel(8);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < parallel.size(); ++k) threads.emplace_back([&, k] { parallel[k] = s.Fuse(dim); });
+  for (std::thread& t : threads) t.join();
+  for (const SkyMask& m : parallel) {
+    EXPECT_EQ(m.labels, serial.labels);
+    EXPECT_EQ(m.reasons, serial.reasons);
+  }
+}
+
+TEST(SkyGrowth, TheDimBarsAreChecked) {
+  Scene s(2, 1);
+  FusionOptions options;
+  options.unknown_growth_dim_max_spread = 1.5;
+  EXPECT_THROW(s.Fuse(options), InputError);
+  options = {};
+  options.unknown_growth_dim_min_relative_brightness = -0.1;
   EXPECT_THROW(s.Fuse(options), InputError);
 }
 

@@ -15,7 +15,6 @@
 //   taken there where it forms a large region (CityOnly::dark_blue_sky).
 #include <array>
 #include <cstddef>
-#include <limits>
 #include <span>
 
 #include "skydome/core/linear_image.hpp"
@@ -160,6 +159,25 @@ struct FusionOptions {
   bool unknown_growth = true;
   double unknown_growth_max_step = 0.05;
   bool unknown_growth_bloom = false;
+  /// Dim smooth sky (session 11): a measured candidate of the growth (not the bloom) that fails
+  /// only the brightness test (open_sky_min_relative_brightness) is one still where its
+  /// brightest channel is at least `unknown_growth_dim_min_relative_brightness` of the image's
+  /// open-sky median and its 3x3 neighbourhood is smooth: (max - min) / max of the brightest
+  /// channel at most `unknown_growth_dim_max_spread`. Under a deck the sky a few degrees up at
+  /// the street's end is half the brightness of the sky at 45 deg (Moon and Spencer), below the
+  /// 0.7 floor; a shaded wall as dark is textured (dev seeds: 3x3 spread median 0.29-0.75, open
+  /// sky 0.03-0.05, its 90th percentile 0.04-0.07). Default off: no development segment has
+  /// such sky (docs/geometry_masks.md, "Dim smooth sky and the margin's sky").
+  bool unknown_growth_dim = false;
+  /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
+  /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
+  /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges
+  /// it places within +-0.5 m, is two-thirds sky on the development seeds), out of the fit and the
+  /// dome, which the margin protects. It seeds no growth. docs/geometry_masks.md, "Dim smooth sky
+  /// and the margin's sky". Default off.
+  bool margin_colour_sky_not_measured = false;
+  double unknown_growth_dim_min_relative_brightness = 0.5;
+  double unknown_growth_dim_max_spread = 0.1;
   /// For CityOnly::bloom_needs_source: per pixel, the angle between its ray and the sun, degrees
   /// (empty: unknown, the rule is off); overexposed pixels within `sun_glare_deg` of the sun are
   /// its own; the colour mask's bloom radius (SkyMaskOptions::bloom_radius_px at the image's size).
@@ -179,6 +197,7 @@ struct FusionCounts {
   std::size_t made_sky = 0;      ///< colour said not sky, geometry open sky (measured or not)
   std::size_t made_sky_not_measured = 0;  ///< of them, sky not measured (the bloom)
   std::size_t grown_into_unknown = 0;     ///< of them, unknown pixels grown from open sky
+  std::size_t margin_sky_not_measured = 0;  ///< margin pixels the colour's sky kept, not measured
   /// City model alone: open-sky pixels not overturned by the neighbourhood vote alone, and
   /// whether the whole image's open sky was set aside as darker than its walls.
   std::size_t city_only_vote_refused = 0;

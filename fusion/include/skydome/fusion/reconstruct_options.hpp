@@ -99,6 +99,14 @@ struct ReconstructOptions {
   /// unknown"). The growth does not run with the city model alone. Default true; false keeps the
   /// bloom out everywhere.
   bool unknown_growth_bloom = true;
+  /// The growth takes dim smooth sky too: candidates below the brightness floor, down to half the
+  /// image's open sky, whose 3x3 neighbourhood is smooth (FusionOptions::unknown_growth_dim;
+  /// docs/geometry_masks.md, "Dim smooth sky and the margin's sky"). Default false.
+  bool unknown_growth_dim = false;
+  /// Fused masks with lidar: the colour's sky in the safety margin is sky not measured instead of
+  /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
+  /// colour's sky in the margin"). Default false.
+  bool margin_colour_sky = false;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

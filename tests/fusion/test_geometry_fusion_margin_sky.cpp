@@ -1,0 +1,102 @@
+// The colour's sky in the safety margin (FusionOptions::margin_colour_sky_not_measured,
+// docs/geometry_masks.md "The colour's sky in the margin"): constructed labels with known answers.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "skydome/fusion/geometry_fusion.hpp"
+
+namespace skydome {
+namespace {
+
+using L = MaskLabel;
+using R = MaskReason;
+using G = GeometryLabel;
+
+// One row of pixels: geometry label, colour label and reason per pixel, grey radiance 1.
+struct Row {
+  SkyMask colour;
+  GeometryLabels geometry;
+  LinearImage radiance;
+
+  explicit Row(int n) : radiance(n, 1) {
+    colour.width_px = geometry.width_px = n;
+    colour.height_px = geometry.height_px = 1;
+    colour.labels.assign(n, static_cast<std::uint8_t>(L::kNotSky));
+    colour.reasons.assign(n, static_cast<std::uint8_t>(R::kDark));
+    geometry.labels.assign(n, static_cast<std::uint8_t>(G::kUnknown));
+    radiance.rgb.assign(3 * n, 1.0f);
+  }
+  void Set(int x, G g, L label, R reason) {
+    geometry.labels[x] = static_cast<std::uint8_t>(g);
+    colour.labels[x] = static_cast<std::uint8_t>(label);
+    colour.reasons[x] = static_cast<std::uint8_t>(reason);
+  }
+  SkyMask Fuse(const FusionOptions& options, FusionCounts* counts = nullptr) const {
+    return FuseSkyMask(colour, geometry, counts, &radiance, options);
+  }
+};
+
+FusionOptions MarginSky(bool on) {
+  FusionOptions options;
+  options.margin_colour_sky_not_measured = on;
+  return options;
+}
+
+TEST(MarginColourSky, TheColoursSkyInTheMarginIsSkyNotMeasured) {
+  // x 0: margin the colour calls cloud; 1: margin it calls blue sky; 2: margin it calls dark;
+  // 3: a building it calls sky (a solid, not a margin); 4: open sky, the colour's sky.
+  Row r(5);
+  r.Set(0, G::kMargin, L::kCloud, R::kNone);
+  r.Set(1, G::kMargin, L::kBlueSky, R::kNone);
+  r.Set(2, G::kMargin, L::kNotSky, R::kDark);
+  r.Set(3, G::kBuilding, L::kBlueSky, R::kNone);
+  r.Set(4, G::kOpenSky, L::kBlueSky, R::kNone);
+  FusionCounts counts;
+  const SkyMask on = r.Fuse(MarginSky(true), &counts);
+  const auto not_measured = static_cast<std::uint8_t>(L::kSkyNotMeasured);
+  const auto not_sky = static_cast<std::uint8_t>(L::kNotSky);
+  EXPECT_EQ(on.labels[0], not_measured);
+  EXPECT_EQ(on.labels[1], not_measured);
+  EXPECT_EQ(on.reasons[0], static_cast<std::uint8_t>(R::kGeometry));
+  EXPECT_EQ(on.labels[2], not_sky);  // the colour's failures stay out: the margin is no seed
+  EXPECT_EQ(on.labels[3], not_sky);
+  EXPECT_EQ(on.labels[4], static_cast<std::uint8_t>(L::kBlueSky));
+  EXPECT_EQ(counts.margin_sky_not_measured, 2u);
+  EXPECT_EQ(on.label_counts[static_cast<int>(L::kSkyNotMeasured)], 2u);
+  // Off (the default): the margin is not sky, whatever the colour says.
+  const SkyMask off = r.Fuse(FusionOptions{});
+  for (int x = 0; x < 4; ++x) EXPECT_EQ(off.labels[x], not_sky) << x;
+  EXPECT_EQ(off.reasons[0], static_cast<std::uint8_t>(R::kGeometry));
+}
+
+TEST(MarginColourSky, NotWithACityModelAlone) {
+  Row r(2);
+  r.Set(0, G::kMargin, L::kCloud, R::kNone);
+  r.Set(1, G::kOpenSky, L::kCloud, R::kNone);
+  r.geometry.open_sky_city_only = true;
+  FusionOptions options = MarginSky(true);
+  options.city_only.vote_min_share = 0.0;
+  EXPECT_EQ(r.Fuse(options).labels[0], static_cast<std::uint8_t>(L::kNotSky));
+}
+
+TEST(MarginColourSky, TheMarginsSkySeedsNoGrowth) {
+  // Margin (colour sky), then unknown bloom and dark sky joined only through it: neither growth
+  // pass takes them; beside open sky the same bloom pixel is taken (the control).
+  Row r(5);
+  r.Set(0, G::kMargin, L::kCloud, R::kNone);
+  r.Set(1, G::kUnknown, L::kNotSky, R::kBloom);
+  r.Set(2, G::kBuilding, L::kNotSky, R::kDark);
+  r.Set(3, G::kUnknown, L::kNotSky, R::kBloom);
+  r.Set(4, G::kOpenSky, L::kCloud, R::kNone);
+  FusionOptions options = MarginSky(true);
+  options.unknown_growth_bloom = true;
+  const SkyMask fused = r.Fuse(options);
+  EXPECT_EQ(fused.labels[0], static_cast<std::uint8_t>(L::kSkyNotMeasured));
+  EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kNotSky));
+  EXPECT_EQ(fused.labels[3], static_cast<std::uint8_t>(L::kSkyNotMeasured));
+}
+
+}  // namespace
+}  // namespace skydome
