@@ -38,7 +38,7 @@ struct RunArgs {
   bool no_unknown_growth = false;
   bool no_growth_bloom = false;
   bool growth_dim = false;
-  bool margin_colour_sky = false;
+  bool no_margin_colour_sky = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -99,7 +99,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_unknown_growth) o.unknown_growth = false;
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.growth_dim) o.unknown_growth_dim = true;
-  if (a.margin_colour_sky) o.margin_colour_sky = true;
+  if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -191,9 +191,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--growth-dim", args->growth_dim,
                 "Fused masks with lidar: the sky grown into the unknown takes dim smooth sky too, down to half "
                 "the image's open sky where its 3x3 neighbourhood is smooth (off: the 0.7 floor)");
-  cmd->add_flag("--margin-colour-sky", args->margin_colour_sky,
-                "Fused masks with lidar: the colour's sky in the safety margin is sky not measured (in the "
-                "mask, out of the fit; off: the margin is not sky)");
+  cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
+                "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
+                "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

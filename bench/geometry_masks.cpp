@@ -9,7 +9,7 @@
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
-//       [--margin-colour-sky]
+//       [--no-margin-colour-sky]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -196,8 +196,8 @@ int main(int argc, char** argv) {
       fo.sun_glare_deg = std::stod(next());
     } else if (arg == "--growth-bloom") {
       fo.unknown_growth_bloom = true;
-    } else if (arg == "--margin-colour-sky") {
-      fo.margin_colour_sky_not_measured = true;
+    } else if (arg == "--no-margin-colour-sky") {
+      fo.margin_colour_sky_not_measured = false;
     } else if (arg == "--growth-dim") {
       fo.unknown_growth_dim = true;
     } else if (arg == "--growth-dim-brightness") {

@@ -53,8 +53,11 @@ using G = GeometryLabel;
 TEST(GeometryFusion, SolidIsNotSkyWhateverTheColourSays) {
   std::vector<Case> cases;
   for (G g : {G::kBuilding, G::kVegetation, G::kGround, G::kOther, G::kMargin}) {
-    cases.push_back({L::kBlueSky, R::kNone, g, L::kNotSky, R::kGeometry});   // a bluish wall
-    cases.push_back({L::kCloud, R::kNone, g, L::kNotSky, R::kGeometry});     // a window
+    // In the safety margin the colour's sky is kept in the mask but out of the fit (the default
+    // FusionOptions::margin_colour_sky_not_measured; test_geometry_fusion_margin_sky.cpp).
+    const L sky_in_solid = g == G::kMargin ? L::kSkyNotMeasured : L::kNotSky;
+    cases.push_back({L::kBlueSky, R::kNone, g, sky_in_solid, R::kGeometry});  // a bluish wall
+    cases.push_back({L::kCloud, R::kNone, g, sky_in_solid, R::kGeometry});    // a window
     cases.push_back({L::kNotSky, R::kDark, g, L::kNotSky, R::kGeometry});
     cases.push_back({L::kNotSky, R::kOverexposed, g, L::kNotSky, R::kOverexposed});
   }

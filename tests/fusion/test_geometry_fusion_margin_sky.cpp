@@ -65,8 +65,9 @@ TEST(MarginColourSky, TheColoursSkyInTheMarginIsSkyNotMeasured) {
   EXPECT_EQ(on.labels[4], static_cast<std::uint8_t>(L::kBlueSky));
   EXPECT_EQ(counts.margin_sky_not_measured, 2u);
   EXPECT_EQ(on.label_counts[static_cast<int>(L::kSkyNotMeasured)], 2u);
-  // Off (the default): the margin is not sky, whatever the colour says.
-  const SkyMask off = r.Fuse(FusionOptions{});
+  // On by default; off, the margin is not sky, whatever the colour says.
+  EXPECT_TRUE(FusionOptions{}.margin_colour_sky_not_measured);
+  const SkyMask off = r.Fuse(MarginSky(false));
   for (int x = 0; x < 4; ++x) EXPECT_EQ(off.labels[x], not_sky) << x;
   EXPECT_EQ(off.reasons[0], static_cast<std::uint8_t>(R::kGeometry));
 }

@@ -174,8 +174,9 @@ struct FusionOptions {
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges
   /// it places within +-0.5 m, is two-thirds sky on the development seeds), out of the fit and the
   /// dome, which the margin protects. It seeds no growth. docs/geometry_masks.md, "Dim smooth sky
-  /// and the margin's sky". Default off.
-  bool margin_colour_sky_not_measured = false;
+  /// and the margin's sky". Default on (session 11: the domes cannot change, and on the fresh
+  /// seeds 25 and 26 it took missed sky down on 11 of 12 segments per source).
+  bool margin_colour_sky_not_measured = true;
   double unknown_growth_dim_min_relative_brightness = 0.5;
   double unknown_growth_dim_max_spread = 0.1;
   /// For CityOnly::bloom_needs_source: per pixel, the angle between its ray and the sun, degrees

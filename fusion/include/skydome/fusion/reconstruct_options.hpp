@@ -105,8 +105,8 @@ struct ReconstructOptions {
   bool unknown_growth_dim = false;
   /// Fused masks with lidar: the colour's sky in the safety margin is sky not measured instead of
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
-  /// colour's sky in the margin"). Default false.
-  bool margin_colour_sky = false;
+  /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).
+  bool margin_colour_sky = true;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

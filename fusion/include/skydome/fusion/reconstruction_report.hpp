@@ -190,7 +190,7 @@ struct KnobsReport {
   bool unknown_growth = true;
   bool unknown_growth_bloom = true;
   bool unknown_growth_dim = false;
-  bool margin_colour_sky = false;
+  bool margin_colour_sky = true;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
