@@ -175,7 +175,8 @@ struct FusionOptions {
   /// it places within +-0.5 m, is two-thirds sky on the development seeds), out of the fit and the
   /// dome, which the margin protects. It seeds no growth. docs/geometry_masks.md, "Dim smooth sky
   /// and the margin's sky". Default on (session 11: the domes cannot change, and on the fresh
-  /// seeds 25 and 26 it took missed sky down on 11 of 12 segments per source).
+  /// seeds 25 and 26 it lowered missed sky on 9 of 12 segments with both sources and 7 of 12 with
+  /// lidar alone, raising it on none).
   bool margin_colour_sky_not_measured = true;
   double unknown_growth_dim_min_relative_brightness = 0.5;
   double unknown_growth_dim_max_spread = 0.1;
