@@ -356,9 +356,17 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
         candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
         {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});
+    // Sky, but not measured: the model alone vouches for it and it failed the brightness check,
+    // and a curtain wall the model lacks mirrors the blue sky as one large region too (held-out
+    // glass-facades 21: 0.27 points of false sky, its dome 1.73 -> 2.09 % when taken as measured).
     for (std::size_t i = 0; i < blue.size(); ++i) {
       if (blue[i] == 0) continue;
-      take_as_sky(i, static_cast<MaskReason>(colour.reasons[i]));
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+      fused.reasons[i] = static_cast<std::uint8_t>(reason == MaskReason::kBloom ? MaskReason::kBloom
+                                                                                : MaskReason::kGeometry);
+      ++local.made_sky;
+      ++local.made_sky_not_measured;
       ++local.city_only_dark_blue;
     }
   }

@@ -63,6 +63,11 @@ SkyMask Fuse(const Image& im, bool rule = true, FusionCounts* counts = nullptr) 
   return FuseSkyMask(im.colour, im.geometry, counts, &im.radiance, o);
 }
 
+// The pixels taken as sky, measured or not (the rule's are sky not measured).
+std::size_t Taken(const SkyMask& m) {
+  return m.SkyCount() + m.label_counts[static_cast<int>(MaskLabel::kSkyNotMeasured)];
+}
+
 std::size_t SkyIn(const SkyMask& m, int x0, int x1, int y0 = 0, int y1 = kH) {
   std::size_t n = 0;
   for (int y = y0; y < y1; ++y) {
@@ -90,8 +95,8 @@ TEST(CityDarkBlueSky, DarkBlueSkyBesideAClippedCloudIsTaken) {
   EXPECT_EQ(SkyIn(fused, 60, kW), 2000u);
   EXPECT_EQ(SkyIn(fused, 0, 60), 0u);  // the clip stays out
   EXPECT_EQ(counts.city_only_dark_blue, 2000u);
-  EXPECT_EQ(fused.LabelAt(80, 20), L::kCloud);  // measured sky, as every overturn of a dark pixel
-  EXPECT_EQ(Fuse(im, false).SkyCount(), 0u);    // session 10: below the share, refused
+  EXPECT_EQ(fused.LabelAt(80, 20), L::kSkyNotMeasured);  // sky, out of the fit: the model alone vouches
+  EXPECT_EQ(Taken(Fuse(im, false)), 0u);    // session 10: below the share, refused
   // Eq. 1 failed it by its ratio instead: the same (a blue pixel's ratio is below the relaxed bar).
   EXPECT_EQ(SkyIn(Fuse(CloudBeside({G::kOpenSky, R::kColour, kDarkBlue})), 60, kW), 2000u);
 }
@@ -109,18 +114,18 @@ TEST(CityDarkBlueSky, WithTheLidarsLabelsTheMaskIsTheSameOnOrOff) {
 
 TEST(CityDarkBlueSky, AGreyOrWarmDarkWallIsNot) {
   // Grey at the same brightness (warmth 0): the shaded wall of a building the model lacks.
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kDark, {3.3f, 3.3f, 3.3f}})).SkyCount(), 0u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kDark, {3.3f, 3.3f, 3.3f}}))), 0u);
   // The warmth's edge: (2.13 - 3) / 3 = -0.29 is not blue enough, (2.07 - 3) / 3 = -0.31 is.
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kDark, {2.13f, 2.5f, 3.0f}})).SkyCount(), 0u);
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kDark, {2.07f, 2.5f, 3.0f}})).SkyCount(), 2000u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kDark, {2.13f, 2.5f, 3.0f}}))), 0u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kDark, {2.07f, 2.5f, 3.0f}}))), 2000u);
 }
 
 TEST(CityDarkBlueSky, AWallLitByTheBlueSkyAloneIsTooDark) {
   // A wall in the street's shade is lit by the sky alone and is as blue as it, but at its albedo
   // times the sky's share of its view: far below the sky. The floor is 0.2 x 10 = 2.
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kDark, {0.3f, 0.6f, 1.0f}})).SkyCount(), 0u);
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kDark, {0.57f, 1.14f, 1.9f}})).SkyCount(), 0u);
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kDark, {0.63f, 1.26f, 2.1f}})).SkyCount(), 2000u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kDark, {0.3f, 0.6f, 1.0f}}))), 0u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kDark, {0.57f, 1.14f, 1.9f}}))), 0u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kDark, {0.63f, 1.26f, 2.1f}}))), 2000u);
 }
 
 TEST(CityDarkBlueSky, APaneOfGlassMirroringTheSkyIsSmall) {
@@ -133,7 +138,7 @@ TEST(CityDarkBlueSky, APaneOfGlassMirroringTheSkyIsSmall) {
       if (x >= 70 && x < 70 + w && y >= 20 && y < 27) return Pixel{G::kOpenSky, R::kDark, kDarkBlue};
       return Pixel{G::kOpenSky, R::kColour, {3.0f, 2.0f, 1.5f}};
     });
-    EXPECT_EQ(Fuse(im).SkyCount(), w == 7 ? 0u : 56u) << w;
+    EXPECT_EQ(Taken(Fuse(im)), w == 7 ? 0u : 56u) << w;
   }
 }
 
@@ -146,7 +151,7 @@ TEST(CityDarkBlueSky, NotInAnImageWhoseOpenSkyIsFarDarkerThanItsWalls) {
     return Pixel{G::kOpenSky, R::kDark, kDarkBlue};
   });
   FusionCounts counts;
-  EXPECT_EQ(Fuse(im, true, &counts).SkyCount(), 0u);
+  EXPECT_EQ(Taken(Fuse(im, true, &counts)), 0u);
   EXPECT_TRUE(counts.city_only_darker_than_walls);
 }
 
@@ -168,12 +173,12 @@ TEST(CityDarkBlueSky, BlueBloomIsTakenAsSkyNotMeasuredWhateverItsSource) {
     EXPECT_EQ(fused.ReasonAt(80, 20), R::kBloom);
     EXPECT_EQ(counts.made_sky_not_measured, 2000u);
     o.city_only.dark_blue_bloom = false;
-    EXPECT_EQ(FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o).SkyCount(), 0u) << rgb[2];
+    EXPECT_EQ(Taken(FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o)), 0u) << rgb[2];
     o.city_only.dark_blue_bloom = true;
     o.city_only.dark_blue_sky = false;  // the rule's switch turns both off
-    EXPECT_EQ(FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o).SkyCount(), 0u) << rgb[2];
+    EXPECT_EQ(Taken(FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o)), 0u) << rgb[2];
   }
-  EXPECT_EQ(Fuse(CloudBeside({G::kOpenSky, R::kBloom, {3.3f, 3.3f, 3.3f}})).SkyCount(), 0u);
+  EXPECT_EQ(Taken(Fuse(CloudBeside({G::kOpenSky, R::kBloom, {3.3f, 3.3f, 3.3f}}))), 0u);
 }
 
 TEST(CityDarkBlueSky, TheUnknownIsNotACandidate) {
@@ -213,7 +218,7 @@ TEST(CityDarkBlueSky, TheKnobsAreRangeChecked) {
   EXPECT_THROW(fuse([](auto& c) { c.dark_blue_min_component_fraction = 1.5; }), InputError);
   EXPECT_THROW(fuse([](auto& c) { c.dark_blue_min_component_fraction = std::nan(""); }), InputError);
   // Share 1: only a whole-image region; the blue is 40 % of it.
-  EXPECT_EQ(fuse([](auto& c) { c.dark_blue_min_component_fraction = 1.0; }).SkyCount(), 0u);
+  EXPECT_EQ(Taken(fuse([](auto& c) { c.dark_blue_min_component_fraction = 1.0; })), 0u);
 }
 
 }  // namespace
