@@ -12,7 +12,7 @@
 //   colour checks (FusionOptions::CityOnly): the model lacks trees, cranes and whole buildings;
 //   what the colour's morphology removed is taken there only inside a large fused sky region;
 //   dark blue sky (and blue bloom) that only the brightness or the glare's source refused is
-//   taken there where it forms a large region (CityOnly::dark_blue_sky).
+//   taken there, as sky not measured, where it forms a large region (CityOnly::dark_blue_sky).
 #include <array>
 #include <cstddef>
 #include <span>
@@ -129,7 +129,9 @@ struct FusionOptions {
     double bloom_surround_min_coverage = 0.5;
     double bloom_surround_min_sky_share = 0.95;
     /// Dark blue sky: an open-sky pixel that eq. 1 failed as dark (or by its ratio) and that
-    /// passes every check above but the brightness share is sky where it is blue (white-balanced
+    /// passes every check above but the brightness share is sky not measured (in the mask, out of
+    /// the fit: a curtain wall the model lacks mirrors the sky as a large blue region too) where
+    /// it is blue (white-balanced
     /// (R - B) / max(R, G, B) at most `dark_blue_max_warmth`), at least
     /// `dark_blue_min_relative_brightness` of the reference, and in an 8-connected component of
     /// such pixels of at least `dark_blue_min_component_fraction` of the image. A bright or
@@ -138,8 +140,7 @@ struct FusionOptions {
     /// 99 % of such wall pixels below 0.07 of the reference); a pane of glass mirroring the sky
     /// is small. Not in an image whose open sky is darker than its walls. With `dark_blue_bloom`
     /// the bloom the rules above left (for its brightness or its glare's source) is a candidate
-    /// too and is taken as sky not measured: a blue ring pixel in a region of the sky's size is
-    /// sky, whatever lit it.
+    /// too: a blue ring pixel in a region of the sky's size is sky, whatever lit it.
     /// Defaults on, -0.3, 0.2, 0.01, on (docs/geometry_masks.md, "City model alone: dark blue
     /// sky").
     bool dark_blue_sky = true;
