@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "pixel_colour.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
 
@@ -23,12 +24,10 @@ std::vector<std::uint8_t> DarkBlueSky(const std::vector<std::uint8_t>& candidate
   if (std::isnan(reference)) return blue;
   for (std::size_t i = 0; i < n; ++i) {
     if (candidates[i] == 0) continue;
-    const float* p = &radiance.rgb[3 * i];
-    double c[3];
-    for (int k = 0; k < 3; ++k) c[k] = std::max(0.0, double{p[k]}) * white_balance[k];
-    const double hi = std::max({c[0], c[1], c[2]});
+    const std::array<double, 3> c = Balanced(radiance, i, white_balance);
+    const double hi = Brightest(c);
     if (!(hi > 0.0) || !(hi >= options.min_relative_brightness * reference)) continue;
-    blue[i] = (c[0] - c[2]) / hi <= options.max_warmth ? 1 : 0;
+    blue[i] = Warmth(c) <= options.max_warmth ? 1 : 0;
   }
   const std::vector<std::uint8_t> kept =
       KeepLargeComponents(blue, width_px, height_px,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pixel_colour.hpp"
 #include "skydome/core/error.hpp"
 
 namespace skydome::fusion_internal {
@@ -15,10 +16,7 @@ double MedianBrightness(const SkyMask& colour, const GeometryLabels& geometry, G
     if (static_cast<GeometryLabel>(geometry.labels[i]) != label) continue;
     const auto reason = static_cast<MaskReason>(colour.reasons[i]);
     if (reason == MaskReason::kBloom || (!censored && reason == MaskReason::kOverexposed)) continue;
-    const float* p = &radiance.rgb[3 * i];
-    double hi = 0.0;
-    for (int c = 0; c < 3; ++c) hi = std::max(hi, std::max(0.0, double{p[c]}) * white_balance[c]);
-    v.push_back(hi);
+    v.push_back(Brightest(Balanced(radiance, i, white_balance)));
   }
   if (v.empty() || v.size() < min_pixels) return std::nan("");
   auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);

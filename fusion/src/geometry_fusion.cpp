@@ -9,6 +9,7 @@
 #include "bloom_source.hpp"
 #include "city_dark_blue.hpp"
 #include "city_only_checks.hpp"
+#include "pixel_colour.hpp"
 #include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
@@ -18,24 +19,13 @@ namespace skydome {
 
 namespace {
 
-/// The pixel's white-balanced radiance, negatives (noise) read as 0.
-std::array<double, 3> Balanced(const LinearImage& image, std::size_t i, const std::array<double, 3>& wb) {
-  const float* p = &image.rgb[3 * i];
-  return {std::max(0.0, double{p[0]}) * wb[0], std::max(0.0, double{p[1]}) * wb[1],
-          std::max(0.0, double{p[2]}) * wb[2]};
-}
-
-double Brightest(const std::array<double, 3>& c) { return std::max({c[0], c[1], c[2]}); }
+using fusion_internal::Balanced;
+using fusion_internal::Brightest;
+using fusion_internal::Warmth;
 
 double Chroma(const std::array<double, 3>& c) {
   const double hi = Brightest(c), lo = std::min({c[0], c[1], c[2]});
   return hi > 0 ? (hi - lo) / hi : 0.0;
-}
-
-/// (R - B) / max: how warm the pixel is, 0 for a grey one, whatever its noise.
-double Warmth(const std::array<double, 3>& c) {
-  const double hi = Brightest(c);
-  return hi > 0 ? (c[0] - c[2]) / hi : 0.0;
 }
 
 /// Eq. 1's ratio (R - B) / (max - min); 0 for a grey pixel.

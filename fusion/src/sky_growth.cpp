@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
+
+#include <opencv2/imgproc.hpp>
 
 namespace skydome::fusion_internal {
 
@@ -50,19 +51,19 @@ std::vector<std::uint8_t> GrowFromSeeds(const std::vector<GrowthRole>& roles, in
 
 std::vector<float> LocalSpread(const LinearImage& radiance) {
   const int w = radiance.width_px, h = radiance.height_px;
-  std::vector<float> spread(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 1.0f);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      float lo = std::numeric_limits<float>::max(), hi = 0.0f;
-      for (int v = std::max(0, y - 1); v <= std::min(h - 1, y + 1); ++v) {
-        for (int u = std::max(0, x - 1); u <= std::min(w - 1, x + 1); ++u) {
-          const float b = Brightest(radiance, static_cast<std::size_t>(v) * w + u);
-          lo = std::min(lo, b);
-          hi = std::max(hi, b);
-        }
-      }
-      if (hi > 0.0f) spread[static_cast<std::size_t>(y) * w + x] = (hi - lo) / hi;
-    }
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  std::vector<float> spread(n, 1.0f);
+  if (n == 0) return spread;
+  cv::Mat brightest(h, w, CV_32F);
+  for (std::size_t i = 0; i < n; ++i) brightest.ptr<float>()[i] = Brightest(radiance, i);
+  // The 3x3 max and min; OpenCV's default border leaves the pixels outside the image out.
+  cv::Mat hi, lo;
+  const cv::Mat box = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::dilate(brightest, hi, box);
+  cv::erode(brightest, lo, box);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float top = hi.ptr<float>()[i];
+    if (top > 0.0f) spread[i] = (top - lo.ptr<float>()[i]) / top;
   }
   return spread;
 }
