@@ -42,6 +42,8 @@ struct RunArgs {
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
+  bool no_unscanned_city_band = false;
+  std::optional<double> unscanned_city_band_m;
   bool bloom_no_clipped_sky = false;
   bool no_dark_blue_sky = false;
   bool exact_miss_rules = false;
@@ -103,6 +105,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
+  if (a.no_unscanned_city_band) o.unscanned_city_band = false;
+  if (a.unscanned_city_band_m) o.unscanned_city_band_m = *a.unscanned_city_band_m;
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
@@ -204,6 +208,13 @@ void AddRunCommand(CLI::App& app) {
                   "Fused masks, lidar and city model: a building the model dropped is taken as at most "
                   "this many metres taller than the tallest one the two sources know nearby; 0..200 "
                   "(default 20)");
+  cmd->add_flag("--no-unscanned-city-band", args->no_unscanned_city_band,
+                "Fused masks, lidar and city model: let the model's height vouch for a miss beside its walls "
+                "over a scan that stands out of the model and whose top the scanner did not see (off: "
+                "unknown up to the model's height plus --unscanned-city-band-m; a balcony the model lacks)");
+  cmd->add_option("--unscanned-city-band-m", args->unscanned_city_band_m,
+                  "Fused masks, lidar and city model: how far above the model's height such a miss stays "
+                  "unknown; 0..20 (default 1)");
   cmd->add_flag("--bloom-no-clipped-sky", args->bloom_no_clipped_sky,
                 "Fused masks, city model alone: do not take the bloom around a clipped blob surrounded by "
                 "sky (session 9's rule: only around the sun's glare and what the model calls solid)");

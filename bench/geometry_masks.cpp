@@ -7,7 +7,7 @@
 //       [--bloom-surround-coverage X] [--bloom-surround-min N] [--sun-glare-deg X]
 //       [--no-dark-blue-sky] [--dark-blue-no-bloom] [--dark-blue-warmth X] [--dark-blue-min-brightness X] [--dark-blue-share X]
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
-//       [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
+//       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
 //       [--no-margin-colour-sky]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
@@ -222,6 +222,10 @@ int main(int argc, char** argv) {
       lo.lidar_unobserved_with_city = true;
     } else if (arg == "--no-unscanned") {
       lo.lidar_unscanned_tops = false;
+    } else if (arg == "--no-unscanned-city-band") {
+      lo.lidar_unscanned_city_band = false;
+    } else if (arg == "--unscanned-city-band-m") {
+      lo.lidar_unscanned_city_band_m = std::stod(next());
     } else if (arg == "--beam-deg") {
       lo.lidar_beam_top_deg = std::stod(next());
     } else if (arg == "--profiled-deg") {

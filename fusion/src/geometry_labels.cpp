@@ -62,6 +62,7 @@ void GeometryLabelOptions::Check() const {
   }
   finite_at_least("lidar_unscanned_extra_m", lidar_unscanned_extra_m, 0.0);
   finite_at_least("lidar_unobserved_city_allowance_m", lidar_unobserved_city_allowance_m, 0.0);
+  finite_at_least("lidar_unscanned_city_band_m", lidar_unscanned_city_band_m, 0.0);
   if (threads < 0) fail("threads", threads);
   if (coarse_step_px < 1 || coarse_step_px > 32) fail("coarse_step_px", coarse_step_px);
 }
@@ -160,28 +161,45 @@ struct WallVerdict {
 };
 
 /// The unscanned-top test of one wall column at horizontal distance `t` from the camera at
-/// height `z_cam` (GeometryLabelOptions::lidar_unscanned_tops).
+/// height `z_cam` (GeometryLabelOptions::lidar_unscanned_tops), for a miss at height `z` over it.
 struct UnscannedTops {
   bool on = false;
   double z_cam = 0, tan_beam = 0, tolerance_m = 0, tan_profiled = 0;
+  double extra_m = 0;  // how far above a top nothing explains the wall may go on
   const LidarHeightGrid* city = nullptr;  // nullptr: no city model
   const fusion_internal::HeightWithinBounds* city_bounds = nullptr;  // of city at kFootprintRadiusM
+  double city_band_m = -1;  // < 0: a top the model explains is the model's (lidar_unscanned_city_band off)
 
   static constexpr double kFootprintRadiusM = 1.5;
 
-  bool TopUnseen(double top, double t, const Eigen::Vector2d& xy) const {
+  /// Whether the miss at `z` may pass through what stands on the column (scanned top `top`).
+  bool MissUnseen(double top, double t, const Eigen::Vector2d& xy, double z) const {
     if (!on || t <= 0) return false;
     if (top < z_cam + t * tan_beam - tolerance_m) return false;  // the top beam passed above it
     if (top > z_cam + t * tan_profiled) return false;           // swept by something steeper
-    // A column inside a modelled building: the model knows how tall it is.
-    if (city == nullptr) return true;
+    if (city == nullptr) return z < top + extra_m;
+    // A column inside a modelled building (the model at least as tall, less 1 m, within 1.5 m of
+    // it): the model knows how tall it is.
     const double needed = top - 1.0;
-    double lower = 0, upper = 0;
-    if (city_bounds != nullptr && city_bounds->At(xy, lower, upper)) {
-      if (lower >= needed) return false;
-      if (!(upper >= needed)) return true;
+    double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+    const bool bounded = city_bounds != nullptr && city_bounds->At(xy, lower, upper);
+    if (bounded && !(upper >= needed)) return z < top + extra_m;
+    double model_top = std::numeric_limits<double>::quiet_NaN();
+    if (!bounded || !(lower >= needed)) {
+      model_top = city->MaxZWithin(xy, kFootprintRadiusM);
+      if (!(model_top >= needed)) return z < top + extra_m;
     }
-    return !(city->MaxZWithin(xy, kFootprintRadiusM) >= needed);
+    // The model explains it. Where the scan lies on the model's envelope (a 1 m footprint cell)
+    // the two agree; a scan out of it, near it, is something the LoD2 envelope lacks (a
+    // balcony, an oriel), whose upper part the scanner did not see either: up to the model's
+    // height plus city_band_m, neither source can tell.
+    if (city_band_m < 0 || city->MaxZAt(xy) >= needed) return false;
+    if (std::isnan(model_top)) {
+      if (z >= upper + city_band_m) return false;
+      if (z < lower + city_band_m) return true;
+      model_top = city->MaxZWithin(xy, kFootprintRadiusM);
+    }
+    return z < model_top + city_band_m;
   }
 };
 
@@ -249,7 +267,7 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
       verdict.blocked_m = t / h;
       return verdict;
     }
-    if (!verdict.over_unscanned_top && z < top + extra_m && unseen.TopUnseen(top, t, xy)) {
+    if (!verdict.over_unscanned_top && unseen.MissUnseen(top, t, xy, z)) {
       verdict.over_unscanned_top = true;
     }
   }
@@ -587,7 +605,9 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   unseen.tan_beam = std::tan(options.lidar_beam_top_deg * kDegToRad);
   unseen.tolerance_m = options.lidar_beam_tolerance_m;
   unseen.tan_profiled = std::tan(std::min(89.0, options.lidar_beam_top_deg + options.lidar_profiled_above_deg) * kDegToRad);
+  unseen.extra_m = options.lidar_unscanned_extra_m;
   unseen.city = geometry.has_city ? &geometry.city_heights : nullptr;
+  unseen.city_band_m = options.lidar_unscanned_city_band ? options.lidar_unscanned_city_band_m : -1.0;
   std::optional<fusion_internal::HeightWithinBounds> city_bounds;
   if (unseen.on && unseen.city != nullptr && geometry.has_lidar && options.lidar_volume) {
     unseen.city_bounds = &city_bounds.emplace(geometry.city_heights, UnscannedTops::kFootprintRadiusM);

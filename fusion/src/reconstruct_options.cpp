@@ -116,6 +116,11 @@ void ReconstructOptions::Check() const {
     s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
     throw InputError(s.str());
   }
+  if (!std::isfinite(unscanned_city_band_m) || unscanned_city_band_m < 0 || unscanned_city_band_m > 20) {
+    std::ostringstream s;
+    s << "--unscanned-city-band-m " << unscanned_city_band_m << " is outside 0..20 m";
+    throw InputError(s.str());
+  }
   if (image_downsample != kAutoImageDownsample && (image_downsample < 1 || image_downsample > kMaxImageDownsample)) {
     throw InputError("--image-downsample " + std::to_string(image_downsample) + " is not auto or in 1.." +
                      std::to_string(kMaxImageDownsample) + " (1: every image at its own size)");

@@ -229,6 +229,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},
+                 {"unscanned_city_band", r.knobs.unscanned_city_band},
+                 {"unscanned_city_band_m", Number(r.knobs.unscanned_city_band_m)},
                  {"city_bloom_clipped_sky", r.knobs.city_bloom_clipped_sky},
                  {"city_dark_blue_sky", r.knobs.city_dark_blue_sky},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},

@@ -491,6 +491,8 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unobserved_with_city"].get<bool>());  // on by default since session 10
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);
+  EXPECT_TRUE(r["knobs"]["unscanned_city_band"].get<bool>());  // on by default since session 12
+  EXPECT_EQ(r["knobs"]["unscanned_city_band_m"].get<double>(), 1.0);
   EXPECT_TRUE(r["knobs"]["city_bloom_clipped_sky"].get<bool>());
   EXPECT_TRUE(r["knobs"]["city_dark_blue_sky"].get<bool>());
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();

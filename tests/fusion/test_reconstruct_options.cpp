@@ -165,6 +165,17 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
     o.unobserved_city_allowance_m = ok;
     EXPECT_NO_THROW(o.Check());
   }
+  o = {};
+  EXPECT_TRUE(o.unscanned_city_band);  // on by default since session 12
+  EXPECT_EQ(o.unscanned_city_band_m, 1.0);
+  o.unscanned_city_band_m = -0.5;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--unscanned-city-band-m -0.5 is outside 0..20 m"), std::string::npos);
+  o.unscanned_city_band_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--unscanned-city-band-m nan"), std::string::npos);
+  for (double ok : {0.0, 1.0, 20.0}) {
+    o.unscanned_city_band_m = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
 }
 
 }  // namespace

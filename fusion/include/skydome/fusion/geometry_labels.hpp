@@ -120,6 +120,18 @@ struct GeometryLabelOptions {
   double lidar_beam_tolerance_m = 1.0;
   double lidar_profiled_above_deg = 10.0;
   double lidar_unscanned_extra_m = 30.0;
+  /// With a city model, the envelope over an unscanned top (session 12, docs/geometry_masks.md,
+  /// "Both sources: the model's envelope over an unscanned top"): a column the model explains
+  /// (above) but that the scan puts outside the model's footprint (its 1 m cell holds no model
+  /// triangle at least as tall, less 1 m) is something standing out of the LoD2 envelope, a
+  /// balcony or an oriel, whose upper part neither source saw. A miss that passes over it lower
+  /// than the model's height there (the highest within 1.5 m) plus lidar_unscanned_city_band_m is
+  /// unknown, as lidar alone leaves it: it grazes the facade where the model says nothing of
+  /// what stands out. Off, the model's height vouched for every miss beside its walls (the rule
+  /// before: canyon 26's balconies, 0.54 % false sky in one image). Default on, 1 m (the model's
+  /// +-0.5 m height error and a railing; development seeds, 0/1/2 m).
+  bool lidar_unscanned_city_band = true;
+  double lidar_unscanned_city_band_m = 1.0;
   /// Lidar alone (no city model): a miss that passes, beyond lidar_full_reach_m and within
   /// lidar_unscanned_extra_m above the tallest scanned wall, over a 5 m cell holding no lidar
   /// point at all (ground or wall: the scanner never saw there; a building hidden from the

@@ -118,6 +118,14 @@ struct ReconstructOptions {
   /// Its bound: metres above the tallest known building within the scanner's range
   /// (GeometryLabelOptions::lidar_unobserved_city_allowance_m). 0..200, default 20.
   double unobserved_city_allowance_m = 20.0;
+  /// Fused masks with lidar and a city model: a miss beside a modelled building, over a scan that
+  /// stands out of the model's envelope and whose top the scanner did not see, is unknown up to the
+  /// model's height plus unscanned_city_band_m (GeometryLabelOptions::lidar_unscanned_city_band;
+  /// docs/geometry_masks.md, "Both sources: the model's envelope over an unscanned top"). Default
+  /// true (`--no-unscanned-city-band`; false before session 12).
+  bool unscanned_city_band = true;
+  /// Its band, metres above the model's height (`--unscanned-city-band-m`). 0..20, default 1.
+  double unscanned_city_band_m = 1.0;
   /// With it, the bloom around a clipped blob surrounded by sky is taken too
   /// (FusionOptions::CityOnly::bloom_sky_surround). Default true; false: session 9's rule.
   bool city_bloom_clipped_sky = true;

@@ -194,6 +194,8 @@ struct KnobsReport {
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
+  bool unscanned_city_band = true;
+  double unscanned_city_band_m = 1;
   bool city_bloom_clipped_sky = true;
   bool city_dark_blue_sky = true;
   int selection_folds = 1;
