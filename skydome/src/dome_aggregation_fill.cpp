@@ -81,10 +81,12 @@ double SignedEdgeDistance(double angle_rad, bool observed, double row_step_rad) 
 }
 
 // 0 deep in the holes, 1 deep in the observed sky, C1-smooth in between (smoothstep over
-// [-blend, +blend]).
-double BlendWeight(double signed_rad, double blend_rad) {
+// [-blend, +blend]; over [-blend, 0] with `holes_only`, so that every observed pixel gets 1).
+double BlendWeight(double signed_rad, double blend_rad, bool holes_only = false) {
   if (blend_rad <= 0) return signed_rad > 0 ? 1.0 : 0.0;
-  const double u = std::clamp((signed_rad + blend_rad) / (2 * blend_rad), 0.0, 1.0);
+  if (holes_only && signed_rad >= 0) return 1.0;
+  const double width = holes_only ? blend_rad : 2 * blend_rad;
+  const double u = std::clamp((signed_rad + blend_rad) / width, 0.0, 1.0);
   return u * u * (3 - 2 * u);
 }
 
@@ -113,12 +115,70 @@ EdgeSeeds FindEdgeSeeds(const DomeGrid& g, const ModelOnDome& model, const std::
   return seeds;
 }
 
+// kAdaptive: how far the model may pull each observed pixel, 1 (as kBoth) where the model agrees
+// with the sky seen round it, 0 (as kOutside) where it does not. The ratio is taken over cells of
+// about the blend width and their 8 neighbours, weighted by the summed weights, so that a few rim
+// pixels (a wall's blur, a bloom's edge) do not decide it, while a sky the fit never saw (a
+// cloudy sky at 3 x a blue-sky model) does.
+std::vector<float> ModelAgreement(const DomeAccumulator& acc, const ModelOnDome& model, const Dome& mean,
+                                  const std::vector<char>& observed, const HoleFillingOptions& o) {
+  const DomeGrid& g = acc.grid();
+  const int last = LastSkyRow(g), w = g.width_px;
+  std::vector<float> a(observed.size(), 1.0f);
+  if (o.blend == HoleFillingOptions::Blend::kOutside) std::fill(a.begin(), a.end(), 0.0f);
+  if (o.blend != HoleFillingOptions::Blend::kAdaptive) return a;
+  const int cell = std::max(1, int(std::lround(o.blend_width_deg * kDegToRad / g.RowStepRad())));
+  const int cw = (w - 1 + cell - 1) / cell, ch = (last + 1 + cell - 1) / cell;  // columns 0 .. W-2
+  std::vector<Eigen::Vector3d> sum_obs(std::size_t(cw) * ch, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> sum_model(sum_obs.size(), Eigen::Vector3d::Zero());
+  for (int y = 0; y <= last; ++y) {
+    for (int x = 0; x < w - 1; ++x) {
+      const std::size_t i = std::size_t(y) * w + x;
+      if (!observed[i]) continue;
+      const double weight = acc.WeightAt(x, y);
+      const std::size_t c = std::size_t(y / cell) * cw + x / cell;
+      sum_obs[c] += weight * mean.At(x, y).cast<double>();
+      sum_model[c] += weight * model.rgb[i];
+    }
+  }
+  const double lo = std::log(o.model_agrees_within), hi = std::log(o.model_disagrees_beyond);
+  std::vector<float> cell_agreement(sum_obs.size(), 1.0f);
+  for (int cy = 0; cy < ch; ++cy) {
+    for (int cx = 0; cx < cw; ++cx) {
+      Eigen::Vector3d so = Eigen::Vector3d::Zero(), sm = Eigen::Vector3d::Zero();
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int ny = cy + dy;
+        if (ny < 0 || ny >= ch) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = (cx + dx + cw) % cw;  // the cells wrap round the meridian
+          so += sum_obs[std::size_t(ny) * cw + nx];
+          sm += sum_model[std::size_t(ny) * cw + nx];
+        }
+      }
+      double off = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (sm[k] > 0 && so[k] > 0) off = std::max(off, std::abs(std::log(so[k] / sm[k])));
+        else if (sm[k] > 0 || so[k] > 0) off = hi;  // one of the two zero: as far off as it gets
+      }
+      cell_agreement[std::size_t(cy) * cw + cx] = float(std::clamp((hi - off) / (hi - lo), 0.0, 1.0));
+    }
+  }
+  for (int y = 0; y <= last; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int xc = x == w - 1 ? 0 : x;  // column W-1 is column 0's meridian
+      a[std::size_t(y) * w + x] = cell_agreement[std::size_t(y / cell) * cw + xc / cell];
+    }
+  }
+  return a;
+}
+
 class Filler {
  public:
   Filler(const DomeAccumulator& acc, const ModelOnDome& model, const std::vector<char>& observed,
          const HoleFillingOptions& o)
       : g_(acc.grid()), mean_(acc.Mean()), model_(model), observed_(observed),
-        blend_rad_(o.blend_width_deg * kDegToRad), row_step_rad_(g_.RowStepRad()) {}
+        blend_rad_(o.blend_width_deg * kDegToRad), row_step_rad_(g_.RowStepRad()),
+        agreement_(ModelAgreement(acc, model, mean_, observed, o)) {}
 
   AggregatedDome Run(std::vector<float> coverage, const EdgeSeeds& seeds) {
     AggregatedDome out;
@@ -146,18 +206,26 @@ class Filler {
 
  private:
   Eigen::Vector3f ObservedValue(int x, int y, std::size_t i, double angle_to_hole_rad) const {
-    const double t = BlendWeight(SignedEdgeDistance(angle_to_hole_rad, true, row_step_rad_), blend_rad_);
+    const double a = agreement_[i];
     const Eigen::Vector3f observed = mean_.At(x, y);
+    if (a <= 0) return observed;
+    const double t = BlendWeight(SignedEdgeDistance(angle_to_hole_rad, true, row_step_rad_), blend_rad_);
     if (t >= 1) return observed;
     const Eigen::Vector3d& m = model_.rgb[i];
-    return (m + t * (observed.cast<double>() - m)).cast<float>();
+    if (a >= 1) return (m + t * (observed.cast<double>() - m)).cast<float>();
+    // The pull towards the model, scaled by the agreement: observed - a (1 - t) (observed - m).
+    return (observed.cast<double>() - a * (1 - t) * (observed.cast<double>() - m)).cast<float>();
   }
 
   Eigen::Vector3f HoleValue(std::size_t i, int seed, double angle_to_observed_rad) const {
     const Eigen::Vector3d& m = model_.rgb[i];
     if (seed < 0) return m.cast<float>();
-    const double t =
-        BlendWeight(SignedEdgeDistance(angle_to_observed_rad, false, row_step_rad_), blend_rad_);
+    // The seed's agreement mixes the two ramps, so that each meets its observed side at the edge.
+    const double a = agreement_[std::size_t(seed)];
+    const double s = SignedEdgeDistance(angle_to_observed_rad, false, row_step_rad_);
+    const double t_both = a > 0 ? BlendWeight(s, blend_rad_) : 0.0;
+    const double t_outside = a < 1 ? BlendWeight(s, blend_rad_, /*holes_only=*/true) : 0.0;
+    const double t = a >= 1 ? t_both : a <= 0 ? t_outside : a * t_both + (1 - a) * t_outside;
     if (t <= 0) return m.cast<float>();
     const EdgeCorrection e = CorrectionAt(std::size_t(seed));
     Eigen::Vector3d v;
@@ -200,6 +268,7 @@ class Filler {
   const std::vector<char>& observed_;
   double blend_rad_;
   double row_step_rad_;
+  std::vector<float> agreement_;  ///< per pixel: 1 the both-sided blend, 0 observed kept (ModelAgreement)
 };
 
 // Per channel, sum w M / sum w m over the observed pixels, w their solid angles (columns 0 and
@@ -240,6 +309,11 @@ void HoleFillingOptions::Check() const {
   if (!std::isfinite(blend_width_deg) || blend_width_deg < 0 || blend_width_deg > 90) {
     throw InputError("HoleFillingOptions: blend_width_deg must be in [0, 90], got " +
                      std::to_string(blend_width_deg));
+  }
+  if (!(model_agrees_within > 1) || !(model_disagrees_beyond > model_agrees_within) ||
+      !std::isfinite(model_disagrees_beyond)) {
+    throw InputError("HoleFillingOptions: need 1 < model_agrees_within < model_disagrees_beyond, got " +
+                     std::to_string(model_agrees_within) + " and " + std::to_string(model_disagrees_beyond));
   }
 }
 

@@ -416,6 +416,129 @@ TEST(FillHolesFromModel, CapAt1p2TimesTheModelIsExactFarAwayAndSmoothAcrossTheEd
   }
 }
 
+// Blend::kOutside: a cap seen at 3 x a constant model (a model far below the sky it never saw, as a
+// blue-sky fit beside sky labelled cloud). Every pixel inside the cap is its observed mean, bit for
+// bit, right up to the edge; the holes deeper than the band are the model; the ramp lies wholly in
+// the holes and its largest neighbour step is bounded by the smoothstep's slope over one band
+// width, 2 m 1.5 h / bw (1/10 of the plain cut's 2 m at H = 512, bw = 5 deg). The both-sided
+// blend pulls the same edge pixels towards the model.
+TEST(FillHolesFromModel, KeptObservedPixelsAreTheirMeanUpToTheEdgeAndTheHolesRampWithoutAStep) {
+  const CapCase cap;
+  const DomeGrid& g = cap.grid;
+  const Eigen::Vector3d model_rgb(0.5, 1.0, 1.5);
+  const double k = 3.0;
+  const DomeAccumulator acc = ObserveCap(g, cap.centre, cap.radius_rad, Constant(model_rgb), k);
+  HoleFillingOptions options;
+  options.blend = HoleFillingOptions::Blend::kOutside;
+  const AggregatedDome kept = FillHolesFromModel(acc, Constant(model_rgb), options);
+  const AggregatedDome both = FillHolesFromModel(acc, Constant(model_rgb), HoleFillingOptions{});
+  const Dome mean = acc.Mean();
+  const double bw = options.blend_width_deg * kDeg, h = g.RowStepRad();
+  const int last = LastSkyRow(g), w = g.width_px;
+  int inside = 0, near_edge = 0, far_out = 0;
+  for (int y = 0; y <= last; ++y) {
+    for (int x = 0; x < w - 1; ++x) {
+      const double a = AngleBetweenRad(g.DirectionEnu(x, y), cap.centre);
+      if (a < cap.radius_rad - 2 * h) {
+        ++inside;
+        ASSERT_EQ(kept.dome.At(x, y), mean.At(x, y)) << x << " " << y;
+        // The observation itself: k x the model, to the splat's float rounding.
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(kept.dome.At(x, y)[c], k * model_rgb[c], 1e-4 * k * model_rgb[c]);
+        if (a > cap.radius_rad - 3 * h) {
+          ++near_edge;
+          // Both-sided: t = smoothstep((s + bw) / 2 bw) with s < 3 h, below 0.7 here.
+          EXPECT_LT(both.dome.At(x, y).x(), (1 + 0.7 * (k - 1)) * model_rgb.x()) << x << " " << y;
+        }
+      } else if (a > cap.radius_rad + bw + 3 * h) {
+        ++far_out;
+        ASSERT_EQ(kept.dome.At(x, y), model_rgb.cast<float>()) << x << " " << y;
+      }
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(near_edge, 100);
+  EXPECT_GT(far_out, 1000);
+  EXPECT_EQ(kept.observed_pixels, both.observed_pixels);
+  double largest = 0;
+  for (int y = 0; y <= last; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector3f v = kept.dome.At(x, y);
+      const auto step_to = [&](int nx, int ny) {
+        const Eigen::Vector3d diff = (kept.dome.At(nx, ny) - v).cast<double>().cwiseAbs();
+        largest = std::max(largest, diff.cwiseQuotient(model_rgb).maxCoeff());
+      };
+      if (x + 1 < w) step_to(x + 1, y);
+      if (y + 1 <= last) step_to(x, y + 1);
+    }
+  }
+  const double cut_step = k - 1;
+  const double bound = cut_step * 1.5 * h / bw;
+  EXPECT_LE(largest, 1.05 * bound);
+  EXPECT_LE(largest, cut_step / 9);
+  std::printf("kept: largest neighbour step %.5f x model, bound %.5f, plain cut %.2f\n", largest, bound, cut_step);
+  EXPECT_EQ(kept.dome.At(0, 200), kept.dome.At(w - 1, 200));
+  // Monotone along the meridian through the cap centre.
+  const int column = int(std::lround(g.PixelFromDirectionEnu(cap.centre).x()));
+  const int centre_row = int(std::lround(g.PixelFromDirectionEnu(cap.centre).y()));
+  for (int y = 0; y < last; ++y) {
+    const double here = kept.dome.At(column, y).x() / model_rgb.x();
+    const double next = kept.dome.At(column, y + 1).x() / model_rgb.x();
+    if (y < centre_row) EXPECT_GE(next, here - 1e-5) << "row " << y;
+    if (y >= centre_row) EXPECT_LE(next, here + 1e-5) << "row " << y;
+  }
+}
+
+// Blend::kAdaptive: two caps 90 deg apart, one seen at 1.1 x the model (within
+// model_agrees_within 1.25), one at 3 x (beyond model_disagrees_beyond 1.5). Round the first the
+// dome is kBoth's bit for bit, round the second kOutside's bit for bit; a cap at 1.35 x (between
+// the bars) lies between the two rules inside its band.
+TEST(FillHolesFromModel, AdaptiveBlendsWhereTheModelAgreesAndKeepsTheObservedWhereItIsFarOff) {
+  const DomeGrid g = DomeGrid::FromHeight(512);
+  const Eigen::Vector3d model_rgb(0.5, 1.0, 1.5);
+  const Eigen::Vector3d agree = EnuFromZenithAzimuth(50 * kDeg, 40 * kDeg);
+  const Eigen::Vector3d off = EnuFromZenithAzimuth(50 * kDeg, 130 * kDeg);
+  const Eigen::Vector3d between = EnuFromZenithAzimuth(50 * kDeg, 250 * kDeg);
+  const double radius = 15 * kDeg;
+  DomeAccumulator acc = ObserveCap(g, agree, radius, Constant(model_rgb), 1.1);
+  acc.Merge(ObserveCap(g, off, radius, Constant(model_rgb), 3.0));
+  acc.Merge(ObserveCap(g, between, radius, Constant(model_rgb), 1.35));
+  HoleFillingOptions options;
+  const AggregatedDome both = FillHolesFromModel(acc, Constant(model_rgb), options);
+  options.blend = HoleFillingOptions::Blend::kOutside;
+  const AggregatedDome outside = FillHolesFromModel(acc, Constant(model_rgb), options);
+  options.blend = HoleFillingOptions::Blend::kAdaptive;
+  const AggregatedDome adaptive = FillHolesFromModel(acc, Constant(model_rgb), options);
+  int near_agree = 0, near_off = 0, in_between_band = 0;
+  for (int y = 0; y <= LastSkyRow(g); ++y) {
+    for (int x = 0; x < g.width_px; ++x) {
+      const Eigen::Vector3d d = g.DirectionEnu(x, y);
+      if (AngleBetweenRad(d, agree) < radius + 5 * kDeg) {
+        ++near_agree;
+        ASSERT_EQ(adaptive.dome.At(x, y), both.dome.At(x, y)) << x << " " << y;
+      } else if (AngleBetweenRad(d, off) < radius + 5 * kDeg) {
+        ++near_off;
+        ASSERT_EQ(adaptive.dome.At(x, y), outside.dome.At(x, y)) << x << " " << y;
+      } else if (std::abs(AngleBetweenRad(d, between) - radius) < 4 * kDeg) {
+        ++in_between_band;
+        const float lo = std::min(both.dome.At(x, y).y(), outside.dome.At(x, y).y());
+        const float hi = std::max(both.dome.At(x, y).y(), outside.dome.At(x, y).y());
+        EXPECT_GE(adaptive.dome.At(x, y).y(), lo * (1 - 1e-6f)) << x << " " << y;
+        EXPECT_LE(adaptive.dome.At(x, y).y(), hi * (1 + 1e-6f)) << x << " " << y;
+      }
+    }
+  }
+  EXPECT_GT(near_agree, 1000);
+  EXPECT_GT(near_off, 1000);
+  EXPECT_GT(in_between_band, 1000);
+  // The 3 x cap is kept: its pixels are the observation, not pulled towards the model.
+  const Eigen::Vector2d c = g.PixelFromDirectionEnu(off);
+  EXPECT_NEAR(adaptive.dome.At(int(std::lround(c.x())), int(std::lround(c.y()))).y(), 3.0, 1e-4);
+  options.model_agrees_within = 1.0;
+  EXPECT_THROW(options.Check(), InputError);
+  options.model_agrees_within = 1.6;
+  EXPECT_THROW(options.Check(), InputError);
+}
+
 TEST(FillHolesFromModel, VaryingModelIsExactFarAwayAndBetweenModelAndObservationInTheBand) {
   const DomeGrid g = DomeGrid::FromHeight(256);
   const Eigen::Vector3d centre = EnuFromZenithAzimuth(30 * kDeg, 60 * kDeg);

@@ -74,6 +74,26 @@ struct HoleFillingOptions {
   /// likelier to look like those seen than like the blue patches (docs/dome_aggregation.md, "The
   /// fill scaled to the observed sky"). Default false.
   bool scale_model_to_observed = false;
+  /// Where the observed sky and the model are blended at the edge of the observed sky.
+  enum class Blend {
+    kBoth,     ///< on both sides: the observed band within blend_width_deg of a hole is pulled
+               ///< towards the model (the default)
+    kOutside,  ///< in the holes only: every observed pixel is its observed mean, the transition
+               ///< is the smoothstep over [-blend, 0], still without a step at the edge
+    kAdaptive  ///< kBoth where the model agrees with the sky seen round the pixel, kOutside where
+               ///< it does not (model_agrees_within, model_disagrees_beyond), graded between
+  };
+  /// Under a cloudy sky a model fitted on the blue sky can lie at a third of the sky the fused
+  /// masks add (labelled cloud, so never in the fit); the inner band then pulls those observations
+  /// towards it (docs/dome_aggregation.md, "Where the model is off"). Default kBoth.
+  Blend blend = Blend::kBoth;
+  /// kAdaptive: the observed-to-model ratio Q round each observed pixel (its cell of about
+  /// blend_width_deg and the 8 cells round it, weighted by the summed weights), per channel; the
+  /// model agrees where every channel's Q lies within [1/a, a] (a = model_agrees_within), and
+  /// disagrees where one lies beyond [1/b, b] (b = model_disagrees_beyond); in between the band's
+  /// pull towards the model is scaled down linearly in max |ln Q|. 1 < a < b.
+  double model_agrees_within = 1.25;
+  double model_disagrees_beyond = 1.5;
   void Check() const;
 };
 
