@@ -27,6 +27,7 @@ struct RunArgs {
   std::optional<int> selection_folds;
   std::optional<double> min_covered_share;
   std::string fill_scale;
+  std::string fill_blend;
   std::string selection_holdout;
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
@@ -83,6 +84,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
     }
     o.fill_scale_to_observed = a.fill_scale == "observed";
   }
+  if (!a.fill_blend.empty()) o.fill_blend = ParseFillBlend(a.fill_blend);
   if (!a.selection_holdout.empty()) {
     if (a.selection_holdout != "sample" && a.selection_holdout != "cell") {
       throw InputError("--selection-holdout '" + a.selection_holdout + "' is not one of: sample, cell");
@@ -163,6 +165,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--fill-scale", args->fill_scale,
                   "The model that fills the dome's holes: scaled per channel to the observed sky's "
                   "mean (observed) or as fitted (none)");
+  cmd->add_option("--fill-blend", args->fill_blend,
+                  "Where the observed sky and the filling model are blended at its edge: on both "
+                  "sides (both, the default), in the holes only (outside: every observed pixel its "
+                  "observed mean), or on both sides only where the model agrees with the sky seen "
+                  "round the pixel (adaptive)");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,

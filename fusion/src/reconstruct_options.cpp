@@ -30,6 +30,22 @@ std::string ToString(Preset preset) {
   return "balanced";
 }
 
+std::string ToString(FillBlend blend) {
+  switch (blend) {
+    case FillBlend::kBoth: return "both";
+    case FillBlend::kOutside: return "outside";
+    case FillBlend::kAdaptive: return "adaptive";
+  }
+  return "?";
+}
+
+FillBlend ParseFillBlend(const std::string& text) {
+  if (text == "both") return FillBlend::kBoth;
+  if (text == "outside") return FillBlend::kOutside;
+  if (text == "adaptive") return FillBlend::kAdaptive;
+  throw InputError("--fill-blend '" + text + "' is not one of: both, outside, adaptive");
+}
+
 Preset ParsePreset(const std::string& text) {
   if (text == "fast") return Preset::kFast;
   if (text == "balanced") return Preset::kBalanced;

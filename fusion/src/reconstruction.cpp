@@ -98,6 +98,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
+  r.knobs.fill_blend = ToString(o.fill_blend);
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -492,6 +493,9 @@ class Pipeline {
     filling.blend_width_deg = o_.blend_width_deg;
     filling.min_covered_share = o_.min_covered_share;
     filling.scale_model_to_observed = o_.fill_scale_to_observed;
+    filling.blend = o_.fill_blend == FillBlend::kBoth      ? HoleFillingOptions::Blend::kBoth
+                    : o_.fill_blend == FillBlend::kOutside ? HoleFillingOptions::Blend::kOutside
+                                                           : HoleFillingOptions::Blend::kAdaptive;
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);

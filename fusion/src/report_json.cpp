@@ -217,6 +217,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"selection_holdout", r.knobs.selection_by_cell ? "cell" : "sample"},
                  {"min_covered_share", Number(r.knobs.min_covered_share)},
                  {"fill_scale", r.knobs.fill_scale_to_observed ? "observed" : "none"},
+                 {"fill_blend", r.knobs.fill_blend},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},
                  {"cast_below_horizon", r.knobs.cast_below_horizon},

@@ -350,7 +350,7 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
       {"--fit-per-cell 0", "1..4096"},              {"--lidar-voxel 2", "0..1 m"},
       {"--lidar-voxel -0.5", "0..1 m"},           {"--image-downsample 0", "1..8"},
       {"--image-downsample 9", "1..8"},          {"--image-downsample half", "auto or an integer in 1..8"},
-      {"--fill-scale mean", "observed, none"},
+      {"--fill-scale mean", "observed, none"},       {"--fill-blend inside", "both, outside, adaptive"},
   };
   for (const auto& [option, valid] : cases) {
     const CliRun bad = RunCli("run " + seg + " -o " + out.string() + " " + option);
@@ -493,6 +493,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);
   EXPECT_TRUE(r["knobs"]["city_bloom_clipped_sky"].get<bool>());
   EXPECT_TRUE(r["knobs"]["city_dark_blue_sky"].get<bool>());
+  EXPECT_EQ(r["knobs"]["fill_blend"], "both");
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());

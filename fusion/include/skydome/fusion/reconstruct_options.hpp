@@ -24,6 +24,12 @@ MaskSource ParseMaskSource(const std::string& text);
 
 enum class Preset { kFast, kBalanced, kAccurate };
 
+/// Where the hole filling blends the observed sky and the model (HoleFillingOptions::Blend).
+enum class FillBlend { kBoth, kOutside, kAdaptive };
+std::string ToString(FillBlend blend);
+/// "both", "outside", "adaptive"; InputError naming --fill-blend otherwise.
+FillBlend ParseFillBlend(const std::string& text);
+
 /// ReconstructOptions::image_downsample: a factor per camera from its focal length and the dome.
 inline constexpr int kAutoImageDownsample = 0;
 /// Auto: processed pixels per dome row kept at the image's centre. The dev seeds' 640 x 480
@@ -159,6 +165,15 @@ struct ReconstructOptions {
   /// Hole filling: the model scaled per channel to the observed sky's mean before it fills the
   /// holes (HoleFillingOptions::scale_model_to_observed; `--fill-scale observed|none`).
   bool fill_scale_to_observed = false;
+  /// Hole filling: where the observed sky and the model are blended at the edge of the observed
+  /// sky (HoleFillingOptions::Blend; `--fill-blend both|outside|adaptive`). kBoth (default, every
+  /// preset) pulls the observed band within blend_width_deg of a hole towards the model, which
+  /// under a cloudy sky is far off where the fit never saw the sky (the sky the fused masks add is
+  /// labelled cloud, never fitted: cloudy 25); kOutside never does, kAdaptive only where the model
+  /// agrees with the sky seen round the pixel. On the development seeds the band also hides bad
+  /// rim observations (glare, veils), so neither is the default (docs/dome_aggregation.md, "Where
+  /// the model is off").
+  FillBlend fill_blend = FillBlend::kBoth;
 
   /// The options of a preset (threads and masks at their defaults).
   static ReconstructOptions FromPreset(Preset preset);

@@ -200,6 +200,7 @@ struct KnobsReport {
   bool selection_by_cell = false;
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
+  std::string fill_blend = "both";
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
