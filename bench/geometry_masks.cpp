@@ -14,7 +14,10 @@
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
 // with a breakdown of the errors by geometry label and truth label. Not a benchmark: a tool.
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -43,7 +46,34 @@ struct Tally {
   std::map<std::string, std::size_t> missed_bloom_by_sun;  // missed bloom pixels by angle to the sun
   std::size_t margin_truth_sky = 0, margin_truth_not_sky = 0;  // what the margin holds
   std::map<std::string, std::size_t> windows_by_reason;  // truth-window pixels: the colour's verdict
+  std::map<std::string, std::size_t> refused_by_warmth;  // --warmth-table: "warmth/sun band/truth"
 };
+
+const char* SunBand(float deg);
+
+// --warmth-table: the open-sky pixels the colour failed (dark or the ratio) and the fusion left
+// out, by their warmth (R - B) / max of the white-balanced radiance, their angle to the sun and
+// their truth class: where a warmth bar would part sunlit cloud from lit walls.
+void TallyRefusedWarmth(Tally& t, const SkyMask& fused, const GeometryLabels& g, const SkyMask& colour,
+                        const LinearImage& radiance, const std::array<double, 3>& wb,
+                        const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& eval,
+                        const std::vector<float>& sun_deg) {
+  static const char* names[] = {"none", "sky", "cloud", "sun", "building", "window", "vegetation", "ground", "other"};
+  for (std::size_t i = 0; i < eval.size(); ++i) {
+    if (!eval[i] || fused.labels[i] != 0 || static_cast<GeometryLabel>(g.labels[i]) != GeometryLabel::kOpenSky) continue;
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    if (reason != MaskReason::kColour && reason != MaskReason::kDark) continue;
+    double c[3];
+    for (int k = 0; k < 3; ++k) c[k] = std::max(0.0f, radiance.rgb[3 * i + k]) * wb[k];
+    const double hi = std::max({c[0], c[1], c[2]});
+    const double warmth = hi > 0 ? (c[0] - c[2]) / hi : 0.0;
+    char band[16];
+    std::snprintf(band, sizeof band, "w%.2f", std::floor(warmth * 20) / 20);
+    const std::string key = std::string(band) + "/" + ToString(reason) + "/" + SunBand(sun_deg[i]) + "/" +
+                            (truth[i] <= 8 ? names[truth[i]] : "?");
+    ++t.refused_by_warmth[key];
+  }
+}
 
 // What the colour tests said of the glass (truth label window): "sky" where taken, else the
 // reason (which of eq. 1's tests, the morphology, ... rejected the reflection).
@@ -122,6 +152,7 @@ int main(int argc, char** argv) {
   FusionOptions fo;
   std::string preview;
   bool per_image = false;
+  bool warmth_table = false;
   bool thin = true;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -236,6 +267,8 @@ int main(int argc, char** argv) {
       lo.close_lidar_holes = true;
     } else if (arg == "--per-image") {
       per_image = true;
+    } else if (arg == "--warmth-table") {
+      warmth_table = true;
     } else if (arg == "--preview") {
       preview = next();
     } else {
@@ -311,6 +344,10 @@ int main(int argc, char** argv) {
                         100 * one.FalseSkyRate(), 100 * one.MissedSkyRate());
           }
           Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval, &images[k].colour, &sun_deg);
+          if (warmth_table) {
+            TallyRefusedWarmth(tally, fused, g, images[k].colour, images[k].radiance, camera_fo.white_balance,
+                               images[k].truth, images[k].eval, sun_deg);
+          }
           rays += g.rays_cast + g.probe_rays;
           volume += g.volume_blocked;
           unscanned += g.unscanned_top;
@@ -337,6 +374,7 @@ int main(int argc, char** argv) {
                     Top(tally.missed_bloom_by_sun, 99).c_str(), tally.margin_truth_sky, tally.margin_truth_not_sky,
                     volume, unscanned);
         for (const auto& w : geometry.warnings) std::printf("   warning: %s\n", w.c_str());
+        for (const auto& [key, n] : tally.refused_by_warmth) std::printf("   refused %s %zu\n", key.c_str(), n);
       }
     }
   } catch (const std::exception& e) {
