@@ -40,6 +40,7 @@ struct RunArgs {
   bool no_growth_bloom = false;
   bool growth_dim = false;
   bool no_margin_colour_sky = false;
+  bool pale_cloud = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -102,6 +103,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
+  if (a.pale_cloud) o.pale_cloud = true;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -198,6 +200,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--growth-dim", args->growth_dim,
                 "Fused masks with lidar: the sky grown into the unknown takes dim smooth sky too, down to half "
                 "the image's open sky where its 3x3 neighbourhood is smooth (off: the 0.7 floor)");
+  cmd->add_flag("--pale-cloud", args->pale_cloud,
+                "Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where "
+                "it passes the warmth bar (a pale sunlit cloud), whatever its ratio (off: the ratio at most 0)");
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");

@@ -267,6 +267,8 @@ int main(int argc, char** argv) {
       lo.close_lidar_holes = true;
     } else if (arg == "--per-image") {
       per_image = true;
+    } else if (arg == "--pale-cloud") {
+      fo.open_sky_pale_ratio_failures = true;
     } else if (arg == "--warmth-table") {
       warmth_table = true;
     } else if (arg == "--preview") {

@@ -188,11 +188,14 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
                                                   /*censored=*/city_only);
   }
   // Every plausibility check but the brightness share against the image's open sky.
-  auto plausible_colour = [&](std::size_t i, MaskReason reason) {
+  // `pale_ratio_ok`: an open-sky overturn where the ratio yields to the warmth bar.
+  auto plausible_colour = [&](std::size_t i, MaskReason reason, bool pale_ratio_ok = false) {
     if (radiance == nullptr) return true;
     const std::array<double, 3> c = Balanced(*radiance, i, options.white_balance);
     // Bright enough for c_min but failing the ratio: warm (a lit wall) unless below the relaxed bar.
-    if (reason == MaskReason::kColour && !(RedBlueRatio(c) <= options.open_sky_max_ratio)) return false;
+    if (reason == MaskReason::kColour && !pale_ratio_ok && !(RedBlueRatio(c) <= options.open_sky_max_ratio)) {
+      return false;
+    }
     // Warm like a sunlit wall: the sky is blue or grey.
     if (!(Warmth(c) <= options.open_sky_max_warmth)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
@@ -213,6 +216,7 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
   auto plausible_sky = [&](std::size_t i, MaskReason reason) {
     return plausible_colour(i, reason) && bright_enough(i);
   };
+  const bool pale_ratio_ok = options.open_sky_pale_ratio_failures && !city_only && !geometry.open_sky_city_only;
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
   // City alone: the morphology's removals wait for the component test below.
   const bool morphology_taken = !city_only;
@@ -229,7 +233,7 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
       votes[i] = 1;
     } else if (colour_failure(reason)) {
-      votes[i] = plausible_sky(i, reason) ? 1 : 0;
+      votes[i] = plausible_colour(i, reason, pale_ratio_ok) && bright_enough(i) ? 1 : 0;
     }
   }
   // The blobs' surrounds are read from the votes beyond the bloom, which the bloom rule leaves be.

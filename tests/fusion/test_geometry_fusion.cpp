@@ -189,6 +189,28 @@ TEST(GeometryFusion, ABrightPixelFailingTheRatioIsOverturnedOnlyBelowTheRelaxedR
             static_cast<std::uint8_t>(L::kCloud));
 }
 
+TEST(GeometryFusion, PaleSunlitCloudFailingTheRatioIsSkyWithTheSwitchWhereTheWarmthBarHolds) {
+  // Bright, failed eq. 1's ratio: a pale sunlit cloud (1, 0.95, 0.86): ratio (1 - 0.86) / (1 -
+  // 0.86) = +1, warmth 0.14; a sunlit wall (1, 0.8, 0.65): ratio +1, warmth 0.35; a grey cloud
+  // (0.9, 0.9, 0.9): ratio 0, warmth 0. Default bars (ratio 0, warmth 0.15).
+  OpenSkyRow row = MakeOpenSkyRow({{1.0f, 0.95f, 0.86f}, {1.0f, 0.8f, 0.65f}, {0.9f, 0.9f, 0.9f}}, R::kColour);
+  FusionOptions options;
+  options.open_sky_min_relative_brightness = 0.0;
+  const SkyMask off = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
+  EXPECT_EQ(off.labels[0], 0);  // the ratio refuses it
+  EXPECT_EQ(off.labels[1], 0);
+  EXPECT_EQ(off.labels[2], static_cast<std::uint8_t>(L::kCloud));
+  options.open_sky_pale_ratio_failures = true;
+  const SkyMask on = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
+  EXPECT_EQ(on.labels[0], static_cast<std::uint8_t>(L::kCloud));
+  EXPECT_EQ(on.reasons[0], static_cast<std::uint8_t>(R::kNone));
+  EXPECT_EQ(on.labels[1], 0);  // the warmth bar refuses the wall
+  EXPECT_EQ(on.labels[2], static_cast<std::uint8_t>(L::kCloud));
+  // Open sky the city model alone vouches for keeps the ratio.
+  row.geometry.open_sky_city_only = true;
+  EXPECT_EQ(FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options).labels[0], 0);
+}
+
 TEST(GeometryFusion, OpenSkyOverturnsNoWarmPixel) {
   // (R - B) / max of: blue sky (0.5, 0.75, 1) -0.5, a grey cloud 0, a dark grey one with noise
   // (0.0625, 0.0615, 0.0605) 0.032, a sunlit wall (1, 0.875, 0.75) 0.25, a pixel at a bar of

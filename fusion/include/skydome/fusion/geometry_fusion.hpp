@@ -33,6 +33,12 @@ struct FusionOptions {
   /// overturned only where its ratio is at most this relaxed bar (white-balanced radiance; 0 for
   /// a grey pixel): grey and bluish clouds pass, warm lit walls do not. In [-1, 1]; 1: always.
   double open_sky_max_ratio = 0.0;
+  /// Under open sky the geometry vouches for (not the city model alone, not the growth into the
+  /// unknown), a bright pixel that failed the ratio is overturned whatever its ratio when it passes
+  /// the warmth bar (open_sky_max_warmth): a sunlit cloud a hair warm, (1, 0.95, 0.86), has ratio
+  /// +1 like an ochre wall, and the warmth, not the ratio, tells a lit wall (0.25-0.37) from it
+  /// (0.05-0.15; docs/geometry_masks.md, "Pale sunlit cloud"). Default false.
+  bool open_sky_pale_ratio_failures = false;
   /// Open sky overturns a colour failure only where the pixel is not warm: (R - B) / max(R, G, B)
   /// of its white-balanced radiance at most this. The sky is blue or grey (dark clouds, sky that
   /// c_min throws away: at or below 0 within the noise); a sunlit wall or balcony that neither

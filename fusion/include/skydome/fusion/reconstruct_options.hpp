@@ -113,6 +113,10 @@ struct ReconstructOptions {
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
   /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).
   bool margin_colour_sky = true;
+  /// Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where
+  /// it passes the warmth bar, whatever its ratio (FusionOptions::open_sky_pale_ratio_failures;
+  /// docs/geometry_masks.md, "Pale sunlit cloud"). Default false (`--pale-cloud` turns it on).
+  bool pale_cloud = false;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;
