@@ -27,6 +27,7 @@ struct RunArgs {
   std::optional<int> selection_folds;
   std::optional<double> min_covered_share;
   std::string fill_scale;
+  std::string fill_blend;
   std::string selection_holdout;
   std::optional<int> rays_per_pixel;
   std::optional<int> coarse_step_px;
@@ -39,6 +40,7 @@ struct RunArgs {
   bool no_growth_bloom = false;
   bool growth_dim = false;
   bool no_margin_colour_sky = false;
+  bool pale_cloud = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -85,6 +87,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
     }
     o.fill_scale_to_observed = a.fill_scale == "observed";
   }
+  if (!a.fill_blend.empty()) o.fill_blend = ParseFillBlend(a.fill_blend);
   if (!a.selection_holdout.empty()) {
     if (a.selection_holdout != "sample" && a.selection_holdout != "cell") {
       throw InputError("--selection-holdout '" + a.selection_holdout + "' is not one of: sample, cell");
@@ -102,6 +105,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
+  if (a.pale_cloud) o.pale_cloud = true;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -167,6 +171,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--fill-scale", args->fill_scale,
                   "The model that fills the dome's holes: scaled per channel to the observed sky's "
                   "mean (observed) or as fitted (none)");
+  cmd->add_option("--fill-blend", args->fill_blend,
+                  "Where the observed sky and the filling model are blended at its edge: on both "
+                  "sides (both, the default), in the holes only (outside: every observed pixel its "
+                  "observed mean), or on both sides only where the model agrees with the sky seen "
+                  "round the pixel (adaptive)");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,
@@ -195,6 +204,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--growth-dim", args->growth_dim,
                 "Fused masks with lidar: the sky grown into the unknown takes dim smooth sky too, down to half "
                 "the image's open sky where its 3x3 neighbourhood is smooth (off: the 0.7 floor)");
+  cmd->add_flag("--pale-cloud", args->pale_cloud,
+                "Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where "
+                "it passes the warmth bar (a pale sunlit cloud), whatever its ratio (off: the ratio at most 0)");
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");

@@ -89,6 +89,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
+  r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -100,6 +101,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
+  r.knobs.fill_blend = ToString(o.fill_blend);
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -200,6 +202,7 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
+    settings_.mask.fusion.open_sky_pale_ratio_failures = o_.pale_cloud;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;
@@ -496,6 +499,9 @@ class Pipeline {
     filling.blend_width_deg = o_.blend_width_deg;
     filling.min_covered_share = o_.min_covered_share;
     filling.scale_model_to_observed = o_.fill_scale_to_observed;
+    filling.blend = o_.fill_blend == FillBlend::kBoth      ? HoleFillingOptions::Blend::kBoth
+                    : o_.fill_blend == FillBlend::kOutside ? HoleFillingOptions::Blend::kOutside
+                                                           : HoleFillingOptions::Blend::kAdaptive;
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);

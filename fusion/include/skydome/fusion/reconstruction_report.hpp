@@ -191,6 +191,7 @@ struct KnobsReport {
   bool unknown_growth_bloom = true;
   bool unknown_growth_dim = false;
   bool margin_colour_sky = true;
+  bool pale_cloud = false;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
@@ -202,6 +203,7 @@ struct KnobsReport {
   bool selection_by_cell = false;
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
+  std::string fill_blend = "both";
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
