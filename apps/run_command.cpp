@@ -26,6 +26,8 @@ struct RunArgs {
   std::string fit_starts;
   std::optional<int> selection_folds;
   std::optional<double> min_covered_share;
+  std::optional<int> sky_edge_ramp_px;
+  std::optional<double> overlap_scale;
   std::string fill_scale;
   std::string fill_blend;
   std::string selection_holdout;
@@ -81,6 +83,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   }
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
+  if (a.sky_edge_ramp_px) o.sky_edge_ramp_px = *a.sky_edge_ramp_px;
+  if (a.overlap_scale) o.overlap_scale = *a.overlap_scale;
   if (!a.fill_scale.empty()) {
     if (a.fill_scale != "observed" && a.fill_scale != "none") {
       throw InputError("--fill-scale '" + a.fill_scale + "' is not one of: observed, none");
@@ -168,6 +172,12 @@ void AddRunCommand(CLI::App& app) {
                   "A dome pixel is observed when the images cover at least this share of its solid "
                   "angle, else filled from the model; 0..1, 0 = the older rule (5 % of the median "
                   "weight, the default)");
+  cmd->add_option("--sky-edge-ramp", args->sky_edge_ramp_px,
+                  "The sky pixels' weight in the dome ramps up over this many pixels from the edge "
+                  "of each image's sky (d / (N + 1) at distance d <= N), full beyond; 0..16, 0 = off");
+  cmd->add_option("--overlap-scale", args->overlap_scale,
+                  "Where images overlap and disagree, an image this much (relative) further from the "
+                  "sky model than the nearest one counts half; 0..1, 0 = the plain weighted mean");
   cmd->add_option("--fill-scale", args->fill_scale,
                   "The model that fills the dome's holes: scaled per channel to the observed sky's "
                   "mean (observed) or as fitted (none)");

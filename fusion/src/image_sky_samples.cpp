@@ -80,8 +80,8 @@ std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
                                        const ImageSampling& sampling, long long* clamped_values) {
   const std::size_t n = radiance.PixelCount();
   if (labels.size() != n || rays_world.size() != n || solid_angle_sr.size() != n ||
-      radiance.rgb.size() != 3 * n) {
-    throw InputError("ImageSkySamples: labels, rays and solid angles must have the image's " +
+      radiance.rgb.size() != 3 * n || (!sampling.weight_scale.empty() && sampling.weight_scale.size() != n)) {
+    throw InputError("ImageSkySamples: labels, rays, solid angles and weight factors must have the image's " +
                      std::to_string(n) + " pixels");
   }
   if (sampling.stride_px < 1) throw InputError("ImageSkySamples: stride must be >= 1");
@@ -94,7 +94,8 @@ std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
         (sampling.only_label != 0 && label != sampling.only_label)) {
       return 0.0f;
     }
-    const float weight = solid_angle_sr[i] * stride_area;
+    const float scale = sampling.weight_scale.empty() ? 1.0f : sampling.weight_scale[i];
+    const float weight = solid_angle_sr[i] * stride_area * scale;
     if (!(weight > 0.0f) || !std::isfinite(weight) || !rays_world[i].allFinite()) return 0.0f;
     return weight;
   };

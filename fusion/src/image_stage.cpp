@@ -16,6 +16,7 @@
 #include "skydome/core/segment_images.hpp"
 #include "skydome/core/solar_position.hpp"
 #include "skydome/fusion/image_sky_samples.hpp"
+#include "skydome/fusion/sky_edge_weights.hpp"
 #include "skydome/segmentation/horizon.hpp"
 #include "skydome/segmentation/mask_labels.hpp"
 #include "skydome/sky/veil_correction.hpp"
@@ -71,6 +72,13 @@ ImageSampling SamplingOf(std::size_t index, const ImageReport& report,
   s.per_direction_reliability = spec.intrinsics.model == CameraModel::kEquirectangular;
   s.image_reliable = report.reliable;
   return s;
+}
+
+// The dome weights' factors by the distance to the edge of the image's sky; empty (all 1) when
+// the ramp is off.
+std::vector<float> EdgeFactors(std::span<const std::uint8_t> labels, int w, int h, int ramp_px) {
+  if (ramp_px == 0) return {};
+  return SkyEdgeWeights(labels, w, h, ramp_px);
 }
 
 // The clipped open-sky pixels as samples of their stored radiance: a lower bound per channel.
@@ -330,11 +338,20 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
       settings.subsampling);
 
   const ImageSampling sampling = SamplingOf(index, r, settings, spec);
+  const std::vector<float> edge = EdgeFactors(result.labels, world.radiance.width_px,
+                                              world.radiance.height_px, settings.sky_edge_ramp_px);
   const std::vector<SkySample> samples =
       ImageSkySamples(world.radiance, result.labels, world.rays_world, cam.rays->solid_angle_sr, sampling);
   r.samples = static_cast<long long>(samples.size());
   result.raw.emplace(settings.grid);
-  result.raw->Add(samples);
+  if (edge.empty()) {
+    result.raw->Add(samples);
+  } else {  // the ramp weighs the dome's samples only: the fit takes every sky pixel at full weight
+    ImageSampling dome_sampling = sampling;
+    dome_sampling.weight_scale = edge;
+    result.raw->Add(ImageSkySamples(world.radiance, result.labels, world.rays_world,
+                                    cam.rays->solid_angle_sr, dome_sampling));
+  }
 
   ImageSampling blue_sampling = sampling;
   blue_sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
@@ -377,6 +394,8 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   const LinearImage& radiance = phase_one.radiance ? *phase_one.radiance : *read_again;
   const std::vector<Eigen::Vector3f> rays_world = WorldRays(image, cam);
   ImageSampling sampling = SamplingOf(index, phase_one.report, settings, spec);
+  const std::vector<float> edge = EdgeFactors(phase_one.labels, radiance.width_px, radiance.height_px,
+                                              settings.sky_edge_ramp_px);
   sampling.only_label = static_cast<std::uint8_t>(MaskLabel::kBlueSky);
   const std::vector<SkySample> blue = ImageSkySamples(radiance, phase_one.labels,
                                                       rays_world, cam.rays->solid_angle_sr, sampling);
@@ -396,6 +415,7 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
                        std::to_string(settings.min_veil_samples) + ")";
   }
   sampling.only_label = 0;
+  sampling.weight_scale = edge;  // the dome's samples; the veil above was estimated at full weight
   const std::vector<SkySample> shifted = ImageSkySamples(radiance, phase_one.labels, rays_world,
                                                          cam.rays->solid_angle_sr, sampling, &result.veil.clamped_values);
   if (result.veil.applied && result.veil.clamped_values > 0) {

@@ -53,6 +53,12 @@ struct ImageStageSettings {
   DomeGrid grid;
   DomeSubsamplingOptions subsampling;
   int min_veil_samples = 50;
+  /// The sky samples' dome weight ramps up over this many pixels from the edge of each image's
+  /// measured sky (SkyEdgeWeights); 0: every sky pixel at its full weight. The fit and the veil
+  /// take their samples at full weight.
+  int sky_edge_ramp_px = 0;
+  /// Keep every image's own dome accumulation for the overlap weighting (--overlap-scale).
+  bool keep_image_accumulators = false;
   /// Keep each image's geometry labels (ImageResult::geometry_pass), for a second pass with
   /// other colour options that fuses them again instead of casting again.
   bool keep_geometry = false;

@@ -85,6 +85,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
     case Preset::kBalanced:
       o.lidar_voxel_m = 0.05;
       o.image_downsample = kAutoImageDownsample;
+      o.overlap_scale = kPresetOverlapScale;
       break;
     case Preset::kAccurate:
       o.pixel_stride_px = 1;
@@ -93,6 +94,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.rays_per_pixel = 4;
       o.coarse_step_px = 1;
       o.image_downsample = 1;
+      o.overlap_scale = kPresetOverlapScale;
       break;
   }
   return o;
@@ -151,6 +153,15 @@ void ReconstructOptions::Check() const {
   }
   if (!std::isfinite(min_covered_share) || min_covered_share < 0 || min_covered_share > 1) {
     throw InputError("min_covered_share must be in [0, 1]");
+  }
+  if (sky_edge_ramp_px < 0 || sky_edge_ramp_px > kMaxSkyEdgeRampPx) {
+    throw InputError("--sky-edge-ramp " + std::to_string(sky_edge_ramp_px) + " is outside 0.." +
+                     std::to_string(kMaxSkyEdgeRampPx) + " px (0: every sky pixel at its full weight)");
+  }
+  if (!std::isfinite(overlap_scale) || overlap_scale < 0 || overlap_scale > 1) {
+    std::ostringstream s;
+    s << "--overlap-scale " << overlap_scale << " is outside 0..1 (0: the images' plain weighted mean)";
+    throw InputError(s.str());
   }
   if (!std::isfinite(blend_width_deg) || blend_width_deg < 0 || blend_width_deg > 45) {
     throw InputError("blend_width_deg must be in [0, 45]");

@@ -102,6 +102,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
   r.knobs.fill_blend = ToString(o.fill_blend);
+  r.knobs.sky_edge_ramp_px = o.sky_edge_ramp_px;
+  r.knobs.overlap_scale = o.overlap_scale;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -113,6 +115,8 @@ struct PhaseOne {
   std::optional<DomeAccumulator> reliable_total;  ///< the images not affected, in image order
   std::optional<DomeSeamAccumulator> raw_seams;       ///< every image's raw accumulation
   std::optional<DomeSeamAccumulator> reliable_seams;  ///< the images not affected
+  /// With --overlap-scale: the reliable images' own accumulators, in image order.
+  std::vector<DomeAccumulator> reliable_parts;
 };
 
 // `earlier`: a first pass whose geometry labels (kept) are fused again instead of cast again.
@@ -140,6 +144,7 @@ PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
       if (!image.report.affected) {
         out.reliable_total->Merge(*image.raw);
         out.reliable_seams->AddImage(*image.raw);
+        if (settings.keep_image_accumulators) out.reliable_parts.push_back(std::move(*image.raw));
       }
       image.raw.reset();  // phase two reads the image again
     }
@@ -189,6 +194,8 @@ class Pipeline {
     settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
     settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
     settings_.min_veil_samples = o_.min_veil_samples;
+    settings_.sky_edge_ramp_px = o_.sky_edge_ramp_px;
+    settings_.keep_image_accumulators = o_.overlap_scale > 0;
     settings_.mask.geometry_labels.rays_per_pixel = o_.rays_per_pixel;
     settings_.mask.geometry_labels.coarse_step_px = o_.coarse_step_px;
     settings_.mask.geometry_labels.coarse_miss_rules = o_.coarse_miss_rules;
@@ -478,6 +485,7 @@ class Pipeline {
       for (std::size_t k = begin; k < end; ++k) {  // image order, whatever the batching
         corrected_total_->Merge(*veils[k].corrected);
         corrected_seams_->AddImage(*veils[k].corrected);
+        if (settings_.keep_image_accumulators) corrected_parts_.push_back(std::move(*veils[k].corrected));
         veils[k].corrected.reset();
         one_.images[affected[k]].radiance.reset();
       }
@@ -493,6 +501,17 @@ class Pipeline {
                " affected images corrected");
   }
 
+  // The corrected accumulation again from the images' own: the reliable ones raw, the affected
+  // ones corrected, in the order of corrected_total_'s merges.
+  void MergeNearModel(const ModelOnDome& model_on_dome) {
+    std::vector<const DomeAccumulator*> parts;
+    for (const DomeAccumulator& a : one_.reliable_parts) parts.push_back(&a);
+    for (const DomeAccumulator& a : corrected_parts_) parts.push_back(&a);
+    corrected_total_ = DomeAccumulator::MergeNearModel(parts, model_on_dome, o_.overlap_scale);
+    one_.reliable_parts.clear();
+    corrected_parts_.clear();
+  }
+
   void Aggregate() {
     Stage stage("aggregate", report_, progress_);
     HoleFillingOptions filling;
@@ -505,6 +524,7 @@ class Pipeline {
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);
+    if (o_.overlap_scale > 0) MergeNearModel(model_on_dome);
     std::vector<AggregatedDome> domes =
         FillHolesFromModel({&*one_.raw_total, &*corrected_total_}, model_on_dome, filling);
     AggregatedDome& uncorrected = domes[0];
@@ -581,6 +601,7 @@ class Pipeline {
   long long open_sky_pixels_ = 0;
   long long clipped_open_sky_pixels_ = 0;
   std::optional<DomeAccumulator> corrected_total_;
+  std::vector<DomeAccumulator> corrected_parts_;  ///< with --overlap-scale: the affected images', corrected
   std::optional<DomeSeamAccumulator> corrected_seams_;
 };
 

@@ -218,6 +218,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"min_covered_share", Number(r.knobs.min_covered_share)},
                  {"fill_scale", r.knobs.fill_scale_to_observed ? "observed" : "none"},
                  {"fill_blend", r.knobs.fill_blend},
+                 {"sky_edge_ramp", r.knobs.sky_edge_ramp_px},
+                 {"overlap_scale", Number(r.knobs.overlap_scale)},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},
                  {"cast_below_horizon", r.knobs.cast_below_horizon},

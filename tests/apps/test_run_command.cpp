@@ -351,6 +351,9 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
       {"--lidar-voxel -0.5", "0..1 m"},           {"--image-downsample 0", "1..8"},
       {"--image-downsample 9", "1..8"},          {"--image-downsample half", "auto or an integer in 1..8"},
       {"--fill-scale mean", "observed, none"},       {"--fill-blend inside", "both, outside, adaptive"},
+      {"--overlap-scale 1.5", "0..1"},
+      {"--overlap-scale -0.1", "0..1"},           {"--sky-edge-ramp 17", "0..16"},
+      {"--sky-edge-ramp -1", "0..16"},
   };
   for (const auto& [option, valid] : cases) {
     const CliRun bad = RunCli("run " + seg + " -o " + out.string() + " " + option);
@@ -496,6 +499,8 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_TRUE(r["knobs"]["city_bloom_clipped_sky"].get<bool>());
   EXPECT_TRUE(r["knobs"]["city_dark_blue_sky"].get<bool>());
   EXPECT_EQ(r["knobs"]["fill_blend"], "both");
+  EXPECT_EQ(r["knobs"]["overlap_scale"].get<double>(), 0.05);  // balanced weighs the overlaps
+  EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());

@@ -162,6 +162,22 @@ TEST(ImageSkySamples, PerDirectionReliabilityFollowsTheAngleToTheSun) {
   }
 }
 
+// The edge ramp's factors (SkyEdgeWeights) scale each sample's weight; a factor of 0 gives none.
+TEST(ImageSkySamples, WeightFactorsScaleTheWeightsAndZeroDropsTheSample) {
+  TinyImage t;
+  const std::vector<float> factor{1.0f, 0.5f, 0.0f, 1.0f, 0.25f, 1.0f, 1.0f, 1.0f};
+  ImageSampling s;
+  s.weight_scale = factor;
+  const std::vector<SkySample> samples = ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s);
+  ASSERT_EQ(samples.size(), 5u);  // the sky pixels 1, 3, 4, 6, 7; pixel 2 dropped
+  EXPECT_FLOAT_EQ(samples[0].weight, 0.125f);
+  EXPECT_FLOAT_EQ(samples[1].weight, 0.25f);
+  EXPECT_FLOAT_EQ(samples[2].weight, 0.0625f);
+  const std::vector<float> short_factor(7, 1.0f);
+  s.weight_scale = short_factor;
+  EXPECT_THROW(ImageSkySamples(t.radiance, t.labels, t.rays, t.omega, s), InputError);
+}
+
 TEST(ImageSkySamples, BadSizesThrow) {
   TinyImage t;
   t.labels.pop_back();

@@ -119,6 +119,38 @@ TEST(ReconstructOptionsCheck, SelectionFoldsAndCoveredShareListTheValidValues) {
   }
 }
 
+// The overlap weighting in balanced and accurate (docs/performance.md, "Accurate: the overlaps
+// weighed by the model, session 12"); the edge ramp an option in every preset.
+TEST(Presets, BalancedAndAccurateWeighTheOverlapsFastDoesNot) {
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).overlap_scale, 0.0);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).overlap_scale, 0.05);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).overlap_scale, 0.05);
+  for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
+    EXPECT_EQ(ReconstructOptions::FromPreset(p).sky_edge_ramp_px, 0) << ToString(p);
+  }
+}
+
+TEST(ReconstructOptionsCheck, OverlapScaleAndEdgeRampListTheirRanges) {
+  ReconstructOptions o;
+  for (double bad : {-0.01, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
+    o.overlap_scale = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--overlap-scale"), std::string::npos) << bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("0..1"), std::string::npos) << bad;
+  }
+  for (double ok : {0.0, 0.05, 1.0}) {
+    o.overlap_scale = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
+  o = {};
+  for (int bad : {-1, 17}) {
+    o.sky_edge_ramp_px = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--sky-edge-ramp " + std::to_string(bad) + " is outside 0..16"),
+              std::string::npos);
+  }
+  o.sky_edge_ramp_px = 16;
+  EXPECT_NO_THROW(o.Check());
+}
+
 TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
   ReconstructOptions o;
   o.rays_per_pixel = 2;

@@ -34,13 +34,16 @@ struct ImageSampling {
   std::uint8_t only_label = 0;
   /// Added to every sample's radiance (the veil correction's -offset); results below 0 are 0.
   Eigen::Vector3f shift = Eigen::Vector3f::Zero();
+  /// Per pixel, a factor on the sample's weight (SkyEdgeWeights: less weight at the edge of the
+  /// image's sky); a pixel whose factor is 0 gives no sample. Empty: 1 everywhere.
+  std::span<const float> weight_scale;
 };
 
 /// The samples of the pixels whose label is measured sky (cloud or blue sky: IsMeasuredSky; sky
 /// whose radiance is not the sky's, kSkyNotMeasured, is left out) and whose solid angle is > 0, in
 /// pixel order. A value below 0 after the shift (a veil offset above the pixel, or noise of an HDR
 /// source) is read as 0, as the mask does, and counted in `clamped_values` when it is given (one
-/// per channel value). Throws InputError if the sizes disagree or the stride is < 1.
+/// per channel value). Throws InputError if the sizes disagree (weight_scale too, when given) or the stride is < 1.
 std::vector<SkySample> ImageSkySamples(const LinearImage& radiance,
                                        std::span<const std::uint8_t> labels,
                                        std::span<const Eigen::Vector3f> rays_world,

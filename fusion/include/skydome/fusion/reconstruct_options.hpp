@@ -43,6 +43,13 @@ std::string ToString(Preset preset);
 /// The inverse; throws InputError naming `--preset` and listing the valid values for any other.
 Preset ParsePreset(const std::string& text);
 
+/// balanced's and accurate's --overlap-scale (docs/performance.md, "The overlaps weighed by the
+/// model, session 12": 0.02, 0.05 and 0.1 measured on the development seeds).
+inline constexpr double kPresetOverlapScale = 0.05;
+
+/// The widest edge ramp of --sky-edge-ramp, px.
+inline constexpr int kMaxSkyEdgeRampPx = 16;
+
 struct ReconstructOptions {
   /// The preset these values came from (reported). Default balanced.
   Preset preset = Preset::kBalanced;
@@ -172,6 +179,16 @@ struct ReconstructOptions {
   /// took accurate past fast on 3 more of the 23 development segments but gained nothing on the
   /// held-out seeds (docs/performance.md, "Accurate against the others, session 9").
   double min_covered_share = 0.0;
+  /// The sky samples' weight in the dome (not in the fit nor the veil) ramps up over this many
+  /// pixels of the processed image from the edge of each image's measured sky: d / (N + 1) at
+  /// chessboard distance d <= N from the nearest pixel not measured sky, full beyond
+  /// (SkyEdgeWeights). 0 (off) .. kMaxSkyEdgeRampPx.
+  int sky_edge_ramp_px = 0;
+  /// Where several images see a dome pixel and disagree, the images further from the fitted
+  /// model than the nearest one weigh less (DomeAccumulator::MergeNearModel): this is the
+  /// relative departure beyond the nearest image's at which an image's weight is halved. 0 (off:
+  /// the plain weighted mean) .. 1. balanced and accurate kPresetOverlapScale (fast 0).
+  double overlap_scale = 0.0;
   /// Hole filling: width of the blend at the edge of the observed sky, deg. Default 5.
   double blend_width_deg = 5.0;
   /// Hole filling: the model scaled per channel to the observed sky's mean before it fills the

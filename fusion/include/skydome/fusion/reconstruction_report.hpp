@@ -204,6 +204,8 @@ struct KnobsReport {
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
   std::string fill_blend = "both";
+  int sky_edge_ramp_px = 0;
+  double overlap_scale = 0;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

@@ -14,6 +14,8 @@
 
 namespace skydome {
 
+struct ModelOnDome;
+
 /// Sums of weight and weight x radiance per dome pixel, in double. Adding the same samples in
 /// the same order gives the same bits; partial accumulators (one per image or per thread) merged
 /// in a fixed order give a result that does not depend on the thread count.
@@ -31,6 +33,17 @@ class DomeAccumulator {
 
   /// Adds `other`'s sums to this one's. Throws InputError if the grids differ.
   void Merge(const DomeAccumulator& other);
+
+  /// One accumulator per image merged so that, where several images see a pixel and disagree,
+  /// those further from the model than the nearest one count less: image i's mean M_i at the
+  /// pixel gets the factor 1 / (1 + ((r_i - r_min) / scale)^2) on its weight, r_i = |sum(M_i) /
+  /// sum(m) - 1| its relative departure from the model m there (channels summed), r_min the least
+  /// of the images seeing it. Images that agree keep their weights; a pixel one image sees keeps
+  /// its mean. The summed weight (the coverage) is the plain sum. Where the model is 0 the plain
+  /// mean is kept. `scale` > 0 and finite; parts on `model.grid`, non-null (InputError else).
+  /// docs/dome_aggregation.md, "Overlaps weighed by their agreement with the model".
+  static DomeAccumulator MergeNearModel(std::span<const DomeAccumulator* const> parts,
+                                        const ModelOnDome& model, double scale);
 
   const DomeGrid& grid() const { return grid_; }
   /// Summed weight of pixel (x, y), row-major index y W + x.
