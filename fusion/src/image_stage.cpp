@@ -375,6 +375,11 @@ std::size_t ProcessedRadianceBytes(const SegmentManifest& manifest, const Camera
   return bytes;
 }
 
+std::size_t ImageAccumulatorsBytes(std::size_t images, const DomeGrid& grid) {
+  const std::size_t upper_rows = static_cast<std::size_t>((grid.height_px - 1) / 2 + 1);
+  return images * upper_rows * static_cast<std::size_t>(grid.width_px) * 4 * sizeof(double);
+}
+
 VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
                             const CameraTable& cameras, const ImageStageSettings& settings,
                             const ImageResult& phase_one, const SkyModelRgb& model) {

@@ -76,6 +76,15 @@ inline constexpr std::size_t kKeptRadianceBudgetBytes = std::size_t{256} << 20;
 /// The bytes that keeping the processed radiance of every image of `manifest` takes.
 std::size_t ProcessedRadianceBytes(const SegmentManifest& manifest, const CameraTable& cameras);
 
+/// What keeping every image's own dome accumulation for the overlap weighting (--overlap-scale)
+/// may cost: 4 doubles per upper-hemisphere dome pixel per image, 8.4 MB at 512 rows, so a
+/// segment of hundreds of images would hold gigabytes. Over it the overlaps are merged as their
+/// plain weighted mean and the report says so. 1 GiB: 128 images at 512 rows.
+inline constexpr std::size_t kKeptAccumulatorsBudgetBytes = std::size_t{1} << 30;
+
+/// The bytes that keeping `images` dome accumulators on `grid` takes (DomeAccumulator's storage).
+std::size_t ImageAccumulatorsBytes(std::size_t images, const DomeGrid& grid);
+
 struct ImageResult {
   ImageReport report;
   std::vector<std::uint8_t> labels;  ///< at the processed size (CameraData::spec)

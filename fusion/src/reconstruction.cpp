@@ -195,7 +195,7 @@ class Pipeline {
     settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
     settings_.min_veil_samples = o_.min_veil_samples;
     settings_.sky_edge_ramp_px = o_.sky_edge_ramp_px;
-    settings_.keep_image_accumulators = o_.overlap_scale > 0;
+    settings_.keep_image_accumulators = o_.overlap_scale > 0 && AccumulatorsWithinBudget();
     settings_.mask.geometry_labels.rays_per_pixel = o_.rays_per_pixel;
     settings_.mask.geometry_labels.coarse_step_px = o_.coarse_step_px;
     settings_.mask.geometry_labels.coarse_miss_rules = o_.coarse_miss_rules;
@@ -501,6 +501,18 @@ class Pipeline {
                " affected images corrected");
   }
 
+  // False, with a warning, when the images' own accumulators for --overlap-scale would take more
+  // than their budget: the overlaps are then merged as the plain weighted mean.
+  bool AccumulatorsWithinBudget() {
+    const std::size_t bytes = fusion_internal::ImageAccumulatorsBytes(m_.images.size(), settings_.grid);
+    if (bytes <= fusion_internal::kKeptAccumulatorsBudgetBytes) return true;
+    report_.warnings.push_back("--overlap-scale: the " + std::to_string(m_.images.size()) + " images' own dome accumulators would take " +
+                               std::to_string(bytes >> 20) + " MB, over the " +
+                               std::to_string(fusion_internal::kKeptAccumulatorsBudgetBytes >> 20) +
+                               " MB budget; the overlaps are merged as their plain weighted mean");
+    return false;
+  }
+
   // The corrected accumulation again from the images' own: the reliable ones raw, the affected
   // ones corrected, in the order of corrected_total_'s merges.
   void MergeNearModel(const ModelOnDome& model_on_dome) {
@@ -524,7 +536,7 @@ class Pipeline {
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);
-    if (o_.overlap_scale > 0) MergeNearModel(model_on_dome);
+    if (settings_.keep_image_accumulators) MergeNearModel(model_on_dome);
     std::vector<AggregatedDome> domes =
         FillHolesFromModel({&*one_.raw_total, &*corrected_total_}, model_on_dome, filling);
     AggregatedDome& uncorrected = domes[0];
