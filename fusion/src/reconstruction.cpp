@@ -530,9 +530,7 @@ class Pipeline {
     filling.blend_width_deg = o_.blend_width_deg;
     filling.min_covered_share = o_.min_covered_share;
     filling.scale_model_to_observed = o_.fill_scale_to_observed;
-    filling.blend = o_.fill_blend == FillBlend::kBoth      ? HoleFillingOptions::Blend::kBoth
-                    : o_.fill_blend == FillBlend::kOutside ? HoleFillingOptions::Blend::kOutside
-                                                           : HoleFillingOptions::Blend::kAdaptive;
+    filling.blend = o_.fill_blend;
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);

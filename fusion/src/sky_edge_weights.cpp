@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
+
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/mask_labels.hpp"
 
@@ -15,34 +17,20 @@ std::vector<int> SkyEdgeDistancesPx(std::span<const std::uint8_t> labels, int wi
     throw InputError("SkyEdgeDistancesPx: " + std::to_string(labels.size()) + " labels for " +
                      std::to_string(width_px) + " x " + std::to_string(height_px) + " pixels");
   }
-  const int far = width_px + height_px;
-  std::vector<int> d(labels.size());
+  // OpenCV's distance to the nearest zero pixel; with DIST_C and a 3x3 mask it is the exact
+  // chessboard distance. With no zero pixel it returns a large value: clamped to width + height.
+  cv::Mat sky(height_px, width_px, CV_8U);
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    d[i] = IsMeasuredSky(static_cast<MaskLabel>(labels[i])) ? far : 0;
+    sky.data[i] = IsMeasuredSky(static_cast<MaskLabel>(labels[i])) ? 1 : 0;
   }
-  // Two raster passes of the exact chessboard transform: each pixel takes 1 + the least of the
-  // four neighbours already visited (forward: left, up-left, up, up-right; backward mirrored).
-  const auto at = [&](int x, int y) -> int& { return d[static_cast<std::size_t>(y) * width_px + x]; };
+  cv::Mat distance;
+  cv::distanceTransform(sky, distance, cv::DIST_C, 3, CV_32F);
+  const float far = static_cast<float>(width_px + height_px);
+  std::vector<int> d(labels.size());
   for (int y = 0; y < height_px; ++y) {
+    const float* row = distance.ptr<float>(y);
     for (int x = 0; x < width_px; ++x) {
-      int& v = at(x, y);
-      if (x > 0) v = std::min(v, at(x - 1, y) + 1);
-      if (y > 0) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (x + dx >= 0 && x + dx < width_px) v = std::min(v, at(x + dx, y - 1) + 1);
-        }
-      }
-    }
-  }
-  for (int y = height_px - 1; y >= 0; --y) {
-    for (int x = width_px - 1; x >= 0; --x) {
-      int& v = at(x, y);
-      if (x + 1 < width_px) v = std::min(v, at(x + 1, y) + 1);
-      if (y + 1 < height_px) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (x + dx >= 0 && x + dx < width_px) v = std::min(v, at(x + dx, y + 1) + 1);
-        }
-      }
+      d[static_cast<std::size_t>(y) * width_px + x] = static_cast<int>(std::min(row[x], far));
     }
   }
   return d;

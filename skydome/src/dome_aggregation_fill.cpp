@@ -223,9 +223,7 @@ class Filler {
     // The seed's agreement mixes the two ramps, so that each meets its observed side at the edge.
     const double a = agreement_[std::size_t(seed)];
     const double s = SignedEdgeDistance(angle_to_observed_rad, false, row_step_rad_);
-    const double t_both = a > 0 ? BlendWeight(s, blend_rad_) : 0.0;
-    const double t_outside = a < 1 ? BlendWeight(s, blend_rad_, /*holes_only=*/true) : 0.0;
-    const double t = a >= 1 ? t_both : a <= 0 ? t_outside : a * t_both + (1 - a) * t_outside;
+    const double t = a * BlendWeight(s, blend_rad_) + (1 - a) * BlendWeight(s, blend_rad_, /*holes_only=*/true);
     if (t <= 0) return m.cast<float>();
     const EdgeCorrection e = CorrectionAt(std::size_t(seed));
     Eigen::Vector3d v;

@@ -7,6 +7,7 @@
 
 #include "skydome/core/camera_intrinsics.hpp"
 #include "skydome/fusion/geometry_scene.hpp"
+#include "skydome/sky/dome_aggregation.hpp"
 #include <vector>
 
 namespace skydome {
@@ -24,8 +25,8 @@ MaskSource ParseMaskSource(const std::string& text);
 
 enum class Preset { kFast, kBalanced, kAccurate };
 
-/// Where the hole filling blends the observed sky and the model (HoleFillingOptions::Blend).
-enum class FillBlend { kBoth, kOutside, kAdaptive };
+/// Where the hole filling blends the observed sky and the model.
+using FillBlend = HoleFillingOptions::Blend;
 std::string ToString(FillBlend blend);
 /// "both", "outside", "adaptive"; InputError naming --fill-blend otherwise.
 FillBlend ParseFillBlend(const std::string& text);
