@@ -13,10 +13,10 @@
 
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_io.hpp"
+#include "skydome/core/staged_folder.hpp"
 #include "skydome/fusion/reconstruction.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
 #include "skydome/sky/dome_io.hpp"
-#include "staged_output.hpp"
 
 namespace skydome {
 namespace {
@@ -112,7 +112,7 @@ void WriteReconstruction(const fs::path& out_dir, Reconstruction& rec,
                          const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
   ReconstructionReport& report = rec.report;
-  fusion_internal::StagedOutput staged(out_dir);
+  StagedFolder staged(out_dir, "-o");
   const fs::path& partial = staged.partial_dir();
   report.outputs.clear();
 

@@ -12,6 +12,7 @@
 #include "skydome/core/camera.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_io.hpp"
+#include "skydome/core/staged_folder.hpp"
 #include "skydome/lidar/las_writer.hpp"
 #include "skydome/simulation/citygml_writer.hpp"
 #include "skydome/simulation/obj_writer.hpp"
@@ -25,8 +26,8 @@
 #include "synth_city.hpp"
 #include "synth_crs.hpp"
 #include "synth_json.hpp"
-#include "synth_output.hpp"
 #include "synth_sky.hpp"
+#include "synth_time.hpp"
 #include "synth_world.hpp"
 
 namespace skydome {
@@ -358,7 +359,8 @@ class Synthesizer {
 SynthSummary SynthesizeSegment(const SynthOptions& options, const fs::path& out_dir) {
   options.Check();
   if (out_dir.empty()) throw InputError("synth: no output folder given");
-  synth::StagedOutput staged(out_dir);
+  StagedFolder staged(out_dir, "--out");
+  std::filesystem::create_directories(staged.partial_dir() / "images");
   SynthSummary summary = Synthesizer(options, staged.partial_dir()).Run();
   staged.Commit();
   return summary;
