@@ -42,6 +42,7 @@ struct RunArgs {
   bool no_growth_bloom = false;
   bool growth_dim = false;
   bool no_margin_colour_sky = false;
+  bool no_colour_sky_segment_share = false;
   bool pale_cloud = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
@@ -109,6 +110,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
+  if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
@@ -220,6 +222,10 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");
+  cmd->add_flag("--no-colour-sky-segment-share", args->no_colour_sky_segment_share,
+                "Fused masks, overcast regime: keep the colour's sky where the geometry lets the colour decide "
+                "(unknown, foliage, margin) however far below the segment's sky (default: below "
+                "open_sky_min_segment_share of it, 0.2, it is not sky: a wall under the deck)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

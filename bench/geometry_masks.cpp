@@ -9,7 +9,7 @@
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
-//       [--no-margin-colour-sky]
+//       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -32,6 +32,7 @@
 #include "skydome/fusion/geometry_mask_eval.hpp"
 #include "skydome/fusion/geometry_preview.hpp"
 #include "skydome/fusion/geometry_scene.hpp"
+#include "skydome/segmentation/sky_regime.hpp"
 
 using namespace skydome;
 
@@ -153,6 +154,7 @@ int main(int argc, char** argv) {
   std::string preview;
   bool per_image = false;
   bool warmth_table = false;
+  bool overcast = false;
   bool thin = true;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -269,6 +271,10 @@ int main(int argc, char** argv) {
       thin = false;
     } else if (arg == "--holes") {
       lo.close_lidar_holes = true;
+    } else if (arg == "--no-colour-sky-segment-share") {
+      fo.colour_sky_min_segment_share = false;
+    } else if (arg == "--overcast") {
+      overcast = true;
     } else if (arg == "--per-image") {
       per_image = true;
     } else if (arg == "--pale-cloud") {
@@ -291,6 +297,7 @@ int main(int argc, char** argv) {
       }
       struct ImageData {
         SkyMask colour;
+        SkyMask colour_clear;  // --overcast: the run's first pass
         LinearImage radiance;
         std::vector<std::uint8_t> eval, truth_sky, truth;
       };
@@ -303,6 +310,13 @@ int main(int argc, char** argv) {
         ImageData d;
         std::vector<std::uint8_t> over;
         d.colour = ComputeImageColourMask(manifest, image, flat, SkyMaskOptions{}, &over, &d.radiance);
+        if (overcast) {
+          // The run's second pass under an overcast sky: the cloud-accepting set.
+          SkyMaskOptions cloudy;
+          cloudy.sky = ColourOptionsFor(SkyRegime::kOvercast, SkyRegimeOptions{});
+          d.colour_clear = std::move(d.colour);
+          d.colour = ComputeImageColourMask(manifest, image, flat, cloudy, nullptr, nullptr);
+        }
         const SyntheticTruthImage& t = truth.at(k);
         d.eval = AboveHorizon(spec, t.true_pose);
         for (std::size_t i = 0; i < d.eval.size(); ++i) d.eval[i] = d.eval[i] && !over[i];
@@ -331,17 +345,54 @@ int main(int argc, char** argv) {
         std::size_t rays = 0;
         double cast_s = 0;
         std::size_t volume = 0, unscanned = 0;
-        for (std::size_t k = 0; k < manifest.images.size(); ++k) {
-          const ImageEntry& image = manifest.images[k];
+        std::vector<GeometryLabels> labels;
+        const auto options_for = [&](const ImageEntry& image, const std::vector<float>& sun_deg) {
           const CameraSpec& spec = manifest.cameras.at(image.camera);
-          const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
-          const GeometryLabels g = ComputeGeometryLabels(geometry, camera, image.pose, lo, image.file);
-          for (const auto& w : g.warnings) std::printf("   warning: %s\n", w.c_str());
-          const std::vector<float> sun_deg = SunAnglesDeg(camera, image, manifest.origin);
           FusionOptions camera_fo = fo;
           camera_fo.white_balance = spec.white_balance;
           camera_fo.sun_angle_deg = sun_deg;
           camera_fo.bloom_radius_px = SkyMaskOptions{}.bloom_radius_px;
+          return camera_fo;
+        };
+        for (std::size_t k = 0; k < manifest.images.size(); ++k) {
+          const ImageEntry& image = manifest.images[k];
+          const CameraSpec& spec = manifest.cameras.at(image.camera);
+          const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
+          labels.push_back(ComputeGeometryLabels(geometry, camera, image.pose, lo, image.file));
+        }
+        double segment_sky = std::nan("");
+        if (overcast) {
+          // As the run: the median brightest channel of the first pass's sky (here every measured
+          // sky pixel, not the fit's samples per dome cell: close, not the same).
+          std::vector<double> brightest;
+          for (std::size_t k = 0; k < manifest.images.size(); ++k) {
+            const ImageEntry& image = manifest.images[k];
+            const Camera camera = Camera::Create(manifest.cameras.at(image.camera).intrinsics, "cameras." + image.camera);
+            const SkyMask first = FuseSkyMask(images[k].colour_clear, labels[k], nullptr, &images[k].radiance,
+                                              options_for(image, SunAnglesDeg(camera, image, manifest.origin)));
+            for (std::size_t i = 0; i < first.labels.size(); ++i) {
+              if (!IsMeasuredSky(static_cast<MaskLabel>(first.labels[i]))) continue;
+              const float* v = &images[k].radiance.rgb[3 * i];
+              brightest.push_back(std::max({v[0], v[1], v[2]}));
+            }
+          }
+          if (brightest.size() >= 100) {
+            const auto middle = brightest.begin() + static_cast<std::ptrdiff_t>(brightest.size() / 2);
+            std::nth_element(brightest.begin(), middle, brightest.end());
+            segment_sky = *middle;
+          }
+          std::printf("   overcast pass: segment sky brightness %.6g (%zu first-pass sky pixels)\n", segment_sky,
+                      brightest.size());
+        }
+        for (std::size_t k = 0; k < manifest.images.size(); ++k) {
+          const ImageEntry& image = manifest.images[k];
+          const CameraSpec& spec = manifest.cameras.at(image.camera);
+          const Camera camera = Camera::Create(spec.intrinsics, "cameras." + spec.name);
+          const GeometryLabels& g = labels[k];
+          for (const auto& w : g.warnings) std::printf("   warning: %s\n", w.c_str());
+          const std::vector<float> sun_deg = SunAnglesDeg(camera, image, manifest.origin);
+          FusionOptions camera_fo = options_for(image, sun_deg);
+          camera_fo.segment_sky_brightness = segment_sky;
           const SkyMask fused = FuseSkyMask(images[k].colour, g, nullptr, &images[k].radiance, camera_fo);
           const MaskScore one = ScoreSkyMask(fused.labels, images[k].truth_sky, images[k].eval);
           tally.score += one;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "bloom_source.hpp"
 #include "city_dark_blue.hpp"
 #include "city_only_checks.hpp"
+#include "dim_colour_sky.hpp"
 #include "pixel_colour.hpp"
 #include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
@@ -165,18 +167,27 @@ void FusionOptions::Check() const {
   }
 }
 
-SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, FusionCounts* counts,
+SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, FusionCounts* counts,
                     const LinearImage* radiance, const FusionOptions& options) {
   options.Check();
-  if (radiance != nullptr && radiance->rgb.size() != 3 * colour.labels.size()) {
+  if (radiance != nullptr && radiance->rgb.size() != 3 * colour_in.labels.size()) {
     throw InputError("FuseSkyMask: the radiance has another size than the mask");
   }
-  if (colour.width_px != geometry.width_px || colour.height_px != geometry.height_px ||
-      colour.labels.size() != geometry.labels.size() || colour.reasons.size() != colour.labels.size()) {
-    throw InputError("FuseSkyMask: colour mask " + std::to_string(colour.width_px) + "x" +
-                     std::to_string(colour.height_px) + " and geometry labels " + std::to_string(geometry.width_px) +
+  if (colour_in.width_px != geometry.width_px || colour_in.height_px != geometry.height_px ||
+      colour_in.labels.size() != geometry.labels.size() || colour_in.reasons.size() != colour_in.labels.size()) {
+    throw InputError("FuseSkyMask: colour mask " + std::to_string(colour_in.width_px) + "x" +
+                     std::to_string(colour_in.height_px) + " and geometry labels " + std::to_string(geometry.width_px) +
                      "x" + std::to_string(geometry.height_px) + " differ in size");
   }
+  FusionCounts local;
+  // Under an overcast deck the cloud-accepting set calls walls cloud where the geometry lets the
+  // colour decide; everything below reads the colour with those walls taken out.
+  std::optional<SkyMask> refused_dim;
+  if (options.colour_sky_min_segment_share && radiance != nullptr && !std::isnan(options.segment_sky_brightness)) {
+    refused_dim = fusion_internal::RefuseDimColourSky(colour_in, geometry, *radiance, options,
+                                                      &local.colour_sky_below_segment);
+  }
+  const SkyMask& colour = refused_dim ? *refused_dim : colour_in;
   const bool city_only = geometry.open_sky_city_only && options.city_only.on && radiance != nullptr;
   const double min_relative_brightness =
       city_only ? options.city_only.min_relative_brightness : options.open_sky_min_relative_brightness;
@@ -224,7 +235,6 @@ SkyMask FuseSkyMask(const SkyMask& colour, const GeometryLabels& geometry, Fusio
     return reason == MaskReason::kDark || reason == MaskReason::kColour ||
            (reason == MaskReason::kMorphology && morphology_taken) || (reason == MaskReason::kBloom && bloom_taken);
   };
-  FusionCounts local;
   // What the colour says of each open-sky pixel, for the city-only checks (votes) and the overturns.
   fusion_internal::SkyVotes votes(colour.labels.size(), -1);
   for (std::size_t i = 0; i < votes.size(); ++i) {

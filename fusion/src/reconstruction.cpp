@@ -89,6 +89,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
+  r.knobs.colour_sky_segment_share = o.colour_sky_segment_share;
   r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
@@ -209,6 +210,7 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
+    settings_.mask.fusion.colour_sky_min_segment_share = o_.colour_sky_segment_share;
     settings_.mask.fusion.open_sky_pale_ratio_failures = o_.pale_cloud;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;

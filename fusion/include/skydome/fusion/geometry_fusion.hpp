@@ -67,6 +67,15 @@ struct FusionOptions {
   /// unknown, no test. Share default 0.1.
   double segment_sky_brightness = std::numeric_limits<double>::quiet_NaN();
   double open_sky_min_segment_share = 0.2;
+  /// Where the segment's sky brightness is known (the overcast regime's second pass), the
+  /// colour's own sky under the unknown, foliage and margin labels is not sky (reason kDark)
+  /// where its brightest channel is below `open_sky_min_segment_share` of it, as an open-sky
+  /// overturn would be: the cloud-accepting set calls a wall above its scanned top cloud, and no
+  /// wall under an overcast deck is lit like the sky (albedo rho: at most rho / 2 of it).
+  /// Development seed overcast 101, lidar alone: those walls at 0.1-0.3 of the segment's sky,
+  /// the sky under the unknown at 0.8 and above (docs/geometry_masks.md, "Walls under an
+  /// overcast deck"). Default true.
+  bool colour_sky_min_segment_share = true;
   /// What open sky makes of the bloom (pixels within the bloom radius of an overexposed one, not
   /// overexposed themselves) where the colour plausibility holds. kSkyNotMeasured (default): sky
   /// in the mask (the issue's rule: only overexposure is kept out), reason kept as kBloom, its
@@ -207,6 +216,9 @@ struct FusionCounts {
   std::size_t made_sky_not_measured = 0;  ///< of them, sky not measured (the bloom)
   std::size_t grown_into_unknown = 0;     ///< of them, unknown pixels grown from open sky
   std::size_t margin_sky_not_measured = 0;  ///< margin pixels the colour's sky kept, not measured
+  /// The colour's sky under unknown, foliage or margin set aside as far below the segment's sky
+  /// (FusionOptions::colour_sky_min_segment_share).
+  std::size_t colour_sky_below_segment = 0;
   /// City model alone: open-sky pixels not overturned by the neighbourhood vote alone, and
   /// whether the whole image's open sky was set aside as darker than its walls.
   std::size_t city_only_vote_refused = 0;

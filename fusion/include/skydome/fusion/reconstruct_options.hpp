@@ -121,6 +121,11 @@ struct ReconstructOptions {
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
   /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).
   bool margin_colour_sky = true;
+  /// Fused masks, overcast regime: the colour's sky where the geometry lets the colour decide
+  /// (unknown, foliage, margin) is not sky far below the segment's sky
+  /// (FusionOptions::colour_sky_min_segment_share; docs/geometry_masks.md, "Walls under an
+  /// overcast deck"). Default true (`--no-colour-sky-segment-share` turns it off).
+  bool colour_sky_segment_share = true;
   /// Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where
   /// it passes the warmth bar, whatever its ratio (FusionOptions::open_sky_pale_ratio_failures;
   /// docs/geometry_masks.md, "Pale sunlit cloud"). Default false (`--pale-cloud` turns it on).

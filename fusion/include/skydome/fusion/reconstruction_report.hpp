@@ -191,6 +191,7 @@ struct KnobsReport {
   bool unknown_growth_bloom = true;
   bool unknown_growth_dim = false;
   bool margin_colour_sky = true;
+  bool colour_sky_segment_share = true;
   bool pale_cloud = false;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
