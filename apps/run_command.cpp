@@ -43,6 +43,7 @@ struct RunArgs {
   bool growth_dim = false;
   bool no_margin_colour_sky = false;
   bool no_colour_sky_segment_share = false;
+  bool no_few_reliable_stand_in = false;
   bool pale_cloud = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
@@ -111,6 +112,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
+  if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
@@ -226,6 +228,10 @@ void AddRunCommand(CLI::App& app) {
                 "Fused masks, overcast regime: keep the colour's sky where the geometry lets the colour decide "
                 "(unknown, foliage, margin) however far below the segment's sky (default: below "
                 "open_sky_min_segment_share of it, 0.2, it is not sky: a wall under the deck)");
+  cmd->add_flag("--no-few-reliable-stand-in", args->no_few_reliable_stand_in,
+                "Overcast regime: fit the all-sky models (CIE, uniform) on the reliable images' sky samples however "
+                "few (default: with fewer than 60 of them or in fewer than 12 dome cells every image's samples "
+                "stand in)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

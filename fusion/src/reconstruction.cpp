@@ -90,6 +90,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
   r.knobs.colour_sky_segment_share = o.colour_sky_segment_share;
+  r.knobs.few_reliable_stand_in = o.stand_in_few_reliable;
   r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
@@ -301,7 +302,8 @@ class Pipeline {
     settings_.keep_geometry = settings_.mask.source == MaskSource::kFused;
     one_ = RunImages(m_, cameras_, settings_, threads_);
     settings_.keep_geometry = false;
-    if (ChooseColourRegime() == SkyRegime::kOvercast) {
+    choice_.overcast_regime = ChooseColourRegime() == SkyRegime::kOvercast;
+    if (choice_.overcast_regime) {
       // The masks again, cloud-accepting; the geometry does not depend on the colour options.
       const PhaseOne first = std::move(one_);
       settings_.mask.fusion.segment_sky_brightness = SegmentSkyBrightness(first);

@@ -230,6 +230,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unknown_growth_dim", r.knobs.unknown_growth_dim},
                  {"margin_colour_sky", r.knobs.margin_colour_sky},
                  {"colour_sky_segment_share", r.knobs.colour_sky_segment_share},
+                 {"few_reliable_stand_in", r.knobs.few_reliable_stand_in},
                  {"pale_cloud", r.knobs.pale_cloud},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},

@@ -143,6 +143,22 @@ bool StandInIfNoneReliable(std::vector<SkySample>& samples) {
   return true;
 }
 
+// With reliable samples too few or too bunched to stand for the sky (fewer than `min_samples`, or
+// in fewer than `min_cells` dome cells), every sample stands in as with none: a handful of pixels
+// of the one camera with the sun behind it, at the edge of its sky, would set the scale of the
+// whole dome against thousands from the others (development seed overcast 101, lidar alone: 4
+// samples, the windows of a wall). Only under an overcast deck (the caller's test), which hides
+// the sun: under a clear sky the others carry its glare. True when it did.
+bool StandInIfFewReliable(std::vector<SkySample>& samples, int min_samples, int min_cells) {
+  std::vector<SkySample> reliable;
+  std::copy_if(samples.begin(), samples.end(), std::back_inserter(reliable),
+               [](const SkySample& s) { return s.reliable; });
+  if (reliable.empty() || reliable.size() == samples.size()) return false;
+  if (static_cast<int>(reliable.size()) >= min_samples && DistinctCells(reliable) >= min_cells) return false;
+  for (SkySample& s : samples) s.reliable = true;
+  return true;
+}
+
 // The model selection on the segment's samples; empty when it cannot run or gives nothing usable
 // (`why` says so).
 std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const std::vector<SkySample>& blue,
@@ -233,6 +249,11 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   std::vector<SkySample> sky = in.sky_fit_samples;
   if (StandInIfNoneReliable(sky) && why.str().empty())
     why << "no reliable image: the model is fitted on all sky samples; ";
+  if (options.stand_in_few_reliable && in.overcast_regime &&
+      StandInIfFewReliable(sky, options.min_fit_samples, options.min_fit_cells)) {
+    why << "too few reliable sky samples (under " << options.min_fit_samples << " or in under "
+        << options.min_fit_cells << " dome cells): the model is fitted on all sky samples; ";
+  }
   std::vector<SkySample> reliable_blue;
   std::copy_if(blue.begin(), blue.end(), std::back_inserter(reliable_blue),
                [](const SkySample& s) { return s.reliable; });

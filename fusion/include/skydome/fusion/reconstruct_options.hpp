@@ -173,6 +173,13 @@ struct ReconstructOptions {
   /// ... in at least this many distinct subsampling cells (of 512): the fit needs samples spread
   /// over the dome. Default 12.
   int min_fit_cells = 12;
+  /// In the overcast colour regime the all-sky models (CIE, uniform) are fitted on every image's
+  /// sky samples, not only the reliable ones, when the reliable sky samples are fewer than
+  /// min_fit_samples or lie in fewer than min_fit_cells cells (as they are with none): a few
+  /// pixels of one camera do not stand for the sky, and the deck hides the sun whose glare sets
+  /// the others apart (docs/geometry_masks.md, "Walls under an overcast deck"). Default true
+  /// (`--no-few-reliable-stand-in` turns it off: only with no reliable sample at all).
+  bool stand_in_few_reliable = true;
   /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
   /// as overcast). Default 0.1.
   double min_blue_share = 0.1;

@@ -192,6 +192,7 @@ struct KnobsReport {
   bool unknown_growth_dim = false;
   bool margin_colour_sky = true;
   bool colour_sky_segment_share = true;
+  bool few_reliable_stand_in = true;
   bool pale_cloud = false;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;

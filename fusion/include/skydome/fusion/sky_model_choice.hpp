@@ -23,6 +23,9 @@ struct ModelChoiceInputs {
   long long sky_pixels = 0;
   long long blue_sky_pixels = 0;
   Eigen::Vector3d sun_dir_enu = Eigen::Vector3d::UnitZ();
+  /// The colour masks' regime was overcast: the deck hides the sun, so the sun's side of a camera
+  /// says little of its sky samples (ReconstructOptions::stand_in_few_reliable acts only then).
+  bool overcast_regime = false;
 };
 
 struct ChosenSkyModel {
