@@ -25,6 +25,7 @@ struct RunArgs {
   std::optional<int> fit_max_per_cell;
   std::string fit_starts;
   std::optional<int> selection_folds;
+  std::optional<int> fit_bags;
   std::optional<double> min_covered_share;
   std::optional<int> sky_edge_ramp_px;
   std::optional<double> overlap_scale;
@@ -82,6 +83,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
     o.fit_all_starts = a.fit_starts == "all";
   }
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
+  if (a.fit_bags) o.fit_bags = *a.fit_bags;
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
   if (a.sky_edge_ramp_px) o.sky_edge_ramp_px = *a.sky_edge_ramp_px;
   if (a.overlap_scale) o.overlap_scale = *a.overlap_scale;
@@ -165,6 +167,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--selection-folds", args->selection_folds,
                   "Model selection scored on 1 split (a quarter of the fit samples held back) or "
                   "on 4 folds (every sample held back once); balanced 1");
+  cmd->add_option("--fit-bags", args->fit_bags,
+                  "The Perez sky as the mean of N fits on disjoint even subsamples of its samples, "
+                  "1..16 (1: one fit on all; balanced 1)");
   cmd->add_option("--selection-holdout", args->selection_holdout,
                   "Model selection holds back single samples (sample, default) or whole dome "
                   "cells (cell)");

@@ -91,6 +91,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.pixel_stride_px = 1;
       o.fit_max_per_cell = 16;
       o.fit_all_starts = true;
+      o.fit_bags = kAccurateFitBags;
       o.rays_per_pixel = 4;
       o.coarse_step_px = 1;
       o.image_downsample = 1;
@@ -112,6 +113,9 @@ void ReconstructOptions::Check() const {
   }
   if (fit_max_per_cell < 1 || fit_max_per_cell > 4096) {
     throw InputError("--fit-per-cell " + std::to_string(fit_max_per_cell) + " is outside 1..4096");
+  }
+  if (fit_bags < 1 || fit_bags > 16) {
+    throw InputError("--fit-bags " + std::to_string(fit_bags) + " is outside 1..16");
   }
   if (selection_folds != 1 && selection_folds != 4) {
     throw InputError("--selection-folds " + std::to_string(selection_folds) + " is not one of: 1, 4");

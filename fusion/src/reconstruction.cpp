@@ -98,6 +98,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.city_bloom_clipped_sky = o.city_bloom_clipped_sky;
   r.knobs.city_dark_blue_sky = o.city_dark_blue_sky;
   r.knobs.selection_folds = o.selection_folds;
+  r.knobs.fit_bags = o.fit_bags;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;

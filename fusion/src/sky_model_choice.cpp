@@ -56,7 +56,9 @@ bool FitIsUsable(const PerezFitResult& fit) {
   return true;
 }
 
-ChosenSkyModel PerezModel(const PerezFitResult& fit, ModelReport report) {
+// The report's parameters are those of the fit on all samples; with bags, the radiance is the
+// bags' mean (ModelReport::fit_bags says how many).
+ChosenSkyModel PerezModel(const PerezFitResult& fit, const std::vector<PerezFitResult>& bags, ModelReport report) {
   report.name = "perez";
   report.description = "Perez all-weather sky, one per channel (Lz a b c d e), fitted on blue sky";
   report.fit_text = fit.Report();
@@ -84,6 +86,8 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, ModelReport report) {
     out.final_cost = f.final_cost;
     out.start_name = f.start_name;
   }
+  report.fit_bags = static_cast<int>(bags.size());
+  if (!bags.empty()) return {[bags](const Eigen::Vector3d& d) { return PerezBagRadiance(bags, d); }, std::move(report)};
   return {[fit](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); }, std::move(report)};
 }
 
@@ -156,12 +160,13 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.try_perez = offer_perez;
   selection_options.cross_validate = options.selection_folds > 1;
   selection_options.holdout_by_cell = options.selection_by_cell;
+  selection_options.perez_bags = options.fit_bags;
   try {
     const ModelSelectionResult selection = SelectSkyModel(
         sky, offer_perez ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);
     std::optional<ChosenSkyModel> chosen;
     if (selection.perez && FitIsUsable(*selection.perez)) {
-      chosen = PerezModel(*selection.perez, report);
+      chosen = PerezModel(*selection.perez, selection.perez_bags, report);
     } else if (selection.scale && ScaleIsUsable(*selection.scale)) {
       ModelReport scaled = report;
       scaled.fit_samples = selection.scale->sample_count;

@@ -22,6 +22,41 @@ void CheckOptions(const DomeSubsamplingOptions& o) {
   }
 }
 
+// Every sample above the horizon with its rank inside its cell in the order of a seeded hash of
+// its content (the input order does not matter), sorted by (cell, rank).
+struct CellRank {
+  std::size_t index;
+  int rank;
+};
+
+std::vector<CellRank> RanksInCells(const std::vector<SkySample>& samples, const DomeSubsamplingOptions& options,
+                                   const char* what) {
+  CheckOptions(options);
+  struct Key {
+    int cell;
+    std::uint64_t hash;
+    std::size_t index;
+  };
+  std::vector<Key> keys;
+  keys.reserve(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    detail::CheckSkySample(samples[i], i, what);
+    const int cell = DomeCellIndex(samples[i].dir_enu, options);
+    if (cell >= 0) keys.push_back({cell, detail::SampleContentHash(samples[i], options.seed), i});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& l, const Key& r) {
+    return std::tie(l.cell, l.hash, l.index) < std::tie(r.cell, r.hash, r.index);
+  });
+  std::vector<CellRank> out;
+  out.reserve(keys.size());
+  int run = 0;
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    run = (j > 0 && keys[j].cell == keys[j - 1].cell) ? run + 1 : 0;
+    out.push_back({keys[j].index, run});
+  }
+  return out;
+}
+
 }  // namespace
 
 int DomeCellIndex(const Eigen::Vector3d& dir_enu, const DomeSubsamplingOptions& options) {
@@ -46,33 +81,25 @@ double DomeCellSolidAngleSr(const DomeSubsamplingOptions& options) {
 
 std::vector<SkySample> SubsampleEvenlyOverDome(const std::vector<SkySample>& samples,
                                                const DomeSubsamplingOptions& options) {
-  CheckOptions(options);
-  // (cell, hash, index): sorted, the first max_per_cell of each cell are kept.
-  struct Key {
-    int cell;
-    std::uint64_t hash;
-    std::size_t index;
-  };
-  std::vector<Key> keys;
-  keys.reserve(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    detail::CheckSkySample(samples[i], i, "SubsampleEvenlyOverDome");
-    const int cell = DomeCellIndex(samples[i].dir_enu, options);
-    if (cell >= 0) keys.push_back({cell, detail::SampleContentHash(samples[i], options.seed), i});
-  }
-  std::sort(keys.begin(), keys.end(), [](const Key& l, const Key& r) {
-    return std::tie(l.cell, l.hash, l.index) < std::tie(r.cell, r.hash, r.index);
-  });
   std::vector<std::size_t> kept;
-  int run = 0;
-  for (std::size_t j = 0; j < keys.size(); ++j) {
-    run = (j > 0 && keys[j].cell == keys[j - 1].cell) ? run + 1 : 0;
-    if (run < options.max_per_cell) kept.push_back(keys[j].index);
+  const std::vector<CellRank> ranks = RanksInCells(samples, options, "SubsampleEvenlyOverDome");
+  for (const CellRank& r : ranks) {
+    if (r.rank < options.max_per_cell) kept.push_back(r.index);
   }
   std::sort(kept.begin(), kept.end());
   std::vector<SkySample> out;
   out.reserve(kept.size());
   for (std::size_t i : kept) out.push_back(samples[i]);
+  return out;
+}
+
+std::vector<std::vector<SkySample>> DealEvenlyOverDome(const std::vector<SkySample>& samples, int bags,
+                                                       const DomeSubsamplingOptions& options) {
+  if (bags < 1) throw InputError("DealEvenlyOverDome: bags must be >= 1, not " + std::to_string(bags));
+  std::vector<CellRank> ranks = RanksInCells(samples, options, "DealEvenlyOverDome");
+  std::sort(ranks.begin(), ranks.end(), [](const CellRank& l, const CellRank& r) { return l.index < r.index; });
+  std::vector<std::vector<SkySample>> out(static_cast<std::size_t>(bags));
+  for (const CellRank& r : ranks) out[static_cast<std::size_t>(r.rank % bags)].push_back(samples[r.index]);
   return out;
 }
 

@@ -224,9 +224,45 @@ std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, co
   return out;
 }
 
+// The chosen Perez sky's bags (ModelSelectionOptions::perez_bags): empty, with `why` said,
+// when a bag is too small or its fit not finite.
+std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_blue, const Eigen::Vector3d& sun,
+                                         const ModelSelectionOptions& o, std::string& why) {
+  const std::vector<std::vector<SkySample>> bags = DealEvenlyOverDome(reliable_blue, o.perez_bags);
+  std::vector<PerezFitResult> fits;
+  for (const std::vector<SkySample>& bag : bags) {
+    if (static_cast<int>(bag.size()) < o.min_perez_samples) {
+      why = "; not bagged: a bag of " + std::to_string(bag.size()) + " samples (need " +
+            std::to_string(o.min_perez_samples) + ")";
+      return {};
+    }
+    fits.push_back(FitPerezSky(bag, sun, o.perez));
+    for (const PerezChannelFit& c : fits.back().channels) {
+      if (!std::isfinite(c.lz) || !(c.lz > 0) || !std::isfinite(c.k.a) || !std::isfinite(c.k.b) ||
+          !std::isfinite(c.k.c) || !std::isfinite(c.k.d) || !std::isfinite(c.k.e)) {
+        why = "; not bagged: a bag's fit is not finite";
+        return {};
+      }
+    }
+  }
+  const auto [fewest, most] = std::minmax_element(
+      bags.begin(), bags.end(), [](const auto& l, const auto& r) { return l.size() < r.size(); });
+  why = "; the model is the mean of " + std::to_string(fits.size()) + " Perez fits on disjoint even subsamples of " +
+        std::to_string(fewest->size()) + " to " + std::to_string(most->size()) + " samples";
+  return fits;
+}
+
 }  // namespace
 
+Eigen::Vector3d PerezBagRadiance(const std::vector<PerezFitResult>& fits, const Eigen::Vector3d& dir_enu) {
+  if (fits.empty()) throw InputError("PerezBagRadiance: no fit");
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const PerezFitResult& f : fits) sum += f.RadianceEnu(dir_enu);
+  return sum / static_cast<double>(fits.size());
+}
+
 void ModelSelectionOptions::Check() const {
+  if (perez_bags < 1) throw InputError("ModelSelectionOptions.perez_bags must be >= 1");
   if (holdout_every < 2) throw InputError("ModelSelectionOptions.holdout_every must be >= 2");
   if (min_perez_samples < 6) throw InputError("ModelSelectionOptions.min_perez_samples must be >= 6");
   if (!(min_blue_share >= 0 && min_blue_share <= 1))
@@ -306,6 +342,11 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
   if (family == "perez") {
     result.perez = FitPerezSky(ReliableOnly(blue), setup.sun, options.perez);
     result.model = SkyModelFromPerez(*result.perez);
+    if (options.perez_bags > 1) {
+      std::string why;
+      result.perez_bags = FitPerezBags(ReliableOnly(blue), setup.sun, options, why);
+      result.reason += why;
+    }
   } else {
     const int type = family == "uniform" ? 0 : std::stoi(family.substr(4));
     result.scale = FitScale(type, ReliableOnly(scored_set), setup.sun);

@@ -102,12 +102,25 @@ TEST(Presets, EveryPresetKeepsTheMedianRuleAndScoresOneSplit) {
   }
 }
 
+// docs/performance.md, "Bagged Perez fits, session 13": accurate alone averages its Perez fits.
+TEST(Presets, AccurateAloneBagsItsPerezFit) {
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).fit_bags, 1);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).fit_bags, 1);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_bags, 4);
+}
+
 TEST(ReconstructOptionsCheck, SelectionFoldsAndCoveredShareListTheValidValues) {
   ReconstructOptions o;
   o.selection_folds = 2;
   EXPECT_NE(MessageOf([&] { o.Check(); }).find("--selection-folds 2 is not one of: 1, 4"), std::string::npos);
   o.selection_folds = 4;
   EXPECT_NO_THROW(o.Check());
+  o = {};
+  for (int bad : {0, 17}) {
+    o.fit_bags = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fit-bags " + std::to_string(bad) + " is outside 1..16"),
+              std::string::npos);
+  }
   o = {};
   for (double bad : {-0.01, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
     o.min_covered_share = bad;

@@ -93,6 +93,9 @@ struct ModelReport {
   std::array<ModelChannelReport, 3> channels;  ///< R, G, B
   int fit_samples = 0;   ///< samples the model was fitted on (after subsampling)
   int fit_cells = 0;     ///< distinct subsampling cells they fall in
+  /// Perez fits averaged into the model (ReconstructOptions::fit_bags); 0: the one fit whose
+  /// parameters `channels` gives.
+  int fit_bags = 0;
   double blue_share = 0;  ///< blue-sky pixels / sky pixels over all images
   std::string fit_text;   ///< the fit's own human-readable report (PerezFitResult::Report)
   std::vector<std::string> warnings;  ///< the fit's (PerezFitResult::Warnings)
@@ -201,6 +204,7 @@ struct KnobsReport {
   bool city_dark_blue_sky = true;
   int selection_folds = 1;
   bool selection_by_cell = false;
+  int fit_bags = 1;
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
   std::string fill_blend = "both";

@@ -35,6 +35,13 @@ double DomeCellSolidAngleSr(const DomeSubsamplingOptions& options);
 std::vector<SkySample> SubsampleEvenlyOverDome(const std::vector<SkySample>& samples,
                                                const DomeSubsamplingOptions& options = {});
 
+/// Deals every cell's samples, in the order of the same seeded content hash, round-robin into
+/// `bags` disjoint sets (max_per_cell is ignored): each set thins every cell alike, so each is an
+/// even subsample of the dome, and together they hold every sample above the horizon once. Each
+/// set keeps the input order. Throws InputError when bags < 1, on a bad sample or bad options.
+std::vector<std::vector<SkySample>> DealEvenlyOverDome(const std::vector<SkySample>& samples, int bags,
+                                                       const DomeSubsamplingOptions& options = {});
+
 /// SubsampleEvenlyOverDome on the reliable and on the unreliable samples apart, the reliable first:
 /// a fit takes the reliable ones and must not lose cells to images with the sun in front.
 std::vector<SkySample> SubsampleKeepingReliabilityApart(const std::vector<SkySample>& samples,

@@ -43,6 +43,15 @@ struct ModelSelectionOptions {
   /// A relative residual is winsorised at this value before squaring, so a cloud among blue-sky
   /// samples counts as a bounded miss for every candidate alike. Default 0.5.
   double residual_cap = 0.5;
+  /// When Perez is chosen, also fit it on `perez_bags` disjoint even subsamples of its samples
+  /// (DealEvenlyOverDome: every cell dealt round-robin) and take the dome's model as the mean of
+  /// their radiances. Where the samples pin the sky, the bags agree with the fit on all of them;
+  /// where they do not (a canyon, one camera's view) the robust fit's optimum, and its
+  /// extrapolation over the unseen dome, hangs on which samples it got, and the mean of such
+  /// fits is no farther from any sky, by any norm, than their average distance is (convexity).
+  /// 1: no bags (the default). Bagging is skipped, and said in `reason`, when a bag would hold
+  /// fewer than `min_perez_samples` samples or a bag's fit is not finite.
+  int perez_bags = 1;
   bool try_cie = true;
   bool try_perez = true;
   bool try_perez_veil = true;
@@ -70,6 +79,9 @@ struct ModelSelectionResult {
   std::vector<CandidateScore> scores;
   /// The Perez fit when a Perez candidate was chosen (covariance, statistics).
   std::optional<PerezFitResult> perez;
+  /// The bags' fits when Perez was chosen and `perez_bags` > 1 applied; the model is then their
+  /// mean (PerezBagRadiance). Empty otherwise.
+  std::vector<PerezFitResult> perez_bags;
   /// The scale fit when uniform or a CIE sky was chosen (standard errors, RMS).
   std::optional<ScaleFitResult> scale;
   /// True when the chosen model is Perez plus veil: the caller corrects the affected sources.
@@ -77,6 +89,10 @@ struct ModelSelectionResult {
   /// The data set scored on: "blue sky" or "all sky".
   std::string scored_on;
 };
+
+/// The mean of the fits' radiances towards `dir_enu` (the bagged Perez sky). Throws InputError
+/// when `fits` is empty.
+Eigen::Vector3d PerezBagRadiance(const std::vector<PerezFitResult>& fits, const Eigen::Vector3d& dir_enu);
 
 /// `sky`: every sky sample (cloud and blue sky); `blue`: the blue-sky subset, both with source
 /// ids and reliability set. Scale models are fitted on reliable `sky` when the sky is overcast and
