@@ -173,7 +173,7 @@ void AddRunCommand(CLI::App& app) {
                   "on 4 folds (every sample held back once); balanced 1");
   cmd->add_option("--fit-bags", args->fit_bags,
                   "The Perez sky as the mean of N fits on disjoint even subsamples of its samples, "
-                  "1..16 (1: one fit on all; balanced 1)");
+                  "1..16 (1: one fit on all; balanced 4)");
   cmd->add_option("--selection-holdout", args->selection_holdout,
                   "Model selection holds back single samples (sample, default) or whole dome "
                   "cells (cell)");

@@ -86,12 +86,13 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.lidar_voxel_m = 0.05;
       o.image_downsample = kAutoImageDownsample;
       o.overlap_scale = kPresetOverlapScale;
+      o.fit_bags = kPresetFitBags;
       break;
     case Preset::kAccurate:
       o.pixel_stride_px = 1;
       o.fit_max_per_cell = 16;
       o.fit_all_starts = true;
-      o.fit_bags = kAccurateFitBags;
+      o.fit_bags = kPresetFitBags;
       o.rays_per_pixel = 4;
       o.coarse_step_px = 1;
       o.image_downsample = 1;

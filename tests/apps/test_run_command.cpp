@@ -501,8 +501,8 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["fill_blend"], "both");
   EXPECT_EQ(r["knobs"]["overlap_scale"].get<double>(), 0.05);  // balanced weighs the overlaps
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
-  EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 1);  // balanced fits its Perez sky once
-  EXPECT_EQ(r["model"]["fit_bags"].get<int>(), 0);
+  EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13
+  EXPECT_EQ(r["model"]["fit_bags"].get<int>(), 4);  // its Perez sky is the mean of 4 bags
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());

@@ -105,7 +105,7 @@ TEST(Presets, EveryPresetKeepsTheMedianRuleAndScoresOneSplit) {
 // docs/performance.md, "Bagged Perez fits, session 13": accurate alone averages its Perez fits.
 TEST(Presets, AccurateAloneBagsItsPerezFit) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).fit_bags, 1);
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).fit_bags, 1);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).fit_bags, 4);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_bags, 4);
 }
 

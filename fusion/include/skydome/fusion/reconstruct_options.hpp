@@ -51,7 +51,7 @@ inline constexpr double kPresetOverlapScale = 0.05;
 /// accurate's --fit-bags (docs/performance.md, "Bagged Perez fits, session 13": 2, 4 and 8
 /// measured on the development seeds): 4 bags of accurate's 16 samples per cell hold 4 per cell
 /// each, the density of fast's fit. balanced keeps one fit (the bags double the fit stage).
-inline constexpr int kAccurateFitBags = 4;
+inline constexpr int kPresetFitBags = 4;
 
 /// The widest edge ramp of --sky-edge-ramp, px.
 inline constexpr int kMaxSkyEdgeRampPx = 16;
@@ -85,7 +85,7 @@ struct ReconstructOptions {
   int selection_folds = 1;
   /// The chosen Perez sky as the mean of this many fits on disjoint even subsamples of its
   /// samples (ModelSelectionOptions::perez_bags; docs/perez_fit.md, "Bagged fits"). 1: one fit
-  /// on all of them. 1..16. balanced 1 (fast 1, accurate kAccurateFitBags).
+  /// on all of them. 1..16. balanced and accurate kPresetFitBags, fast 1.
   int fit_bags = 1;
   /// Hold back whole dome cells rather than single samples (ModelSelectionOptions::holdout_by_cell).
   /// Default false in every preset.
