@@ -42,10 +42,13 @@ struct RunArgs {
   bool no_unknown_growth = false;
   bool no_growth_bloom = false;
   bool growth_dim = false;
+  bool no_growth_dim = false;
   bool no_margin_colour_sky = false;
   bool no_colour_sky_segment_share = false;
   bool no_few_reliable_stand_in = false;
   bool pale_cloud = false;
+  bool no_pale_cloud = false;
+  std::optional<int> pale_cloud_depth_px;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -112,10 +115,13 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_unknown_growth) o.unknown_growth = false;
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.growth_dim) o.unknown_growth_dim = true;
+  if (a.no_growth_dim) o.unknown_growth_dim = false;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
   if (a.pale_cloud) o.pale_cloud = true;
+  if (a.no_pale_cloud) o.pale_cloud = false;
+  if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -222,10 +228,18 @@ void AddRunCommand(CLI::App& app) {
                 "bloom joined smoothly to the open sky is sky not measured)");
   cmd->add_flag("--growth-dim", args->growth_dim,
                 "Fused masks with lidar: the sky grown into the unknown takes dim smooth sky too, down to half "
-                "the image's open sky where its 3x3 neighbourhood is smooth (off: the 0.7 floor)");
+                "the image's open sky where its 3x3 neighbourhood is smooth (the default; off: the 0.7 floor)");
+  cmd->add_flag("--no-growth-dim", args->no_growth_dim, "Fused masks with lidar: the sky grown into the unknown keeps the 0.7 brightness floor "
+                "(no dim smooth sky; the default takes it)");
   cmd->add_flag("--pale-cloud", args->pale_cloud,
                 "Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where "
-                "it passes the warmth bar (a pale sunlit cloud), whatever its ratio (off: the ratio at most 0)");
+                "it passes the warmth bar (a pale sunlit cloud), whatever its ratio, --pale-cloud-depth-px inside the "
+                "open sky (the default; off: the ratio at most 0)");
+  cmd->add_flag("--no-pale-cloud", args->no_pale_cloud, "Fused masks with lidar: under open sky a bright pixel that failed eq. 1's ratio stays out "
+                "unless its ratio is at most 0 (no pale sunlit cloud; the default takes it)");
+  cmd->add_option("--pale-cloud-depth-px", args->pale_cloud_depth_px,
+                  "Fused masks with lidar, --pale-cloud: only this many pixels or more inside the open sky "
+                  "(a lit wall the discs missed lies at its edge); 0..1024, 0 = every depth (default 10)");
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");

@@ -8,7 +8,7 @@
 //       [--no-dark-blue-sky] [--dark-blue-no-bloom] [--dark-blue-warmth X] [--dark-blue-min-brightness X] [--dark-blue-share X]
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
-//       [--growth-bloom] [--growth-step X] [--growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
+//       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
 //       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
@@ -233,6 +233,8 @@ int main(int argc, char** argv) {
       fo.margin_colour_sky_not_measured = false;
     } else if (arg == "--growth-dim") {
       fo.unknown_growth_dim = true;
+    } else if (arg == "--no-growth-dim") {
+      fo.unknown_growth_dim = false;
     } else if (arg == "--growth-dim-brightness") {
       fo.unknown_growth_dim_min_relative_brightness = std::stod(next());
     } else if (arg == "--growth-dim-spread") {
@@ -279,6 +281,10 @@ int main(int argc, char** argv) {
       per_image = true;
     } else if (arg == "--pale-cloud") {
       fo.open_sky_pale_ratio_failures = true;
+    } else if (arg == "--no-pale-cloud") {
+      fo.open_sky_pale_ratio_failures = false;
+    } else if (arg == "--pale-cloud-depth-px") {
+      fo.open_sky_pale_min_depth_px = std::stoi(next());
     } else if (arg == "--warmth-table") {
       warmth_table = true;
     } else if (arg == "--preview") {

@@ -11,6 +11,7 @@
 #include "city_dark_blue.hpp"
 #include "city_only_checks.hpp"
 #include "dim_colour_sky.hpp"
+#include "open_sky_depth.hpp"
 #include "pixel_colour.hpp"
 #include "sky_growth.hpp"
 #include "skydome/core/error.hpp"
@@ -114,6 +115,9 @@ void FusionOptions::Check() const {
   if (!(open_sky_max_chroma >= 0.0 && open_sky_max_chroma <= 1.0)) fail("open_sky_max_chroma", open_sky_max_chroma);
   if (!(open_sky_max_ratio >= -1.0 && open_sky_max_ratio <= 1.0)) fail("open_sky_max_ratio", open_sky_max_ratio);
   if (!(open_sky_max_warmth >= -1.0 && open_sky_max_warmth <= 1.0)) fail("open_sky_max_warmth", open_sky_max_warmth);
+  if (open_sky_pale_min_depth_px < 0 || open_sky_pale_min_depth_px > 1024) {
+    fail("open_sky_pale_min_depth_px", open_sky_pale_min_depth_px);
+  }
   if (!(open_sky_min_relative_brightness >= 0.0 && open_sky_min_relative_brightness <= 10.0)) {
     fail("open_sky_min_relative_brightness", open_sky_min_relative_brightness);
   }
@@ -228,6 +232,14 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     return plausible_colour(i, reason) && bright_enough(i);
   };
   const bool pale_ratio_ok = options.open_sky_pale_ratio_failures && !city_only && !geometry.open_sky_city_only;
+  // A wall the discs missed is open sky only in a band beside what the scan saw (dev seeds:
+  // clear 102's up-right camera, a wall's corner at the edge of the open sky); a cloud fills it.
+  const std::vector<int> pale_depth_px = pale_ratio_ok && options.open_sky_pale_min_depth_px > 0
+                                             ? fusion_internal::OpenSkyDepthPx(geometry)
+                                             : std::vector<int>{};
+  const auto pale_ratio_ok_at = [&](std::size_t i) {
+    return pale_ratio_ok && (pale_depth_px.empty() || pale_depth_px[i] >= options.open_sky_pale_min_depth_px);
+  };
   const bool bloom_taken = options.open_sky_bloom != FusionOptions::Bloom::kNotSky;
   // City alone: the morphology's removals wait for the component test below.
   const bool morphology_taken = !city_only;
@@ -243,7 +255,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
       votes[i] = 1;
     } else if (colour_failure(reason)) {
-      votes[i] = plausible_colour(i, reason, pale_ratio_ok) && bright_enough(i) ? 1 : 0;
+      votes[i] = plausible_colour(i, reason, pale_ratio_ok_at(i)) && bright_enough(i) ? 1 : 0;
     }
   }
   // The blobs' surrounds are read from the votes beyond the bloom, which the bloom rule leaves be.

@@ -139,6 +139,9 @@ void ReconstructOptions::Check() const {
     s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
     throw InputError(s.str());
   }
+  if (pale_cloud_depth_px < 0 || pale_cloud_depth_px > 1024) {
+    throw InputError("--pale-cloud-depth-px " + std::to_string(pale_cloud_depth_px) + " is outside 0..1024");
+  }
   if (!std::isfinite(unscanned_city_band_m) || unscanned_city_band_m < 0 || unscanned_city_band_m > 20) {
     std::ostringstream s;
     s << "--unscanned-city-band-m " << unscanned_city_band_m << " is outside 0..20 m";

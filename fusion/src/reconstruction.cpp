@@ -92,6 +92,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.colour_sky_segment_share = o.colour_sky_segment_share;
   r.knobs.few_reliable_stand_in = o.stand_in_few_reliable;
   r.knobs.pale_cloud = o.pale_cloud;
+  r.knobs.pale_cloud_depth_px = o.pale_cloud_depth_px;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -214,6 +215,7 @@ class Pipeline {
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
     settings_.mask.fusion.colour_sky_min_segment_share = o_.colour_sky_segment_share;
     settings_.mask.fusion.open_sky_pale_ratio_failures = o_.pale_cloud;
+    settings_.mask.fusion.open_sky_pale_min_depth_px = o_.pale_cloud_depth_px;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

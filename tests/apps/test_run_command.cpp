@@ -491,6 +491,9 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   // (cameras 2.5 m up): a good part of the lidar gets no disc, but never all of it.
   EXPECT_FALSE(r["knobs"]["discs_out_of_reach"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unknown_growth"].get<bool>());  // every preset grows the sky into the unknown
+  EXPECT_TRUE(r["knobs"]["unknown_growth_dim"].get<bool>());  // on by default since session 13
+  EXPECT_TRUE(r["knobs"]["pale_cloud"].get<bool>());          // on by default since session 13
+  EXPECT_EQ(r["knobs"]["pale_cloud_depth_px"].get<int>(), 10);
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unobserved_with_city"].get<bool>());  // on by default since session 10
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);

@@ -178,6 +178,7 @@ TEST(GeometryFusion, ABrightPixelFailingTheRatioIsOverturnedOnlyBelowTheRelaxedR
   FusionOptions options;
   options.open_sky_min_relative_brightness = 0.0;
   options.open_sky_max_warmth = 1.0;  // the relaxed ratio alone
+  options.open_sky_pale_ratio_failures = false;  // (on, the warmth bar would decide instead)
   const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
   EXPECT_EQ(fused.labels[0], static_cast<std::uint8_t>(L::kCloud));
   EXPECT_EQ(fused.labels[1], static_cast<std::uint8_t>(L::kCloud));
@@ -196,6 +197,8 @@ TEST(GeometryFusion, PaleSunlitCloudFailingTheRatioIsSkyWithTheSwitchWhereTheWar
   OpenSkyRow row = MakeOpenSkyRow({{1.0f, 0.95f, 0.86f}, {1.0f, 0.8f, 0.65f}, {0.9f, 0.9f, 0.9f}}, R::kColour);
   FusionOptions options;
   options.open_sky_min_relative_brightness = 0.0;
+  EXPECT_TRUE(options.open_sky_pale_ratio_failures);  // on by default since session 13
+  options.open_sky_pale_ratio_failures = false;
   const SkyMask off = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
   EXPECT_EQ(off.labels[0], 0);  // the ratio refuses it
   EXPECT_EQ(off.labels[1], 0);

@@ -37,8 +37,17 @@ struct FusionOptions {
   /// unknown), a bright pixel that failed the ratio is overturned whatever its ratio when it passes
   /// the warmth bar (open_sky_max_warmth): a sunlit cloud a hair warm, (1, 0.95, 0.86), has ratio
   /// +1 like an ochre wall, and the warmth, not the ratio, tells a lit wall (0.25-0.37) from it
-  /// (0.05-0.15; docs/geometry_masks.md, "Pale sunlit cloud"). Default false.
-  bool open_sky_pale_ratio_failures = false;
+  /// (0.05-0.15; docs/geometry_masks.md, "Pale sunlit cloud"). Default on since session 13, with
+  /// the depth below: dev seeds 105-108 have such cloud (cloudy 105 and 108: 21.7 and 17.0 %
+  /// missed without it; "Switches on 48 development segments").
+  bool open_sky_pale_ratio_failures = true;
+  /// ... and only at least this many pixels (chessboard) inside the open sky, from the nearest
+  /// pixel of another geometry label: a lit wall the lidar's discs missed is open sky only in a
+  /// thin band beside the scan (dev seeds: clear 102-104 and worn-sensor 102-104 lost 0.3-0.9
+  /// points of dome to such walls with the rule at every depth; none at 10 px), a sunlit cloud
+  /// fills the open sky. 0: every depth. In [0, 1024]. Default 10 (docs/geometry_masks.md, "Pale
+  /// sunlit cloud at the open sky's edge").
+  int open_sky_pale_min_depth_px = 10;
   /// Open sky overturns a colour failure only where the pixel is not warm: (R - B) / max(R, G, B)
   /// of its white-balanced radiance at most this. The sky is blue or grey (dark clouds, sky that
   /// c_min throws away: at or below 0 within the noise); a sunlit wall or balcony that neither
@@ -182,9 +191,10 @@ struct FusionOptions {
   /// channel at most `unknown_growth_dim_max_spread`. Under a deck the sky a few degrees up at
   /// the street's end is half the brightness of the sky at 45 deg (Moon and Spencer), below the
   /// 0.7 floor; a shaded wall as dark is textured (dev seeds: 3x3 spread median 0.29-0.75, open
-  /// sky 0.03-0.05, its 90th percentile 0.04-0.07). Default off: no development segment has
-  /// such sky (docs/geometry_masks.md, "Dim smooth sky and the margin's sky").
-  bool unknown_growth_dim = false;
+  /// sky 0.03-0.05, its 90th percentile 0.04-0.07). Default on since session 13: dev seeds
+  /// 105-108 have such sky (clear 105, cloudy 107 over 3 % missed without it; docs/geometry_masks.md,
+  /// "Dim smooth sky and the margin's sky", "Switches on 48 development segments").
+  bool unknown_growth_dim = true;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges

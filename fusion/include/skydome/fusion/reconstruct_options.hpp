@@ -124,8 +124,9 @@ struct ReconstructOptions {
   bool unknown_growth_bloom = true;
   /// The growth takes dim smooth sky too: candidates below the brightness floor, down to half the
   /// image's open sky, whose 3x3 neighbourhood is smooth (FusionOptions::unknown_growth_dim;
-  /// docs/geometry_masks.md, "Dim smooth sky and the margin's sky"). Default false.
-  bool unknown_growth_dim = false;
+  /// docs/geometry_masks.md, "Dim smooth sky and the margin's sky"). Default true since session 13
+  /// (`--no-growth-dim` turns it off).
+  bool unknown_growth_dim = true;
   /// Fused masks with lidar: the colour's sky in the safety margin is sky not measured instead of
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
   /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).
@@ -137,8 +138,12 @@ struct ReconstructOptions {
   bool colour_sky_segment_share = true;
   /// Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where
   /// it passes the warmth bar, whatever its ratio (FusionOptions::open_sky_pale_ratio_failures;
-  /// docs/geometry_masks.md, "Pale sunlit cloud"). Default false (`--pale-cloud` turns it on).
-  bool pale_cloud = false;
+  /// docs/geometry_masks.md, "Pale sunlit cloud"). Default true since session 13, at least
+  /// pale_cloud_depth_px inside the open sky (`--no-pale-cloud` turns it off).
+  bool pale_cloud = true;
+  /// ... only this many pixels or more inside the open sky (FusionOptions::open_sky_pale_min_depth_px;
+  /// docs/geometry_masks.md, "Pale sunlit cloud at the open sky's edge"); 0..1024, 0 = every depth.
+  int pale_cloud_depth_px = 10;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

@@ -192,11 +192,12 @@ struct KnobsReport {
   bool discs_out_of_reach = false;
   bool unknown_growth = true;
   bool unknown_growth_bloom = true;
-  bool unknown_growth_dim = false;
+  bool unknown_growth_dim = true;
   bool margin_colour_sky = true;
   bool colour_sky_segment_share = true;
   bool few_reliable_stand_in = true;
-  bool pale_cloud = false;
+  bool pale_cloud = true;
+  int pale_cloud_depth_px = 10;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
