@@ -9,6 +9,7 @@
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
+//       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--warmth-table]
 //       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)

@@ -1,6 +1,6 @@
 #pragma once
 // Internal to geometry_fusion.cpp: how deep inside the geometry's open sky each pixel lies
-// (docs/geometry_masks.md, "Pale sunlit cloud at the open sky's edge"). A wall the lidar's discs
+// (docs/geometry_masks.md, "Switches on 48 development segments"). A wall the lidar's discs
 // do not cover is labelled open sky only in a thin band beside what the scan did see; a sunlit
 // cloud fills the open sky. The depth tells the two apart where the colour cannot.
 #include <vector>

@@ -45,8 +45,8 @@ struct FusionOptions {
   /// pixel of another geometry label: a lit wall the lidar's discs missed is open sky only in a
   /// thin band beside the scan (dev seeds: clear 102-104 and worn-sensor 102-104 lost 0.3-0.9
   /// points of dome to such walls with the rule at every depth; none at 10 px), a sunlit cloud
-  /// fills the open sky. 0: every depth. In [0, 1024]. Default 10 (docs/geometry_masks.md, "Pale
-  /// sunlit cloud at the open sky's edge").
+  /// fills the open sky. 0: every depth. In [0, 1024]. Default 10 (docs/geometry_masks.md,
+  /// "Switches on 48 development segments").
   int open_sky_pale_min_depth_px = 10;
   /// Open sky overturns a colour failure only where the pixel is not warm: (R - B) / max(R, G, B)
   /// of its white-balanced radiance at most this. The sky is blue or grey (dark clouds, sky that

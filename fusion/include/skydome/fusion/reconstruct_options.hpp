@@ -142,7 +142,7 @@ struct ReconstructOptions {
   /// pale_cloud_depth_px inside the open sky (`--no-pale-cloud` turns it off).
   bool pale_cloud = true;
   /// ... only this many pixels or more inside the open sky (FusionOptions::open_sky_pale_min_depth_px;
-  /// docs/geometry_masks.md, "Pale sunlit cloud at the open sky's edge"); 0..1024, 0 = every depth.
+  /// docs/geometry_masks.md, "Switches on 48 development segments"); 0..1024, 0 = every depth.
   int pale_cloud_depth_px = 10;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
