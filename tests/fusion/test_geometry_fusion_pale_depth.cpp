@@ -1,5 +1,5 @@
 // The pale-cloud overturn only deep inside the open sky (FusionOptions::open_sky_pale_min_depth_px;
-// docs/geometry_masks.md, "Pale sunlit cloud at the open sky's edge"), and the depth it reads.
+// docs/geometry_masks.md, "Switches on 48 development segments"), and the depth it reads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
