@@ -45,17 +45,6 @@ std::vector<PerezStart> StartsFor(const ReconstructOptions& options) {
   return starts;
 }
 
-bool FitIsUsable(const PerezFitResult& fit) {
-  for (const PerezChannelFit& c : fit.channels) {
-    const PerezCoefficients<double>& k = c.k;
-    if (!std::isfinite(c.lz) || !(c.lz > 0) || !std::isfinite(k.a) || !std::isfinite(k.b) ||
-        !std::isfinite(k.c) || !std::isfinite(k.d) || !std::isfinite(k.e)) {
-      return false;
-    }
-  }
-  return true;
-}
-
 // The report's parameters are those of the fit on all samples; with bags, the radiance is the
 // bags' mean (ModelReport::fit_bags says how many).
 ChosenSkyModel PerezModel(const PerezFitResult& fit, const std::vector<PerezFitResult>& bags, ModelReport report) {
@@ -181,7 +170,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
     const ModelSelectionResult selection = SelectSkyModel(
         sky, offer_perez ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);
     std::optional<ChosenSkyModel> chosen;
-    if (selection.perez && FitIsUsable(*selection.perez)) {
+    if (selection.perez && selection.perez->Usable()) {
       chosen = PerezModel(*selection.perez, selection.perez_bags, report);
     } else if (selection.scale && ScaleIsUsable(*selection.scale)) {
       ModelReport scaled = report;

@@ -237,12 +237,9 @@ std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_
       return {};
     }
     fits.push_back(FitPerezSky(bag, sun, o.perez));
-    for (const PerezChannelFit& c : fits.back().channels) {
-      if (!std::isfinite(c.lz) || !(c.lz > 0) || !std::isfinite(c.k.a) || !std::isfinite(c.k.b) ||
-          !std::isfinite(c.k.c) || !std::isfinite(c.k.d) || !std::isfinite(c.k.e)) {
-        why = "; not bagged: a bag's fit is not finite";
-        return {};
-      }
+    if (!fits.back().Usable()) {
+      why = "; not bagged: a bag's fit is not finite";
+      return {};
     }
   }
   const auto [fewest, most] = std::minmax_element(

@@ -423,6 +423,17 @@ Eigen::Vector3d PerezFitResult::RadianceEnu(const Eigen::Vector3d& dir_enu) cons
   return out;
 }
 
+bool PerezFitResult::Usable() const {
+  for (const PerezChannelFit& c : channels) {
+    const PerezCoefficients<double>& k = c.k;
+    if (!std::isfinite(c.lz) || !(c.lz > 0) || !std::isfinite(k.a) || !std::isfinite(k.b) || !std::isfinite(k.c) ||
+        !std::isfinite(k.d) || !std::isfinite(k.e)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<std::string> PerezFitResult::Warnings() const {
   std::vector<std::string> out;
   const char* names[3] = {"R", "G", "B"};

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fusion/fusion_test_row.hpp"
 #include "skydome/fusion/geometry_fusion.hpp"
 
 namespace skydome {
@@ -14,29 +15,7 @@ using L = MaskLabel;
 using R = MaskReason;
 using G = GeometryLabel;
 
-// One row of pixels: geometry label, colour label and reason per pixel, grey radiance 1.
-struct Row {
-  SkyMask colour;
-  GeometryLabels geometry;
-  LinearImage radiance;
-
-  explicit Row(int n) : radiance(n, 1) {
-    colour.width_px = geometry.width_px = n;
-    colour.height_px = geometry.height_px = 1;
-    colour.labels.assign(n, static_cast<std::uint8_t>(L::kNotSky));
-    colour.reasons.assign(n, static_cast<std::uint8_t>(R::kDark));
-    geometry.labels.assign(n, static_cast<std::uint8_t>(G::kUnknown));
-    radiance.rgb.assign(3 * n, 1.0f);
-  }
-  void Set(int x, G g, L label, R reason) {
-    geometry.labels[x] = static_cast<std::uint8_t>(g);
-    colour.labels[x] = static_cast<std::uint8_t>(label);
-    colour.reasons[x] = static_cast<std::uint8_t>(reason);
-  }
-  SkyMask Fuse(const FusionOptions& options, FusionCounts* counts = nullptr) const {
-    return FuseSkyMask(colour, geometry, counts, &radiance, options);
-  }
-};
+using Row = test::FusionRow;
 
 FusionOptions MarginSky(bool on) {
   FusionOptions options;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fusion/fusion_test_row.hpp"
 #include "skydome/fusion/geometry_fusion.hpp"
 
 namespace skydome {
@@ -25,30 +26,7 @@ constexpr float kWall = 0.3f * kSky / 2.0f;
 // segment's sky taken as Lz (above the median an upward camera sees, so the test is the harder).
 constexpr float kHorizonDeck = kSky / 3.0f;
 
-// One row of grey pixels: geometry label, colour label and reason, radiance per pixel.
-struct Row {
-  SkyMask colour;
-  GeometryLabels geometry;
-  LinearImage radiance;
-
-  explicit Row(int n) : radiance(n, 1) {
-    colour.width_px = geometry.width_px = n;
-    colour.height_px = geometry.height_px = 1;
-    colour.labels.assign(n, static_cast<std::uint8_t>(L::kNotSky));
-    colour.reasons.assign(n, static_cast<std::uint8_t>(R::kDark));
-    geometry.labels.assign(n, static_cast<std::uint8_t>(G::kBuilding));
-    radiance.rgb.assign(3 * n, kSky);
-  }
-  void Set(int x, G g, L label, R reason, float value) {
-    geometry.labels[x] = static_cast<std::uint8_t>(g);
-    colour.labels[x] = static_cast<std::uint8_t>(label);
-    colour.reasons[x] = static_cast<std::uint8_t>(reason);
-    for (int c = 0; c < 3; ++c) radiance.rgb[3 * x + c] = value;
-  }
-  SkyMask Fuse(const FusionOptions& options, FusionCounts* counts = nullptr) const {
-    return FuseSkyMask(colour, geometry, counts, &radiance, options);
-  }
-};
+using Row = test::FusionRow;
 
 // The second, cloud-accepting pass: the segment's sky is known.
 FusionOptions OvercastPass(bool rule) {

@@ -169,12 +169,11 @@ TEST(PerezBagging, TheBagsMeanIsNoFartherFromTheTruthThanTheBagsAreOnAverage) {
   double members = 0;
   for (const PerezFitResult& f : r.perez_bags)
     members += HemisphereRmsRelative([&](const Eigen::Vector3d& d) { return f.RadianceEnu(d); }, sun) / 4;
-  const double bagged =
-      HemisphereRmsRelative([&](const Eigen::Vector3d& d) { return PerezBagRadiance(r.perez_bags, d); }, sun);
+  const auto mean_model = [&](const Eigen::Vector3d& d) { return PerezBagRadiance(r.perez_bags, d); };
+  const double bagged = HemisphereRmsRelative(mean_model, sun);
   EXPECT_LE(bagged, members + 1e-12);
   EXPECT_LT(bagged, 0.10);  // 0.076 here; the bags' mean 0.113, the one fit on all samples 0.097
   // Where the samples are, the mean is the truth to about the noise over sqrt(samples per bag).
-  const auto mean_model = [&](const Eigen::Vector3d& d) { return PerezBagRadiance(r.perez_bags, d); };
   EXPECT_LT(HemisphereRmsRelative(mean_model, sun, 55), 0.01);
   // Deterministic: the same samples give the same bags.
   const ModelSelectionResult again = SelectSkyModel(samples, samples, sun, o);

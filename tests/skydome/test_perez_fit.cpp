@@ -97,6 +97,23 @@ TEST(PerezFit, RecoversKnownSkiesToOneInTenThousand) {
   }
 }
 
+TEST(PerezFit, AFittedSkyIsUsableOneWithANonFiniteOrNonPositiveParameterIsNot) {
+  const Sky clear{1.0, -1.0, -0.32, 10.0, -3.0, 0.45};
+  const Eigen::Vector3d sun = SunEnu(45.0, 135.0);
+  const PerezFitResult fit = FitPerezSky(Sample({clear, clear, clear}, sun, HemisphereDirections(400)), sun);
+  EXPECT_TRUE(fit.Usable());
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (int which = 0; which < 4; ++which) {
+    PerezFitResult bad = fit;
+    PerezChannelFit& g = bad.channels[1];
+    if (which == 0) g.lz = 0.0;  // a sky of no light cannot be scaled
+    if (which == 1) g.lz = inf;
+    if (which == 2) g.k.a = nan;
+    if (which == 3) g.k.e = -inf;
+    EXPECT_FALSE(bad.Usable()) << which;
+  }
+}
+
 TEST(PerezFit, SharedShapeRecoversOneShapeWithThreeScales) {
   const Sky g{1.0, -1.0, -0.32, 10.0, -3.0, 0.45};
   Sky r = g, b = g;

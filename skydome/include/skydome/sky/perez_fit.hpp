@@ -46,13 +46,6 @@ struct PerezFitOptions {
   /// Default false: one Perez sky per channel (Lz and a..e each), as the issue asks. True: one
   /// shape a..e shared by the three channels, an Lz per channel.
   bool shared_shape = false;
-  /// Samples closer to the horizon than perez.hpp's guard (cos zenith < kPerezMinCosZenith): the
-  /// model there is evaluated at the guard, not at the sample's zenith angle.
-  int horizon_guard_samples = 0;
-  /// Plain-language warnings: a rank-deficient covariance (the fit is ill-posed: some parameter is
-  /// not determined by the data), a parameter at a bound, an active positivity penalty, a channel
-  /// that did not converge, samples at the horizon guard. Empty when none applies.
-  std::vector<std::string> Warnings() const;
   /// Compute the covariance with ceres::Covariance. Default true.
   bool compute_covariance = true;
   /// Leave out the samples flagged unreliable. Default true.
@@ -99,6 +92,9 @@ struct PerezFitResult {
   /// not determined by the data), a parameter at a bound, an active positivity penalty, a channel
   /// that did not converge, samples at the horizon guard. Empty when none applies.
   std::vector<std::string> Warnings() const;
+  /// True when every channel's Lz is finite and positive and its a..e are finite: a sky that can
+  /// be evaluated.
+  bool Usable() const;
 
   /// The fitted sky's RGB radiance in an ENU direction (the horizon guard of perez.hpp applies;
   /// zero below the horizon).
