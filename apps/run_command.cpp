@@ -57,6 +57,8 @@ struct RunArgs {
   bool bloom_no_clipped_sky = false;
   bool no_dark_blue_sky = false;
   bool exact_miss_rules = false;
+  bool edge_rays = false;
+  bool no_edge_rays = false;
 };
 
 // "auto" or an integer; the range is ReconstructOptions::Check's.
@@ -130,6 +132,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
+  if (a.edge_rays) o.edge_rays = true;
+  if (a.no_edge_rays) o.edge_rays = false;
 }
 
 void Run(const RunArgs& a) {
@@ -277,6 +281,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--exact-miss-rules", args->exact_miss_rules,
                 "Fused masks: decide the wall march and trust rules of every all-miss pixel "
                 "(off: coarse-to-fine with --coarse-step)");
+  cmd->add_flag("--edge-rays", args->edge_rays,
+                "Fused masks, --rays-per-pixel 1: cast the 4 sub-rays again at the pixels where the centre "
+                "rays' solidity changes, and label those pixels as 4 rays would (balanced's default)");
+  cmd->add_flag("--no-edge-rays", args->no_edge_rays,
+                "Fused masks: one ray per pixel decides every pixel, edges included (fast's and accurate's default)");
   cmd->callback([args] { Run(*args); });
 }
 

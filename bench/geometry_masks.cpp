@@ -172,6 +172,8 @@ int main(int argc, char** argv) {
       lo.city_margin_m = std::stod(next());
     } else if (arg == "--rays") {
       lo.rays_per_pixel = std::stoi(next());
+    } else if (arg == "--edge-rays") {
+      lo.edge_rays = true;
     } else if (arg == "--reach-m") {
       lo.lidar_full_reach_m = std::stod(next());
     } else if (arg == "--trust-reach-m") {

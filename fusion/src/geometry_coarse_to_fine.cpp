@@ -181,4 +181,9 @@ CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& m
   return CoarseToFine(caster, make_rays, pixels, width_px, height_px, rays_per_pixel, step_px, sink).Run();
 }
 
+std::size_t CastPixels(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> ks,
+                       std::size_t rays_per_pixel, const SubHitSink& sink) {
+  return MakeAndCast(caster, make_rays, ks, rays_per_pixel, sink);
+}
+
 }  // namespace skydome::fusion_internal

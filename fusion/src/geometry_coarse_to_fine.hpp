@@ -49,4 +49,10 @@ CoarseToFineCount CastCoarseToFine(const RayCaster& caster, const SubRayMaker& m
                                    std::span<const std::size_t> pixels, int width_px, int height_px,
                                    std::size_t rays_per_pixel, int step_px, const SubHitSink& sink);
 
+/// Gives `sink` the hits of the cast pixels `ks` alone (indices k, ascending), rays_per_pixel
+/// sub-rays each, made and cast in the same chunks; returns the rays cast. The edge rays'
+/// second pass (geometry_edge_rays.hpp).
+std::size_t CastPixels(const RayCaster& caster, const SubRayMaker& make_rays, std::span<const std::size_t> ks,
+                       std::size_t rays_per_pixel, const SubHitSink& sink);
+
 }  // namespace skydome::fusion_internal

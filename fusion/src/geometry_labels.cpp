@@ -9,6 +9,7 @@
 #include <span>
 
 #include "geometry_coarse_to_fine.hpp"
+#include "geometry_edge_rays.hpp"
 #include "geometry_miss_rules.hpp"
 #include "height_within_bounds.hpp"
 #include "skydome/core/error.hpp"
@@ -87,6 +88,38 @@ std::vector<Eigen::Vector2d> SubPixelOffsets(int rays_per_pixel) {
   return grid;
 }
 
+/// The sub-rays at `offsets` (px) of cast pixels k (at row-major index cast[k], world centre ray
+/// centre_world[k]); a sub-ray the lens cannot unproject takes the centre ray.
+fusion_internal::SubRayMaker SubRayMakerFor(const Camera& camera, const Pose& pose, std::span<const std::size_t> cast,
+                                            std::span<const Eigen::Vector3d> centre_world,
+                                            std::vector<Eigen::Vector2d> offsets) {
+  return [&camera, &pose, cast, centre_world, offsets](std::span<const std::size_t> ks, std::span<Ray> rays) {
+    const std::size_t s = offsets.size();
+    if (s == 1) {  // the centre ray, already known
+      for (std::size_t q = 0; q < ks.size(); ++q) {
+        rays[q].origin_enu = pose.C_world;
+        rays[q].direction = centre_world[ks[q]].cast<float>();
+      }
+      return;
+    }
+    const std::size_t w = static_cast<std::size_t>(camera.width_px());
+    std::vector<Eigen::Vector2d> sub_px(ks.size() * s);
+    for (std::size_t q = 0; q < ks.size(); ++q) {
+      const Eigen::Vector2d centre(static_cast<double>(cast[ks[q]] % w), static_cast<double>(cast[ks[q]] / w));
+      for (std::size_t j = 0; j < s; ++j) sub_px[q * s + j] = centre + offsets[j];
+    }
+    std::vector<Eigen::Vector3d> sub_camera(sub_px.size());
+    std::vector<std::uint8_t> sub_valid(sub_px.size());
+    camera.UnprojectMany(sub_px, sub_camera, sub_valid);
+    for (std::size_t r = 0; r < sub_px.size(); ++r) {
+      const Eigen::Vector3d d = sub_valid[r] ? pose.WorldFromCameraDirection(sub_camera[r]).normalized()
+                                             : centre_world[ks[r / s]];
+      rays[r].origin_enu = pose.C_world;
+      rays[r].direction = d.cast<float>();
+    }
+  };
+}
+
 /// asin(d.z() / |d|) < horizon_rad, without asin for all but the rays within 1e-9 of the
 /// horizon's sine: asin rises at least as fast as its argument and errs by less than an ulp (and
 /// the sine's rounding moves the horizon by ~1e-16 / cos of it, against a band of 1e-9 / cos),
@@ -114,6 +147,9 @@ struct PixelHits {
   std::uint8_t solid = 0, vegetation = 0, miss = 0;
   bool nearest_is_lidar = false;
   GeometryClass nearest_class = GeometryClass::kUnknown;
+
+  // Pixels cast again by the edge rays hold more sub-rays than the others.
+  float SkyCoverage() const { return static_cast<float>(miss) / static_cast<float>(miss + solid + vegetation); }
 };
 
 /// The trust rules for a miss along `d` (unit, world) from `c` (docs/geometry_masks.md).
@@ -397,6 +433,19 @@ void PaintMargin(GeometryLabels& out, std::span<const std::size_t> cast, const s
   }
 }
 
+// The edge rays (geometry_edge_rays.hpp): the pixels at a solidity boundary of the centre rays'
+// hits are cast again with 4 sub-rays (`make_rays4`), which replace their hits.
+void CastEdgeRays(std::span<const std::size_t> cast, int w, int h, const RayCaster& caster,
+                  const fusion_internal::SubRayMaker& make_rays4, std::vector<PixelHits>& hits,
+                  const fusion_internal::SubHitSink& reduce, GeometryLabels& out) {
+  std::vector<std::uint8_t> solid(hits.size());
+  for (std::size_t k = 0; k < hits.size(); ++k) solid[k] = hits[k].solid > 0;
+  const std::vector<std::size_t> edge = fusion_internal::SolidityBoundaryPixels(cast, solid, w, h);
+  for (std::size_t k : edge) hits[k] = PixelHits{};
+  out.rays_edge = fusion_internal::CastPixels(caster, make_rays4, edge, 4, reduce);
+  out.rays_cast += out.rays_edge;
+}
+
 }  // namespace
 
 bool CameraInsideCityMesh(const SegmentGeometry& geometry, const Eigen::Vector3d& c_world) {
@@ -452,31 +501,11 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
 
   // Sub-pixel rays, S per cast pixel, made only for the pixels the casting asks for (every one
   // unless coarse-to-fine: geometry_coarse_to_fine.hpp).
-  const std::vector<Eigen::Vector2d> offsets = SubPixelOffsets(options.rays_per_pixel);
-  const std::size_t s = offsets.size();
-  const auto make_rays = [&](std::span<const std::size_t> ks, std::span<Ray> rays) {
-    if (s == 1) {  // the centre ray, already known
-      for (std::size_t q = 0; q < ks.size(); ++q) {
-        rays[q].origin_enu = pose.C_world;
-        rays[q].direction = centre_world[ks[q]].cast<float>();
-      }
-      return;
-    }
-    std::vector<Eigen::Vector2d> sub_px(ks.size() * s);
-    for (std::size_t q = 0; q < ks.size(); ++q) {
-      const Eigen::Vector2d centre(static_cast<double>(cast[ks[q]] % w), static_cast<double>(cast[ks[q]] / w));
-      for (std::size_t j = 0; j < s; ++j) sub_px[q * s + j] = centre + offsets[j];
-    }
-    std::vector<Eigen::Vector3d> sub_camera(sub_px.size());
-    std::vector<std::uint8_t> sub_valid(sub_px.size());
-    camera.UnprojectMany(sub_px, sub_camera, sub_valid);
-    for (std::size_t r = 0; r < sub_px.size(); ++r) {
-      const Eigen::Vector3d d = sub_valid[r] ? pose.WorldFromCameraDirection(sub_camera[r]).normalized()
-                                             : centre_world[ks[r / s]];
-      rays[r].origin_enu = pose.C_world;
-      rays[r].direction = d.cast<float>();
-    }
+  const std::size_t s = SubPixelOffsets(options.rays_per_pixel).size();
+  const auto rays_at = [&](int rays_per_pixel) {
+    return SubRayMakerFor(camera, pose, cast, centre_world, SubPixelOffsets(rays_per_pixel));
   };
+  const fusion_internal::SubRayMaker make_rays = rays_at(options.rays_per_pixel);
   RayCasterOptions caster_options;
   caster_options.threads = options.threads;
   const RayCaster caster(geometry.scene, caster_options);
@@ -523,6 +552,8 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     return out;
   }
 
+  if (options.edge_rays && s == 1) CastEdgeRays(cast, w, h, caster, rays_at(4), hits, reduce, out);
+
   TrustRules trust;
   trust.has_lidar = geometry.has_lidar;
   trust.has_city = geometry.has_city;
@@ -548,7 +579,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   for (std::size_t k = 0; k < cast.size(); ++k) {
     const std::size_t i = cast[k];
     const PixelHits& p = hits[k];
-    out.sky_coverage[i] = static_cast<float>(p.miss) / static_cast<float>(s);
+    out.sky_coverage[i] = p.SkyCoverage();
     GeometryLabel label;
     if (p.solid > 0) {
       label = LabelOfClass(p.nearest_class);

@@ -123,6 +123,7 @@ void FuseWithGeometry(const ImageContext& context, const MaskSettings& settings,
   result.geometry_rays += fused.geometry.rays_cast + fused.geometry.probe_rays;
   result.geometry_cast_seconds = fused.geometry.cast_seconds;
   result.rays_copied_coarse_to_fine = fused.geometry.rays_copied;
+  result.rays_edge = fused.geometry.rays_edge;
   CountClippedOpenSky(fused.geometry, result);
   result.geometry = std::move(fused.geometry);
   std::vector<float>().swap(result.geometry->sky_coverage);  // the fusion does not read it
@@ -138,6 +139,7 @@ void CopyCastFacts(const ImageMask& from, ImageMask& to) {
   to.rays_skipped_below_horizon = from.rays_skipped_below_horizon;
   to.rays_skipped_no_sky_in_view = from.rays_skipped_no_sky_in_view;
   to.rays_copied_coarse_to_fine = from.rays_copied_coarse_to_fine;
+  to.rays_edge = from.rays_edge;
   to.no_sky_in_view = from.no_sky_in_view;
 }
 

@@ -322,6 +322,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   r.geometry_rays_skipped_below_horizon = static_cast<long long>(mask.rays_skipped_below_horizon);
   r.geometry_rays_skipped_no_sky_in_view = static_cast<long long>(mask.rays_skipped_no_sky_in_view);
   r.geometry_rays_copied_coarse_to_fine = static_cast<long long>(mask.rays_copied_coarse_to_fine);
+  r.geometry_rays_edge = static_cast<long long>(mask.rays_edge);
   r.no_sky_in_view = mask.no_sky_in_view;
   CountLabels(mask.mask, world.radiance, r);
   result.lit_pixels = static_cast<long long>(mask.mask.lit_pixels);

@@ -42,7 +42,7 @@ std::optional<CastRays> MaskRaysReach(const SegmentManifest& manifest, const Mas
   // Sub-pixel rays lie within half a pixel of their pixel's centre (SubPixelOffsets); a whole
   // pixel's angle is the margin taken.
   double sub_ray_rad = 0.0;
-  if (mask.geometry_labels.rays_per_pixel > 1) {
+  if (mask.geometry_labels.rays_per_pixel > 1 || mask.geometry_labels.edge_rays) {
     for (const auto& [name, intrinsics] : processed_cameras) {
       sub_ray_rad = std::max(sub_ray_rad, MaxPixelAngleRad(Camera::Create(intrinsics, "cameras." + name)));
     }

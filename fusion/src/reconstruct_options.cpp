@@ -83,6 +83,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.image_downsample = kAutoImageDownsample;
       break;
     case Preset::kBalanced:
+      o.edge_rays = true;
       o.lidar_voxel_m = 0.05;
       o.image_downsample = kAutoImageDownsample;
       o.overlap_scale = kPresetOverlapScale;

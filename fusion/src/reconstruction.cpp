@@ -85,6 +85,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
              o.rays_per_pixel,  o.coarse_step_px,  o.cast_below_horizon, o.cast_skyless_images,
              o.coarse_miss_rules, o.lidar_voxel_m,     ImageDownsampleText(o.image_downsample), {}};
   r.knobs.discs_out_of_reach = o.discs_out_of_reach;
+  r.knobs.edge_rays = o.edge_rays;
   r.knobs.unknown_growth = o.unknown_growth;
   r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
@@ -203,6 +204,7 @@ class Pipeline {
     settings_.mask.geometry_labels.rays_per_pixel = o_.rays_per_pixel;
     settings_.mask.geometry_labels.coarse_step_px = o_.coarse_step_px;
     settings_.mask.geometry_labels.coarse_miss_rules = o_.coarse_miss_rules;
+    settings_.mask.geometry_labels.edge_rays = o_.edge_rays;
     settings_.mask.geometry_labels.lidar_unobserved_with_city = o_.unobserved_with_city;
     settings_.mask.geometry_labels.lidar_unobserved_city_allowance_m = o_.unobserved_city_allowance_m;
     settings_.mask.geometry_labels.lidar_unscanned_city_band = o_.unscanned_city_band;
@@ -320,6 +322,7 @@ class Pipeline {
       report_.geometry.rays_skipped_below_horizon += r.geometry_rays_skipped_below_horizon;
       report_.geometry.rays_skipped_no_sky_in_view += r.geometry_rays_skipped_no_sky_in_view;
       report_.geometry.rays_copied_coarse_to_fine += r.geometry_rays_copied_coarse_to_fine;
+      report_.geometry.rays_edge += r.geometry_rays_edge;
       report_.geometry.images_no_sky_in_view += r.no_sky_in_view;
     }
     choice_.sun_dir_enu = report_.sun.direction_enu;

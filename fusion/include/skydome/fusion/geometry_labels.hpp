@@ -185,6 +185,12 @@ struct GeometryLabelOptions {
   /// only where a block's corners disagree (docs/performance.md). Default false: every such
   /// pixel decided.
   bool coarse_miss_rules = false;
+  /// With rays_per_pixel 1: the pixels whose centre ray and a 4-neighbour's differ in solidity
+  /// (a solid hit or not) are cast again with the 4 sub-rays of rays_per_pixel 4 and labelled
+  /// by those (any solid sub-ray: solid; the share that escapes: the sky coverage), as
+  /// rays_per_pixel 4 labels every pixel (docs/performance.md, "Edge rays"). Ignored with 4 or
+  /// 9 rays. Default false.
+  bool edge_rays = false;
 
   /// Throws InputError naming the field when a value is out of range.
   void Check() const;
@@ -199,6 +205,8 @@ struct GeometryLabels {
   std::array<std::size_t, kGeometryLabelCount> counts{};
   std::size_t rays_cast = 0;   ///< sub-pixel rays
   std::size_t rays_copied = 0;  ///< sub-pixel rays not cast, their hits copied (coarse_step_px > 1)
+  /// Of rays_cast, the edge rays' sub-rays (edge_rays): 4 per pixel at a solidity boundary.
+  std::size_t rays_edge = 0;
   std::size_t probe_rays = 0;  ///< hole probes
   std::size_t volume_blocked = 0;  ///< misses made building by the lidar's volume rule
   std::size_t unscanned_top = 0;   ///< misses made unknown by the lidar's unscanned-top or unobserved rule

@@ -71,6 +71,7 @@ struct ImageMask {
   std::size_t rays_skipped_below_horizon = 0;
   std::size_t rays_skipped_no_sky_in_view = 0;
   std::size_t rays_copied_coarse_to_fine = 0;
+  std::size_t rays_edge = 0;  ///< of geometry_rays, the edge rays' (GeometryLabelOptions::edge_rays)
   bool no_sky_in_view = false;
   /// Fused masks: the pixels the geometry sees as open sky, and those of them that clipped (their
   /// indices, row-major): lower bounds on the sky (skydome/sky/clipped_sky.hpp).

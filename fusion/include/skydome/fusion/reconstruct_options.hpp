@@ -105,6 +105,10 @@ struct ReconstructOptions {
   /// where a block's corners disagree (GeometryLabelOptions::coarse_miss_rules). Default true;
   /// accurate casts every pixel, so it decides every one.
   bool coarse_miss_rules = true;
+  /// With rays_per_pixel 1, cast the 4 sub-rays again at the pixels of a solidity boundary and
+  /// label them by those (GeometryLabelOptions::edge_rays; docs/performance.md, "Edge rays").
+  /// balanced true (fast and accurate false: accurate casts 4 everywhere).
+  bool edge_rays = false;
   /// Cast the pixels below the horizon too (they are never sky; default false: no rays for them).
   bool cast_below_horizon = false;
   /// Cast images with no sky in view too: no pixel at or above the horizon, or the camera inside

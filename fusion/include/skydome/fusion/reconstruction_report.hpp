@@ -150,6 +150,7 @@ struct ImageReport {
   long long geometry_rays_skipped_below_horizon = 0;
   long long geometry_rays_skipped_no_sky_in_view = 0;
   long long geometry_rays_copied_coarse_to_fine = 0;
+  long long geometry_rays_edge = 0;  ///< of geometry_rays, the edge rays' (GeometryLabelOptions::edge_rays)
   bool no_sky_in_view = false;
   std::vector<std::string> warnings;
 };
@@ -172,6 +173,7 @@ struct GeometryReport {
   long long rays_skipped_below_horizon = 0;
   long long rays_skipped_no_sky_in_view = 0;
   long long rays_copied_coarse_to_fine = 0;
+  long long rays_edge = 0;  ///< of `rays`, the edge rays' (GeometryLabelOptions::edge_rays)
   int images_no_sky_in_view = 0;
 };
 
@@ -190,6 +192,7 @@ struct KnobsReport {
   std::string image_downsample = "1";                      ///< "auto" or the factor asked for
   std::map<std::string, int> image_downsample_by_camera;  ///< the factor each camera got
   bool discs_out_of_reach = false;
+  bool edge_rays = false;
   bool unknown_growth = true;
   bool unknown_growth_bloom = true;
   bool unknown_growth_dim = true;
