@@ -486,6 +486,12 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["geometry"]["images_no_sky_in_view"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["coarse_step"].get<int>(), 4);
   EXPECT_EQ(r["knobs"]["rays_per_pixel"].get<int>(), 1);
+  // Balanced casts 4 sub-rays again at the solidity boundaries: a part of the rays, 4 per pixel.
+  EXPECT_TRUE(r["knobs"]["edge_rays"].get<bool>());
+  const long long edge_rays = r["geometry"]["rays_edge"].get<long long>();
+  EXPECT_GT(edge_rays, 0);
+  EXPECT_LT(edge_rays, rays / 2);
+  EXPECT_EQ(edge_rays % 4, 0);
   EXPECT_FALSE(r["knobs"]["cast_below_horizon"].get<bool>());
   // The street's ground and the walls' lowest metre or so lie below every camera's horizon
   // (cameras 2.5 m up): a good part of the lidar gets no disc, but never all of it.
@@ -505,7 +511,10 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["overlap_scale"].get<double>(), 0.05);  // balanced weighs the overlaps
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13
-  EXPECT_EQ(r["model"]["fit_bags"].get<int>(), 4);  // its Perez sky is the mean of 4 bags
+  // A Perez sky is the mean of 4 bags, a CIE or uniform one has none. With the edge rays (session
+  // 14) this segment's balanced masks are accurate's at the edges and it chooses CIE 12, as
+  // accurate does (without them: Perez).
+  EXPECT_EQ(r["model"]["fit_bags"].get<int>(), r["model"]["name"] == "perez" ? 4 : 0);
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());

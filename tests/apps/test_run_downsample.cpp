@@ -58,10 +58,16 @@ TEST(RunDownsample, HalfSizeCastsAQuarterOfTheRaysAndKeepsTheErrors) {
   EXPECT_EQ(report["knobs"]["image_downsample"], "2");
   EXPECT_EQ(full_report["knobs"]["image_downsample"], "1");
   for (const auto& [camera, factor] : report["knobs"]["image_downsample_by_camera"].items()) EXPECT_EQ(factor, 2) << camera;
-  const double rays = report["geometry"]["rays"].get<double>();
-  const double full_rays = full_report["geometry"]["rays"].get<double>();
+  // A quarter of the pixels: a quarter of the centre rays. The edge rays (balanced's 4 sub-rays
+  // at the solidity boundaries) follow the boundaries' length in pixels: about half.
+  const double edge_rays = report["geometry"]["rays_edge"].get<double>();
+  const double full_edge_rays = full_report["geometry"]["rays_edge"].get<double>();
+  const double rays = report["geometry"]["rays"].get<double>() - edge_rays;
+  const double full_rays = full_report["geometry"]["rays"].get<double>() - full_edge_rays;
   EXPECT_LT(rays, 0.35 * full_rays) << rays << " against " << full_rays;
   EXPECT_GT(rays, 0.15 * full_rays) << rays << " against " << full_rays;
+  EXPECT_LT(edge_rays, 0.7 * full_edge_rays) << edge_rays << " against " << full_edge_rays;
+  EXPECT_GT(edge_rays, 0.3 * full_edge_rays) << edge_rays << " against " << full_edge_rays;
 
   const json half = Eval(out);
   const json full = Eval(full_out);

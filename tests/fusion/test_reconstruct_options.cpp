@@ -109,6 +109,15 @@ TEST(Presets, AccurateAloneBagsItsPerezFit) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_bags, 4);
 }
 
+// docs/performance.md, "Edge rays, session 14": balanced alone casts 1 ray per pixel with 4 at
+// the edges; fast casts 1 everywhere, accurate 4.
+TEST(Presets, BalancedAloneCastsEdgeRays) {
+  EXPECT_FALSE(ReconstructOptions::FromPreset(Preset::kFast).edge_rays);
+  EXPECT_TRUE(ReconstructOptions::FromPreset(Preset::kBalanced).edge_rays);
+  EXPECT_FALSE(ReconstructOptions::FromPreset(Preset::kAccurate).edge_rays);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).rays_per_pixel, 1);
+}
+
 TEST(ReconstructOptionsCheck, SelectionFoldsAndCoveredShareListTheValidValues) {
   ReconstructOptions o;
   o.selection_folds = 2;
