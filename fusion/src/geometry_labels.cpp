@@ -552,6 +552,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     return out;
   }
 
+  // After the inside test, which counts the centre rays alone (its share is of them).
   if (options.edge_rays && s == 1) CastEdgeRays(cast, w, h, caster, rays_at(4), hits, reduce, out);
 
   TrustRules trust;
