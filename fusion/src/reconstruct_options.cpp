@@ -93,6 +93,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.fit_max_per_cell = 16;
       o.fit_all_starts = true;
       o.fit_bags = kPresetFitBags;
+      o.veil_refits = kPresetVeilRefits;
       o.rays_per_pixel = 4;
       o.coarse_step_px = 1;
       o.image_downsample = 1;
@@ -117,6 +118,9 @@ void ReconstructOptions::Check() const {
   }
   if (fit_bags < 1 || fit_bags > 16) {
     throw InputError("--fit-bags " + std::to_string(fit_bags) + " is outside 1..16");
+  }
+  if (veil_refits < 0 || veil_refits > 16) {
+    throw InputError("--veil-refits " + std::to_string(veil_refits) + " is outside 0..16");
   }
   if (selection_folds != 1 && selection_folds != 4) {
     throw InputError("--selection-folds " + std::to_string(selection_folds) + " is not one of: 1, 4");

@@ -23,6 +23,7 @@
 #include "skydome/sky/dome_aggregation.hpp"
 #include "skydome/sky/dome_seams.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/veil_refit.hpp"
 
 #ifndef SKYDOME_VERSION
 #define SKYDOME_VERSION "unknown"
@@ -102,6 +103,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.city_dark_blue_sky = o.city_dark_blue_sky;
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.fit_bags = o.fit_bags;
+  r.knobs.veil_refits = o.veil_refits;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
@@ -414,6 +416,7 @@ class Pipeline {
     choice_.sky_fit_samples = SubsampleEvenlyOverDome(choice_.sky_fit_samples, settings_.subsampling);
     try {
       model_ = ChooseSkyModel(choice_, o_);
+      if (o_.veil_refits > 0 && FitTakesAffectedSamples()) FitWithVeilOffsets();
     } catch (const ProcessingError& e) {
       stage.Done("failed: " + std::string(e.what()));
       Fail(rec_, e.what());
@@ -426,6 +429,42 @@ class Pipeline {
     }
     stage.Done(report_.model.name + ": " + report_.model.reason);
     return true;
+  }
+
+  // The fit stood the affected images' samples in (no reliable one): their veil is in the model
+  // unless the two are fitted together.
+  bool FitTakesAffectedSamples() const {
+    const auto none_reliable = [](const std::vector<SkySample>& v) {
+      return !v.empty() && std::none_of(v.begin(), v.end(), [](const SkySample& s) { return s.reliable; });
+    };
+    return none_reliable(choice_.blue_fit_samples) || none_reliable(choice_.sky_fit_samples);
+  }
+
+  /// The model and the affected images' veil offsets in turn (skydome/sky/veil_refit.hpp), each
+  /// fit the whole model choice on the fit samples less the offsets.
+  void FitWithVeilOffsets() {
+    std::vector<std::uint32_t> affected;
+    for (std::size_t i = 0; i < one_.images.size(); ++i) {
+      const ImageReport& r = one_.images[i].report;
+      if (r.processed && r.affected) affected.push_back(static_cast<std::uint32_t>(i));
+    }
+    VeilRefitOptions options;
+    options.rounds = o_.veil_refits;
+    options.min_samples = settings_.min_veil_samples;
+    ChosenSkyModel last = model_;
+    const VeilRefitResult refit = RefitWithoutVeil(
+        choice_.blue_fit_samples, choice_.sky_fit_samples, affected, model_.radiance, options,
+        [&](const std::vector<SkySample>& blue, const std::vector<SkySample>& sky) {
+          ModelChoiceInputs in = choice_;
+          in.blue_fit_samples = blue;
+          in.sky_fit_samples = sky;
+          last = ChooseSkyModel(in, o_);
+          return last.radiance;
+        });
+    model_ = std::move(last);
+    model_.report.veil_refits_run = refit.rounds_run;
+    for (const auto& [image, offset] : refit.offsets)
+      model_.report.veil_refit_offsets[static_cast<int>(image)] = {offset[0], offset[1], offset[2]};
   }
 
   /// Fused masks: the model against the clipped open sky's lower bounds; raised to meet them when

@@ -39,6 +39,15 @@ json ChannelJson(const ModelChannelReport& c) {
           {"start", c.start_name}};
 }
 
+// Per image index, the veil offset (R, G, B) the model was last fitted with.
+json VeilRefitOffsetsJson(const ModelReport& m) {
+  json out = json::array();
+  for (const auto& [image, rgb] : m.veil_refit_offsets) {
+    out.push_back({{"image", image}, {"offset", {Number(rgb[0]), Number(rgb[1]), Number(rgb[2])}}});
+  }
+  return out;
+}
+
 json CandidatesJson(const ModelReport& m) {
   json out = json::array();
   for (const ModelCandidateReport& c : m.candidates) {
@@ -96,6 +105,8 @@ json ModelJson(const ModelReport& m) {
           {"fit_samples", m.fit_samples},
           {"fit_cells", m.fit_cells},
           {"fit_bags", m.fit_bags},
+          {"veil_refits", m.veil_refits_run},
+          {"veil_refit_offsets", VeilRefitOffsetsJson(m)},
           {"blue_share", Number(m.blue_share)},
           {"fit_report", m.fit_text},
           {"warnings", m.warnings},
@@ -216,6 +227,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"fit_starts", r.knobs.fit_all_starts ? "all" : "clear"},
                  {"selection_folds", r.knobs.selection_folds},
                  {"fit_bags", r.knobs.fit_bags},
+                 {"veil_refits", r.knobs.veil_refits},
                  {"selection_holdout", r.knobs.selection_by_cell ? "cell" : "sample"},
                  {"min_covered_share", Number(r.knobs.min_covered_share)},
                  {"fill_scale", r.knobs.fill_scale_to_observed ? "observed" : "none"},

@@ -506,6 +506,9 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13
   EXPECT_EQ(r["model"]["fit_bags"].get<int>(), 4);  // its Perez sky is the mean of 4 bags
+  EXPECT_EQ(r["knobs"]["veil_refits"].get<int>(), 0);  // accurate alone fits veil and model together
+  EXPECT_EQ(r["model"]["veil_refits"].get<int>(), 0);
+  EXPECT_TRUE(r["model"]["veil_refit_offsets"].empty());
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());

@@ -109,6 +109,26 @@ TEST(Presets, AccurateAloneBagsItsPerezFit) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_bags, 4);
 }
 
+// docs/performance.md, "The veil and the model fitted together, session 14": accurate alone.
+TEST(Presets, AccurateAloneFitsTheVeilAndTheModelTogether) {
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).veil_refits, 0);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).veil_refits, 0);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).veil_refits, 3);
+}
+
+TEST(ReconstructOptionsCheck, VeilRefitsListItsRange) {
+  ReconstructOptions o;
+  for (int bad : {-1, 17}) {
+    o.veil_refits = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--veil-refits " + std::to_string(bad) + " is outside 0..16"),
+              std::string::npos);
+  }
+  for (int ok : {0, 16}) {
+    o.veil_refits = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
+}
+
 TEST(ReconstructOptionsCheck, SelectionFoldsAndCoveredShareListTheValidValues) {
   ReconstructOptions o;
   o.selection_folds = 2;

@@ -52,6 +52,9 @@ inline constexpr double kPresetOverlapScale = 0.05;
 /// measured on the development seeds): 4 bags of accurate's 16 samples per cell hold 4 per cell
 /// each, the density of fast's fit. balanced keeps one fit (the bags double the fit stage).
 inline constexpr int kPresetFitBags = 4;
+/// Accurate's rounds of the veil offsets and the model fitted in turn (ReconstructOptions::
+/// veil_refits; docs/performance.md, "The veil and the model fitted together, session 14").
+inline constexpr int kPresetVeilRefits = 3;
 
 /// The widest edge ramp of --sky-edge-ramp, px.
 inline constexpr int kMaxSkyEdgeRampPx = 16;
@@ -87,6 +90,11 @@ struct ReconstructOptions {
   /// samples (ModelSelectionOptions::perez_bags; docs/perez_fit.md, "Bagged fits"). 1: one fit
   /// on all of them. 1..16. balanced and accurate kPresetFitBags, fast 1.
   int fit_bags = 1;
+  /// Where the fit stands in the affected images' samples (no reliable image), rounds of their
+  /// veil offsets against the model and the model again on the samples less them
+  /// (RefitWithoutVeil, skydome/sky/veil_refit.hpp), so that the model does not keep their veil.
+  /// 0 (fit-then-offset) .. 16. accurate kPresetVeilRefits, fast and balanced 0.
+  int veil_refits = 0;
   /// Hold back whole dome cells rather than single samples (ModelSelectionOptions::holdout_by_cell).
   /// Default false in every preset.
   bool selection_by_cell = false;

@@ -96,6 +96,11 @@ struct ModelReport {
   /// Perez fits averaged into the model (ReconstructOptions::fit_bags); 0: the one fit whose
   /// parameters `channels` gives.
   int fit_bags = 0;
+  /// Rounds of veil offsets and refit run (ReconstructOptions::veil_refits; fewer than asked when
+  /// the offsets stopped moving or the fit took no affected sample), and the offsets the model
+  /// was last fitted with, per image index.
+  int veil_refits_run = 0;
+  std::map<int, std::array<double, 3>> veil_refit_offsets;
   double blue_share = 0;  ///< blue-sky pixels / sky pixels over all images
   std::string fit_text;   ///< the fit's own human-readable report (PerezFitResult::Report)
   std::vector<std::string> warnings;  ///< the fit's (PerezFitResult::Warnings)
@@ -208,6 +213,7 @@ struct KnobsReport {
   int selection_folds = 1;
   bool selection_by_cell = false;
   int fit_bags = 1;
+  int veil_refits = 0;
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
   std::string fill_blend = "both";
