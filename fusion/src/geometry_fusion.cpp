@@ -115,6 +115,9 @@ void FusionOptions::Check() const {
   if (!(open_sky_max_chroma >= 0.0 && open_sky_max_chroma <= 1.0)) fail("open_sky_max_chroma", open_sky_max_chroma);
   if (!(open_sky_max_ratio >= -1.0 && open_sky_max_ratio <= 1.0)) fail("open_sky_max_ratio", open_sky_max_ratio);
   if (!(open_sky_max_warmth >= -1.0 && open_sky_max_warmth <= 1.0)) fail("open_sky_max_warmth", open_sky_max_warmth);
+  if (!(open_sky_pale_max_warmth >= -1.0 && open_sky_pale_max_warmth <= 1.0)) {
+    fail("open_sky_pale_max_warmth", open_sky_pale_max_warmth);
+  }
   if (open_sky_pale_min_depth_px < 0 || open_sky_pale_min_depth_px > 1024) {
     fail("open_sky_pale_min_depth_px", open_sky_pale_min_depth_px);
   }
@@ -212,7 +215,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       return false;
     }
     // Warm like a sunlit wall: the sky is blue or grey.
-    if (!(Warmth(c) <= options.open_sky_max_warmth)) return false;
+    if (!(Warmth(c) <= (pale_ratio_ok ? options.open_sky_pale_max_warmth : options.open_sky_max_warmth))) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
     // Far below the sky every other image sees: a wall, whatever this image's open sky says.
@@ -398,11 +401,16 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
              Brightest(Balanced(*radiance, i, options.white_balance)) >=
                  options.unknown_growth_dim_min_relative_brightness * reference;
     };
+    const bool pale_growth = options.unknown_growth_pale && pale_ratio_ok && geometry.lidar_and_city;
     const auto unknown_candidate = [&](std::size_t i, bool bloom) {
       const auto reason = static_cast<MaskReason>(colour.reasons[i]);
       if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kUnknown) return false;
       if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) return true;
       if (!colour_failure(reason) || (reason == MaskReason::kBloom) != bloom) return false;
+      if (pale_growth && reason == MaskReason::kColour && plausible_colour(i, reason, /*pale_ratio_ok=*/true) &&
+          bright_enough(i)) {
+        return true;
+      }
       return plausible_sky(i, reason) || (!bloom && dim_smooth_sky(i, reason));
     };
     const auto grow = [&](bool bloom) {

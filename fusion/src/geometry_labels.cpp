@@ -422,6 +422,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
   const double px_per_rad = PixelsPerRadianAtCentre(camera);
   out.margin_px_at_centre = options.margin_deg * kDegToRad * px_per_rad;
   out.open_sky_city_only = geometry.has_city && !geometry.has_lidar;
+  out.lidar_and_city = geometry.has_city && geometry.has_lidar;
 
   // Which pixels can see sky: a ray, above the horizon.
   std::vector<Eigen::Vector3d> own_rays;

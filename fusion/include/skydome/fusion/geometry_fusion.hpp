@@ -48,6 +48,14 @@ struct FusionOptions {
   /// fills the open sky. 0: every depth. In [0, 1024]. Default 10 (docs/geometry_masks.md,
   /// "Switches on 48 development segments").
   int open_sky_pale_min_depth_px = 10;
+  /// ... and there the warmth bar is this instead of open_sky_max_warmth, for a dark or a pale
+  /// failure alike: sunlit cloud under the sun of the development seeds reaches 0.15-0.20
+  /// (cloudy 104, 105 and 108: 0.41 M of the 0.42 M open-sky pixels the colour failed in that
+  /// band over the 48 dev segments, both sources, are cloud); the lit walls the discs missed
+  /// that reach it lie in the thin band beside the scan (clear and worn-sensor 104: 1.1 % false
+  /// sky with the bar at every depth, none from 10 px). In [-1, 1]. Default 0.20
+  /// (docs/geometry_masks.md, "Warm sunlit cloud, session 14").
+  double open_sky_pale_max_warmth = 0.20;
   /// Open sky overturns a colour failure only where the pixel is not warm: (R - B) / max(R, G, B)
   /// of its white-balanced radiance at most this. The sky is blue or grey (dark clouds, sky that
   /// c_min throws away: at or below 0 within the noise); a sunlit wall or balcony that neither
@@ -195,6 +203,15 @@ struct FusionOptions {
   /// 105-108 have such sky (clear 105, cloudy 107 over 3 % missed without it; docs/geometry_masks.md,
   /// "Dim smooth sky and the margin's sky", "Switches on 48 development segments").
   bool unknown_growth_dim = true;
+  /// Pale sunlit cloud in the unknown (session 14): with both a lidar scan and a city model in the
+  /// scene, a growth candidate that failed eq. 1's ratio (bright enough for c_min) passes the
+  /// ratio as under deep open sky (open_sky_pale_ratio_failures, with open_sky_pale_max_warmth):
+  /// it still has to join the open sky through steps of at most unknown_growth_max_step. Not with
+  /// lidar alone, whose unknown holds the lit walls above the scanned tops (dev seeds: false sky
+  /// summed 1.07 -> 3.0 %), nor for the dark failures (a shaded wall the lidar missed took 5 %
+  /// of clear 104's left camera). Default true (docs/geometry_masks.md, "Warm sunlit cloud,
+  /// session 14").
+  bool unknown_growth_pale = true;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges

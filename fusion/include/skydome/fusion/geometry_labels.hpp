@@ -211,6 +211,9 @@ struct GeometryLabels {
   /// The open sky was vouched for by a city model with no lidar in the scene: the fusion's
   /// city-only checks apply (FusionOptions::CityOnly).
   bool open_sky_city_only = false;
+  /// Both a lidar scan and a city model are in the scene: what is unknown is what neither
+  /// vouches for (FusionOptions::unknown_growth_pale).
+  bool lidar_and_city = false;
   std::vector<std::string> warnings;
 
   GeometryLabel At(int x, int y) const {
