@@ -50,6 +50,8 @@ struct RunArgs {
   bool pale_cloud = false;
   bool no_pale_cloud = false;
   std::optional<int> pale_cloud_depth_px;
+  std::optional<double> pale_cloud_max_warmth;
+  bool no_growth_pale = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -126,6 +128,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.no_pale_cloud) o.pale_cloud = false;
   if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
+  if (a.pale_cloud_max_warmth) o.pale_cloud_max_warmth = *a.pale_cloud_max_warmth;
+  if (a.no_growth_pale) o.growth_pale = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -249,6 +253,12 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--pale-cloud-depth-px", args->pale_cloud_depth_px,
                   "Fused masks with lidar, --pale-cloud: only this many pixels or more inside the open sky "
                   "(a lit wall the discs missed lies at its edge); 0..1024, 0 = every depth (default 10)");
+  cmd->add_option("--pale-cloud-max-warmth", args->pale_cloud_max_warmth,
+                  "Fused masks with lidar: that deep inside the open sky, the warmth bar (R - B) / max in place of "
+                  "0.15 (sunlit cloud reaches 0.20); -1..1 (default 0.20)");
+  cmd->add_flag("--no-growth-pale", args->no_growth_pale,
+                "Fused masks with lidar and a city model: the sky grown into the unknown keeps eq. 1's ratio "
+                "(off: a pale failure of the ratio joined smoothly to the open sky is sky)");
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");

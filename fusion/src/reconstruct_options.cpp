@@ -144,6 +144,9 @@ void ReconstructOptions::Check() const {
     s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
     throw InputError(s.str());
   }
+  if (!(pale_cloud_max_warmth >= -1.0 && pale_cloud_max_warmth <= 1.0)) {
+    throw InputError("--pale-cloud-max-warmth " + std::to_string(pale_cloud_max_warmth) + " is outside -1..1");
+  }
   if (pale_cloud_depth_px < 0 || pale_cloud_depth_px > 1024) {
     throw InputError("--pale-cloud-depth-px " + std::to_string(pale_cloud_depth_px) + " is outside 0..1024");
   }

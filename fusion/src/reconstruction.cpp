@@ -95,6 +95,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.few_reliable_stand_in = o.stand_in_few_reliable;
   r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.pale_cloud_depth_px = o.pale_cloud_depth_px;
+  r.knobs.pale_cloud_max_warmth = o.pale_cloud_max_warmth;
+  r.knobs.growth_pale = o.growth_pale;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -220,6 +222,8 @@ class Pipeline {
     settings_.mask.fusion.colour_sky_min_segment_share = o_.colour_sky_segment_share;
     settings_.mask.fusion.open_sky_pale_ratio_failures = o_.pale_cloud;
     settings_.mask.fusion.open_sky_pale_min_depth_px = o_.pale_cloud_depth_px;
+    settings_.mask.fusion.open_sky_pale_max_warmth = o_.pale_cloud_max_warmth;
+    settings_.mask.fusion.unknown_growth_pale = o_.growth_pale;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

@@ -250,6 +250,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"few_reliable_stand_in", r.knobs.few_reliable_stand_in},
                  {"pale_cloud", r.knobs.pale_cloud},
                  {"pale_cloud_depth_px", r.knobs.pale_cloud_depth_px},
+                 {"pale_cloud_max_warmth", r.knobs.pale_cloud_max_warmth},
+                 {"growth_pale", r.knobs.growth_pale},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

@@ -156,6 +156,12 @@ struct ReconstructOptions {
   /// ... only this many pixels or more inside the open sky (FusionOptions::open_sky_pale_min_depth_px;
   /// docs/geometry_masks.md, "Switches on 48 development segments"); 0..1024, 0 = every depth.
   int pale_cloud_depth_px = 10;
+  /// ... and there the warmth bar, in place of the open sky's 0.15 (FusionOptions::
+  /// open_sky_pale_max_warmth; docs/geometry_masks.md, "Warm sunlit cloud, session 14"); -1..1.
+  double pale_cloud_max_warmth = 0.20;
+  /// Fused masks with lidar and a city model: the sky grown into the unknown takes the pale
+  /// failures of eq. 1's ratio too (FusionOptions::unknown_growth_pale). Default true.
+  bool growth_pale = true;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

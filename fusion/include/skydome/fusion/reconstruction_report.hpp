@@ -206,6 +206,8 @@ struct KnobsReport {
   bool few_reliable_stand_in = true;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
+  double pale_cloud_max_warmth = 0.20;
+  bool growth_pale = true;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
