@@ -125,6 +125,19 @@ TEST(Presets, AccurateAloneFitsTheVeilAndTheModelTogether) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).veil_refits, 3);
 }
 
+TEST(ReconstructOptionsCheck, PaleCloudMaxWarmthListsItsRange) {
+  ReconstructOptions o;
+  for (double bad : {-1.5, 1.5}) {
+    o.pale_cloud_max_warmth = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--pale-cloud-max-warmth"), std::string::npos);
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("outside -1..1"), std::string::npos);
+  }
+  for (double ok : {-1.0, 0.2, 1.0}) {
+    o.pale_cloud_max_warmth = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
+}
+
 TEST(ReconstructOptionsCheck, VeilRefitsListItsRange) {
   ReconstructOptions o;
   for (int bad : {-1, 17}) {
