@@ -27,6 +27,7 @@ struct RunArgs {
   std::optional<int> selection_folds;
   std::optional<int> fit_bags;
   std::optional<int> veil_refits;
+  std::string veil_refit_fit;
   std::optional<double> min_covered_share;
   std::optional<int> sky_edge_ramp_px;
   std::optional<double> overlap_scale;
@@ -95,6 +96,12 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
   if (a.fit_bags) o.fit_bags = *a.fit_bags;
   if (a.veil_refits) o.veil_refits = *a.veil_refits;
+  if (!a.veil_refit_fit.empty()) {
+    if (a.veil_refit_fit != "warm" && a.veil_refit_fit != "full") {
+      throw InputError("--veil-refit-fit '" + a.veil_refit_fit + "' is not one of: warm, full");
+    }
+    o.veil_refit_warm = a.veil_refit_fit == "warm";
+  }
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
   if (a.sky_edge_ramp_px) o.sky_edge_ramp_px = *a.sky_edge_ramp_px;
   if (a.overlap_scale) o.overlap_scale = *a.overlap_scale;
@@ -192,7 +199,10 @@ void AddRunCommand(CLI::App& app) {
                   "1..16 (1: one fit on all; balanced 4)");
   cmd->add_option("--veil-refits", args->veil_refits,
                   "Where the fit takes the veiled images' samples (no reliable image): rounds of their "
-                  "veil offsets and the model fitted again without them, 0..16 (0: fit then offset; accurate 3)");
+                  "veil offsets and the model fitted again without them, 0..16 (0: fit then offset; balanced and accurate 3)");
+  cmd->add_option("--veil-refit-fit", args->veil_refit_fit,
+                  "The veil rounds after the first refit the chosen Perez sky from its own parameters "
+                  "(warm, balanced) or redo the whole model choice (full, accurate)");
   cmd->add_option("--selection-holdout", args->selection_holdout,
                   "Model selection holds back single samples (sample, default) or whole dome "
                   "cells (cell)");

@@ -88,6 +88,8 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       o.image_downsample = kAutoImageDownsample;
       o.overlap_scale = kPresetOverlapScale;
       o.fit_bags = kPresetFitBags;
+      o.veil_refits = kPresetVeilRefits;
+      o.veil_refit_warm = true;
       break;
     case Preset::kAccurate:
       o.pixel_stride_px = 1;

@@ -107,6 +107,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.fit_bags = o.fit_bags;
   r.knobs.veil_refits = o.veil_refits;
+  r.knobs.veil_refit_warm = o.veil_refit_warm;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
@@ -448,7 +449,9 @@ class Pipeline {
   }
 
   /// The model and the affected images' veil offsets in turn (skydome/sky/veil_refit.hpp), each
-  /// fit the whole model choice on the fit samples less the offsets.
+  /// fit the whole model choice on the fit samples less the offsets, or with veil_refit_warm the
+  /// chosen Perez sky from its previous parameters (RefitPerezWarm; the full choice where it
+  /// cannot).
   void FitWithVeilOffsets() {
     std::vector<std::uint32_t> affected;
     for (std::size_t i = 0; i < one_.images.size(); ++i) {
@@ -459,15 +462,23 @@ class Pipeline {
     options.rounds = o_.veil_refits;
     options.min_samples = settings_.min_veil_samples;
     ChosenSkyModel last = model_;
+    ModelChoiceInputs last_inputs;
+    bool last_warm = false;
     const VeilRefitResult refit = RefitWithoutVeil(
         choice_.blue_fit_samples, choice_.sky_fit_samples, affected, model_.radiance, options,
         [&](const std::vector<SkySample>& blue, const std::vector<SkySample>& sky) {
           ModelChoiceInputs in = choice_;
           in.blue_fit_samples = blue;
           in.sky_fit_samples = sky;
-          last = ChooseSkyModel(in, o_);
+          std::optional<ChosenSkyModel> warm;
+          if (o_.veil_refit_warm) warm = RefitPerezWarm(last, in, o_, /*check_grid=*/false);
+          last_warm = warm.has_value();
+          last = warm ? std::move(*warm) : ChooseSkyModel(in, o_);
+          last_inputs = std::move(in);
           return last.radiance;
         });
+    // The warm rounds' grid check on the last model alone; refused, the full choice decides.
+    if (last_warm && !PassesWarmGridCheck(last, o_)) last = ChooseSkyModel(last_inputs, o_);
     model_ = std::move(last);
     model_.report.veil_refits_run = refit.rounds_run;
     for (const auto& [image, offset] : refit.offsets)

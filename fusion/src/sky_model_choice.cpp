@@ -62,6 +62,7 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, const std::vector<PerezFitR
     out.values = {f.lz, f.k.a, f.k.b, f.k.c, f.k.d, f.k.e};
     const Eigen::Matrix<double, 6, 1> sd = f.StandardDeviations();
     out.standard_deviations.assign(sd.data(), sd.data() + 6);
+    out.covariance.clear();  // a refit's report starts from the previous one's
     out.covariance_ok = f.covariance_ok;
     if (f.covariance_ok) {
       for (int r = 0; r < 6; ++r) {
@@ -76,8 +77,11 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, const std::vector<PerezFitR
     out.start_name = f.start_name;
   }
   report.fit_bags = static_cast<int>(bags.size());
-  if (!bags.empty()) return {[bags](const Eigen::Vector3d& d) { return PerezBagRadiance(bags, d); }, std::move(report)};
-  return {[fit](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); }, std::move(report)};
+  std::vector<PerezFitResult> fits{fit};
+  fits.insert(fits.end(), bags.begin(), bags.end());
+  if (!bags.empty())
+    return {[bags](const Eigen::Vector3d& d) { return PerezBagRadiance(bags, d); }, std::move(report), fits};
+  return {[fit](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); }, std::move(report), fits};
 }
 
 ChosenSkyModel ScaledModel(const ScaleFitResult& fit, bool overcast, ModelReport report) {
@@ -103,7 +107,7 @@ ChosenSkyModel ScaledModel(const ScaleFitResult& fit, bool overcast, ModelReport
     if (d.z() < 0) return Eigen::Vector3d::Zero();
     return overcast ? Eigen::Vector3d(scale * CieOvercastRelative(d)) : scale;
   };
-  return {std::move(radiance), std::move(report)};
+  return {std::move(radiance), std::move(report), {}};
 }
 
 // A selected uniform or CIE sky: its radiance is the SkyModel's, its report the scale fit's.
@@ -317,6 +321,78 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   }
   report.reason = why.str() + "uniform sky";
   return ScaledModel(uniform, false, std::move(report));
+}
+
+namespace {
+
+// The warm fit's iterations. The fit's tolerances (1e-15) stop it only where nothing moves, so a
+// start at the optimum still takes its ~85 iterations (clear 101: 88 warm, 83 from cie-4); a
+// round moves the samples by a few percent, and 20 iterations from the previous optimum land
+// within the test's 0.2 % of the converged shape (test_sky_model_choice_warm.cpp).
+constexpr int kWarmIterations = 20;
+
+// One start, `previous`'s green shape (the channels' shapes differ little; one start is the
+// saving), on `samples`. A bag's covariance is never reported: `covariance` false skips it.
+PerezFitResult FitPerezWarm(const std::vector<SkySample>& samples, const PerezFitResult& previous,
+                            const Eigen::Vector3d& sun, const ReconstructOptions& options, bool covariance) {
+  PerezFitOptions fit;
+  fit.compute_covariance = covariance;
+  fit.max_iterations = kWarmIterations;
+  fit.starts = {{"warm", previous.channels[1].k}};
+  fit.num_threads = std::max(1, options.threads);
+  return FitPerezSky(samples, sun, fit);
+}
+
+// The report's lines from `previous`'s own fit dropped: the refit adds its own.
+ModelReport WithoutFitWarnings(ModelReport report, const PerezFitResult& previous) {
+  const std::vector<std::string> old = previous.Warnings();
+  std::erase_if(report.warnings, [&](const std::string& w) { return std::find(old.begin(), old.end(), w) != old.end(); });
+  return report;
+}
+
+}  // namespace
+
+bool PassesWarmGridCheck(ChosenSkyModel& model, const ReconstructOptions& options) {
+  const DomeGrid grid = DomeGrid::FromHeight(options.dome_height_px);
+  ModelGuardReport guards;  // the grid's counts are this model's, the refusals the choice's
+  guards.refused = model.report.guards.refused;
+  if (!PassesDomeGridCheck(model, grid, guards)) return false;
+  guards.horizon_guard_samples = model.report.guards.horizon_guard_samples;
+  guards.parameters_at_bound = model.report.guards.parameters_at_bound;
+  guards.positivity_penalty_points = model.report.guards.positivity_penalty_points;
+  model.report.guards = guards;
+  return true;
+}
+
+std::optional<ChosenSkyModel> RefitPerezWarm(const ChosenSkyModel& previous, const ModelChoiceInputs& in,
+                                             const ReconstructOptions& options, bool check_grid) {
+  if (previous.report.name != "perez" || previous.perez_fits.empty()) return std::nullopt;
+  std::vector<SkySample> blue = in.blue_fit_samples;
+  StandInIfNoneReliable(blue);
+  std::vector<SkySample> reliable;
+  std::copy_if(blue.begin(), blue.end(), std::back_inserter(reliable), [](const SkySample& s) { return s.reliable; });
+  const Eigen::Vector3d sun = in.sun_dir_enu.normalized();
+  try {
+    const PerezFitResult fit = FitPerezWarm(reliable, previous.perez_fits[0], sun, options, true);
+    if (!fit.Usable()) return std::nullopt;
+    std::vector<PerezFitResult> bags;
+    const int bag_count = static_cast<int>(previous.perez_fits.size()) - 1;
+    if (bag_count > 1) {
+      const std::vector<std::vector<SkySample>> dealt = DealEvenlyOverDome(reliable, bag_count);
+      const ModelSelectionOptions selection;
+      for (int b = 0; b < bag_count; ++b) {
+        if (static_cast<int>(dealt[b].size()) < selection.min_perez_samples) return std::nullopt;
+        bags.push_back(FitPerezWarm(dealt[b], previous.perez_fits[b + 1], sun, options, false));
+        if (!bags.back().Usable()) return std::nullopt;
+      }
+    }
+    ChosenSkyModel chosen = PerezModel(fit, bags, WithoutFitWarnings(previous.report, previous.perez_fits[0]));
+    chosen.report.guards.refused = previous.report.guards.refused;
+    if (check_grid && !PassesWarmGridCheck(chosen, options)) return std::nullopt;
+    return chosen;
+  } catch (const InputError&) {
+    return std::nullopt;  // too few samples left above the horizon: the full choice says why
+  }
 }
 
 }  // namespace skydome

@@ -515,7 +515,8 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   // 14) this segment's balanced masks are accurate's at the edges and it chooses CIE 12, as
   // accurate does (without them: Perez).
   EXPECT_EQ(r["model"]["fit_bags"].get<int>(), r["model"]["name"] == "perez" ? 4 : 0);
-  EXPECT_EQ(r["knobs"]["veil_refits"].get<int>(), 0);  // accurate alone fits veil and model together
+  EXPECT_EQ(r["knobs"]["veil_refits"].get<int>(), 3);  // balanced fits veil and model together since session 15
+  EXPECT_EQ(r["knobs"]["veil_refit_fit"], "warm");     // its rounds refit the chosen Perez sky alone
   EXPECT_EQ(r["model"]["veil_refits"].get<int>(), 0);
   EXPECT_TRUE(r["model"]["veil_refit_offsets"].empty());
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();

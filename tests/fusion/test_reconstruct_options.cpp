@@ -118,11 +118,15 @@ TEST(Presets, BalancedAloneCastsEdgeRays) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).rays_per_pixel, 1);
 }
 
-// docs/performance.md, "The veil and the model fitted together, session 14": accurate alone.
-TEST(Presets, AccurateAloneFitsTheVeilAndTheModelTogether) {
+// docs/performance.md, "The veil and the model fitted together, session 14" and "Cheap veil
+// rounds, session 15": balanced and accurate, balanced with the warm-started rounds.
+TEST(Presets, BalancedAndAccurateFitTheVeilAndTheModelTogether) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).veil_refits, 0);
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).veil_refits, 0);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).veil_refits, 3);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).veil_refits, 3);
+  EXPECT_TRUE(ReconstructOptions::FromPreset(Preset::kBalanced).veil_refit_warm);
+  EXPECT_FALSE(ReconstructOptions::FromPreset(Preset::kAccurate).veil_refit_warm);
+  EXPECT_FALSE(ReconstructOptions{}.veil_refit_warm);
 }
 
 TEST(ReconstructOptionsCheck, VeilRefitsListItsRange) {

@@ -93,8 +93,15 @@ struct ReconstructOptions {
   /// Where the fit stands in the affected images' samples (no reliable image), rounds of their
   /// veil offsets against the model and the model again on the samples less them
   /// (RefitWithoutVeil, skydome/sky/veil_refit.hpp), so that the model does not keep their veil.
-  /// 0 (fit-then-offset) .. 16. accurate kPresetVeilRefits, fast and balanced 0.
+  /// 0 (fit-then-offset) .. 16. accurate and balanced kPresetVeilRefits, fast 0.
   int veil_refits = 0;
+  /// The rounds after the first choice refit only the chosen Perez sky, warm-started from the
+  /// previous round's parameters (one start; each bag from its own), instead of the whole model
+  /// choice (RefitPerezWarm, sky_model_choice.hpp): the offsets move the samples a little, the
+  /// choice hardly, and the full choice costs the fit stage again per round. A first choice
+  /// other than Perez, or a warm fit that fails its checks, takes the full choice. balanced
+  /// true; accurate false (the full rounds); docs/performance.md, "Cheap veil rounds".
+  bool veil_refit_warm = false;
   /// Hold back whole dome cells rather than single samples (ModelSelectionOptions::holdout_by_cell).
   /// Default false in every preset.
   bool selection_by_cell = false;

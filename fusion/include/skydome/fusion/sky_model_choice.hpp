@@ -4,11 +4,13 @@
 // (Moon and Spencer) scaled on all sky samples, else the uniform sky; the model selection
 // (skydome/model_selection.hpp) decides among uniform, the CIE skies and Perez.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "skydome/fusion/reconstruct_options.hpp"
 #include "skydome/fusion/reconstruction_report.hpp"
 #include "skydome/sky/dome_grid.hpp"
+#include "skydome/sky/perez_fit.hpp"
 #include "skydome/sky/sky_radiance_function.hpp"
 #include "skydome/sky/sky_sample.hpp"
 
@@ -31,6 +33,9 @@ struct ModelChoiceInputs {
 struct ChosenSkyModel {
   SkyModelRgb radiance;  ///< RGB radiance towards an ENU direction, zero below the horizon
   ModelReport report;
+  /// A chosen Perez sky's fits: the fit on all its samples, then the bags' (RefitPerezWarm
+  /// starts from them). Empty for the other models.
+  std::vector<PerezFitResult> perez_fits;
 };
 
 /// The model on the sky rows of `grid`, before any positivity handling (CheckModelOnGrid): true
@@ -42,5 +47,20 @@ bool PassesDomeGridCheck(const ChosenSkyModel& model, const DomeGrid& grid, Mode
 /// refused (never clamped) and the scale models, all >= 0, compete again without Perez.
 /// Throws ProcessingError when no model can be fitted at all (no sky sample).
 ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
+
+/// The chosen Perez sky `previous` refitted on `inputs` (the same samples moved a little, e.g.
+/// less their veil offsets) without the choice: the fit on all reliable blue samples (all of them
+/// with none reliable, as ChooseSkyModel) and each bag, dealt as the selection deals them, from
+/// one start, its own previous fit's green shape. The candidates, reason and guards are
+/// previous's. Empty when previous is no Perez sky with its fits, a bag is under 60 samples, a
+/// fit is not usable or (with `check_grid`) the model fails PassesWarmGridCheck: the caller takes
+/// ChooseSkyModel. Without `check_grid` the caller checks the last round's model alone (the check
+/// evaluates the bags' mean on every sky pixel of the grid, about a third of a warm round).
+std::optional<ChosenSkyModel> RefitPerezWarm(const ChosenSkyModel& previous, const ModelChoiceInputs& inputs,
+                                             const ReconstructOptions& options, bool check_grid = true);
+
+/// PassesDomeGridCheck on the run's dome grid for a refitted model: true, with `model`'s guards
+/// set to this check's counts (its refusals kept), when it is finite and >= 0 everywhere.
+bool PassesWarmGridCheck(ChosenSkyModel& model, const ReconstructOptions& options);
 
 }  // namespace skydome
