@@ -27,6 +27,7 @@ struct RunArgs {
   std::optional<int> selection_folds;
   std::optional<int> fit_bags;
   std::optional<int> veil_refits;
+  std::optional<bool> select_bags;
   std::optional<double> min_covered_share;
   std::optional<int> sky_edge_ramp_px;
   std::optional<double> overlap_scale;
@@ -95,6 +96,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
   if (a.fit_bags) o.fit_bags = *a.fit_bags;
   if (a.veil_refits) o.veil_refits = *a.veil_refits;
+  if (a.select_bags) o.select_bags = *a.select_bags;
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
   if (a.sky_edge_ramp_px) o.sky_edge_ramp_px = *a.sky_edge_ramp_px;
   if (a.overlap_scale) o.overlap_scale = *a.overlap_scale;
@@ -193,6 +195,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--veil-refits", args->veil_refits,
                   "Where the fit takes the veiled images' samples (no reliable image): rounds of their "
                   "veil offsets and the model fitted again without them, 0..16 (0: fit then offset; accurate 3)");
+  cmd->add_option("--select-bags", args->select_bags,
+                  "The model selection scores Perez as the mean of --fit-bags fits on its training "
+                  "share, as the dome uses it (true/false; default false)");
   cmd->add_option("--selection-holdout", args->selection_holdout,
                   "Model selection holds back single samples (sample, default) or whole dome "
                   "cells (cell)");

@@ -107,6 +107,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.fit_bags = o.fit_bags;
   r.knobs.veil_refits = o.veil_refits;
+  r.knobs.select_bags = o.select_bags;
   r.knobs.selection_by_cell = o.selection_by_cell;
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;

@@ -231,6 +231,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"selection_folds", r.knobs.selection_folds},
                  {"fit_bags", r.knobs.fit_bags},
                  {"veil_refits", r.knobs.veil_refits},
+                 {"select_bags", r.knobs.select_bags},
                  {"selection_holdout", r.knobs.selection_by_cell ? "cell" : "sample"},
                  {"min_covered_share", Number(r.knobs.min_covered_share)},
                  {"fill_scale", r.knobs.fill_scale_to_observed ? "observed" : "none"},

@@ -166,6 +166,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.cross_validate = options.selection_folds > 1;
   selection_options.holdout_by_cell = options.selection_by_cell;
   selection_options.perez_bags = options.fit_bags;
+  selection_options.score_perez_bags = options.select_bags;
   try {
     const ModelSelectionResult selection = SelectSkyModel(
         sky, offer_perez ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);

@@ -186,6 +186,31 @@ struct SelectionSetup {
   Eigen::Vector3d floor_rgb;
 };
 
+// The chosen Perez sky's bags (ModelSelectionOptions::perez_bags): empty, with `why` said,
+// when a bag is too small or its fit not finite.
+std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_blue, const Eigen::Vector3d& sun,
+                                         const ModelSelectionOptions& o, std::string& why) {
+  const std::vector<std::vector<SkySample>> bags = DealEvenlyOverDome(reliable_blue, o.perez_bags);
+  std::vector<PerezFitResult> fits;
+  for (const std::vector<SkySample>& bag : bags) {
+    if (static_cast<int>(bag.size()) < o.min_perez_samples) {
+      why = "; not bagged: a bag of " + std::to_string(bag.size()) + " samples (need " +
+            std::to_string(o.min_perez_samples) + ")";
+      return {};
+    }
+    fits.push_back(FitPerezSky(bag, sun, o.perez));
+    if (!fits.back().Usable()) {
+      why = "; not bagged: a bag's fit is not finite";
+      return {};
+    }
+  }
+  const auto [fewest, most] = std::minmax_element(
+      bags.begin(), bags.end(), [](const auto& l, const auto& r) { return l.size() < r.size(); });
+  why = "; the model is the mean of " + std::to_string(fits.size()) + " Perez fits on disjoint even subsamples of " +
+        std::to_string(fewest->size()) + " to " + std::to_string(most->size()) + " samples";
+  return fits;
+}
+
 // Every candidate fitted on the split's training share and tallied on its held-back share.
 void ScoreSplit(const Split& scored, const Split& blue, const SelectionSetup& setup,
                 const ModelSelectionOptions& o, Candidates& out) {
@@ -211,8 +236,18 @@ void ScoreSplit(const Split& scored, const Split& blue, const SelectionSetup& se
     add_with_veil(m.Name(), 3, AsFunction(m, setup.sun));
   }
   if (!setup.perez) return;
-  const PerezFitResult fit = FitPerezSky(ReliableOnly(blue.train), setup.sun, o.perez);
-  add_with_veil("perez", o.perez.shared_shape ? 8 : 18, [&](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); });
+  const int perez_k = o.perez.shared_shape ? 8 : 18;
+  const std::vector<SkySample> perez_train = ReliableOnly(blue.train);
+  if (o.score_perez_bags && o.perez_bags > 1) {
+    std::string why;
+    const std::vector<PerezFitResult> bags = FitPerezBags(perez_train, setup.sun, o, why);
+    if (!bags.empty()) {
+      add_with_veil("perez", perez_k, [&](const Eigen::Vector3d& d) { return PerezBagRadiance(bags, d); });
+      return;
+    }
+  }
+  const PerezFitResult fit = FitPerezSky(perez_train, setup.sun, o.perez);
+  add_with_veil("perez", perez_k, [&](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); });
 }
 
 std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, const char* what) {
@@ -222,31 +257,6 @@ std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, co
     if (detail::IsUpperHemisphere(samples[i])) out.push_back(samples[i]);
   }
   return out;
-}
-
-// The chosen Perez sky's bags (ModelSelectionOptions::perez_bags): empty, with `why` said,
-// when a bag is too small or its fit not finite.
-std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_blue, const Eigen::Vector3d& sun,
-                                         const ModelSelectionOptions& o, std::string& why) {
-  const std::vector<std::vector<SkySample>> bags = DealEvenlyOverDome(reliable_blue, o.perez_bags);
-  std::vector<PerezFitResult> fits;
-  for (const std::vector<SkySample>& bag : bags) {
-    if (static_cast<int>(bag.size()) < o.min_perez_samples) {
-      why = "; not bagged: a bag of " + std::to_string(bag.size()) + " samples (need " +
-            std::to_string(o.min_perez_samples) + ")";
-      return {};
-    }
-    fits.push_back(FitPerezSky(bag, sun, o.perez));
-    if (!fits.back().Usable()) {
-      why = "; not bagged: a bag's fit is not finite";
-      return {};
-    }
-  }
-  const auto [fewest, most] = std::minmax_element(
-      bags.begin(), bags.end(), [](const auto& l, const auto& r) { return l.size() < r.size(); });
-  why = "; the model is the mean of " + std::to_string(fits.size()) + " Perez fits on disjoint even subsamples of " +
-        std::to_string(fewest->size()) + " to " + std::to_string(most->size()) + " samples";
-  return fits;
 }
 
 }  // namespace

@@ -95,6 +95,9 @@ struct ReconstructOptions {
   /// (RefitWithoutVeil, skydome/sky/veil_refit.hpp), so that the model does not keep their veil.
   /// 0 (fit-then-offset) .. 16. accurate kPresetVeilRefits, fast and balanced 0.
   int veil_refits = 0;
+  /// The model selection scores Perez as the mean of `fit_bags` fits dealt from its training
+  /// share, as the dome will use it (ModelSelectionOptions::score_perez_bags). Default false.
+  bool select_bags = false;
   /// Hold back whole dome cells rather than single samples (ModelSelectionOptions::holdout_by_cell).
   /// Default false in every preset.
   bool selection_by_cell = false;

@@ -219,6 +219,7 @@ struct KnobsReport {
   bool selection_by_cell = false;
   int fit_bags = 1;
   int veil_refits = 0;
+  bool select_bags = false;
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
   std::string fill_blend = "both";

@@ -52,6 +52,13 @@ struct ModelSelectionOptions {
   /// 1: no bags (the default). Bagging is skipped, and said in `reason`, when a bag would hold
   /// fewer than `min_perez_samples` samples or a bag's fit is not finite.
   int perez_bags = 1;
+  /// Score the Perez candidates (perez, perez+veil) as they will be used: the mean of
+  /// `perez_bags` fits dealt from the training share (DealEvenlyOverDome, as the chosen sky's
+  /// bags are), rather than one fit on it. Without it a bagged dome is chosen by a fit it does not
+  /// use, and a few tens of edge pixels flip CIE against Perez (docs/performance.md, "Bag-scored
+  /// selection, session 15"). The single fit is scored when `perez_bags` is 1 or a training
+  /// share's bags are unusable (too small, not finite). Default false.
+  bool score_perez_bags = false;
   bool try_cie = true;
   bool try_perez = true;
   bool try_perez_veil = true;
