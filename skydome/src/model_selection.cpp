@@ -191,13 +191,17 @@ struct SelectionSetup {
 std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_blue, const Eigen::Vector3d& sun,
                                          const ModelSelectionOptions& o, std::string& why) {
   const std::vector<std::vector<SkySample>> bags = DealEvenlyOverDome(reliable_blue, o.perez_bags);
-  std::vector<PerezFitResult> fits;
+  // Every bag's size checked before any is fitted: the deal leaves bags one sample apart per
+  // cell, so a last bag just under the minimum would otherwise cost the fits of all the others.
   for (const std::vector<SkySample>& bag : bags) {
     if (static_cast<int>(bag.size()) < o.min_perez_samples) {
       why = "; not bagged: a bag of " + std::to_string(bag.size()) + " samples (need " +
             std::to_string(o.min_perez_samples) + ")";
       return {};
     }
+  }
+  std::vector<PerezFitResult> fits;
+  for (const std::vector<SkySample>& bag : bags) {
     fits.push_back(FitPerezSky(bag, sun, o.perez));
     if (!fits.back().Usable()) {
       why = "; not bagged: a bag's fit is not finite";
