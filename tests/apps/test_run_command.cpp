@@ -511,6 +511,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["overlap_scale"].get<double>(), 0.05);  // balanced weighs the overlaps
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13
+  EXPECT_FALSE(r["knobs"]["select_bags"].get<bool>());  // session 15's bag-scored selection: off
   // A Perez sky is the mean of 4 bags, a CIE or uniform one has none. With the edge rays (session
   // 14) this segment's balanced masks are accurate's at the edges and it chooses CIE 12, as
   // accurate does (without them: Perez).
