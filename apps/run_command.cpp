@@ -28,6 +28,7 @@ struct RunArgs {
   std::optional<int> fit_bags;
   std::optional<int> veil_refits;
   std::string veil_refit_fit;
+  std::optional<bool> select_bags;
   std::optional<double> min_covered_share;
   std::optional<int> sky_edge_ramp_px;
   std::optional<double> overlap_scale;
@@ -102,6 +103,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
     }
     o.veil_refit_warm = a.veil_refit_fit == "warm";
   }
+  if (a.select_bags) o.select_bags = *a.select_bags;
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
   if (a.sky_edge_ramp_px) o.sky_edge_ramp_px = *a.sky_edge_ramp_px;
   if (a.overlap_scale) o.overlap_scale = *a.overlap_scale;
@@ -203,6 +205,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--veil-refit-fit", args->veil_refit_fit,
                   "The veil rounds after the first refit the chosen Perez sky from its own parameters "
                   "(warm, balanced) or redo the whole model choice (full, accurate)");
+  cmd->add_option("--select-bags", args->select_bags,
+                  "The model selection scores Perez as the mean of --fit-bags fits on its training "
+                  "share, as the dome uses it (true/false; default false)");
   cmd->add_option("--selection-holdout", args->selection_holdout,
                   "Model selection holds back single samples (sample, default) or whole dome "
                   "cells (cell)");

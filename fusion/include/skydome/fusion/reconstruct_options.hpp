@@ -102,6 +102,9 @@ struct ReconstructOptions {
   /// other than Perez, or a warm fit that fails its checks, takes the full choice. balanced
   /// true; accurate false (the full rounds); docs/performance.md, "Cheap veil rounds".
   bool veil_refit_warm = false;
+  /// The model selection scores Perez as the mean of `fit_bags` fits dealt from its training
+  /// share, as the dome will use it (ModelSelectionOptions::score_perez_bags). Default false.
+  bool select_bags = false;
   /// Hold back whole dome cells rather than single samples (ModelSelectionOptions::holdout_by_cell).
   /// Default false in every preset.
   bool selection_by_cell = false;

@@ -220,6 +220,7 @@ struct KnobsReport {
   int fit_bags = 1;
   int veil_refits = 0;
   bool veil_refit_warm = false;
+  bool select_bags = false;
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
   std::string fill_blend = "both";
