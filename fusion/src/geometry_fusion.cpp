@@ -215,7 +215,10 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       return false;
     }
     // Warm like a sunlit wall: the sky is blue or grey.
-    if (!(Warmth(c) <= (pale_ratio_ok ? options.open_sky_pale_max_warmth : options.open_sky_max_warmth))) return false;
+    // Deep inside the open sky the bar is relaxed, never tightened.
+    const double warmth_bar = pale_ratio_ok ? std::max(options.open_sky_max_warmth, options.open_sky_pale_max_warmth)
+                                            : options.open_sky_max_warmth;
+    if (!(Warmth(c) <= warmth_bar)) return false;
     // Strongly coloured and not blue (the sky's own strong colour): a thing, not sky.
     if (Chroma(c) > options.open_sky_max_chroma && !(c[2] >= c[0] && c[2] >= c[1])) return false;
     // Far below the sky every other image sees: a wall, whatever this image's open sky says.

@@ -228,6 +228,7 @@ TEST(GeometryFusion, OpenSkyOverturnsNoWarmPixel) {
     options.open_sky_min_relative_brightness = 0.0;
     options.open_sky_max_ratio = 1.0;  // the warmth rule alone
     options.open_sky_max_warmth = 0.125;
+    options.open_sky_pale_ratio_failures = false;  // the open sky's own bar (the deep one: test_geometry_fusion_warm_cloud.cpp)
     const SkyMask fused = FuseSkyMask(row.colour, row.geometry, nullptr, &row.radiance, options);
     const auto sky = static_cast<std::uint8_t>(reason == R::kBloom ? L::kSkyNotMeasured : L::kCloud);
     EXPECT_EQ(fused.labels[0], sky);

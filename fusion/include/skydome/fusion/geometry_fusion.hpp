@@ -48,7 +48,7 @@ struct FusionOptions {
   /// fills the open sky. 0: every depth. In [0, 1024]. Default 10 (docs/geometry_masks.md,
   /// "Switches on 48 development segments").
   int open_sky_pale_min_depth_px = 10;
-  /// ... and there the warmth bar is this instead of open_sky_max_warmth, for a dark or a pale
+  /// ... and there the warmth bar is this where it is above open_sky_max_warmth, for a dark or a pale
   /// failure alike: sunlit cloud under the sun of the development seeds reaches 0.15-0.20
   /// (cloudy 104, 105 and 108: 0.41 M of the 0.42 M open-sky pixels the colour failed in that
   /// band over the 48 dev segments, both sources, are cloud); the lit walls the discs missed
