@@ -9,6 +9,7 @@
 #include <functional>
 #include <random>
 
+#include "selection_test_scores.hpp"
 #include "skydome/core/error.hpp"
 
 namespace skydome {
@@ -77,11 +78,7 @@ std::vector<SkySample> Observe(const Sky& sky, int n, double noise, std::uint64_
   return out;
 }
 
-const CandidateScore& ScoreOf(const ModelSelectionResult& r, const std::string& name) {
-  for (const CandidateScore& s : r.scores)
-    if (s.name == name) return s;
-  throw std::runtime_error("no candidate " + name);
-}
+using test::ScoreOf;
 
 TEST(ModelSelection, OvercastWithoutBlueSkyGetsAScaleModelAndSaysWhy) {
   const auto sky = Observe(CieType1({2.0, 2.0, 2.1}), 1500, 0.03, 1);

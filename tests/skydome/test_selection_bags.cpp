@@ -9,6 +9,8 @@
 #include <functional>
 #include <random>
 
+#include "selection_test_scores.hpp"
+
 #include "skydome/sky/model_selection.hpp"
 
 namespace skydome {
@@ -64,11 +66,7 @@ std::vector<SkySample> Observe(const Sky& sky, int n, double noise, std::uint64_
   return out;
 }
 
-const CandidateScore& ScoreOf(const ModelSelectionResult& r, const std::string& name) {
-  for (const CandidateScore& s : r.scores)
-    if (s.name == name) return s;
-  throw std::runtime_error("no candidate " + name);
-}
+using test::ScoreOf;
 
 ModelSelectionOptions Bagged(bool score_bags, int bags = 4) {
   ModelSelectionOptions o;
