@@ -149,7 +149,10 @@ struct PixelHits {
   GeometryClass nearest_class = GeometryClass::kUnknown;
 
   // Pixels cast again by the edge rays hold more sub-rays than the others.
-  float SkyCoverage() const { return static_cast<float>(miss) / static_cast<float>(miss + solid + vegetation); }
+  float SkyCoverage() const {
+    const int rays = miss + solid + vegetation;
+    return rays > 0 ? static_cast<float>(miss) / static_cast<float>(rays) : 0.0f;  // no ray: no sky seen
+  }
 };
 
 /// The trust rules for a miss along `d` (unit, world) from `c` (docs/geometry_masks.md).
