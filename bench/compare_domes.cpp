@@ -1,14 +1,16 @@
 // Two results of one synthetic segment compared over the directions they observe
 // (docs/geometry_masks.md, "The cloudy dome"):
 //   bench_compare_domes SEGMENT_DIR RESULT_A RESULT_B [--dome dome.exr|dome_uncorrected.exr|dome_model.exr]
-//       [--map PNG]
+//       [--map PNG] [--json]
 // The relative RMSE (docs/evaluation.md) of each result's dome over the directions both observe,
 // and of each over those only it observes, by elevation band, with the signed error
 // sum w (D - T) / sum w T there. `skydome eval`'s observed RMSE is over a set that grows with the
 // mask, so two results' figures do not compare like for like; these do. --map writes the dome
 // grid's upper half (north in the middle, the zenith at the top) with B's signed relative error where only B
 // observes (red: too bright, blue: too dark, full at +-20 %), A's where only A does (the same
-// colours, dimmed), grey where both do, black where neither. Not a benchmark: a tool.
+// colours, dimmed), grey where both do, black where neither. --json prints one object instead of the
+// bands: each result's RMSE over the directions both observe, and over its own observed set, with
+// their solid angles (scripts/measure-mask-table's like-for-like columns). Not a benchmark: a tool.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -97,6 +99,28 @@ void WriteMap(const std::string& path, const Result& a, const Result& b, const D
   if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write");
 }
 
+// Each result's RMSE (a fraction; null where the set is empty) with the set's solid angle, over the
+// directions both observe, over its own observed set, and over those only B observes: there A's
+// dome is its model's fill and B's a measurement, so B's gain from its larger mask shows.
+void PrintJson(const Result& a, const Result& b, const Dome& t, const std::vector<double>& w,
+               const std::vector<std::uint8_t>& both, const std::vector<std::uint8_t>& only_b) {
+  const auto rmse = [&](const Dome& d, const std::vector<std::uint8_t>& keep) {
+    std::vector<double> ws(w.size(), 0.0);
+    for (std::size_t i = 0; i < w.size(); ++i) ws[i] = keep[i] ? w[i] : 0.0;
+    return ComputeRelativeRmse(d, t, ws);
+  };
+  const auto field = [](const char* name, const std::optional<RelativeRmse>& r) {
+    if (!r) return std::string("\"") + name + "\": null, \"" + name + "_sr\": 0";
+    char text[160];
+    std::snprintf(text, sizeof text, "\"%s\": %.6g, \"%s_sr\": %.6g", name, r->joint, name, r->solid_angle_sr);
+    return std::string(text);
+  };
+  std::printf("{%s, %s, %s, %s, %s, %s}\n", field("a_over_both", rmse(a.dome, both)).c_str(),
+              field("b_over_both", rmse(b.dome, both)).c_str(), field("a_over_own", rmse(a.dome, a.observed)).c_str(),
+              field("b_over_own", rmse(b.dome, b.observed)).c_str(), field("a_over_b_only", rmse(a.dome, only_b)).c_str(),
+              field("b_over_b_only", rmse(b.dome, only_b)).c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,10 +130,16 @@ int main(int argc, char** argv) {
   }
   const fs::path segment = argv[1], a_dir = argv[2], b_dir = argv[3];
   std::string dome_file = "dome.exr", map;
-  for (int k = 4; k + 1 < argc; k += 2) {
+  bool json = false;
+  for (int k = 4; k < argc; ++k) {
     const std::string arg = argv[k];
-    if (arg == "--dome") dome_file = argv[k + 1];
-    else if (arg == "--map") map = argv[k + 1];
+    if (arg == "--json") json = true;
+    else if (arg == "--dome" && k + 1 < argc) dome_file = argv[++k];
+    else if (arg == "--map" && k + 1 < argc) map = argv[++k];
+    else {
+      std::fprintf(stderr, "bench_compare_domes: unknown or incomplete argument %s\n", arg.c_str());
+      return 2;
+    }
   }
   try {
     EvaluationOptions options;
@@ -125,6 +155,10 @@ int main(int argc, char** argv) {
       both[i] = a.observed[i] && b.observed[i];
       only_a[i] = a.observed[i] && !b.observed[i];
       only_b[i] = !a.observed[i] && b.observed[i];
+    }
+    if (json) {
+      PrintJson(a, b, truth, w, both, only_b);
+      return 0;
     }
     std::printf("%s: A %s, B %s (%s)\n", segment.c_str(), a_dir.c_str(), b_dir.c_str(), dome_file.c_str());
     const double bands[] = {0, 5, 15, 30, 60, 91};
