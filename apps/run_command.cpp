@@ -32,6 +32,7 @@ struct RunArgs {
   std::optional<double> min_covered_share;
   std::optional<int> sky_edge_ramp_px;
   std::optional<double> overlap_scale;
+  std::optional<double> min_blue_share;
   std::string fill_scale;
   std::string fill_blend;
   std::string selection_holdout;
@@ -54,6 +55,7 @@ struct RunArgs {
   std::optional<int> pale_cloud_depth_px;
   std::optional<double> pale_cloud_max_warmth;
   bool no_growth_pale = false;
+  bool no_uncorrected_yield = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -107,6 +109,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.min_covered_share) o.min_covered_share = *a.min_covered_share;
   if (a.sky_edge_ramp_px) o.sky_edge_ramp_px = *a.sky_edge_ramp_px;
   if (a.overlap_scale) o.overlap_scale = *a.overlap_scale;
+  if (a.min_blue_share) o.min_blue_share = *a.min_blue_share;
   if (!a.fill_scale.empty()) {
     if (a.fill_scale != "observed" && a.fill_scale != "none") {
       throw InputError("--fill-scale '" + a.fill_scale + "' is not one of: observed, none");
@@ -139,6 +142,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
   if (a.pale_cloud_max_warmth) o.pale_cloud_max_warmth = *a.pale_cloud_max_warmth;
   if (a.no_growth_pale) o.growth_pale = false;
+  if (a.no_uncorrected_yield) o.uncorrected_images_yield = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -218,9 +222,15 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--sky-edge-ramp", args->sky_edge_ramp_px,
                   "The sky pixels' weight in the dome ramps up over this many pixels from the edge "
                   "of each image's sky (d / (N + 1) at distance d <= N), full beyond; 0..16, 0 = off");
+  cmd->add_option("--min-blue-share", args->min_blue_share,
+                  "Perez is offered only where blue sky is at least this share of the sky pixels (else the sky is taken as "
+                  "overcast); 0..1 (default 0.1)");
   cmd->add_option("--overlap-scale", args->overlap_scale,
                   "Where images overlap and disagree, an image this much (relative) further from the "
                   "sky model than the nearest one counts half; 0..1, 0 = the plain weighted mean");
+  cmd->add_flag("--no-uncorrected-yield", args->no_uncorrected_yield,
+                "An affected image whose veil could not be estimated (too little blue sky of its own) adds its sky to "
+                "the dome like any other (default: only where no reliable or corrected image sees the sky)");
   cmd->add_option("--fill-scale", args->fill_scale,
                   "The model that fills the dome's holes: scaled per channel to the observed sky's "
                   "mean (observed) or as fitted (none)");

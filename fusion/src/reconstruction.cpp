@@ -115,6 +115,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.fill_blend = ToString(o.fill_blend);
   r.knobs.sky_edge_ramp_px = o.sky_edge_ramp_px;
   r.knobs.overlap_scale = o.overlap_scale;
+  r.knobs.uncorrected_images_yield = o.uncorrected_images_yield;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -548,9 +549,13 @@ class Pipeline {
                                                      one_.images[affected[k]], model_.radiance);
       });
       for (std::size_t k = begin; k < end; ++k) {  // image order, whatever the batching
-        corrected_total_->Merge(*veils[k].corrected);
         corrected_seams_->AddImage(*veils[k].corrected);
-        if (settings_.keep_image_accumulators) corrected_parts_.push_back(std::move(*veils[k].corrected));
+        if (o_.uncorrected_images_yield && !veils[k].veil.applied) {
+          YieldingImage(std::move(*veils[k].corrected));
+        } else {
+          corrected_total_->Merge(*veils[k].corrected);
+          if (settings_.keep_image_accumulators) corrected_parts_.push_back(std::move(*veils[k].corrected));
+        }
         veils[k].corrected.reset();
         one_.images[affected[k]].radiance.reset();
       }
@@ -564,6 +569,14 @@ class Pipeline {
     }
     stage.Done(std::to_string(applied) + " of " + std::to_string(affected.size()) +
                " affected images corrected");
+  }
+
+  // An affected image whose veil could not be estimated (no blue sky of its own: all cloud, or
+  // under a deck) carries an unknown additive veil: it fills only the dome pixels that no reliable
+  // or corrected image sees (uncorrected_images_yield; docs/dome_aggregation.md).
+  void YieldingImage(DomeAccumulator image) {
+    if (yielding_total_) yielding_total_->Merge(image);
+    else yielding_total_.emplace(std::move(image));
   }
 
   // False, with a warning, when the images' own accumulators for --overlap-scale would take more
@@ -600,6 +613,8 @@ class Pipeline {
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);
     if (settings_.keep_image_accumulators) MergeNearModel(model_on_dome);
+    if (yielding_total_) corrected_total_->MergeWhereUnseen(*yielding_total_);
+    yielding_total_.reset();
     std::vector<AggregatedDome> domes =
         FillHolesFromModel({&*one_.raw_total, &*corrected_total_}, model_on_dome, filling);
     AggregatedDome& uncorrected = domes[0];
@@ -677,6 +692,7 @@ class Pipeline {
   long long clipped_open_sky_pixels_ = 0;
   std::optional<DomeAccumulator> corrected_total_;
   std::vector<DomeAccumulator> corrected_parts_;  ///< with --overlap-scale: the affected images', corrected
+  std::optional<DomeAccumulator> yielding_total_;  ///< affected images left uncorrected (YieldingImage)
   std::optional<DomeSeamAccumulator> corrected_seams_;
 };
 

@@ -239,6 +239,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"fill_blend", r.knobs.fill_blend},
                  {"sky_edge_ramp", r.knobs.sky_edge_ramp_px},
                  {"overlap_scale", Number(r.knobs.overlap_scale)},
+                 {"uncorrected_images_yield", r.knobs.uncorrected_images_yield},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},
                  {"cast_below_horizon", r.knobs.cast_below_horizon},

@@ -1,7 +1,9 @@
 // DomeAccumulator: the bilinear splat of sky samples into the dome grid (paper section 3.1).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "skydome/core/error.hpp"
 #include "skydome/sky/dome_aggregation.hpp"
@@ -79,6 +81,27 @@ void DomeAccumulator::Merge(const DomeAccumulator& other) {
   }
   for (std::size_t i = 0; i < weight_.size(); ++i) weight_[i] += other.weight_[i];
   for (std::size_t i = 0; i < weighted_rgb_.size(); ++i) weighted_rgb_[i] += other.weighted_rgb_[i];
+  sample_count_ += other.sample_count_;
+}
+
+void DomeAccumulator::MergeWhereUnseen(const DomeAccumulator& other) {
+  if (other.grid_.width_px != grid_.width_px || other.grid_.height_px != grid_.height_px) {
+    throw InputError("DomeAccumulator::MergeWhereUnseen: grid " + std::to_string(other.grid_.width_px) + " x " +
+                     std::to_string(other.grid_.height_px) + " differs from " + std::to_string(grid_.width_px) +
+                     " x " + std::to_string(grid_.height_px));
+  }
+  const std::size_t w = static_cast<std::size_t>(grid_.width_px);
+  std::vector<std::uint8_t> seen(weight_.size(), 0);
+  for (std::size_t i = 0; i < weight_.size(); ++i) {
+    const std::size_t x = i % w, row = i - x;
+    const bool edge = x == 0 || x + 1 == w;
+    seen[i] = (edge ? weight_[row] + weight_[row + w - 1] : weight_[i]) > 0.0;
+  }
+  for (std::size_t i = 0; i < weight_.size(); ++i) {
+    if (seen[i]) continue;
+    weight_[i] += other.weight_[i];
+    for (int c = 0; c < 3; ++c) weighted_rgb_[3 * i + c] += other.weighted_rgb_[3 * i + c];
+  }
   sample_count_ += other.sample_count_;
 }
 

@@ -244,6 +244,11 @@ struct ReconstructOptions {
   /// relative departure beyond the nearest image's at which an image's weight is halved. 0 (off:
   /// the plain weighted mean) .. 1. balanced and accurate kPresetOverlapScale (fast 0).
   double overlap_scale = 0.0;
+  /// An affected image whose veil could not be estimated (fewer than the veil's minimum of blue-sky
+  /// samples of its own) adds its sky only to the dome pixels that no reliable or corrected image
+  /// sees (DomeAccumulator::MergeWhereUnseen): its unknown veil does not lift a measured sky. true
+  /// in every preset (`--no-uncorrected-yield`); docs/dome_aggregation.md, "Uncorrected images yield".
+  bool uncorrected_images_yield = true;
   /// Hole filling: width of the blend at the edge of the observed sky, deg. Default 5.
   double blend_width_deg = 5.0;
   /// Hole filling: the model scaled per channel to the observed sky's mean before it fills the

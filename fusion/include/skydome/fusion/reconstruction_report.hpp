@@ -226,6 +226,7 @@ struct KnobsReport {
   std::string fill_blend = "both";
   int sky_edge_ramp_px = 0;
   double overlap_scale = 0;
+  bool uncorrected_images_yield = true;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

@@ -34,6 +34,12 @@ class DomeAccumulator {
   /// Adds `other`'s sums to this one's. Throws InputError if the grids differ.
   void Merge(const DomeAccumulator& other);
 
+  /// Adds `other`'s sums only at the pixels where this one's summed weight is 0 (the two edge
+  /// columns, one meridian, taken together): `other` holds a lower-priority source, an affected
+  /// image whose veil could not be estimated, that only fills what the trusted images do not see.
+  /// Throws InputError if the grids differ.
+  void MergeWhereUnseen(const DomeAccumulator& other);
+
   /// One accumulator per image merged so that, where several images see a pixel and disagree,
   /// those further from the model than the nearest one count less: image i's mean M_i at the
   /// pixel gets the factor 1 / (1 + ((r_i - r_min) / scale)^2) on its weight, r_i = |sum(M_i) /
