@@ -56,6 +56,7 @@ struct RunArgs {
   std::optional<double> pale_cloud_max_warmth;
   bool no_growth_pale = false;
   bool no_uncorrected_yield = false;
+  bool no_clear_without_perez = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -143,6 +144,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.pale_cloud_max_warmth) o.pale_cloud_max_warmth = *a.pale_cloud_max_warmth;
   if (a.no_growth_pale) o.growth_pale = false;
   if (a.no_uncorrected_yield) o.uncorrected_images_yield = false;
+  if (a.no_clear_without_perez) o.clear_without_perez = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -225,6 +227,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--min-blue-share", args->min_blue_share,
                   "Perez is offered only where blue sky is at least this share of the sky pixels (else the sky is taken as "
                   "overcast); 0..1 (default 0.1)");
+  cmd->add_flag("--no-clear-without-perez", args->no_clear_without_perez,
+                "Where Perez is not offered (too few blue-sky samples or cells), score the scale models on all sky as "
+                "under a deck (default: on the blue sky, with their veil twins, when it passes --min-blue-share)");
   cmd->add_option("--overlap-scale", args->overlap_scale,
                   "Where images overlap and disagree, an image this much (relative) further from the "
                   "sky model than the nearest one counts half; 0..1, 0 = the plain weighted mean");

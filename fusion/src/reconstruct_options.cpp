@@ -169,6 +169,10 @@ void ReconstructOptions::Check() const {
   if (!std::isfinite(min_blue_share) || min_blue_share < 0 || min_blue_share > 1) {
     throw InputError("min_blue_share must be in [0, 1]");
   }
+  if (!std::isfinite(clear_without_perez_min_blue_share) || clear_without_perez_min_blue_share < 0 ||
+      clear_without_perez_min_blue_share > 1) {
+    throw InputError("clear_without_perez_min_blue_share must be in [0, 1]");
+  }
   if (!std::isfinite(min_covered_share) || min_covered_share < 0 || min_covered_share > 1) {
     throw InputError("min_covered_share must be in [0, 1]");
   }

@@ -116,6 +116,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.sky_edge_ramp_px = o.sky_edge_ramp_px;
   r.knobs.overlap_scale = o.overlap_scale;
   r.knobs.uncorrected_images_yield = o.uncorrected_images_yield;
+  r.knobs.clear_without_perez = o.clear_without_perez;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 

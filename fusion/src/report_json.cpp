@@ -240,6 +240,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"sky_edge_ramp", r.knobs.sky_edge_ramp_px},
                  {"overlap_scale", Number(r.knobs.overlap_scale)},
                  {"uncorrected_images_yield", r.knobs.uncorrected_images_yield},
+                 {"clear_without_perez", r.knobs.clear_without_perez},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},
                  {"cast_below_horizon", r.knobs.cast_below_horizon},

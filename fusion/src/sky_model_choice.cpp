@@ -172,15 +172,20 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.perez_bags = options.fit_bags;
   selection_options.score_perez_bags = options.select_bags;
   try {
+    // Without Perez, the scale models are scored on the blue sky (ModelSelectionOptions::
+    // min_clear_scale_samples) where it is most of the sky: there it stands for the sky, and all
+    // sky would hold the veiled images' glare; under broken cloud the clouds are the sky the model fills.
+    const bool clear = offer_perez || (options.clear_without_perez &&
+                                       report.blue_share >= options.clear_without_perez_min_blue_share);
     const ModelSelectionResult selection = SelectSkyModel(
-        sky, offer_perez ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);
+        sky, clear ? blue : std::vector<SkySample>{}, in.sun_dir_enu, selection_options);
     std::optional<ChosenSkyModel> chosen;
     if (selection.perez && selection.perez->Usable()) {
       chosen = PerezModel(*selection.perez, selection.perez_bags, report);
     } else if (selection.scale && ScaleIsUsable(*selection.scale)) {
       ModelReport scaled = report;
       scaled.fit_samples = selection.scale->sample_count;
-      scaled.fit_cells = DistinctCells(in.sky_fit_samples);
+      scaled.fit_cells = DistinctCells(selection.scored_on == "blue sky" ? blue : in.sky_fit_samples);
       chosen = SelectedScaleModel(selection.model, *selection.scale, in.sun_dir_enu, std::move(scaled));
     } else {
       why << "the selected model " << selection.chosen << " is not usable; ";

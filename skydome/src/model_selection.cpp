@@ -182,6 +182,7 @@ struct Candidates {
 struct SelectionSetup {
   Eigen::Vector3d sun;
   bool perez = false;  ///< clear enough: Perez is a candidate, scored on blue sky
+  bool clear = false;  ///< scored on blue sky (with Perez or, too few samples for it, without)
   std::vector<std::uint32_t> affected;  ///< veil candidates when not empty
   Eigen::Vector3d floor_rgb;
 };
@@ -276,6 +277,7 @@ void ModelSelectionOptions::Check() const {
   if (perez_bags < 1) throw InputError("ModelSelectionOptions.perez_bags must be >= 1");
   if (holdout_every < 2) throw InputError("ModelSelectionOptions.holdout_every must be >= 2");
   if (min_perez_samples < 6) throw InputError("ModelSelectionOptions.min_perez_samples must be >= 6");
+  if (min_clear_scale_samples < 0) throw InputError("ModelSelectionOptions.min_clear_scale_samples must be >= 0");
   if (!(min_blue_share >= 0 && min_blue_share <= 1))
     throw InputError("ModelSelectionOptions.min_blue_share must be in [0, 1]");
   if (!(residual_cap > 0) || !std::isfinite(residual_cap))
@@ -299,16 +301,18 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
   setup.sun = sun_dir_enu.normalized();
   const std::size_t blue_reliable = ReliableOnly(blue).size();
   const double training_share = 1.0 - 1.0 / options.holdout_every;
-  setup.perez = options.try_perez && blue_reliable * training_share >= options.min_perez_samples &&
-                blue.size() >= options.min_blue_share * sky.size();
-  const std::vector<SkySample>& scored_set = setup.perez ? blue : sky;
-  result.scored_on = setup.perez ? "blue sky" : "all sky";
+  const bool blue_share_ok = !blue.empty() && blue.size() >= options.min_blue_share * sky.size();
+  setup.perez = options.try_perez && blue_reliable * training_share >= options.min_perez_samples && blue_share_ok;
+  setup.clear = setup.perez || (blue_share_ok && options.min_clear_scale_samples > 0 &&
+                                blue_reliable * training_share >= options.min_clear_scale_samples);
+  const std::vector<SkySample>& scored_set = setup.clear ? blue : sky;
+  result.scored_on = setup.clear ? "blue sky" : "all sky";
   if (!setup.perez) {
     result.reason = "no Perez fit: " + std::to_string(blue_reliable) + " reliable blue-sky samples, blue share " +
                     std::to_string(sky.empty() ? 0.0 : double(blue.size()) / double(sky.size())) +
-                    " (overcast or too little blue sky); ";
+                    (setup.clear ? " (the scale models on the blue sky); " : " (overcast or too little blue sky); ");
   }
-  if (setup.perez && options.try_perez_veil) setup.affected = AffectedSources(blue);
+  if (setup.clear && options.try_perez_veil) setup.affected = AffectedSources(blue);
   setup.floor_rgb = ResidualFloor(scored_set);
 
   // Held back by dome cell where the cells allow it, else by sample; every fold once when
@@ -322,7 +326,7 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
     int used = 0;
     for (int fold = 0; fold < folds; ++fold) {
       const Split scored = SplitSamples(scored_set, options, by_cell, fold);
-      const Split blue_split = setup.perez ? scored : SplitSamples(blue, options, by_cell, fold);
+      const Split blue_split = setup.clear ? scored : SplitSamples(blue, options, by_cell, fold);
       if (!usable(scored, blue_split)) continue;
       ScoreSplit(scored, blue_split, setup, options, candidates);
       ++used;

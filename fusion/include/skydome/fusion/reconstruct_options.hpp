@@ -225,6 +225,13 @@ struct ReconstructOptions {
   /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
   /// as overcast). Default 0.1.
   double min_blue_share = 0.1;
+  /// Where Perez is not offered (too few samples or cells) and blue sky is at least
+  /// clear_without_perez_min_blue_share of the sky pixels, the scale models (uniform, CIE) are
+  /// still scored on the blue sky with their veil twins, not on all sky as under a deck
+  /// (ModelSelectionOptions::min_clear_scale_samples). true in every preset
+  /// (`--no-clear-without-perez`); docs/model_selection.md, "A clear sky too small for Perez".
+  bool clear_without_perez = true;
+  double clear_without_perez_min_blue_share = 0.5;
   /// The veil offset of an affected image is estimated and applied only with at least this many
   /// blue-sky samples in it (the mean of a few pixels is noise). Default 50.
   int min_veil_samples = 50;

@@ -227,6 +227,7 @@ struct KnobsReport {
   int sky_edge_ramp_px = 0;
   double overlap_scale = 0;
   bool uncorrected_images_yield = true;
+  bool clear_without_perez = true;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

@@ -40,6 +40,13 @@ struct ModelSelectionOptions {
   /// models compete. Defaults 60 and 0.05.
   int min_perez_samples = 60;
   double min_blue_share = 0.05;
+  /// Where the blue sky passes the share but Perez is not a candidate (too few samples, or
+  /// `try_perez` false), the scale models are still scored on the blue sky, with their veil twins,
+  /// when its reliable training share holds at least this many samples: a scale needs far fewer
+  /// samples than Perez's shape, and a clear sky scored on all sky (its veiled images and clouds
+  /// included) is chosen as if it were overcast. 0: never (the sky is then scored as overcast, the
+  /// rule before session 15). Default 30.
+  int min_clear_scale_samples = 30;
   /// A relative residual is winsorised at this value before squaring, so a cloud among blue-sky
   /// samples counts as a bounded miss for every candidate alike. Default 0.5.
   double residual_cap = 0.5;
@@ -76,8 +83,8 @@ struct CandidateScore {
 };
 
 struct ModelSelectionResult {
-  /// The chosen sky, refitted on all the samples of its kind (scale models: every sky sample of
-  /// the reliable sources; Perez: the reliable blue-sky samples).
+  /// The chosen sky, refitted on all the samples of its kind (scale models: the reliable samples
+  /// of the set scored, `scored_on`; Perez: the reliable blue-sky samples).
   SkyModel model;
   std::string chosen;  ///< name of the chosen candidate
   /// Why: the scores, or why Perez was not tried (overcast, too few samples).
