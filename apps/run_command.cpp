@@ -49,6 +49,7 @@ struct RunArgs {
   bool no_growth_dim = false;
   bool no_margin_colour_sky = false;
   bool no_colour_sky_segment_share = false;
+  std::optional<double> overcast_sky_max_spread;
   bool no_few_reliable_stand_in = false;
   bool pale_cloud = false;
   bool no_pale_cloud = false;
@@ -137,6 +138,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_dim) o.unknown_growth_dim = false;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
+  if (a.overcast_sky_max_spread) o.colour_sky_max_spread = *a.overcast_sky_max_spread;
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.no_pale_cloud) o.pale_cloud = false;
@@ -292,6 +294,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");
+  cmd->add_option("--overcast-sky-max-spread", args->overcast_sky_max_spread,
+                  "Fused masks, overcast regime: where the geometry lets the colour decide, its sky is not sky where the "
+                  "3x3 spread (max - min) / max of the brightest channel among its sky is above this; 0..1, 0 = off (default 0.15)");
   cmd->add_flag("--no-colour-sky-segment-share", args->no_colour_sky_segment_share,
                 "Fused masks, overcast regime: keep the colour's sky where the geometry lets the colour decide "
                 "(unknown, foliage, margin) however far below the segment's sky (default: below "

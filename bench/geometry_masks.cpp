@@ -284,6 +284,8 @@ int main(int argc, char** argv) {
       lo.close_lidar_holes = true;
     } else if (arg == "--no-colour-sky-segment-share") {
       fo.colour_sky_min_segment_share = false;
+    } else if (arg == "--colour-sky-max-spread") {
+      fo.colour_sky_max_spread = std::stod(next());
     } else if (arg == "--overcast") {
       overcast = true;
     } else if (arg == "--per-image") {

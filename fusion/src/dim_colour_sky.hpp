@@ -17,9 +17,11 @@ namespace skydome::fusion_internal {
 
 /// `colour` with its sky set to not sky (reason kDark) where the geometry is unknown, foliage or
 /// margin and the brightest radiance channel (not white-balanced, as the segment's sky) is below
-/// `options.open_sky_min_segment_share` x `options.segment_sky_brightness`; unchanged where that
-/// brightness is NaN (no first pass: the clear regime). `refused`: how many pixels it set.
+/// `options.open_sky_min_segment_share` x `options.segment_sky_brightness`, or (with
+/// `options.colour_sky_max_spread` > 0) its 3x3 spread among the colour's sky is above that;
+/// unchanged where that brightness is NaN (no first pass: the clear regime). `refused`: how many
+/// pixels it set; `textured`: of them, by the spread.
 SkyMask RefuseDimColourSky(const SkyMask& colour, const GeometryLabels& geometry, const LinearImage& radiance,
-                           const FusionOptions& options, std::size_t* refused);
+                           const FusionOptions& options, std::size_t* refused, std::size_t* textured = nullptr);
 
 }  // namespace skydome::fusion_internal

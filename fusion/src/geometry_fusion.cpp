@@ -192,7 +192,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
   std::optional<SkyMask> refused_dim;
   if (options.colour_sky_min_segment_share && radiance != nullptr && !std::isnan(options.segment_sky_brightness)) {
     refused_dim = fusion_internal::RefuseDimColourSky(colour_in, geometry, *radiance, options,
-                                                      &local.colour_sky_below_segment);
+                                                      &local.colour_sky_below_segment, &local.colour_sky_textured);
   }
   const SkyMask& colour = refused_dim ? *refused_dim : colour_in;
   const bool city_only = geometry.open_sky_city_only && options.city_only.on && radiance != nullptr;

@@ -173,6 +173,9 @@ void ReconstructOptions::Check() const {
       clear_without_perez_min_blue_share > 1) {
     throw InputError("clear_without_perez_min_blue_share must be in [0, 1]");
   }
+  if (!std::isfinite(colour_sky_max_spread) || colour_sky_max_spread < 0 || colour_sky_max_spread > 1) {
+    throw InputError("--overcast-sky-max-spread must be in [0, 1] (0: off), not " + std::to_string(colour_sky_max_spread));
+  }
   if (!std::isfinite(min_covered_share) || min_covered_share < 0 || min_covered_share > 1) {
     throw InputError("min_covered_share must be in [0, 1]");
   }

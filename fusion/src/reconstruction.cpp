@@ -92,6 +92,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
   r.knobs.colour_sky_segment_share = o.colour_sky_segment_share;
+  r.knobs.colour_sky_max_spread = o.colour_sky_max_spread;
   r.knobs.few_reliable_stand_in = o.stand_in_few_reliable;
   r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.pale_cloud_depth_px = o.pale_cloud_depth_px;
@@ -224,6 +225,7 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
     settings_.mask.fusion.colour_sky_min_segment_share = o_.colour_sky_segment_share;
+    settings_.mask.fusion.colour_sky_max_spread = o_.colour_sky_max_spread;
     settings_.mask.fusion.open_sky_pale_ratio_failures = o_.pale_cloud;
     settings_.mask.fusion.open_sky_pale_min_depth_px = o_.pale_cloud_depth_px;
     settings_.mask.fusion.open_sky_pale_max_warmth = o_.pale_cloud_max_warmth;

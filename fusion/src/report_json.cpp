@@ -251,6 +251,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unknown_growth_dim", r.knobs.unknown_growth_dim},
                  {"margin_colour_sky", r.knobs.margin_colour_sky},
                  {"colour_sky_segment_share", r.knobs.colour_sky_segment_share},
+                 {"colour_sky_max_spread", Number(r.knobs.colour_sky_max_spread)},
                  {"few_reliable_stand_in", r.knobs.few_reliable_stand_in},
                  {"pale_cloud", r.knobs.pale_cloud},
                  {"pale_cloud_depth_px", r.knobs.pale_cloud_depth_px},

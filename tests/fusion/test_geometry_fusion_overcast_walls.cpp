@@ -1,6 +1,7 @@
 // The colour's sky far below the segment's sky where the geometry lets the colour decide
 // (FusionOptions::colour_sky_min_segment_share, docs/geometry_masks.md "Walls under an overcast
-// deck"): a constructed overcast street whose radiances follow from closed forms.
+// deck"), and its texture test (colour_sky_max_spread, "Textured walls under an overcast deck"):
+// a constructed overcast street whose radiances follow from closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,7 +34,8 @@ FusionOptions OvercastPass(bool rule) {
   FusionOptions options;
   options.segment_sky_brightness = kSky;
   options.colour_sky_min_segment_share = rule;
-  options.unknown_growth = false;  // its own test below
+  options.colour_sky_max_spread = 0.0;  // the texture test below
+  options.unknown_growth = false;       // its own test below
   return options;
 }
 
@@ -101,6 +103,65 @@ TEST(OvercastWalls, TheGrowthDoesNotTakeTheWallBack) {
   EXPECT_EQ(on.labels[2], kNotSky);
   options.colour_sky_min_segment_share = false;
   EXPECT_EQ(r.Fuse(options).labels[1], kCloud);
+}
+
+// FusionOptions::colour_sky_max_spread: a pale wall above its scanned top, as bright as the deck
+// (over the 0.2 floor), but with its windows and balconies: 0.9 and 0.6 of the deck pixel by pixel.
+// The deck is smooth: 1 % apart. x 0-2 the deck, 3-5 the wall, both unknown and cloud by colour;
+// x 6 a dark window the colour refused; x 7 the deck beside it.
+Row PaleWallBesideTheDeck() {
+  Row r(8);
+  const float deck[3] = {1.00f * kSky, 1.01f * kSky, 0.99f * kSky};
+  const float wall[3] = {0.9f * kSky, 0.6f * kSky, 0.9f * kSky};
+  for (int x = 0; x < 3; ++x) r.Set(x, G::kUnknown, L::kCloud, R::kNone, deck[x]);
+  for (int x = 3; x < 6; ++x) r.Set(x, G::kUnknown, L::kCloud, R::kNone, wall[x - 3]);
+  r.Set(6, G::kUnknown, L::kNotSky, R::kDark, 0.05f * kSky);
+  r.Set(7, G::kUnknown, L::kCloud, R::kNone, kSky);
+  return r;
+}
+
+TEST(OvercastWalls, ATexturedWallAsBrightAsTheDeckIsNotSky) {
+  FusionOptions options = OvercastPass(true);
+  options.colour_sky_max_spread = FusionOptions{}.colour_sky_max_spread;
+  ASSERT_DOUBLE_EQ(options.colour_sky_max_spread, 0.15);
+  FusionCounts counts;
+  const SkyMask fused = PaleWallBesideTheDeck().Fuse(options, &counts);
+  // The deck pixel beside the wall: spread (1.01 - 0.9) / 1.01 = 0.109 over its sky neighbours.
+  for (int x : {0, 1, 2, 7}) EXPECT_EQ(fused.labels[x], kCloud) << x;
+  // The wall: (0.99 - 0.6) / 0.99 = 0.39 at x 3, (0.9 - 0.6) / 0.9 = 0.33 at x 4 and 5.
+  for (int x : {3, 4, 5}) {
+    EXPECT_EQ(fused.labels[x], kNotSky) << x;
+    EXPECT_EQ(fused.reasons[x], static_cast<std::uint8_t>(R::kDark)) << x;
+  }
+  // x 7 sits beside the dark window: judged by its sky neighbours (none), not by the window.
+  EXPECT_EQ(counts.colour_sky_textured, 3u);
+  EXPECT_EQ(counts.colour_sky_below_segment, 3u);
+}
+
+TEST(OvercastWalls, ADeckPixelBetweenDimWallsTheColourTookIsLostToo) {
+  // The street of the first test with the texture test on: the deck at the horizon (x 1) has the
+  // dim walls the colour called cloud on both sides, spread (1/3 - 0.15) / (1/3) = 0.55.
+  FusionOptions options = OvercastPass(true);
+  options.colour_sky_max_spread = 0.15;
+  FusionCounts counts;
+  const SkyMask fused = Street().Fuse(options, &counts);
+  EXPECT_EQ(fused.labels[1], kNotSky);
+  EXPECT_EQ(counts.colour_sky_textured, 1u);
+  EXPECT_EQ(fused.labels[4], kCloud);  // open sky: the geometry's, not this rule's
+}
+
+TEST(OvercastWalls, TheSpreadTestIsOffAtZeroAndInTheClearRegime) {
+  FusionOptions off = OvercastPass(true);
+  off.colour_sky_max_spread = 0.0;
+  FusionOptions clear = OvercastPass(true);
+  clear.colour_sky_max_spread = 0.15;
+  clear.segment_sky_brightness = std::nan("");
+  for (const FusionOptions& options : {off, clear}) {
+    FusionCounts counts;
+    const SkyMask fused = PaleWallBesideTheDeck().Fuse(options, &counts);
+    for (int x : {3, 4, 5}) EXPECT_EQ(fused.labels[x], kCloud) << x;
+    EXPECT_EQ(counts.colour_sky_textured, 0u);
+  }
 }
 
 }  // namespace

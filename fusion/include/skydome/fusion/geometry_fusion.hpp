@@ -93,6 +93,13 @@ struct FusionOptions {
   /// the sky under the unknown at 0.8 and above (docs/geometry_masks.md, "Walls under an
   /// overcast deck"). Default true.
   bool colour_sky_min_segment_share = true;
+  /// ... and, there too, not sky where it is textured: the 3x3 spread (max - min) / max of the
+  /// brightest channel over the pixel and its neighbours that the colour also calls sky is above
+  /// this. The deck is smooth (render or sensor noise: 9 draws of 1-2 % span under 0.1); a pale
+  /// wall above its scanned top, balconies, windows and the tone of its render are not (seeds 33
+  /// and 34, lidar alone: such walls at 0.1-0.3; docs/geometry_masks.md, "Textured walls under an
+  /// overcast deck"). 0: off. Default 0.15.
+  double colour_sky_max_spread = 0.15;
   /// What open sky makes of the bloom (pixels within the bloom radius of an overexposed one, not
   /// overexposed themselves) where the colour plausibility holds. kSkyNotMeasured (default): sky
   /// in the mask (the issue's rule: only overexposure is kept out), reason kept as kBloom, its
@@ -246,6 +253,8 @@ struct FusionCounts {
   /// The colour's sky under unknown, foliage or margin set aside as far below the segment's sky
   /// (FusionOptions::colour_sky_min_segment_share).
   std::size_t colour_sky_below_segment = 0;
+  /// ... of them, those set aside as textured (FusionOptions::colour_sky_max_spread).
+  std::size_t colour_sky_textured = 0;
   /// City model alone: open-sky pixels not overturned by the neighbourhood vote alone, and
   /// whether the whole image's open sky was set aside as darker than its walls.
   std::size_t city_only_vote_refused = 0;

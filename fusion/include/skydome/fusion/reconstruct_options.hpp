@@ -158,6 +158,10 @@ struct ReconstructOptions {
   /// (FusionOptions::colour_sky_min_segment_share; docs/geometry_masks.md, "Walls under an
   /// overcast deck"). Default true (`--no-colour-sky-segment-share` turns it off).
   bool colour_sky_segment_share = true;
+  /// ... and there, the colour's sky is not sky where its 3x3 spread is above this
+  /// (FusionOptions::colour_sky_max_spread; docs/geometry_masks.md, "Textured walls under an
+  /// overcast deck"). 0 (off) .. 1; default 0.15 (`--overcast-sky-max-spread`).
+  double colour_sky_max_spread = 0.15;
   /// Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where
   /// it passes the warmth bar, whatever its ratio (FusionOptions::open_sky_pale_ratio_failures;
   /// docs/geometry_masks.md, "Pale sunlit cloud"). Default true since session 13, at least

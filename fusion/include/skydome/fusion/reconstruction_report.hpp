@@ -203,6 +203,7 @@ struct KnobsReport {
   bool unknown_growth_dim = true;
   bool margin_colour_sky = true;
   bool colour_sky_segment_share = true;
+  double colour_sky_max_spread = 0.15;
   bool few_reliable_stand_in = true;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
