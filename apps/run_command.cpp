@@ -58,6 +58,8 @@ struct RunArgs {
   bool no_growth_pale = false;
   bool no_uncorrected_yield = false;
   bool no_clear_without_perez = false;
+  bool no_growth_pale_band = false;
+  bool no_dark_blue_lidar = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -147,6 +149,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_pale) o.growth_pale = false;
   if (a.no_uncorrected_yield) o.uncorrected_images_yield = false;
   if (a.no_clear_without_perez) o.clear_without_perez = false;
+  if (a.no_growth_pale_band) o.growth_pale_band = false;
+  if (a.no_dark_blue_lidar) o.dark_blue_with_lidar = false;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -291,6 +295,13 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-growth-pale", args->no_growth_pale,
                 "Fused masks with lidar and a city model: the sky grown into the unknown keeps eq. 1's ratio "
                 "(off: a pale failure of the ratio joined smoothly to the open sky is sky)");
+  cmd->add_flag("--no-growth-pale-band", args->no_growth_pale_band,
+                "Fused masks with lidar and a city model: the sky grown into the unknown does not cross the open "
+                "sky's band where the pale overturn does not act (default: pale cloud there joined smoothly to "
+                "the deep open sky is sky)");
+  cmd->add_flag("--no-dark-blue-lidar", args->no_dark_blue_lidar,
+                "Fused masks with lidar: blue sky under the open sky's brightness share stays out (default: "
+                "blue, at least 0.2 of the open sky, in a component of 1 % of the image: sky not measured)");
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");

@@ -9,7 +9,7 @@
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
-//       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--warmth-table]
+//       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
 //       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
@@ -244,6 +244,10 @@ int main(int argc, char** argv) {
       fo.unknown_growth_pale = true;
     } else if (arg == "--no-growth-pale") {
       fo.unknown_growth_pale = false;
+    } else if (arg == "--no-dark-blue-lidar") {
+      fo.dark_blue_with_lidar = false;
+    } else if (arg == "--no-growth-pale-band") {
+      fo.unknown_growth_pale_band = false;
     } else if (arg == "--growth-dim-brightness") {
       fo.unknown_growth_dim_min_relative_brightness = std::stod(next());
     } else if (arg == "--growth-dim-spread") {

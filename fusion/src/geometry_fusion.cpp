@@ -405,8 +405,18 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
                  options.unknown_growth_dim_min_relative_brightness * reference;
     };
     const bool pale_growth = options.unknown_growth_pale && pale_ratio_ok && geometry.lidar_and_city;
-    const auto unknown_candidate = [&](std::size_t i, bool bloom) {
+    // The open sky's band that the pale overturn leaves: pale cloud that runs across it joins the
+    // unknown's to the deep open sky; a wall there stands out by its step.
+    const bool pale_band = pale_growth && options.unknown_growth_pale_band && !pale_depth_px.empty();
+    const auto pale_band_candidate = [&](std::size_t i) {
       const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      return pale_band && static_cast<GeometryLabel>(geometry.labels[i]) == GeometryLabel::kOpenSky &&
+             !IsSky(static_cast<MaskLabel>(fused.labels[i])) && reason == MaskReason::kColour &&
+             !pale_ratio_ok_at(i) && plausible_colour(i, reason, /*pale_ratio_ok=*/true) && bright_enough(i);
+    };
+    const auto unknown_candidate = [&](std::size_t i, bool bloom, bool band) {
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      if (band && pale_band_candidate(i)) return true;
       if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kUnknown) return false;
       if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) return true;
       if (!colour_failure(reason) || (reason == MaskReason::kBloom) != bloom) return false;
@@ -416,15 +426,19 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       }
       return plausible_sky(i, reason) || (!bloom && dim_smooth_sky(i, reason));
     };
-    const auto grow = [&](bool bloom) {
+    const auto grow = [&](bool bloom, bool band) {
       std::vector<fusion_internal::GrowthRole> roles(fused.labels.size(), fusion_internal::GrowthRole::kNone);
       for (std::size_t i = 0; i < roles.size(); ++i) {
         const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
         const bool sky = IsSky(static_cast<MaskLabel>(fused.labels[i]));
         const bool overturned = fused.labels[i] != colour.labels[i] && g != GeometryLabel::kMargin;
-        if (sky && (g == GeometryLabel::kOpenSky || (bloom && overturned))) {
+        if (band && sky && g == GeometryLabel::kOpenSky && !pale_ratio_ok_at(i)) {
+          // Through the band the growth starts from the deep open sky only, and the band's sky
+          // passes it on: a wall the discs missed may hold a pixel eq. 1 took.
+          roles[i] = fusion_internal::GrowthRole::kCandidate;
+        } else if (sky && (g == GeometryLabel::kOpenSky || (bloom && overturned))) {
           roles[i] = fusion_internal::GrowthRole::kSeed;
-        } else if (unknown_candidate(i, bloom)) {
+        } else if (unknown_candidate(i, bloom, band)) {
           roles[i] = fusion_internal::GrowthRole::kCandidate;
         }
       }
@@ -436,8 +450,35 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
         ++local.grown_into_unknown;
       }
     };
-    grow(/*bloom=*/false);
-    if (options.unknown_growth_bloom) grow(/*bloom=*/true);
+    grow(/*bloom=*/false, /*band=*/false);
+    // A second measured pass across the band adds to the first and takes nothing from it.
+    if (pale_band) grow(/*bloom=*/false, /*band=*/true);
+    if (options.unknown_growth_bloom) grow(/*bloom=*/true, /*band=*/false);
+  }
+  if (options.dark_blue_with_lidar && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
+    // Blue sky between bright clouds: under the open sky's share, past a step no growth crosses.
+    const FusionOptions::CityOnly& co = options.city_only;
+    std::vector<std::uint8_t> candidates(fused.labels.size(), 0);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      if ((g != GeometryLabel::kOpenSky && g != GeometryLabel::kUnknown) ||
+          IsSky(static_cast<MaskLabel>(fused.labels[i])) || !plausible_colour(i, reason)) {
+        continue;
+      }
+      candidates[i] = (reason == MaskReason::kDark || reason == MaskReason::kColour) && !bright_enough(i) ? 1 : 0;
+    }
+    const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
+        candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
+        {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});
+    for (std::size_t i = 0; i < blue.size(); ++i) {
+      if (blue[i] == 0) continue;
+      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+      fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
+      ++local.made_sky;
+      ++local.made_sky_not_measured;
+      ++local.lidar_dark_blue;
+    }
   }
   fused.label_counts = {};
   fused.reason_counts = {};

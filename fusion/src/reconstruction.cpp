@@ -98,6 +98,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.pale_cloud_depth_px = o.pale_cloud_depth_px;
   r.knobs.pale_cloud_max_warmth = o.pale_cloud_max_warmth;
   r.knobs.growth_pale = o.growth_pale;
+  r.knobs.growth_pale_band = o.growth_pale_band;
+  r.knobs.dark_blue_with_lidar = o.dark_blue_with_lidar;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -230,6 +232,8 @@ class Pipeline {
     settings_.mask.fusion.open_sky_pale_min_depth_px = o_.pale_cloud_depth_px;
     settings_.mask.fusion.open_sky_pale_max_warmth = o_.pale_cloud_max_warmth;
     settings_.mask.fusion.unknown_growth_pale = o_.growth_pale;
+    settings_.mask.fusion.unknown_growth_pale_band = o_.growth_pale_band;
+    settings_.mask.fusion.dark_blue_with_lidar = o_.dark_blue_with_lidar;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

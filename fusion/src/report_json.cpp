@@ -257,6 +257,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"pale_cloud_depth_px", r.knobs.pale_cloud_depth_px},
                  {"pale_cloud_max_warmth", r.knobs.pale_cloud_max_warmth},
                  {"growth_pale", r.knobs.growth_pale},
+                 {"growth_pale_band", r.knobs.growth_pale_band},
+                 {"dark_blue_with_lidar", r.knobs.dark_blue_with_lidar},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

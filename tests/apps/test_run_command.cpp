@@ -502,6 +502,8 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["pale_cloud_depth_px"].get<int>(), 10);
   EXPECT_DOUBLE_EQ(r["knobs"]["pale_cloud_max_warmth"].get<double>(), 0.20);
   EXPECT_TRUE(r["knobs"]["growth_pale"].get<bool>());
+  EXPECT_TRUE(r["knobs"]["growth_pale_band"].get<bool>());      // on by default since session 15
+  EXPECT_TRUE(r["knobs"]["dark_blue_with_lidar"].get<bool>());  // on by default since session 15
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unobserved_with_city"].get<bool>());  // on by default since session 10
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);

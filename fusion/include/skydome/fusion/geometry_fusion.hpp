@@ -12,7 +12,9 @@
 //   colour checks (FusionOptions::CityOnly): the model lacks trees, cranes and whole buildings;
 //   what the colour's morphology removed is taken there only inside a large fused sky region;
 //   dark blue sky (and blue bloom) that only the brightness or the glare's source refused is
-//   taken there, as sky not measured, where it forms a large region (CityOnly::dark_blue_sky).
+//   taken there, as sky not measured, where it forms a large region (CityOnly::dark_blue_sky);
+//   with lidar the same test takes it under the open sky and the unknown
+//   (FusionOptions::dark_blue_with_lidar).
 #include <array>
 #include <cstddef>
 #include <span>
@@ -219,6 +221,26 @@ struct FusionOptions {
   /// of clear 104's left camera). Default true (docs/geometry_masks.md, "Warm sunlit cloud,
   /// session 14").
   bool unknown_growth_pale = true;
+  /// ... and, with it, the open sky's own band where the pale overturn does not act (within
+  /// open_sky_pale_min_depth_px of another label): a pale failure of eq. 1's ratio there that
+  /// passes the pale checks is a candidate of the same growth, taken only where it joins the deep
+  /// open sky through steps of at most unknown_growth_max_step. The band is refused to keep out a
+  /// lit wall the discs missed beside the scan; a wall stands out of the sky by the step at its
+  /// edge, a sunlit cloud running across the band does not (dev seeds cloudy 105 and 108: the
+  /// band cut the unknown's pale cloud off from the open sky). docs/geometry_masks.md, "Pale
+  /// cloud across the band and dark blue sky, session 15". Default true.
+  bool unknown_growth_pale_band = true;
+  /// Dark blue sky where there is lidar (alone or with a city model; session 15): the city-only
+  /// rule's test (CityOnly::dark_blue_max_warmth, _min_relative_brightness,
+  /// _min_component_fraction) on the open-sky and unknown pixels the overturns and the growth
+  /// left that failed eq. 1 as dark (or by its ratio) and pass every plausibility check but the
+  /// brightness share: blue (warmth at most -0.3), at least 0.2 of the image's open sky, in an
+  /// 8-connected component of such pixels of at least 1 % of the image; sky not measured. A
+  /// bright sunlit cloud sets the open sky's median, and the blue sky between the clouds lies at
+  /// 0.25-0.35 of it, under the 0.7 share, and beyond a step the growth cannot cross; a wall in
+  /// the shade is far darker (dev seeds cloudy 105 and 107; docs/geometry_masks.md, "Pale cloud
+  /// across the band and dark blue sky, session 15"). Default true.
+  bool dark_blue_with_lidar = true;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges
@@ -261,6 +283,8 @@ struct FusionCounts {
   bool city_only_darker_than_walls = false;
   /// City model alone: of made_sky, the dark blue sky (CityOnly::dark_blue_sky).
   std::size_t city_only_dark_blue = 0;
+  /// With lidar: of made_sky, the dark blue sky (FusionOptions::dark_blue_with_lidar).
+  std::size_t lidar_dark_blue = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

@@ -176,6 +176,12 @@ struct ReconstructOptions {
   /// Fused masks with lidar and a city model: the sky grown into the unknown takes the pale
   /// failures of eq. 1's ratio too (FusionOptions::unknown_growth_pale). Default true.
   bool growth_pale = true;
+  /// ... and across the open sky's band where the pale overturn does not act, from the deep open
+  /// sky (FusionOptions::unknown_growth_pale_band). Default true.
+  bool growth_pale_band = true;
+  /// Fused masks with lidar: dark blue sky between bright clouds, sky not measured
+  /// (FusionOptions::dark_blue_with_lidar). Default true.
+  bool dark_blue_with_lidar = true;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

@@ -209,6 +209,8 @@ struct KnobsReport {
   int pale_cloud_depth_px = 10;
   double pale_cloud_max_warmth = 0.20;
   bool growth_pale = true;
+  bool growth_pale_band = true;
+  bool dark_blue_with_lidar = true;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
