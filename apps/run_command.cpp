@@ -65,6 +65,8 @@ struct RunArgs {
   std::optional<double> unobserved_city_allowance_m;
   bool no_unscanned_city_band = false;
   std::optional<double> unscanned_city_band_m;
+  bool volume_hulls = false;
+  std::optional<double> volume_hull_tolerance_m;
   bool bloom_no_clipped_sky = false;
   bool no_dark_blue_sky = false;
   bool exact_miss_rules = false;
@@ -156,6 +158,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
   if (a.no_unscanned_city_band) o.unscanned_city_band = false;
   if (a.unscanned_city_band_m) o.unscanned_city_band_m = *a.unscanned_city_band_m;
+  if (a.volume_hulls) o.volume_hulls = true;
+  if (a.volume_hull_tolerance_m) o.volume_hull_tolerance_m = *a.volume_hull_tolerance_m;
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
@@ -333,6 +337,13 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--unscanned-city-band-m", args->unscanned_city_band_m,
                   "Fused masks, lidar and city model: how far above the model's height such a miss stays "
                   "unknown; 0..20 (default 1)");
+  cmd->add_flag("--volume-hulls", args->volume_hulls,
+                "Fused masks with lidar: a miss is inside a scanned wall only where it passes through the "
+                "wall's points (their hull in each 1 m cell), not beside them (off: anywhere in the cell; "
+                "closes a sky slit between two facades)");
+  cmd->add_option("--volume-hull-tolerance-m", args->volume_hull_tolerance_m,
+                  "With --volume-hulls: how near a wall's hull a miss still counts as inside it; 0..1 "
+                  "(default 0.1)");
   cmd->add_flag("--bloom-no-clipped-sky", args->bloom_no_clipped_sky,
                 "Fused masks, city model alone: do not take the bloom around a clipped blob surrounded by "
                 "sky (session 9's rule: only around the sun's glare and what the model calls solid)");

@@ -1,6 +1,6 @@
 // Measures colour-only against fused masks on synthetic segments (docs/geometry_masks.md):
 //   bench_geometry_masks DIR... [--sources lidar,city,both] [--margin-deg X] [--rays N]
-//       [--city-miss open|unknown] [--holes] [--no-volume] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
+//       [--city-miss open|unknown] [--holes] [--no-volume] [--volume-hulls [--hull-tolerance-m X] [--hull-margin-m X]] [--chroma X] [--max-ratio X] [--max-warmth X] [--min-brightness X]
 //       [--no-city-only-checks] [--city-min-brightness X] [--city-sky-to-wall X] [--city-vote-radius N]
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
 //       [--bloom-any-source] [--no-bloom-sky-surround] [--bloom-surround-px N] [--bloom-surround-share X]
@@ -157,6 +157,7 @@ int main(int argc, char** argv) {
   bool warmth_table = false;
   bool overcast = false;
   bool thin = true;
+  double hull_margin_m = SegmentGeometryOptions{}.wall_hull_margin_m;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto next = [&]() -> std::string { return a + 1 < argc ? argv[++a] : ""; };
@@ -282,6 +283,12 @@ int main(int argc, char** argv) {
       lo.lidar_beam_tolerance_m = std::stod(next());
     } else if (arg == "--no-volume") {
       lo.lidar_volume = false;
+    } else if (arg == "--volume-hulls") {
+      lo.lidar_volume_hulls = true;
+    } else if (arg == "--hull-tolerance-m") {
+      lo.lidar_volume_hull_tolerance_m = std::stod(next());
+    } else if (arg == "--hull-margin-m") {
+      hull_margin_m = std::stod(next());
     } else if (arg == "--no-thin") {
       thin = false;
     } else if (arg == "--holes") {
@@ -361,6 +368,7 @@ int main(int argc, char** argv) {
         go.sources = mode;
         go.required = true;
         go.discs.thin_structures = thin;
+        go.wall_hull_margin_m = hull_margin_m;
         const SegmentGeometry geometry = LoadSegmentGeometry(manifest, go);
         Tally tally;
         std::size_t rays = 0;

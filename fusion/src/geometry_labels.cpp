@@ -12,6 +12,7 @@
 #include "geometry_edge_rays.hpp"
 #include "geometry_miss_rules.hpp"
 #include "height_within_bounds.hpp"
+#include "wall_hull_march.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/lidar/ray_caster.hpp"
 
@@ -64,6 +65,9 @@ void GeometryLabelOptions::Check() const {
   finite_at_least("lidar_unscanned_extra_m", lidar_unscanned_extra_m, 0.0);
   finite_at_least("lidar_unobserved_city_allowance_m", lidar_unobserved_city_allowance_m, 0.0);
   finite_at_least("lidar_unscanned_city_band_m", lidar_unscanned_city_band_m, 0.0);
+  if (!(lidar_volume_hull_tolerance_m >= 0.0 && lidar_volume_hull_tolerance_m <= 1.0)) {
+    fail("lidar_volume_hull_tolerance_m", lidar_volume_hull_tolerance_m);
+  }
   if (threads < 0) fail("threads", threads);
   if (coarse_step_px < 1 || coarse_step_px > 32) fail("coarse_step_px", coarse_step_px);
 }
@@ -268,23 +272,33 @@ struct ObservedGround {
 /// Cells farther than `full_reach_m` were seen only by the scanner's top beam, so their true top
 /// is unknown: they count as tall as the tallest wall near the camera. A ray that passes over a
 /// column whose top was not seen (`unseen`), less than `extra_m` above it, may be inside the
-/// wall's unscanned upper floors.
+/// wall's unscanned upper floors. With `hulls` (GeometryLabelOptions::lidar_volume_hulls) the
+/// walls' hulls say both, cell by cell (wall_hull_march.hpp): a ray is inside a wall only where it
+/// meets the hull of the cell's points below their top, and over an unscanned top only where it
+/// passes over the hull; beside it, it is neither.
 WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
                              double full_reach_m, double max_range_m, double tallest_z, const UnscannedTops& unseen,
-                             double extra_m, const ObservedGround& observed) {
+                             double extra_m, const ObservedGround& observed,
+                             const fusion_internal::HullMarch* hulls = nullptr) {
   WallVerdict verdict;
   const double h = HorizontalNorm(d);
   if (h < 1e-6 || !std::isfinite(tallest_z)) return verdict;
+  const double z_stop = tallest_z + (unseen.on || observed.lidar != nullptr ? extra_m : 0.0);
+  if (hulls != nullptr) {
+    const fusion_internal::HullVerdict walked = fusion_internal::WalkHulls(*hulls, c, d);
+    verdict.blocked_m = walked.blocked_m;
+    verdict.over_unscanned_top = walked.over_unscanned_top;
+    if (!std::isnan(verdict.blocked_m)) return verdict;
+  }
   const Eigen::Vector2d u = d.head<2>() / h;
   const double slope = d.z() / h;
   const double step = 0.5 * walls.cell_m;
-  const double z_stop = tallest_z + (unseen.on || observed.lidar != nullptr ? extra_m : 0.0);
   // The samples lie at t = k step. With a step of few binary digits (0.5 m on the 1 m walls),
   // k step is exactly the sum the march would accumulate, so a leap over empty cells lands on
   // the very samples it would have reached; otherwise step by step.
   const bool can_leap = step == std::ldexp(std::round(std::ldexp(step, 20)), -20) && max_range_m / step < 1e9;
   double t = step;
-  for (long long k = 1; t <= max_range_m; t = can_leap ? static_cast<double>(++k) * step : t + step) {
+  for (long long k = 1; hulls == nullptr && t <= max_range_m; t = can_leap ? static_cast<double>(++k) * step : t + step) {
     const double z = c.z() + t * slope;
     if (z > z_stop) break;
     const Eigen::Vector2d xy = c.head<2>() + t * u;
@@ -669,6 +683,26 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
     ruled.push_back(m);
     ruled_px.push_back(cast[all_miss[m]]);
   }
+  std::optional<fusion_internal::HullMarch> hull_march;
+  if (geometry.has_lidar && options.lidar_volume && options.lidar_volume_hulls) {
+    hull_march.emplace(fusion_internal::HullMarch{
+        .walls = geometry.building_heights,
+        .hulls = geometry.building_hulls,
+        // With a city model, it knows the far walls' heights: no extrusion (as below).
+        .full_reach_m = geometry.has_city || !options.lidar_alone_extrude_far_walls
+                            ? std::numeric_limits<double>::infinity()
+                            : options.lidar_full_reach_m,
+        .max_range_m = options.lidar_max_range_m,
+        .tallest_z = tallest_wall,
+        .tolerance_m = options.lidar_volume_hull_tolerance_m,
+        .unseen = {},
+        .unseen_z_stop = tallest_wall + options.lidar_unscanned_extra_m});
+    if (unseen.on) {
+      hull_march->unseen = [&unseen](double top, double t, const Eigen::Vector2d& xy, double z) {
+        return unseen.MissUnseen(top, t, xy, z);
+      };
+    }
+  }
   const auto decide = [&](std::size_t r) {
     const std::size_t k = all_miss[ruled[r]];
     const WallVerdict wall =
@@ -679,7 +713,7 @@ GeometryLabels ComputeGeometryLabels(const SegmentGeometry& geometry, const Came
                                    ? std::numeric_limits<double>::infinity()
                                    : options.lidar_full_reach_m,
                                options.lidar_max_range_m, tallest_wall, unseen, options.lidar_unscanned_extra_m,
-                               observed)
+                               observed, hull_march ? &*hull_march : nullptr)
             : WallVerdict{};
     fusion_internal::MissVerdict v;
     if (!std::isnan(wall.blocked_m)) {

@@ -272,9 +272,14 @@ void CheckOptions(const SegmentGeometryOptions& options) {
   options.discs.Check();
   // The voxel checked before any source is read: a bad value must not pass as a bad source.
   ThinToVoxels(PointCloud{}, options.lidar_voxel_m, "SegmentGeometryOptions.lidar_voxel_m");
+  if (!(options.wall_hull_margin_m >= 0 && options.wall_hull_margin_m <= 1)) {
+    throw InputError("SegmentGeometryOptions.wall_hull_margin_m: " + std::to_string(options.wall_hull_margin_m) +
+                     " m is outside 0..1");
+  }
 }
 
-void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_clock::time_point start) {
+void Finish(SegmentGeometry& out, const Loader& loader, const SegmentGeometryOptions& options,
+            std::chrono::steady_clock::time_point start) {
   // Which geometry came from a point cloud, by its kind (robust to a source that failed halfway).
   for (std::uint32_t id = 0; id < out.scene.geometry_count(); ++id) {
     out.is_lidar.push_back(out.scene.geometry_kind(id) != SceneGeometryKind::kTriangles ? 1 : 0);
@@ -283,6 +288,7 @@ void Finish(SegmentGeometry& out, const Loader& loader, std::chrono::steady_cloc
   out.lidar_heights = MakeHeightGrid(loader.solid_points, 5.0);
   out.building_heights = MakeHeightGrid(loader.building_points, 1.0);
   out.building_heights.IndexEmptyCells();
+  out.building_hulls = MakeWallHulls(out.building_heights, loader.building_points, options.wall_hull_margin_m);
   out.city_heights = MakeFootprintGrid(loader.city_triangles, 1.0);
   out.scene.Commit();
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -313,7 +319,7 @@ SegmentGeometry LoadSegmentGeometry(const SegmentManifest& manifest, const Segme
       out.warnings.push_back(std::string("geometry source skipped, masks go on without it: ") + e.what());
     }
   }
-  Finish(out, loader, start);
+  Finish(out, loader, options, start);
   return out;
 }
 
@@ -334,7 +340,7 @@ SegmentGeometry MakeSegmentGeometry(const std::vector<TriangleMesh>& meshes_enu,
       loader.AddCloud(clouds_enu[i], "point cloud " + std::to_string(i));
     }
   }
-  Finish(out, loader, start);
+  Finish(out, loader, options, start);
   return out;
 }
 

@@ -157,6 +157,11 @@ void ReconstructOptions::Check() const {
     s << "--unscanned-city-band-m " << unscanned_city_band_m << " is outside 0..20 m";
     throw InputError(s.str());
   }
+  if (!(volume_hull_tolerance_m >= 0 && volume_hull_tolerance_m <= 1)) {
+    std::ostringstream s;
+    s << "--volume-hull-tolerance-m " << volume_hull_tolerance_m << " is outside 0..1 m";
+    throw InputError(s.str());
+  }
   if (image_downsample != kAutoImageDownsample && (image_downsample < 1 || image_downsample > kMaxImageDownsample)) {
     throw InputError("--image-downsample " + std::to_string(image_downsample) + " is not auto or in 1.." +
                      std::to_string(kMaxImageDownsample) + " (1: every image at its own size)");

@@ -105,6 +105,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
   r.knobs.unscanned_city_band = o.unscanned_city_band;
   r.knobs.unscanned_city_band_m = o.unscanned_city_band_m;
+  r.knobs.volume_hulls = o.volume_hulls;
+  r.knobs.volume_hull_tolerance_m = o.volume_hull_tolerance_m;
   r.knobs.city_bloom_clipped_sky = o.city_bloom_clipped_sky;
   r.knobs.city_dark_blue_sky = o.city_dark_blue_sky;
   r.knobs.selection_folds = o.selection_folds;
@@ -220,6 +222,8 @@ class Pipeline {
     settings_.mask.geometry_labels.lidar_unobserved_city_allowance_m = o_.unobserved_city_allowance_m;
     settings_.mask.geometry_labels.lidar_unscanned_city_band = o_.unscanned_city_band;
     settings_.mask.geometry_labels.lidar_unscanned_city_band_m = o_.unscanned_city_band_m;
+    settings_.mask.geometry_labels.lidar_volume_hulls = o_.volume_hulls;
+    settings_.mask.geometry_labels.lidar_volume_hull_tolerance_m = o_.volume_hull_tolerance_m;
     settings_.mask.cast_below_horizon = o_.cast_below_horizon;
     settings_.mask.cast_skyless_images = o_.cast_skyless_images;
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;

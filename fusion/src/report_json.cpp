@@ -264,6 +264,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},
                  {"unscanned_city_band", r.knobs.unscanned_city_band},
                  {"unscanned_city_band_m", Number(r.knobs.unscanned_city_band_m)},
+                 {"volume_hulls", r.knobs.volume_hulls},
+                 {"volume_hull_tolerance_m", Number(r.knobs.volume_hull_tolerance_m)},
                  {"city_bloom_clipped_sky", r.knobs.city_bloom_clipped_sky},
                  {"city_dark_blue_sky", r.knobs.city_dark_blue_sky},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},

@@ -267,6 +267,17 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
     o.unscanned_city_band_m = ok;
     EXPECT_NO_THROW(o.Check());
   }
+  o = {};
+  EXPECT_FALSE(o.volume_hulls);  // session 15, off by default
+  EXPECT_EQ(o.volume_hull_tolerance_m, 0.1);
+  for (double bad : {-0.01, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
+    o.volume_hull_tolerance_m = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--volume-hull-tolerance-m"), std::string::npos) << bad;
+  }
+  for (double ok : {0.0, 0.1, 1.0}) {
+    o.volume_hull_tolerance_m = ok;
+    EXPECT_NO_THROW(o.Check());
+  }
 }
 
 }  // namespace

@@ -99,6 +99,14 @@ struct GeometryLabelOptions {
   /// field of 1 m cells; a miss that passes a wall cell below its top is inside the wall (glass,
   /// gaps between scan lines): building. Default on.
   bool lidar_volume = true;
+  /// The volume rule on the walls' hulls (session 15, docs/geometry_masks.md, "A sky slit between
+  /// two facades"): a miss is inside a wall only where, below the cell's top, it comes within
+  /// lidar_volume_hull_tolerance_m of the horizontal hull of the cell's building points
+  /// (SegmentGeometry::building_hulls), every cell its path crosses looked at, not every half
+  /// metre. Off: anywhere in a 1 m cell that holds a point, which closes a sky slit seen along
+  /// its length beside a facade. Default off. 0.1 m (0..1).
+  bool lidar_volume_hulls = false;
+  double lidar_volume_hull_tolerance_m = 0.1;
   /// Lidar alone: in the volume rule, wall cells beyond lidar_full_reach_m count as tall as the
   /// tallest wall near the camera (their tops may lie above the scanner's top beam). Default off:
   /// it blocked real sky over every far wall whose top the scanner did see, and the

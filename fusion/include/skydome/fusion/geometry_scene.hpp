@@ -17,6 +17,7 @@
 #include "skydome/lidar/point_discs.hpp"
 #include "skydome/lidar/ray_scene.hpp"
 #include "skydome/lidar/source_to_enu.hpp"
+#include "skydome/fusion/wall_hulls.hpp"
 
 namespace skydome {
 
@@ -47,6 +48,11 @@ struct SegmentGeometryOptions {
   /// lidar/point_discs.hpp): lidar points out of their reach get no disc. Unset (the default):
   /// every point gets one, as a caller that casts anywhere needs.
   std::optional<CastRays> cast_rays;
+  /// The walls' hulls (SegmentGeometry::building_hulls): a cell's hull takes the building points
+  /// within this many metres outside it as well, so that a gap along a wall shorter than this
+  /// (glass that returned nothing at any height) does not open at a cell's border. 0..1 (the
+  /// cell). Default 0.5.
+  double wall_hull_margin_m = 0.5;
 };
 
 /// The solid lidar points' heights on a coarse horizontal grid, for the lidar trust rule.
@@ -97,6 +103,9 @@ struct SegmentGeometry {
   /// Building (and unclassified) lidar points on 1 m cells: the scanned walls as a height field,
   /// for the lidar's volume rule (a ray under a scanned wall's top is inside it).
   LidarHeightGrid building_heights;
+  /// The same points' horizontal hull per cell of building_heights (wall_hulls.hpp): where in
+  /// the cell the wall stands, for the volume rule on hulls (GeometryLabelOptions::lidar_volume_hulls).
+  WallHulls building_hulls;
   /// The city meshes' footprints on 1 m cells (the cells each triangle's horizontal projection
   /// touches, a wall's a segment, at its highest vertex; not its bounding box, which for a street
   /// at an angle to the grid covers ground beside the building): where the model has a building,

@@ -201,6 +201,14 @@ struct ReconstructOptions {
   bool unscanned_city_band = true;
   /// Its band, metres above the model's height (`--unscanned-city-band-m`). 0..20, default 1.
   double unscanned_city_band_m = 1.0;
+  /// Fused masks with lidar: the volume rule on the walls' hulls (GeometryLabelOptions::
+  /// lidar_volume_hulls; docs/geometry_masks.md, "A sky slit between two facades, session 15"):
+  /// a miss is inside a scanned wall only where it passes through the wall's points, not beside
+  /// them in the same 1 m cell (`--volume-hulls`). Default false.
+  bool volume_hulls = false;
+  /// How near a wall's hull a miss still counts as inside it, metres (`--volume-hull-tolerance-m`).
+  /// 0..1, default 0.1.
+  double volume_hull_tolerance_m = 0.1;
   /// With it, the bloom around a clipped blob surrounded by sky is taken too
   /// (FusionOptions::CityOnly::bloom_sky_surround). Default true; false: session 9's rule.
   bool city_bloom_clipped_sky = true;
