@@ -297,8 +297,10 @@ WallVerdict LidarWallVerdict(const LidarHeightGrid& walls, const Eigen::Vector3d
   // k step is exactly the sum the march would accumulate, so a leap over empty cells lands on
   // the very samples it would have reached; otherwise step by step.
   const bool can_leap = step == std::ldexp(std::round(std::ldexp(step, 20)), -20) && max_range_m / step < 1e9;
+  // With the hulls, the cell walk has said both; the samples are left to the unobserved pass.
+  const double march_end_m = hulls != nullptr ? 0.0 : max_range_m;
   double t = step;
-  for (long long k = 1; hulls == nullptr && t <= max_range_m; t = can_leap ? static_cast<double>(++k) * step : t + step) {
+  for (long long k = 1; t <= march_end_m; t = can_leap ? static_cast<double>(++k) * step : t + step) {
     const double z = c.z() + t * slope;
     if (z > z_stop) break;
     const Eigen::Vector2d xy = c.head<2>() + t * u;
