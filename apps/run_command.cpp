@@ -239,7 +239,7 @@ void AddRunCommand(CLI::App& app) {
                   "overcast); 0..1 (default 0.1)");
   cmd->add_flag("--no-clear-without-perez", args->no_clear_without_perez,
                 "Where Perez is not offered (too few blue-sky samples or cells), score the scale models on all sky as "
-                "under a deck (default: on the blue sky, with their veil twins, when it passes --min-blue-share)");
+                "under a deck (default: on the blue sky, with their veil twins, where it is at least half of the sky pixels)");
   cmd->add_option("--overlap-scale", args->overlap_scale,
                   "Where images overlap and disagree, an image this much (relative) further from the "
                   "sky model than the nearest one counts half; 0..1, 0 = the plain weighted mean");

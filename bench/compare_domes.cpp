@@ -9,8 +9,9 @@
 // grid's upper half (north in the middle, the zenith at the top) with B's signed relative error where only B
 // observes (red: too bright, blue: too dark, full at +-20 %), A's where only A does (the same
 // colours, dimmed), grey where both do, black where neither. --json prints one object instead of the
-// bands: each result's RMSE over the directions both observe, and over its own observed set, with
-// their solid angles (scripts/measure-mask-table's like-for-like columns). Not a benchmark: a tool.
+// bands: each result's RMSE over the directions both observe, over its own observed set and over
+// those only B observes, with their solid angles (scripts/measure-mask-table's like-for-like
+// columns). Not a benchmark: a tool.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 

@@ -358,6 +358,24 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       ++local.made_sky;
     }
   }
+  // The candidates that DarkBlueSky keeps become sky not measured (the bloom keeps its reason):
+  // they failed the brightness check, so the dome does not take their values.
+  const auto take_dark_blue = [&](const std::vector<std::uint8_t>& candidates, std::size_t& counter) {
+    const FusionOptions::CityOnly& co = options.city_only;
+    const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
+        candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
+        {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});
+    for (std::size_t i = 0; i < blue.size(); ++i) {
+      if (blue[i] == 0) continue;
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+      fused.reasons[i] = static_cast<std::uint8_t>(reason == MaskReason::kBloom ? MaskReason::kBloom
+                                                                                : MaskReason::kGeometry);
+      ++local.made_sky;
+      ++local.made_sky_not_measured;
+      ++counter;
+    }
+  };
   if (city_only && options.city_only.dark_blue_sky && !local.city_only_darker_than_walls) {
     const FusionOptions::CityOnly& co = options.city_only;
     // The open sky the fusion left that passes every plausibility check but the brightness share:
@@ -375,22 +393,10 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       const bool bloom = co.dark_blue_bloom && bloom_taken && reason == MaskReason::kBloom;
       candidates[i] = dark || bloom ? 1 : 0;
     }
-    const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
-        candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
-        {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});
-    // Sky, but not measured: the model alone vouches for it and it failed the brightness check,
-    // and a curtain wall the model lacks mirrors the blue sky as one large region too (held-out
-    // glass-facades 21: 0.27 points of false sky, its dome 1.73 -> 2.09 % when taken as measured).
-    for (std::size_t i = 0; i < blue.size(); ++i) {
-      if (blue[i] == 0) continue;
-      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
-      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
-      fused.reasons[i] = static_cast<std::uint8_t>(reason == MaskReason::kBloom ? MaskReason::kBloom
-                                                                                : MaskReason::kGeometry);
-      ++local.made_sky;
-      ++local.made_sky_not_measured;
-      ++local.city_only_dark_blue;
-    }
+    // Not measured also because the model alone vouches for it, and a curtain wall the model lacks
+    // mirrors the blue sky as one large region too (held-out glass-facades 21: 0.27 points of
+    // false sky, its dome 1.73 -> 2.09 % when taken as measured).
+    take_dark_blue(candidates, local.city_only_dark_blue);
   }
   if (options.unknown_growth && !city_only) {
     // The measured sky first, then the bloom from all of it: a path through the bloom would
@@ -457,7 +463,6 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
   }
   if (options.dark_blue_with_lidar && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
     // Blue sky between bright clouds: under the open sky's share, past a step no growth crosses.
-    const FusionOptions::CityOnly& co = options.city_only;
     std::vector<std::uint8_t> candidates(fused.labels.size(), 0);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
@@ -468,17 +473,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       }
       candidates[i] = (reason == MaskReason::kDark || reason == MaskReason::kColour) && !bright_enough(i) ? 1 : 0;
     }
-    const std::vector<std::uint8_t> blue = fusion_internal::DarkBlueSky(
-        candidates, colour.width_px, colour.height_px, *radiance, options.white_balance, reference,
-        {co.dark_blue_max_warmth, co.dark_blue_min_relative_brightness, co.dark_blue_min_component_fraction});
-    for (std::size_t i = 0; i < blue.size(); ++i) {
-      if (blue[i] == 0) continue;
-      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
-      fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kGeometry);
-      ++local.made_sky;
-      ++local.made_sky_not_measured;
-      ++local.lidar_dark_blue;
-    }
+    take_dark_blue(candidates, local.lidar_dark_blue);  // no bloom among them: reason kGeometry
   }
   fused.label_counts = {};
   fused.reason_counts = {};

@@ -172,7 +172,7 @@ void ReconstructOptions::Check() const {
   if (min_veil_samples < 2) throw InputError("min_veil_samples must be >= 2");
   if (min_fit_cells < 1) throw InputError("min_fit_cells must be >= 1");
   if (!std::isfinite(min_blue_share) || min_blue_share < 0 || min_blue_share > 1) {
-    throw InputError("min_blue_share must be in [0, 1]");
+    throw InputError("--min-blue-share " + std::to_string(min_blue_share) + " is outside 0..1");
   }
   if (!std::isfinite(clear_without_perez_min_blue_share) || clear_without_perez_min_blue_share < 0 ||
       clear_without_perez_min_blue_share > 1) {

@@ -91,6 +91,7 @@ void DomeAccumulator::MergeWhereUnseen(const DomeAccumulator& other) {
                      " x " + std::to_string(grid_.height_px));
   }
   const std::size_t w = static_cast<std::size_t>(grid_.width_px);
+  // Decided before any sum moves: the meridian's two columns read each other's weight.
   std::vector<std::uint8_t> seen(weight_.size(), 0);
   for (std::size_t i = 0; i < weight_.size(); ++i) {
     const std::size_t x = i % w, row = i - x;

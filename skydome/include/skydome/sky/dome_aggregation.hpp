@@ -37,7 +37,8 @@ class DomeAccumulator {
   /// Adds `other`'s sums only at the pixels where this one's summed weight is 0 (the two edge
   /// columns, one meridian, taken together): `other` holds a lower-priority source, an affected
   /// image whose veil could not be estimated, that only fills what the trusted images do not see.
-  /// Throws InputError if the grids differ.
+  /// sample_count() adds all of `other`'s (a splat may land on both sides). Throws InputError if
+  /// the grids differ.
   void MergeWhereUnseen(const DomeAccumulator& other);
 
   /// One accumulator per image merged so that, where several images see a pixel and disagree,
