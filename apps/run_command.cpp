@@ -48,6 +48,8 @@ struct RunArgs {
   bool growth_dim = false;
   bool no_growth_dim = false;
   bool no_margin_colour_sky = false;
+  bool no_margin_colour_sky_city = false;
+  bool no_growth_city = false;
   bool no_colour_sky_segment_share = false;
   std::optional<double> overcast_sky_max_spread;
   bool no_few_reliable_stand_in = false;
@@ -141,6 +143,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_growth_dim) o.unknown_growth_dim = false;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
+  if (a.no_margin_colour_sky_city) o.margin_colour_sky_city = false;
+  if (a.no_growth_city) o.growth_city = false;
   if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
   if (a.overcast_sky_max_spread) o.colour_sky_max_spread = *a.overcast_sky_max_spread;
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
@@ -309,6 +313,12 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");
+  cmd->add_flag("--no-margin-colour-sky-city", args->no_margin_colour_sky_city,
+                "Fused masks with the city model alone: its safety margin is not sky, whatever the colour says "
+                "(default: the colour's sky there is sky not measured, as with lidar)");
+  cmd->add_flag("--no-growth-city", args->no_growth_city,
+                "Fused masks with the city model alone: no sky grown into the unknown (default: grown from the "
+                "open sky the city-alone checks took, as with lidar; the measured growth only, not the bloom)");
   cmd->add_option("--overcast-sky-max-spread", args->overcast_sky_max_spread,
                   "Fused masks, overcast regime: where the geometry lets the colour decide, its sky is not sky where the "
                   "3x3 spread (max - min) / max of the brightest channel among its sky is above this; 0..1, 0 = off (default 0.15)");

@@ -10,7 +10,7 @@
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
 //       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
-//       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
+//       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -235,6 +235,14 @@ int main(int argc, char** argv) {
       fo.unknown_growth_bloom = true;
     } else if (arg == "--no-margin-colour-sky") {
       fo.margin_colour_sky_not_measured = false;
+    } else if (arg == "--margin-colour-sky-city") {
+      fo.city_only.margin_colour_sky = true;
+    } else if (arg == "--no-margin-colour-sky-city") {
+      fo.city_only.margin_colour_sky = false;
+    } else if (arg == "--growth-city") {
+      fo.city_only.unknown_growth = true;
+    } else if (arg == "--no-growth-city") {
+      fo.city_only.unknown_growth = false;
     } else if (arg == "--growth-dim") {
       fo.unknown_growth_dim = true;
     } else if (arg == "--no-growth-dim") {

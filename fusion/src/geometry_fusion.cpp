@@ -321,12 +321,18 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     ++local.made_sky;
     local.made_sky_not_measured += measured ? 0 : 1;
   };
-  const bool margin_sky_not_measured = options.margin_colour_sky_not_measured && !geometry.open_sky_city_only;
+  const bool margin_sky_not_measured =
+      options.margin_colour_sky_not_measured && (!geometry.open_sky_city_only || options.city_only.margin_colour_sky);
+  // With the model alone nothing vetoes a pale wall beside its edges that eq. 1 calls cloud:
+  // only the margin's blue sky (eq. 2) is taken there.
+  const auto margin_sky = [&](MaskLabel label) {
+    return geometry.open_sky_city_only ? label == MaskLabel::kBlueSky : IsSky(label);
+  };
   for (std::size_t i = 0; i < fused.labels.size(); ++i) {
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
     const bool colour_sky = IsSky(static_cast<MaskLabel>(colour.labels[i]));
     const auto reason = static_cast<MaskReason>(colour.reasons[i]);
-    if (g == GeometryLabel::kMargin && colour_sky && margin_sky_not_measured) {
+    if (g == GeometryLabel::kMargin && margin_sky_not_measured && margin_sky(static_cast<MaskLabel>(colour.labels[i]))) {
       // The colour's sky in the safety margin: sky in the mask, not in the fit (its edge may be a
       // wall's, which is why the margin is there).
       fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
@@ -398,7 +404,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     // false sky, its dome 1.73 -> 2.09 % when taken as measured).
     take_dark_blue(candidates, local.city_only_dark_blue);
   }
-  if (options.unknown_growth && !city_only) {
+  if (options.unknown_growth && (!city_only || options.city_only.unknown_growth)) {
     // The measured sky first, then the bloom from all of it: a path through the bloom would
     // reach sky beyond it that the measured growth did not join (the bloom's values are a
     // clipped neighbour's spill, not the sky's steps), and that would change the dome.
@@ -459,7 +465,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     grow(/*bloom=*/false, /*band=*/false);
     // A second measured pass across the band adds to the first and takes nothing from it.
     if (pale_band) grow(/*bloom=*/false, /*band=*/true);
-    if (options.unknown_growth_bloom) grow(/*bloom=*/true, /*band=*/false);
+    if (options.unknown_growth_bloom && !city_only) grow(/*bloom=*/true, /*band=*/false);
   }
   if (options.dark_blue_with_lidar && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
     // Blue sky between bright clouds: under the open sky's share, past a step no growth crosses.

@@ -91,6 +91,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
+  r.knobs.margin_colour_sky_city = o.margin_colour_sky_city;
+  r.knobs.growth_city = o.growth_city;
   r.knobs.colour_sky_segment_share = o.colour_sky_segment_share;
   r.knobs.colour_sky_max_spread = o.colour_sky_max_spread;
   r.knobs.few_reliable_stand_in = o.stand_in_few_reliable;
@@ -230,6 +232,8 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
+    settings_.mask.fusion.city_only.margin_colour_sky = o_.margin_colour_sky_city;
+    settings_.mask.fusion.city_only.unknown_growth = o_.growth_city;
     settings_.mask.fusion.colour_sky_min_segment_share = o_.colour_sky_segment_share;
     settings_.mask.fusion.colour_sky_max_spread = o_.colour_sky_max_spread;
     settings_.mask.fusion.open_sky_pale_ratio_failures = o_.pale_cloud;

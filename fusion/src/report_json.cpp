@@ -250,6 +250,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unknown_growth_bloom", r.knobs.unknown_growth_bloom},
                  {"unknown_growth_dim", r.knobs.unknown_growth_dim},
                  {"margin_colour_sky", r.knobs.margin_colour_sky},
+                 {"margin_colour_sky_city", r.knobs.margin_colour_sky_city},
+                 {"growth_city", r.knobs.growth_city},
                  {"colour_sky_segment_share", r.knobs.colour_sky_segment_share},
                  {"colour_sky_max_spread", Number(r.knobs.colour_sky_max_spread)},
                  {"few_reliable_stand_in", r.knobs.few_reliable_stand_in},

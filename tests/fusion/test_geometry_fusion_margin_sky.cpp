@@ -51,14 +51,59 @@ TEST(MarginColourSky, TheColoursSkyInTheMarginIsSkyNotMeasured) {
   EXPECT_EQ(off.reasons[0], static_cast<std::uint8_t>(R::kGeometry));
 }
 
-TEST(MarginColourSky, NotWithACityModelAlone) {
-  Row r(2);
-  r.Set(0, G::kMargin, L::kCloud, R::kNone);
+TEST(MarginColourSky, WithACityModelAloneByItsOwnSwitch) {
+  // The city model's margin follows edges it knows: its blue sky is sky not measured as with
+  // lidar (session 16), unless CityOnly::margin_colour_sky is off; its cloud (a pale wall passes
+  // eq. 1) and the colour's failures stay out.
+  Row r(4);
+  r.Set(0, G::kMargin, L::kBlueSky, R::kNone);
   r.Set(1, G::kOpenSky, L::kCloud, R::kNone);
+  r.Set(2, G::kMargin, L::kNotSky, R::kBloom);
+  r.Set(3, G::kMargin, L::kCloud, R::kNone);
   r.geometry.open_sky_city_only = true;
   FusionOptions options = MarginSky(true);
   options.city_only.vote_min_share = 0.0;
+  EXPECT_TRUE(options.city_only.margin_colour_sky);
+  const SkyMask on = r.Fuse(options);
+  EXPECT_EQ(on.labels[0], static_cast<std::uint8_t>(L::kSkyNotMeasured));
+  EXPECT_EQ(on.reasons[0], static_cast<std::uint8_t>(R::kGeometry));
+  EXPECT_EQ(on.labels[2], static_cast<std::uint8_t>(L::kNotSky));
+  EXPECT_EQ(on.labels[3], static_cast<std::uint8_t>(L::kNotSky));
+  options.city_only.margin_colour_sky = false;
   EXPECT_EQ(r.Fuse(options).labels[0], static_cast<std::uint8_t>(L::kNotSky));
+  // The general switch off turns it off with the city model alone too.
+  options.city_only.margin_colour_sky = true;
+  options.margin_colour_sky_not_measured = false;
+  EXPECT_EQ(r.Fuse(options).labels[0], static_cast<std::uint8_t>(L::kNotSky));
+}
+
+TEST(CityAloneGrowth, TheUnknownJoinedByEvenStepsToTheCitysOpenSkyIsSky) {
+  // City model alone: x 0-4 open sky the colour calls cloud (1.0); x 5-7 unknown dark sky falling
+  // 3 % a pixel (steps under the 5 % bar, above the 0.7 share); x 8 a 35 % step (0.59), x 9 sky
+  // beyond it; x 10 unknown bloom beside x 9 (the bloom pass does not run with the model alone).
+  Row r(11);
+  for (int x = 0; x < 5; ++x) r.Set(x, G::kOpenSky, L::kCloud, R::kNone, 1.0f);
+  r.Set(5, G::kUnknown, L::kNotSky, R::kDark, 0.97f);
+  r.Set(6, G::kUnknown, L::kNotSky, R::kDark, 0.94f);
+  r.Set(7, G::kUnknown, L::kNotSky, R::kDark, 0.91f);
+  r.Set(8, G::kUnknown, L::kNotSky, R::kDark, 0.59f);
+  r.Set(9, G::kUnknown, L::kNotSky, R::kDark, 0.90f);
+  r.Set(10, G::kUnknown, L::kNotSky, R::kBloom, 0.90f);
+  r.geometry.open_sky_city_only = true;
+  FusionOptions options;
+  options.city_only.vote_min_share = 0.0;
+  options.unknown_growth_bloom = true;
+  EXPECT_TRUE(options.city_only.unknown_growth);
+  const SkyMask on = r.Fuse(options);
+  for (int x = 5; x <= 7; ++x) EXPECT_EQ(on.labels[x], static_cast<std::uint8_t>(L::kCloud)) << x;
+  for (int x = 8; x <= 10; ++x) EXPECT_EQ(on.labels[x], static_cast<std::uint8_t>(L::kNotSky)) << x;
+  options.city_only.unknown_growth = false;
+  const SkyMask off = r.Fuse(options);
+  for (int x = 5; x <= 10; ++x) EXPECT_EQ(off.labels[x], static_cast<std::uint8_t>(L::kNotSky)) << x;
+  // With lidar in the scene the same row grows as before, bloom pass included.
+  r.geometry.open_sky_city_only = false;
+  const SkyMask lidar = r.Fuse(options);
+  for (int x = 5; x <= 7; ++x) EXPECT_EQ(lidar.labels[x], static_cast<std::uint8_t>(L::kCloud)) << x;
 }
 
 TEST(MarginColourSky, TheMarginsSkySeedsNoGrowth) {

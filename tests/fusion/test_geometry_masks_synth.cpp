@@ -34,7 +34,8 @@ SkyMaskOptions PaperLikeColour() {
   return o;
 }
 
-Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = PaperLikeColour()) {
+Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = PaperLikeColour(),
+               const FusionOptions& fusion = {}) {
   const SegmentManifest manifest = LoadSegmentManifest(kSegment / "segment.json");
   const std::vector<SyntheticTruthImage> truth = ReadSyntheticTruth(kSegment);
   EXPECT_EQ(truth.size(), manifest.images.size());
@@ -58,7 +59,7 @@ Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = P
     for (std::size_t i = 0; i < eval.size(); ++i) eval[i] = eval[i] && !over[i];
     const std::vector<std::uint8_t> sky =
         ReadLabelPng(truth[k].labels_sky, spec.intrinsics.width_px, spec.intrinsics.height_px);
-    const FusedImageMask fused = ComputeFusedImageMask(colour, &radiance, geometry, spec, image);
+    const FusedImageMask fused = ComputeFusedImageMask(colour, &radiance, geometry, spec, image, {}, fusion);
     s.colour += ScoreSkyMask(colour.labels, sky, eval);
     s.fused += ScoreSkyMask(fused.mask.labels, sky, eval);
     s.rays += fused.geometry.rays_cast;
@@ -84,10 +85,12 @@ TEST(GeometryMasksSynth, LidarAndCityTogetherCutFalseSkyTenfold) {
 }
 
 TEST(GeometryMasksSynth, CityModelAloneCutsFalseSkyTenfold) {
+  // Session 16's margin and growth with the model alone (the margin's blue sky only): 0.2186 ->
+  // 0.2245 % false, 1.83 -> 0.95 % missed; the margin's cloud too gave 0.321 % false here.
   const Scores s = Measure(GeometrySources::kCity);
   EXPECT_LE(s.fused.FalseSkyRate(), 0.003);
   EXPECT_LE(s.fused.FalseSkyRate(), s.colour.FalseSkyRate() / 10.0);
-  EXPECT_LE(s.fused.MissedSkyRate(), 0.026);
+  EXPECT_LE(s.fused.MissedSkyRate(), 0.015);
 }
 
 TEST(GeometryMasksSynth, LidarAloneCutsFalseSkyButLeavesUnscannedWallsToColour) {

@@ -178,7 +178,7 @@ TEST(SkyGrowth, NoMeasuredSkyIsReachedThroughTheBloom) {
   EXPECT_FALSE(IsSkyAt(measured_only, 3));
 }
 
-TEST(SkyGrowth, NotFromOpenSkyThatACityModelAloneVouchesFor) {
+TEST(SkyGrowth, FromOpenSkyThatACityModelAloneVouchesForOnlyWithItsSwitch) {
   Scene s(4, 4);
   for (int y = 0; y < 4; ++y) {
     for (int x = 0; x < 4; ++x) s.Set(x, y, y < 2 ? G::kOpenSky : G::kUnknown, 1.0f);
@@ -186,9 +186,12 @@ TEST(SkyGrowth, NotFromOpenSkyThatACityModelAloneVouchesFor) {
   s.geometry.open_sky_city_only = true;
   FusionOptions options;
   options.city_only.vote_min_share = 0.0;
+  EXPECT_TRUE(options.city_only.unknown_growth);  // on since session 16
   const SkyMask fused = s.Fuse(options);
   EXPECT_TRUE(IsSkyAt(fused, s.At(0, 0)));
-  EXPECT_FALSE(IsSkyAt(fused, s.At(0, 3)));
+  EXPECT_TRUE(IsSkyAt(fused, s.At(0, 3)));
+  options.city_only.unknown_growth = false;
+  EXPECT_FALSE(IsSkyAt(s.Fuse(options), s.At(0, 3)));
 }
 
 TEST(SkyGrowth, TheStepBarIsChecked) {

@@ -189,6 +189,15 @@ struct FusionOptions {
     double dark_blue_max_warmth = -0.3;
     double dark_blue_min_relative_brightness = 0.2;
     double dark_blue_min_component_fraction = 0.01;
+    /// margin_colour_sky_not_measured where the city model alone made the labels: its margin
+    /// follows edges the model knows (a building it dropped has none), so the colour's sky there
+    /// is as trustworthy as with lidar. docs/geometry_masks.md, "The city model's margin, session 16".
+    bool margin_colour_sky = true;
+    /// The measured growth into the unknown (unknown_growth, not its bloom pass) where the city
+    /// model alone made the labels, seeded by the open sky the checks above took: the unknown is
+    /// then the street beyond the model's extent, below its tops. docs/geometry_masks.md, "The
+    /// city model's margin, session 16".
+    bool unknown_growth = true;
   };
   CityOnly city_only;
   /// Unknown pixels that failed the colour tests but are plausibly sky (the checks above) are

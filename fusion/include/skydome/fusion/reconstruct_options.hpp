@@ -153,6 +153,13 @@ struct ReconstructOptions {
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
   /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).
   bool margin_colour_sky = true;
+  /// The same with the city model alone (FusionOptions::CityOnly::margin_colour_sky;
+  /// docs/geometry_masks.md, "The city model's margin, session 16"). Default true
+  /// (`--no-margin-colour-sky-city` turns it off).
+  bool margin_colour_sky_city = true;
+  /// Fused masks with the city model alone: the measured growth into the unknown
+  /// (FusionOptions::CityOnly::unknown_growth). Default true (`--no-growth-city` turns it off).
+  bool growth_city = true;
   /// Fused masks, overcast regime: the colour's sky where the geometry lets the colour decide
   /// (unknown, foliage, margin) is not sky far below the segment's sky
   /// (FusionOptions::colour_sky_min_segment_share; docs/geometry_masks.md, "Walls under an

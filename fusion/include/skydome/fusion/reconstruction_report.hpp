@@ -202,6 +202,8 @@ struct KnobsReport {
   bool unknown_growth_bloom = true;
   bool unknown_growth_dim = true;
   bool margin_colour_sky = true;
+  bool margin_colour_sky_city = true;
+  bool growth_city = true;
   bool colour_sky_segment_share = true;
   double colour_sky_max_spread = 0.15;
   bool few_reliable_stand_in = true;
