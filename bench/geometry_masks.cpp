@@ -10,6 +10,7 @@
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
 //       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
+//       [--sky-ring | --no-sky-ring] [--sky-ring-margin] [--sky-ring-measured] [--sky-ring-share X]
 //       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
@@ -249,6 +250,16 @@ int main(int argc, char** argv) {
       fo.dark_blue_with_lidar = false;
     } else if (arg == "--no-growth-pale-band") {
       fo.unknown_growth_pale_band = false;
+    } else if (arg == "--sky-ring") {
+      fo.sky_ring = true;
+    } else if (arg == "--no-sky-ring") {
+      fo.sky_ring = false;
+    } else if (arg == "--sky-ring-margin") {
+      fo.sky_ring_margin = true;
+    } else if (arg == "--sky-ring-measured") {
+      fo.sky_ring_measured = true;
+    } else if (arg == "--sky-ring-share") {
+      fo.sky_ring_min_sky_share = std::stod(next());
     } else if (arg == "--growth-dim-brightness") {
       fo.unknown_growth_dim_min_relative_brightness = std::stod(next());
     } else if (arg == "--growth-dim-spread") {

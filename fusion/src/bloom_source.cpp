@@ -71,8 +71,8 @@ OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes&
   return out;
 }
 
-std::vector<std::uint8_t> SkySurroundedOverexposure(const OverexposedBlobs& blobs, std::size_t min_counted,
-                                                    double min_coverage, double min_sky_share) {
+std::vector<std::uint8_t> SkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
+                                             double min_coverage, double min_sky_share) {
   std::vector<std::uint8_t> sky_blob(blobs.blobs.size(), 0);
   for (std::size_t b = 0; b < blobs.blobs.size(); ++b) {
     const OverexposedBlob& blob = blobs.blobs[b];
@@ -83,6 +83,12 @@ std::vector<std::uint8_t> SkySurroundedOverexposure(const OverexposedBlobs& blob
                         counted >= min_coverage * static_cast<double>(blob.ring);
     sky_blob[b] = enough && static_cast<double>(blob.sky) >= min_sky_share * counted ? 1 : 0;
   }
+  return sky_blob;
+}
+
+std::vector<std::uint8_t> SkySurroundedOverexposure(const OverexposedBlobs& blobs, std::size_t min_counted,
+                                                    double min_coverage, double min_sky_share) {
+  const std::vector<std::uint8_t> sky_blob = SkySurroundedBlobs(blobs, min_counted, min_coverage, min_sky_share);
   std::vector<std::uint8_t> out(blobs.member.size(), 0);
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i] = blobs.member[i] >= 0 && sky_blob[static_cast<std::size_t>(blobs.member[i])] != 0 ? 1 : 0;

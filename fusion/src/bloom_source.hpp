@@ -35,6 +35,11 @@ struct OverexposedBlobs {
 OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes& votes, int bloom_radius_px,
                                           int surround_px);
 
+/// Per blob, 1 where its surround is sky: at least `min_counted` surround pixels and
+/// `min_coverage` times its ring's pixels, at least `min_sky_share` of them voted sky.
+std::vector<std::uint8_t> SkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
+                                             double min_coverage, double min_sky_share);
+
 /// 1 on the overexposed pixels of the blobs whose surround is sky: at least `min_counted`
 /// surround pixels and `min_coverage` times its ring's pixels, at least `min_sky_share` of them
 /// voted sky. Clipped sky (a bright cloud, the deck) sits in sky; a glint on a wall the model

@@ -11,6 +11,7 @@
 #include "city_dark_blue.hpp"
 #include "city_only_checks.hpp"
 #include "dim_colour_sky.hpp"
+#include "fused_sky_rings.hpp"
 #include "open_sky_depth.hpp"
 #include "pixel_colour.hpp"
 #include "sky_growth.hpp"
@@ -106,6 +107,39 @@ std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabe
   return source;
 }
 
+/// FusionOptions::sky_ring: the bloom the fusion left under the unknown (and the margin) that is
+/// plausibly sky, taken where its blob sits in the fused sky.
+template <typename Plausible>
+void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const FusionOptions& options,
+                  const Plausible& plausible_sky, SkyMask& fused, FusionCounts& counts) {
+  const std::size_t n = colour.labels.size();
+  std::vector<std::uint8_t> candidates(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+    const bool where = g == GeometryLabel::kUnknown || (options.sky_ring_margin && g == GeometryLabel::kMargin);
+    candidates[i] = where && static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom &&
+                            !IsSky(static_cast<MaskLabel>(fused.labels[i])) && plausible_sky(i, MaskReason::kBloom)
+                        ? 1
+                        : 0;
+  }
+  const FusionOptions::CityOnly& co = options.city_only;
+  const std::vector<std::uint8_t> ring = fusion_internal::FusedSkyRings(
+      colour, fused, candidates,
+      {options.bloom_radius_px, co.bloom_surround_px, co.bloom_surround_min_pixels, co.bloom_surround_min_coverage,
+       options.sky_ring_min_sky_share});
+  // Not measured by default: the ring's values are the clip's spill (the bloom measured took the
+  // development domes far off, "The fusion (`FuseSkyMask`)").
+  const bool measured = options.sky_ring_measured;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ring[i] == 0) continue;
+    fused.labels[i] = static_cast<std::uint8_t>(measured ? MaskLabel::kCloud : MaskLabel::kSkyNotMeasured);
+    fused.reasons[i] = static_cast<std::uint8_t>(measured ? MaskReason::kNone : MaskReason::kBloom);
+    ++counts.made_sky;
+    counts.made_sky_not_measured += measured ? 0 : 1;
+    ++counts.sky_ring;
+  }
+}
+
 }  // namespace
 
 void FusionOptions::Check() const {
@@ -143,6 +177,9 @@ void FusionOptions::Check() const {
   }
   if (!(unknown_growth_max_step >= 0.0 && unknown_growth_max_step <= 1.0)) {
     fail("unknown_growth_max_step", unknown_growth_max_step);
+  }
+  if (!(sky_ring_min_sky_share >= 0.0 && sky_ring_min_sky_share <= 1.0)) {
+    fail("sky_ring_min_sky_share", sky_ring_min_sky_share);
   }
   if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
   if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
@@ -460,6 +497,9 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     // A second measured pass across the band adds to the first and takes nothing from it.
     if (pale_band) grow(/*bloom=*/false, /*band=*/true);
     if (options.unknown_growth_bloom) grow(/*bloom=*/true, /*band=*/false);
+  }
+  if (options.sky_ring && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
+    TakeSkyRings(colour, geometry, options, plausible_sky, fused, local);
   }
   if (options.dark_blue_with_lidar && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
     // Blue sky between bright clouds: under the open sky's share, past a step no growth crosses.

@@ -259,6 +259,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"growth_pale", r.knobs.growth_pale},
                  {"growth_pale_band", r.knobs.growth_pale_band},
                  {"dark_blue_with_lidar", r.knobs.dark_blue_with_lidar},
+                 {"sky_ring", r.knobs.sky_ring},
+                 {"sky_ring_margin", r.knobs.sky_ring_margin},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

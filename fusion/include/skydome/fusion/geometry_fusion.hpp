@@ -241,6 +241,21 @@ struct FusionOptions {
   /// the shade is far darker (dev seeds cloudy 105 and 107; docs/geometry_masks.md, "Pale cloud
   /// across the band and dark blue sky, session 15"). Default true.
   bool dark_blue_with_lidar = true;
+  /// The ring of clipped sky where the geometry cannot tell (session 16): where there is lidar
+  /// (alone or with a city model), after the growth, a bloom pixel under the unknown (and with
+  /// `sky_ring_margin` the margin) that passes every plausibility check is sky where it lies in
+  /// the ring of an overexposed blob whose surround (CityOnly::bloom_surround_px wide beyond the
+  /// bloom radius, at least CityOnly::bloom_surround_min_pixels and _min_coverage of its ring)
+  /// the fused mask calls sky for at least `sky_ring_min_sky_share` of it, and joins the fused
+  /// sky through such pixels: the city-alone rule's per-blob test (CityOnly::bloom_sky_surround)
+  /// asked of the fused sky. Clipped cloud and the sun's glare sit in sky; a glint sits in its
+  /// wall. The ring's values climb toward the clip faster than the growth's steps allow. Sky not
+  /// measured unless `sky_ring_measured`. docs/geometry_masks.md, "The ring of clipped sky in the
+  /// unknown, session 16".
+  bool sky_ring = false;
+  bool sky_ring_margin = false;
+  bool sky_ring_measured = false;
+  double sky_ring_min_sky_share = 0.95;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges
@@ -285,6 +300,8 @@ struct FusionCounts {
   std::size_t city_only_dark_blue = 0;
   /// With lidar: of made_sky, the dark blue sky (FusionOptions::dark_blue_with_lidar).
   std::size_t lidar_dark_blue = 0;
+  /// With lidar: of made_sky, the rings of clipped sky (FusionOptions::sky_ring).
+  std::size_t sky_ring = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

@@ -1,0 +1,199 @@
+// With lidar (FusionOptions::sky_ring, session 16): the bloom ring under the unknown of an
+// overexposed blob that the fused sky surrounds is sky not measured; a glint's ring in its wall
+// is not, nor a ring cut off from the sky by a solid edge. Hand-made images: the unknown, where
+// the colour decides; a 3 x 3 clipped blob; the colour's ring of radius 4 around it, whose glare
+// climbs 50 % a pixel toward the clip (no 5 % growth step reaches it); surround width 4. The
+// ring's pixels are counted from the disc's definition, not from the code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <vector>
+
+#include "skydome/core/error.hpp"
+#include "skydome/fusion/geometry_fusion.hpp"
+
+namespace skydome {
+namespace {
+
+using L = MaskLabel;
+using R = MaskReason;
+using G = GeometryLabel;
+
+constexpr int kSize = 41, kCentre = 20, kRadius = 4;
+
+bool InBlob(int x, int y) { return std::abs(x - kCentre) <= 1 && std::abs(y - kCentre) <= 1; }
+
+// Squared distance to the nearest blob pixel.
+int BlobDistance2(int x, int y) {
+  const int dx = std::max(std::abs(x - kCentre) - 1, 0), dy = std::max(std::abs(y - kCentre) - 1, 0);
+  return dx * dx + dy * dy;
+}
+
+bool InRing(int x, int y) { return !InBlob(x, y) && BlobDistance2(x, y) <= kRadius * kRadius; }
+
+struct Scene {
+  // Beyond the ring: the colour's sky (grey cloud at 1) unless `wall` (warm, failing eq. 1's ratio).
+  std::function<bool(int, int)> wall = [](int, int) { return false; };
+  // Geometry per pixel; the unknown unless said.
+  std::function<G(int, int)> label = [](int, int) { return G::kUnknown; };
+  bool lidar_and_city = true;
+};
+
+struct Image {
+  SkyMask colour;
+  GeometryLabels geometry;
+  LinearImage radiance{kSize, kSize};
+
+  explicit Image(const Scene& s) {
+    colour.width_px = geometry.width_px = kSize;
+    colour.height_px = geometry.height_px = kSize;
+    geometry.lidar_and_city = s.lidar_and_city;
+    radiance.rgb.clear();
+    for (int y = 0; y < kSize; ++y) {
+      for (int x = 0; x < kSize; ++x) {
+        const bool wall = !InBlob(x, y) && !InRing(x, y) && s.wall(x, y);
+        const R reason = InBlob(x, y) ? R::kOverexposed : InRing(x, y) ? R::kBloom : wall ? R::kColour : R::kNone;
+        colour.labels.push_back(static_cast<std::uint8_t>(reason == R::kNone ? L::kCloud : L::kNotSky));
+        colour.reasons.push_back(static_cast<std::uint8_t>(reason));
+        geometry.labels.push_back(static_cast<std::uint8_t>(s.label(x, y)));
+        // The glare: 1.5^(5 - d) at distance d from the blob, 1.5 at the ring's rim; grey.
+        const float glare = InRing(x, y) ? static_cast<float>(std::pow(1.5, 5.0 - std::sqrt(BlobDistance2(x, y)))) : 1.0f;
+        const float r = wall ? 1.0f : glare, g = wall ? 0.7f : glare, b = wall ? 0.4f : glare;
+        radiance.rgb.insert(radiance.rgb.end(), {r, g, b});
+      }
+    }
+  }
+  SkyMask Fuse(const FusionOptions& o, FusionCounts* counts = nullptr) const {
+    return FuseSkyMask(colour, geometry, counts, &radiance, o);
+  }
+};
+
+FusionOptions RingOptions() {
+  FusionOptions o;
+  o.bloom_radius_px = kRadius;
+  o.city_only.bloom_surround_px = 4;
+  o.unknown_growth_bloom = true;  // as skydome run has it: the growth alone does not climb the ring
+  o.sky_ring = true;
+  return o;
+}
+
+std::size_t At(int x, int y) { return static_cast<std::size_t>(y) * kSize + x; }
+
+// The 3 x 3 blob grown by the disc of radius 4, less the blob: four sides of 3 x 4 and four
+// corners of 8 (the lattice points with dx, dy >= 1 and dx^2 + dy^2 <= 16: 3 + 3 + 2).
+constexpr std::size_t kRingPixels = 4 * 3 * 4 + 4 * 8;
+
+TEST(GeometryFusionSkyRing, CloudRingInTheFusedSkyIsSkyNotMeasured) {
+  const Image im{Scene{}};
+  FusionCounts counts;
+  const SkyMask fused = im.Fuse(RingOptions(), &counts);
+  std::size_t ring = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      if (!InRing(x, y)) continue;
+      ++ring;
+      EXPECT_EQ(fused.labels[At(x, y)], static_cast<std::uint8_t>(L::kSkyNotMeasured)) << x << "," << y;
+      EXPECT_EQ(fused.reasons[At(x, y)], static_cast<std::uint8_t>(R::kBloom)) << x << "," << y;
+    }
+  }
+  EXPECT_EQ(ring, kRingPixels);
+  EXPECT_EQ(counts.sky_ring, kRingPixels);
+  EXPECT_EQ(fused.labels[At(kCentre, kCentre)], static_cast<std::uint8_t>(L::kNotSky));  // the clip itself
+  // Lidar alone the same; the switch off, the ring stays as the colour said (the growth's 5 %
+  // steps do not climb its 50 % ones).
+  Scene lidar;
+  lidar.lidar_and_city = false;
+  EXPECT_EQ(Image{lidar}.Fuse(RingOptions()).labels, fused.labels);
+  FusionOptions off = RingOptions();
+  off.sky_ring = false;
+  const SkyMask none = im.Fuse(off);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      if (InRing(x, y)) EXPECT_EQ(none.labels[At(x, y)], static_cast<std::uint8_t>(L::kNotSky)) << x << "," << y;
+    }
+  }
+}
+
+TEST(GeometryFusionSkyRing, GlintRingInItsWallIsNotTaken) {
+  Scene s;
+  s.wall = [](int, int) { return true; };
+  FusionCounts counts;
+  const SkyMask fused = Image{s}.Fuse(RingOptions(), &counts);
+  EXPECT_EQ(counts.sky_ring, 0u);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) EXPECT_EQ(fused.labels[At(x, y)], static_cast<std::uint8_t>(L::kNotSky));
+  }
+}
+
+TEST(GeometryFusionSkyRing, SurroundShareDecides) {
+  // The left half beyond the ring a wall: the surround is about half sky (just over, the
+  // blob's column is sky). Taken at a share of 0.5, refused at 0.6 and the default 0.95; where
+  // taken, only the ring pixels joined to the sky through the ring (all of them: the ring is one
+  // piece).
+  Scene s;
+  s.wall = [](int x, int) { return x < kCentre; };
+  const Image im{s};
+  FusionOptions o = RingOptions();
+  FusionCounts counts;
+  im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, 0u);
+  o.sky_ring_min_sky_share = 0.6;
+  im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, 0u);
+  o.sky_ring_min_sky_share = 0.5;
+  im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, kRingPixels);
+}
+
+TEST(GeometryFusionSkyRing, RingCutOffFromTheSkyIsNotTaken) {
+  // A solid edge one pixel wide all round the ring (at distance 5 from the blob) walls it off
+  // from the sky beyond; at a share of 0.5 the surround still says sky, but no ring pixel joins it.
+  Scene s;
+  s.label = [](int x, int y) {
+    const int d2 = BlobDistance2(x, y);
+    return d2 > kRadius * kRadius && d2 <= 25 ? G::kBuilding : G::kUnknown;
+  };
+  FusionOptions o = RingOptions();
+  o.sky_ring_min_sky_share = 0.5;
+  FusionCounts counts;
+  Image{s}.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, 0u);
+  // Without the edge (the same share) every ring pixel is taken.
+  Image{Scene{}}.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, kRingPixels);
+}
+
+TEST(GeometryFusionSkyRing, MarginOnlyWithItsSwitch) {
+  // The ring's lower half under the safety margin: left out unless sky_ring_margin.
+  Scene s;
+  s.label = [](int x, int y) { return InRing(x, y) && y > kCentre ? G::kMargin : G::kUnknown; };
+  std::size_t lower = 0;
+  for (int y = kCentre + 1; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) lower += InRing(x, y) ? 1 : 0;
+  }
+  const Image im{s};
+  FusionOptions o = RingOptions();
+  FusionCounts counts;
+  im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, kRingPixels - lower);
+  o.sky_ring_margin = true;
+  im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, kRingPixels);
+}
+
+TEST(GeometryFusionSkyRing, NotWithTheCityModelAloneAndRangeChecked) {
+  Image im{Scene{}};
+  im.geometry.open_sky_city_only = true;
+  FusionCounts counts;
+  im.Fuse(RingOptions(), &counts);
+  EXPECT_EQ(counts.sky_ring, 0u);
+  FusionOptions bad = RingOptions();
+  bad.sky_ring_min_sky_share = 1.5;
+  EXPECT_THROW(Image{Scene{}}.Fuse(bad), InputError);
+}
+
+}  // namespace
+}  // namespace skydome
