@@ -60,9 +60,9 @@ struct RunArgs {
   bool no_clear_without_perez = false;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
-  bool sky_ring = false;
   bool no_sky_ring = false;
-  bool sky_ring_margin = false;
+  bool sky_ring_no_margin = false;
+  bool sky_ring_measured = false;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -156,9 +156,9 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_clear_without_perez) o.clear_without_perez = false;
   if (a.no_growth_pale_band) o.growth_pale_band = false;
   if (a.no_dark_blue_lidar) o.dark_blue_with_lidar = false;
-  if (a.sky_ring) o.sky_ring = true;
   if (a.no_sky_ring) o.sky_ring = false;
-  if (a.sky_ring_margin) o.sky_ring_margin = true;
+  if (a.sky_ring_no_margin) o.sky_ring_margin = false;
+  if (a.sky_ring_measured) o.sky_ring_measured = true;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -312,12 +312,15 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-dark-blue-lidar", args->no_dark_blue_lidar,
                 "Fused masks with lidar: blue sky under the open sky's brightness share stays out (default: "
                 "blue, at least 0.2 of the open sky, in a component of 1 % of the image: sky not measured)");
-  cmd->add_flag("--sky-ring", args->sky_ring,
-                "Fused masks with lidar: the bloom ring under the unknown of a clipped blob the fused sky "
-                "surrounds (95 % of the pixels beyond its ring) is sky not measured");
-  cmd->add_flag("--no-sky-ring", args->no_sky_ring, "Fused masks with lidar: the --sky-ring rule off");
-  cmd->add_flag("--sky-ring-margin", args->sky_ring_margin,
-                "Fused masks with lidar: --sky-ring takes the ring under the safety margin too");
+  cmd->add_flag("--no-sky-ring", args->no_sky_ring,
+                "Fused masks with lidar and a city model: the bloom ring under the unknown and the margin stays "
+                "as the colour said (default: the ring of a clipped blob whose surround the fused mask calls sky, "
+                "85 % of the pixels beyond it that the geometry leaves to the colour, is sky not measured)");
+  cmd->add_flag("--sky-ring-no-margin", args->sky_ring_no_margin,
+                "Fused masks with lidar and a city model: the ring rule (--no-sky-ring) leaves the safety margin out");
+  cmd->add_flag("--sky-ring-measured", args->sky_ring_measured,
+                "Fused masks with lidar and a city model: the ring rule's pixels are measured sky (cloud), in the "
+                "fit and the dome (default: sky not measured)");
   cmd->add_flag("--no-margin-colour-sky", args->no_margin_colour_sky,
                 "Fused masks with lidar: the safety margin is not sky, whatever the colour says (default: "
                 "the colour's sky in the margin is sky not measured, in the mask and out of the fit)");

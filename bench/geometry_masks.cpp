@@ -10,7 +10,8 @@
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
 //       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
-//       [--sky-ring | --no-sky-ring] [--sky-ring-margin] [--sky-ring-measured] [--sky-ring-share X]
+//       [--sky-ring | --no-sky-ring] [--sky-ring-margin | --sky-ring-no-margin] [--sky-ring-pale | --sky-ring-no-pale]
+//       [--sky-ring-measured] [--sky-ring-lidar-alone] [--sky-ring-share X] [--sky-ring-coverage X]
 //       [--no-margin-colour-sky] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
@@ -256,8 +257,18 @@ int main(int argc, char** argv) {
       fo.sky_ring = false;
     } else if (arg == "--sky-ring-margin") {
       fo.sky_ring_margin = true;
+    } else if (arg == "--sky-ring-no-margin") {
+      fo.sky_ring_margin = false;
+    } else if (arg == "--sky-ring-no-pale") {
+      fo.sky_ring_pale = false;
     } else if (arg == "--sky-ring-measured") {
       fo.sky_ring_measured = true;
+    } else if (arg == "--sky-ring-coverage") {
+      fo.sky_ring_min_coverage = std::stod(next());
+    } else if (arg == "--sky-ring-lidar-alone") {
+      fo.sky_ring_lidar_alone = true;
+    } else if (arg == "--sky-ring-pale") {
+      fo.sky_ring_pale = true;
     } else if (arg == "--sky-ring-share") {
       fo.sky_ring_min_sky_share = std::stod(next());
     } else if (arg == "--growth-dim-brightness") {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "skydome/fusion/geometry_labels.hpp"
 #include "skydome/segmentation/sky_mask.hpp"
 
 namespace skydome::fusion_internal {
@@ -17,16 +18,16 @@ struct SkyRingOptions {
   int bloom_radius_px = 16;       ///< the colour mask's bloom radius
   int surround_px = 16;           ///< the surround's width beyond the bloom radius
   std::size_t min_counted = 16;   ///< surround pixels needed for a verdict
-  double min_coverage = 0.5;      ///< ... and at least this share of the blob's ring pixels
-  double min_sky_share = 0.95;    ///< share of the surround the fused mask calls sky
+  double min_coverage = 0.1;      ///< ... and at least this share of the blob's ring pixels
+  double min_sky_share = 0.85;    ///< share of the surround the fused mask calls sky
 };
 
 /// 1 on the candidates (1 in `candidates`: bloom pixels the fusion left that may be taken) that
-/// lie in the ring of an overexposed blob (SurroundOverexposedBlobs) whose surround `fused`
-/// calls sky for at least `min_sky_share` of its counted pixels (every surround pixel with a ray
-/// counts: not sky, whatever the geometry says, is a vote against), and that are 4-connected to
-/// the fused sky through such candidates; 0 elsewhere. Throws InputError if the sizes differ.
-std::vector<std::uint8_t> FusedSkyRings(const SkyMask& colour, const SkyMask& fused,
+/// lie in the ring of an overexposed blob (SurroundOverexposedBlobs) whose surround `fused` calls
+/// sky for at least `min_sky_share` of its counted pixels (those the geometry leaves to the
+/// colour: open sky, unknown, foliage), and that are 4-connected through such candidates to the
+/// fused sky or to the blob itself; 0 elsewhere. Throws InputError if the sizes differ.
+std::vector<std::uint8_t> FusedSkyRings(const SkyMask& colour, const SkyMask& fused, const GeometryLabels& geometry,
                                         const std::vector<std::uint8_t>& candidates, const SkyRingOptions& options);
 
 }  // namespace skydome::fusion_internal

@@ -118,15 +118,15 @@ void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const F
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
     const bool where = g == GeometryLabel::kUnknown || (options.sky_ring_margin && g == GeometryLabel::kMargin);
     candidates[i] = where && static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom &&
-                            !IsSky(static_cast<MaskLabel>(fused.labels[i])) && plausible_sky(i, MaskReason::kBloom)
+                            !IsSky(static_cast<MaskLabel>(fused.labels[i])) && plausible_sky(i)
                         ? 1
                         : 0;
   }
   const FusionOptions::CityOnly& co = options.city_only;
   const std::vector<std::uint8_t> ring = fusion_internal::FusedSkyRings(
-      colour, fused, candidates,
-      {options.bloom_radius_px, co.bloom_surround_px, co.bloom_surround_min_pixels, co.bloom_surround_min_coverage,
-       options.sky_ring_min_sky_share});
+      colour, fused, geometry, candidates,
+      {options.bloom_radius_px, co.bloom_surround_px, co.bloom_surround_min_pixels,
+       options.sky_ring_min_coverage, options.sky_ring_min_sky_share});
   // Not measured by default: the ring's values are the clip's spill (the bloom measured took the
   // development domes far off, "The fusion (`FuseSkyMask`)").
   const bool measured = options.sky_ring_measured;
@@ -180,6 +180,9 @@ void FusionOptions::Check() const {
   }
   if (!(sky_ring_min_sky_share >= 0.0 && sky_ring_min_sky_share <= 1.0)) {
     fail("sky_ring_min_sky_share", sky_ring_min_sky_share);
+  }
+  if (!(sky_ring_min_coverage >= 0.0 && sky_ring_min_coverage <= 100.0)) {
+    fail("sky_ring_min_coverage", sky_ring_min_coverage);
   }
   if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
   if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
@@ -498,8 +501,17 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     if (pale_band) grow(/*bloom=*/false, /*band=*/true);
     if (options.unknown_growth_bloom) grow(/*bloom=*/true, /*band=*/false);
   }
-  if (options.sky_ring && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
-    TakeSkyRings(colour, geometry, options, plausible_sky, fused, local);
+  // Not with lidar alone by default: its unknown holds the lit walls above the scanned tops, whose
+  // clipped windows sit in the wall's own glare (dev seeds: clear 101 and 107, 0.02-0.04 -> 0.20-0.23 %
+  // false sky, the rings of glints taken as sky).
+  const bool ring_sources = geometry.lidar_and_city || options.sky_ring_lidar_alone;
+  if (options.sky_ring && ring_sources && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
+    // With both sources the ring may be as warm as sunlit cloud deep in the open sky (the pale bar).
+    const bool pale_ring = options.sky_ring_pale && geometry.lidar_and_city;
+    const auto plausible_ring = [&](std::size_t i) {
+      return plausible_colour(i, MaskReason::kBloom, pale_ring) && bright_enough(i);
+    };
+    TakeSkyRings(colour, geometry, options, plausible_ring, fused, local);
   }
   if (options.dark_blue_with_lidar && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
     // Blue sky between bright clouds: under the open sky's share, past a step no growth crosses.

@@ -1,4 +1,4 @@
-// With lidar (FusionOptions::sky_ring, session 16): the bloom ring under the unknown of an
+// With lidar and a city model (FusionOptions::sky_ring, session 16): the bloom ring under the unknown of an
 // overexposed blob that the fused sky surrounds is sky not measured; a glint's ring in its wall
 // is not, nor a ring cut off from the sky by a solid edge. Hand-made images: the unknown, where
 // the colour decides; a 3 x 3 clipped blob; the colour's ring of radius 4 around it, whose glare
@@ -39,6 +39,8 @@ struct Scene {
   std::function<bool(int, int)> wall = [](int, int) { return false; };
   // Geometry per pixel; the unknown unless said.
   std::function<G(int, int)> label = [](int, int) { return G::kUnknown; };
+  // Ring pixels as warm as a lit wall (implausible as sky: not the rule's to take).
+  std::function<bool(int, int)> warm_ring = [](int, int) { return false; };
   bool lidar_and_city = true;
 };
 
@@ -61,7 +63,8 @@ struct Image {
         geometry.labels.push_back(static_cast<std::uint8_t>(s.label(x, y)));
         // The glare: 1.5^(5 - d) at distance d from the blob, 1.5 at the ring's rim; grey.
         const float glare = InRing(x, y) ? static_cast<float>(std::pow(1.5, 5.0 - std::sqrt(BlobDistance2(x, y)))) : 1.0f;
-        const float r = wall ? 1.0f : glare, g = wall ? 0.7f : glare, b = wall ? 0.4f : glare;
+        const bool warm = wall || (InRing(x, y) && s.warm_ring(x, y));
+        const float r = glare, g = warm ? 0.7f * glare : glare, b = warm ? 0.4f * glare : glare;
         radiance.rgb.insert(radiance.rgb.end(), {r, g, b});
       }
     }
@@ -77,6 +80,9 @@ FusionOptions RingOptions() {
   o.city_only.bloom_surround_px = 4;
   o.unknown_growth_bloom = true;  // as skydome run has it: the growth alone does not climb the ring
   o.sky_ring = true;
+  o.sky_ring_margin = false;
+  o.sky_ring_min_sky_share = 0.95;
+  o.sky_ring_min_coverage = 0.5;
   return o;
 }
 
@@ -102,11 +108,17 @@ TEST(GeometryFusionSkyRing, CloudRingInTheFusedSkyIsSkyNotMeasured) {
   EXPECT_EQ(ring, kRingPixels);
   EXPECT_EQ(counts.sky_ring, kRingPixels);
   EXPECT_EQ(fused.labels[At(kCentre, kCentre)], static_cast<std::uint8_t>(L::kNotSky));  // the clip itself
-  // Lidar alone the same; the switch off, the ring stays as the colour said (the growth's 5 %
-  // steps do not climb its 50 % ones).
+  // Lidar alone: not by default (its unknown holds the lit walls above the scanned tops), the
+  // same with sky_ring_lidar_alone. The switch off, the ring stays as the colour said (the
+  // growth's 5 % steps do not climb its 50 % ones).
   Scene lidar;
   lidar.lidar_and_city = false;
-  EXPECT_EQ(Image{lidar}.Fuse(RingOptions()).labels, fused.labels);
+  FusionCounts lidar_counts;
+  Image{lidar}.Fuse(RingOptions(), &lidar_counts);
+  EXPECT_EQ(lidar_counts.sky_ring, 0u);
+  FusionOptions lidar_alone = RingOptions();
+  lidar_alone.sky_ring_lidar_alone = true;
+  EXPECT_EQ(Image{lidar}.Fuse(lidar_alone).labels, fused.labels);
   FusionOptions off = RingOptions();
   off.sky_ring = false;
   const SkyMask none = im.Fuse(off);
@@ -148,22 +160,38 @@ TEST(GeometryFusionSkyRing, SurroundShareDecides) {
   EXPECT_EQ(counts.sky_ring, kRingPixels);
 }
 
-TEST(GeometryFusionSkyRing, RingCutOffFromTheSkyIsNotTaken) {
-  // A solid edge one pixel wide all round the ring (at distance 5 from the blob) walls it off
-  // from the sky beyond; at a share of 0.5 the surround still says sky, but no ring pixel joins it.
+TEST(GeometryFusionSkyRing, SolidsBesideTheCloudDoNotVote) {
+  // A roof the geometry knows below the ring (rows 26 on, the colour's sky there removed by the
+  // geometry): the surround is judged by the unknown's pixels alone, all sky, and the ring taken.
   Scene s;
+  s.label = [](int, int y) { return y > kCentre + 5 ? G::kBuilding : G::kUnknown; };
+  FusionCounts counts;
+  Image{s}.Fuse(RingOptions(), &counts);
+  EXPECT_EQ(counts.sky_ring, kRingPixels);
+}
+
+TEST(GeometryFusionSkyRing, RingCutOffFromTheSkyAndTheClipIsNotTaken) {
+  // The ring's inner part (within 2 px of the blob) warm, and a solid edge one pixel wide all
+  // round the ring (distance 4-5 from the blob): the ring's outer part joins neither the clip nor
+  // the sky beyond, and is not taken. Without the edge it joins the sky and is.
+  const auto inner = [](int x, int y) { return BlobDistance2(x, y) <= 4; };
+  std::size_t outer = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) outer += InRing(x, y) && !inner(x, y) ? 1 : 0;
+  }
+  Scene s;
+  s.warm_ring = inner;
   s.label = [](int x, int y) {
     const int d2 = BlobDistance2(x, y);
     return d2 > kRadius * kRadius && d2 <= 25 ? G::kBuilding : G::kUnknown;
   };
-  FusionOptions o = RingOptions();
-  o.sky_ring_min_sky_share = 0.5;
   FusionCounts counts;
-  Image{s}.Fuse(o, &counts);
+  Image{s}.Fuse(RingOptions(), &counts);
   EXPECT_EQ(counts.sky_ring, 0u);
-  // Without the edge (the same share) every ring pixel is taken.
-  Image{Scene{}}.Fuse(o, &counts);
-  EXPECT_EQ(counts.sky_ring, kRingPixels);
+  s.label = [](int, int) { return G::kUnknown; };
+  Image{s}.Fuse(RingOptions(), &counts);
+  EXPECT_EQ(counts.sky_ring, outer);
+  EXPECT_GT(outer, 0u);
 }
 
 TEST(GeometryFusionSkyRing, MarginOnlyWithItsSwitch) {

@@ -243,19 +243,27 @@ struct FusionOptions {
   bool dark_blue_with_lidar = true;
   /// The ring of clipped sky where the geometry cannot tell (session 16): where there is lidar
   /// (alone or with a city model), after the growth, a bloom pixel under the unknown (and with
-  /// `sky_ring_margin` the margin) that passes every plausibility check is sky where it lies in
-  /// the ring of an overexposed blob whose surround (CityOnly::bloom_surround_px wide beyond the
-  /// bloom radius, at least CityOnly::bloom_surround_min_pixels and _min_coverage of its ring)
-  /// the fused mask calls sky for at least `sky_ring_min_sky_share` of it, and joins the fused
-  /// sky through such pixels: the city-alone rule's per-blob test (CityOnly::bloom_sky_surround)
-  /// asked of the fused sky. Clipped cloud and the sun's glare sit in sky; a glint sits in its
-  /// wall. The ring's values climb toward the clip faster than the growth's steps allow. Sky not
-  /// measured unless `sky_ring_measured`. docs/geometry_masks.md, "The ring of clipped sky in the
-  /// unknown, session 16".
-  bool sky_ring = false;
-  bool sky_ring_margin = false;
+  /// `sky_ring_margin` the margin) that passes every plausibility check (with both sources and
+  /// `sky_ring_pale` the warmth bar open_sky_pale_max_warmth, as sunlit cloud deep in the open
+  /// sky) is sky where it lies in the ring of an overexposed blob whose surround
+  /// (CityOnly::bloom_surround_px wide beyond the bloom radius, at least
+  /// CityOnly::bloom_surround_min_pixels and `sky_ring_min_coverage` of its ring pixels; only
+  /// pixels the geometry leaves to the colour count) the fused mask calls sky for at least
+  /// `sky_ring_min_sky_share` of it, and joins the fused sky or that blob through such pixels:
+  /// the city-alone rule's per-blob test (CityOnly::bloom_sky_surround) asked of the fused sky.
+  /// Clipped cloud and the sun's glare sit in sky; a glint sits in its wall. The ring's values
+  /// climb toward the clip faster than the growth's steps allow. Sky not measured unless
+  /// `sky_ring_measured`. Not with lidar alone unless `sky_ring_lidar_alone` (its unknown holds
+  /// the lit walls above the scanned tops). Default on (dev seeds: missed sky falls on every
+  /// segment it changes, false sky at most 0.198 %, the domes the same to the byte).
+  /// docs/geometry_masks.md, "The ring of clipped sky in the unknown, session 16".
+  bool sky_ring = true;
+  bool sky_ring_margin = true;
+  bool sky_ring_pale = true;
   bool sky_ring_measured = false;
-  double sky_ring_min_sky_share = 0.95;
+  bool sky_ring_lidar_alone = false;
+  double sky_ring_min_sky_share = 0.85;
+  double sky_ring_min_coverage = 0.1;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges

@@ -184,9 +184,10 @@ struct ReconstructOptions {
   bool dark_blue_with_lidar = true;
   /// Fused masks with lidar: the bloom ring under the unknown of a clipped blob the fused sky
   /// surrounds is sky not measured (FusionOptions::sky_ring); with `sky_ring_margin` under the
-  /// margin too. Default false, false.
-  bool sky_ring = false;
-  bool sky_ring_margin = false;
+  /// margin too; `sky_ring_measured` measures it instead. Defaults true, true, false (session 16).
+  bool sky_ring = true;
+  bool sky_ring_margin = true;
+  bool sky_ring_measured = false;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

@@ -211,8 +211,9 @@ struct KnobsReport {
   bool growth_pale = true;
   bool growth_pale_band = true;
   bool dark_blue_with_lidar = true;
-  bool sky_ring = false;
-  bool sky_ring_margin = false;
+  bool sky_ring = true;
+  bool sky_ring_margin = true;
+  bool sky_ring_measured = false;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
