@@ -63,6 +63,7 @@ struct RunArgs {
   bool no_sky_ring = false;
   bool sky_ring_no_margin = false;
   bool sky_ring_measured = false;
+  std::optional<double> sky_ring_max_step;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -159,6 +160,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_sky_ring) o.sky_ring = false;
   if (a.sky_ring_no_margin) o.sky_ring_margin = false;
   if (a.sky_ring_measured) o.sky_ring_measured = true;
+  if (a.sky_ring_max_step) o.sky_ring_max_step = *a.sky_ring_max_step;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -318,6 +320,9 @@ void AddRunCommand(CLI::App& app) {
                 "85 % of the pixels beyond it that the geometry leaves to the colour, is sky not measured)");
   cmd->add_flag("--sky-ring-no-margin", args->sky_ring_no_margin,
                 "Fused masks with lidar and a city model: the ring rule (--no-sky-ring) leaves the safety margin out");
+  cmd->add_option("--sky-ring-max-step", args->sky_ring_max_step,
+                  "Fused masks with lidar and a city model: the ring rule's largest step between two ring pixels, "
+                  "share of the larger brightest channel; 0..1, 0 = any (default 0.3)");
   cmd->add_flag("--sky-ring-measured", args->sky_ring_measured,
                 "Fused masks with lidar and a city model: the ring rule's pixels are measured sky (cloud), in the "
                 "fit and the dome (default: sky not measured)");

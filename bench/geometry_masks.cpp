@@ -265,6 +265,8 @@ int main(int argc, char** argv) {
       fo.sky_ring_measured = true;
     } else if (arg == "--sky-ring-coverage") {
       fo.sky_ring_min_coverage = std::stod(next());
+    } else if (arg == "--sky-ring-step") {
+      fo.sky_ring_max_step = std::stod(next());
     } else if (arg == "--sky-ring-lidar-alone") {
       fo.sky_ring_lidar_alone = true;
     } else if (arg == "--sky-ring-pale") {

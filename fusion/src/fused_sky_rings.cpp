@@ -48,7 +48,7 @@ std::vector<std::uint8_t> FusedSkyRings(const SkyMask& colour, const SkyMask& fu
                       sky_blob[static_cast<std::size_t>(b)] != 0;
     if (ring && candidates[i] != 0) roles[i] = GrowthRole::kCandidate;
   }
-  return GrowFromSeeds(roles, colour.width_px, colour.height_px, /*radiance=*/nullptr, /*max_step=*/0.0);
+  return GrowFromSeeds(roles, colour.width_px, colour.height_px, options.radiance, options.max_step);
 }
 
 }  // namespace skydome::fusion_internal

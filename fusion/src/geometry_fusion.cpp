@@ -111,7 +111,7 @@ std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabe
 /// plausibly sky, taken where its blob sits in the fused sky.
 template <typename Plausible>
 void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const FusionOptions& options,
-                  const Plausible& plausible_sky, SkyMask& fused, FusionCounts& counts) {
+                  const Plausible& plausible_sky, const LinearImage* radiance, SkyMask& fused, FusionCounts& counts) {
   const std::size_t n = colour.labels.size();
   std::vector<std::uint8_t> candidates(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -126,7 +126,7 @@ void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const F
   const std::vector<std::uint8_t> ring = fusion_internal::FusedSkyRings(
       colour, fused, geometry, candidates,
       {options.bloom_radius_px, co.bloom_surround_px, co.bloom_surround_min_pixels,
-       options.sky_ring_min_coverage, options.sky_ring_min_sky_share});
+       options.sky_ring_min_coverage, options.sky_ring_min_sky_share, radiance, options.sky_ring_max_step});
   // Not measured by default: the ring's values are the clip's spill (the bloom measured took the
   // development domes far off, "The fusion (`FuseSkyMask`)").
   const bool measured = options.sky_ring_measured;
@@ -181,6 +181,7 @@ void FusionOptions::Check() const {
   if (!(sky_ring_min_sky_share >= 0.0 && sky_ring_min_sky_share <= 1.0)) {
     fail("sky_ring_min_sky_share", sky_ring_min_sky_share);
   }
+  if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) fail("sky_ring_max_step", sky_ring_max_step);
   if (!(sky_ring_min_coverage >= 0.0 && sky_ring_min_coverage <= 100.0)) {
     fail("sky_ring_min_coverage", sky_ring_min_coverage);
   }
@@ -511,7 +512,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     const auto plausible_ring = [&](std::size_t i) {
       return plausible_colour(i, MaskReason::kBloom, pale_ring) && bright_enough(i);
     };
-    TakeSkyRings(colour, geometry, options, plausible_ring, fused, local);
+    TakeSkyRings(colour, geometry, options, plausible_ring, radiance, fused, local);
   }
   if (options.dark_blue_with_lidar && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
     // Blue sky between bright clouds: under the open sky's share, past a step no growth crosses.

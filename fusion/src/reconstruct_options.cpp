@@ -146,6 +146,9 @@ void ReconstructOptions::Check() const {
     s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
     throw InputError(s.str());
   }
+  if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) {
+    throw InputError("--sky-ring-max-step " + std::to_string(sky_ring_max_step) + " is outside 0..1");
+  }
   if (!(pale_cloud_max_warmth >= -1.0 && pale_cloud_max_warmth <= 1.0)) {
     throw InputError("--pale-cloud-max-warmth " + std::to_string(pale_cloud_max_warmth) + " is outside -1..1");
   }

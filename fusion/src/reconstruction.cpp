@@ -103,6 +103,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.sky_ring = o.sky_ring;
   r.knobs.sky_ring_margin = o.sky_ring_margin;
   r.knobs.sky_ring_measured = o.sky_ring_measured;
+  r.knobs.sky_ring_max_step = o.sky_ring_max_step;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -244,6 +245,7 @@ class Pipeline {
     settings_.mask.fusion.sky_ring = o_.sky_ring;
     settings_.mask.fusion.sky_ring_margin = o_.sky_ring_margin;
     settings_.mask.fusion.sky_ring_measured = o_.sky_ring_measured;
+    settings_.mask.fusion.sky_ring_max_step = o_.sky_ring_max_step;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

@@ -262,6 +262,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"sky_ring", r.knobs.sky_ring},
                  {"sky_ring_margin", r.knobs.sky_ring_margin},
                  {"sky_ring_measured", r.knobs.sky_ring_measured},
+                 {"sky_ring_max_step", Number(r.knobs.sky_ring_max_step)},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

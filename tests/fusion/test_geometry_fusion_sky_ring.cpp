@@ -2,8 +2,8 @@
 // overexposed blob that the fused sky surrounds is sky not measured; a glint's ring in its wall
 // is not, nor a ring cut off from the sky by a solid edge. Hand-made images: the unknown, where
 // the colour decides; a 3 x 3 clipped blob; the colour's ring of radius 4 around it, whose glare
-// climbs 50 % a pixel toward the clip (no 5 % growth step reaches it); surround width 4. The
-// ring's pixels are counted from the disc's definition, not from the code.
+// climbs 25 % a pixel toward the clip (no 5 % growth step reaches it, the ring's 30 % steps do);
+// surround width 4. The ring's pixels are counted from the disc's definition, not from the code.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,6 +41,8 @@ struct Scene {
   std::function<G(int, int)> label = [](int, int) { return G::kUnknown; };
   // Ring pixels as warm as a lit wall (implausible as sky: not the rule's to take).
   std::function<bool(int, int)> warm_ring = [](int, int) { return false; };
+  // Ring pixels at half the glare: a dark wall inside the ring.
+  std::function<bool(int, int)> dark_ring = [](int, int) { return false; };
   bool lidar_and_city = true;
 };
 
@@ -61,8 +63,10 @@ struct Image {
         colour.labels.push_back(static_cast<std::uint8_t>(reason == R::kNone ? L::kCloud : L::kNotSky));
         colour.reasons.push_back(static_cast<std::uint8_t>(reason));
         geometry.labels.push_back(static_cast<std::uint8_t>(s.label(x, y)));
-        // The glare: 1.5^(5 - d) at distance d from the blob, 1.5 at the ring's rim; grey.
-        const float glare = InRing(x, y) ? static_cast<float>(std::pow(1.5, 5.0 - std::sqrt(BlobDistance2(x, y)))) : 1.0f;
+        // The glare: 1.25^(5 - d) at distance d from the blob, 1.25 at the ring's rim; grey.
+        const double d = std::sqrt(static_cast<double>(BlobDistance2(x, y)));
+        const float glare = InRing(x, y) ? static_cast<float>(std::pow(1.25, 5.0 - d) * (s.dark_ring(x, y) ? 0.5 : 1.0))
+                                         : 1.0f;
         const bool warm = wall || (InRing(x, y) && s.warm_ring(x, y));
         const float r = glare, g = warm ? 0.7f * glare : glare, b = warm ? 0.4f * glare : glare;
         radiance.rgb.insert(radiance.rgb.end(), {r, g, b});
@@ -194,6 +198,30 @@ TEST(GeometryFusionSkyRing, RingCutOffFromTheSkyAndTheClipIsNotTaken) {
   EXPECT_GT(outer, 0u);
 }
 
+TEST(GeometryFusionSkyRing, TheRingStopsAtADarkWallsEdge) {
+  // Right of column 22 the ring lies on a wall the geometry calls unknown, at half the glare, with
+  // the wall the geometry knows beyond it (silent): its 50 % drop stops the ring's 30 % steps
+  // (sky_ring_max_step), and with no step bar the whole ring is taken.
+  Scene s;
+  s.dark_ring = [](int x, int) { return x > kCentre + 2; };
+  s.label = [](int x, int y) { return x > kCentre + 2 && !InRing(x, y) ? G::kBuilding : G::kUnknown; };
+  std::size_t left = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x <= kCentre + 2; ++x) left += InRing(x, y) ? 1 : 0;
+  }
+  const Image im{s};
+  FusionOptions o = RingOptions();
+  FusionCounts counts;
+  const SkyMask fused = im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, left);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = kCentre + 3; x < kSize; ++x) EXPECT_EQ(fused.labels[At(x, y)], static_cast<std::uint8_t>(L::kNotSky));
+  }
+  o.sky_ring_max_step = 0.0;
+  im.Fuse(o, &counts);
+  EXPECT_EQ(counts.sky_ring, kRingPixels);
+}
+
 TEST(GeometryFusionSkyRing, MarginOnlyWithItsSwitch) {
   // The ring's lower half under the safety margin: left out unless sky_ring_margin.
   Scene s;
@@ -220,6 +248,9 @@ TEST(GeometryFusionSkyRing, NotWithTheCityModelAloneAndRangeChecked) {
   EXPECT_EQ(counts.sky_ring, 0u);
   FusionOptions bad = RingOptions();
   bad.sky_ring_min_sky_share = 1.5;
+  EXPECT_THROW(Image{Scene{}}.Fuse(bad), InputError);
+  bad = RingOptions();
+  bad.sky_ring_max_step = -0.1;
   EXPECT_THROW(Image{Scene{}}.Fuse(bad), InputError);
 }
 

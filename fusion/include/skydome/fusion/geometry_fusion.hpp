@@ -249,7 +249,9 @@ struct FusionOptions {
   /// (CityOnly::bloom_surround_px wide beyond the bloom radius, at least
   /// CityOnly::bloom_surround_min_pixels and `sky_ring_min_coverage` of its ring pixels; only
   /// pixels the geometry leaves to the colour count) the fused mask calls sky for at least
-  /// `sky_ring_min_sky_share` of it, and joins the fused sky or that blob through such pixels:
+  /// `sky_ring_min_sky_share` of it, and joins the fused sky or that blob through such pixels,
+  /// each step between two of them at most `sky_ring_max_step` of the larger brightest channel
+  /// (0: any; a dark wall inside the glare stands out by the drop at its edge):
   /// the city-alone rule's per-blob test (CityOnly::bloom_sky_surround) asked of the fused sky.
   /// Clipped cloud and the sun's glare sit in sky; a glint sits in its wall. The ring's values
   /// climb toward the clip faster than the growth's steps allow. Sky not measured unless
@@ -264,6 +266,7 @@ struct FusionOptions {
   bool sky_ring_lidar_alone = false;
   double sky_ring_min_sky_share = 0.85;
   double sky_ring_min_coverage = 0.1;
+  double sky_ring_max_step = 0.3;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges

@@ -188,6 +188,8 @@ struct ReconstructOptions {
   bool sky_ring = true;
   bool sky_ring_margin = true;
   bool sky_ring_measured = false;
+  /// ... each step through the ring at most this share of the larger brightest channel (0: any).
+  double sky_ring_max_step = 0.3;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;
