@@ -189,6 +189,14 @@ struct ReconstructOptions {
   /// Fused masks with lidar: dark blue sky between bright clouds, sky not measured
   /// (FusionOptions::dark_blue_with_lidar). Default true.
   bool dark_blue_with_lidar = true;
+  /// Fused masks with lidar: the bloom ring under the unknown of a clipped blob the fused sky
+  /// surrounds is sky not measured (FusionOptions::sky_ring); with `sky_ring_margin` under the
+  /// margin too; `sky_ring_measured` measures it instead. Defaults true, true, false (session 16).
+  bool sky_ring = true;
+  bool sky_ring_margin = true;
+  bool sky_ring_measured = false;
+  /// ... each step through the ring at most this share of the larger brightest channel (0: any).
+  double sky_ring_max_step = 0.3;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

@@ -213,6 +213,10 @@ struct KnobsReport {
   bool growth_pale = true;
   bool growth_pale_band = true;
   bool dark_blue_with_lidar = true;
+  bool sky_ring = true;
+  bool sky_ring_margin = true;
+  bool sky_ring_measured = false;
+  double sky_ring_max_step = 0.3;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
