@@ -51,6 +51,7 @@ struct RunArgs {
   bool no_colour_sky_segment_share = false;
   std::optional<double> overcast_sky_max_spread;
   bool no_few_reliable_stand_in = false;
+  std::optional<bool> thin_blue_stand_in;
   bool pale_cloud = false;
   bool no_pale_cloud = false;
   std::optional<int> pale_cloud_depth_px;
@@ -144,6 +145,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
   if (a.overcast_sky_max_spread) o.colour_sky_max_spread = *a.overcast_sky_max_spread;
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
+  if (a.thin_blue_stand_in) o.stand_in_thin_reliable_blue = *a.thin_blue_stand_in;
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.no_pale_cloud) o.pale_cloud = false;
   if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
@@ -320,6 +322,10 @@ void AddRunCommand(CLI::App& app) {
                 "Overcast regime: fit the all-sky models (CIE, uniform) on the reliable images' sky samples however "
                 "few (default: with fewer than 60 of them or in fewer than 12 dome cells every image's samples "
                 "stand in)");
+  cmd->add_option("--thin-blue-stand-in", args->thin_blue_stand_in,
+                  "Where the reliable images' blue sky is too little for Perez (under 60 fit samples or in under 12 dome "
+                  "cells) and all images' blue sky is not, fit on every image's blue sky as with no reliable image "
+                  "(true/false; default false)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

@@ -94,6 +94,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.colour_sky_segment_share = o.colour_sky_segment_share;
   r.knobs.colour_sky_max_spread = o.colour_sky_max_spread;
   r.knobs.few_reliable_stand_in = o.stand_in_few_reliable;
+  r.knobs.thin_blue_stand_in = o.stand_in_thin_reliable_blue;
   r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.pale_cloud_depth_px = o.pale_cloud_depth_px;
   r.knobs.pale_cloud_max_warmth = o.pale_cloud_max_warmth;
@@ -452,13 +453,14 @@ class Pipeline {
     return true;
   }
 
-  // The fit stood the affected images' samples in (no reliable one): their veil is in the model
-  // unless the two are fitted together.
+  // The fit stood the affected images' samples in (no reliable one, or the reliable blue sky too
+  // thin for Perez): their veil is in the model unless the two are fitted together.
   bool FitTakesAffectedSamples() const {
     const auto none_reliable = [](const std::vector<SkySample>& v) {
       return !v.empty() && std::none_of(v.begin(), v.end(), [](const SkySample& s) { return s.reliable; });
     };
-    return none_reliable(choice_.blue_fit_samples) || none_reliable(choice_.sky_fit_samples);
+    return none_reliable(choice_.blue_fit_samples) || none_reliable(choice_.sky_fit_samples) ||
+           ThinReliableBlueStandsIn(choice_, o_);
   }
 
   /// The model and the affected images' veil offsets in turn (skydome/sky/veil_refit.hpp), each

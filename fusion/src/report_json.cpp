@@ -253,6 +253,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"colour_sky_segment_share", r.knobs.colour_sky_segment_share},
                  {"colour_sky_max_spread", Number(r.knobs.colour_sky_max_spread)},
                  {"few_reliable_stand_in", r.knobs.few_reliable_stand_in},
+                 {"thin_blue_stand_in", r.knobs.thin_blue_stand_in},
                  {"pale_cloud", r.knobs.pale_cloud},
                  {"pale_cloud_depth_px", r.knobs.pale_cloud_depth_px},
                  {"pale_cloud_max_warmth", r.knobs.pale_cloud_max_warmth},

@@ -156,6 +156,49 @@ bool StandInIfFewReliable(std::vector<SkySample>& samples, int min_samples, int 
   return true;
 }
 
+int ReliableCount(const std::vector<SkySample>& samples) {
+  return static_cast<int>(std::count_if(samples.begin(), samples.end(), [](const SkySample& s) { return s.reliable; }));
+}
+
+std::vector<SkySample> ReliableOnly(const std::vector<SkySample>& samples) {
+  std::vector<SkySample> out;
+  std::copy_if(samples.begin(), samples.end(), std::back_inserter(out), [](const SkySample& s) { return s.reliable; });
+  return out;
+}
+
+// Every image's blue sky standing in, thinned as the fit thins the samples of images with none
+// reliable (one even subsample, not the reliable and the rest apart): the pool is the sky of the
+// no-reliable-image case plus the reliable sliver.
+std::vector<SkySample> PooledBlue(std::vector<SkySample> blue, const ReconstructOptions& options) {
+  for (SkySample& s : blue) s.reliable = true;
+  DomeSubsamplingOptions cells;
+  cells.max_per_cell = options.fit_max_per_cell;
+  return SubsampleEvenlyOverDome(blue, cells);
+}
+
+// What the fit takes as blue sky: the inputs', every image's where none is reliable (said in
+// `why` and `report`, as ChooseSkyModel says it) or where the reliable ones are too thin.
+std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOptions& options,
+                               ModelReport* report, std::ostringstream* why) {
+  std::vector<SkySample> blue = in.blue_fit_samples;
+  if (StandInIfNoneReliable(blue)) {
+    if (why)
+      *why << "no reliable image (the sun is in front of every camera that sees blue sky): "
+              "the model is fitted on the blue sky of all images; ";
+    if (report) report->warnings.push_back("no reliable image: the sky model is fitted on images with the sun in front");
+    return blue;
+  }
+  if (!ThinReliableBlueStandsIn(in, options)) return blue;
+  const std::vector<SkySample> reliable = ReliableOnly(blue);
+  if (why)
+    *why << "reliable blue sky too thin for Perez (" << reliable.size() << " fit samples in "
+         << DistinctCells(reliable) << " dome cells, need " << options.min_fit_samples << " in "
+         << options.min_fit_cells << "): the model is fitted on the blue sky of all images; ";
+  if (report)
+    report->warnings.push_back("reliable blue sky too thin for Perez: the sky model is fitted on images with the sun in front");
+  return PooledBlue(std::move(blue), options);
+}
+
 // The model selection on the segment's samples; empty when it cannot run or gives nothing usable
 // (`why` says so).
 std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const std::vector<SkySample>& blue,
@@ -218,6 +261,18 @@ std::string DirectionText(const Eigen::Vector3d& d) {
 
 }  // namespace
 
+bool ThinReliableBlueStandsIn(const ModelChoiceInputs& in, const ReconstructOptions& options) {
+  if (!options.stand_in_thin_reliable_blue) return false;
+  const std::vector<SkySample>& blue = in.blue_fit_samples;
+  const int reliable = ReliableCount(blue);
+  if (reliable == 0 || reliable == static_cast<int>(blue.size())) return false;
+  if (reliable >= options.min_fit_samples && DistinctCells(ReliableOnly(blue)) >= options.min_fit_cells) return false;
+  const double blue_share = in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
+  if (blue_share < options.min_blue_share) return false;  // Perez would not be offered on the pool either
+  const std::vector<SkySample> pool = PooledBlue(blue, options);
+  return static_cast<int>(pool.size()) >= options.min_fit_samples && DistinctCells(pool) >= options.min_fit_cells;
+}
+
 bool PassesDomeGridCheck(const ChosenSkyModel& m, const DomeGrid& grid, ModelGuardReport& guards) {
   const ModelGridCheck check = CheckModelOnGrid(grid, m.radiance);
   guards.negative_model_values += check.negative_values;
@@ -244,12 +299,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   report.blue_share =
       in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
   std::ostringstream why;
-  std::vector<SkySample> blue = in.blue_fit_samples;
-  if (StandInIfNoneReliable(blue)) {
-    why << "no reliable image (the sun is in front of every camera that sees blue sky): "
-           "the model is fitted on the blue sky of all images; ";
-    report.warnings.push_back("no reliable image: the sky model is fitted on images with the sun in front");
-  }
+  const std::vector<SkySample> blue = FitBlue(in, options, &report, &why);
   std::vector<SkySample> sky = in.sky_fit_samples;
   if (StandInIfNoneReliable(sky) && why.str().empty())
     why << "no reliable image: the model is fitted on all sky samples; ";
@@ -373,10 +423,7 @@ bool PassesWarmGridCheck(ChosenSkyModel& model, const ReconstructOptions& option
 std::optional<ChosenSkyModel> RefitPerezWarm(const ChosenSkyModel& previous, const ModelChoiceInputs& in,
                                              const ReconstructOptions& options, bool check_grid) {
   if (previous.report.name != "perez" || previous.perez_fits.empty()) return std::nullopt;
-  std::vector<SkySample> blue = in.blue_fit_samples;
-  StandInIfNoneReliable(blue);
-  std::vector<SkySample> reliable;
-  std::copy_if(blue.begin(), blue.end(), std::back_inserter(reliable), [](const SkySample& s) { return s.reliable; });
+  const std::vector<SkySample> reliable = ReliableOnly(FitBlue(in, options, nullptr, nullptr));
   const Eigen::Vector3d sun = in.sun_dir_enu.normalized();
   try {
     const PerezFitResult fit = FitPerezWarm(reliable, previous.perez_fits[0], sun, options, true);

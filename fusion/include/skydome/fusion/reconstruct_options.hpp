@@ -240,6 +240,13 @@ struct ReconstructOptions {
   /// the others apart (docs/geometry_masks.md, "Walls under an overcast deck"). Default true
   /// (`--no-few-reliable-stand-in` turns it off: only with no reliable sample at all).
   bool stand_in_few_reliable = true;
+  /// Where the reliable images' blue sky is too little for Perez (under min_fit_samples fit
+  /// samples or in under min_fit_cells dome cells) and every image's blue sky together is not
+  /// (samples, cells and min_blue_share all met), the fit takes every image's blue sky as it
+  /// does with no reliable image (the same even subsampling, the veil rounds of veil_refits):
+  /// one camera's sliver of sky behind the sun must not set the model of the whole dome
+  /// (docs/model_selection.md, "Reliable blue sky too thin for Perez"). `--thin-blue-stand-in`.
+  bool stand_in_thin_reliable_blue = false;
   /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
   /// as overcast). Default 0.1.
   double min_blue_share = 0.1;

@@ -205,6 +205,7 @@ struct KnobsReport {
   bool colour_sky_segment_share = true;
   double colour_sky_max_spread = 0.15;
   bool few_reliable_stand_in = true;
+  bool thin_blue_stand_in = false;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
   double pale_cloud_max_warmth = 0.20;

@@ -43,6 +43,13 @@ struct ChosenSkyModel {
 /// is named, with its counts and its lowest value's direction, in `guards.refused`.
 bool PassesDomeGridCheck(const ChosenSkyModel& model, const DomeGrid& grid, ModelGuardReport& guards);
 
+/// ReconstructOptions::stand_in_thin_reliable_blue's test on `inputs.blue_fit_samples`: true when
+/// it is on, some blue samples are reliable and some not, the reliable ones are fewer than
+/// min_fit_samples or lie in fewer than min_fit_cells dome cells, and every image's blue sky
+/// together, evenly subsampled (fit_max_per_cell), meets both and min_blue_share. ChooseSkyModel
+/// and RefitPerezWarm then fit on that pool, as with no reliable image.
+bool ThinReliableBlueStandsIn(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
+
 /// The model selection; a chosen model that fails PassesDomeGridCheck on the run's dome grid is
 /// refused (never clamped) and the scale models, all >= 0, compete again without Perez.
 /// Throws ProcessingError when no model can be fitted at all (no sky sample).
@@ -50,7 +57,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& inputs, const Reconstruct
 
 /// The chosen Perez sky `previous` refitted on `inputs` (the same samples moved a little, e.g.
 /// less their veil offsets) without the choice: the fit on all reliable blue samples (all of them
-/// with none reliable, as ChooseSkyModel) and each bag, dealt as the selection deals them, from
+/// with none reliable or ThinReliableBlueStandsIn, as ChooseSkyModel) and each bag, dealt as the selection deals them, from
 /// one start, its own previous fit's green shape. The candidates, reason and guards are
 /// previous's. Empty when previous is no Perez sky with its fits, a bag is under 60 samples, a
 /// fit is not usable or (with `check_grid`) the model fails PassesWarmGridCheck: the caller takes
