@@ -52,6 +52,7 @@ struct RunArgs {
   std::optional<double> overcast_sky_max_spread;
   bool no_few_reliable_stand_in = false;
   std::optional<bool> thin_blue_stand_in;
+  std::optional<int> thin_blue_min_cells;
   bool pale_cloud = false;
   bool no_pale_cloud = false;
   std::optional<int> pale_cloud_depth_px;
@@ -146,6 +147,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.overcast_sky_max_spread) o.colour_sky_max_spread = *a.overcast_sky_max_spread;
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
   if (a.thin_blue_stand_in) o.stand_in_thin_reliable_blue = *a.thin_blue_stand_in;
+  if (a.thin_blue_min_cells) o.thin_blue_min_cells = *a.thin_blue_min_cells;
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.no_pale_cloud) o.pale_cloud = false;
   if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
@@ -326,6 +328,9 @@ void AddRunCommand(CLI::App& app) {
                   "Where the reliable images' blue sky is too little for Perez (under 60 fit samples or in under 12 dome "
                   "cells) and all images' blue sky is not, fit on every image's blue sky as with no reliable image "
                   "(true/false; default false)");
+  cmd->add_option("--thin-blue-min-cells", args->thin_blue_min_cells,
+                  "With --thin-blue-stand-in: the reliable blue sky is too thin in fewer than this many of the 512 "
+                  "dome cells, 1..512 (default 12, what Perez needs)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

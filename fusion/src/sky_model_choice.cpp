@@ -193,7 +193,7 @@ std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOpt
   if (why)
     *why << "reliable blue sky too thin for Perez (" << reliable.size() << " fit samples in "
          << DistinctCells(reliable) << " dome cells, need " << options.min_fit_samples << " in "
-         << options.min_fit_cells << "): the model is fitted on the blue sky of all images; ";
+         << options.thin_blue_min_cells << "): the model is fitted on the blue sky of all images; ";
   if (report)
     report->warnings.push_back("reliable blue sky too thin for Perez: the sky model is fitted on images with the sun in front");
   return PooledBlue(std::move(blue), options);
@@ -266,7 +266,7 @@ bool ThinReliableBlueStandsIn(const ModelChoiceInputs& in, const ReconstructOpti
   const std::vector<SkySample>& blue = in.blue_fit_samples;
   const int reliable = ReliableCount(blue);
   if (reliable == 0 || reliable == static_cast<int>(blue.size())) return false;
-  if (reliable >= options.min_fit_samples && DistinctCells(ReliableOnly(blue)) >= options.min_fit_cells) return false;
+  if (reliable >= options.min_fit_samples && DistinctCells(ReliableOnly(blue)) >= options.thin_blue_min_cells) return false;
   const double blue_share = in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
   if (blue_share < options.min_blue_share) return false;  // Perez would not be offered on the pool either
   const std::vector<SkySample> pool = PooledBlue(blue, options);

@@ -247,6 +247,9 @@ struct ReconstructOptions {
   /// one camera's sliver of sky behind the sun must not set the model of the whole dome
   /// (docs/model_selection.md, "Reliable blue sky too thin for Perez"). `--thin-blue-stand-in`.
   bool stand_in_thin_reliable_blue = false;
+  /// ... where the reliable blue sky lies in fewer than this many dome cells (of 512); default 12,
+  /// Perez's own bar (min_fit_cells). `--thin-blue-min-cells`, 1..512.
+  int thin_blue_min_cells = 12;
   /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
   /// as overcast). Default 0.1.
   double min_blue_share = 0.1;

@@ -206,6 +206,7 @@ struct KnobsReport {
   double colour_sky_max_spread = 0.15;
   bool few_reliable_stand_in = true;
   bool thin_blue_stand_in = false;
+  int thin_blue_min_cells = 12;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
   double pale_cloud_max_warmth = 0.20;

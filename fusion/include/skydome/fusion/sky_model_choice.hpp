@@ -45,7 +45,7 @@ bool PassesDomeGridCheck(const ChosenSkyModel& model, const DomeGrid& grid, Mode
 
 /// ReconstructOptions::stand_in_thin_reliable_blue's test on `inputs.blue_fit_samples`: true when
 /// it is on, some blue samples are reliable and some not, the reliable ones are fewer than
-/// min_fit_samples or lie in fewer than min_fit_cells dome cells, and every image's blue sky
+/// min_fit_samples or lie in fewer than thin_blue_min_cells dome cells, and every image's blue sky
 /// together, evenly subsampled (fit_max_per_cell), meets both and min_blue_share. ChooseSkyModel
 /// and RefitPerezWarm then fit on that pool, as with no reliable image.
 bool ThinReliableBlueStandsIn(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
