@@ -53,6 +53,7 @@ struct RunArgs {
   bool no_few_reliable_stand_in = false;
   std::optional<bool> thin_blue_stand_in;
   std::optional<int> thin_blue_min_cells;
+  std::string thin_blue_fit;
   bool pale_cloud = false;
   bool no_pale_cloud = false;
   std::optional<int> pale_cloud_depth_px;
@@ -148,6 +149,12 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
   if (a.thin_blue_stand_in) o.stand_in_thin_reliable_blue = *a.thin_blue_stand_in;
   if (a.thin_blue_min_cells) o.thin_blue_min_cells = *a.thin_blue_min_cells;
+  if (!a.thin_blue_fit.empty()) {
+    if (a.thin_blue_fit != "pool" && a.thin_blue_fit != "others") {
+      throw InputError("--thin-blue-fit '" + a.thin_blue_fit + "' is not one of: pool, others");
+    }
+    o.thin_blue_keep_reliable = a.thin_blue_fit == "pool";
+  }
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.no_pale_cloud) o.pale_cloud = false;
   if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
@@ -331,6 +338,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--thin-blue-min-cells", args->thin_blue_min_cells,
                   "With --thin-blue-stand-in: the reliable blue sky is too thin in fewer than this many of the 512 "
                   "dome cells, 1..512 (default 12, what Perez needs)");
+  cmd->add_option("--thin-blue-fit", args->thin_blue_fit,
+                  "With --thin-blue-stand-in: fit on every image's blue sky with the reliable sliver (pool, default) "
+                  "or on the other images' alone, as with no reliable image (others)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

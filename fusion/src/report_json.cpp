@@ -255,6 +255,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"few_reliable_stand_in", r.knobs.few_reliable_stand_in},
                  {"thin_blue_stand_in", r.knobs.thin_blue_stand_in},
                  {"thin_blue_min_cells", r.knobs.thin_blue_min_cells},
+                 {"thin_blue_fit", r.knobs.thin_blue_keep_reliable ? "pool" : "others"},
                  {"pale_cloud", r.knobs.pale_cloud},
                  {"pale_cloud_depth_px", r.knobs.pale_cloud_depth_px},
                  {"pale_cloud_max_warmth", r.knobs.pale_cloud_max_warmth},

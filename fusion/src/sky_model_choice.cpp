@@ -166,10 +166,11 @@ std::vector<SkySample> ReliableOnly(const std::vector<SkySample>& samples) {
   return out;
 }
 
-// Every image's blue sky standing in, thinned as the fit thins the samples of images with none
+// Every image's blue sky standing in (without the reliable sliver unless thin_blue_keep_reliable), thinned as the fit thins the samples of images with none
 // reliable (one even subsample, not the reliable and the rest apart): the pool is the sky of the
 // no-reliable-image case plus the reliable sliver.
 std::vector<SkySample> PooledBlue(std::vector<SkySample> blue, const ReconstructOptions& options) {
+  if (!options.thin_blue_keep_reliable) std::erase_if(blue, [](const SkySample& s) { return s.reliable; });
   for (SkySample& s : blue) s.reliable = true;
   DomeSubsamplingOptions cells;
   cells.max_per_cell = options.fit_max_per_cell;
@@ -193,7 +194,8 @@ std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOpt
   if (why)
     *why << "reliable blue sky too thin for Perez (" << reliable.size() << " fit samples in "
          << DistinctCells(reliable) << " dome cells, need " << options.min_fit_samples << " in "
-         << options.thin_blue_min_cells << "): the model is fitted on the blue sky of all images; ";
+         << options.thin_blue_min_cells << "): the model is fitted on the blue sky of "
+         << (options.thin_blue_keep_reliable ? "all images" : "the other images, as with no reliable one") << "; ";
   if (report)
     report->warnings.push_back("reliable blue sky too thin for Perez: the sky model is fitted on images with the sun in front");
   return PooledBlue(std::move(blue), options);

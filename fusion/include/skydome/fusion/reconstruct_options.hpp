@@ -250,6 +250,9 @@ struct ReconstructOptions {
   /// ... where the reliable blue sky lies in fewer than this many dome cells (of 512); default 12,
   /// Perez's own bar (min_fit_cells). `--thin-blue-min-cells`, 1..512.
   int thin_blue_min_cells = 12;
+  /// ... and the pool keeps the reliable sliver (true, `--thin-blue-fit pool`) or is the other
+  /// images' blue sky alone (false, `others`: exactly the fit with no reliable image).
+  bool thin_blue_keep_reliable = true;
   /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
   /// as overcast). Default 0.1.
   double min_blue_share = 0.1;

@@ -207,6 +207,7 @@ struct KnobsReport {
   bool few_reliable_stand_in = true;
   bool thin_blue_stand_in = false;
   int thin_blue_min_cells = 12;
+  bool thin_blue_keep_reliable = true;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
   double pale_cloud_max_warmth = 0.20;
