@@ -54,6 +54,7 @@ struct RunArgs {
   std::optional<bool> thin_blue_stand_in;
   std::optional<int> thin_blue_min_cells;
   std::string thin_blue_fit;
+  std::optional<double> thin_blue_min_share;
   bool pale_cloud = false;
   bool no_pale_cloud = false;
   std::optional<int> pale_cloud_depth_px;
@@ -149,6 +150,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
   if (a.thin_blue_stand_in) o.stand_in_thin_reliable_blue = *a.thin_blue_stand_in;
   if (a.thin_blue_min_cells) o.thin_blue_min_cells = *a.thin_blue_min_cells;
+  if (a.thin_blue_min_share) o.thin_blue_min_blue_share = *a.thin_blue_min_share;
   if (!a.thin_blue_fit.empty()) {
     if (a.thin_blue_fit != "pool" && a.thin_blue_fit != "others") {
       throw InputError("--thin-blue-fit '" + a.thin_blue_fit + "' is not one of: pool, others");
@@ -341,6 +343,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--thin-blue-fit", args->thin_blue_fit,
                   "With --thin-blue-stand-in: fit on every image's blue sky with the reliable sliver (pool, default) "
                   "or on the other images' alone, as with no reliable image (others)");
+  cmd->add_option("--thin-blue-min-share", args->thin_blue_min_share,
+                  "With --thin-blue-stand-in: only where blue sky is at least this share of the sky pixels, 0..1 "
+                  "(default 0.5: under broken cloud the clouds are the sky the model fills)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

@@ -171,6 +171,9 @@ void ReconstructOptions::Check() const {
   }
   if (min_veil_samples < 2) throw InputError("min_veil_samples must be >= 2");
   if (min_fit_cells < 1) throw InputError("min_fit_cells must be >= 1");
+  if (!std::isfinite(thin_blue_min_blue_share) || thin_blue_min_blue_share < 0 || thin_blue_min_blue_share > 1) {
+    throw InputError("--thin-blue-min-share " + std::to_string(thin_blue_min_blue_share) + " is outside 0..1");
+  }
   if (thin_blue_min_cells < 1 || thin_blue_min_cells > 512) {
     throw InputError("--thin-blue-min-cells " + std::to_string(thin_blue_min_cells) + " is outside 1..512");
   }

@@ -97,6 +97,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.thin_blue_stand_in = o.stand_in_thin_reliable_blue;
   r.knobs.thin_blue_min_cells = o.thin_blue_min_cells;
   r.knobs.thin_blue_keep_reliable = o.thin_blue_keep_reliable;
+  r.knobs.thin_blue_min_blue_share = o.thin_blue_min_blue_share;
   r.knobs.pale_cloud = o.pale_cloud;
   r.knobs.pale_cloud_depth_px = o.pale_cloud_depth_px;
   r.knobs.pale_cloud_max_warmth = o.pale_cloud_max_warmth;

@@ -256,6 +256,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"thin_blue_stand_in", r.knobs.thin_blue_stand_in},
                  {"thin_blue_min_cells", r.knobs.thin_blue_min_cells},
                  {"thin_blue_fit", r.knobs.thin_blue_keep_reliable ? "pool" : "others"},
+                 {"thin_blue_min_share", Number(r.knobs.thin_blue_min_blue_share)},
                  {"pale_cloud", r.knobs.pale_cloud},
                  {"pale_cloud_depth_px", r.knobs.pale_cloud_depth_px},
                  {"pale_cloud_max_warmth", r.knobs.pale_cloud_max_warmth},

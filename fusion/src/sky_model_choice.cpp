@@ -270,7 +270,8 @@ bool ThinReliableBlueStandsIn(const ModelChoiceInputs& in, const ReconstructOpti
   if (reliable == 0 || reliable == static_cast<int>(blue.size())) return false;
   if (reliable >= options.min_fit_samples && DistinctCells(ReliableOnly(blue)) >= options.thin_blue_min_cells) return false;
   const double blue_share = in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
-  if (blue_share < options.min_blue_share) return false;  // Perez would not be offered on the pool either
+  // Perez would not be offered on the pool either; under broken cloud the clouds are the sky.
+  if (blue_share < std::max(options.min_blue_share, options.thin_blue_min_blue_share)) return false;
   const std::vector<SkySample> pool = PooledBlue(blue, options);
   return static_cast<int>(pool.size()) >= options.min_fit_samples && DistinctCells(pool) >= options.min_fit_cells;
 }

@@ -108,10 +108,20 @@ TEST(ThinReliableBlue, TheTestFollowsPerezsOwnBars) {
     wide.blue_fit_samples.push_back(s);
   }
   EXPECT_FALSE(ThinReliableBlueStandsIn(wide, On()));
-  // The pool is thin as well (40 + 15 samples: under 60), or the blue sky under min_blue_share:
-  // Perez would not be offered on it either, so the reliable sliver keeps the fit.
+  // The pool is thin as well (40 + 15 samples: under 60), or the blue sky under min_blue_share
+  // (0.1): Perez would not be offered on it either, so the reliable sliver keeps the fit. Under
+  // broken cloud (blue 30 %, under thin_blue_min_blue_share) the clouds are the sky: no pool.
   EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(40, 15), On()));
   EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(40, 600, 0.05), On()));
+  EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(40, 600, 0.3), On()));
+  ReconstructOptions any_share = On();
+  any_share.thin_blue_min_blue_share = 0.2;
+  EXPECT_TRUE(ThinReliableBlueStandsIn(Inputs(40, 600, 0.3), any_share));
+  // The bar in cells is a knob: 40 slit samples in a handful of cells pass a bar of 3.
+  ReconstructOptions three = On();
+  three.thin_blue_min_cells = 3;
+  three.min_fit_samples = 30;
+  EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(40, 600), three));
   // No reliable sample: the older rule (every image stands in) decides, not this one.
   EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(0, 600), On()));
 }

@@ -253,6 +253,10 @@ struct ReconstructOptions {
   /// ... and the pool keeps the reliable sliver (true, `--thin-blue-fit pool`) or is the other
   /// images' blue sky alone (false, `others`: exactly the fit with no reliable image).
   bool thin_blue_keep_reliable = true;
+  /// ... and only where blue sky is at least this share of the sky pixels: under broken cloud the
+  /// clouds are the sky the model fills (the half-share bar of clear_without_perez; cloudy 105,
+  /// blue 13 %, got worse with the pool). 0..1, default 0.5. `--thin-blue-min-share`.
+  double thin_blue_min_blue_share = 0.5;
   /// ... and only when blue sky is at least this share of all sky pixels (else the sky is taken
   /// as overcast). Default 0.1.
   double min_blue_share = 0.1;

@@ -208,6 +208,7 @@ struct KnobsReport {
   bool thin_blue_stand_in = false;
   int thin_blue_min_cells = 12;
   bool thin_blue_keep_reliable = true;
+  double thin_blue_min_blue_share = 0.5;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
   double pale_cloud_max_warmth = 0.20;

@@ -46,7 +46,8 @@ bool PassesDomeGridCheck(const ChosenSkyModel& model, const DomeGrid& grid, Mode
 /// ReconstructOptions::stand_in_thin_reliable_blue's test on `inputs.blue_fit_samples`: true when
 /// it is on, some blue samples are reliable and some not, the reliable ones are fewer than
 /// min_fit_samples or lie in fewer than thin_blue_min_cells dome cells, and every image's blue sky
-/// together, evenly subsampled (fit_max_per_cell), meets both and min_blue_share. ChooseSkyModel
+/// together, evenly subsampled (fit_max_per_cell), meets both, with blue sky at least min_blue_share
+/// and thin_blue_min_blue_share of the sky pixels. ChooseSkyModel
 /// and RefitPerezWarm then fit on that pool, as with no reliable image.
 bool ThinReliableBlueStandsIn(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
 
