@@ -334,12 +334,12 @@ void AddRunCommand(CLI::App& app) {
                 "few (default: with fewer than 60 of them or in fewer than 12 dome cells every image's samples "
                 "stand in)");
   cmd->add_option("--thin-blue-stand-in", args->thin_blue_stand_in,
-                  "Where the reliable images' blue sky is too little for Perez (under 60 fit samples or in under 12 dome "
-                  "cells) and all images' blue sky is not, fit on every image's blue sky as with no reliable image "
-                  "(true/false; default false)");
+                  "Where the reliable images' blue sky is too thin for the dome (under 60 fit samples or in under "
+                  "--thin-blue-min-cells dome cells) and all images' blue sky is not, fit on every image's blue sky as "
+                  "with no reliable image (true/false; default true)");
   cmd->add_option("--thin-blue-min-cells", args->thin_blue_min_cells,
                   "With --thin-blue-stand-in: the reliable blue sky is too thin in fewer than this many of the 512 "
-                  "dome cells, 1..512 (default 12, what Perez needs)");
+                  "dome cells, 1..512 (default 64, an eighth of the hemisphere)");
   cmd->add_option("--thin-blue-fit", args->thin_blue_fit,
                   "With --thin-blue-stand-in: fit on every image's blue sky with the reliable sliver (pool, default) "
                   "or on the other images' alone, as with no reliable image (others)");

@@ -192,12 +192,12 @@ std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOpt
   if (!ThinReliableBlueStandsIn(in, options)) return blue;
   const std::vector<SkySample> reliable = ReliableOnly(blue);
   if (why)
-    *why << "reliable blue sky too thin for Perez (" << reliable.size() << " fit samples in "
+    *why << "reliable blue sky too thin to carry the dome (" << reliable.size() << " fit samples in "
          << DistinctCells(reliable) << " dome cells, need " << options.min_fit_samples << " in "
          << options.thin_blue_min_cells << "): the model is fitted on the blue sky of "
          << (options.thin_blue_keep_reliable ? "all images" : "the other images, as with no reliable one") << "; ";
   if (report)
-    report->warnings.push_back("reliable blue sky too thin for Perez: the sky model is fitted on images with the sun in front");
+    report->warnings.push_back("reliable blue sky too thin to carry the dome: the sky model is fitted on images with the sun in front");
   return PooledBlue(std::move(blue), options);
 }
 

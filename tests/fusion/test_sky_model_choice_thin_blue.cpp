@@ -1,5 +1,5 @@
-// The fit when the reliable images' blue sky is too thin for Perez (ReconstructOptions::
-// stand_in_thin_reliable_blue; docs/model_selection.md, "Reliable blue sky too thin for Perez"):
+// The fit when the reliable images' blue sky is too thin to carry the dome (ReconstructOptions::
+// stand_in_thin_reliable_blue; docs/model_selection.md, "Reliable blue sky too thin for the dome"):
 // one camera with the sun behind it sees a sliver of sky (a slit between two facades), the others
 // see the dome. The sky is a Perez sky whose five coefficients are typed here (between the CIE
 // clear types, so no CIE shape is it), L = Lz f(z, gamma) / f(0, z_sun),
@@ -96,10 +96,13 @@ double WorstGreenError(const ChosenSkyModel& m) {
   return worst;
 }
 
-TEST(ThinReliableBlue, TheTestFollowsPerezsOwnBars) {
+TEST(ThinReliableBlue, TheTestFollowsItsBars) {
   // 40 slit samples: under 60 and in a handful of cells; the dome's 600 meet both.
   EXPECT_TRUE(ThinReliableBlueStandsIn(Inputs(40, 600), On()));
-  EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(40, 600), ReconstructOptions{}));  // off by default
+  EXPECT_TRUE(ThinReliableBlueStandsIn(Inputs(40, 600), ReconstructOptions{}));  // on by default
+  ReconstructOptions off;
+  off.stand_in_thin_reliable_blue = false;
+  EXPECT_FALSE(ThinReliableBlueStandsIn(Inputs(40, 600), off));
   // The reliable camera sees the dome (200 samples over zenith 0..80 deg): enough for Perez.
   ModelChoiceInputs wide = Inputs(0, 600);
   for (SkySample s : Dome(200)) {
@@ -128,6 +131,7 @@ TEST(ThinReliableBlue, TheTestFollowsPerezsOwnBars) {
 
 TEST(ThinReliableBlue, TheSliverNoLongerSetsTheDome) {
   ReconstructOptions off;
+  off.stand_in_thin_reliable_blue = false;
   off.fit_all_starts = true;
   const ChosenSkyModel sliver = ChooseSkyModel(Inputs(40, 600), off);
   EXPECT_NE(sliver.report.reason.find("Perez not offered"), std::string::npos) << sliver.report.reason;
@@ -135,7 +139,7 @@ TEST(ThinReliableBlue, TheSliverNoLongerSetsTheDome) {
   EXPECT_NE(sliver.report.name, "perez");
 
   const ChosenSkyModel pooled = ChooseSkyModel(Inputs(40, 600), On());
-  EXPECT_NE(pooled.report.reason.find("reliable blue sky too thin for Perez"), std::string::npos)
+  EXPECT_NE(pooled.report.reason.find("reliable blue sky too thin to carry the dome"), std::string::npos)
       << pooled.report.reason;
   EXPECT_EQ(pooled.report.name, "perez") << pooled.report.reason;
   EXPECT_GE(pooled.report.fit_cells, 12);

@@ -240,16 +240,19 @@ struct ReconstructOptions {
   /// the others apart (docs/geometry_masks.md, "Walls under an overcast deck"). Default true
   /// (`--no-few-reliable-stand-in` turns it off: only with no reliable sample at all).
   bool stand_in_few_reliable = true;
-  /// Where the reliable images' blue sky is too little for Perez (under min_fit_samples fit
-  /// samples or in under min_fit_cells dome cells) and every image's blue sky together is not
-  /// (samples, cells and min_blue_share all met), the fit takes every image's blue sky as it
+  /// Where the reliable images' blue sky is too thin to carry the dome (under min_fit_samples fit
+  /// samples or in under thin_blue_min_cells dome cells) and every image's blue sky together is
+  /// not (min_fit_samples in min_fit_cells cells), the fit takes every image's blue sky as it
   /// does with no reliable image (the same even subsampling, the veil rounds of veil_refits):
   /// one camera's sliver of sky behind the sun must not set the model of the whole dome
-  /// (docs/model_selection.md, "Reliable blue sky too thin for Perez"). `--thin-blue-stand-in`.
-  bool stand_in_thin_reliable_blue = false;
-  /// ... where the reliable blue sky lies in fewer than this many dome cells (of 512); default 12,
-  /// Perez's own bar (min_fit_cells). `--thin-blue-min-cells`, 1..512.
-  int thin_blue_min_cells = 12;
+  /// (docs/model_selection.md, "Reliable blue sky too thin for the dome"). true in every preset
+  /// (`--thin-blue-stand-in false`).
+  bool stand_in_thin_reliable_blue = true;
+  /// ... where the reliable blue sky lies in fewer than this many dome cells (of 512, an eighth
+  /// of the hemisphere): 64. Perez's own bar (min_fit_cells, 12) mended only the 108 street;
+  /// the reliable cameras of the 105 and 106 streets see 22-59 cells, and a Perez or CIE sky
+  /// fitted there extrapolates badly (docs/model_selection.md). `--thin-blue-min-cells`, 1..512.
+  int thin_blue_min_cells = 64;
   /// ... and the pool keeps the reliable sliver (true, `--thin-blue-fit pool`) or is the other
   /// images' blue sky alone (false, `others`: exactly the fit with no reliable image).
   bool thin_blue_keep_reliable = true;

@@ -205,8 +205,8 @@ struct KnobsReport {
   bool colour_sky_segment_share = true;
   double colour_sky_max_spread = 0.15;
   bool few_reliable_stand_in = true;
-  bool thin_blue_stand_in = false;
-  int thin_blue_min_cells = 12;
+  bool thin_blue_stand_in = true;
+  int thin_blue_min_cells = 64;
   bool thin_blue_keep_reliable = true;
   double thin_blue_min_blue_share = 0.5;
   bool pale_cloud = true;
