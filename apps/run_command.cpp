@@ -341,8 +341,8 @@ void AddRunCommand(CLI::App& app) {
                   "With --thin-blue-stand-in: the reliable blue sky is too thin in fewer than this many of the 512 "
                   "dome cells, 1..512 (default 64, an eighth of the hemisphere)");
   cmd->add_option("--thin-blue-fit", args->thin_blue_fit,
-                  "With --thin-blue-stand-in: fit on every image's blue sky with the reliable sliver (pool, default) "
-                  "or on the other images' alone, as with no reliable image (others)");
+                  "With --thin-blue-stand-in: fit on the other images' blue sky alone, as with no reliable image "
+                  "(others, default) or on every image's with the reliable sliver (pool)");
   cmd->add_option("--thin-blue-min-share", args->thin_blue_min_share,
                   "With --thin-blue-stand-in: only where blue sky is at least this share of the sky pixels, 0..1 "
                   "(default 0.5: under broken cloud the clouds are the sky the model fills)");

@@ -153,9 +153,16 @@ TEST(ThinReliableBlue, TheWarmRefitTakesThePoolToo) {
   ASSERT_EQ(first.report.name, "perez");
   const std::optional<ChosenSkyModel> warm = RefitPerezWarm(first, Inputs(40, 600), On());
   ASSERT_TRUE(warm.has_value());
-  // On the pool (40 + 600 samples), not the slit's 40.
-  EXPECT_EQ(warm->report.channels[1].sample_count, 640);
+  // On the other images' 600 samples (the default, as with no reliable image), not the slit's 40.
+  EXPECT_EQ(warm->report.channels[1].sample_count, 600);
   EXPECT_LT(WorstGreenError(*warm), 0.02);
+  // With the sliver kept in the pool: 40 + 600.
+  ReconstructOptions pool = On();
+  pool.thin_blue_keep_reliable = true;
+  const ChosenSkyModel pooled = ChooseSkyModel(Inputs(40, 600), pool);
+  ASSERT_EQ(pooled.report.name, "perez");
+  EXPECT_EQ(pooled.report.channels[1].sample_count, 640);
+  EXPECT_LT(WorstGreenError(pooled), 0.02);
 }
 
 }  // namespace

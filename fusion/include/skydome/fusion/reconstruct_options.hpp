@@ -243,7 +243,8 @@ struct ReconstructOptions {
   /// Where the reliable images' blue sky is too thin to carry the dome (under min_fit_samples fit
   /// samples or in under thin_blue_min_cells dome cells) and every image's blue sky together is
   /// not (min_fit_samples in min_fit_cells cells), the fit takes every image's blue sky as it
-  /// does with no reliable image (the same even subsampling, the veil rounds of veil_refits):
+  /// does with no reliable image (the same even subsampling, the veil rounds of veil_refits;
+  /// the sliver still enters the dome, uncorrected, as any reliable image's sky):
   /// one camera's sliver of sky behind the sun must not set the model of the whole dome
   /// (docs/model_selection.md, "Reliable blue sky too thin for the dome"). true in every preset
   /// (`--thin-blue-stand-in false`).
@@ -254,8 +255,9 @@ struct ReconstructOptions {
   /// fitted there extrapolates badly (docs/model_selection.md). `--thin-blue-min-cells`, 1..512.
   int thin_blue_min_cells = 64;
   /// ... and the pool keeps the reliable sliver (true, `--thin-blue-fit pool`) or is the other
-  /// images' blue sky alone (false, `others`: exactly the fit with no reliable image).
-  bool thin_blue_keep_reliable = true;
+  /// images' blue sky alone (false, `others`, the default: exactly the fit with no reliable
+  /// image; on the development segments its hemisphere is the better, docs/model_selection.md).
+  bool thin_blue_keep_reliable = false;
   /// ... and only where blue sky is at least this share of the sky pixels: under broken cloud the
   /// clouds are the sky the model fills (the half-share bar of clear_without_perez; cloudy 105,
   /// blue 13 %, got worse with the pool). 0..1, default 0.5. `--thin-blue-min-share`.

@@ -207,7 +207,7 @@ struct KnobsReport {
   bool few_reliable_stand_in = true;
   bool thin_blue_stand_in = true;
   int thin_blue_min_cells = 64;
-  bool thin_blue_keep_reliable = true;
+  bool thin_blue_keep_reliable = false;
   double thin_blue_min_blue_share = 0.5;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
