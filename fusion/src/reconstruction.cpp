@@ -457,7 +457,7 @@ class Pipeline {
   }
 
   // The fit stood the affected images' samples in (no reliable one, or the reliable blue sky too
-  // thin for Perez): their veil is in the model unless the two are fitted together.
+  // thin to carry the dome): their veil is in the model unless the two are fitted together.
   bool FitTakesAffectedSamples() const {
     const auto none_reliable = [](const std::vector<SkySample>& v) {
       return !v.empty() && std::none_of(v.begin(), v.end(), [](const SkySample& s) { return s.reliable; });

@@ -166,9 +166,10 @@ std::vector<SkySample> ReliableOnly(const std::vector<SkySample>& samples) {
   return out;
 }
 
-// Every image's blue sky standing in (without the reliable sliver unless thin_blue_keep_reliable), thinned as the fit thins the samples of images with none
-// reliable (one even subsample, not the reliable and the rest apart): the pool is the sky of the
-// no-reliable-image case plus the reliable sliver.
+// The blue sky the fit takes where the reliable sliver is too thin: the other images' (with the
+// sliver too where thin_blue_keep_reliable), all standing in, thinned as the fit thins the samples
+// of images with none reliable (one even subsample, not the reliable and the rest apart): without
+// the sliver, exactly the set of the no-reliable-image case.
 std::vector<SkySample> PooledBlue(std::vector<SkySample> blue, const ReconstructOptions& options) {
   if (!options.thin_blue_keep_reliable) std::erase_if(blue, [](const SkySample& s) { return s.reliable; });
   for (SkySample& s : blue) s.reliable = true;
