@@ -518,14 +518,23 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13
   EXPECT_FALSE(r["knobs"]["select_bags"].get<bool>());  // session 15's bag-scored selection: off
-  // A Perez sky is the mean of 4 bags, a CIE or uniform one has none. With the edge rays (session
-  // 14) this segment's balanced masks are accurate's at the edges and it chooses CIE 12, as
-  // accurate does (without them: Perez).
+  // A Perez sky is the mean of 4 bags, a CIE or uniform one has none.
   EXPECT_EQ(r["model"]["fit_bags"].get<int>(), r["model"]["name"] == "perez" ? 4 : 0);
   EXPECT_EQ(r["knobs"]["veil_refits"].get<int>(), 3);  // balanced fits veil and model together since session 15
   EXPECT_EQ(r["knobs"]["veil_refit_fit"], "warm");     // its rounds refit the chosen Perez sky alone
-  EXPECT_EQ(r["model"]["veil_refits"].get<int>(), 0);
-  EXPECT_TRUE(r["model"]["veil_refit_offsets"].empty());
+  // This segment's one reliable camera sees its blue sky in 20 dome cells, under the bar of 64
+  // (session 16, docs/model_selection.md): the fit takes the other images' blue sky as with no
+  // reliable one, so the veil rounds run (before: CIE 12 on the 20 cells, observed 5.48 %,
+  // hemisphere 39.19 %; now Perez, 2.35 and 12.06 %).
+  EXPECT_TRUE(r["knobs"]["thin_blue_stand_in"].get<bool>());
+  EXPECT_EQ(r["knobs"]["thin_blue_min_cells"].get<int>(), 64);
+  EXPECT_EQ(r["knobs"]["thin_blue_fit"], "others");
+  EXPECT_EQ(r["knobs"]["thin_blue_min_share"].get<double>(), 0.5);
+  EXPECT_NE(r["model"]["reason"].get<std::string>().find("reliable blue sky too thin to carry the dome"),
+            std::string::npos);
+  EXPECT_GT(r["model"]["veil_refits"].get<int>(), 0);
+  EXPECT_LE(r["model"]["veil_refits"].get<int>(), 3);
+  EXPECT_FALSE(r["model"]["veil_refit_offsets"].empty());
   const long long unreached = r["geometry"]["points_unreached"].get<long long>();
   EXPECT_GT(unreached, r["geometry"]["points"].get<long long>() / 5);
   EXPECT_LT(unreached, r["geometry"]["points"].get<long long>());
