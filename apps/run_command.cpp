@@ -53,6 +53,10 @@ struct RunArgs {
   bool no_colour_sky_segment_share = false;
   std::optional<double> overcast_sky_max_spread;
   bool no_few_reliable_stand_in = false;
+  std::optional<bool> thin_blue_stand_in;
+  std::optional<int> thin_blue_min_cells;
+  std::string thin_blue_fit;
+  std::optional<double> thin_blue_min_share;
   bool pale_cloud = false;
   bool no_pale_cloud = false;
   std::optional<int> pale_cloud_depth_px;
@@ -152,6 +156,15 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_colour_sky_segment_share) o.colour_sky_segment_share = false;
   if (a.overcast_sky_max_spread) o.colour_sky_max_spread = *a.overcast_sky_max_spread;
   if (a.no_few_reliable_stand_in) o.stand_in_few_reliable = false;
+  if (a.thin_blue_stand_in) o.stand_in_thin_reliable_blue = *a.thin_blue_stand_in;
+  if (a.thin_blue_min_cells) o.thin_blue_min_cells = *a.thin_blue_min_cells;
+  if (a.thin_blue_min_share) o.thin_blue_min_blue_share = *a.thin_blue_min_share;
+  if (!a.thin_blue_fit.empty()) {
+    if (a.thin_blue_fit != "pool" && a.thin_blue_fit != "others") {
+      throw InputError("--thin-blue-fit '" + a.thin_blue_fit + "' is not one of: pool, others");
+    }
+    o.thin_blue_keep_reliable = a.thin_blue_fit == "pool";
+  }
   if (a.pale_cloud) o.pale_cloud = true;
   if (a.no_pale_cloud) o.pale_cloud = false;
   if (a.pale_cloud_depth_px) o.pale_cloud_depth_px = *a.pale_cloud_depth_px;
@@ -350,6 +363,19 @@ void AddRunCommand(CLI::App& app) {
                 "Overcast regime: fit the all-sky models (CIE, uniform) on the reliable images' sky samples however "
                 "few (default: with fewer than 60 of them or in fewer than 12 dome cells every image's samples "
                 "stand in)");
+  cmd->add_option("--thin-blue-stand-in", args->thin_blue_stand_in,
+                  "Where the reliable images' blue sky is too thin for the dome (under 60 fit samples or in under "
+                  "--thin-blue-min-cells dome cells) and all images' blue sky is not, fit on every image's blue sky as "
+                  "with no reliable image (true/false; default true)");
+  cmd->add_option("--thin-blue-min-cells", args->thin_blue_min_cells,
+                  "With --thin-blue-stand-in: the reliable blue sky is too thin in fewer than this many of the 512 "
+                  "dome cells, 1..512 (default 64, an eighth of the hemisphere)");
+  cmd->add_option("--thin-blue-fit", args->thin_blue_fit,
+                  "With --thin-blue-stand-in: fit on the other images' blue sky alone, as with no reliable image "
+                  "(others, default) or on every image's with the reliable sliver (pool)");
+  cmd->add_option("--thin-blue-min-share", args->thin_blue_min_share,
+                  "With --thin-blue-stand-in: only where blue sky is at least this share of the sky pixels, 0..1 "
+                  "(default 0.5: under broken cloud the clouds are the sky the model fills)");
   cmd->add_flag("--bloom-any-source", args->bloom_any_source,
                 "Fused masks, city model alone: take the bloom under the model's open sky around any "
                 "clipped pixel (off: only around the sun's glare, what the model calls solid, and clipped sky)");

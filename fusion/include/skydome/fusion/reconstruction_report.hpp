@@ -207,6 +207,10 @@ struct KnobsReport {
   bool colour_sky_segment_share = true;
   double colour_sky_max_spread = 0.15;
   bool few_reliable_stand_in = true;
+  bool thin_blue_stand_in = true;
+  int thin_blue_min_cells = 64;
+  bool thin_blue_keep_reliable = false;
+  double thin_blue_min_blue_share = 0.5;
   bool pale_cloud = true;
   int pale_cloud_depth_px = 10;
   double pale_cloud_max_warmth = 0.20;
