@@ -76,6 +76,7 @@ struct RunArgs {
   bool no_unscanned_city_band = false;
   std::optional<double> unscanned_city_band_m;
   bool volume_hulls = false;
+  bool no_volume_hulls = false;
   std::optional<double> volume_hull_tolerance_m;
   bool bloom_no_clipped_sky = false;
   bool no_dark_blue_sky = false;
@@ -184,6 +185,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_unscanned_city_band) o.unscanned_city_band = false;
   if (a.unscanned_city_band_m) o.unscanned_city_band_m = *a.unscanned_city_band_m;
   if (a.volume_hulls) o.volume_hulls = true;
+  if (a.no_volume_hulls) o.volume_hulls = false;
   if (a.volume_hull_tolerance_m) o.volume_hull_tolerance_m = *a.volume_hull_tolerance_m;
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
@@ -396,7 +398,10 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--volume-hulls", args->volume_hulls,
                 "Fused masks with lidar: a miss is inside a scanned wall only where it passes through the "
                 "wall's points (their hull in each 1 m cell), not beside them (off: anywhere in the cell; "
-                "closes a sky slit between two facades)");
+                "closes a sky slit between two facades); the default since session 16");
+  cmd->add_flag("--no-volume-hulls", args->no_volume_hulls,
+                "Fused masks with lidar: the volume rule on the walls' whole 1 m cells (the default before "
+                "session 16)");
   cmd->add_option("--volume-hull-tolerance-m", args->volume_hull_tolerance_m,
                   "With --volume-hulls: how near a wall's hull a miss still counts as inside it; 0..1 "
                   "(default 0.1)");

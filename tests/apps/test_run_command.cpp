@@ -513,7 +513,9 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);
   EXPECT_TRUE(r["knobs"]["unscanned_city_band"].get<bool>());  // on by default since session 12
   EXPECT_EQ(r["knobs"]["unscanned_city_band_m"].get<double>(), 1.0);
-  EXPECT_FALSE(r["knobs"]["volume_hulls"].get<bool>());  // session 15, off by default
+  EXPECT_TRUE(r["knobs"]["volume_hulls"].get<bool>());  // on by default since session 16
+  EXPECT_TRUE(r["knobs"]["margin_colour_sky_city"].get<bool>());  // on by default since session 16
+  EXPECT_TRUE(r["knobs"]["growth_city"].get<bool>());             // on by default since session 16
   EXPECT_EQ(r["knobs"]["volume_hull_tolerance_m"].get<double>(), 0.1);
   EXPECT_TRUE(r["knobs"]["city_bloom_clipped_sky"].get<bool>());
   EXPECT_TRUE(r["knobs"]["city_dark_blue_sky"].get<bool>());

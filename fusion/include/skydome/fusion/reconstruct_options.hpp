@@ -219,8 +219,10 @@ struct ReconstructOptions {
   /// Fused masks with lidar: the volume rule on the walls' hulls (GeometryLabelOptions::
   /// lidar_volume_hulls; docs/geometry_masks.md, "A sky slit between two facades, session 15"):
   /// a miss is inside a scanned wall only where it passes through the wall's points, not beside
-  /// them in the same 1 m cell (`--volume-hulls`). Default false.
-  bool volume_hulls = false;
+  /// them in the same 1 m cell. Default true since session 16, with the thin reliable blue
+  /// sky's stand-in (`--no-volume-hulls` turns it off; GeometryLabelOptions' own default, and
+  /// so the mask bench's, stays off).
+  bool volume_hulls = true;
   /// How near a wall's hull a miss still counts as inside it, metres (`--volume-hull-tolerance-m`).
   /// 0..1, default 0.1.
   double volume_hull_tolerance_m = 0.1;

@@ -226,7 +226,7 @@ struct KnobsReport {
   double unobserved_city_allowance_m = 20;
   bool unscanned_city_band = true;
   double unscanned_city_band_m = 1;
-  bool volume_hulls = false;
+  bool volume_hulls = true;
   double volume_hull_tolerance_m = 0.1;
   bool city_bloom_clipped_sky = true;
   bool city_dark_blue_sky = true;
