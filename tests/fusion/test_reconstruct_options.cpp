@@ -268,7 +268,7 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
     EXPECT_NO_THROW(o.Check());
   }
   o = {};
-  EXPECT_FALSE(o.volume_hulls);  // session 15, off by default
+  EXPECT_TRUE(o.volume_hulls);  // session 15, on by default since session 16
   EXPECT_EQ(o.volume_hull_tolerance_m, 0.1);
   for (double bad : {-0.01, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
     o.volume_hull_tolerance_m = bad;
