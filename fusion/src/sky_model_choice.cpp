@@ -140,6 +140,16 @@ bool StandInIfNoneReliable(std::vector<SkySample>& samples) {
   return true;
 }
 
+std::vector<SkySample> ReliableOnly(const std::vector<SkySample>& samples) {
+  std::vector<SkySample> out;
+  std::copy_if(samples.begin(), samples.end(), std::back_inserter(out), [](const SkySample& s) { return s.reliable; });
+  return out;
+}
+
+double BlueShare(const ModelChoiceInputs& in) {
+  return in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
+}
+
 // With reliable samples too few or too bunched to stand for the sky (fewer than `min_samples`, or
 // in fewer than `min_cells` dome cells), every sample stands in as with none: a handful of pixels
 // of the one camera with the sun behind it, at the edge of its sky, would set the scale of the
@@ -147,23 +157,11 @@ bool StandInIfNoneReliable(std::vector<SkySample>& samples) {
 // samples, the windows of a wall). Only under an overcast deck (the caller's test), which hides
 // the sun: under a clear sky the others carry its glare. True when it did.
 bool StandInIfFewReliable(std::vector<SkySample>& samples, int min_samples, int min_cells) {
-  std::vector<SkySample> reliable;
-  std::copy_if(samples.begin(), samples.end(), std::back_inserter(reliable),
-               [](const SkySample& s) { return s.reliable; });
+  const std::vector<SkySample> reliable = ReliableOnly(samples);
   if (reliable.empty() || reliable.size() == samples.size()) return false;
   if (static_cast<int>(reliable.size()) >= min_samples && DistinctCells(reliable) >= min_cells) return false;
   for (SkySample& s : samples) s.reliable = true;
   return true;
-}
-
-int ReliableCount(const std::vector<SkySample>& samples) {
-  return static_cast<int>(std::count_if(samples.begin(), samples.end(), [](const SkySample& s) { return s.reliable; }));
-}
-
-std::vector<SkySample> ReliableOnly(const std::vector<SkySample>& samples) {
-  std::vector<SkySample> out;
-  std::copy_if(samples.begin(), samples.end(), std::back_inserter(out), [](const SkySample& s) { return s.reliable; });
-  return out;
 }
 
 // The blue sky the fit takes where the reliable sliver is too thin: the other images' (with the
@@ -178,6 +176,23 @@ std::vector<SkySample> PooledBlue(std::vector<SkySample> blue, const Reconstruct
   return SubsampleEvenlyOverDome(blue, cells);
 }
 
+// ReliableOnly(in.blue_fit_samples) too thin to carry the dome and the pool able to: the pool
+// (ThinReliableBlueStandsIn says when); empty otherwise.
+std::optional<std::vector<SkySample>> ThinBluePool(const ModelChoiceInputs& in, const ReconstructOptions& options) {
+  if (!options.stand_in_thin_reliable_blue) return std::nullopt;
+  const std::vector<SkySample>& blue = in.blue_fit_samples;
+  const std::vector<SkySample> reliable = ReliableOnly(blue);
+  if (reliable.empty() || reliable.size() == blue.size()) return std::nullopt;
+  const int count = static_cast<int>(reliable.size());
+  if (count >= options.min_fit_samples && DistinctCells(reliable) >= options.thin_blue_min_cells) return std::nullopt;
+  // Perez would not be offered on the pool either; under broken cloud the clouds are the sky.
+  if (BlueShare(in) < std::max(options.min_blue_share, options.thin_blue_min_blue_share)) return std::nullopt;
+  std::vector<SkySample> pool = PooledBlue(blue, options);
+  if (static_cast<int>(pool.size()) < options.min_fit_samples || DistinctCells(pool) < options.min_fit_cells)
+    return std::nullopt;
+  return pool;
+}
+
 // What the fit takes as blue sky: the inputs', every image's where none is reliable (said in
 // `why` and `report`, as ChooseSkyModel says it) or where the reliable ones are too thin.
 std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOptions& options,
@@ -190,7 +205,8 @@ std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOpt
     if (report) report->warnings.push_back("no reliable image: the sky model is fitted on images with the sun in front");
     return blue;
   }
-  if (!ThinReliableBlueStandsIn(in, options)) return blue;
+  std::optional<std::vector<SkySample>> pool = ThinBluePool(in, options);
+  if (!pool) return blue;
   const std::vector<SkySample> reliable = ReliableOnly(blue);
   if (why)
     *why << "reliable blue sky too thin to carry the dome (" << reliable.size() << " fit samples in "
@@ -199,7 +215,7 @@ std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOpt
          << (options.thin_blue_keep_reliable ? "all images" : "the other images, as with no reliable one") << "; ";
   if (report)
     report->warnings.push_back("reliable blue sky too thin to carry the dome: the sky model is fitted on images with the sun in front");
-  return PooledBlue(std::move(blue), options);
+  return std::move(*pool);
 }
 
 // The model selection on the segment's samples; empty when it cannot run or gives nothing usable
@@ -265,16 +281,7 @@ std::string DirectionText(const Eigen::Vector3d& d) {
 }  // namespace
 
 bool ThinReliableBlueStandsIn(const ModelChoiceInputs& in, const ReconstructOptions& options) {
-  if (!options.stand_in_thin_reliable_blue) return false;
-  const std::vector<SkySample>& blue = in.blue_fit_samples;
-  const int reliable = ReliableCount(blue);
-  if (reliable == 0 || reliable == static_cast<int>(blue.size())) return false;
-  if (reliable >= options.min_fit_samples && DistinctCells(ReliableOnly(blue)) >= options.thin_blue_min_cells) return false;
-  const double blue_share = in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
-  // Perez would not be offered on the pool either; under broken cloud the clouds are the sky.
-  if (blue_share < std::max(options.min_blue_share, options.thin_blue_min_blue_share)) return false;
-  const std::vector<SkySample> pool = PooledBlue(blue, options);
-  return static_cast<int>(pool.size()) >= options.min_fit_samples && DistinctCells(pool) >= options.min_fit_cells;
+  return ThinBluePool(in, options).has_value();
 }
 
 bool PassesDomeGridCheck(const ChosenSkyModel& m, const DomeGrid& grid, ModelGuardReport& guards) {
@@ -300,8 +307,7 @@ bool PassesDomeGridCheck(const ChosenSkyModel& m, const DomeGrid& grid, ModelGua
 ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOptions& options) {
   if (in.sky_fit_samples.empty()) throw ProcessingError("no sky sample in any image: no sky model");
   ModelReport report;
-  report.blue_share =
-      in.sky_pixels > 0 ? static_cast<double>(in.blue_sky_pixels) / in.sky_pixels : 0.0;
+  report.blue_share = BlueShare(in);
   std::ostringstream why;
   const std::vector<SkySample> blue = FitBlue(in, options, &report, &why);
   std::vector<SkySample> sky = in.sky_fit_samples;
@@ -312,9 +318,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
     why << "too few reliable sky samples (under " << options.min_fit_samples << " or in under "
         << options.min_fit_cells << " dome cells): the model is fitted on all sky samples; ";
   }
-  std::vector<SkySample> reliable_blue;
-  std::copy_if(blue.begin(), blue.end(), std::back_inserter(reliable_blue),
-               [](const SkySample& s) { return s.reliable; });
+  const std::vector<SkySample> reliable_blue = ReliableOnly(blue);
   report.fit_samples = static_cast<int>(reliable_blue.size());
   report.fit_cells = DistinctCells(reliable_blue);
 

@@ -34,8 +34,7 @@ SkyMaskOptions PaperLikeColour() {
   return o;
 }
 
-Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = PaperLikeColour(),
-               const FusionOptions& fusion = {}) {
+Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = PaperLikeColour()) {
   const SegmentManifest manifest = LoadSegmentManifest(kSegment / "segment.json");
   const std::vector<SyntheticTruthImage> truth = ReadSyntheticTruth(kSegment);
   EXPECT_EQ(truth.size(), manifest.images.size());
@@ -59,7 +58,7 @@ Scores Measure(GeometrySources sources, const SkyMaskOptions& colour_options = P
     for (std::size_t i = 0; i < eval.size(); ++i) eval[i] = eval[i] && !over[i];
     const std::vector<std::uint8_t> sky =
         ReadLabelPng(truth[k].labels_sky, spec.intrinsics.width_px, spec.intrinsics.height_px);
-    const FusedImageMask fused = ComputeFusedImageMask(colour, &radiance, geometry, spec, image, {}, fusion);
+    const FusedImageMask fused = ComputeFusedImageMask(colour, &radiance, geometry, spec, image);
     s.colour += ScoreSkyMask(colour.labels, sky, eval);
     s.fused += ScoreSkyMask(fused.mask.labels, sky, eval);
     s.rays += fused.geometry.rays_cast;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../../fusion/src/sky_growth.hpp"
+#include "fusion/fusion_test_row.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_fusion.hpp"
 
@@ -355,6 +356,35 @@ TEST(SkyGrowth, TheReachableSetIsOpenCvsConnectedComponents) {
       ASSERT_EQ(grown[i] != 0, want) << "trial " << trial << " pixel " << i;
     }
   }
+}
+
+TEST(CityAloneGrowth, TheUnknownJoinedByEvenStepsToTheCitysOpenSkyIsSky) {
+  // City model alone: x 0-4 open sky the colour calls cloud (1.0); x 5-7 unknown dark sky falling
+  // 3 % a pixel (steps under the 5 % bar, above the 0.7 share); x 8 a 35 % step (0.59), x 9 sky
+  // beyond it; x 10 unknown bloom beside x 9 (the bloom pass does not run with the model alone).
+  test::FusionRow r(11);
+  for (int x = 0; x < 5; ++x) r.Set(x, G::kOpenSky, L::kCloud, R::kNone, 1.0f);
+  r.Set(5, G::kUnknown, L::kNotSky, R::kDark, 0.97f);
+  r.Set(6, G::kUnknown, L::kNotSky, R::kDark, 0.94f);
+  r.Set(7, G::kUnknown, L::kNotSky, R::kDark, 0.91f);
+  r.Set(8, G::kUnknown, L::kNotSky, R::kDark, 0.59f);
+  r.Set(9, G::kUnknown, L::kNotSky, R::kDark, 0.90f);
+  r.Set(10, G::kUnknown, L::kNotSky, R::kBloom, 0.90f);
+  r.geometry.open_sky_city_only = true;
+  FusionOptions options;
+  options.city_only.vote_min_share = 0.0;
+  options.unknown_growth_bloom = true;
+  EXPECT_TRUE(options.city_only.unknown_growth);
+  const SkyMask on = r.Fuse(options);
+  for (int x = 5; x <= 7; ++x) EXPECT_EQ(on.labels[x], static_cast<std::uint8_t>(L::kCloud)) << x;
+  for (int x = 8; x <= 10; ++x) EXPECT_EQ(on.labels[x], static_cast<std::uint8_t>(L::kNotSky)) << x;
+  options.city_only.unknown_growth = false;
+  const SkyMask off = r.Fuse(options);
+  for (int x = 5; x <= 10; ++x) EXPECT_EQ(off.labels[x], static_cast<std::uint8_t>(L::kNotSky)) << x;
+  // With lidar in the scene the same row grows as before, bloom pass included.
+  r.geometry.open_sky_city_only = false;
+  const SkyMask lidar = r.Fuse(options);
+  for (int x = 5; x <= 7; ++x) EXPECT_EQ(lidar.labels[x], static_cast<std::uint8_t>(L::kCloud)) << x;
 }
 
 }  // namespace
