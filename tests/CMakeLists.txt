@@ -26,6 +26,10 @@ foreach(pair segmentation:segmentation skydome:sky fusion:fusion simulation:simu
       nlohmann_json::nlohmann_json)
   endif()
 endforeach()
+# The Perez fit's cost functions (an internal header) derive from Ceres' CostFunction.
+if(TARGET skydome_test_perez_costs)
+  target_link_libraries(skydome_test_perez_costs PRIVATE Ceres::ceres)
+endif()
 if(SKYDOME_BUILD_APPS)
   skydome_add_tests(apps skydome::skydome nlohmann_json::nlohmann_json ${OpenCV_LIBS} OpenEXR::OpenEXR)
   file(GLOB app_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")

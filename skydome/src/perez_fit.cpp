@@ -15,6 +15,7 @@
 
 #include "skydome/core/error.hpp"
 #include "skydome/sky/cie_standard_skies.hpp"
+#include "perez_costs.hpp"
 #include "sky_sample_checks.hpp"
 
 namespace skydome {
@@ -52,22 +53,12 @@ struct SampleResidual {
   }
 };
 
-// A one-sided linear penalty: zero (and zero gradient) while the indicatrix is above the floor.
-struct IndicatrixPenalty {
-  double gamma_rad, weight;
-  template <typename T>
-  bool operator()(const T* shape, T* residual) const {
-    const T indicatrix = PerezIndicatrix(CoefficientsFromShape(shape), gamma_rad);
-    residual[0] = indicatrix < T(kMinIndicatrix) ? T(weight) * (T(kMinIndicatrix) - indicatrix) : T(0.0);
-    return true;
-  }
-};
-
 struct Prepared {
   int horizon_guard_rows = 0;
   struct Row {
     double cos_zenith, gamma_rad, weight;
     Eigen::Vector3d observed, scale;
+    sky_internal::PerezSampleGeometry geometry;  // the cost functions' constants, made once
   };
   std::vector<Row> rows;
   double sun_zenith_rad = 0;
@@ -96,7 +87,8 @@ Prepared Prepare(const std::vector<SkySample>& samples, const Eigen::Vector3d& s
     const Eigen::Vector3d d = s.dir_enu.normalized();
     // atan2 of |cross| and dot keeps gamma precise near the sun, where acos would not.
     const double gamma = std::atan2(d.cross(sun).norm(), d.dot(sun));
-    p.rows.push_back({d.z(), gamma, s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero()});
+    p.rows.push_back({d.z(), gamma, s.weight, s.rgb.cast<double>(), Eigen::Vector3d::Zero(),
+                      sky_internal::PerezSampleGeometry(d.z(), gamma, p.sun_zenith_rad)});
     if (d.z() < kPerezMinCosZenith) ++p.horizon_guard_rows;
     weight_sum += s.weight;
   }
@@ -136,19 +128,19 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const PerezFitOptions& o) {
 
 // Builds the problem over `channels` (one channel, or all three for a shared shape).
 void BuildProblem(const Prepared& p, const std::vector<int>& channels, const PerezFitOptions& o,
-                  ceres::LossFunction* loss, Blocks& b, ceres::Problem& problem) {
+                  ceres::LossFunction* loss, sky_internal::PerezShapeCache& cache, Blocks& b, ceres::Problem& problem) {
   for (int c : channels) {
     for (const auto& r : p.rows) {
-      auto* cost = new ceres::AutoDiffCostFunction<SampleResidual, 1, 5, 1>(new SampleResidual{
-          r.cos_zenith, r.gamma_rad, p.sun_zenith_rad, r.observed[c], std::sqrt(r.weight) / r.scale[c]});
+      auto* cost =
+          new sky_internal::PerezSampleCost(r.geometry, r.observed[c], std::sqrt(r.weight) / r.scale[c], &cache);
       problem.AddResidualBlock(cost, loss, b.shape.data(), &b.log_lz[c]);
     }
   }
   for (int j = 0; j < kPenaltyGammaCount; ++j) {
     const double gamma = p.gamma_max_rad * j / (kPenaltyGammaCount - 1);
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IndicatrixPenalty, 1, 5>(
-                                 new IndicatrixPenalty{gamma, o.positivity_weight}),
-                             nullptr, b.shape.data());
+    problem.AddResidualBlock(
+        new sky_internal::IndicatrixPenaltyCost(gamma, kMinIndicatrix, o.positivity_weight, &cache), nullptr,
+        b.shape.data());
   }
   for (int i = 0; i < 5; ++i) {
     problem.SetParameterLowerBound(b.shape.data(), i, kLower[i]);
@@ -202,8 +194,9 @@ Solved Solve(const Prepared& p, const std::vector<int>& channels, const Blocks& 
   Solved out;
   out.blocks = start;
   const auto loss = MakeLoss(o);
+  sky_internal::PerezShapeCache cache(p.sun_zenith_rad);  // before the problem: its costs point to it
   ceres::Problem problem(ProblemOptions());
-  BuildProblem(p, channels, o, loss.get(), out.blocks, problem);
+  BuildProblem(p, channels, o, loss.get(), cache, out.blocks, problem);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = max_iterations;
@@ -225,8 +218,9 @@ Solved Solve(const Prepared& p, const std::vector<int>& channels, const Blocks& 
 bool Covariance(const Prepared& p, const std::vector<int>& channels, const PerezFitOptions& o, Blocks b, int c,
                 Eigen::Matrix<double, 6, 6>& out) {
   const auto loss = MakeLoss(o);
+  sky_internal::PerezShapeCache cache(p.sun_zenith_rad);  // before the problem: its costs point to it
   ceres::Problem problem(ProblemOptions());
-  BuildProblem(p, channels, o, loss.get(), b, problem);
+  BuildProblem(p, channels, o, loss.get(), cache, b, problem);
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   co.null_space_rank = 0;

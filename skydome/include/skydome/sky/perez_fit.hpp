@@ -115,7 +115,9 @@ Eigen::Matrix<double, 6, 1> PerezParametersFromFitted(const Eigen::Matrix<double
 Eigen::Matrix<double, 6, 1> PerezFittedFromParameters(const Eigen::Matrix<double, 6, 1>& p);
 
 /// The residual's model value Lz f / f(0, theta_sun) and its derivative with respect to the fitted
-/// parametrisation x, by Ceres' automatic differentiation: exactly what the solver sees.
+/// parametrisation x, by Ceres' automatic differentiation of the templated model (perez.hpp). The
+/// solver uses derivatives written out by hand (skydome/src/perez_costs.hpp, faster); this is the
+/// independent reference they are tested against.
 struct PerezModelDerivative {
   double value = 0;
   Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
