@@ -70,6 +70,9 @@ struct RunArgs {
   bool sky_ring_no_margin = false;
   bool sky_ring_measured = false;
   std::optional<double> sky_ring_max_step;
+  bool thin_dark_lines = false;
+  bool no_thin_dark_lines = false;
+  std::optional<double> thin_dark_min_contrast;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -179,6 +182,9 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.sky_ring_no_margin) o.sky_ring_margin = false;
   if (a.sky_ring_measured) o.sky_ring_measured = true;
   if (a.sky_ring_max_step) o.sky_ring_max_step = *a.sky_ring_max_step;
+  if (a.thin_dark_lines) o.thin_dark_lines = true;
+  if (a.no_thin_dark_lines) o.thin_dark_lines = false;
+  if (a.thin_dark_min_contrast) o.thin_dark_min_contrast = *a.thin_dark_min_contrast;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -342,6 +348,14 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--sky-ring-max-step", args->sky_ring_max_step,
                   "Fused masks with lidar and a city model: the ring rule's largest step between two ring pixels, "
                   "share of the larger brightest channel; 0..1, 0 = any (default 0.3)");
+  auto* thin_dark = cmd->add_flag("--thin-dark-lines", args->thin_dark_lines,
+                                  "Fused masks: sky the rules made against the colour stays as the colour said on a thin "
+                                  "dark line, darker than the sky on both sides (a cable or mast neither source holds)");
+  cmd->add_flag("--no-thin-dark-lines", args->no_thin_dark_lines, "Fused masks: the thin dark line rule off")
+      ->excludes(thin_dark);
+  cmd->add_option("--thin-dark-contrast", args->thin_dark_min_contrast,
+                  "Fused masks: the thin dark line rule's contrast against the darker side, 0..1 exclusive "
+                  "(default 0.25)");
   cmd->add_flag("--sky-ring-measured", args->sky_ring_measured,
                 "Fused masks with lidar and a city model: the ring rule's pixels are measured sky (cloud), in the "
                 "fit and the dome (default: sky not measured)");

@@ -13,6 +13,7 @@
 //       [--sky-ring | --no-sky-ring] [--sky-ring-margin | --sky-ring-no-margin] [--sky-ring-pale | --sky-ring-no-pale]
 //       [--sky-ring-measured] [--sky-ring-lidar-alone] [--sky-ring-share X] [--sky-ring-coverage X]
 //       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
+//       [--thin-dark | --no-thin-dark] [--thin-dark-contrast X] [--thin-dark-half-width N]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -261,6 +262,14 @@ int main(int argc, char** argv) {
       fo.unknown_growth_pale_band = false;
     } else if (arg == "--sky-ring") {
       fo.sky_ring = true;
+    } else if (arg == "--thin-dark") {
+      fo.thin_dark_lines = true;
+    } else if (arg == "--no-thin-dark") {
+      fo.thin_dark_lines = false;
+    } else if (arg == "--thin-dark-contrast") {
+      fo.thin_dark_min_contrast = std::stod(next());
+    } else if (arg == "--thin-dark-half-width") {
+      fo.thin_dark_max_half_width_px = std::stoi(next());
     } else if (arg == "--no-sky-ring") {
       fo.sky_ring = false;
     } else if (arg == "--sky-ring-margin") {
@@ -487,7 +496,7 @@ int main(int argc, char** argv) {
         std::printf("   false:%s\n   missed:%s\n   missed by geometry label:%s\n   missed by colour reason:%s\n"
                     "   missed bloom by angle to the sun:%s\n   margin pixels: truth sky %zu, truth not sky %zu\n"
                     "   volume-blocked %zu, unscanned-top %zu\n",
-                    Top(tally.false_by).c_str(), Top(tally.missed_by).c_str(),
+                    Top(tally.false_by, 99).c_str(), Top(tally.missed_by).c_str(),
                     Top(tally.missed_by_geometry, 99).c_str(), Top(tally.missed_by_reason, 99).c_str(),
                     Top(tally.missed_bloom_by_sun, 99).c_str(), tally.margin_truth_sky, tally.margin_truth_not_sky,
                     volume, unscanned);

@@ -15,6 +15,7 @@
 #include "open_sky_depth.hpp"
 #include "pixel_colour.hpp"
 #include "sky_growth.hpp"
+#include "thin_dark_lines.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
 #include "skydome/segmentation/overexposure.hpp"
@@ -140,6 +141,23 @@ void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const F
   }
 }
 
+/// FusionOptions::thin_dark_lines: the sky the rules made against the colour (an overturn, the
+/// growth, a ring, dark blue sky) goes back to the colour's verdict where the pixel is a thin dark
+/// line: a cable or mast in front of the sky that neither source holds.
+void RevertThinDarkLines(const SkyMask& colour, const LinearImage& radiance, const FusionOptions& options,
+                         SkyMask& fused, FusionCounts& counts) {
+  const std::vector<std::uint8_t> line = fusion_internal::ThinDarkLines(
+      radiance, colour.width_px, colour.height_px, options.white_balance,
+      {options.thin_dark_min_contrast, options.thin_dark_max_half_width_px});
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const bool made = IsSky(static_cast<MaskLabel>(fused.labels[i])) && !IsSky(static_cast<MaskLabel>(colour.labels[i]));
+    if (line[i] == 0 || !made) continue;
+    fused.labels[i] = colour.labels[i];
+    fused.reasons[i] = colour.reasons[i];
+    ++counts.thin_dark_reverted;
+  }
+}
+
 }  // namespace
 
 void FusionOptions::Check() const {
@@ -186,6 +204,10 @@ void FusionOptions::Check() const {
     fail("sky_ring_min_coverage", sky_ring_min_coverage);
   }
   if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
+  if (!(thin_dark_min_contrast > 0.0 && thin_dark_min_contrast < 1.0)) fail("thin_dark_min_contrast", thin_dark_min_contrast);
+  if (thin_dark_max_half_width_px < 1 || thin_dark_max_half_width_px > 16) {
+    fail("thin_dark_max_half_width_px", thin_dark_max_half_width_px);
+  }
   if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
   if (co.bloom_surround_px < 0 || co.bloom_surround_px > 1024) {
     fail("city_only.bloom_surround_px", co.bloom_surround_px);
@@ -533,6 +555,9 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       candidates[i] = (reason == MaskReason::kDark || reason == MaskReason::kColour) && !bright_enough(i) ? 1 : 0;
     }
     take_dark_blue(candidates, local.lidar_dark_blue);  // no bloom among them: reason kGeometry
+  }
+  if (options.thin_dark_lines && radiance != nullptr) {
+    RevertThinDarkLines(colour, *radiance, options, fused, local);
   }
   fused.label_counts = {};
   fused.reason_counts = {};

@@ -146,6 +146,9 @@ void ReconstructOptions::Check() const {
     s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
     throw InputError(s.str());
   }
+  if (!(thin_dark_min_contrast > 0.0 && thin_dark_min_contrast < 1.0)) {
+    throw InputError("--thin-dark-contrast " + std::to_string(thin_dark_min_contrast) + " is outside (0, 1)");
+  }
   if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) {
     throw InputError("--sky-ring-max-step " + std::to_string(sky_ring_max_step) + " is outside 0..1");
   }

@@ -110,6 +110,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.sky_ring_margin = o.sky_ring_margin;
   r.knobs.sky_ring_measured = o.sky_ring_measured;
   r.knobs.sky_ring_max_step = o.sky_ring_max_step;
+  r.knobs.thin_dark_lines = o.thin_dark_lines;
+  r.knobs.thin_dark_min_contrast = o.thin_dark_min_contrast;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -254,6 +256,8 @@ class Pipeline {
     settings_.mask.fusion.sky_ring_margin = o_.sky_ring_margin;
     settings_.mask.fusion.sky_ring_measured = o_.sky_ring_measured;
     settings_.mask.fusion.sky_ring_max_step = o_.sky_ring_max_step;
+    settings_.mask.fusion.thin_dark_lines = o_.thin_dark_lines;
+    settings_.mask.fusion.thin_dark_min_contrast = o_.thin_dark_min_contrast;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

@@ -269,6 +269,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"sky_ring_margin", r.knobs.sky_ring_margin},
                  {"sky_ring_measured", r.knobs.sky_ring_measured},
                  {"sky_ring_max_step", Number(r.knobs.sky_ring_max_step)},
+                 {"thin_dark_lines", r.knobs.thin_dark_lines},
+                 {"thin_dark_min_contrast", Number(r.knobs.thin_dark_min_contrast)},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

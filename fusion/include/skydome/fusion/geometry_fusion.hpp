@@ -276,6 +276,16 @@ struct FusionOptions {
   double sky_ring_min_sky_share = 0.85;
   double sky_ring_min_coverage = 0.1;
   double sky_ring_max_step = 0.3;
+  /// Thin dark lines (session 17): sky the rules made against the colour (the open-sky overturns,
+  /// the growth, the rings, dark blue sky) goes back to the colour's verdict where the pixel is
+  /// darker than the sky on both sides of it along one of four directions, by
+  /// `thin_dark_min_contrast` of the darker side's brightest pixel within
+  /// `thin_dark_max_half_width_px`: a cable, mast or pole 1-3 px wide in front of the sky that
+  /// neither source holds (the sky is smooth at that scale: ramps and steps, no valleys).
+  /// docs/geometry_masks.md, "Thin dark lines in the sky, session 17".
+  bool thin_dark_lines = false;
+  double thin_dark_min_contrast = 0.25;
+  int thin_dark_max_half_width_px = 2;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges
@@ -322,6 +332,9 @@ struct FusionCounts {
   std::size_t lidar_dark_blue = 0;
   /// With lidar: of made_sky, the rings of clipped sky (FusionOptions::sky_ring).
   std::size_t sky_ring = 0;
+  /// Sky the rules made that went back to the colour's verdict as a thin dark line
+  /// (FusionOptions::thin_dark_lines); not subtracted from the counts above.
+  std::size_t thin_dark_reverted = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

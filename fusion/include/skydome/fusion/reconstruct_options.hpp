@@ -197,6 +197,11 @@ struct ReconstructOptions {
   bool sky_ring_measured = false;
   /// ... each step through the ring at most this share of the larger brightest channel (0: any).
   double sky_ring_max_step = 0.3;
+  /// Fused masks: sky the rules made against the colour goes back to the colour's verdict on a
+  /// thin dark line (a cable or mast 1-3 px wide that neither source holds), darker than the sky
+  /// on both sides by `thin_dark_min_contrast` (FusionOptions::thin_dark_lines). Session 17.
+  bool thin_dark_lines = false;
+  double thin_dark_min_contrast = 0.25;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;
