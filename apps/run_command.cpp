@@ -350,8 +350,10 @@ void AddRunCommand(CLI::App& app) {
                   "share of the larger brightest channel; 0..1, 0 = any (default 0.3)");
   auto* thin_dark = cmd->add_flag("--thin-dark-lines", args->thin_dark_lines,
                                   "Fused masks: sky the rules made against the colour stays as the colour said on a thin "
-                                  "dark line, darker than the sky on both sides (a cable or mast neither source holds)");
-  cmd->add_flag("--no-thin-dark-lines", args->no_thin_dark_lines, "Fused masks: the thin dark line rule off")
+                                  "dark line, darker than the sky on both sides (a cable or mast neither source holds; "
+                                  "the default)");
+  cmd->add_flag("--no-thin-dark-lines", args->no_thin_dark_lines,
+                "Fused masks: the thin dark line rule off (sky the rules made on a cable or mast stays sky)")
       ->excludes(thin_dark);
   cmd->add_option("--thin-dark-contrast", args->thin_dark_min_contrast,
                   "Fused masks: the thin dark line rule's contrast against the darker side, 0..1 exclusive "

@@ -13,7 +13,7 @@
 //       [--sky-ring | --no-sky-ring] [--sky-ring-margin | --sky-ring-no-margin] [--sky-ring-pale | --sky-ring-no-pale]
 //       [--sky-ring-measured] [--sky-ring-lidar-alone] [--sky-ring-share X] [--sky-ring-coverage X]
 //       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
-//       [--thin-dark | --no-thin-dark] [--thin-dark-contrast X] [--thin-dark-half-width N]
+//       [--thin-dark | --no-thin-dark] [--thin-dark-contrast X] [--thin-dark-half-width N] [--thin-dark-colour-sky]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
 // False and missed sky over the pixels above the horizon per the true pose, not overexposed,
@@ -264,6 +264,8 @@ int main(int argc, char** argv) {
       fo.sky_ring = true;
     } else if (arg == "--thin-dark") {
       fo.thin_dark_lines = true;
+    } else if (arg == "--thin-dark-colour-sky") {
+      fo.thin_dark_colour_sky = true;
     } else if (arg == "--no-thin-dark") {
       fo.thin_dark_lines = false;
     } else if (arg == "--thin-dark-contrast") {

@@ -150,11 +150,17 @@ void RevertThinDarkLines(const SkyMask& colour, const LinearImage& radiance, con
       radiance, colour.width_px, colour.height_px, options.white_balance,
       {options.thin_dark_min_contrast, options.thin_dark_max_half_width_px});
   for (std::size_t i = 0; i < line.size(); ++i) {
-    const bool made = IsSky(static_cast<MaskLabel>(fused.labels[i])) && !IsSky(static_cast<MaskLabel>(colour.labels[i]));
-    if (line[i] == 0 || !made) continue;
-    fused.labels[i] = colour.labels[i];
-    fused.reasons[i] = colour.reasons[i];
-    ++counts.thin_dark_reverted;
+    if (line[i] == 0 || !IsSky(static_cast<MaskLabel>(fused.labels[i]))) continue;
+    if (!IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
+      fused.labels[i] = colour.labels[i];
+      fused.reasons[i] = colour.reasons[i];
+      ++counts.thin_dark_reverted;
+    } else if (options.thin_dark_colour_sky) {
+      // The colour's own sky on the line: a shape the colour tests do not see, as the opening's.
+      fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kNotSky);
+      fused.reasons[i] = static_cast<std::uint8_t>(MaskReason::kMorphology);
+      ++counts.thin_dark_colour_sky;
+    }
   }
 }
 

@@ -139,6 +139,26 @@ TEST(ThinDarkLines, TheColoursOwnSkyAndSolidsAreLeftAlone) {
   }
 }
 
+TEST(ThinDarkLines, TheColoursSkyOnALineOnlyWithItsSwitch) {
+  // thin_dark_colour_sky (off by default): the colour's own sky on a line, under open sky, is
+  // not sky, reason morphology (a shape the colour tests do not see); beside it nothing moves.
+  Scene s(20, 10);
+  for (int y = 0; y < 10; ++y) s.Grey(5, y, 0.4f);
+  FusionOptions options;
+  options.thin_dark_lines = true;
+  EXPECT_FALSE(options.thin_dark_colour_sky);
+  options.thin_dark_colour_sky = true;
+  FusionCounts counts;
+  const SkyMask on = FuseSkyMask(s.colour, s.geometry, &counts, &s.radiance, options);
+  for (int y = 0; y < 10; ++y) {
+    EXPECT_EQ(on.labels[s.I(5, y)], static_cast<std::uint8_t>(L::kNotSky)) << y;
+    EXPECT_EQ(on.reasons[s.I(5, y)], static_cast<std::uint8_t>(R::kMorphology)) << y;
+    EXPECT_EQ(on.labels[s.I(8, y)], static_cast<std::uint8_t>(L::kBlueSky)) << y;
+  }
+  EXPECT_EQ(counts.thin_dark_colour_sky, 10u);
+  EXPECT_EQ(counts.thin_dark_reverted, 0u);
+}
+
 TEST(ThinDarkLines, OptionsOutOfRangeAreRefused) {
   FusionOptions options;
   options.thin_dark_min_contrast = 0.0;

@@ -286,6 +286,8 @@ struct FusionOptions {
   bool thin_dark_lines = false;
   double thin_dark_min_contrast = 0.25;
   int thin_dark_max_half_width_px = 2;
+  /// ... and the colour's own sky on such a line is not sky either (reason kMorphology).
+  bool thin_dark_colour_sky = false;
   /// Where there is lidar (alone or with a city model): a safety-margin pixel the colour calls
   /// sky is sky not measured (MaskLabel::kSkyNotMeasured, reason kGeometry) instead of not sky:
   /// right in the mask where the colour is (the city model's margin, 0.6 m + 0.2 deg around edges
@@ -335,6 +337,8 @@ struct FusionCounts {
   /// Sky the rules made that went back to the colour's verdict as a thin dark line
   /// (FusionOptions::thin_dark_lines); not subtracted from the counts above.
   std::size_t thin_dark_reverted = 0;
+  /// The colour's sky on a thin dark line set to not sky (FusionOptions::thin_dark_colour_sky).
+  std::size_t thin_dark_colour_sky = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

@@ -221,7 +221,7 @@ struct KnobsReport {
   bool sky_ring_margin = true;
   bool sky_ring_measured = false;
   double sky_ring_max_step = 0.3;
-  bool thin_dark_lines = false;
+  bool thin_dark_lines = true;
   double thin_dark_min_contrast = 0.25;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
