@@ -200,8 +200,9 @@ struct ReconstructOptions {
   /// Fused masks: sky the rules made against the colour goes back to the colour's verdict on a
   /// thin dark line (a cable or mast 1-3 px wide that neither source holds), darker than the sky
   /// on both sides by `thin_dark_min_contrast` (FusionOptions::thin_dark_lines). Default true
-  /// (session 17: the development segments' summed false sky -23 %, missed +0.3 %, the domes
-  /// within 0.002 points; docs/geometry_masks.md, "Thin dark lines in the sky, session 17").
+  /// (session 17: the development segments' summed false sky -20 %, missed +0.3 %, the domes
+  /// of 20 run end to end within 0.001 points or better; docs/geometry_masks.md, "Thin dark
+  /// lines in the sky, session 17").
   bool thin_dark_lines = true;
   double thin_dark_min_contrast = 0.25;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
