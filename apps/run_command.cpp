@@ -70,6 +70,10 @@ struct RunArgs {
   bool sky_ring_no_margin = false;
   bool sky_ring_measured = false;
   std::optional<double> sky_ring_max_step;
+  bool no_margin_growth = false;
+  bool no_margin_growth_bloom = false;
+  bool no_sky_speckles = false;
+  std::optional<int> sky_speckles_px;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -179,6 +183,10 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.sky_ring_no_margin) o.sky_ring_margin = false;
   if (a.sky_ring_measured) o.sky_ring_measured = true;
   if (a.sky_ring_max_step) o.sky_ring_max_step = *a.sky_ring_max_step;
+  if (a.no_margin_growth) o.margin_growth = false;
+  if (a.no_margin_growth_bloom) o.margin_growth_bloom = false;
+  if (a.no_sky_speckles) o.sky_speckles = false;
+  if (a.sky_speckles_px) o.sky_speckles_max_px = *a.sky_speckles_px;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -342,6 +350,18 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--sky-ring-max-step", args->sky_ring_max_step,
                   "Fused masks with lidar and a city model: the ring rule's largest step between two ring pixels, "
                   "share of the larger brightest channel; 0..1, 0 = any (default 0.3)");
+  cmd->add_flag("--no-margin-growth", args->no_margin_growth,
+                "Fused masks with lidar and a city model: the safety margin's colour failures stay not sky "
+                "(default: those that pass the plausibility and join the fused sky through steps of at most "
+                "5 % are sky not measured)");
+  cmd->add_flag("--no-margin-growth-bloom", args->no_margin_growth_bloom,
+                "Fused masks with lidar and a city model: the margin growth (--no-margin-growth) leaves the bloom out");
+  cmd->add_flag("--no-sky-speckles", args->no_sky_speckles,
+                "Fused masks with lidar and a city model: refused pixels the fused sky encloses stay not sky "
+                "(default: 8-connected islands of at most --sky-speckles-px pixels are sky not measured)");
+  cmd->add_option("--sky-speckles-px", args->sky_speckles_px,
+                  "Fused masks with lidar and a city model: the largest island the speckle rule takes, pixels; "
+                  "1..1024 (default 4)");
   cmd->add_flag("--sky-ring-measured", args->sky_ring_measured,
                 "Fused masks with lidar and a city model: the ring rule's pixels are measured sky (cloud), in the "
                 "fit and the dome (default: sky not measured)");

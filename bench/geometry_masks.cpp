@@ -275,6 +275,26 @@ int main(int argc, char** argv) {
       fo.sky_ring_min_coverage = std::stod(next());
     } else if (arg == "--sky-ring-step") {
       fo.sky_ring_max_step = std::stod(next());
+    } else if (arg == "--margin-growth") {
+      fo.margin_growth = true;
+    } else if (arg == "--no-margin-growth") {
+      fo.margin_growth = false;
+    } else if (arg == "--margin-growth-bloom") {
+      fo.margin_growth_bloom = true;
+    } else if (arg == "--margin-growth-lidar-alone") {
+      fo.margin_growth_lidar_alone = true;
+    } else if (arg == "--margin-growth-no-pale") {
+      fo.margin_growth_pale = false;
+    } else if (arg == "--margin-growth-measured-seeds") {
+      fo.margin_growth_measured_seeds = true;
+    } else if (arg == "--sky-speckles") {
+      fo.sky_speckles = true;
+    } else if (arg == "--no-sky-speckles") {
+      fo.sky_speckles = false;
+    } else if (arg == "--sky-speckles-px") {
+      fo.sky_speckles_max_px = std::stoi(next());
+    } else if (arg == "--sky-speckles-lidar-alone") {
+      fo.sky_speckles_lidar_alone = true;
     } else if (arg == "--sky-ring-lidar-alone") {
       fo.sky_ring_lidar_alone = true;
     } else if (arg == "--sky-ring-pale") {

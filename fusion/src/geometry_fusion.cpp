@@ -12,9 +12,11 @@
 #include "city_only_checks.hpp"
 #include "dim_colour_sky.hpp"
 #include "fused_sky_rings.hpp"
+#include "margin_sky_growth.hpp"
 #include "open_sky_depth.hpp"
 #include "pixel_colour.hpp"
 #include "sky_growth.hpp"
+#include "sky_speckles.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
 #include "skydome/segmentation/overexposure.hpp"
@@ -140,6 +142,64 @@ void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const F
   }
 }
 
+/// FusionOptions::margin_growth: the margin's colour failures that are plausibly sky, taken as
+/// sky not measured where they join the fused sky through smooth steps.
+template <typename Plausible>
+void TakeMarginGrowth(const SkyMask& colour, const GeometryLabels& geometry, const FusionOptions& options,
+                      const Plausible& plausible_sky, const LinearImage* radiance, SkyMask& fused,
+                      FusionCounts& counts) {
+  const std::size_t n = colour.labels.size();
+  std::vector<std::uint8_t> candidates(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kMargin ||
+        IsSky(static_cast<MaskLabel>(fused.labels[i]))) {
+      continue;
+    }
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    const bool failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
+                         reason == MaskReason::kMorphology || (options.margin_growth_bloom && reason == MaskReason::kBloom);
+    candidates[i] = failure && plausible_sky(i, reason) ? 1 : 0;
+  }
+  const std::vector<std::uint8_t> grown = fusion_internal::GrowSkyIntoMargin(
+      fused, candidates, radiance, options.unknown_growth_max_step, options.margin_growth_measured_seeds);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (grown[i] == 0) continue;
+    const bool bloom = static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom;
+    fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+    fused.reasons[i] = static_cast<std::uint8_t>(bloom ? MaskReason::kBloom : MaskReason::kGeometry);
+    ++counts.made_sky;
+    ++counts.made_sky_not_measured;
+    ++counts.margin_growth;
+  }
+}
+
+/// FusionOptions::sky_speckles: the colour's refusals small enough to lie wholly inside the fused
+/// sky, taken as sky not measured.
+void TakeSkySpeckles(const SkyMask& colour, const GeometryLabels& geometry, const FusionOptions& options,
+                     SkyMask& fused, FusionCounts& counts) {
+  const std::size_t n = colour.labels.size();
+  std::vector<std::uint8_t> candidates(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    const bool where = g == GeometryLabel::kOpenSky || g == GeometryLabel::kUnknown || g == GeometryLabel::kMargin;
+    const bool failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
+                         reason == MaskReason::kMorphology || reason == MaskReason::kBloom;
+    candidates[i] = where && failure && !IsSky(static_cast<MaskLabel>(fused.labels[i])) ? 1 : 0;
+  }
+  const std::vector<std::uint8_t> speckles =
+      fusion_internal::SkySpeckles(fused, candidates, static_cast<std::size_t>(options.sky_speckles_max_px));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (speckles[i] == 0) continue;
+    const bool bloom = static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom;
+    fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+    fused.reasons[i] = static_cast<std::uint8_t>(bloom ? MaskReason::kBloom : MaskReason::kGeometry);
+    ++counts.made_sky;
+    ++counts.made_sky_not_measured;
+    ++counts.sky_speckles;
+  }
+}
+
 }  // namespace
 
 void FusionOptions::Check() const {
@@ -181,6 +241,7 @@ void FusionOptions::Check() const {
   if (!(sky_ring_min_sky_share >= 0.0 && sky_ring_min_sky_share <= 1.0)) {
     fail("sky_ring_min_sky_share", sky_ring_min_sky_share);
   }
+  if (sky_speckles_max_px < 1 || sky_speckles_max_px > 1024) fail("sky_speckles_max_px", sky_speckles_max_px);
   if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) fail("sky_ring_max_step", sky_ring_max_step);
   if (!(sky_ring_min_coverage >= 0.0 && sky_ring_min_coverage <= 100.0)) {
     fail("sky_ring_min_coverage", sky_ring_min_coverage);
@@ -533,6 +594,19 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       candidates[i] = (reason == MaskReason::kDark || reason == MaskReason::kColour) && !bright_enough(i) ? 1 : 0;
     }
     take_dark_blue(candidates, local.lidar_dark_blue);  // no bloom among them: reason kGeometry
+  }
+  const bool margin_sources = geometry.lidar_and_city || options.margin_growth_lidar_alone;
+  if (options.margin_growth && margin_sources && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
+    // With both sources a ratio failure may be as warm as sunlit cloud deep in the open sky.
+    const bool pale = options.margin_growth_pale && pale_ratio_ok && geometry.lidar_and_city;
+    const auto plausible_margin = [&](std::size_t i, MaskReason reason) {
+      return plausible_colour(i, reason, pale && reason == MaskReason::kColour) && bright_enough(i);
+    };
+    TakeMarginGrowth(colour, geometry, options, plausible_margin, radiance, fused, local);
+  }
+  const bool speckle_sources = geometry.lidar_and_city || options.sky_speckles_lidar_alone;
+  if (options.sky_speckles && speckle_sources && !city_only && !geometry.open_sky_city_only) {
+    TakeSkySpeckles(colour, geometry, options, fused, local);
   }
   fused.label_counts = {};
   fused.reason_counts = {};

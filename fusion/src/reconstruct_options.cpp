@@ -146,6 +146,9 @@ void ReconstructOptions::Check() const {
     s << "--unobserved-city-allowance-m " << unobserved_city_allowance_m << " is outside 0..200 m";
     throw InputError(s.str());
   }
+  if (sky_speckles_max_px < 1 || sky_speckles_max_px > 1024) {
+    throw InputError("--sky-speckles-px " + std::to_string(sky_speckles_max_px) + " is outside 1..1024");
+  }
   if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) {
     throw InputError("--sky-ring-max-step " + std::to_string(sky_ring_max_step) + " is outside 0..1");
   }

@@ -110,6 +110,10 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.sky_ring_margin = o.sky_ring_margin;
   r.knobs.sky_ring_measured = o.sky_ring_measured;
   r.knobs.sky_ring_max_step = o.sky_ring_max_step;
+  r.knobs.margin_growth = o.margin_growth;
+  r.knobs.margin_growth_bloom = o.margin_growth_bloom;
+  r.knobs.sky_speckles = o.sky_speckles;
+  r.knobs.sky_speckles_max_px = o.sky_speckles_max_px;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -254,6 +258,10 @@ class Pipeline {
     settings_.mask.fusion.sky_ring_margin = o_.sky_ring_margin;
     settings_.mask.fusion.sky_ring_measured = o_.sky_ring_measured;
     settings_.mask.fusion.sky_ring_max_step = o_.sky_ring_max_step;
+    settings_.mask.fusion.margin_growth = o_.margin_growth;
+    settings_.mask.fusion.margin_growth_bloom = o_.margin_growth_bloom;
+    settings_.mask.fusion.sky_speckles = o_.sky_speckles;
+    settings_.mask.fusion.sky_speckles_max_px = o_.sky_speckles_max_px;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;

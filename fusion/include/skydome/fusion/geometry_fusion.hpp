@@ -285,6 +285,33 @@ struct FusionOptions {
   /// seeds 25 and 26 it lowered missed sky on 9 of 12 segments with both sources and 7 of 12 with
   /// lidar alone, raising it on none).
   bool margin_colour_sky_not_measured = true;
+  /// The margin's sky grown from the fused sky (session 17): where there is lidar (with both
+  /// sources unless `margin_growth_lidar_alone`), after every other rule, a safety-margin pixel
+  /// the colour refused as dark, by its ratio or by the morphology (with `margin_growth_bloom` the
+  /// bloom too) that passes every plausibility check (the pale warmth bar of sunlit cloud deep in
+  /// the open sky for the ratio's failures) and joins the fused sky through such pixels, each step
+  /// at most unknown_growth_max_step of the larger brightest channel, is sky not measured (reason
+  /// kGeometry, the bloom keeps kBloom), as the margin's colour sky is: over a roofline beyond the
+  /// scanner's reach the margin is mostly sky, and a wall's edge stands out of it by its step.
+  /// With `margin_growth_measured_seeds` only measured sky seeds it. docs/geometry_masks.md, "The
+  /// margin's sky grown from the fused sky, session 17".
+  bool margin_growth = false;
+  bool margin_growth_bloom = false;
+  bool margin_growth_lidar_alone = false;
+  bool margin_growth_measured_seeds = false;
+  /// ... the ratio's failures judged by the pale warmth bar (true) or by the ratio itself (false).
+  bool margin_growth_pale = true;
+  /// Speckles inside the fused sky (session 17): where there is lidar (with both sources unless
+  /// `sky_speckles_lidar_alone`), last of all, an 8-connected component of at most
+  /// `sky_speckles_max_px` pixels the fusion left that the colour refused as dark, by its ratio, by
+  /// the morphology or as bloom, under the open sky, the unknown or the margin, whose every
+  /// 8-neighbour is fused sky, is sky not measured (reason kGeometry, the bloom keeps kBloom): a
+  /// pixel or two of a sunlit cloud's noise that failed the plausibility on its own. A wall, a
+  /// pole or a cable is no such island (the geometry calls them solid, or they touch what it
+  /// does). docs/geometry_masks.md, "Speckles inside the fused sky, session 17".
+  bool sky_speckles = false;
+  bool sky_speckles_lidar_alone = false;
+  int sky_speckles_max_px = 4;
   double unknown_growth_dim_min_relative_brightness = 0.5;
   double unknown_growth_dim_max_spread = 0.1;
   /// For CityOnly::bloom_needs_source: per pixel, the angle between its ray and the sun, degrees
@@ -322,6 +349,10 @@ struct FusionCounts {
   std::size_t lidar_dark_blue = 0;
   /// With lidar: of made_sky, the rings of clipped sky (FusionOptions::sky_ring).
   std::size_t sky_ring = 0;
+  /// With lidar: of made_sky, the margin's sky grown from the fused sky (FusionOptions::margin_growth).
+  std::size_t margin_growth = 0;
+  /// With lidar: of made_sky, the speckles inside the fused sky (FusionOptions::sky_speckles).
+  std::size_t sky_speckles = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

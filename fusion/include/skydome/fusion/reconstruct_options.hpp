@@ -197,6 +197,15 @@ struct ReconstructOptions {
   bool sky_ring_measured = false;
   /// ... each step through the ring at most this share of the larger brightest channel (0: any).
   double sky_ring_max_step = 0.3;
+  /// Fused masks with lidar and a city model: the margin's colour failures that are plausibly sky
+  /// and join the fused sky through smooth steps are sky not measured (FusionOptions::margin_growth;
+  /// with `margin_growth_bloom` its bloom too), and the speckles of at most `sky_speckles_max_px`
+  /// pixels the fused sky encloses (FusionOptions::sky_speckles). Session 17; defaults true, true,
+  /// true, 4.
+  bool margin_growth = true;
+  bool margin_growth_bloom = true;
+  bool sky_speckles = true;
+  int sky_speckles_max_px = 4;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;

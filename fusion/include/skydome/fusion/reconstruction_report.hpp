@@ -221,6 +221,10 @@ struct KnobsReport {
   bool sky_ring_margin = true;
   bool sky_ring_measured = false;
   double sky_ring_max_step = 0.3;
+  bool margin_growth = true;
+  bool margin_growth_bloom = true;
+  bool sky_speckles = true;
+  int sky_speckles_max_px = 4;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
