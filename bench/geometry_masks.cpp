@@ -283,6 +283,8 @@ int main(int argc, char** argv) {
       fo.margin_growth_bloom = true;
     } else if (arg == "--margin-growth-lidar-alone") {
       fo.margin_growth_lidar_alone = true;
+    } else if (arg == "--margin-growth-pale-share") {
+      fo.margin_growth_pale_min_share = std::stod(next());
     } else if (arg == "--margin-growth-no-pale") {
       fo.margin_growth_pale = false;
     } else if (arg == "--margin-growth-measured-seeds") {

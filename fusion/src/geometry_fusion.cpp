@@ -142,6 +142,18 @@ void TakeSkyRings(const SkyMask& colour, const GeometryLabels& geometry, const F
   }
 }
 
+/// Of the fused sky, the share the colour refused by eq. 1's ratio (reason kColour): the sunlit
+/// cloud the overturns and the growth took; 0 without fused sky.
+double RatioFailureShare(const SkyMask& colour, const SkyMask& fused) {
+  std::size_t sky = 0, ratio = 0;
+  for (std::size_t i = 0; i < fused.labels.size(); ++i) {
+    if (!IsSky(static_cast<MaskLabel>(fused.labels[i]))) continue;
+    ++sky;
+    ratio += static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kColour ? 1 : 0;
+  }
+  return sky > 0 ? static_cast<double>(ratio) / static_cast<double>(sky) : 0.0;
+}
+
 /// FusionOptions::margin_growth: the margin's colour failures that are plausibly sky, taken as
 /// sky not measured where they join the fused sky through smooth steps.
 template <typename Plausible>
@@ -240,6 +252,9 @@ void FusionOptions::Check() const {
   }
   if (!(sky_ring_min_sky_share >= 0.0 && sky_ring_min_sky_share <= 1.0)) {
     fail("sky_ring_min_sky_share", sky_ring_min_sky_share);
+  }
+  if (!(margin_growth_pale_min_share >= 0.0 && margin_growth_pale_min_share <= 1.0)) {
+    fail("margin_growth_pale_min_share", margin_growth_pale_min_share);
   }
   if (sky_speckles_max_px < 1 || sky_speckles_max_px > 1024) fail("sky_speckles_max_px", sky_speckles_max_px);
   if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) fail("sky_ring_max_step", sky_ring_max_step);
@@ -598,7 +613,8 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
   const bool margin_sources = geometry.lidar_and_city || options.margin_growth_lidar_alone;
   if (options.margin_growth && margin_sources && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
     // With both sources a ratio failure may be as warm as sunlit cloud deep in the open sky.
-    const bool pale = options.margin_growth_pale && pale_ratio_ok && geometry.lidar_and_city;
+    const bool pale = options.margin_growth_pale && pale_ratio_ok && geometry.lidar_and_city &&
+                      RatioFailureShare(colour, fused) >= options.margin_growth_pale_min_share;
     const auto plausible_margin = [&](std::size_t i, MaskReason reason) {
       return plausible_colour(i, reason, pale && reason == MaskReason::kColour) && bright_enough(i);
     };

@@ -508,6 +508,10 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_TRUE(r["knobs"]["sky_ring_margin"].get<bool>());
   EXPECT_FALSE(r["knobs"]["sky_ring_measured"].get<bool>());
   EXPECT_DOUBLE_EQ(r["knobs"]["sky_ring_max_step"].get<double>(), 0.3);
+  EXPECT_TRUE(r["knobs"]["margin_growth"].get<bool>());        // on by default since session 17
+  EXPECT_TRUE(r["knobs"]["margin_growth_bloom"].get<bool>());
+  EXPECT_TRUE(r["knobs"]["sky_speckles"].get<bool>());         // on by default since session 17
+  EXPECT_EQ(r["knobs"]["sky_speckles_max_px"].get<int>(), 4);
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unobserved_with_city"].get<bool>());  // on by default since session 10
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);

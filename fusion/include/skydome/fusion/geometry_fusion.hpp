@@ -295,12 +295,16 @@ struct FusionOptions {
   /// scanner's reach the margin is mostly sky, and a wall's edge stands out of it by its step.
   /// With `margin_growth_measured_seeds` only measured sky seeds it. docs/geometry_masks.md, "The
   /// margin's sky grown from the fused sky, session 17".
-  bool margin_growth = false;
-  bool margin_growth_bloom = false;
+  bool margin_growth = true;
+  bool margin_growth_bloom = true;
   bool margin_growth_lidar_alone = false;
   bool margin_growth_measured_seeds = false;
   /// ... the ratio's failures judged by the pale warmth bar (true) or by the ratio itself (false).
   bool margin_growth_pale = true;
+  /// ... and only in an image whose fused sky holds at least this share of the colour's ratio
+  /// failures (sunlit cloud the pale rules took): in a clear sky the margin's ratio failures are
+  /// lit walls (dev seeds clear 101, 107, 108), under sunlit cumulus mostly the cloud (0: always).
+  double margin_growth_pale_min_share = 0.1;
   /// Speckles inside the fused sky (session 17): where there is lidar (with both sources unless
   /// `sky_speckles_lidar_alone`), last of all, an 8-connected component of at most
   /// `sky_speckles_max_px` pixels the fusion left that the colour refused as dark, by its ratio, by
@@ -309,7 +313,7 @@ struct FusionOptions {
   /// pixel or two of a sunlit cloud's noise that failed the plausibility on its own. A wall, a
   /// pole or a cable is no such island (the geometry calls them solid, or they touch what it
   /// does). docs/geometry_masks.md, "Speckles inside the fused sky, session 17".
-  bool sky_speckles = false;
+  bool sky_speckles = true;
   bool sky_speckles_lidar_alone = false;
   int sky_speckles_max_px = 4;
   double unknown_growth_dim_min_relative_brightness = 0.5;
