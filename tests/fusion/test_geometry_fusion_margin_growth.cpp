@@ -10,6 +10,7 @@
 #include <functional>
 #include <vector>
 
+#include "skydome/core/error.hpp"
 #include "skydome/fusion/geometry_fusion.hpp"
 
 namespace skydome {
@@ -143,6 +144,30 @@ TEST(GeometryFusionMarginGrowth, AWarmWallIsNotTaken) {
   s.warm = [](int x, int) { return x < 10; };
   const Image im{s};
   EXPECT_EQ(TakenInMargin(im, im.Fuse(MarginGrowth(true)), R::kGeometry), 3u * (kSize - 10));
+}
+
+TEST(GeometryFusionMarginGrowth, ThePaleBarOnlyWhereTheSkyHoldsRatioFailures) {
+  // A margin a hair warm (R 1, G 0.95, B 0.85 times 0.98: warmth 0.15, eq. 1's ratio +1, a
+  // failure of the ratio bar) under a sky of plain cloud: the image's fused sky holds no ratio
+  // failures (share 0 < 0.1), so the ratio decides and refuses it; with the share bar at 0 the
+  // pale warmth bar 0.20 decides and takes it.
+  Scene s;
+  s.reason = [](int, int) { return R::kColour; };
+  Image im{s};
+  for (int y = kMarginTop; y <= kMarginBottom; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      im.radiance.rgb[3 * At(x, y) + 1] = 0.95f * 0.98f;
+      im.radiance.rgb[3 * At(x, y) + 2] = 0.85f * 0.98f;
+    }
+  }
+  EXPECT_EQ(TakenInMargin(im, im.Fuse(MarginGrowth(true)), R::kGeometry), 0u);
+  FusionOptions o = MarginGrowth(true);
+  o.margin_growth_pale_min_share = 0.0;
+  EXPECT_EQ(TakenInMargin(im, im.Fuse(o), R::kGeometry), kMarginPixels);
+  o.margin_growth_pale = false;
+  EXPECT_EQ(TakenInMargin(im, im.Fuse(o), R::kGeometry), 0u);
+  o.margin_growth_pale_min_share = 1.5;
+  EXPECT_THROW(im.Fuse(o), InputError);
 }
 
 TEST(GeometryFusionMarginGrowth, TheBloomOnlyWithItsSwitchAndKeepsItsReason) {
