@@ -72,7 +72,7 @@ struct RunArgs {
   std::optional<double> sky_ring_max_step;
   bool no_margin_growth = false;
   bool no_margin_growth_bloom = false;
-  bool no_sky_speckles = false;
+  bool sky_speckles = false;
   std::optional<int> sky_speckles_px;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
@@ -185,7 +185,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.sky_ring_max_step) o.sky_ring_max_step = *a.sky_ring_max_step;
   if (a.no_margin_growth) o.margin_growth = false;
   if (a.no_margin_growth_bloom) o.margin_growth_bloom = false;
-  if (a.no_sky_speckles) o.sky_speckles = false;
+  if (a.sky_speckles) o.sky_speckles = true;
   if (a.sky_speckles_px) o.sky_speckles_max_px = *a.sky_speckles_px;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
@@ -356,9 +356,9 @@ void AddRunCommand(CLI::App& app) {
                 "5 % are sky not measured)");
   cmd->add_flag("--no-margin-growth-bloom", args->no_margin_growth_bloom,
                 "Fused masks with lidar and a city model: the margin growth (--no-margin-growth) leaves the bloom out");
-  cmd->add_flag("--no-sky-speckles", args->no_sky_speckles,
-                "Fused masks with lidar and a city model: refused pixels the fused sky encloses stay not sky "
-                "(default: 8-connected islands of at most --sky-speckles-px pixels are sky not measured)");
+  cmd->add_flag("--sky-speckles", args->sky_speckles,
+                "Fused masks with lidar and a city model: 8-connected islands of at most --sky-speckles-px refused "
+                "pixels that the fused sky encloses are sky not measured (default: off)");
   cmd->add_option("--sky-speckles-px", args->sky_speckles_px,
                   "Fused masks with lidar and a city model: the largest island the speckle rule takes, pixels; "
                   "1..1024 (default 4)");

@@ -12,6 +12,9 @@
 //       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
 //       [--sky-ring | --no-sky-ring] [--sky-ring-margin | --sky-ring-no-margin] [--sky-ring-pale | --sky-ring-no-pale]
 //       [--sky-ring-measured] [--sky-ring-lidar-alone] [--sky-ring-share X] [--sky-ring-coverage X]
+//       [--margin-growth | --no-margin-growth] [--margin-growth-bloom | --no-margin-growth-bloom] [--margin-growth-no-pale]
+//       [--margin-growth-pale-share X] [--margin-growth-measured-seeds] [--margin-growth-lidar-alone]
+//       [--sky-speckles | --no-sky-speckles] [--sky-speckles-px N] [--sky-speckles-lidar-alone]
 //       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
 //   (lidar alone before session 8: --trust-reach-m 30 --extrude --unobserved-everywhere)
@@ -281,6 +284,8 @@ int main(int argc, char** argv) {
       fo.margin_growth = false;
     } else if (arg == "--margin-growth-bloom") {
       fo.margin_growth_bloom = true;
+    } else if (arg == "--no-margin-growth-bloom") {
+      fo.margin_growth_bloom = false;
     } else if (arg == "--margin-growth-lidar-alone") {
       fo.margin_growth_lidar_alone = true;
     } else if (arg == "--margin-growth-pale-share") {

@@ -510,7 +510,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_DOUBLE_EQ(r["knobs"]["sky_ring_max_step"].get<double>(), 0.3);
   EXPECT_TRUE(r["knobs"]["margin_growth"].get<bool>());        // on by default since session 17
   EXPECT_TRUE(r["knobs"]["margin_growth_bloom"].get<bool>());
-  EXPECT_TRUE(r["knobs"]["sky_speckles"].get<bool>());         // on by default since session 17
+  EXPECT_FALSE(r["knobs"]["sky_speckles"].get<bool>());        // session 17's speckles: off
   EXPECT_EQ(r["knobs"]["sky_speckles_max_px"].get<int>(), 4);
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unobserved_with_city"].get<bool>());  // on by default since session 10

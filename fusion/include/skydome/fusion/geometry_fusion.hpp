@@ -294,7 +294,8 @@ struct FusionOptions {
   /// kGeometry, the bloom keeps kBloom), as the margin's colour sky is: over a roofline beyond the
   /// scanner's reach the margin is mostly sky, and a wall's edge stands out of it by its step.
   /// With `margin_growth_measured_seeds` only measured sky seeds it. docs/geometry_masks.md, "The
-  /// margin's sky grown from the fused sky, session 17".
+  /// margin's sky grown from the fused sky, session 17". Default on (48 dev seeds, bench: missed
+  /// 70.94 -> 60.72 summed, false 1.040 -> 1.101, the domes byte-identical end to end).
   bool margin_growth = true;
   bool margin_growth_bloom = true;
   bool margin_growth_lidar_alone = false;
@@ -312,8 +313,10 @@ struct FusionOptions {
   /// 8-neighbour is fused sky, is sky not measured (reason kGeometry, the bloom keeps kBloom): a
   /// pixel or two of a sunlit cloud's noise that failed the plausibility on its own. A wall, a
   /// pole or a cable is no such island (the geometry calls them solid, or they touch what it
-  /// does). docs/geometry_masks.md, "Speckles inside the fused sky, session 17".
-  bool sky_speckles = true;
+  /// does). Default off: on the 48 dev seeds (bench) it takes 2.0 points of missed sky for 1.7 %
+  /// more false sky, the poorest trade of the session's rules. docs/geometry_masks.md, "The margin's sky grown from the fused
+  /// sky, session 17".
+  bool sky_speckles = false;
   bool sky_speckles_lidar_alone = false;
   int sky_speckles_max_px = 4;
   double unknown_growth_dim_min_relative_brightness = 0.5;

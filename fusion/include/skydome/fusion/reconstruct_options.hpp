@@ -201,10 +201,10 @@ struct ReconstructOptions {
   /// and join the fused sky through smooth steps are sky not measured (FusionOptions::margin_growth;
   /// with `margin_growth_bloom` its bloom too), and the speckles of at most `sky_speckles_max_px`
   /// pixels the fused sky encloses (FusionOptions::sky_speckles). Session 17; defaults true, true,
-  /// true, 4.
+  /// false, 4.
   bool margin_growth = true;
   bool margin_growth_bloom = true;
-  bool sky_speckles = true;
+  bool sky_speckles = false;
   int sky_speckles_max_px = 4;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.

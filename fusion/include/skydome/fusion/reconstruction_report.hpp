@@ -223,7 +223,7 @@ struct KnobsReport {
   double sky_ring_max_step = 0.3;
   bool margin_growth = true;
   bool margin_growth_bloom = true;
-  bool sky_speckles = true;
+  bool sky_speckles = false;
   int sky_speckles_max_px = 4;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
