@@ -73,6 +73,10 @@ struct RunArgs {
   bool thin_dark_lines = false;
   bool no_thin_dark_lines = false;
   std::optional<double> thin_dark_min_contrast;
+  bool no_margin_growth = false;
+  bool no_margin_growth_bloom = false;
+  bool sky_speckles = false;
+  std::optional<int> sky_speckles_px;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -185,6 +189,10 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.thin_dark_lines) o.thin_dark_lines = true;
   if (a.no_thin_dark_lines) o.thin_dark_lines = false;
   if (a.thin_dark_min_contrast) o.thin_dark_min_contrast = *a.thin_dark_min_contrast;
+  if (a.no_margin_growth) o.margin_growth = false;
+  if (a.no_margin_growth_bloom) o.margin_growth_bloom = false;
+  if (a.sky_speckles) o.sky_speckles = true;
+  if (a.sky_speckles_px) o.sky_speckles_max_px = *a.sky_speckles_px;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -358,6 +366,18 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--thin-dark-contrast", args->thin_dark_min_contrast,
                   "Fused masks: the thin dark line rule's contrast against the darker side, 0..1 exclusive "
                   "(default 0.25)");
+  cmd->add_flag("--no-margin-growth", args->no_margin_growth,
+                "Fused masks with lidar and a city model: the safety margin's colour failures stay not sky "
+                "(default: those that pass the plausibility and join the fused sky through steps of at most "
+                "5 % are sky not measured)");
+  cmd->add_flag("--no-margin-growth-bloom", args->no_margin_growth_bloom,
+                "Fused masks with lidar and a city model: the margin growth (--no-margin-growth) leaves the bloom out");
+  cmd->add_flag("--sky-speckles", args->sky_speckles,
+                "Fused masks with lidar and a city model: 8-connected islands of at most --sky-speckles-px refused "
+                "pixels that the fused sky encloses are sky not measured (default: off)");
+  cmd->add_option("--sky-speckles-px", args->sky_speckles_px,
+                  "Fused masks with lidar and a city model: the largest island the speckle rule takes, pixels; "
+                  "1..1024 (default 4)");
   cmd->add_flag("--sky-ring-measured", args->sky_ring_measured,
                 "Fused masks with lidar and a city model: the ring rule's pixels are measured sky (cloud), in the "
                 "fit and the dome (default: sky not measured)");

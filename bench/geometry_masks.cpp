@@ -12,6 +12,9 @@
 //       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
 //       [--sky-ring | --no-sky-ring] [--sky-ring-margin | --sky-ring-no-margin] [--sky-ring-pale | --sky-ring-no-pale]
 //       [--sky-ring-measured] [--sky-ring-lidar-alone] [--sky-ring-share X] [--sky-ring-coverage X]
+//       [--margin-growth | --no-margin-growth] [--margin-growth-bloom | --no-margin-growth-bloom] [--margin-growth-no-pale]
+//       [--margin-growth-pale-share X] [--margin-growth-measured-seeds] [--margin-growth-lidar-alone]
+//       [--sky-speckles | --no-sky-speckles] [--sky-speckles-px N] [--sky-speckles-lidar-alone]
 //       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
 //       [--thin-dark | --no-thin-dark] [--thin-dark-contrast X] [--thin-dark-half-width N] [--thin-dark-colour-sky]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
@@ -286,6 +289,30 @@ int main(int argc, char** argv) {
       fo.sky_ring_min_coverage = std::stod(next());
     } else if (arg == "--sky-ring-step") {
       fo.sky_ring_max_step = std::stod(next());
+    } else if (arg == "--margin-growth") {
+      fo.margin_growth = true;
+    } else if (arg == "--no-margin-growth") {
+      fo.margin_growth = false;
+    } else if (arg == "--margin-growth-bloom") {
+      fo.margin_growth_bloom = true;
+    } else if (arg == "--no-margin-growth-bloom") {
+      fo.margin_growth_bloom = false;
+    } else if (arg == "--margin-growth-lidar-alone") {
+      fo.margin_growth_lidar_alone = true;
+    } else if (arg == "--margin-growth-pale-share") {
+      fo.margin_growth_pale_min_share = std::stod(next());
+    } else if (arg == "--margin-growth-no-pale") {
+      fo.margin_growth_pale = false;
+    } else if (arg == "--margin-growth-measured-seeds") {
+      fo.margin_growth_measured_seeds = true;
+    } else if (arg == "--sky-speckles") {
+      fo.sky_speckles = true;
+    } else if (arg == "--no-sky-speckles") {
+      fo.sky_speckles = false;
+    } else if (arg == "--sky-speckles-px") {
+      fo.sky_speckles_max_px = std::stoi(next());
+    } else if (arg == "--sky-speckles-lidar-alone") {
+      fo.sky_speckles_lidar_alone = true;
     } else if (arg == "--sky-ring-lidar-alone") {
       fo.sky_ring_lidar_alone = true;
     } else if (arg == "--sky-ring-pale") {

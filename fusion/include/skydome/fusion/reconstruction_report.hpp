@@ -223,6 +223,10 @@ struct KnobsReport {
   double sky_ring_max_step = 0.3;
   bool thin_dark_lines = true;
   double thin_dark_min_contrast = 0.25;
+  bool margin_growth = true;
+  bool margin_growth_bloom = true;
+  bool sky_speckles = false;
+  int sky_speckles_max_px = 4;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
   double unobserved_city_allowance_m = 20;
