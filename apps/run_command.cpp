@@ -79,6 +79,8 @@ struct RunArgs {
   bool no_volume_hulls = false;
   std::optional<double> volume_hull_tolerance_m;
   bool bloom_no_clipped_sky = false;
+  bool sun_glare_colour_sky = false;
+  bool no_sun_glare_colour_sky = false;
   bool no_dark_blue_sky = false;
   bool exact_miss_rules = false;
   bool edge_rays = false;
@@ -188,6 +190,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_volume_hulls) o.volume_hulls = false;
   if (a.volume_hull_tolerance_m) o.volume_hull_tolerance_m = *a.volume_hull_tolerance_m;
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
+  if (a.sun_glare_colour_sky) o.city_sun_glare_colour_sky = true;
+  if (a.no_sun_glare_colour_sky) o.city_sun_glare_colour_sky = false;
   if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
   if (a.edge_rays) o.edge_rays = true;
@@ -408,6 +412,12 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--bloom-no-clipped-sky", args->bloom_no_clipped_sky,
                 "Fused masks, city model alone: do not take the bloom around a clipped blob surrounded by "
                 "sky (session 9's rule: only around the sun's glare and what the model calls solid)");
+  cmd->add_flag("--sun-glare-colour-sky", args->sun_glare_colour_sky,
+                "Fused masks, city model alone: the sun explains a clipped blob's bloom only where the colour's "
+                "own sky surrounds the blob (a wall the model lacks, the sun behind it, glints in a refused wall)");
+  cmd->add_flag("--no-sun-glare-colour-sky", args->no_sun_glare_colour_sky,
+                "Fused masks, city model alone: every clipped blob within the glare angle of the sun explains "
+                "its bloom (session 9's rule)");
   cmd->add_flag("--no-dark-blue-sky", args->no_dark_blue_sky,
                 "Fused masks, city model alone: do not take the dark blue sky beside a bright cloud that "
                 "only the brightness share refused (session 10's rule)");

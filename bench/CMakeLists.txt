@@ -16,3 +16,6 @@ target_include_directories(bench_compare_domes PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bench_compare_domes PRIVATE ${OpenCV_LIBS})
 target_include_directories(bench_same_outputs PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(bench_same_outputs PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+# --blob-table reads the overexposed blobs with OpenCV.
+target_include_directories(bench_geometry_masks PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bench_geometry_masks PRIVATE ${OpenCV_LIBS})

@@ -5,11 +5,12 @@
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
 //       [--bloom-any-source] [--no-bloom-sky-surround] [--bloom-surround-px N] [--bloom-surround-share X]
 //       [--bloom-surround-coverage X] [--bloom-surround-min N] [--sun-glare-deg X]
+//       [--[no-]sun-glare-colour-sky] [--sun-glare-colour-sky-share X]
 //       [--no-dark-blue-sky] [--dark-blue-no-bloom] [--dark-blue-warmth X] [--dark-blue-min-brightness X] [--dark-blue-share X]
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
 //       [--growth-bloom] [--growth-step X] [--growth-dim | --no-growth-dim] [--growth-dim-brightness X] [--growth-dim-spread X]
-//       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table]
+//       [--pale-cloud | --no-pale-cloud] [--pale-cloud-depth-px D] [--pale-max-warmth X] [--growth-pale | --no-growth-pale] [--no-growth-pale-band] [--no-dark-blue-lidar] [--warmth-table] [--blob-table]
 //       [--sky-ring | --no-sky-ring] [--sky-ring-margin | --sky-ring-no-margin] [--sky-ring-pale | --sky-ring-no-pale]
 //       [--sky-ring-measured] [--sky-ring-lidar-alone] [--sky-ring-share X] [--sky-ring-coverage X]
 //       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
@@ -36,6 +37,7 @@
 #include "skydome/fusion/geometry_preview.hpp"
 #include "skydome/fusion/geometry_scene.hpp"
 #include "skydome/segmentation/sky_regime.hpp"
+#include "geometry_blob_table.hpp"
 
 using namespace skydome;
 
@@ -157,6 +159,7 @@ int main(int argc, char** argv) {
   std::string preview;
   bool per_image = false;
   bool warmth_table = false;
+  bool blob_rows = false;
   bool overcast = false;
   bool thin = true;
   double hull_margin_m = SegmentGeometryOptions{}.wall_hull_margin_m;
@@ -231,6 +234,12 @@ int main(int argc, char** argv) {
       fo.city_only.dark_blue_min_relative_brightness = std::stod(next());
     } else if (arg == "--dark-blue-share") {
       fo.city_only.dark_blue_min_component_fraction = std::stod(next());
+    } else if (arg == "--sun-glare-colour-sky") {
+      fo.city_only.sun_glare_colour_sky = true;
+    } else if (arg == "--no-sun-glare-colour-sky") {
+      fo.city_only.sun_glare_colour_sky = false;
+    } else if (arg == "--sun-glare-colour-sky-share") {
+      fo.city_only.sun_glare_min_colour_sky_share = std::stod(next());
     } else if (arg == "--sun-glare-deg") {
       fo.sun_glare_deg = std::stod(next());
     } else if (arg == "--growth-bloom") {
@@ -341,6 +350,8 @@ int main(int argc, char** argv) {
       fo.open_sky_pale_min_depth_px = std::stoi(next());
     } else if (arg == "--warmth-table") {
       warmth_table = true;
+    } else if (arg == "--blob-table") {
+      blob_rows = true;
     } else if (arg == "--preview") {
       preview = next();
     } else {
@@ -462,6 +473,10 @@ int main(int argc, char** argv) {
                         100 * one.FalseSkyRate(), 100 * one.MissedSkyRate());
           }
           Breakdown(tally, fused, &g, images[k].truth_sky, images[k].truth, images[k].eval, &images[k].colour, &sun_deg);
+          if (blob_rows) {
+            blob_table::Print(image.file.c_str(), images[k].colour, fused, g, images[k].truth_sky, images[k].eval,
+                              sun_deg, camera_fo.bloom_radius_px, fo.city_only.bloom_surround_px, 30);
+          }
           if (warmth_table) {
             TallyRefusedWarmth(tally, fused, g, images[k].colour, images[k].radiance, camera_fo.white_balance,
                                images[k].truth, images[k].eval, sun_deg);

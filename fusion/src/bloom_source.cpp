@@ -67,6 +67,7 @@ OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes&
     if (votes[i] < 0) continue;
     ++blob.counted;
     blob.sky += votes[i] == 1 ? 1 : 0;
+    blob.colour_sky += IsSky(static_cast<MaskLabel>(colour.labels[i])) ? 1 : 0;
   }
   return out;
 }
@@ -82,6 +83,19 @@ std::vector<std::uint8_t> SkySurroundedBlobs(const OverexposedBlobs& blobs, std:
     const bool enough = blob.counted >= std::max<std::size_t>(min_counted, 1) &&
                         counted >= min_coverage * static_cast<double>(blob.ring);
     sky_blob[b] = enough && static_cast<double>(blob.sky) >= min_sky_share * counted ? 1 : 0;
+  }
+  return sky_blob;
+}
+
+std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
+                                                   double min_share) {
+  std::vector<std::uint8_t> sky_blob(blobs.blobs.size(), 0);
+  for (std::size_t b = 0; b < blobs.blobs.size(); ++b) {
+    const OverexposedBlob& blob = blobs.blobs[b];
+    // No verdict without a surround: a glint inside a cluster of glints has its surround taken
+    // by its neighbours' rings.
+    const bool enough = blob.counted >= std::max<std::size_t>(min_counted, 1);
+    sky_blob[b] = enough && static_cast<double>(blob.colour_sky) >= min_share * static_cast<double>(blob.counted) ? 1 : 0;
   }
   return sky_blob;
 }

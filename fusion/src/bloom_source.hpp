@@ -19,6 +19,7 @@ struct OverexposedBlob {
   std::size_t ring = 0;      ///< bloom pixels nearer to it than to any other blob
   std::size_t counted = 0;   ///< surround pixels
   std::size_t sky = 0;       ///< of them, voted sky: the colour's sky, or a failure plausibly sky
+  std::size_t colour_sky = 0;  ///< of them, the colour's own sky (eq. 1 and 2 passed)
 };
 
 struct OverexposedBlobs {
@@ -39,6 +40,13 @@ OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes&
 /// `min_coverage` times its ring's pixels, at least `min_sky_share` of them voted sky.
 std::vector<std::uint8_t> SkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
                                              double min_coverage, double min_sky_share);
+
+/// Per blob, 1 where at least `min_counted` surround pixels are counted and the colour's own sky
+/// is at least `min_share` of them: the sun's glare (its disc, aureole, the clipped cloud around
+/// it) lies in sky the colour takes somewhere beside it; the glints of a sunlit wall the model
+/// lacks lie in that wall, which eq. 1 refuses all around them.
+std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
+                                                   double min_share);
 
 /// 1 on the overexposed pixels of the blobs whose surround is sky: at least `min_counted`
 /// surround pixels and `min_coverage` times its ring's pixels, at least `min_sky_share` of them

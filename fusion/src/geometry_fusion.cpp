@@ -76,28 +76,39 @@ std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const Geomet
 
 /// City alone, per pixel, why the bloom there may be taken: kExplained within the bloom radius
 /// of an overexposed pixel whose glare the data explains (not open sky by the geometry, or near
-/// the sun), else kClippedSky within it of a blob surrounded by sky, else kUnexplained; empty when
-/// the rule is off or cannot apply.
+/// the sun; with CityOnly::sun_glare_colour_sky only in a blob the colour's sky surrounds), else
+/// kClippedSky within it of a blob surrounded by sky, else kUnexplained; empty when the rule is
+/// off or cannot apply.
 enum BloomSource : std::uint8_t { kUnexplained = 0, kExplained = 1, kClippedSky = 2 };
 std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabels& geometry,
                                        const fusion_internal::SkyVotes& votes, const FusionOptions& options) {
   const std::size_t n = colour.labels.size();
   const FusionOptions::CityOnly& co = options.city_only;
   if (!co.bloom_needs_source || options.sun_angle_deg.size() != n) return {};
+  const bool sun_test = co.sun_glare_colour_sky;
+  std::optional<fusion_internal::OverexposedBlobs> blobs;
+  if (co.bloom_sky_surround || sun_test) {
+    blobs = fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px);
+  }
+  // The sun's glare needs the sun in sight: behind a wall the model lacks, the glints of that
+  // sunlit wall lie near its direction too, in a wall the colour refuses all around them.
+  const std::vector<std::uint8_t> sun_blob_in_sky =
+      sun_test ? fusion_internal::ColourSkySurroundedBlobs(*blobs, co.bloom_surround_min_pixels,
+                                                           co.sun_glare_min_colour_sky_share)
+               : std::vector<std::uint8_t>{};
   std::vector<std::uint8_t> explained(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kOverexposed) continue;
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
-    const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg;
+    const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg &&
+                          (!sun_test || sun_blob_in_sky[static_cast<std::size_t>(blobs->member[i])] != 0);
     explained[i] = (g != GeometryLabel::kOpenSky || near_sun) ? 1 : 0;
   }
   std::vector<std::uint8_t> source = GrowOverexposure(explained, colour.width_px, colour.height_px,
                                                       options.bloom_radius_px);
   if (!co.bloom_sky_surround) return source;
-  const auto blobs =
-      fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px);
   const std::vector<std::uint8_t> clipped_sky =
-      GrowOverexposure(fusion_internal::SkySurroundedOverexposure(blobs, co.bloom_surround_min_pixels,
+      GrowOverexposure(fusion_internal::SkySurroundedOverexposure(*blobs, co.bloom_surround_min_pixels,
                                                                   co.bloom_surround_min_coverage,
                                                                   co.bloom_surround_min_sky_share),
                        colour.width_px, colour.height_px, options.bloom_radius_px);
@@ -186,6 +197,9 @@ void FusionOptions::Check() const {
     fail("sky_ring_min_coverage", sky_ring_min_coverage);
   }
   if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
+  if (!(co.sun_glare_min_colour_sky_share >= 0.0 && co.sun_glare_min_colour_sky_share <= 1.0)) {
+    fail("city_only.sun_glare_min_colour_sky_share", co.sun_glare_min_colour_sky_share);
+  }
   if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
   if (co.bloom_surround_px < 0 || co.bloom_surround_px > 1024) {
     fail("city_only.bloom_surround_px", co.bloom_surround_px);

@@ -169,6 +169,16 @@ struct FusionOptions {
     std::size_t bloom_surround_min_pixels = 16;
     double bloom_surround_min_coverage = 0.5;
     double bloom_surround_min_sky_share = 0.95;
+    /// With bloom_needs_source, the sun explains an overexposed blob's glare only where the
+    /// colour's own sky (eq. 1 and 2 passed) is at least `sun_glare_min_colour_sky_share` of
+    /// the blob's surround (as bloom_sky_surround's, at least `bloom_surround_min_pixels`
+    /// pixels; fewer: no verdict, not explained): the sun's disc, aureole and the clipped cloud
+    /// near it lie in sky; a sunlit wall the model lacks, the sun behind it, glints in a wall that
+    /// eq. 1 refuses all around them (seen seeds cloudy and glass-facades 37: the walls' glints 1.5-40
+    /// deg from the hidden sun). A blob refused here may still be clipped sky by the test above.
+    /// docs/geometry_masks.md, "City model alone: the sun's glare needs the sun in sight".
+    bool sun_glare_colour_sky = false;
+    double sun_glare_min_colour_sky_share = 0.1;
     /// Dark blue sky: an open-sky pixel that eq. 1 failed as dark (or by its ratio) and that
     /// passes every check above but the brightness share is sky not measured (in the mask, out of
     /// the fit: a curtain wall the model lacks mirrors the sky as a large blue region too) where

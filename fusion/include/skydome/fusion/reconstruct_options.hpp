@@ -229,6 +229,10 @@ struct ReconstructOptions {
   /// With it, the bloom around a clipped blob surrounded by sky is taken too
   /// (FusionOptions::CityOnly::bloom_sky_surround). Default true; false: session 9's rule.
   bool city_bloom_clipped_sky = true;
+  /// With it, the sun explains a clipped blob's bloom only where the colour's own sky surrounds
+  /// the blob (FusionOptions::CityOnly::sun_glare_colour_sky; docs/geometry_masks.md, "City model
+  /// alone: the sun's glare needs the sun in sight"). `--[no-]sun-glare-colour-sky`.
+  bool city_sun_glare_colour_sky = false;
   /// Fused masks, city model alone: the dark blue sky beside a bright cloud, refused for its
   /// brightness alone, is taken where it is deep blue and one large region
   /// (FusionOptions::CityOnly::dark_blue_sky; docs/geometry_masks.md, "City model alone: dark
