@@ -13,6 +13,7 @@
 
 #include "skydome/fusion/geometry_fusion.hpp"
 #include "skydome/fusion/geometry_labels.hpp"
+#include "skydome/core/linear_image.hpp"
 
 namespace blob_table {
 
@@ -23,12 +24,14 @@ struct BlobRow {
   std::size_t ring_open = 0, ring_taken_sky = 0, ring_taken_not_sky = 0, ring_truth_sky = 0;
   std::size_t surround = 0, surround_truth_sky = 0, surround_colour_sky = 0, surround_open = 0, surround_solid = 0;
   std::size_t below = 0, below_solid = 0;  // surround pixels under the blob's bottom row
+  std::vector<float> spreads;              // surround pixels' 3x3 spread of the brightest channel
 };
 
 /// Prints one line per blob whose ring under open sky the fusion took (at least `min_taken` px).
 inline void Print(const char* image, const skydome::SkyMask& colour, const skydome::SkyMask& fused,
                   const skydome::GeometryLabels& g, const std::vector<std::uint8_t>& truth_sky,
-                  const std::vector<std::uint8_t>& eval, const std::vector<float>& sun_deg, int bloom_radius_px,
+                  const std::vector<std::uint8_t>& eval, const std::vector<float>& sun_deg,
+                  const skydome::LinearImage& radiance, int bloom_radius_px,
                   int surround_px, std::size_t min_taken) {
   using namespace skydome;
   const int w = colour.width_px, h = colour.height_px;
@@ -39,6 +42,14 @@ inline void Print(const char* image, const skydome::SkyMask& colour, const skydo
     over.data[i] = o ? 1 : 0;
     free_of_over.data[i] = o ? 0 : 255;
   }
+  cv::Mat brightest(h, w, CV_32F), hi, lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* p = &radiance.rgb[3 * i];
+    brightest.ptr<float>()[i] = std::max({p[0], p[1], p[2], 0.0f});
+  }
+  const cv::Mat box = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::dilate(brightest, hi, box);
+  cv::erode(brightest, lo, box);
   cv::Mat comp, dist, vor;
   const int count = cv::connectedComponents(over, comp, 8, CV_32S) - 1;
   if (count <= 0) return;
@@ -78,6 +89,10 @@ inline void Print(const char* image, const skydome::SkyMask& colour, const skydo
       continue;
     }
     ++r.surround;
+    {
+      const float top = hi.ptr<float>()[i];
+      r.spreads.push_back(top > 0 ? (top - lo.ptr<float>()[i]) / top : 1.0f);
+    }
     r.surround_truth_sky += truth_sky[i] ? 1 : 0;
     r.surround_colour_sky += IsSky(static_cast<MaskLabel>(colour.labels[i])) ? 1 : 0;
     r.surround_open += gl == GeometryLabel::kOpenSky ? 1 : 0;
@@ -89,16 +104,22 @@ inline void Print(const char* image, const skydome::SkyMask& colour, const skydo
     }
   }
   for (std::size_t b = 0; b < rows.size(); ++b) {
-    const BlobRow& r = rows[b];
+    BlobRow& r = rows[b];
+    float spread = -1.0f;
+    if (!r.spreads.empty()) {
+      auto mid = r.spreads.begin() + static_cast<std::ptrdiff_t>(r.spreads.size() / 2);
+      std::nth_element(r.spreads.begin(), mid, r.spreads.end());
+      spread = *mid;
+    }
     if (r.ring_taken_sky + r.ring_taken_not_sky < min_taken) continue;
     const auto share = [](std::size_t a, std::size_t t) { return t ? static_cast<double>(a) / t : -1.0; };
     std::printf("   blob %s #%zu px %zu open %.2f sun %.1f box %dx%d@(%d,%d) ring_open %zu taken sky %zu NOT %zu | "
-                "surround %zu truth_sky %.2f colour_sky %.2f open %.2f solid %.2f below %zu solid %.2f\n",
+                "surround %zu truth_sky %.2f colour_sky %.2f open %.2f solid %.2f below %zu solid %.2f spread %.3f\n",
                 image, b, r.pixels, share(r.open_sky_pixels, r.pixels), r.min_sun_deg, r.right - r.left + 1,
                 r.bottom - r.top + 1, r.left, r.top, r.ring_open, r.ring_taken_sky, r.ring_taken_not_sky, r.surround,
                 share(r.surround_truth_sky, r.surround), share(r.surround_colour_sky, r.surround),
                 share(r.surround_open, r.surround), share(r.surround_solid, r.surround), r.below,
-                share(r.below_solid, r.below));
+                share(r.below_solid, r.below), spread);
   }
 }
 

@@ -10,7 +10,8 @@
 namespace skydome::fusion_internal {
 
 OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes& votes, int bloom_radius_px,
-                                          int surround_px) {
+                                          int surround_px, const std::vector<float>* spread,
+                                          float textured_spread) {
   const std::size_t n = colour.reasons.size();
   if (colour.width_px < 0 || colour.height_px < 0 ||
       n != static_cast<std::size_t>(colour.width_px) * static_cast<std::size_t>(colour.height_px) ||
@@ -68,6 +69,7 @@ OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes&
     ++blob.counted;
     blob.sky += votes[i] == 1 ? 1 : 0;
     blob.colour_sky += IsSky(static_cast<MaskLabel>(colour.labels[i])) ? 1 : 0;
+    blob.textured += spread != nullptr && (*spread)[i] >= textured_spread ? 1 : 0;
   }
   return out;
 }
@@ -87,15 +89,55 @@ std::vector<std::uint8_t> SkySurroundedBlobs(const OverexposedBlobs& blobs, std:
   return sky_blob;
 }
 
+std::vector<std::int32_t> BlobClusters(const SkyMask& colour, const OverexposedBlobs& blobs) {
+  const std::size_t n = colour.reasons.size();
+  std::vector<std::int32_t> cluster(blobs.blobs.size(), -1);
+  if (n == 0 || blobs.member.size() != n) return cluster;
+  cv::Mat glare(colour.height_px, colour.width_px, CV_8U);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto r = static_cast<MaskReason>(colour.reasons[i]);
+    glare.data[i] = r == MaskReason::kOverexposed || r == MaskReason::kBloom ? 1 : 0;
+  }
+  cv::Mat component;
+  cv::connectedComponents(glare, component, 8, CV_32S);
+  const auto* comp = component.ptr<std::int32_t>();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (blobs.member[i] >= 0) cluster[static_cast<std::size_t>(blobs.member[i])] = comp[i];
+  }
+  return cluster;
+}
+
 std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
-                                                   double min_share) {
-  std::vector<std::uint8_t> sky_blob(blobs.blobs.size(), 0);
+                                                   double min_share, bool textured_only,
+                                                   const std::vector<std::int32_t>& clusters) {
+  const std::size_t need = std::max<std::size_t>(min_counted, 1);
+  // A cluster's surround: its blobs' surrounds together.
+  std::vector<OverexposedBlob> of_cluster;
+  const bool by_cluster = clusters.size() == blobs.blobs.size();
+  if (by_cluster) {
+    std::int32_t most = -1;
+    for (std::int32_t c : clusters) most = std::max(most, c);
+    of_cluster.resize(static_cast<std::size_t>(most + 1));
+    for (std::size_t b = 0; b < blobs.blobs.size(); ++b) {
+      if (clusters[b] < 0) continue;
+      OverexposedBlob& c = of_cluster[static_cast<std::size_t>(clusters[b])];
+      c.counted += blobs.blobs[b].counted;
+      c.colour_sky += blobs.blobs[b].colour_sky;
+      c.textured += blobs.blobs[b].textured;
+    }
+  }
+  std::vector<std::uint8_t> sky_blob(blobs.blobs.size(), 1);
   for (std::size_t b = 0; b < blobs.blobs.size(); ++b) {
-    const OverexposedBlob& blob = blobs.blobs[b];
-    // No verdict without a surround: a glint inside a cluster of glints has its surround taken
-    // by its neighbours' rings.
-    const bool enough = blob.counted >= std::max<std::size_t>(min_counted, 1);
-    sky_blob[b] = enough && static_cast<double>(blob.colour_sky) >= min_share * static_cast<double>(blob.counted) ? 1 : 0;
+    // A glint among glints has its surround taken by its neighbours' rings: its cluster judges it.
+    const OverexposedBlob* judged = &blobs.blobs[b];
+    if (judged->counted < need && by_cluster && clusters[b] >= 0) judged = &of_cluster[static_cast<std::size_t>(clusters[b])];
+    // Refused only on evidence: without a surround under the open sky (a clip between modelled
+    // roofs) the sun's explanation stands.
+    if (judged->counted < need) continue;
+    const auto counted = static_cast<double>(judged->counted);
+    const bool colour_sky = static_cast<double>(judged->colour_sky) >= min_share * counted;
+    const bool smooth = textured_only && 2.0 * static_cast<double>(judged->textured) < counted;
+    sky_blob[b] = colour_sky || smooth ? 1 : 0;
   }
   return sky_blob;
 }
