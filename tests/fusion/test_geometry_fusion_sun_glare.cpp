@@ -5,6 +5,7 @@
 // within 8 px, not bloom, not overexposed), independently of the code's distance transform.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -147,12 +148,72 @@ TEST(SunGlare, ARefusedBlobMayStillBeClippedSkyByItsVotes) {
   EXPECT_EQ(RingTaken(MakeImage(0, /*warm_wall=*/true), Options(true, 0.1, /*clipped_sky=*/true)).first, 0);
 }
 
-TEST(SunGlare, ABlobWithoutASurroundHasNoVerdict) {
-  // Fewer surround pixels than bloom_surround_min_pixels: not explained by the sun.
-  const Image im = MakeImage(kSize);
+TEST(SunGlare, WithoutASurroundTheSunsExplanationStands) {
+  // Fewer surround pixels than bloom_surround_min_pixels (a clip between modelled roofs): no
+  // evidence against the blob, so even in a refused wall the sun explains its ring.
+  const Image im = MakeImage(/*sky_rows_end=*/0);
   FusionOptions options = Options(true);
   options.city_only.bloom_surround_min_pixels = 10000;
-  EXPECT_EQ(RingTaken(im, options).first, 0);
+  const auto [taken, ring] = RingTaken(im, options);
+  EXPECT_EQ(taken, ring);
+}
+
+// Two one-pixel glints 6 px apart in a refused wall, 5 deg from the sun: their rings (radius 4)
+// touch, so they are one cluster, and each has about half of the cluster's surround.
+struct TwoGlints {
+  Image im;
+  int ring = 0, surround = 0;  // the cluster's ring and surround pixels, by the definition
+};
+
+TwoGlints MakeTwoGlints() {
+  TwoGlints t;
+  Image& im = t.im;
+  im.colour.width_px = im.geometry.width_px = kSize;
+  im.colour.height_px = im.geometry.height_px = kSize;
+  im.geometry.open_sky_city_only = true;
+  im.radiance.rgb.assign(3 * kSize * kSize, 1.0f);
+  const int glints[2][2] = {{kCentre - 3, kCentre}, {kCentre + 3, kCentre}};
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      int d2 = 1 << 30;
+      for (const auto& g : glints) d2 = std::min(d2, (x - g[0]) * (x - g[0]) + (y - g[1]) * (y - g[1]));
+      const R reason = d2 == 0 ? R::kOverexposed : d2 <= kRadius * kRadius ? R::kBloom : R::kDark;
+      t.ring += reason == R::kBloom ? 1 : 0;
+      t.surround += reason == R::kDark && d2 <= (kRadius + kSurround) * (kRadius + kSurround) ? 1 : 0;
+      im.colour.labels.push_back(static_cast<std::uint8_t>(L::kNotSky));
+      im.colour.reasons.push_back(static_cast<std::uint8_t>(reason));
+      im.geometry.labels.push_back(static_cast<std::uint8_t>(G::kOpenSky));
+    }
+  }
+  im.sun_deg.assign(kSize * kSize, 5.0f);
+  return t;
+}
+
+int BloomTaken(const Image& im, FusionOptions o) {
+  o.sun_angle_deg = im.sun_deg;
+  const SkyMask m = FuseSkyMask(im.colour, im.geometry, nullptr, &im.radiance, o);
+  int taken = 0;
+  for (std::size_t i = 0; i < m.labels.size(); ++i) {
+    taken += static_cast<R>(im.colour.reasons[i]) == R::kBloom && m.labels[i] == static_cast<std::uint8_t>(L::kSkyNotMeasured);
+  }
+  return taken;
+}
+
+TEST(SunGlare, AGlintWithoutASurroundOfItsOwnIsJudgedByItsCluster) {
+  const TwoGlints t = MakeTwoGlints();
+  ASSERT_GT(t.surround, 100);
+  FusionOptions options = Options(true);
+  // Neither glint has three quarters of the cluster's surround, the cluster has all of it: the
+  // cluster's wall refuses both rings.
+  options.city_only.bloom_surround_min_pixels = static_cast<std::size_t>(0.75 * t.surround);
+  EXPECT_EQ(BloomTaken(t.im, options), 0);
+  // Twice what the cluster has (the code's distance transform is within a few hundredths of a
+  // pixel of the L2 distance, so a few pixels at the edge may differ): no evidence, the sun
+  // explains both rings.
+  options.city_only.bloom_surround_min_pixels = static_cast<std::size_t>(2 * t.surround);
+  EXPECT_EQ(BloomTaken(t.im, options), t.ring);
+  // The rule off: session 9's rule, both rings taken.
+  EXPECT_EQ(BloomTaken(t.im, Options(false)), t.ring);
 }
 
 TEST(SunGlare, AWallTheModelKnowsAndLidarLabelsAreUnchanged) {
