@@ -171,12 +171,16 @@ struct FusionOptions {
     double bloom_surround_min_sky_share = 0.95;
     /// With bloom_needs_source, the sun explains an overexposed blob's glare only where the
     /// colour's own sky (eq. 1 and 2 passed) is at least `sun_glare_min_colour_sky_share` of
-    /// the blob's surround (as bloom_sky_surround's, at least `bloom_surround_min_pixels`
-    /// pixels; fewer: no verdict, not explained): the sun's disc, aureole and the clipped cloud
-    /// near it lie in sky; a sunlit wall the model lacks, the sun behind it, glints in a wall that
-    /// eq. 1 refuses all around them (seen seeds cloudy and glass-facades 37: the walls' glints 1.5-40
-    /// deg from the hidden sun). A blob refused here may still be clipped sky by the test above.
-    /// docs/geometry_masks.md, "City model alone: the sun's glare needs the sun in sight".
+    /// the blob's surround (bloom_sky_surround's: the open-sky pixels beyond the ring). A blob
+    /// with fewer than `bloom_surround_min_pixels` of its own is judged by its cluster (the
+    /// 8-connected component of overexposed and bloom pixels together); with fewer there too (a
+    /// clip between modelled roofs) the sun's explanation stands. The sun's disc, aureole and
+    /// the clipped cloud near it lie in sky; a sunlit wall the model lacks, the sun behind it,
+    /// glints in a wall that eq. 1 refuses all around them (seen seeds cloudy and glass-facades
+    /// 37: the glints 1.5-40 deg from the hidden sun). A blob refused here may still be clipped
+    /// sky by the test above. Off by default: on the development seeds it costs more missed sky
+    /// than it saves false sky (docs/geometry_masks.md, "City model alone: the sun's glare needs
+    /// the sun in sight").
     bool sun_glare_colour_sky = false;
     double sun_glare_min_colour_sky_share = 0.1;
     /// With sun_glare_colour_sky, a blob short of the colour's sky is refused only where at least
