@@ -10,8 +10,7 @@
 namespace skydome::fusion_internal {
 
 OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes& votes, int bloom_radius_px,
-                                          int surround_px, const std::vector<float>* spread,
-                                          float textured_spread) {
+                                          int surround_px) {
   const std::size_t n = colour.reasons.size();
   if (colour.width_px < 0 || colour.height_px < 0 ||
       n != static_cast<std::size_t>(colour.width_px) * static_cast<std::size_t>(colour.height_px) ||
@@ -69,7 +68,6 @@ OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes&
     ++blob.counted;
     blob.sky += votes[i] == 1 ? 1 : 0;
     blob.colour_sky += IsSky(static_cast<MaskLabel>(colour.labels[i])) ? 1 : 0;
-    blob.textured += spread != nullptr && (*spread)[i] >= textured_spread ? 1 : 0;
   }
   return out;
 }
@@ -108,8 +106,7 @@ std::vector<std::int32_t> BlobClusters(const SkyMask& colour, const OverexposedB
 }
 
 std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
-                                                   double min_share, bool textured_only,
-                                                   const std::vector<std::int32_t>& clusters) {
+                                                   double min_share, const std::vector<std::int32_t>& clusters) {
   const std::size_t need = std::max<std::size_t>(min_counted, 1);
   // A cluster's surround: its blobs' surrounds together.
   std::vector<OverexposedBlob> of_cluster;
@@ -123,7 +120,6 @@ std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs
       OverexposedBlob& c = of_cluster[static_cast<std::size_t>(clusters[b])];
       c.counted += blobs.blobs[b].counted;
       c.colour_sky += blobs.blobs[b].colour_sky;
-      c.textured += blobs.blobs[b].textured;
     }
   }
   std::vector<std::uint8_t> sky_blob(blobs.blobs.size(), 1);
@@ -135,9 +131,7 @@ std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs
     // roofs) the sun's explanation stands.
     if (judged->counted < need) continue;
     const auto counted = static_cast<double>(judged->counted);
-    const bool colour_sky = static_cast<double>(judged->colour_sky) >= min_share * counted;
-    const bool smooth = textured_only && 2.0 * static_cast<double>(judged->textured) < counted;
-    sky_blob[b] = colour_sky || smooth ? 1 : 0;
+    sky_blob[b] = static_cast<double>(judged->colour_sky) >= min_share * counted ? 1 : 0;
   }
   return sky_blob;
 }

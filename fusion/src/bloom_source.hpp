@@ -20,7 +20,6 @@ struct OverexposedBlob {
   std::size_t counted = 0;   ///< surround pixels
   std::size_t sky = 0;       ///< of them, voted sky: the colour's sky, or a failure plausibly sky
   std::size_t colour_sky = 0;  ///< of them, the colour's own sky (eq. 1 and 2 passed)
-  std::size_t textured = 0;    ///< of them, at or above the texture bar (with a spread given)
 };
 
 struct OverexposedBlobs {
@@ -34,11 +33,8 @@ struct OverexposedBlobs {
 
 /// The blobs of `colour` and their surrounds, the votes of SkyVotes (-1 not counted). Throws
 /// InputError on sizes that disagree or a negative radius or width.
-/// With `spread` (LocalSpread of the radiance), the surround pixels whose 3x3 spread is at least
-/// `textured_spread` are counted as textured.
 OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes& votes, int bloom_radius_px,
-                                          int surround_px, const std::vector<float>* spread = nullptr,
-                                          float textured_spread = 1.0f);
+                                          int surround_px);
 
 /// Per blob, 1 where its surround is sky: at least `min_counted` surround pixels and
 /// `min_coverage` times its ring's pixels, at least `min_sky_share` of them voted sky.
@@ -53,13 +49,10 @@ std::vector<std::int32_t> BlobClusters(const SkyMask& colour, const OverexposedB
 /// is under `min_share` of them, 1 otherwise (fewer counted: no evidence against the blob): the sun's glare (its disc, aureole, the clipped cloud around
 /// it) lies in sky the colour takes somewhere beside it; the glints of a sunlit wall the model
 /// lacks lie in that wall, which eq. 1 refuses all around them.
-/// With `textured_only`, a blob is refused only where at least half its surround is textured too
-/// (a wall; the sky and the deck are smooth where the colour refuses them).
 /// A blob with fewer counted pixels of its own is judged by its cluster's (`clusters`, from
 /// BlobClusters; empty: by its own alone).
 std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
-                                                   double min_share, bool textured_only = false,
-                                                   const std::vector<std::int32_t>& clusters = {});
+                                                   double min_share, const std::vector<std::int32_t>& clusters = {});
 
 /// 1 on the overexposed pixels of the blobs whose surround is sky: at least `min_counted`
 /// surround pixels and `min_coverage` times its ring's pixels, at least `min_sky_share` of them

@@ -81,59 +81,32 @@ std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const Geomet
 /// off or cannot apply.
 enum BloomSource : std::uint8_t { kUnexplained = 0, kExplained = 1, kClippedSky = 2 };
 std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabels& geometry,
-                                       const fusion_internal::SkyVotes& votes, const LinearImage* radiance,
-                                       const FusionOptions& options) {
+                                       const fusion_internal::SkyVotes& votes, const FusionOptions& options) {
   const std::size_t n = colour.labels.size();
   const FusionOptions::CityOnly& co = options.city_only;
   if (!co.bloom_needs_source || options.sun_angle_deg.size() != n) return {};
   const bool sun_test = co.sun_glare_colour_sky;
   std::optional<fusion_internal::OverexposedBlobs> blobs;
-  const bool textured_only = sun_test && co.sun_glare_textured_spread > 0.0 && radiance != nullptr;
-  const std::vector<float> spread = textured_only ? fusion_internal::LocalSpread(*radiance) : std::vector<float>{};
   if (co.bloom_sky_surround || sun_test) {
-    blobs = fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px,
-                                                      textured_only ? &spread : nullptr,
-                                                      static_cast<float>(co.sun_glare_textured_spread));
+    blobs = fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px);
   }
   // The sun's glare needs the sun in sight: behind a wall the model lacks, the glints of that
   // sunlit wall lie near its direction too, in a wall the colour refuses all around them.
   const std::vector<std::uint8_t> sun_blob_in_sky =
       sun_test ? fusion_internal::ColourSkySurroundedBlobs(*blobs, co.bloom_surround_min_pixels,
-                                                           co.sun_glare_min_colour_sky_share, textured_only,
+                                                           co.sun_glare_min_colour_sky_share,
                                                            fusion_internal::BlobClusters(colour, *blobs))
                : std::vector<std::uint8_t>{};
-  std::vector<std::uint8_t> by_geometry(n, 0), by_sun(n, 0);
+  std::vector<std::uint8_t> explained(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kOverexposed) continue;
-    if (static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) {
-      by_geometry[i] = 1;
-    } else if (options.sun_angle_deg[i] <= options.sun_glare_deg) {
-      by_sun[i] = !sun_test || sun_blob_in_sky[static_cast<std::size_t>(blobs->member[i])] != 0 ? 1 : 0;
-    }
+    const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
+    const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg &&
+                          (!sun_test || sun_blob_in_sky[static_cast<std::size_t>(blobs->member[i])] != 0);
+    explained[i] = (g != GeometryLabel::kOpenSky || near_sun) ? 1 : 0;
   }
   const int w = colour.width_px, h = colour.height_px;
-  std::vector<std::uint8_t> source = GrowOverexposure(by_geometry, w, h, options.bloom_radius_px);
-  std::vector<std::uint8_t> sun_ring = GrowOverexposure(by_sun, w, h, options.bloom_radius_px);
-  if (co.sun_glare_max_step > 0.0 && radiance != nullptr) {
-    // The sun's glare falls off smoothly from its clip into the sky; a wall the model lacks, lit
-    // by the sun beside the clip, is textured: its ring pixels are reached from the clip or the
-    // colour's sky only through steps larger than the bar.
-    std::vector<fusion_internal::GrowthRole> roles(n, fusion_internal::GrowthRole::kNone);
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool open = static_cast<GeometryLabel>(geometry.labels[i]) == GeometryLabel::kOpenSky;
-      if (by_sun[i] != 0 || (open && IsSky(static_cast<MaskLabel>(colour.labels[i])))) {
-        roles[i] = fusion_internal::GrowthRole::kSeed;
-      } else if (sun_ring[i] != 0 && source[i] == 0) {
-        roles[i] = fusion_internal::GrowthRole::kCandidate;
-      }
-    }
-    const std::vector<std::uint8_t> reached =
-        fusion_internal::GrowFromSeeds(roles, w, h, radiance, co.sun_glare_max_step);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (roles[i] == fusion_internal::GrowthRole::kCandidate && reached[i] == 0) sun_ring[i] = 0;
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) source[i] = source[i] != 0 || sun_ring[i] != 0 ? 1 : 0;
+  std::vector<std::uint8_t> source = GrowOverexposure(explained, w, h, options.bloom_radius_px);
   if (!co.bloom_sky_surround) return source;
   const std::vector<std::uint8_t> clipped_sky =
       GrowOverexposure(fusion_internal::SkySurroundedOverexposure(*blobs, co.bloom_surround_min_pixels,
@@ -225,12 +198,6 @@ void FusionOptions::Check() const {
     fail("sky_ring_min_coverage", sky_ring_min_coverage);
   }
   if (!(sun_glare_deg >= 0.0 && sun_glare_deg <= 180.0)) fail("sun_glare_deg", sun_glare_deg);
-  if (!(co.sun_glare_textured_spread >= 0.0 && co.sun_glare_textured_spread <= 1.0)) {
-    fail("city_only.sun_glare_textured_spread", co.sun_glare_textured_spread);
-  }
-  if (!(co.sun_glare_max_step >= 0.0 && co.sun_glare_max_step <= 1.0)) {
-    fail("city_only.sun_glare_max_step", co.sun_glare_max_step);
-  }
   if (!(co.sun_glare_min_colour_sky_share >= 0.0 && co.sun_glare_min_colour_sky_share <= 1.0)) {
     fail("city_only.sun_glare_min_colour_sky_share", co.sun_glare_min_colour_sky_share);
   }
@@ -355,7 +322,7 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
   }
   // The blobs' surrounds are read from the votes beyond the bloom, which the bloom rule leaves be.
   const std::vector<std::uint8_t> bloom_source =
-      city_only ? BloomSources(colour, geometry, votes, radiance, options) : std::vector<std::uint8_t>{};
+      city_only ? BloomSources(colour, geometry, votes, options) : std::vector<std::uint8_t>{};
   // A ring taken for the sky around its blob does not count in the neighbourhood vote: its values
   // are the glare's, and it must not vouch for the pixels next to it (dev seeds: counted, the
   // glass next to glass-facades 104's rings came in, 0.29 -> 0.38 % false sky). Its own vote is

@@ -183,19 +183,6 @@ struct FusionOptions {
     /// the sun in sight").
     bool sun_glare_colour_sky = false;
     double sun_glare_min_colour_sky_share = 0.1;
-    /// With sun_glare_colour_sky, a blob short of the colour's sky is refused only where at least
-    /// half its surround is textured: a 3x3 spread of the brightest channel ((max - min) / max) at
-    /// least this (a wall's texture; the overcast deck and the cloud the colour refuses are
-    /// smooth). 0: refused on the colour's sky alone.
-    double sun_glare_textured_spread = 0.0;
-    /// With bloom_needs_source, a ring pixel that only the sun explains (within the bloom radius
-    /// of an overexposed pixel within `sun_glare_deg` of it, none the model calls solid or
-    /// unknown) is explained only where it is 4-connected to that clip or to the colour's sky
-    /// through such ring pixels, each step between two pixels' brightest channels at most this
-    /// share of the larger: the glare falls off smoothly into the sky, a sunlit wall the model
-    /// lacks is textured. 0: no step test. docs/geometry_masks.md, "City model alone: the sun's
-    /// glare needs the sun in sight".
-    double sun_glare_max_step = 0.0;
     /// Dark blue sky: an open-sky pixel that eq. 1 failed as dark (or by its ratio) and that
     /// passes every check above but the brightness share is sky not measured (in the mask, out of
     /// the fit: a curtain wall the model lacks mirrors the sky as a large blue region too) where
