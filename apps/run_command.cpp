@@ -81,6 +81,7 @@ struct RunArgs {
   bool bloom_no_clipped_sky = false;
   bool sun_glare_colour_sky = false;
   bool no_sun_glare_colour_sky = false;
+  bool sun_disc_must_clip = false;
   bool no_dark_blue_sky = false;
   bool exact_miss_rules = false;
   bool edge_rays = false;
@@ -192,6 +193,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.bloom_no_clipped_sky) o.city_bloom_clipped_sky = false;
   if (a.sun_glare_colour_sky) o.city_sun_glare_colour_sky = true;
   if (a.no_sun_glare_colour_sky) o.city_sun_glare_colour_sky = false;
+  if (a.sun_disc_must_clip) o.city_sun_disc_must_clip = true;
   if (a.no_dark_blue_sky) o.city_dark_blue_sky = false;
   if (a.exact_miss_rules) o.coarse_miss_rules = false;
   if (a.edge_rays) o.edge_rays = true;
@@ -418,6 +420,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--no-sun-glare-colour-sky", args->no_sun_glare_colour_sky,
                 "Fused masks, city model alone: every clipped blob within the glare angle of the sun explains "
                 "its bloom (session 9's rule)");
+  cmd->add_flag("--sun-disc-must-clip", args->sun_disc_must_clip,
+                "Fused masks, city model alone: the sun explains no glare in an image where its disc lies "
+                "under the model's open sky unclipped (something the model lacks hides it)");
   cmd->add_flag("--no-dark-blue-sky", args->no_dark_blue_sky,
                 "Fused masks, city model alone: do not take the dark blue sky beside a bright cloud that "
                 "only the brightness share refused (session 10's rule)");

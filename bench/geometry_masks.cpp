@@ -5,7 +5,7 @@
 //       [--city-vote-share X] [--city-morphology-share X] [--no-bloom | --bloom] [--no-unscanned] [--no-unobserved]
 //       [--bloom-any-source] [--no-bloom-sky-surround] [--bloom-surround-px N] [--bloom-surround-share X]
 //       [--bloom-surround-coverage X] [--bloom-surround-min N] [--sun-glare-deg X]
-//       [--[no-]sun-glare-colour-sky] [--sun-glare-colour-sky-share X]
+//       [--[no-]sun-glare-colour-sky] [--sun-glare-colour-sky-share X] [--sun-disc-must-clip]
 //       [--no-dark-blue-sky] [--dark-blue-no-bloom] [--dark-blue-warmth X] [--dark-blue-min-brightness X] [--dark-blue-share X]
 //       [--unobserved-city | --no-unobserved-city] [--unobserved-city-allowance-m X] [--top-allowance-m X] [--beam-deg X]
 //       [--no-unscanned-city-band] [--unscanned-city-band-m X] [--profiled-deg X] [--beam-tol-m X] [--no-thin] [--per-image] [--preview DIR]
@@ -238,6 +238,8 @@ int main(int argc, char** argv) {
       fo.city_only.sun_glare_colour_sky = true;
     } else if (arg == "--no-sun-glare-colour-sky") {
       fo.city_only.sun_glare_colour_sky = false;
+    } else if (arg == "--sun-disc-must-clip") {
+      fo.city_only.sun_disc_must_clip = true;
     } else if (arg == "--sun-glare-colour-sky-share") {
       fo.city_only.sun_glare_min_colour_sky_share = std::stod(next());
     } else if (arg == "--sun-glare-deg") {

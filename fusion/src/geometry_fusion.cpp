@@ -80,6 +80,8 @@ std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const Geomet
 /// kClippedSky within it of a blob surrounded by sky, else kUnexplained; empty when the rule is
 /// off or cannot apply.
 enum BloomSource : std::uint8_t { kUnexplained = 0, kExplained = 1, kClippedSky = 2 };
+/// The sun's angular radius (0.533 deg across at the mean distance).
+constexpr double kSunDiscRadiusDeg = 0.267;
 std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabels& geometry,
                                        const fusion_internal::SkyVotes& votes, const FusionOptions& options) {
   const std::size_t n = colour.labels.size();
@@ -97,11 +99,26 @@ std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabe
                                                            co.sun_glare_min_colour_sky_share,
                                                            fusion_internal::BlobClusters(colour, *blobs))
                : std::vector<std::uint8_t>{};
+  // The sun's disc in the frame, under the model's open sky, and not clipped: something the model
+  // lacks hides the sun, and there is no glare of it to explain.
+  bool sun_hidden = false;
+  if (co.sun_disc_must_clip) {
+    std::size_t disc = 0, clipped = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(options.sun_angle_deg[i] <= kSunDiscRadiusDeg) ||
+          static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) {
+        continue;
+      }
+      ++disc;
+      clipped += static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kOverexposed ? 1 : 0;
+    }
+    sun_hidden = disc > 0 && 2 * clipped < disc;
+  }
   std::vector<std::uint8_t> explained(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kOverexposed) continue;
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
-    const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg &&
+    const bool near_sun = !sun_hidden && options.sun_angle_deg[i] <= options.sun_glare_deg &&
                           (!sun_test || sun_blob_in_sky[static_cast<std::size_t>(blobs->member[i])] != 0);
     explained[i] = (g != GeometryLabel::kOpenSky || near_sun) ? 1 : 0;
   }

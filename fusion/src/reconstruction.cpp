@@ -119,6 +119,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.volume_hull_tolerance_m = o.volume_hull_tolerance_m;
   r.knobs.city_bloom_clipped_sky = o.city_bloom_clipped_sky;
   r.knobs.city_sun_glare_colour_sky = o.city_sun_glare_colour_sky;
+  r.knobs.city_sun_disc_must_clip = o.city_sun_disc_must_clip;
   r.knobs.city_dark_blue_sky = o.city_dark_blue_sky;
   r.knobs.selection_folds = o.selection_folds;
   r.knobs.fit_bags = o.fit_bags;
@@ -258,6 +259,7 @@ class Pipeline {
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.sun_glare_colour_sky = o_.city_sun_glare_colour_sky;
+    settings_.mask.fusion.city_only.sun_disc_must_clip = o_.city_sun_disc_must_clip;
     settings_.mask.fusion.city_only.dark_blue_sky = o_.city_dark_blue_sky;
   }
 

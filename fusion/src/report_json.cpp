@@ -278,6 +278,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"volume_hull_tolerance_m", Number(r.knobs.volume_hull_tolerance_m)},
                  {"city_bloom_clipped_sky", r.knobs.city_bloom_clipped_sky},
                  {"city_sun_glare_colour_sky", r.knobs.city_sun_glare_colour_sky},
+                 {"city_sun_disc_must_clip", r.knobs.city_sun_disc_must_clip},
                  {"city_dark_blue_sky", r.knobs.city_dark_blue_sky},
                  {"coarse_miss_rules", r.knobs.coarse_miss_rules},
                  {"edge_rays", r.knobs.edge_rays},

@@ -233,6 +233,53 @@ TEST(SunGlare, AWallTheModelKnowsAndLidarLabelsAreUnchanged) {
   EXPECT_EQ(on.first, on.second);
 }
 
+// The sun's disc: the pixels within `disc_px` of (5, 5) are at 0.1 deg from the sun, the rest
+// as MakeImage (5 deg); `disc_clipped` overexposes them (a visible sun) or leaves them as the
+// refused wall (the sun hidden behind a wall the model lacks).
+Image WithSunDisc(Image im, int disc_px, bool disc_clipped) {
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      if ((x - 5) * (x - 5) + (y - 5) * (y - 5) > disc_px * disc_px) continue;
+      const std::size_t i = static_cast<std::size_t>(y * kSize + x);
+      im.sun_deg[i] = 0.1f;
+      if (disc_clipped) {
+        im.colour.labels[i] = static_cast<std::uint8_t>(L::kNotSky);
+        im.colour.reasons[i] = static_cast<std::uint8_t>(R::kOverexposed);
+      }
+    }
+  }
+  return im;
+}
+
+TEST(SunDisc, AHiddenSunExplainsNoGlareInItsImage) {
+  // The glint 5 deg from a sun whose disc is in the frame, under the model's open sky, unclipped.
+  FusionOptions options = Options(false);
+  options.city_only.sun_disc_must_clip = true;
+  const Image hidden = WithSunDisc(MakeImage(kSize), 1, /*disc_clipped=*/false);
+  EXPECT_EQ(RingTaken(hidden, options).first, 0);
+  // Off: session 9's rule takes it.
+  const auto off = RingTaken(hidden, Options(false));
+  EXPECT_EQ(off.first, off.second);
+  // The disc clipped (the sun in sight), or out of the frame: the ring is taken.
+  for (const Image& im : {WithSunDisc(MakeImage(kSize), 1, /*disc_clipped=*/true), MakeImage(kSize)}) {
+    const auto [taken, ring] = RingTaken(im, options);
+    EXPECT_EQ(taken, ring);
+  }
+}
+
+TEST(SunDisc, ADiscBehindAModelledWallSaysNothing) {
+  // The disc's pixels labelled building: the model explains what hides the sun; the rule is
+  // about open sky only, so the glint keeps the sun's explanation.
+  Image im = WithSunDisc(MakeImage(kSize), 1, /*disc_clipped=*/false);
+  for (std::size_t i = 0; i < im.sun_deg.size(); ++i) {
+    if (im.sun_deg[i] < 1.0f) im.geometry.labels[i] = static_cast<std::uint8_t>(G::kBuilding);
+  }
+  FusionOptions options = Options(false);
+  options.city_only.sun_disc_must_clip = true;
+  const auto [taken, ring] = RingTaken(im, options);
+  EXPECT_EQ(taken, ring);
+}
+
 TEST(SunGlare, TheShareIsChecked) {
   const Image im = MakeImage(kSize);
   for (double bad : {-0.1, 1.1, std::nan("")}) {

@@ -182,6 +182,11 @@ struct FusionOptions {
     /// than it saves false sky (docs/geometry_masks.md, "City model alone: the sun's glare needs
     /// the sun in sight").
     bool sun_glare_colour_sky = false;
+    /// With bloom_needs_source, the sun explains no glare in an image where its disc (0.267 deg
+    /// of its direction) lies under the model's open sky and under half of those pixels clipped:
+    /// the sun is not in sight (a wall the model lacks, or a deck, hides it). Off by default
+    /// (docs/geometry_masks.md, "City model alone: the sun's glare needs the sun in sight").
+    bool sun_disc_must_clip = false;
     double sun_glare_min_colour_sky_share = 0.1;
     /// Dark blue sky: an open-sky pixel that eq. 1 failed as dark (or by its ratio) and that
     /// passes every check above but the brightness share is sky not measured (in the mask, out of

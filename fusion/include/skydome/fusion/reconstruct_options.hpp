@@ -233,6 +233,9 @@ struct ReconstructOptions {
   /// the blob (FusionOptions::CityOnly::sun_glare_colour_sky; docs/geometry_masks.md, "City model
   /// alone: the sun's glare needs the sun in sight"). `--[no-]sun-glare-colour-sky`.
   bool city_sun_glare_colour_sky = false;
+  /// With it, the sun explains no glare in an image where its disc lies under the model's open
+  /// sky unclipped (FusionOptions::CityOnly::sun_disc_must_clip). `--sun-disc-must-clip`.
+  bool city_sun_disc_must_clip = false;
   /// Fused masks, city model alone: the dark blue sky beside a bright cloud, refused for its
   /// brightness alone, is taken where it is deep blue and one large region
   /// (FusionOptions::CityOnly::dark_blue_sky; docs/geometry_masks.md, "City model alone: dark

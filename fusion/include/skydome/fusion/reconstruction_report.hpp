@@ -230,6 +230,7 @@ struct KnobsReport {
   double volume_hull_tolerance_m = 0.1;
   bool city_bloom_clipped_sky = true;
   bool city_sun_glare_colour_sky = false;
+  bool city_sun_disc_must_clip = false;
   bool city_dark_blue_sky = true;
   int selection_folds = 1;
   bool selection_by_cell = false;
