@@ -19,6 +19,7 @@ struct OverexposedBlob {
   std::size_t ring = 0;      ///< bloom pixels nearer to it than to any other blob
   std::size_t counted = 0;   ///< surround pixels
   std::size_t sky = 0;       ///< of them, voted sky: the colour's sky, or a failure plausibly sky
+  std::size_t colour_sky = 0;  ///< of them, the colour's own sky (eq. 1 and 2 passed)
 };
 
 struct OverexposedBlobs {
@@ -39,6 +40,19 @@ OverexposedBlobs SurroundOverexposedBlobs(const SkyMask& colour, const SkyVotes&
 /// `min_coverage` times its ring's pixels, at least `min_sky_share` of them voted sky.
 std::vector<std::uint8_t> SkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
                                              double min_coverage, double min_sky_share);
+
+/// Per blob, the 8-connected component of the overexposed and bloom pixels together that holds
+/// it: blobs whose rings touch are one cluster (a wall's glints, the sun and the clip beside it).
+std::vector<std::int32_t> BlobClusters(const SkyMask& colour, const OverexposedBlobs& blobs);
+
+/// Per blob, 0 where at least `min_counted` surround pixels are counted and the colour's own sky
+/// is under `min_share` of them, 1 otherwise (fewer counted: no evidence against the blob): the sun's glare (its disc, aureole, the clipped cloud around
+/// it) lies in sky the colour takes somewhere beside it; the glints of a sunlit wall the model
+/// lacks lie in that wall, which eq. 1 refuses all around them.
+/// A blob with fewer counted pixels of its own is judged by its cluster's (`clusters`, from
+/// BlobClusters; empty: by its own alone).
+std::vector<std::uint8_t> ColourSkySurroundedBlobs(const OverexposedBlobs& blobs, std::size_t min_counted,
+                                                   double min_share, const std::vector<std::int32_t>& clusters = {});
 
 /// 1 on the overexposed pixels of the blobs whose surround is sky: at least `min_counted`
 /// surround pixels and `min_coverage` times its ring's pixels, at least `min_sky_share` of them

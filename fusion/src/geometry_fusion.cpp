@@ -79,31 +79,60 @@ std::vector<std::uint8_t> AdmittedMorphology(const SkyMask& colour, const Geomet
 
 /// City alone, per pixel, why the bloom there may be taken: kExplained within the bloom radius
 /// of an overexposed pixel whose glare the data explains (not open sky by the geometry, or near
-/// the sun), else kClippedSky within it of a blob surrounded by sky, else kUnexplained; empty when
-/// the rule is off or cannot apply.
+/// the sun; with CityOnly::sun_glare_colour_sky only in a blob the colour's sky surrounds), else
+/// kClippedSky within it of a blob surrounded by sky, else kUnexplained; empty when the rule is
+/// off or cannot apply.
 enum BloomSource : std::uint8_t { kUnexplained = 0, kExplained = 1, kClippedSky = 2 };
+/// The sun's angular radius (0.533 deg across at the mean distance).
+constexpr double kSunDiscRadiusDeg = 0.267;
 std::vector<std::uint8_t> BloomSources(const SkyMask& colour, const GeometryLabels& geometry,
                                        const fusion_internal::SkyVotes& votes, const FusionOptions& options) {
   const std::size_t n = colour.labels.size();
   const FusionOptions::CityOnly& co = options.city_only;
   if (!co.bloom_needs_source || options.sun_angle_deg.size() != n) return {};
+  const bool sun_test = co.sun_glare_colour_sky;
+  std::optional<fusion_internal::OverexposedBlobs> blobs;
+  if (co.bloom_sky_surround || sun_test) {
+    blobs = fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px);
+  }
+  // The sun's glare needs the sun in sight: behind a wall the model lacks, the glints of that
+  // sunlit wall lie near its direction too, in a wall the colour refuses all around them.
+  const std::vector<std::uint8_t> sun_blob_in_sky =
+      sun_test ? fusion_internal::ColourSkySurroundedBlobs(*blobs, co.bloom_surround_min_pixels,
+                                                           co.sun_glare_min_colour_sky_share,
+                                                           fusion_internal::BlobClusters(colour, *blobs))
+               : std::vector<std::uint8_t>{};
+  // The sun's disc in the frame, under the model's open sky, and not clipped: something the model
+  // lacks hides the sun, and there is no glare of it to explain.
+  bool sun_hidden = false;
+  if (co.sun_disc_must_clip) {
+    std::size_t disc = 0, clipped = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(options.sun_angle_deg[i] <= kSunDiscRadiusDeg) ||
+          static_cast<GeometryLabel>(geometry.labels[i]) != GeometryLabel::kOpenSky) {
+        continue;
+      }
+      ++disc;
+      clipped += static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kOverexposed ? 1 : 0;
+    }
+    sun_hidden = disc > 0 && 2 * clipped < disc;
+  }
   std::vector<std::uint8_t> explained(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<MaskReason>(colour.reasons[i]) != MaskReason::kOverexposed) continue;
     const auto g = static_cast<GeometryLabel>(geometry.labels[i]);
-    const bool near_sun = options.sun_angle_deg[i] <= options.sun_glare_deg;
+    const bool near_sun = !sun_hidden && options.sun_angle_deg[i] <= options.sun_glare_deg &&
+                          (!sun_test || sun_blob_in_sky[static_cast<std::size_t>(blobs->member[i])] != 0);
     explained[i] = (g != GeometryLabel::kOpenSky || near_sun) ? 1 : 0;
   }
-  std::vector<std::uint8_t> source = GrowOverexposure(explained, colour.width_px, colour.height_px,
-                                                      options.bloom_radius_px);
+  const int w = colour.width_px, h = colour.height_px;
+  std::vector<std::uint8_t> source = GrowOverexposure(explained, w, h, options.bloom_radius_px);
   if (!co.bloom_sky_surround) return source;
-  const auto blobs =
-      fusion_internal::SurroundOverexposedBlobs(colour, votes, options.bloom_radius_px, co.bloom_surround_px);
   const std::vector<std::uint8_t> clipped_sky =
-      GrowOverexposure(fusion_internal::SkySurroundedOverexposure(blobs, co.bloom_surround_min_pixels,
+      GrowOverexposure(fusion_internal::SkySurroundedOverexposure(*blobs, co.bloom_surround_min_pixels,
                                                                   co.bloom_surround_min_coverage,
                                                                   co.bloom_surround_min_sky_share),
-                       colour.width_px, colour.height_px, options.bloom_radius_px);
+                       w, h, options.bloom_radius_px);
   for (std::size_t i = 0; i < n; ++i) {
     source[i] = source[i] != 0 ? kExplained : clipped_sky[i] != 0 ? kClippedSky : kUnexplained;
   }
@@ -289,6 +318,9 @@ void FusionOptions::Check() const {
   if (!(thin_dark_min_contrast > 0.0 && thin_dark_min_contrast < 1.0)) fail("thin_dark_min_contrast", thin_dark_min_contrast);
   if (thin_dark_max_half_width_px < 1 || thin_dark_max_half_width_px > 16) {
     fail("thin_dark_max_half_width_px", thin_dark_max_half_width_px);
+  }
+  if (!(co.sun_glare_min_colour_sky_share >= 0.0 && co.sun_glare_min_colour_sky_share <= 1.0)) {
+    fail("city_only.sun_glare_min_colour_sky_share", co.sun_glare_min_colour_sky_share);
   }
   if (bloom_radius_px < 0 || bloom_radius_px > 1024) fail("bloom_radius_px", bloom_radius_px);
   if (co.bloom_surround_px < 0 || co.bloom_surround_px > 1024) {
