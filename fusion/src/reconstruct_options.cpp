@@ -148,6 +148,7 @@ void ReconstructOptions::Check() const {
   }
   if (!(thin_dark_min_contrast > 0.0 && thin_dark_min_contrast < 1.0)) {
     throw InputError("--thin-dark-contrast " + std::to_string(thin_dark_min_contrast) + " is outside (0, 1)");
+  }
   if (sky_speckles_max_px < 1 || sky_speckles_max_px > 1024) {
     throw InputError("--sky-speckles-px " + std::to_string(sky_speckles_max_px) + " is outside 1..1024");
   }
