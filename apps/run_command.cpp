@@ -26,6 +26,7 @@ struct RunArgs {
   std::string fit_starts;
   std::optional<int> selection_folds;
   std::optional<int> fit_bags;
+  std::string fit_bags_start;
   std::optional<int> veil_refits;
   std::string veil_refit_fit;
   std::optional<bool> select_bags;
@@ -125,6 +126,12 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   }
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
   if (a.fit_bags) o.fit_bags = *a.fit_bags;
+  if (!a.fit_bags_start.empty()) {
+    if (a.fit_bags_start != "fit" && a.fit_bags_start != "starts") {
+      throw InputError("--fit-bags-start '" + a.fit_bags_start + "' is not one of: fit, starts");
+    }
+    o.fit_bags_from_fit = a.fit_bags_start == "fit";
+  }
   if (a.veil_refits) o.veil_refits = *a.veil_refits;
   if (!a.veil_refit_fit.empty()) {
     if (a.veil_refit_fit != "warm" && a.veil_refit_fit != "full") {
@@ -262,6 +269,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--fit-bags", args->fit_bags,
                   "The Perez sky as the mean of N fits on disjoint even subsamples of its samples, "
                   "1..16 (1: one fit on all; balanced 4)");
+  cmd->add_option("--fit-bags-start", args->fit_bags_start,
+                  "Where the bags' fits start: from the fit on all the samples (fit) or from the "
+                  "--fit-starts (starts, the default)");
   cmd->add_option("--veil-refits", args->veil_refits,
                   "Where the fit takes the veiled images' samples (no reliable image): rounds of their "
                   "veil offsets and the model fitted again without them, 0..16 (0: fit then offset; balanced and accurate 3)");

@@ -230,6 +230,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"fit_starts", r.knobs.fit_all_starts ? "all" : "clear"},
                  {"selection_folds", r.knobs.selection_folds},
                  {"fit_bags", r.knobs.fit_bags},
+                 {"fit_bags_start", r.knobs.fit_bags_start},
                  {"veil_refits", r.knobs.veil_refits},
                  {"veil_refit_fit", r.knobs.veil_refit_warm ? "warm" : "full"},
                  {"select_bags", r.knobs.select_bags},

@@ -233,6 +233,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.holdout_by_cell = options.selection_by_cell;
   selection_options.perez_bags = options.fit_bags;
   selection_options.score_perez_bags = options.select_bags;
+  selection_options.perez_bags_from_fit = options.fit_bags_from_fit;
   try {
     // Without Perez, the scale models are scored on the blue sky (ModelSelectionOptions::
     // min_clear_scale_samples) where it is most of the sky: there it stands for the sky, and all

@@ -187,10 +187,23 @@ struct SelectionSetup {
   Eigen::Vector3d floor_rgb;
 };
 
+// The bags' fit options: the selection's, or started from `whole`'s channel shapes
+// (ModelSelectionOptions::perez_bags_from_fit), the best of them after the screening to the end.
+PerezFitOptions BagFitOptions(const ModelSelectionOptions& o, const PerezFitResult* whole) {
+  PerezFitOptions fit = o.perez;
+  if (!o.perez_bags_from_fit || whole == nullptr) return fit;
+  static const char* kNames[3] = {"fit-R", "fit-G", "fit-B"};
+  fit.starts.clear();
+  for (int c = 0; c < 3; ++c) fit.starts.push_back({kNames[c], whole->channels[c].k});
+  fit.finalists = 1;
+  return fit;
+}
+
 // The chosen Perez sky's bags (ModelSelectionOptions::perez_bags): empty, with `why` said,
-// when a bag is too small or its fit not finite.
+// when a bag is too small or its fit not finite. `whole` (may be null): the fit on all the samples.
 std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_blue, const Eigen::Vector3d& sun,
-                                         const ModelSelectionOptions& o, std::string& why) {
+                                         const ModelSelectionOptions& o, std::string& why,
+                                         const PerezFitResult* whole = nullptr) {
   const std::vector<std::vector<SkySample>> bags = DealEvenlyOverDome(reliable_blue, o.perez_bags);
   // Every bag's size checked before any is fitted: the deal leaves bags one sample apart per
   // cell, so a last bag just under the minimum would otherwise cost the fits of all the others.
@@ -202,8 +215,9 @@ std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_
     }
   }
   std::vector<PerezFitResult> fits;
+  const PerezFitOptions bag_options = BagFitOptions(o, whole);
   for (const std::vector<SkySample>& bag : bags) {
-    fits.push_back(FitPerezSky(bag, sun, o.perez));
+    fits.push_back(FitPerezSky(bag, sun, bag_options));
     if (!fits.back().Usable()) {
       why = "; not bagged: a bag's fit is not finite";
       return {};
@@ -359,7 +373,7 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
     result.model = SkyModelFromPerez(*result.perez);
     if (options.perez_bags > 1) {
       std::string why;
-      result.perez_bags = FitPerezBags(ReliableOnly(blue), setup.sun, options, why);
+      result.perez_bags = FitPerezBags(ReliableOnly(blue), setup.sun, options, why, &*result.perez);
       result.reason += why;
     }
   } else {

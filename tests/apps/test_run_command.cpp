@@ -353,7 +353,7 @@ TEST(RunCommand, BadOptionsExitTwoListingTheValidValues) {
       {"--fill-scale mean", "observed, none"},       {"--fill-blend inside", "both, outside, adaptive"},
       {"--overlap-scale 1.5", "0..1"},
       {"--overlap-scale -0.1", "0..1"},           {"--sky-edge-ramp 17", "0..16"},
-      {"--sky-edge-ramp -1", "0..16"},
+      {"--sky-edge-ramp -1", "0..16"},            {"--fit-bags-start whole", "fit, starts"},
   };
   for (const auto& [option, valid] : cases) {
     const CliRun bad = RunCli("run " + seg + " -o " + out.string() + " " + option);
@@ -529,6 +529,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["overlap_scale"].get<double>(), 0.05);  // balanced weighs the overlaps
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13
+  EXPECT_EQ(r["knobs"]["fit_bags_start"].get<std::string>(), "starts");  // session 17: --fit-bags-start fit is an option
   EXPECT_FALSE(r["knobs"]["select_bags"].get<bool>());  // session 15's bag-scored selection: off
   // A Perez sky is the mean of 4 bags, a CIE or uniform one has none.
   EXPECT_EQ(r["model"]["fit_bags"].get<int>(), r["model"]["name"] == "perez" ? 4 : 0);

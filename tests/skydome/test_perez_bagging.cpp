@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <random>
@@ -179,6 +180,42 @@ TEST(PerezBagging, TheBagsMeanIsNoFartherFromTheTruthThanTheBagsAreOnAverage) {
   const ModelSelectionResult again = SelectSkyModel(samples, samples, sun, o);
   for (int b = 0; b < 4; ++b)
     for (int c = 0; c < 3; ++c) EXPECT_EQ(again.perez_bags[b].channels[c].lz, r.perez_bags[b].channels[c].lz);
+}
+
+// ModelSelectionOptions::perez_bags_from_fit: the bags start from the whole fit's channel shapes.
+// Exact data: every bag still lands on the truth; noisy data over half the dome: the mean keeps
+// the convexity bound and the error of the bags started from the 16 starts (0.076).
+TEST(PerezBagging, BagsStartedFromTheWholeFitRecoverTheSameSky) {
+  ModelSelectionOptions o;
+  o.perez_bags = 4;
+  o.perez_bags_from_fit = true;
+  {
+    const Eigen::Vector3d sun = Dir(45, 120);
+    const auto samples = StreetView(sun, 50, 1600, 1600, 0.0, 1);
+    const ModelSelectionResult r = SelectSkyModel(samples, samples, sun, o);
+    ASSERT_EQ(r.perez_bags.size(), 4u) << r.reason;
+    for (const PerezFitResult& bag : r.perez_bags) {
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(bag.channels[c].start_name.rfind("fit-", 0), 0u) << bag.channels[c].start_name;
+    }
+    for (double zen : {0.0, 30.0, 50.0, 70.0, 85.0}) {
+      for (double az : {0.0, 120.0, 250.0}) {
+        const Eigen::Vector3d d = Dir(zen, az);
+        const Eigen::Vector3d m = PerezBagRadiance(r.perez_bags, d), t = kClear.Radiance(d, sun, kLz);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c] / t[c], 1.0, 1e-3) << zen << " " << az << " " << c;
+      }
+    }
+  }
+  const Eigen::Vector3d sun = Dir(50, 200);
+  const auto samples = StreetView(sun, 55, 1200, 800, 0.03, 2);
+  const ModelSelectionResult r = SelectSkyModel(samples, samples, sun, o);
+  ASSERT_EQ(r.perez_bags.size(), 4u) << r.reason;
+  double members = 0;
+  for (const PerezFitResult& f : r.perez_bags)
+    members += HemisphereRmsRelative([&](const Eigen::Vector3d& d) { return f.RadianceEnu(d); }, sun) / 4;
+  const double bagged = HemisphereRmsRelative([&](const Eigen::Vector3d& d) { return PerezBagRadiance(r.perez_bags, d); }, sun);
+  std::printf("bags from the fit: mean %.4f, members %.4f\n", bagged, members);
+  EXPECT_LE(bagged, members + 1e-12);
+  EXPECT_LT(bagged, 0.10);
 }
 
 TEST(PerezBagging, BagsTooSmallForAFitAreNotMadeAndTheReasonSaysSo) {

@@ -90,6 +90,9 @@ struct ReconstructOptions {
   /// samples (ModelSelectionOptions::perez_bags; docs/perez_fit.md, "Bagged fits"). 1: one fit
   /// on all of them. 1..16. balanced and accurate kPresetFitBags, fast 1.
   int fit_bags = 1;
+  /// The bags start from the fit on all the samples (ModelSelectionOptions::perez_bags_from_fit)
+  /// instead of the 16 starts. Default false.
+  bool fit_bags_from_fit = false;
   /// Where the fit stands in the affected images' samples (no reliable image), rounds of their
   /// veil offsets against the model and the model again on the samples less them
   /// (RefitWithoutVeil, skydome/sky/veil_refit.hpp), so that the model does not keep their veil.

@@ -241,6 +241,7 @@ struct KnobsReport {
   int selection_folds = 1;
   bool selection_by_cell = false;
   int fit_bags = 1;
+  std::string fit_bags_start = "starts";  ///< fit or starts (ReconstructOptions::fit_bags_from_fit)
   int veil_refits = 0;
   bool veil_refit_warm = false;
   bool select_bags = false;

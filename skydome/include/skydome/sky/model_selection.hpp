@@ -59,6 +59,11 @@ struct ModelSelectionOptions {
   /// 1: no bags (the default). Bagging is skipped, and said in `reason`, when a bag would hold
   /// fewer than `min_perez_samples` samples or a bag's fit is not finite.
   int perez_bags = 1;
+  /// The chosen sky's bags start from the fit on all its samples (its three channels' shapes,
+  /// the best after the screening run to the end) instead of `perez.starts`: a bag is a subsample
+  /// of the same sky, so its optimum lies by the whole fit's, and the 16 starts' screening was
+  /// most of the bags' cost (docs/perez_fit.md, "Bags started from the fit"). Default false.
+  bool perez_bags_from_fit = false;
   /// Score the Perez candidates (perez, perez+veil) as they will be used: the mean of
   /// `perez_bags` fits dealt from the training share (DealEvenlyOverDome, as the chosen sky's
   /// bags are), rather than one fit on it. Without it a bagged dome is chosen by a fit it does not
