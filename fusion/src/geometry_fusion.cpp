@@ -207,6 +207,21 @@ double RatioFailureShare(const SkyMask& colour, const SkyMask& fused) {
   return sky > 0 ? static_cast<double>(ratio) / static_cast<double>(sky) : 0.0;
 }
 
+/// The pixels `taken` (non-zero) become sky not measured, reason bloom where the colour's was
+/// bloom, else geometry; counted in made_sky, made_sky_not_measured and `rule_count`.
+void TakeSkyNotMeasured(const std::vector<std::uint8_t>& taken, const SkyMask& colour, SkyMask& fused,
+                        FusionCounts& counts, std::size_t& rule_count) {
+  for (std::size_t i = 0; i < taken.size(); ++i) {
+    if (taken[i] == 0) continue;
+    const bool bloom = static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom;
+    fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
+    fused.reasons[i] = static_cast<std::uint8_t>(bloom ? MaskReason::kBloom : MaskReason::kGeometry);
+    ++counts.made_sky;
+    ++counts.made_sky_not_measured;
+    ++rule_count;
+  }
+}
+
 /// FusionOptions::margin_growth: the margin's colour failures that are plausibly sky, taken as
 /// sky not measured where they join the fused sky through smooth steps.
 template <typename Plausible>
@@ -227,15 +242,7 @@ void TakeMarginGrowth(const SkyMask& colour, const GeometryLabels& geometry, con
   }
   const std::vector<std::uint8_t> grown = fusion_internal::GrowSkyIntoMargin(
       fused, candidates, radiance, options.unknown_growth_max_step, options.margin_growth_measured_seeds);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (grown[i] == 0) continue;
-    const bool bloom = static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom;
-    fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
-    fused.reasons[i] = static_cast<std::uint8_t>(bloom ? MaskReason::kBloom : MaskReason::kGeometry);
-    ++counts.made_sky;
-    ++counts.made_sky_not_measured;
-    ++counts.margin_growth;
-  }
+  TakeSkyNotMeasured(grown, colour, fused, counts, counts.margin_growth);
 }
 
 /// FusionOptions::sky_speckles: the colour's refusals small enough to lie wholly inside the fused
@@ -254,15 +261,7 @@ void TakeSkySpeckles(const SkyMask& colour, const GeometryLabels& geometry, cons
   }
   const std::vector<std::uint8_t> speckles =
       fusion_internal::SkySpeckles(fused, candidates, static_cast<std::size_t>(options.sky_speckles_max_px));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (speckles[i] == 0) continue;
-    const bool bloom = static_cast<MaskReason>(colour.reasons[i]) == MaskReason::kBloom;
-    fused.labels[i] = static_cast<std::uint8_t>(MaskLabel::kSkyNotMeasured);
-    fused.reasons[i] = static_cast<std::uint8_t>(bloom ? MaskReason::kBloom : MaskReason::kGeometry);
-    ++counts.made_sky;
-    ++counts.made_sky_not_measured;
-    ++counts.sky_speckles;
-  }
+  TakeSkyNotMeasured(speckles, colour, fused, counts, counts.sky_speckles);
 }
 
 }  // namespace
