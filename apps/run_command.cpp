@@ -25,6 +25,7 @@ struct RunArgs {
   std::optional<int> fit_max_per_cell;
   std::string fit_starts;
   std::optional<int> selection_folds;
+  std::optional<int> selection_min_heldout;
   std::optional<int> fit_bags;
   std::string fit_bags_start;
   std::optional<int> veil_refits;
@@ -125,6 +126,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
     o.fit_all_starts = a.fit_starts == "all";
   }
   if (a.selection_folds) o.selection_folds = *a.selection_folds;
+  if (a.selection_min_heldout) o.selection_min_heldout = *a.selection_min_heldout;
   if (a.fit_bags) o.fit_bags = *a.fit_bags;
   if (!a.fit_bags_start.empty()) {
     if (a.fit_bags_start != "fit" && a.fit_bags_start != "starts") {
@@ -266,6 +268,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--selection-folds", args->selection_folds,
                   "Model selection scored on 1 split (a quarter of the fit samples held back) or "
                   "on 4 folds (every sample held back once); balanced 1");
+  cmd->add_option("--selection-min-heldout", args->selection_min_heldout,
+                  "With 1 split, take the 4 folds where the split would hold back fewer than N reliable "
+                  "samples, 0..100000 (0: never; every preset 50)");
   cmd->add_option("--fit-bags", args->fit_bags,
                   "The Perez sky as the mean of N fits on disjoint even subsamples of its samples, "
                   "1..16 (1: one fit on all; balanced 4)");

@@ -74,13 +74,19 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
   o.preset = preset;
   switch (preset) {
     case Preset::kFast:
-      o.pixel_stride_px = 2;
+      // Fast saves on the fit (one Perez fit on 4 samples per cell from the clear starts) and
+      // the rays; the overlaps weighed by the model, the warm veil rounds and every pixel as a
+      // sample cost it about 2 % of CPU and bring its dome to accurate's (docs/performance.md,
+      // "Fast takes balanced's aggregation, session 18").
       o.fit_max_per_cell = 4;
       o.fit_all_starts = false;
       o.rays_per_pixel = 1;
       o.coarse_step_px = 8;
       o.lidar_voxel_m = 0.1;
       o.image_downsample = kAutoImageDownsample;
+      o.overlap_scale = kPresetOverlapScale;
+      o.veil_refits = kPresetVeilRefits;
+      o.veil_refit_warm = true;
       break;
     case Preset::kBalanced:
       o.edge_rays = true;
@@ -124,6 +130,10 @@ void ReconstructOptions::Check() const {
   }
   if (veil_refits < 0 || veil_refits > 16) {
     throw InputError("--veil-refits " + std::to_string(veil_refits) + " is outside 0..16");
+  }
+  if (selection_min_heldout < 0 || selection_min_heldout > 100000) {
+    throw InputError("--selection-min-heldout " + std::to_string(selection_min_heldout) +
+                     " is outside 0..100000 (0: one split whatever it holds back)");
   }
   if (selection_folds != 1 && selection_folds != 4) {
     throw InputError("--selection-folds " + std::to_string(selection_folds) + " is not one of: 1, 4");

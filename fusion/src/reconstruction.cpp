@@ -128,6 +128,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.city_sun_disc_must_clip = o.city_sun_disc_must_clip;
   r.knobs.city_dark_blue_sky = o.city_dark_blue_sky;
   r.knobs.selection_folds = o.selection_folds;
+  r.knobs.selection_min_heldout = o.selection_min_heldout;
   r.knobs.fit_bags = o.fit_bags;
   r.knobs.fit_bags_start = o.fit_bags_from_fit ? "fit" : "starts";
   r.knobs.veil_refits = o.veil_refits;

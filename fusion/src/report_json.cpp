@@ -229,6 +229,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"fit_per_cell", r.knobs.fit_max_per_cell},
                  {"fit_starts", r.knobs.fit_all_starts ? "all" : "clear"},
                  {"selection_folds", r.knobs.selection_folds},
+                 {"selection_min_heldout", r.knobs.selection_min_heldout},
                  {"fit_bags", r.knobs.fit_bags},
                  {"fit_bags_start", r.knobs.fit_bags_start},
                  {"veil_refits", r.knobs.veil_refits},

@@ -230,6 +230,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.min_blue_share = 0;  // the caller's gate has decided
   selection_options.try_perez = offer_perez;
   selection_options.cross_validate = options.selection_folds > 1;
+  selection_options.min_split_heldout = options.selection_min_heldout;
   selection_options.holdout_by_cell = options.selection_by_cell;
   selection_options.perez_bags = options.fit_bags;
   selection_options.score_perez_bags = options.select_bags;

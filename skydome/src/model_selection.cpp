@@ -292,6 +292,7 @@ void ModelSelectionOptions::Check() const {
   if (holdout_every < 2) throw InputError("ModelSelectionOptions.holdout_every must be >= 2");
   if (min_perez_samples < 6) throw InputError("ModelSelectionOptions.min_perez_samples must be >= 6");
   if (min_clear_scale_samples < 0) throw InputError("ModelSelectionOptions.min_clear_scale_samples must be >= 0");
+  if (min_split_heldout < 0) throw InputError("ModelSelectionOptions.min_split_heldout must be >= 0");
   if (!(min_blue_share >= 0 && min_blue_share <= 1))
     throw InputError("ModelSelectionOptions.min_blue_share must be in [0, 1]");
   if (!(residual_cap > 0) || !std::isfinite(residual_cap))
@@ -331,7 +332,9 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
 
   // Held back by dome cell where the cells allow it, else by sample; every fold once when
   // cross-validating, else the first.
-  const int folds = options.cross_validate ? options.holdout_every : 1;
+  const bool few_held_back = static_cast<double>(ReliableOnly(scored_set).size()) / options.holdout_every <
+                             options.min_split_heldout;
+  const int folds = options.cross_validate || few_held_back ? options.holdout_every : 1;
   const auto usable = [&](const Split& scored, const Split& blue_split) {
     return HasReliable(scored.train) && !scored.test.empty() &&
            (!setup.perez || static_cast<int>(ReliableOnly(blue_split.train).size()) >= options.min_perez_samples);

@@ -34,7 +34,7 @@ TEST(Presets, DomeHeightsAreTheDocumentedOnes) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).fit_max_per_cell, 4);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).fit_max_per_cell, 16);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_max_per_cell, 16);
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).pixel_stride_px, 2);
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).pixel_stride_px, 1);
   EXPECT_EQ(ReconstructOptions{}.preset, Preset::kBalanced);
   for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
     EXPECT_NO_THROW(ReconstructOptions::FromPreset(p).Check());
@@ -118,10 +118,12 @@ TEST(Presets, BalancedAloneCastsEdgeRays) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).rays_per_pixel, 1);
 }
 
-// docs/performance.md, "The veil and the model fitted together, session 14" and "Cheap veil
-// rounds, session 15": balanced and accurate, balanced with the warm-started rounds.
-TEST(Presets, BalancedAndAccurateFitTheVeilAndTheModelTogether) {
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).veil_refits, 0);
+// docs/performance.md, "The veil and the model fitted together, session 14", "Cheap veil
+// rounds, session 15" and "Fast takes balanced's aggregation, session 18": every preset fits
+// the veil and the model together, fast and balanced with the warm-started rounds.
+TEST(Presets, EveryPresetFitsTheVeilAndTheModelTogether) {
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).veil_refits, 3);
+  EXPECT_TRUE(ReconstructOptions::FromPreset(Preset::kFast).veil_refit_warm);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).veil_refits, 3);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).veil_refits, 3);
   EXPECT_TRUE(ReconstructOptions::FromPreset(Preset::kBalanced).veil_refit_warm);
@@ -178,10 +180,10 @@ TEST(ReconstructOptionsCheck, SelectionFoldsAndCoveredShareListTheValidValues) {
   }
 }
 
-// The overlap weighting in balanced and accurate (docs/performance.md, "Accurate: the overlaps
-// weighed by the model, session 12"); the edge ramp an option in every preset.
-TEST(Presets, BalancedAndAccurateWeighTheOverlapsFastDoesNot) {
-  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).overlap_scale, 0.0);
+// The overlap weighting in every preset (docs/performance.md, "The overlaps weighed by the
+// model, session 12", fast since session 18); the edge ramp an option in every preset.
+TEST(Presets, EveryPresetWeighsTheOverlaps) {
+  EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).overlap_scale, 0.05);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).overlap_scale, 0.05);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).overlap_scale, 0.05);
   for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {

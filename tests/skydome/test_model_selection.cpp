@@ -257,3 +257,41 @@ TEST(ModelSelection, BadInputIsRefusedWithAMessage) {
 
 }  // namespace
 }  // namespace skydome
+
+namespace skydome {
+namespace {
+
+// A split that would hold back fewer than min_split_heldout reliable samples is replaced by the
+// folds: every sample is then held back once. A large set keeps its one split.
+TEST(ModelSelection, FewHeldBackSamplesTakeTheFolds) {
+  ModelSelectionOptions guarded;
+  guarded.min_split_heldout = 50;
+  const auto few = InCells(4, 30);  // 120 samples: one split holds back about 30
+  EXPECT_LT(SelectSkyModel(few, {}, SunAt(40, 0)).scores.front().heldout_count, 120);
+  const ModelSelectionResult folded = SelectSkyModel(few, {}, SunAt(40, 0), guarded);
+  EXPECT_EQ(folded.scores.front().heldout_count, 120);
+  EXPECT_NE(folded.reason.find("4 folds"), std::string::npos) << folded.reason;
+  const auto many = InCells(24, 50);  // 1,200 samples: about 300 held back
+  EXPECT_EQ(SelectSkyModel(many, {}, SunAt(40, 0), guarded).scores.front().heldout_count,
+            SelectSkyModel(many, {}, SunAt(40, 0)).scores.front().heldout_count);
+  guarded.min_split_heldout = -1;
+  EXPECT_THROW(guarded.Check(), InputError);
+}
+
+// The clipped deck's failure in miniature: 28 samples of a CIE type 1 overcast sky with 10 %
+// noise. Count how often each scoring finds the truth over 60 draws.
+TEST(ModelSelection, FoldsFindAnOvercastSkyFromFewSamplesMoreOften) {
+  ModelSelectionOptions guarded;
+  guarded.min_split_heldout = 50;
+  int split_right = 0, folds_right = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const auto sky = Observe(CieType1({2.0, 2.0, 2.1}), 28, 0.10, seed);
+    split_right += SelectSkyModel(sky, {}, SunAt(35, 120)).chosen == "cie:1";
+    folds_right += SelectSkyModel(sky, {}, SunAt(35, 120), guarded).chosen == "cie:1";
+  }
+  std::cout << "cie:1 found: one split " << split_right << " of 60, 4 folds " << folds_right << " of 60\n";
+  EXPECT_GT(folds_right, split_right);
+}
+
+}  // namespace
+}  // namespace skydome

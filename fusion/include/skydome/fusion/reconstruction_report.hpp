@@ -239,6 +239,7 @@ struct KnobsReport {
   bool city_sun_disc_must_clip = false;
   bool city_dark_blue_sky = true;
   int selection_folds = 1;
+  int selection_min_heldout = 0;
   bool selection_by_cell = false;
   int fit_bags = 1;
   std::string fit_bags_start = "starts";  ///< fit or starts (ReconstructOptions::fit_bags_from_fit)

@@ -35,6 +35,12 @@ struct ModelSelectionOptions {
   /// is held back once, so the choice does not hang on which cells one split happened to hold
   /// back. Costs `holdout_every` fits per candidate. Default false.
   bool cross_validate = false;
+  /// Cross-validate anyway where one split would hold back fewer than this many reliable samples
+  /// of the scored set: a handful of held-back samples cannot tell the CIE skies apart, and the
+  /// choice then hangs on which few were drawn (a deck clipped in 93 % of its pixels left 7, and
+  /// one draw chose cie:9, 35 % off in irradiance, where 4 folds choose uniform). The folds cost
+  /// little there: few samples make cheap fits. 0: never. Default 0 (the run sets 50).
+  int min_split_heldout = 0;
   /// The Perez candidates need at least this many training samples and this share of blue sky
   /// among all sky samples; below either, the sky is treated as overcast and only the scale
   /// models compete. Defaults 60 and 0.05.
