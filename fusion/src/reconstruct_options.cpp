@@ -74,12 +74,11 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
   o.preset = preset;
   switch (preset) {
     case Preset::kFast:
-      // Fast saves on the fit (one Perez fit on 4 samples per cell from the clear starts) and
-      // the rays; the overlaps weighed by the model, the warm veil rounds and every pixel as a
-      // sample cost it about 2 % of CPU and bring its dome to accurate's (docs/performance.md,
+      // Fast saves on the fit (one Perez fit, no bags, on 4 samples per cell) and the rays; the
+      // overlaps weighed by the model, the warm veil rounds, every pixel as a sample and the 16
+      // starts cost it about 5 % of CPU and bring its dome to accurate's (docs/performance.md,
       // "Fast takes balanced's aggregation, session 18").
       o.fit_max_per_cell = 4;
-      o.fit_all_starts = false;
       o.rays_per_pixel = 1;
       o.coarse_step_px = 8;
       o.lidar_voxel_m = 0.1;

@@ -35,6 +35,7 @@ TEST(Presets, DomeHeightsAreTheDocumentedOnes) {
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kBalanced).fit_max_per_cell, 16);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kAccurate).fit_max_per_cell, 16);
   EXPECT_EQ(ReconstructOptions::FromPreset(Preset::kFast).pixel_stride_px, 1);
+  EXPECT_TRUE(ReconstructOptions::FromPreset(Preset::kFast).fit_all_starts);
   EXPECT_EQ(ReconstructOptions{}.preset, Preset::kBalanced);
   for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
     EXPECT_NO_THROW(ReconstructOptions::FromPreset(p).Check());

@@ -74,13 +74,13 @@ struct ReconstructOptions {
   /// clouds' detail (docs/performance.md, "Presets").
   int dome_height_px = 512;
   /// Every pixel_stride_px-th pixel in x and y becomes a sky sample (its weight is the solid angle
-  /// of the stride x stride block). balanced 1 (fast 2, accurate 1). Masks are always full size.
+  /// of the stride x stride block). 1 in every preset (fast 2 until session 18). Masks are always full size.
   int pixel_stride_px = 1;
   /// Even subsampling of the fit's samples over the dome: at most this many per equal-area cell
   /// (512 cells). balanced 16 (fast 4, accurate 16).
   int fit_max_per_cell = 16;
   /// Perez starts: all 16 (the CIE skies and a clear one) when true, else only "default-clear"
-  /// and the CIE clear skies 11-13. balanced true (fast false, accurate true).
+  /// and the CIE clear skies 11-13. true in every preset (fast false until session 18).
   bool fit_all_starts = true;
   /// The model selection's held-back scoring (ModelSelectionOptions): over this many folds,
   /// every fit sample held back once (1: one split, a quarter held back; else 4, the selection's
@@ -100,14 +100,14 @@ struct ReconstructOptions {
   /// Where the fit stands in the affected images' samples (no reliable image), rounds of their
   /// veil offsets against the model and the model again on the samples less them
   /// (RefitWithoutVeil, skydome/sky/veil_refit.hpp), so that the model does not keep their veil.
-  /// 0 (fit-then-offset) .. 16. accurate and balanced kPresetVeilRefits, fast 0.
+  /// 0 (fit-then-offset) .. 16. every preset kPresetVeilRefits (fast 0 until session 18).
   int veil_refits = 0;
   /// The rounds after the first choice refit only the chosen Perez sky, warm-started from the
   /// previous round's parameters (one start; each bag from its own), instead of the whole model
   /// choice (RefitPerezWarm, sky_model_choice.hpp): the offsets move the samples a little, the
   /// choice hardly, and the full choice costs the fit stage again per round. A first choice
-  /// other than Perez, or a warm fit that fails its checks, takes the full choice. balanced
-  /// true; accurate false (the full rounds); docs/performance.md, "Cheap veil rounds".
+  /// other than Perez, or a warm fit that fails its checks, takes the full choice. fast and
+  /// balanced true; accurate false (the full rounds); docs/performance.md, "Cheap veil rounds".
   bool veil_refit_warm = false;
   /// The model selection scores Perez as the mean of `fit_bags` fits dealt from its training
   /// share, as the dome will use it (ModelSelectionOptions::score_perez_bags). Default false.
@@ -337,7 +337,7 @@ struct ReconstructOptions {
   /// Where several images see a dome pixel and disagree, the images further from the fitted
   /// model than the nearest one weigh less (DomeAccumulator::MergeNearModel): this is the
   /// relative departure beyond the nearest image's at which an image's weight is halved. 0 (off:
-  /// the plain weighted mean) .. 1. balanced and accurate kPresetOverlapScale (fast 0).
+  /// the plain weighted mean) .. 1. every preset kPresetOverlapScale (fast 0 until session 18).
   double overlap_scale = 0.0;
   /// An affected image whose veil could not be estimated (fewer than the veil's minimum of blue-sky
   /// samples of its own) adds its sky only to the dome pixels that no reliable or corrected image
