@@ -78,6 +78,9 @@ struct RunArgs {
   bool no_margin_growth_bloom = false;
   bool sky_speckles = false;
   std::optional<int> sky_speckles_px;
+  bool solid_edge = false;
+  bool no_solid_edge = false;
+  std::optional<int> solid_edge_depth;
   bool bloom_any_source = false;
   bool no_unobserved_city = false;
   std::optional<double> unobserved_city_allowance_m;
@@ -203,6 +206,9 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_margin_growth_bloom) o.margin_growth_bloom = false;
   if (a.sky_speckles) o.sky_speckles = true;
   if (a.sky_speckles_px) o.sky_speckles_max_px = *a.sky_speckles_px;
+  if (a.solid_edge) o.solid_edge_growth = true;
+  if (a.no_solid_edge) o.solid_edge_growth = false;
+  if (a.solid_edge_depth) o.solid_edge_max_depth_px = *a.solid_edge_depth;
   if (a.bloom_any_source) o.city_bloom_needs_source = false;
   if (a.no_unobserved_city) o.unobserved_with_city = false;
   if (a.unobserved_city_allowance_m) o.unobserved_city_allowance_m = *a.unobserved_city_allowance_m;
@@ -394,6 +400,16 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--sky-speckles-px", args->sky_speckles_px,
                   "Fused masks with lidar and a city model: the largest island the speckle rule takes, pixels; "
                   "1..1024 (default 4)");
+  auto* solid_edge = cmd->add_flag("--solid-edge", args->solid_edge,
+                                   "Fused masks with lidar and a city model: the band at most --solid-edge-depth px "
+                                   "inside a building's silhouette that the colour calls sky or bloom, plausibly sky "
+                                   "and joined to the fused sky through steps of at most 5 %, is sky not measured");
+  cmd->add_flag("--no-solid-edge", args->no_solid_edge,
+                "Fused masks with lidar and a city model: the building's silhouette stays not sky to its edge")
+      ->excludes(solid_edge);
+  cmd->add_option("--solid-edge-depth", args->solid_edge_depth,
+                  "Fused masks with lidar and a city model: how far inside the silhouette --solid-edge reaches, "
+                  "pixels; 0..255 (default 8)");
   cmd->add_flag("--sky-ring-measured", args->sky_ring_measured,
                 "Fused masks with lidar and a city model: the ring rule's pixels are measured sky (cloud), in the "
                 "fit and the dome (default: sky not measured)");

@@ -16,6 +16,10 @@
 //       [--margin-growth | --no-margin-growth] [--margin-growth-bloom | --no-margin-growth-bloom] [--margin-growth-no-pale]
 //       [--margin-growth-pale-share X] [--margin-growth-measured-seeds] [--margin-growth-lidar-alone]
 //       [--sky-speckles | --no-sky-speckles] [--sky-speckles-px N] [--sky-speckles-lidar-alone]
+//       [--solid-edge | --no-solid-edge] [--solid-edge-depth N] [--solid-edge-colour-sky | --solid-edge-no-colour-sky] [--solid-edge-failures]
+//       [--solid-edge-lidar-alone] [--solid-edge-sun-deg X]
+//       [--solid-edge-local-share X] [--solid-edge-local-radius N] [--solid-edge-seed-share X]
+//       [--solid-edge-local-ratio X] [--solid-edge-blue-gap X]
 //       [--no-margin-colour-sky] [--[no-]margin-colour-sky-city] [--[no-]growth-city] [--overcast] [--no-colour-sky-segment-share]
 //       [--thin-dark | --no-thin-dark] [--thin-dark-contrast X] [--thin-dark-half-width N] [--thin-dark-colour-sky]
 //       [--reach-m X] [--trust-reach-m X] [--extrude] [--unobserved-everywhere]
@@ -322,6 +326,32 @@ int main(int argc, char** argv) {
       fo.sky_speckles = false;
     } else if (arg == "--sky-speckles-px") {
       fo.sky_speckles_max_px = std::stoi(next());
+    } else if (arg == "--solid-edge") {
+      fo.solid_edge_growth = true;
+    } else if (arg == "--no-solid-edge") {
+      fo.solid_edge_growth = false;
+    } else if (arg == "--solid-edge-depth") {
+      fo.solid_edge_max_depth_px = std::stoi(next());
+    } else if (arg == "--solid-edge-no-colour-sky") {
+      fo.solid_edge_growth_colour_sky = false;
+    } else if (arg == "--solid-edge-colour-sky") {
+      fo.solid_edge_growth_colour_sky = true;
+    } else if (arg == "--solid-edge-failures") {
+      fo.solid_edge_growth_failures = true;
+    } else if (arg == "--solid-edge-local-share") {
+      fo.solid_edge_min_local_share = std::stod(next());
+    } else if (arg == "--solid-edge-local-ratio") {
+      fo.solid_edge_max_local_ratio = std::stod(next());
+    } else if (arg == "--solid-edge-blue-gap") {
+      fo.solid_edge_max_blue_gap = std::stod(next());
+    } else if (arg == "--solid-edge-local-radius") {
+      fo.solid_edge_local_radius_px = std::stoi(next());
+    } else if (arg == "--solid-edge-seed-share") {
+      fo.solid_edge_min_seed_share = std::stod(next());
+    } else if (arg == "--solid-edge-sun-deg") {
+      fo.solid_edge_min_sun_deg = std::stod(next());
+    } else if (arg == "--solid-edge-lidar-alone") {
+      fo.solid_edge_growth_lidar_alone = true;
     } else if (arg == "--sky-speckles-lidar-alone") {
       fo.sky_speckles_lidar_alone = true;
     } else if (arg == "--sky-ring-lidar-alone") {

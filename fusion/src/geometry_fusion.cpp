@@ -18,6 +18,7 @@
 #include "sky_growth.hpp"
 #include "thin_dark_lines.hpp"
 #include "sky_speckles.hpp"
+#include "solid_edge_band.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/segmentation/morphology.hpp"
 #include "skydome/segmentation/overexposure.hpp"
@@ -245,6 +246,60 @@ void TakeMarginGrowth(const SkyMask& colour, const GeometryLabels& geometry, con
   TakeSkyNotMeasured(grown, colour, fused, counts, counts.margin_growth);
 }
 
+/// FusionOptions::solid_edge_growth: the band inside the geometry's silhouette that is plausibly
+/// sky, taken as sky not measured where it joins the fused sky through smooth steps.
+template <typename Plausible>
+void TakeSolidEdgeGrowth(const SkyMask& colour, const GeometryLabels& geometry, const FusionOptions& options,
+                         const Plausible& plausible_sky, const LinearImage* radiance, SkyMask& fused,
+                         FusionCounts& counts) {
+  const std::vector<std::uint8_t> depth =
+      fusion_internal::SolidEdgeDepthPx(geometry, options.solid_edge_max_depth_px);
+  const bool local_test = options.solid_edge_min_local_share > 0.0 || options.solid_edge_max_local_ratio > 0.0 ||
+                          options.solid_edge_max_blue_gap > 0.0;
+  const fusion_internal::LocalSky local_sky =
+      local_test ? fusion_internal::LocalSkyAround(fused, *radiance, options.white_balance,
+                                                   options.solid_edge_local_radius_px, 16)
+                 : fusion_internal::LocalSky{};
+  // Like the sky beside it: not much darker (a pane), not much brighter (a roof in the glare),
+  // not of another colour (a grey roof under a blue sky); no sky near enough: no verdict, not taken.
+  const auto like_local_sky = [&](std::size_t i) {
+    const std::array<double, 3> c = fusion_internal::Balanced(*radiance, i, options.white_balance);
+    const double v = fusion_internal::Brightest(c), sky = local_sky.brightness[i];
+    if (!(sky > 0.0)) return false;
+    if (options.solid_edge_min_local_share > 0.0 && !(v >= options.solid_edge_min_local_share * sky)) return false;
+    if (options.solid_edge_max_local_ratio > 0.0 && !(v <= options.solid_edge_max_local_ratio * sky)) return false;
+    return !(options.solid_edge_max_blue_gap > 0.0) ||
+           std::abs(fusion_internal::BlueShare(c) - local_sky.blue_share[i]) <= options.solid_edge_max_blue_gap;
+  };
+  std::vector<std::uint8_t> candidates(depth.size(), 0);
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    if (depth[i] == 0 || IsSky(static_cast<MaskLabel>(fused.labels[i]))) continue;
+    if (local_test && !like_local_sky(i)) continue;
+    const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+    const bool colour_sky = IsSky(static_cast<MaskLabel>(colour.labels[i]));
+    const bool failure = reason == MaskReason::kDark || reason == MaskReason::kColour ||
+                         reason == MaskReason::kMorphology;
+    const bool near_sun = options.solid_edge_min_sun_deg > 0.0 && options.sun_angle_deg.size() == depth.size() &&
+                          !(options.sun_angle_deg[i] >= options.solid_edge_min_sun_deg);
+    const bool wanted = (reason == MaskReason::kBloom && !near_sun) ||
+                        (colour_sky && options.solid_edge_growth_colour_sky) ||
+                        (failure && options.solid_edge_growth_failures);
+    candidates[i] = wanted && plausible_sky(i, colour_sky ? MaskReason::kNone : reason) ? 1 : 0;
+  }
+  const auto min_seed_px =
+      static_cast<std::size_t>(std::ceil(options.solid_edge_min_seed_share * static_cast<double>(depth.size())));
+  const std::vector<std::uint8_t> seeds = fusion_internal::LargeSkyComponents(fused, min_seed_px);
+  std::vector<fusion_internal::GrowthRole> roles(depth.size(), fusion_internal::GrowthRole::kNone);
+  for (std::size_t i = 0; i < roles.size(); ++i) {
+    roles[i] = seeds[i] != 0        ? fusion_internal::GrowthRole::kSeed
+               : candidates[i] != 0 ? fusion_internal::GrowthRole::kCandidate
+                                    : fusion_internal::GrowthRole::kNone;
+  }
+  const std::vector<std::uint8_t> grown = fusion_internal::GrowFromSeeds(
+      roles, colour.width_px, colour.height_px, radiance, options.unknown_growth_max_step);
+  TakeSkyNotMeasured(grown, colour, fused, counts, counts.solid_edge_growth);
+}
+
 /// FusionOptions::sky_speckles: the colour's refusals small enough to lie wholly inside the fused
 /// sky, taken as sky not measured.
 void TakeSkySpeckles(const SkyMask& colour, const GeometryLabels& geometry, const FusionOptions& options,
@@ -309,6 +364,27 @@ void FusionOptions::Check() const {
     fail("margin_growth_pale_min_share", margin_growth_pale_min_share);
   }
   if (sky_speckles_max_px < 1 || sky_speckles_max_px > 1024) fail("sky_speckles_max_px", sky_speckles_max_px);
+  if (!(solid_edge_min_local_share >= 0.0 && solid_edge_min_local_share <= 10.0)) {
+    fail("solid_edge_min_local_share", solid_edge_min_local_share);
+  }
+  if (!(solid_edge_min_seed_share >= 0.0 && solid_edge_min_seed_share <= 1.0)) {
+    fail("solid_edge_min_seed_share", solid_edge_min_seed_share);
+  }
+  if (!(solid_edge_max_local_ratio >= 0.0 && solid_edge_max_local_ratio <= 100.0)) {
+    fail("solid_edge_max_local_ratio", solid_edge_max_local_ratio);
+  }
+  if (!(solid_edge_max_blue_gap >= 0.0 && solid_edge_max_blue_gap <= 1.0)) {
+    fail("solid_edge_max_blue_gap", solid_edge_max_blue_gap);
+  }
+  if (solid_edge_local_radius_px < 0 || solid_edge_local_radius_px > 255) {
+    fail("solid_edge_local_radius_px", solid_edge_local_radius_px);
+  }
+  if (!(solid_edge_min_sun_deg >= 0.0 && solid_edge_min_sun_deg <= 180.0)) {
+    fail("solid_edge_min_sun_deg", solid_edge_min_sun_deg);
+  }
+  if (solid_edge_max_depth_px < 0 || solid_edge_max_depth_px > 255) {
+    fail("solid_edge_max_depth_px", solid_edge_max_depth_px);
+  }
   if (!(sky_ring_max_step >= 0.0 && sky_ring_max_step <= 1.0)) fail("sky_ring_max_step", sky_ring_max_step);
   if (!(sky_ring_min_coverage >= 0.0 && sky_ring_min_coverage <= 100.0)) {
     fail("sky_ring_min_coverage", sky_ring_min_coverage);
@@ -678,6 +754,13 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       return plausible_colour(i, reason, pale && reason == MaskReason::kColour) && bright_enough(i);
     };
     TakeMarginGrowth(colour, geometry, options, plausible_margin, radiance, fused, local);
+  }
+  const bool edge_sources = geometry.lidar_and_city || options.solid_edge_growth_lidar_alone;
+  if (options.solid_edge_growth && edge_sources && !city_only && !geometry.open_sky_city_only && radiance != nullptr) {
+    const auto plausible_edge = [&](std::size_t i, MaskReason reason) {
+      return plausible_colour(i, reason) && bright_enough(i);
+    };
+    TakeSolidEdgeGrowth(colour, geometry, options, plausible_edge, radiance, fused, local);
   }
   const bool speckle_sources = geometry.lidar_and_city || options.sky_speckles_lidar_alone;
   if (options.sky_speckles && speckle_sources && !city_only && !geometry.open_sky_city_only) {

@@ -33,12 +33,15 @@ std::size_t PixelsWithRay(const ImageContext& context, double horizon_deg, bool 
 }
 
 // Per pixel, the angle between its ray and the sun, degrees (180 where the camera has no ray),
-// for the city-alone bloom rule; empty where the sun is unknown or the rule cannot apply (it is
-// off, or lidar is in the scene: no open sky is the city model's alone).
+// for the city-alone bloom rule and the silhouette's overhang near the sun (both sources); empty
+// where the sun is unknown or neither rule can apply (off, or not its sources).
 std::vector<float> SunAnglesDeg(const ImageContext& context, const MaskSettings& settings) {
   const FusionOptions::CityOnly& city_only = settings.fusion.city_only;
-  const bool rule_applies = city_only.on && city_only.bloom_needs_source && settings.geometry != nullptr &&
-                            settings.geometry->has_city && !settings.geometry->has_lidar;
+  const bool city_rule = city_only.on && city_only.bloom_needs_source && settings.geometry != nullptr &&
+                         settings.geometry->has_city && !settings.geometry->has_lidar;
+  const bool edge_rule = settings.fusion.solid_edge_growth && settings.fusion.solid_edge_min_sun_deg > 0.0 &&
+                         settings.geometry != nullptr && settings.geometry->has_lidar;
+  const bool rule_applies = city_rule || edge_rule;
   const Eigen::Vector3d& sun = context.sun_direction_enu;
   if (!rule_applies || !sun.allFinite()) return {};
   const Eigen::Vector3f s = sun.normalized().cast<float>();

@@ -149,6 +149,9 @@ void ReconstructOptions::Check() const {
   if (!(thin_dark_min_contrast > 0.0 && thin_dark_min_contrast < 1.0)) {
     throw InputError("--thin-dark-contrast " + std::to_string(thin_dark_min_contrast) + " is outside (0, 1)");
   }
+  if (solid_edge_max_depth_px < 0 || solid_edge_max_depth_px > 255) {
+    throw InputError("--solid-edge-depth " + std::to_string(solid_edge_max_depth_px) + " is outside 0..255");
+  }
   if (sky_speckles_max_px < 1 || sky_speckles_max_px > 1024) {
     throw InputError("--sky-speckles-px " + std::to_string(sky_speckles_max_px) + " is outside 1..1024");
   }

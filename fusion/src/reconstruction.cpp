@@ -116,6 +116,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.margin_growth_bloom = o.margin_growth_bloom;
   r.knobs.sky_speckles = o.sky_speckles;
   r.knobs.sky_speckles_max_px = o.sky_speckles_max_px;
+  r.knobs.solid_edge_growth = o.solid_edge_growth;
+  r.knobs.solid_edge_max_depth_px = o.solid_edge_max_depth_px;
   r.knobs.city_bloom_needs_source = o.city_bloom_needs_source;
   r.knobs.unobserved_with_city = o.unobserved_with_city;
   r.knobs.unobserved_city_allowance_m = o.unobserved_city_allowance_m;
@@ -269,6 +271,8 @@ class Pipeline {
     settings_.mask.fusion.margin_growth_bloom = o_.margin_growth_bloom;
     settings_.mask.fusion.sky_speckles = o_.sky_speckles;
     settings_.mask.fusion.sky_speckles_max_px = o_.sky_speckles_max_px;
+    settings_.mask.fusion.solid_edge_growth = o_.solid_edge_growth;
+    settings_.mask.fusion.solid_edge_max_depth_px = o_.solid_edge_max_depth_px;
     settings_.mask.fusion.city_only.bloom_needs_source = o_.city_bloom_needs_source;
     settings_.mask.fusion.city_only.bloom_sky_surround = o_.city_bloom_clipped_sky;
     settings_.mask.fusion.city_only.sun_glare_colour_sky = o_.city_sun_glare_colour_sky;

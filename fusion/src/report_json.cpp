@@ -276,6 +276,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"margin_growth_bloom", r.knobs.margin_growth_bloom},
                  {"sky_speckles", r.knobs.sky_speckles},
                  {"sky_speckles_max_px", r.knobs.sky_speckles_max_px},
+                 {"solid_edge_growth", r.knobs.solid_edge_growth},
+                 {"solid_edge_max_depth_px", r.knobs.solid_edge_max_depth_px},
                  {"city_bloom_needs_source", r.knobs.city_bloom_needs_source},
                  {"unobserved_with_city", r.knobs.unobserved_with_city},
                  {"unobserved_city_allowance_m", Number(r.knobs.unobserved_city_allowance_m)},

@@ -350,6 +350,40 @@ struct FusionOptions {
   bool sky_speckles = false;
   bool sky_speckles_lidar_alone = false;
   int sky_speckles_max_px = 4;
+  /// The silhouette's overhang (session 18): with both sources (lidar alone too with
+  /// `solid_edge_growth_lidar_alone`), after the margin's growth, a building pixel at most
+  /// `solid_edge_max_depth_px` inside the geometry's silhouette (4-connected, from the margin,
+  /// the open sky, the unknown or foliage) that the colour refused as bloom (with
+  /// `solid_edge_growth_failures` also dark, by its ratio or by the morphology) or took as sky
+  /// (`solid_edge_growth_colour_sky`), that passes every plausibility check and joins the fused
+  /// sky through such pixels, each step at most unknown_growth_max_step of the larger brightest
+  /// channel, is sky not measured (reason kGeometry, the bloom keeps kBloom). The geometry's solid
+  /// is wider than the building: a lidar disc reaches up to its radius past the last scanned
+  /// point, the wall hulls 0.5 m past a cell's points, the LoD2 roofs are placed within
+  /// +-0.5 m; the margin lies outside that. A real roofline stands out of the sky by the step
+  /// at its edge, which the growth does not cross. docs/geometry_masks.md, "The silhouette's
+  /// overhang, session 18". Default off here (the library and the bench; `skydome run` decides).
+  bool solid_edge_growth = false;
+  int solid_edge_max_depth_px = 8;
+  bool solid_edge_growth_colour_sky = false;
+  bool solid_edge_growth_failures = false;
+  bool solid_edge_growth_lidar_alone = false;
+  /// ... the bloom only at least this far from the sun, degrees (`sun_angle_deg`; 0, or no sun
+  /// angles: everywhere). Near the sun its glare outshines the step at a real wall's edge.
+  double solid_edge_min_sun_deg = 40.0;
+  /// ... and only where its brightest channel is at least this share of the mean of the fused
+  /// sky within `solid_edge_local_radius_px` (at least 16 sky pixels there; 0: no test): a pane
+  /// that mirrors the sky is 0.35-0.6 of it, the sky the silhouette overhangs is the sky.
+  double solid_edge_min_local_share = 0.8;
+  int solid_edge_local_radius_px = 12;
+  /// ... and at most this many times as bright (0: no bound; a roof in the glare is brighter
+  /// than the sky beside it), its blue share B / (R + G + B) at most `solid_edge_max_blue_gap`
+  /// from the sky's beside it (0: no test; a grey roof 0.30 under a sky of 0.44).
+  double solid_edge_max_local_ratio = 0.0;
+  double solid_edge_max_blue_gap = 0.05;
+  /// ... grown only from fused sky in 4-connected components of at least this share of the image's
+  /// pixels (0: any): a pane that mirrors the sky, taken as sky between its frames, seeds nothing.
+  double solid_edge_min_seed_share = 0.0065;
   double unknown_growth_dim_min_relative_brightness = 0.5;
   double unknown_growth_dim_max_spread = 0.1;
   /// For CityOnly::bloom_needs_source: per pixel, the angle between its ray and the sun, degrees
@@ -396,6 +430,9 @@ struct FusionCounts {
   std::size_t margin_growth = 0;
   /// With lidar: of made_sky, the speckles inside the fused sky (FusionOptions::sky_speckles).
   std::size_t sky_speckles = 0;
+  /// Both sources: of made_sky, the band inside the silhouette grown from the fused sky
+  /// (FusionOptions::solid_edge_growth).
+  std::size_t solid_edge_growth = 0;
 };
 
 /// The fused mask: labels and reasons as in SkyMask (MaskReason::kGeometry where the geometry

@@ -217,6 +217,12 @@ struct ReconstructOptions {
   bool margin_growth_bloom = true;
   bool sky_speckles = false;
   int sky_speckles_max_px = 4;
+  /// Fused masks with lidar and a city model: the band at most `solid_edge_max_depth_px` inside a
+  /// building's silhouette that the colour calls sky or bloom, plausibly sky and joined to the
+  /// fused sky through smooth steps, is sky not measured (FusionOptions::solid_edge_growth; the
+  /// discs' and the model's overhang past the real roofline). Session 18; defaults false, 8.
+  bool solid_edge_growth = false;
+  int solid_edge_max_depth_px = 8;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.
   bool city_bloom_needs_source = true;
