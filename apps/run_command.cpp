@@ -401,9 +401,9 @@ void AddRunCommand(CLI::App& app) {
                   "Fused masks with lidar and a city model: the largest island the speckle rule takes, pixels; "
                   "1..1024 (default 4)");
   auto* solid_edge = cmd->add_flag("--solid-edge", args->solid_edge,
-                                   "Fused masks with lidar and a city model: the band at most --solid-edge-depth px "
-                                   "inside a building's silhouette that the colour calls sky or bloom, plausibly sky "
-                                   "and joined to the fused sky through steps of at most 5 %, is sky not measured");
+                                   "Fused masks with lidar and a city model: the bloom at most --solid-edge-depth px "
+                                   "inside a building's silhouette that is like the sky beside it and joins the fused "
+                                   "sky through steps of at most 5 % is sky not measured (the default; kept for scripts)");
   cmd->add_flag("--no-solid-edge", args->no_solid_edge,
                 "Fused masks with lidar and a city model: the building's silhouette stays not sky to its edge")
       ->excludes(solid_edge);

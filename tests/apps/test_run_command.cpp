@@ -514,6 +514,8 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_TRUE(r["knobs"]["margin_growth_bloom"].get<bool>());
   EXPECT_FALSE(r["knobs"]["sky_speckles"].get<bool>());        // session 17's speckles: off
   EXPECT_EQ(r["knobs"]["sky_speckles_max_px"].get<int>(), 4);
+  EXPECT_TRUE(r["knobs"]["solid_edge_growth"].get<bool>());  // session 18's silhouette overhang: on
+  EXPECT_EQ(r["knobs"]["solid_edge_max_depth_px"].get<int>(), 8);
   EXPECT_TRUE(r["knobs"]["city_bloom_needs_source"].get<bool>());
   EXPECT_TRUE(r["knobs"]["unobserved_with_city"].get<bool>());  // on by default since session 10
   EXPECT_EQ(r["knobs"]["unobserved_city_allowance_m"].get<double>(), 20.0);

@@ -220,8 +220,10 @@ struct ReconstructOptions {
   /// Fused masks with lidar and a city model: the band at most `solid_edge_max_depth_px` inside a
   /// building's silhouette that the colour calls sky or bloom, plausibly sky and joined to the
   /// fused sky through smooth steps, is sky not measured (FusionOptions::solid_edge_growth; the
-  /// discs' and the model's overhang past the real roofline). Session 18; defaults false, 8.
-  bool solid_edge_growth = false;
+  /// discs' and the model's overhang past the real roofline). Session 18; defaults true, 8 (48
+  /// development segments end to end: missed sky 40.32 -> 35.28 summed, false 0.906 -> 0.948, every
+  /// dome byte-identical; docs/geometry_masks.md, "The silhouette's overhang, session 18").
+  bool solid_edge_growth = true;
   int solid_edge_max_depth_px = 8;
   /// Fused masks, city model alone: the bloom under the model's open sky only around a glare the
   /// data explains (FusionOptions::CityOnly::bloom_needs_source). Default true; false takes it all.

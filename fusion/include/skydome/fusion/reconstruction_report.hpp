@@ -227,7 +227,7 @@ struct KnobsReport {
   bool margin_growth_bloom = true;
   bool sky_speckles = false;
   int sky_speckles_max_px = 4;
-  bool solid_edge_growth = false;
+  bool solid_edge_growth = true;
   int solid_edge_max_depth_px = 8;
   bool city_bloom_needs_source = true;
   bool unobserved_with_city = true;
