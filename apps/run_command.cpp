@@ -275,7 +275,7 @@ void AddRunCommand(CLI::App& app) {
                   "Model selection scored on 1 split (a quarter of the fit samples held back) or "
                   "on 4 folds (every sample held back once); balanced 1");
   cmd->add_option("--selection-min-heldout", args->selection_min_heldout,
-                  "With 1 split, take the 4 folds where the split would hold back fewer than N reliable "
+                  "With 1 split, take the 4 folds where the split would hold back fewer than N "
                   "samples, 0..100000 (0: never; every preset 50)");
   cmd->add_option("--fit-bags", args->fit_bags,
                   "The Perez sky as the mean of N fits on disjoint even subsamples of its samples, "

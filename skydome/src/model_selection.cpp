@@ -332,8 +332,8 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
 
   // Held back by dome cell where the cells allow it, else by sample; every fold once when
   // cross-validating, else the first.
-  const bool few_held_back = static_cast<double>(ReliableOnly(scored_set).size()) / options.holdout_every <
-                             options.min_split_heldout;
+  const bool few_held_back =
+      static_cast<double>(scored_set.size()) / options.holdout_every < options.min_split_heldout;
   const int folds = options.cross_validate || few_held_back ? options.holdout_every : 1;
   const auto usable = [&](const Split& scored, const Split& blue_split) {
     return HasReliable(scored.train) && !scored.test.empty() &&

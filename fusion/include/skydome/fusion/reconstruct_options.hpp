@@ -87,7 +87,7 @@ struct ReconstructOptions {
   /// holdout_every). 1 or 4. balanced 1 (fast 1, accurate 1).
   int selection_folds = 1;
   /// With one split, the selection takes the 4 folds anyway where the split would hold back
-  /// fewer than this many reliable samples (ModelSelectionOptions::min_split_heldout): a clipped
+  /// fewer than this many scored samples (ModelSelectionOptions::min_split_heldout): a clipped
   /// deck or a narrow canyon. 0: never. 0..100000. Every preset 50.
   int selection_min_heldout = 50;
   /// The chosen Perez sky as the mean of this many fits on disjoint even subsamples of its

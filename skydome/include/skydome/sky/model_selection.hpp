@@ -35,8 +35,8 @@ struct ModelSelectionOptions {
   /// is held back once, so the choice does not hang on which cells one split happened to hold
   /// back. Costs `holdout_every` fits per candidate. Default false.
   bool cross_validate = false;
-  /// Cross-validate anyway where one split would hold back fewer than this many reliable samples
-  /// of the scored set: a handful of held-back samples cannot tell the CIE skies apart, and the
+  /// Cross-validate anyway where one split would hold back fewer than this many samples of the
+  /// scored set (a quarter of them, reliable or not, as `reason` counts them): a handful of held-back samples cannot tell the CIE skies apart, and the
   /// choice then hangs on which few were drawn (a deck clipped in 93 % of its pixels left 7, and
   /// one draw chose cie:9, 35 % off in irradiance, where 4 folds choose uniform). The folds cost
   /// little there: few samples make cheap fits. 0: never. Default 0 (the run sets 50).
