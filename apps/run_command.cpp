@@ -19,6 +19,10 @@ struct RunArgs {
   std::string masks;
   std::string geometry = "both";
   int threads = 0;
+  bool no_read_ahead = false;
+  bool image_batches = false;
+  bool serial_fits = false;
+  bool no_share_flat_fields = false;
   // Unset: the preset's value (docs/performance.md).
   std::optional<int> dome_height_px;
   std::optional<int> pixel_stride_px;
@@ -229,6 +233,10 @@ void Run(const RunArgs& a) {
   if (!a.masks.empty()) options.masks = ParseMaskSource(a.masks);
   options.geometry = ParseGeometrySources(a.geometry, "--geometry");
   options.threads = a.threads;
+  options.read_ahead = !a.no_read_ahead;
+  options.image_pipeline = !a.image_batches;
+  options.parallel_fits = !a.serial_fits;
+  options.share_flat_fields = !a.no_share_flat_fields;
   ApplyKnobs(a, options);
   options.Check();
   const auto progress = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -251,6 +259,16 @@ void AddRunCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--preset", args->preset, "fast, balanced (default) or accurate");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores); outputs do not depend on it");
+  cmd->add_flag("--no-read-ahead", args->no_read_ahead,
+                "Scheduling (same outputs): load the geometry first, then the flat-fields and images, instead of "
+                "reading them beside the load");
+  cmd->add_flag("--image-batches", args->image_batches,
+                "Scheduling (same outputs): the images in batches of --threads, each waiting for its slowest, "
+                "instead of a pipeline");
+  cmd->add_flag("--serial-fits", args->serial_fits,
+                "Scheduling (same outputs): the Perez bags' fits one after the other instead of side by side");
+  cmd->add_flag("--no-share-flat-fields", args->no_share_flat_fields,
+                "Same outputs: decode each camera's flat-field file even where another camera's holds the same bytes");
   cmd->add_option("--masks", args->masks,
                   "colour (the colour tests alone) or fused (with geometry; default where the "
                   "manifest lists geometry)");

@@ -20,6 +20,7 @@
 #include "skydome/segmentation/horizon.hpp"
 #include "skydome/segmentation/mask_labels.hpp"
 #include "skydome/sky/veil_correction.hpp"
+#include "same_file_bytes.hpp"
 
 namespace skydome::fusion_internal {
 namespace {
@@ -55,10 +56,19 @@ std::vector<Eigen::Vector3f> WorldRays(const ImageEntry& image, const CameraData
 }
 
 // Throws InputError (the image is then skipped) when the file cannot be read.
-ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam) {
+ImageWorld ReadImageWorld(const ImageEntry& image, const CameraSpec& stored, const CameraData& cam,
+                          ImageReadAhead* ahead) {
   ImageWorld w;
-  w.stored_type = ReadImageInfo(image.path).stored_type;
-  w.radiance = ReadRadiance(image, stored, cam);
+  if (ahead == nullptr) {
+    w.stored_type = ReadImageInfo(image.path).stored_type;
+    w.radiance = ReadRadiance(image, stored, cam);
+  } else if (ahead->radiance) {
+    w.stored_type = ahead->stored_type;
+    w.radiance = std::move(*ahead->radiance);
+    ahead->radiance.reset();
+  } else {
+    throw InputError(ahead->error);
+  }
   w.rays_world = WorldRays(image, cam);
   return w;
 }
@@ -205,7 +215,8 @@ void ForEachInOrderOfErrors(std::size_t n, std::vector<std::exception_ptr>& erro
 // The cameras in parallel (the flat-fields' decoding was most of a small segment's serial
 // start), each camera's steps in the serial order, and the error of the first camera in the
 // manifest's order that has one: the table and the error are those of a serial loop.
-CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample) {
+CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample,
+                           bool share_same_flat_bytes) {
   std::vector<std::pair<const std::string*, const CameraSpec*>> stored;
   for (const auto& [name, spec] : manifest.cameras) stored.emplace_back(&name, &spec);
   const std::size_t n = stored.size();
@@ -240,16 +251,29 @@ CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::
     }
     if (source[k] == k) firsts.push_back(k);
   }
-  // And the flat-field of the first that names the same file at the same size and factor (a
-  // failing first camera's error is thrown before any later one's matters).
-  std::vector<std::size_t> flat_source(n);
+  // And the flat-field of the first camera that names the same file at the same size and
+  // factor; else, with share_same_flat_bytes, a copy of the first decoded one of a file of the
+  // same bytes (the same decode), under its own name (a failing first camera's error is thrown
+  // before any later one's matters).
+  std::vector<std::size_t> flat_source(n), same_name(n);
+  const auto compatible = [&](std::size_t f, std::size_t k) {
+    const CameraSpec &a = *stored[k].second, &b = *stored[f].second;
+    return !b.flat_field.empty() && factors[f] == factors[k] && b.intrinsics.width_px == a.intrinsics.width_px &&
+           b.intrinsics.height_px == a.intrinsics.height_px;
+  };
   for (std::size_t k = 0; k < n; ++k) {
-    flat_source[k] = k;
-    const CameraSpec& a = *stored[k].second;
-    for (std::size_t f = 0; f < k && !a.flat_field.empty(); ++f) {
-      const CameraSpec& b = *stored[f].second;
-      if (flat_source[f] == f && b.flat_field == a.flat_field && factors[f] == factors[k] &&
-          b.intrinsics.width_px == a.intrinsics.width_px && b.intrinsics.height_px == a.intrinsics.height_px) {
+    flat_source[k] = same_name[k] = k;
+    const std::filesystem::path& file = stored[k].second->flat_field;
+    if (file.empty()) continue;
+    for (std::size_t f = 0; f < k; ++f) {
+      if (compatible(f, k) && stored[f].second->flat_field == file) {
+        same_name[k] = f;
+        flat_source[k] = flat_source[f];
+        break;
+      }
+    }
+    for (std::size_t f = 0; f < k && share_same_flat_bytes && same_name[k] == k; ++f) {
+      if (flat_source[f] == f && compatible(f, k) && SameFileBytes(stored[f].second->flat_field, file)) {
         flat_source[k] = f;
         break;
       }
@@ -267,16 +291,49 @@ CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (source[k] != k) data[k]->rays = data[source[k]]->rays;
-    if (flat_source[k] != k) data[k]->flat_field = data[flat_source[k]]->flat_field;
+    if (same_name[k] != k) {  // in camera order: the twin's is set already
+      data[k]->flat_field = data[same_name[k]]->flat_field;
+    } else if (flat_source[k] != k) {  // a file of the same bytes: the values, its own name (messages)
+      auto own = std::make_shared<FlatField>(*data[flat_source[k]]->flat_field);
+      own->source = stored[k].second->flat_field;
+      data[k]->flat_field = std::move(own);
+    }
   }
   CameraTable table;
   for (std::size_t k = 0; k < n; ++k) table.emplace(*stored[k].first, std::move(data[k]));
   return table;
 }
 
+std::size_t ImagesToReadAhead(const SegmentManifest& manifest, const CameraTable& cameras) {
+  constexpr std::size_t kBytesPerPixel = 3 * sizeof(float) + sizeof(std::uint8_t);
+  std::size_t bytes = 0, count = 0;
+  for (const ImageEntry& image : manifest.images) {
+    const CameraIntrinsics& in = CameraOf(cameras, image).spec.intrinsics;
+    bytes += static_cast<std::size_t>(in.width_px) * static_cast<std::size_t>(in.height_px) * kBytesPerPixel;
+    if (bytes > kReadAheadBudgetBytes) break;
+    ++count;
+  }
+  return count;
+}
+
+std::vector<ImageReadAhead> ReadImagesAhead(const SegmentManifest& manifest, const CameraTable& cameras,
+                                            std::size_t count) {
+  std::vector<ImageReadAhead> ahead(std::min(count, manifest.images.size()));
+  tbb::parallel_for(std::size_t{0}, ahead.size(), [&](std::size_t i) {
+    const ImageEntry& image = manifest.images[i];
+    try {  // the order of ReadImageWorld's own read: the stored type first
+      ahead[i].stored_type = ReadImageInfo(image.path).stored_type;
+      ahead[i].radiance = ReadRadiance(image, manifest.cameras.at(image.camera), CameraOf(cameras, image));
+    } catch (const InputError& e) {
+      ahead[i].error = e.what();
+    }
+  });
+  return ahead;
+}
+
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
                          const CameraTable& cameras, const ImageStageSettings& settings,
-                         const ImageMask* earlier) {
+                         const ImageMask* earlier, ImageReadAhead* ahead) {
   const ImageEntry& image = manifest.images[index];
   const CameraSpec& stored = manifest.cameras.at(image.camera);
   const CameraData& cam = CameraOf(cameras, image);
@@ -291,7 +348,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
 
   ImageWorld world;
   try {
-    world = ReadImageWorld(image, stored, cam);
+    world = ReadImageWorld(image, stored, cam, ahead);
   } catch (const InputError& e) {
     r.warnings.push_back(std::string("skipped: cannot be read: ") + e.what());
     return result;

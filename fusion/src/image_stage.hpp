@@ -44,8 +44,11 @@ struct CameraData {
 using CameraTable = std::map<std::string, std::unique_ptr<CameraData>>;
 
 /// Loads the flat-fields (InputError naming the camera on a bad one) and computes the rays, at
-/// 1/F of each camera's size, F its entry in `downsample` (1 where it has none).
-CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample = {});
+/// 1/F of each camera's size, F its entry in `downsample` (1 where it has none). Cameras that
+/// name the same flat-field file share its decode; with `share_same_flat_bytes` so do cameras
+/// whose files hold the same bytes (SameFileBytes: copies of one file decode to the same values).
+CameraTable PrepareCameras(const SegmentManifest& manifest, const std::map<std::string, int>& downsample = {},
+                           bool share_same_flat_bytes = true);
 
 struct ImageStageSettings {
   MaskSettings mask;
@@ -66,6 +69,9 @@ struct ImageStageSettings {
   /// the veil pass, instead of reading and decoding them again. The run sets it when all its
   /// processed images together stay within kKeptRadianceBudgetBytes.
   bool keep_affected_radiance = false;
+  /// The images (and the veil pass) in a pipeline rather than batches (ReconstructOptions::
+  /// image_pipeline).
+  bool pipeline = true;
 };
 
 /// What keeping every image's processed radiance may cost (13 bytes per pixel: R, G, B in float
@@ -106,10 +112,35 @@ struct ImageResult {
   std::optional<LinearImage> radiance;
 };
 
-/// `earlier`: this image's geometry_pass from a first pass (nullptr: cast).
+/// An image read before its processing (ReadImagesAhead): its processed radiance and stored
+/// type, or why it could not be read (the InputError's text, which ProcessImage then reports as
+/// it would its own read's). The world rays are not kept: ProcessImage makes them (1 ms).
+struct ImageReadAhead {
+  std::optional<LinearImage> radiance;
+  StoredType stored_type = StoredType::kUint16;
+  std::string error;
+};
+
+/// What the images read ahead of their processing may hold together (radiance and saturation
+/// flags, 13 bytes per processed pixel). Under it every image of the full-size segment at 1/3 of
+/// its size (12 x 4.5 MB) or of twelve 640 x 480 ones (48 MB); at full size the first three of
+/// 2048 x 1536. The veil pass keeps the affected images' radiance anyway (kKeptRadianceBudgetBytes).
+inline constexpr std::size_t kReadAheadBudgetBytes = std::size_t{128} << 20;
+
+/// How many images, from the first, can be read ahead within kReadAheadBudgetBytes.
+std::size_t ImagesToReadAhead(const SegmentManifest& manifest, const CameraTable& cameras);
+
+/// Reads images [0, count) on the arena's threads, each on its own: the same radiance and rays
+/// as ProcessImage's own read, whatever the threads. Run beside the geometry load, which does not
+/// keep both cores busy (its tree build and BVH commit are serial).
+std::vector<ImageReadAhead> ReadImagesAhead(const SegmentManifest& manifest, const CameraTable& cameras,
+                                            std::size_t count);
+
+/// `earlier`: this image's geometry_pass from a first pass (nullptr: cast). `ahead`: the image
+/// read already (ReadImagesAhead; taken from), or nullptr to read it here.
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
                          const CameraTable& cameras, const ImageStageSettings& settings,
-                         const ImageMask* earlier = nullptr);
+                         const ImageMask* earlier = nullptr, ImageReadAhead* ahead = nullptr);
 
 struct VeilResult {
   VeilReport veil;

@@ -5,6 +5,8 @@
 #include <optional>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -145,8 +147,10 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
-// Phase one over all images, in batches of `threads` images so that memory holds one batch's
-// images at a time; the raw accumulators are merged in image order, whatever the batching.
+// Phase one over all images: `threads` images at a time, each on one thread, in a pipeline that
+// starts the next image as soon as one is done (batches waited for their slowest image); the raw
+// accumulators are merged in image order, whatever the order the images finish in. At most
+// 2 x `threads` images are in flight, the finished ones holding only their results.
 struct PhaseOne {
   std::vector<ImageResult> images;
   std::optional<DomeAccumulator> raw_total;
@@ -157,36 +161,70 @@ struct PhaseOne {
   std::vector<DomeAccumulator> reliable_parts;
 };
 
+void MergeImage(ImageResult& image, const ImageStageSettings& settings, PhaseOne& out) {
+  if (!image.raw) return;
+  out.raw_total->Merge(*image.raw);
+  out.raw_seams->AddImage(*image.raw);
+  if (!image.report.affected) {
+    out.reliable_total->Merge(*image.raw);
+    out.reliable_seams->AddImage(*image.raw);
+    if (settings.keep_image_accumulators) out.reliable_parts.push_back(std::move(*image.raw));
+  }
+  image.raw.reset();  // phase two reads the image again
+}
+
+// Runs work(k) for k in [0, n), up to 2 x `threads` at a time, then merge(k) in k order (a serial
+// stage: each merge after the one before, as a loop would). Without `pipeline`, in batches of
+// `threads`: each batch's work side by side, then its merges (ReconstructOptions::image_pipeline).
+template <class Work, class Merge>
+void InOrderPipeline(std::size_t n, int threads, bool pipeline, const Work& work, const Merge& merge) {
+  if (!pipeline) {
+    const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
+    for (std::size_t begin = 0; begin < n; begin += batch) {
+      const std::size_t end = std::min(n, begin + batch);
+      tbb::parallel_for(begin, end, [&](std::size_t k) { work(k); });
+      for (std::size_t k = begin; k < end; ++k) merge(k);
+    }
+    return;
+  }
+  std::size_t next = 0;
+  const std::size_t tokens = 2 * static_cast<std::size_t>(std::max(1, threads));
+  tbb::parallel_pipeline(
+      tokens, tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                                  [&](tbb::flow_control& control) -> std::size_t {
+                                                    if (next == n) control.stop();
+                                                    return next++;
+                                                  }) &
+                  tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel,
+                                                             [&](std::size_t k) {
+                                                               work(k);
+                                                               return k;
+                                                             }) &
+                  tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order,
+                                                      [&](std::size_t k) { merge(k); }));
+}
+
 // `earlier`: a first pass whose geometry labels (kept) are fused again instead of cast again.
+// `ahead`: images read already (ReadImagesAhead, from the first; taken from).
 PhaseOne RunImages(const SegmentManifest& m, const CameraTable& cameras,
-                   const ImageStageSettings& settings, int threads, const PhaseOne* earlier = nullptr) {
+                   const ImageStageSettings& settings, int threads, const PhaseOne* earlier = nullptr,
+                   std::vector<fusion_internal::ImageReadAhead>* ahead = nullptr) {
   PhaseOne out;
   out.images.resize(m.images.size());
   out.raw_total.emplace(settings.grid);
   out.reliable_total.emplace(settings.grid);
   out.raw_seams.emplace(settings.grid);
   out.reliable_seams.emplace(settings.grid);
-  const std::size_t batch = static_cast<std::size_t>(std::max(1, threads));
-  for (std::size_t begin = 0; begin < m.images.size(); begin += batch) {
-    const std::size_t end = std::min(m.images.size(), begin + batch);
-    tbb::parallel_for(begin, end, [&](std::size_t i) {
-      const ImageResult* first = earlier != nullptr ? &earlier->images[i] : nullptr;
-      out.images[i] = fusion_internal::ProcessImage(
-          i, m, cameras, settings, first != nullptr && first->geometry_pass ? &*first->geometry_pass : nullptr);
-    });
-    for (std::size_t i = begin; i < end; ++i) {
-      ImageResult& image = out.images[i];
-      if (!image.raw) continue;
-      out.raw_total->Merge(*image.raw);
-      out.raw_seams->AddImage(*image.raw);
-      if (!image.report.affected) {
-        out.reliable_total->Merge(*image.raw);
-        out.reliable_seams->AddImage(*image.raw);
-        if (settings.keep_image_accumulators) out.reliable_parts.push_back(std::move(*image.raw));
-      }
-      image.raw.reset();  // phase two reads the image again
-    }
-  }
+  InOrderPipeline(
+      m.images.size(), threads, settings.pipeline,
+      [&](std::size_t i) {
+        const ImageResult* first = earlier != nullptr ? &earlier->images[i] : nullptr;
+        fusion_internal::ImageReadAhead* read = ahead != nullptr && i < ahead->size() ? &(*ahead)[i] : nullptr;
+        out.images[i] = fusion_internal::ProcessImage(
+            i, m, cameras, settings, first != nullptr && first->geometry_pass ? &*first->geometry_pass : nullptr,
+            read);
+      },
+      [&](std::size_t i) { MergeImage(out.images[i], settings, out); });
   return out;
 }
 
@@ -229,6 +267,7 @@ class Pipeline {
         report_(rec.report) {
     settings_.mask.source = ResolvedMaskSource(o_, !m_.geometry.empty());
     settings_.stride_px = o_.pixel_stride_px;
+    settings_.pipeline = o_.image_pipeline;
     settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
     settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
     settings_.min_veil_samples = o_.min_veil_samples;
@@ -351,15 +390,55 @@ class Pipeline {
     return factors;
   }
 
+  /// The cameras (flat-fields, rays), then the first images read ahead, beside the geometry load
+  /// (--read-ahead; one after the other without it). Errors are thrown in the serial order: the
+  /// cameras', the geometry's, then the reads' (a read's InputError is kept for its image).
+  std::vector<fusion_internal::ImageReadAhead> CamerasAndGeometry() {
+    const std::map<std::string, int> factors = ImageDownsampleByCamera();
+    std::vector<fusion_internal::ImageReadAhead> ahead;
+    std::exception_ptr cameras_error, geometry_error, read_error;
+    const auto cameras_and_reads = [&] {
+      try {
+        cameras_ = fusion_internal::PrepareCameras(m_, factors, o_.share_flat_fields);
+        settings_.keep_affected_radiance =
+            fusion_internal::ProcessedRadianceBytes(m_, cameras_) <= fusion_internal::kKeptRadianceBudgetBytes;
+      } catch (...) {
+        cameras_error = std::current_exception();
+        return;
+      }
+      if (!o_.read_ahead) return;
+      try {
+        ahead = fusion_internal::ReadImagesAhead(m_, cameras_, fusion_internal::ImagesToReadAhead(m_, cameras_));
+      } catch (...) {
+        read_error = std::current_exception();
+      }
+    };
+    const auto geometry = [&] {
+      try {
+        LoadGeometry();
+      } catch (...) {
+        geometry_error = std::current_exception();
+      }
+    };
+    if (o_.read_ahead) {
+      tbb::parallel_invoke(cameras_and_reads, geometry);
+    } else {
+      cameras_and_reads();
+      if (!cameras_error) geometry();
+    }
+    for (const std::exception_ptr& e : {cameras_error, geometry_error, read_error}) {
+      if (e) std::rethrow_exception(e);
+    }
+    return ahead;
+  }
+
   /// False when no dome can be made (the report says why).
   bool Images() {
     Stage stage("images", report_, progress_);
-    cameras_ = fusion_internal::PrepareCameras(m_, ImageDownsampleByCamera());
-    settings_.keep_affected_radiance =
-        fusion_internal::ProcessedRadianceBytes(m_, cameras_) <= fusion_internal::kKeptRadianceBudgetBytes;
-    LoadGeometry();
+    std::vector<fusion_internal::ImageReadAhead> ahead = CamerasAndGeometry();
     settings_.keep_geometry = settings_.mask.source == MaskSource::kFused;
-    one_ = RunImages(m_, cameras_, settings_, threads_);
+    one_ = RunImages(m_, cameras_, settings_, threads_, nullptr, &ahead);
+    ahead.clear();
     settings_.keep_geometry = false;
     choice_.overcast_regime = ChooseColourRegime() == SkyRegime::kOvercast;
     if (choice_.overcast_regime) {
@@ -587,25 +666,23 @@ class Pipeline {
     std::vector<VeilResult> veils(affected.size());
     corrected_total_ = std::move(one_.reliable_total);
     corrected_seams_ = std::move(one_.reliable_seams);
-    const std::size_t batch = static_cast<std::size_t>(threads_);
-    for (std::size_t begin = 0; begin < affected.size(); begin += batch) {
-      const std::size_t end = std::min(affected.size(), begin + batch);
-      tbb::parallel_for(begin, end, [&](std::size_t k) {
-        veils[k] = fusion_internal::CorrectImageVeil(affected[k], m_, cameras_, settings_,
-                                                     one_.images[affected[k]], model_.radiance);
-      });
-      for (std::size_t k = begin; k < end; ++k) {  // image order, whatever the batching
-        corrected_seams_->AddImage(*veils[k].corrected);
-        if (o_.uncorrected_images_yield && !veils[k].veil.applied) {
-          YieldingImage(std::move(*veils[k].corrected));
-        } else {
-          corrected_total_->Merge(*veils[k].corrected);
-          if (settings_.keep_image_accumulators) corrected_parts_.push_back(std::move(*veils[k].corrected));
-        }
-        veils[k].corrected.reset();
-        one_.images[affected[k]].radiance.reset();
-      }
-    }
+    InOrderPipeline(
+        affected.size(), threads_, settings_.pipeline,
+        [&](std::size_t k) {
+          veils[k] = fusion_internal::CorrectImageVeil(affected[k], m_, cameras_, settings_,
+                                                       one_.images[affected[k]], model_.radiance);
+        },
+        [&](std::size_t k) {  // image order, whatever the order they finish in
+          corrected_seams_->AddImage(*veils[k].corrected);
+          if (o_.uncorrected_images_yield && !veils[k].veil.applied) {
+            YieldingImage(std::move(*veils[k].corrected));
+          } else {
+            corrected_total_->Merge(*veils[k].corrected);
+            if (settings_.keep_image_accumulators) corrected_parts_.push_back(std::move(*veils[k].corrected));
+          }
+          veils[k].corrected.reset();
+          one_.images[affected[k]].radiance.reset();
+        });
     int applied = 0;
     for (std::size_t k = 0; k < affected.size(); ++k) {
       ImageReport& r = report_.images[affected[k]];

@@ -15,9 +15,11 @@
 #include "skydome/sky/cie_standard_skies.hpp"
 #include "skydome/sky/dome_grid.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/fits_side_by_side.hpp"
 #include "skydome/sky/model_guards.hpp"
 #include "skydome/sky/model_selection.hpp"
 #include "skydome/sky/perez_fit.hpp"
+#include "skydome/sky/perez_sky_radiance.hpp"
 #include "skydome/sky/scale_fit.hpp"
 
 namespace skydome {
@@ -80,8 +82,8 @@ ChosenSkyModel PerezModel(const PerezFitResult& fit, const std::vector<PerezFitR
   std::vector<PerezFitResult> fits{fit};
   fits.insert(fits.end(), bags.begin(), bags.end());
   if (!bags.empty())
-    return {[bags](const Eigen::Vector3d& d) { return PerezBagRadiance(bags, d); }, std::move(report), fits};
-  return {[fit](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); }, std::move(report), fits};
+    return {PerezBagSkyRadiance(bags), std::move(report), fits};
+  return {PerezSkyRadiance(fit), std::move(report), fits};
 }
 
 ChosenSkyModel ScaledModel(const ScaleFitResult& fit, bool overcast, ModelReport report) {
@@ -235,6 +237,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   selection_options.perez_bags = options.fit_bags;
   selection_options.score_perez_bags = options.select_bags;
   selection_options.perez_bags_from_fit = options.fit_bags_from_fit;
+  selection_options.parallel_fits = options.parallel_fits;
   try {
     // Without Perez, the scale models are scored on the blue sky (ModelSelectionOptions::
     // min_clear_scale_samples) where it is most of the sky: there it stands for the sky, and all
@@ -436,19 +439,29 @@ std::optional<ChosenSkyModel> RefitPerezWarm(const ChosenSkyModel& previous, con
   const std::vector<SkySample> reliable = ReliableOnly(FitBlue(in, options, nullptr, nullptr));
   const Eigen::Vector3d sun = in.sun_dir_enu.normalized();
   try {
-    const PerezFitResult fit = FitPerezWarm(reliable, previous.perez_fits[0], sun, options, true);
-    if (!fit.Usable()) return std::nullopt;
-    std::vector<PerezFitResult> bags;
     const int bag_count = static_cast<int>(previous.perez_fits.size()) - 1;
+    std::vector<std::vector<SkySample>> dealt;
     if (bag_count > 1) {
-      const std::vector<std::vector<SkySample>> dealt = DealEvenlyOverDome(reliable, bag_count);
+      dealt = DealEvenlyOverDome(reliable, bag_count);
       const ModelSelectionOptions selection;
-      for (int b = 0; b < bag_count; ++b) {
-        if (static_cast<int>(dealt[b].size()) < selection.min_perez_samples) return std::nullopt;
-        bags.push_back(FitPerezWarm(dealt[b], previous.perez_fits[b + 1], sun, options, false));
-        if (!bags.back().Usable()) return std::nullopt;
+      // The bags' sizes first: the loop fitted the whole and the bags before a small one, then
+      // gave up (the same nullopt, without the fits).
+      for (const std::vector<SkySample>& bag : dealt) {
+        if (static_cast<int>(bag.size()) < selection.min_perez_samples) return std::nullopt;
       }
     }
+    // Fit k: 0 the whole, b + 1 bag b; side by side (each warm fit has one start, one thread).
+    std::vector<PerezFitResult> fits(1 + dealt.size());
+    const auto fit_one = [&](std::size_t k) {
+      fits[k] = k == 0 ? FitPerezWarm(reliable, previous.perez_fits[0], sun, options, true)
+                       : FitPerezWarm(dealt[k - 1], previous.perez_fits[k], sun, options, false);
+    };
+    ForEachFit(fits.size(), options.parallel_fits, fit_one);
+    for (const PerezFitResult& f : fits) {
+      if (!f.Usable()) return std::nullopt;
+    }
+    const PerezFitResult& fit = fits[0];
+    const std::vector<PerezFitResult> bags(fits.begin() + 1, fits.end());
     ChosenSkyModel chosen = PerezModel(fit, bags, WithoutFitWarnings(previous.report, previous.perez_fits[0]));
     chosen.report.guards.refused = previous.report.guards.refused;
     if (check_grid && !PassesWarmGridCheck(chosen, options)) return std::nullopt;

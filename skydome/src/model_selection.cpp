@@ -10,6 +10,8 @@
 #include "skydome/core/error.hpp"
 #include "skydome/sky/cie_standard_skies.hpp"
 #include "skydome/sky/dome_subsampling.hpp"
+#include "skydome/sky/fits_side_by_side.hpp"
+#include "skydome/sky/perez_sky_radiance.hpp"
 #include "skydome/sky/scale_fit.hpp"
 #include "sample_hash.hpp"
 #include "sky_sample_checks.hpp"
@@ -214,11 +216,11 @@ std::vector<PerezFitResult> FitPerezBags(const std::vector<SkySample>& reliable_
       return {};
     }
   }
-  std::vector<PerezFitResult> fits;
   const PerezFitOptions bag_options = BagFitOptions(o, whole);
-  for (const std::vector<SkySample>& bag : bags) {
-    fits.push_back(FitPerezSky(bag, sun, bag_options));
-    if (!fits.back().Usable()) {
+  std::vector<PerezFitResult> fits(bags.size());
+  ForEachFit(bags.size(), o.parallel_fits, [&](std::size_t b) { fits[b] = FitPerezSky(bags[b], sun, bag_options); });
+  for (const PerezFitResult& fit : fits) {
+    if (!fit.Usable()) {
       why = "; not bagged: a bag's fit is not finite";
       return {};
     }
@@ -261,12 +263,12 @@ void ScoreSplit(const Split& scored, const Split& blue, const SelectionSetup& se
     std::string why;
     const std::vector<PerezFitResult> bags = FitPerezBags(perez_train, setup.sun, o, why);
     if (!bags.empty()) {
-      add_with_veil("perez", perez_k, [&](const Eigen::Vector3d& d) { return PerezBagRadiance(bags, d); });
+      add_with_veil("perez", perez_k, PerezBagSkyRadiance(bags));
       return;
     }
   }
   const PerezFitResult fit = FitPerezSky(perez_train, setup.sun, o.perez);
-  add_with_veil("perez", perez_k, [&](const Eigen::Vector3d& d) { return fit.RadianceEnu(d); });
+  add_with_veil("perez", perez_k, PerezSkyRadiance(fit));
 }
 
 std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, const char* what) {
@@ -281,10 +283,7 @@ std::vector<SkySample> UpperHemisphere(const std::vector<SkySample>& samples, co
 }  // namespace
 
 Eigen::Vector3d PerezBagRadiance(const std::vector<PerezFitResult>& fits, const Eigen::Vector3d& dir_enu) {
-  if (fits.empty()) throw InputError("PerezBagRadiance: no fit");
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const PerezFitResult& f : fits) sum += f.RadianceEnu(dir_enu);
-  return sum / static_cast<double>(fits.size());
+  return PerezBagSkyRadiance(fits)(dir_enu);
 }
 
 void ModelSelectionOptions::Check() const {
@@ -372,13 +371,21 @@ ModelSelectionResult SelectSkyModel(const std::vector<SkySample>& sky_in,
   result.veil_chosen = best.name.ends_with(veil_suffix);
   const std::string family = result.veil_chosen ? best.name.substr(0, best.name.size() - veil_suffix.size()) : best.name;
   if (family == "perez") {
-    result.perez = FitPerezSky(ReliableOnly(blue), setup.sun, options.perez);
-    result.model = SkyModelFromPerez(*result.perez);
-    if (options.perez_bags > 1) {
-      std::string why;
-      result.perez_bags = FitPerezBags(ReliableOnly(blue), setup.sun, options, why, &*result.perez);
-      result.reason += why;
+    const std::vector<SkySample> reliable_blue = ReliableOnly(blue);
+    std::string why;
+    const bool bags = options.perez_bags > 1;
+    if (bags && !options.perez_bags_from_fit && options.parallel_fits) {
+      // The bags do not start from the whole fit: both side by side.
+      ForEachFit(2, true, [&](std::size_t k) {
+        if (k == 0) result.perez = FitPerezSky(reliable_blue, setup.sun, options.perez);
+        else result.perez_bags = FitPerezBags(reliable_blue, setup.sun, options, why);
+      });
+    } else {
+      result.perez = FitPerezSky(reliable_blue, setup.sun, options.perez);
+      if (bags) result.perez_bags = FitPerezBags(reliable_blue, setup.sun, options, why, &*result.perez);
     }
+    result.model = SkyModelFromPerez(*result.perez);
+    result.reason += why;
   } else {
     const int type = family == "uniform" ? 0 : std::stoi(family.substr(4));
     result.scale = FitScale(type, ReliableOnly(scored_set), setup.sun);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "skydome/sky/perez.hpp"
 
@@ -44,11 +45,25 @@ const PerezShapeTerms& PerezShapeCache::At(const double* shape) {
 // derivative is that of the numerator over the denominator minus m times the denominator's
 // log-derivative, which stays finite where G or I is 0. b = -exp(shape[1]) and d = -exp(shape[3])
 // put a factor b and d on their derivatives.
+double PerezShapeCache::Lz(double log_lz) {
+  // Compared by bits: a NaN is its own key too, and -0 and +0 give the same exp anyway.
+  if (!lz_valid_ || std::memcmp(&log_lz_, &log_lz, sizeof log_lz) != 0) {
+    log_lz_ = log_lz;
+    lz_ = std::exp(log_lz);
+    lz_valid_ = true;
+  }
+  return lz_;
+}
+
 double PerezModelAndGradient(const PerezSampleGeometry& g, const PerezShapeTerms& k, double log_lz, double* d_shape,
                              double* d_log_lz) {
+  return PerezModelAndGradientAtLz(g, k, std::exp(log_lz), d_shape, d_log_lz);
+}
+
+double PerezModelAndGradientAtLz(const PerezSampleGeometry& g, const PerezShapeTerms& k, double lz, double* d_shape,
+                                 double* d_log_lz) {
   const double e_theta = std::exp(k.b / g.cos_zenith_guarded), x_gamma = std::exp(k.d * g.gamma_rad);
   const double grad = 1.0 + k.a * e_theta, indic = 1.0 + k.c * x_gamma + k.e * g.cos2_gamma;
-  const double lz = std::exp(log_lz);
   const double m = lz * ((grad * indic) / (k.grad0 * k.indic_sun));
   if (d_log_lz) *d_log_lz = m;
   if (d_shape) {
@@ -73,8 +88,7 @@ bool PerezSampleCost::Evaluate(double const* const* parameters, double* residual
   double* d_log_lz = jacobians ? jacobians[1] : nullptr;
   const double* shape = parameters[0];
   const double m =
-      cache_ ? PerezModelAndGradient(g_, cache_->At(shape), parameters[1][0],
-                                     d_shape, d_log_lz)
+      cache_ ? PerezModelAndGradientAtLz(g_, cache_->At(shape), cache_->Lz(parameters[1][0]), d_shape, d_log_lz)
              : PerezModelAndGradient(g_, shape, parameters[1][0], d_shape, d_log_lz);
   residuals[0] = (m - observed_) * factor_;
   if (d_shape) {

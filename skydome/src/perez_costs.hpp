@@ -37,12 +37,18 @@ class PerezShapeCache {
  public:
   explicit PerezShapeCache(double sun_zenith_rad);
   const PerezShapeTerms& At(const double* shape);
+  /// exp(log_lz) of the last log Lz asked for: a problem's residuals are channel after channel,
+  /// so one exp per channel and evaluation instead of one per residual (the same value: exp of
+  /// the same argument).
+  double Lz(double log_lz);
 
  private:
   double sun_zenith_rad_, cos2_sun_zenith_;
   std::array<double, 5> shape_{};
   bool valid_ = false;
   PerezShapeTerms terms_;
+  double log_lz_ = 0, lz_ = 1;
+  bool lz_valid_ = false;
 };
 
 /// The model Lz f(theta, gamma) / f(0, theta_sun) at shape = (a, log(-b), c, log(-d), e) and
@@ -50,6 +56,9 @@ class PerezShapeCache {
 /// be null).
 double PerezModelAndGradient(const PerezSampleGeometry& g, const PerezShapeTerms& k, double log_lz, double* d_shape,
                              double* d_log_lz);
+/// The same with Lz = exp(log Lz) given.
+double PerezModelAndGradientAtLz(const PerezSampleGeometry& g, const PerezShapeTerms& k, double lz, double* d_shape,
+                                 double* d_log_lz);
 double PerezModelAndGradient(const PerezSampleGeometry& g, const double* shape, double log_lz, double* d_shape,
                              double* d_log_lz);
 

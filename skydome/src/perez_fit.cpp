@@ -1,5 +1,6 @@
 // The Ceres fit of the Perez model: problem set-up, multi-start solve, covariance, report.
 #include "skydome/sky/perez_fit.hpp"
+#include "skydome/sky/perez_sky_radiance.hpp"
 
 #include <ceres/ceres.h>
 #include <tbb/parallel_for.h>
@@ -346,10 +347,19 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
   const std::size_t n_starts = starts.size();
   const std::size_t job_count = groups.size() * n_starts;
   std::vector<Solved> screened(job_count), solved(job_count);
-  tbb::task_arena arena(options.num_threads);
+  // In the caller's arena when it has the threads asked for (a run's, where the bags' fits go
+  // side by side: their starts share the run's threads instead of each fit adding an arena).
+  tbb::task_arena own_arena(options.num_threads);
+  const auto in_arena = [&](const auto& work) {
+    if (tbb::this_task_arena::max_concurrency() == options.num_threads) {
+      work();
+    } else {
+      own_arena.execute(work);
+    }
+  };
   // Stage 1: every start for a few iterations; stage 2: the best `finalists` of each group to the
   // end. Picks are by cost in start order, so they do not depend on the thread count.
-  arena.execute([&] {
+  in_arena([&] {
     tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
       const auto& group = groups[j / n_starts];
       screened[j] = Solve(p, group, StartBlocks(p, starts[j % n_starts], group),
@@ -365,7 +375,7 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
     for (std::size_t s = 0; s < std::min<std::size_t>(options.finalists, n_starts); ++s)
       finalist[order[s]] = true;
   }
-  arena.execute([&] {
+  in_arena([&] {
     tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
       if (!finalist[j]) return;
       solved[j] = Solve(p, groups[j / n_starts], screened[j].blocks, options.max_iterations, options);
@@ -402,19 +412,7 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
 }
 
 Eigen::Vector3d PerezFitResult::RadianceEnu(const Eigen::Vector3d& dir_enu) const {
-  if (!dir_enu.allFinite() || dir_enu.squaredNorm() == 0) {
-    throw InputError("PerezFitResult::RadianceEnu: the direction must be finite and non-zero");
-  }
-  const Eigen::Vector3d d = dir_enu.normalized();
-  if (d.z() < 0) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d& sun = sun_dir_enu;
-  const double gamma = std::atan2(d.cross(sun).norm(), d.dot(sun));
-  const double sun_zenith = std::atan2(std::hypot(sun.x(), sun.y()), sun.z());
-  Eigen::Vector3d out;
-  for (int c = 0; c < 3; ++c) {
-    out[c] = channels[c].lz * PerezRelativeToZenith(channels[c].k, d.z(), gamma, sun_zenith);
-  }
-  return out;
+  return PerezSkyRadiance(*this)(dir_enu);
 }
 
 bool PerezFitResult::Usable() const {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "skydome/core/error.hpp"
+#include "skydome/sky/perez_sky_radiance.hpp"
 #include "sky_sample_checks.hpp"
 
 namespace skydome {
@@ -71,8 +72,7 @@ VeilCorrectionResult CorrectVeil(const std::vector<SkySample>& samples, const Sk
 
 VeilCorrectionResult CorrectVeil(const std::vector<SkySample>& samples, const PerezFitResult& model,
                                  const std::vector<std::uint32_t>& affected_sources) {
-  return CorrectVeil(samples, [&model](const Eigen::Vector3d& d) { return model.RadianceEnu(d); },
-                     affected_sources);
+  return CorrectVeil(samples, PerezSkyRadiance(model), affected_sources);
 }
 
 std::string VeilCorrectionResult::Report() const {

@@ -6,8 +6,11 @@
 #include <tbb/task_arena.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "../../fusion/src/image_stage.hpp"
+#include "../../fusion/src/same_file_bytes.hpp"
 #include "skydome/core/error.hpp"
 #include "skydome/core/image_downsample.hpp"
 #include "skydome/core/image_io.hpp"
@@ -109,6 +112,61 @@ TEST_F(PrepareCamerasTest, SharedRaysAndFlatFieldsAreEachCameraAlone) {
     EXPECT_NE(table.at("a")->flat_field, table.at("d")->flat_field);
     EXPECT_NE(table.at("a")->flat_field, table.at("b")->flat_field);
   }
+}
+
+// Cameras given copies of one flat-field file (a rig's, or a synthetic segment's: its six files
+// hold the same bytes) share one decode: the values each camera's own decode gives, its own
+// file's name kept (the flat-field's messages name it); another file of other bytes, a copy at
+// another size or factor, and with the switch off, each camera decodes its own.
+TEST_F(PrepareCamerasTest, CopiesOfOneFlatFieldFileShareItsDecode) {
+  SegmentManifest m;
+  const std::vector<double> k = {-0.06, 0.01, 0.0, 0.0, 0.0};
+  for (const char* name : {"a", "b", "c", "d", "e"}) m.cameras[name] = Camera(name, 32, k);
+  m.cameras["a"].flat_field = Flat("a.exr", 64, 48, 0.3f);
+  std::filesystem::copy_file(Path("a.exr"), Path("b.exr"));
+  m.cameras["b"].flat_field = Path("b.exr");                 // a's bytes
+  m.cameras["c"].flat_field = Flat("c.exr", 64, 48, 0.7f);   // other bytes, the same size
+  std::filesystem::copy_file(Path("a.exr"), Path("d.exr"));
+  m.cameras["d"].flat_field = Path("d.exr");                 // a's bytes at 1/2
+  m.cameras["e"].flat_field = Path("b.exr");                 // b's file
+  const std::map<std::string, int> factors = {{"d", 2}};
+  for (bool share : {true, false}) {
+    for (int threads : {1, 2, 3}) {
+      SCOPED_TRACE(std::to_string(threads) + (share ? " sharing" : " not sharing"));
+      tbb::task_arena arena(threads);
+      const CameraTable table = arena.execute([&] { return PrepareCameras(m, factors, share); });
+      for (const auto& [name, spec] : m.cameras) ExpectAsAlone(*table.at(name), spec, name == "d" ? 2 : 1);
+      // b's values are a's (a copy, named b.exr); e, naming b's file, shares b's object.
+      EXPECT_NE(table.at("a")->flat_field, table.at("b")->flat_field);
+      EXPECT_EQ(table.at("b")->flat_field, table.at("e")->flat_field);
+      EXPECT_EQ(table.at("b")->flat_field->source, Path("b.exr"));
+    }
+  }
+}
+
+TEST_F(PrepareCamerasTest, SameFileBytesComparesEveryByte) {
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(Path(name), std::ios::binary) << bytes;
+    return Path(name);
+  };
+  std::string big(3 << 20, 'x');  // over the 1 MiB chunks
+  const auto a = write("a.bin", big), b = write("b.bin", big);
+  big.back() = 'y';
+  const auto last = write("last.bin", big);
+  big.back() = 'x';
+  big[(1 << 20) + 5] = 'z';
+  const auto middle = write("middle.bin", big);
+  const auto shorter = write("short.bin", big.substr(0, big.size() - 1));
+  const auto empty1 = write("e1.bin", ""), empty2 = write("e2.bin", "");
+  using fusion_internal::SameFileBytes;
+  EXPECT_TRUE(SameFileBytes(a, b));
+  EXPECT_TRUE(SameFileBytes(a, a));
+  EXPECT_TRUE(SameFileBytes(empty1, empty2));
+  EXPECT_FALSE(SameFileBytes(a, last));
+  EXPECT_FALSE(SameFileBytes(a, middle));
+  EXPECT_FALSE(SameFileBytes(a, shorter));
+  EXPECT_FALSE(SameFileBytes(a, Path("missing.bin")));
+  EXPECT_FALSE(SameFileBytes(Path("missing.bin"), Path("missing.bin")));
 }
 
 TEST_F(PrepareCamerasTest, TheFirstFailingCameraInTheManifestsOrderIsNamed) {

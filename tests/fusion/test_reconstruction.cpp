@@ -276,6 +276,58 @@ TEST_F(KnownSky, ThreeThreadsGiveTheSameDomes) {
   }
 }
 
+// The schedule switches (read ahead, the image pipeline, the fits side by side: ReconstructOptions)
+// change when the work is done, not what it gives: off, on two threads, the first pass's domes.
+TEST_F(KnownSky, TheOldScheduleGivesTheSameDomes) {
+  ReconstructOptions options;
+  options.threads = 2;
+  options.dome_height_px = 128;
+  options.read_ahead = false;
+  options.image_pipeline = false;
+  options.parallel_fits = false;
+  const Reconstruction other = ReconstructSegment(*manifest_, options);
+  ASSERT_TRUE(other.ok());
+  EXPECT_TRUE(other.dome->rgb == result_->dome->rgb);
+  EXPECT_TRUE(other.dome_uncorrected->rgb == result_->dome_uncorrected->rgb);
+  EXPECT_TRUE(other.coverage == result_->coverage);
+  ASSERT_EQ(other.masks.size(), result_->masks.size());
+  for (std::size_t i = 0; i < other.masks.size(); ++i) EXPECT_TRUE(other.masks[i].labels == result_->masks[i].labels);
+  EXPECT_EQ(other.report.seams.corrected.rms_relative, result_->report.seams.corrected.rms_relative);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(other.report.model.channels[c].values, result_->report.model.channels[c].values);
+}
+
+// An image that cannot be decoded, read ahead or not: skipped with the reader's own words, the
+// others processed, the same dome either way.
+TEST_F(KnownSky, AnUnreadableImageReadAheadIsSkippedAsWhenReadInTurn) {
+  const fs::path dir = test::ScratchDir() / "known_sky_unreadable";
+  fs::remove_all(dir);
+  fs::copy(manifest_->parent_path(), dir, fs::copy_options::recursive);
+  const std::string broken = Shots()[1].file;
+  std::ofstream(dir / broken, std::ios::trunc) << "not an image";
+  std::vector<Reconstruction> runs;
+  for (bool ahead : {true, false}) {
+    ReconstructOptions options;
+    options.threads = 2;
+    options.dome_height_px = 128;
+    options.read_ahead = ahead;
+    runs.push_back(ReconstructSegment(dir / "segment.json", options));
+    ASSERT_TRUE(runs.back().ok()) << runs.back().report.failure;
+  }
+  for (const Reconstruction& r : runs) {
+    ASSERT_EQ(r.report.images.size(), Shots().size());
+    const ImageReport& skipped = r.report.images[1];
+    EXPECT_EQ(skipped.file, broken);
+    EXPECT_FALSE(skipped.processed);
+    ASSERT_EQ(skipped.warnings.size(), 1u);
+    EXPECT_TRUE(skipped.warnings[0].starts_with("skipped: cannot be read: ")) << skipped.warnings[0];
+    EXPECT_NE(skipped.warnings[0].find(broken), std::string::npos) << skipped.warnings[0];
+    for (std::size_t i = 0; i < r.report.images.size(); ++i) EXPECT_EQ(r.report.images[i].processed, i != 1);
+  }
+  EXPECT_EQ(runs[0].report.images[1].warnings, runs[1].report.images[1].warnings);
+  EXPECT_TRUE(runs[0].dome->rgb == runs[1].dome->rgb);
+  fs::remove_all(dir);
+}
+
 TEST_F(KnownSky, MasksHaveTheImagesSizeAndTheLabelValues) {
   const Reconstruction& r = *result_;
   ASSERT_EQ(r.masks.size(), Shots().size());

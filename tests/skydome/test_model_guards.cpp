@@ -3,7 +3,9 @@
 // grid's directions are written here again from CONTRACT.md, not taken from DomeGrid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tbb/task_arena.h>
 #include <limits>
 #include <numbers>
 
@@ -84,6 +86,27 @@ TEST(ModelGuards, NonFiniteValuesAreCountedAndAnEmptyModelIsRefused) {
   EXPECT_EQ(check.non_finite_values, 3 * 64);  // row 0 is the zenith, one direction 64 times
   EXPECT_FALSE(check.Physical());
   EXPECT_THROW(CheckModelOnGrid(DomeGrid::FromHeight(32), SkyModelRgb{}), InputError);
+}
+
+// The rows are checked side by side: the lowest value is still the first met in the grid's scan
+// order (row by row, x within a row), whatever the threads. A model at -1 everywhere in rows 3
+// and 9 and -0.5 elsewhere below row 2: the first -1 is pixel (0, 3).
+TEST(ModelGuards, TheFirstLowestValueInScanOrderIsKeptOnAnyThreads) {
+  const int h = 32, w = 64;
+  const SkyModelRgb model = [&](const Eigen::Vector3d& d) {
+    const double lat = std::asin(std::clamp(d.z(), -1.0, 1.0));
+    const int y = static_cast<int>(std::lround((kPi / 2 - lat) * (h - 1) / kPi));
+    return Eigen::Vector3d::Constant(y == 3 || y == 9 ? -1.0 : (y > 2 ? -0.5 : 1.0));
+  };
+  for (int threads : {1, 2, 5}) {
+    const ModelGridCheck check =
+        tbb::task_arena(threads).execute([&] { return CheckModelOnGrid(DomeGrid::FromHeight(h), model); });
+    EXPECT_EQ(check.pixels, 16 * w);
+    EXPECT_EQ(check.negative_pixels, 13 * w) << threads;  // rows 3..15
+    EXPECT_EQ(check.negative_values, 3 * 13 * w);
+    EXPECT_EQ(check.most_negative_value, -1.0);
+    EXPECT_LT((check.most_negative_dir_enu - ContractDirection(0, 3, w, h)).norm(), 1e-12) << threads;
+  }
 }
 
 }  // namespace

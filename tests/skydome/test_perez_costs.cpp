@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "../../skydome/src/perez_costs.hpp"
@@ -156,6 +157,47 @@ TEST(PerezCosts, PenaltyIsOneSidedAndLinear) {
   ASSERT_TRUE(cost.Evaluate(above, &residual, jacobians));
   EXPECT_EQ(residual, 0.0);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(j[i], 0.0) << i;
+}
+
+}  // namespace
+}  // namespace skydome
+
+namespace skydome {
+namespace {
+
+// The cache's Lz is std::exp of the argument to the bit, whatever came before (the fit's
+// residuals are channel after channel: the same log Lz many times, then another).
+TEST(PerezCosts, TheCachedLzIsExpOfItsArgumentToTheBit) {
+  sky_internal::PerezShapeCache cache(0.7);
+  const double values[] = {0.3, 0.3, 0.3, -1.25, -1.25, 0.3, 0.0, -0.0, 1e-300, -745.2, 709.0,
+                           std::nan(""), std::nan(""), 2.5, 2.5 + 1e-15, 2.5};
+  for (double v : values) {
+    const double got = cache.Lz(v), want = std::exp(v);
+    if (std::isnan(want)) {
+      EXPECT_TRUE(std::isnan(got));
+    } else {
+      EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0) << v;
+    }
+  }
+}
+
+// The model at a given Lz is the model at its log, value and gradient, to the bit.
+TEST(PerezCosts, TheModelAtLzIsTheModelAtItsLogToTheBit) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int t = 0; t < 500; ++t) {
+    const double shape[5] = {-1 + 3 * u(rng), std::log(0.15 + 4 * u(rng)), 25 * u(rng), std::log(0.05 + 5 * u(rng)),
+                             u(rng) - 0.5};
+    const sky_internal::PerezSampleGeometry g(u(rng), M_PI * u(rng), 1.5 * u(rng));
+    const sky_internal::PerezShapeTerms k(shape, g.sun_zenith_rad, g.cos2_sun_zenith);
+    const double log_lz = 4 * u(rng) - 2;
+    double d1[5], d2[5], l1, l2;
+    const double m1 = sky_internal::PerezModelAndGradient(g, k, log_lz, d1, &l1);
+    const double m2 = sky_internal::PerezModelAndGradientAtLz(g, k, std::exp(log_lz), d2, &l2);
+    EXPECT_EQ(std::memcmp(&m1, &m2, sizeof m1), 0);
+    EXPECT_EQ(std::memcmp(&l1, &l2, sizeof l1), 0);
+    EXPECT_EQ(std::memcmp(d1, d2, sizeof d1), 0);
+  }
 }
 
 }  // namespace

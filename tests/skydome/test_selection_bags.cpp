@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <tbb/task_arena.h>
 
 #include "selection_test_scores.hpp"
 
@@ -97,6 +98,39 @@ TEST(SelectionBags, APerezSkyWithCloudsAmongItsSamplesChoosesPerezScoredAtTheNoi
   // The switch touches the Perez candidates only.
   EXPECT_EQ(ScoreOf(bagged, "cie:12").bic, ScoreOf(single, "cie:12").bic);
   EXPECT_EQ(ScoreOf(bagged, "uniform").bic, ScoreOf(single, "uniform").bic);
+}
+
+// The bags' fits and the fit on all samples side by side (ModelSelectionOptions::parallel_fits)
+// give the fits one after the other gives, to the bit, on 1 to 3 threads: a fit does not depend
+// on what runs beside it.
+TEST(SelectionBags, FitsSideBySideAreTheFitsOneAfterTheOther) {
+  const Eigen::Vector3d sun = SunAt(43, 116);
+  const auto sky = Observe(PerezSky(sun), 1600, 0.01, 3, 50);
+  ModelSelectionOptions serial = Bagged(false);
+  serial.parallel_fits = false;
+  const ModelSelectionResult one = SelectSkyModel(sky, sky, sun, serial);
+  ASSERT_EQ(one.chosen, "perez") << one.reason;
+  ASSERT_EQ(one.perez_bags.size(), 4u) << one.reason;
+  for (int threads : {1, 2, 3}) {
+    ModelSelectionOptions side = Bagged(false);
+    side.perez.num_threads = threads;
+    ModelSelectionResult other;
+    tbb::task_arena(threads).execute([&] { other = SelectSkyModel(sky, sky, sun, side); });
+    EXPECT_EQ(other.reason, one.reason) << threads;
+    ASSERT_EQ(other.perez_bags.size(), one.perez_bags.size());
+    const auto same = [](const PerezFitResult& a, const PerezFitResult& b) {
+      for (int c = 0; c < 3; ++c) {
+        const PerezChannelFit &x = a.channels[c], &y = b.channels[c];
+        if (x.lz != y.lz || x.k.a != y.k.a || x.k.b != y.k.b || x.k.c != y.k.c || x.k.d != y.k.d || x.k.e != y.k.e ||
+            x.final_cost != y.final_cost || x.iterations != y.iterations || x.start_name != y.start_name ||
+            x.covariance != y.covariance)
+          return false;
+      }
+      return true;
+    };
+    EXPECT_TRUE(same(*other.perez, *one.perez)) << threads;
+    for (std::size_t b = 0; b < one.perez_bags.size(); ++b) EXPECT_TRUE(same(other.perez_bags[b], one.perez_bags[b])) << b;
+  }
 }
 
 TEST(SelectionBags, AnExactCieSkyStillChoosesCie) {

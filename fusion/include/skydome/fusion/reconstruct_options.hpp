@@ -65,6 +65,24 @@ struct ReconstructOptions {
   /// Worker threads for the per-image stage and the fit; 0 (default): all cores. The outputs do
   /// not depend on it.
   int threads = 0;
+  /// Scheduling only: the outputs are the same bytes either way (docs/performance.md, "Session
+  /// 18"). read_ahead: the cameras' flat-fields and the first images (within
+  /// kReadAheadBudgetBytes) are read beside the geometry load, whose tree build and BVH commit
+  /// leave a core idle. Default true (`--no-read-ahead`).
+  bool read_ahead = true;
+  /// image_pipeline: the images (and the veil pass) run `threads` at a time, the next started as
+  /// soon as one is done, their accumulators merged in image order; false: in batches of
+  /// `threads`, each batch waiting for its slowest image, as before. Default true
+  /// (`--image-batches`).
+  bool image_pipeline = true;
+  /// parallel_fits: the bags' Perez fits (and the fit on all samples beside them) run side by
+  /// side, each fit's starts inside the same threads; false: one fit after the other. Default
+  /// true (`--serial-fits`).
+  bool parallel_fits = true;
+  /// Cameras whose flat-field files hold the same bytes share one decode (the cameras naming the
+  /// same file always do): the same values, one EXR decode instead of several. Default true
+  /// (`--no-share-flat-fields`).
+  bool share_flat_fields = true;
   /// Unset (default): the contract's default, fused where the manifest lists geometry, colour
   /// otherwise (ResolvedMaskSource).
   std::optional<MaskSource> masks;

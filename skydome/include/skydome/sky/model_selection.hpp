@@ -70,6 +70,10 @@ struct ModelSelectionOptions {
   /// of the same sky, so its optimum lies by the whole fit's, and the 16 starts' screening was
   /// most of the bags' cost (docs/perez_fit.md, "Bags started from the fit"). Default false.
   bool perez_bags_from_fit = false;
+  /// The bags' fits side by side (and the fit on all the samples beside them when the bags do
+  /// not start from it), each inside the caller's threads (perez.num_threads); false: one after
+  /// the other. The same fits either way: a fit does not depend on the threads. Default true.
+  bool parallel_fits = true;
   /// Score the Perez candidates (perez, perez+veil) as they will be used: the mean of
   /// `perez_bags` fits dealt from the training share (DealEvenlyOverDome, as the chosen sky's
   /// bags are), rather than one fit on it. Without it a bagged dome is chosen by a fit it does not
