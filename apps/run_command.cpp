@@ -337,9 +337,9 @@ void AddRunCommand(CLI::App& app) {
                   "mean (observed) or as fitted (none)");
   cmd->add_option("--fill-blend", args->fill_blend,
                   "Where the observed sky and the filling model are blended at its edge: on both "
-                  "sides (both, the default), in the holes only (outside: every observed pixel its "
-                  "observed mean), or on both sides only where the model agrees with the sky seen "
-                  "round the pixel (adaptive)");
+                  "sides (both), in the holes only (outside: every observed pixel its observed "
+                  "mean), or on both sides only where the model agrees with the sky seen round the "
+                  "pixel (adaptive, the default)");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,

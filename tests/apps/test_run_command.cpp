@@ -527,7 +527,7 @@ TEST(RunCommand, FusedMasksUseTheGeometryByDefault) {
   EXPECT_EQ(r["knobs"]["volume_hull_tolerance_m"].get<double>(), 0.1);
   EXPECT_TRUE(r["knobs"]["city_bloom_clipped_sky"].get<bool>());
   EXPECT_TRUE(r["knobs"]["city_dark_blue_sky"].get<bool>());
-  EXPECT_EQ(r["knobs"]["fill_blend"], "both");
+  EXPECT_EQ(r["knobs"]["fill_blend"], "adaptive");
   EXPECT_EQ(r["knobs"]["overlap_scale"].get<double>(), 0.05);  // balanced weighs the overlaps
   EXPECT_EQ(r["knobs"]["sky_edge_ramp"].get<int>(), 0);
   EXPECT_EQ(r["knobs"]["fit_bags"].get<int>(), 4);  // balanced bags its Perez fits since session 13

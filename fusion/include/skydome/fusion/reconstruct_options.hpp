@@ -376,14 +376,15 @@ struct ReconstructOptions {
   /// holes (HoleFillingOptions::scale_model_to_observed; `--fill-scale observed|none`).
   bool fill_scale_to_observed = false;
   /// Hole filling: where the observed sky and the model are blended at the edge of the observed
-  /// sky (HoleFillingOptions::Blend; `--fill-blend both|outside|adaptive`). kBoth (default, every
-  /// preset) pulls the observed band within blend_width_deg of a hole towards the model, which
-  /// under a cloudy sky is far off where the fit never saw the sky (the sky the fused masks add is
-  /// labelled cloud, never fitted: cloudy 25); kOutside never does, kAdaptive only where the model
-  /// agrees with the sky seen round the pixel. On the development seeds the band also hides bad
-  /// rim observations (glare, veils), so neither is the default (docs/dome_aggregation.md, "Where
-  /// the model is off").
-  FillBlend fill_blend = FillBlend::kBoth;
+  /// sky (HoleFillingOptions::Blend; `--fill-blend both|outside|adaptive`). kBoth pulls the
+  /// observed band within blend_width_deg of a hole towards the model, which under a cloudy sky is
+  /// far off where the fit never saw the sky (the sky the fused masks add is labelled cloud, never
+  /// fitted: cloudy 25, 105, 108); kOutside never does; kAdaptive (default, every preset since
+  /// session 18) only where the model agrees with the sky seen round the pixel. The band also hides
+  /// bad rim observations (glare, veils: worn-sensor 104 and 107 lose 1.5-2.4 points with
+  /// kAdaptive), but with session 18's masks kAdaptive wins on the development seeds (observed
+  /// mean 3.77 -> 3.21 %; docs/dome_aggregation.md, "Where the model is off").
+  FillBlend fill_blend = FillBlend::kAdaptive;
 
   /// The options of a preset (threads and masks at their defaults).
   static ReconstructOptions FromPreset(Preset preset);
