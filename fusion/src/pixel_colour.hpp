@@ -18,6 +18,12 @@ inline std::array<double, 3> Balanced(const LinearImage& image, std::size_t i, c
 
 inline double Brightest(const std::array<double, 3>& c) { return std::max({c[0], c[1], c[2]}); }
 
+/// Blue share B / (R + G + B); 1/3 for black.
+inline double BlueShare(const std::array<double, 3>& c) {
+  const double sum = c[0] + c[1] + c[2];
+  return sum > 0 ? c[2] / sum : 1.0 / 3.0;
+}
+
 /// (R - B) / max: how warm the pixel is, 0 for a grey one, whatever its noise.
 inline double Warmth(const std::array<double, 3>& c) {
   const double hi = Brightest(c);

@@ -83,11 +83,6 @@ std::vector<std::uint8_t> LargeSkyComponents(const SkyMask& fused, std::size_t m
   return out;
 }
 
-double BlueShare(const std::array<double, 3>& c) {
-  const double sum = c[0] + c[1] + c[2];
-  return sum > 0 ? c[2] / sum : 1.0 / 3.0;
-}
-
 LocalSky LocalSkyAround(const SkyMask& fused, const LinearImage& radiance, const std::array<double, 3>& white_balance,
                         int radius_px, std::size_t min_pixels) {
   const int w = fused.width_px, h = fused.height_px;

@@ -38,9 +38,6 @@ struct LocalSky {
   std::vector<float> blue_share;
 };
 
-/// Blue share B / (R + G + B) of a white-balanced colour; 1/3 for black.
-double BlueShare(const std::array<double, 3>& c);
-
 /// LocalSky of `fused` over `radiance`. Exact sums (integral images in double): deterministic.
 /// Throws InputError if the sizes differ or radius_px is outside 0..255.
 LocalSky LocalSkyAround(const SkyMask& fused, const LinearImage& radiance, const std::array<double, 3>& white_balance,

@@ -25,13 +25,12 @@ Eigen::Vector3d PerezSkyRadiance::operator()(const Eigen::Vector3d& dir_enu) con
   const Eigen::Vector3d d = dir_enu.normalized();
   if (d.z() < 0) return Eigen::Vector3d::Zero();
   const double gamma = std::atan2(d.cross(sun_).norm(), d.dot(sun_));
-  // PerezRelative(k, d.z(), gamma) term by term, as perez.hpp writes it, cos gamma once.
+  // PerezRelative(k, d.z(), gamma) with cos gamma computed once for the three channels.
   const double cos_gamma = std::cos(gamma);
   Eigen::Vector3d out;
   for (int c = 0; c < 3; ++c) {
     const PerezCoefficients<double>& k = k_[c];
-    const double indicatrix = 1.0 + k.c * std::exp(k.d * gamma) + k.e * (cos_gamma * cos_gamma);
-    out[c] = lz_[c] * ((PerezGradation(k, d.z()) * indicatrix) / normaliser_[c]);
+    out[c] = lz_[c] * ((PerezGradation(k, d.z()) * PerezIndicatrix(k, gamma, cos_gamma)) / normaliser_[c]);
   }
   return out;
 }

@@ -30,12 +30,18 @@ T PerezGradation(const PerezCoefficients<T>& k, double cos_zenith) {
   return T(1.0) + k.a * exp(k.b / T(cos_guarded));
 }
 
+/// Indicatrix term 1 + c exp(d gamma) + e cos^2 gamma, gamma in radians, with cos gamma given
+/// (shared by the channels of one direction).
+template <typename T>
+T PerezIndicatrix(const PerezCoefficients<T>& k, double gamma_rad, double cos_gamma) {
+  using std::exp;
+  return T(1.0) + k.c * exp(k.d * T(gamma_rad)) + k.e * T(cos_gamma * cos_gamma);
+}
+
 /// Indicatrix term 1 + c exp(d gamma) + e cos^2 gamma, gamma in radians.
 template <typename T>
 T PerezIndicatrix(const PerezCoefficients<T>& k, double gamma_rad) {
-  using std::exp;
-  const double cos_gamma = std::cos(gamma_rad);
-  return T(1.0) + k.c * exp(k.d * T(gamma_rad)) + k.e * T(cos_gamma * cos_gamma);
+  return PerezIndicatrix(k, gamma_rad, std::cos(gamma_rad));
 }
 
 /// f(theta, gamma): the unnormalised relative radiance.
