@@ -70,6 +70,7 @@ struct RunArgs {
   bool no_growth_pale = false;
   bool no_uncorrected_yield = false;
   bool no_clear_without_perez = false;
+  bool perez_a_box = false;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
   bool no_sky_ring = false;
@@ -199,6 +200,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_pale) o.growth_pale = false;
   if (a.no_uncorrected_yield) o.uncorrected_images_yield = false;
   if (a.no_clear_without_perez) o.clear_without_perez = false;
+  if (a.perez_a_box) o.perez_a_box = true;
   if (a.no_growth_pale_band) o.growth_pale_band = false;
   if (a.no_dark_blue_lidar) o.dark_blue_with_lidar = false;
   if (a.no_sky_ring) o.sky_ring = false;
@@ -323,6 +325,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--min-blue-share", args->min_blue_share,
                   "Perez is offered only where blue sky is at least this share of the sky pixels (else the sky is taken as "
                   "overcast); 0..1 (default 0.1)");
+  cmd->add_flag("--perez-a-box", args->perez_a_box,
+                "Keep the Perez fit's a >= -1 as a box, the fit of sessions 1 to 18 (default: the zenith's gradation "
+                "1 + a exp(b) >= 0.139, which allows the a < -1 of published clear skies; docs/perez_fit.md)");
   cmd->add_flag("--no-clear-without-perez", args->no_clear_without_perez,
                 "Where Perez is not offered (too few blue-sky samples or cells), score the scale models on all sky as "
                 "under a deck (default: on the blue sky, with their veil twins, where it is at least half of the sky pixels)");

@@ -146,6 +146,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.overlap_scale = o.overlap_scale;
   r.knobs.uncorrected_images_yield = o.uncorrected_images_yield;
   r.knobs.clear_without_perez = o.clear_without_perez;
+  r.knobs.perez_a_box = o.perez_a_box;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 

@@ -243,6 +243,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"overlap_scale", Number(r.knobs.overlap_scale)},
                  {"uncorrected_images_yield", r.knobs.uncorrected_images_yield},
                  {"clear_without_perez", r.knobs.clear_without_perez},
+                 {"perez_gradation_guard", r.knobs.perez_a_box ? "a-box" : "zenith-floor"},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},
                  {"cast_below_horizon", r.knobs.cast_below_horizon},

@@ -35,6 +35,10 @@ int DistinctCells(const std::vector<SkySample>& samples) {
   return static_cast<int>(seen.size());
 }
 
+PerezGradationGuard GradationGuard(const ReconstructOptions& options) {
+  return options.perez_a_box ? PerezGradationGuard::kABox : PerezGradationGuard::kZenithFloor;
+}
+
 std::vector<PerezStart> StartsFor(const ReconstructOptions& options) {
   if (options.fit_all_starts) return {};  // the fit's defaults: all 16
   std::vector<PerezStart> starts;
@@ -229,6 +233,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
   ModelSelectionOptions selection_options;
   selection_options.perez.starts = StartsFor(options);
   selection_options.perez.num_threads = std::max(1, options.threads);
+  selection_options.perez.gradation_guard = GradationGuard(options);
   selection_options.min_blue_share = 0;  // the caller's gate has decided
   selection_options.try_perez = offer_perez;
   selection_options.cross_validate = options.selection_folds > 1;
@@ -409,6 +414,7 @@ PerezFitResult FitPerezWarm(const std::vector<SkySample>& samples, const PerezFi
   fit.max_iterations = kWarmIterations;
   fit.starts = {{"warm", previous.channels[1].k}};
   fit.num_threads = std::max(1, options.threads);
+  fit.gradation_guard = GradationGuard(options);
   return FitPerezSky(samples, sun, fit);
 }
 

@@ -122,4 +122,23 @@ bool IndicatrixPenaltyCost::Evaluate(double const* const* parameters, double* re
   return true;
 }
 
+GradationPenaltyCost::GradationPenaltyCost(double floor, double weight, PerezShapeCache* cache)
+    : floor_(floor), weight_(weight), cache_(cache) {}
+
+bool GradationPenaltyCost::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
+  const double* shape = parameters[0];
+  const double a = shape[0], b = cache_ ? cache_->At(shape).b : -std::exp(shape[1]);
+  const double e_zenith = std::exp(b);
+  const double grad0 = 1.0 + a * e_zenith;
+  const bool below = grad0 < floor_;
+  residuals[0] = below ? weight_ * (floor_ - grad0) : 0.0;
+  if (jacobians && jacobians[0]) {
+    double* j = jacobians[0];
+    j[0] = below ? -weight_ * e_zenith : 0.0;
+    j[1] = below ? -weight_ * a * e_zenith * b : 0.0;  // d b / d log(-b) = b
+    j[2] = j[3] = j[4] = 0.0;
+  }
+  return true;
+}
+
 }  // namespace skydome::sky_internal

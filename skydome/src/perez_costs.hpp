@@ -88,4 +88,16 @@ class IndicatrixPenaltyCost final : public ceres::SizedCostFunction<1, 5> {
   PerezShapeCache* cache_;
 };
 
+/// weight * max(0, floor - G0), G0 = 1 + a exp(b) the gradation at the zenith (its minimum over
+/// the hemisphere for a < 0, b < 0): keeps the horizon within 1 / floor times the zenith.
+class GradationPenaltyCost final : public ceres::SizedCostFunction<1, 5> {
+ public:
+  GradationPenaltyCost(double floor, double weight, PerezShapeCache* cache = nullptr);
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  double floor_, weight_;
+  PerezShapeCache* cache_;
+};
+
 }  // namespace skydome::sky_internal

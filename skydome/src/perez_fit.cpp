@@ -23,18 +23,32 @@ namespace skydome {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Box bounds of the fitted shape block (a, log(-b), c, log(-d), e). a >= -1 keeps the gradation
-// 1 + a exp(b / cos theta) > 0 (exp(b / cos theta) < 1 for b < 0). |b| >= 0.15, the steepest
+// Box bounds of the fitted shape block (a, log(-b), c, log(-d), e). |b| >= 0.15, the steepest
 // gradation of the CIE standard (group VI), keeps the horizon within 1 / (1 - exp(-0.15)) = 7.18
-// times the zenith: with a -> -1 and b -> 0 the gradation tends to -b / cos theta, which sky seen
-// only near the zenith (a canyon, a cloud gap) cannot tell from a real sky, and whose horizon is
-// thousands of times the zenith (docs/perez_fit.md, "The gradation's bound"). The others only keep
-// the solver out of overflow.
-const double kLower[5] = {-1.0, std::log(kPerezMinGradationSteepness), -100.0, -9.2, -100.0};  // -9.2: |d| >= 1e-4
+// times the zenith where a >= -1: with a -> -1 and b -> 0 the gradation tends to -b / cos theta,
+// which sky seen only near the zenith (a canyon, a cloud gap) cannot tell from a real sky, and whose
+// horizon is thousands of times the zenith (docs/perez_fit.md, "The gradation's bound"). Below
+// a = -1 the zenith gradation's floor (kMinZenithGradation) keeps the same 7.18; the box on a is then
+// as loose as c's and e's, which only keep the solver out of overflow.
+constexpr double kLowerABox = -1.0;
+constexpr double kLowerALoose = -100.0;
+const double kLower[5] = {kLowerABox, std::log(kPerezMinGradationSteepness), -100.0, -9.2, -100.0};  // -9.2: |d| >= 1e-4
 constexpr double kUpper[5] = {100.0, 4.6, 100.0, 4.6, 100.0};  // 4.6: |b|, |d| <= 100
 // The indicatrix must stay above this on the sky's gamma range (penalty, see docs/perez_fit.md).
 constexpr double kMinIndicatrix = 1e-3;
 constexpr int kPenaltyGammaCount = 181;
+// The zenith's gradation 1 + a exp(b), the hemisphere's lowest for a < 0 (exp(b / cos theta) falls
+// with theta), stays above the b bound's own zenith at a = -1: the horizon within 7.18 zeniths.
+const double kMinZenithGradation = 1.0 - std::exp(-kPerezMinGradationSteepness);
+
+// A penalty is soft: at the optimum the zenith gradation sits within about (data gradient) / 1e3
+// of its floor, on either side, not within the boxes' 1e-6.
+constexpr double kZenithFloorReportTolerance = 1e-3;
+
+double LowerBound(int i, const PerezFitOptions& o) {
+  if (i == 0 && o.gradation_guard == PerezGradationGuard::kZenithFloor) return kLowerALoose;
+  return kLower[i];
+}
 
 template <typename T>
 PerezCoefficients<T> CoefficientsFromShape(const T* shape) {
@@ -143,8 +157,13 @@ void BuildProblem(const Prepared& p, const std::vector<int>& channels, const Per
         new sky_internal::IndicatrixPenaltyCost(gamma, kMinIndicatrix, o.positivity_weight, &cache), nullptr,
         b.shape.data());
   }
+  if (o.gradation_guard == PerezGradationGuard::kZenithFloor) {
+    problem.AddResidualBlock(
+        new sky_internal::GradationPenaltyCost(kMinZenithGradation, o.positivity_weight, &cache), nullptr,
+        b.shape.data());
+  }
   for (int i = 0; i < 5; ++i) {
-    problem.SetParameterLowerBound(b.shape.data(), i, kLower[i]);
+    problem.SetParameterLowerBound(b.shape.data(), i, LowerBound(i, o));
     problem.SetParameterUpperBound(b.shape.data(), i, kUpper[i]);
   }
 }
@@ -170,14 +189,15 @@ double StartLogLz(const Prepared& p, const PerezCoefficients<double>& k, int c) 
   return std::log(Median(scales));
 }
 
-Blocks StartBlocks(const Prepared& p, const PerezStart& start, const std::vector<int>& channels) {
+Blocks StartBlocks(const Prepared& p, const PerezStart& start, const std::vector<int>& channels,
+                   const PerezFitOptions& o) {
   Blocks b;
   const auto& k = start.k;
   if (!(k.b < 0) || !(k.d < 0) || !std::isfinite(k.a + k.c + k.e)) {
     throw InputError("FitPerezSky: start '" + start.name + "' must have finite coefficients, b < 0 and d < 0");
   }
   b.shape = {k.a, std::log(-k.b), k.c, std::log(-k.d), k.e};
-  for (int i = 0; i < 5; ++i) b.shape[i] = std::clamp(b.shape[i], kLower[i], kUpper[i]);
+  for (int i = 0; i < 5; ++i) b.shape[i] = std::clamp(b.shape[i], LowerBound(i, o), kUpper[i]);
   const PerezCoefficients<double> clamped = CoefficientsFromShape(b.shape.data());
   for (int c : channels) b.log_lz[c] = StartLogLz(p, clamped, c);
   return b;
@@ -255,12 +275,15 @@ bool Covariance(const Prepared& p, const std::vector<int>& channels, const Perez
 }
 
 // The guards that acted at the solution (see PerezChannelFit).
-void RecordGuards(const Prepared& p, const Blocks& b, PerezChannelFit& f) {
+void RecordGuards(const Prepared& p, const Blocks& b, const PerezFitOptions& o, PerezChannelFit& f) {
   static const char* kNames[5] = {"a", "log(-b)", "c", "log(-d)", "e"};
   for (int i = 0; i < 5; ++i) {
-    if (b.shape[i] <= kLower[i] + 1e-6 || b.shape[i] >= kUpper[i] - 1e-6) f.parameters_at_bound.push_back(kNames[i]);
+    if (b.shape[i] <= LowerBound(i, o) + 1e-6 || b.shape[i] >= kUpper[i] - 1e-6)
+      f.parameters_at_bound.push_back(kNames[i]);
   }
   const PerezCoefficients<double> k = CoefficientsFromShape(b.shape.data());
+  if (o.gradation_guard == PerezGradationGuard::kZenithFloor && 1.0 + k.a * std::exp(k.b) <= kMinZenithGradation + kZenithFloorReportTolerance)
+    f.parameters_at_bound.push_back("1 + a exp(b)");
   for (int j = 0; j < kPenaltyGammaCount; ++j) {
     const double gamma = p.gamma_max_rad * j / (kPenaltyGammaCount - 1);
     if (PerezIndicatrix(k, gamma) < kMinIndicatrix) ++f.positivity_penalty_points;
@@ -362,7 +385,7 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
   in_arena([&] {
     tbb::parallel_for(std::size_t{0}, job_count, [&](std::size_t j) {
       const auto& group = groups[j / n_starts];
-      screened[j] = Solve(p, group, StartBlocks(p, starts[j % n_starts], group),
+      screened[j] = Solve(p, group, StartBlocks(p, starts[j % n_starts], group, options),
                           std::min(options.screen_iterations, options.max_iterations), options);
     });
   });
@@ -402,7 +425,7 @@ PerezFitResult FitPerezSky(const std::vector<SkySample>& samples, const Eigen::V
       f.start_name = starts[best % starts.size()].name;
       f.sample_count = static_cast<int>(p.rows.size());
       f.rms_relative = RmsRelative(p, f, c);
-      RecordGuards(p, w.blocks, f);
+      RecordGuards(p, w.blocks, options, f);
       if (options.compute_covariance)
         f.covariance_ok = Covariance(p, groups[g], options, w.blocks, c, f.covariance);
       if (!f.covariance_ok) f.covariance.setZero();

@@ -14,6 +14,7 @@
 namespace skydome {
 namespace {
 
+using sky_internal::GradationPenaltyCost;
 using sky_internal::IndicatrixPenaltyCost;
 using sky_internal::PerezModelAndGradient;
 using sky_internal::PerezSampleCost;
@@ -155,6 +156,38 @@ TEST(PerezCosts, PenaltyIsOneSidedAndLinear) {
   }
   const double* above[1] = {above_shape};
   ASSERT_TRUE(cost.Evaluate(above, &residual, jacobians));
+  EXPECT_EQ(residual, 0.0);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(j[i], 0.0) << i;
+}
+
+// The zenith gradation 1 + a exp(b): a shape with a = -1.3, b = -0.2 puts it at 1 - 1.3 exp(-0.2)
+// = -0.064, below the floor; there the penalty is weight * (floor - G0) and its gradient minus
+// weight times G0's (d/d log(-b) through b = -exp(log(-b))); a = -1.1, b = -0.5 gives 0.333, above.
+TEST(PerezCosts, GradationPenaltyIsOneSidedAndLinear) {
+  const double floor = 1.0 - std::exp(-0.15), weight = 1e3;
+  const double below_shape[5] = {-1.3, std::log(0.2), 5.0, std::log(2.0), 0.3};
+  const double above_shape[5] = {-1.1, std::log(0.5), 5.0, std::log(2.0), 0.3};
+  const auto zenith_gradation_typed = [](const double* s) { return 1.0 + s[0] * std::exp(-std::exp(s[1])); };
+  EXPECT_NEAR(zenith_gradation_typed(below_shape), 1.0 - 1.3 * std::exp(-0.2), 1e-15);
+  EXPECT_LT(zenith_gradation_typed(below_shape), 0.0) << "below zero, not only below the floor";
+  const GradationPenaltyCost cost(floor, weight);
+  double residual, j[5];
+  double* jacobians[1] = {j};
+  const double* below[1] = {below_shape};
+  ASSERT_TRUE(cost.Evaluate(below, &residual, jacobians));
+  EXPECT_NEAR(residual, weight * (floor - zenith_gradation_typed(below_shape)), 1e-12 * weight);
+  const double h = 1e-7;
+  for (int i = 0; i < 5; ++i) {
+    double p[5], m[5];
+    std::copy(below_shape, below_shape + 5, p);
+    std::copy(below_shape, below_shape + 5, m);
+    p[i] += h;
+    m[i] -= h;
+    EXPECT_NEAR(j[i], -weight * (zenith_gradation_typed(p) - zenith_gradation_typed(m)) / (2 * h), 1e-4) << i;
+  }
+  const double* above[1] = {above_shape};
+  ASSERT_TRUE(cost.Evaluate(above, &residual, jacobians));
+  EXPECT_GT(zenith_gradation_typed(above_shape), floor);
   EXPECT_EQ(residual, 0.0);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(j[i], 0.0) << i;
 }

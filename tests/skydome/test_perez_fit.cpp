@@ -97,6 +97,45 @@ TEST(PerezFit, RecoversKnownSkiesToOneInTenThousand) {
   }
 }
 
+// Preetham, Shirley and Smits 1999 (A Practical Analytic Model for Daylight, appendix A.2): the
+// Perez coefficients of the luminance Y at turbidity T are A = 0.1787 T - 1.4630, B = -0.3554 T +
+// 0.4275, C = -0.0227 T + 5.3251, D = 0.1206 T - 2.5771, E = -0.0670 T + 0.3703. Their clear skies
+// have a < -1 (T = 2: a = -1.1056, b = -0.2833, the zenith's gradation 1 + a exp(b) = 0.167, the
+// horizon 6.0 times it): the zenith floor fits them exactly, the old box a >= -1 cannot.
+Sky PreethamLuminance(double turbidity, double lz) {
+  const double t = turbidity;
+  return {lz, 0.1787 * t - 1.4630, -0.3554 * t + 0.4275, -0.0227 * t + 5.3251, 0.1206 * t - 2.5771,
+          -0.0670 * t + 0.3703};
+}
+
+TEST(PerezFit, RecoversPreethamsClearSkiesWhoseAIsBelowMinusOne) {
+  const std::array<Sky, 3> skies{PreethamLuminance(2.0, 1.0), PreethamLuminance(2.3, 1.2),
+                                 PreethamLuminance(3.0, 1.5)};
+  EXPECT_NEAR(skies[0].a, -1.1056, 1e-12);
+  EXPECT_NEAR(skies[1].a, -1.05199, 1e-12);
+  EXPECT_NEAR(skies[2].a, -0.9269, 1e-12);
+  const auto dirs = HemisphereDirections(1500);
+  for (double sun_zenith : {20.0, 50.0, 75.0}) {
+    const Eigen::Vector3d sun = SunEnu(sun_zenith, 200.0);
+    const std::vector<SkySample> samples = Sample(skies, sun, dirs);
+    const PerezFitResult fit = FitPerezSky(samples, sun);
+    for (int c = 0; c < 3; ++c) {
+      const auto got = Params(fit.channels[c]), want = Params(skies[c]);
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(got[i], want[i], 1e-4 * std::abs(want[i])) << "sun " << sun_zenith << " channel " << c << " i " << i;
+      }
+      EXPECT_TRUE(fit.channels[c].parameters_at_bound.empty()) << fit.Report();
+    }
+    PerezFitOptions a_box;
+    a_box.gradation_guard = PerezGradationGuard::kABox;
+    const PerezFitResult boxed = FitPerezSky(samples, sun, a_box);
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(boxed.channels[c].k.a, -1.0, 1e-6) << "sun " << sun_zenith << " channel " << c;
+      EXPECT_GT(boxed.channels[c].rms_relative, 100 * fit.channels[c].rms_relative + 1e-5);
+    }
+  }
+}
+
 TEST(PerezFit, AFittedSkyIsUsableOneWithANonFiniteOrNonPositiveParameterIsNot) {
   const Sky clear{1.0, -1.0, -0.32, 10.0, -3.0, 0.45};
   const Eigen::Vector3d sun = SunEnu(45.0, 135.0);
@@ -436,23 +475,47 @@ TEST(PerezFitGuards, ACleanFitReportsNoGuardAndHorizonSamplesAreCounted) {
   EXPECT_NE(warnings[0].find("horizon guard"), std::string::npos) << warnings[0];
 }
 
-TEST(PerezFitGuards, ASkyDarkerAtTheZenithThanAnyPerezSkyPutsAAtItsBound) {
-  // Horizon 20x the zenith and a flat indicatrix: the gradation needs 1 + a exp(b) ~ 1/20 at the
-  // zenith, i.e. a -> -1 and b -> 0, both at the boxes that keep the sky physical.
+// A Perez sky with a flat indicatrix whose horizon is 20.5 zeniths: a = -1.35, b = -0.35, the
+// zenith's gradation 1 - 1.35 exp(-0.35) = 0.0487, positive but below the floor. The zenith floor
+// holds it at 1 - exp(-0.15) = 0.139 (the horizon 7.18 zeniths) and says so; the old box holds a at
+// -1 and says that.
+std::vector<SkySample> HorizonTwentyZeniths() {
+  const Sky steep{1.0, -1.35, -0.35, 0.0, -1.0, 0.0};
   const Eigen::Vector3d sun = SunEnu(30, 0);
-  std::vector<SkySample> samples;
-  for (const auto& d : HemisphereDirections(300)) {
-    SkySample s;
-    s.dir_enu = d;
-    s.rgb = Eigen::Vector3f::Constant(static_cast<float>(1.0 + 19.0 * std::pow(1 - d.z(), 0.25)));
-    samples.push_back(s);
+  EXPECT_NEAR(PerezTyped(steep, {1, 0, 0}, sun) / PerezTyped(steep, {0, 0, 1}, sun), 20.5, 0.1);
+  return Sample({steep, steep, steep}, sun, HemisphereDirections(300));
+}
+
+bool Says(const PerezFitResult& fit, const std::string& what) {
+  for (const auto& w : fit.Warnings()) {
+    if (w.find(what) != std::string::npos) return true;
   }
-  const PerezFitResult fit = FitPerezSky(samples, sun);
+  return false;
+}
+
+TEST(PerezFitGuards, ASkyDarkerAtTheZenithThanAnyPerezSkyPutsTheZenithGradationAtItsFloor) {
+  const Eigen::Vector3d sun = SunEnu(30, 0);
+  const PerezFitResult fit = FitPerezSky(HorizonTwentyZeniths(), sun);
+  const double floor = 1.0 - std::exp(-kPerezMinGradationSteepness);
+  for (const auto& ch : fit.channels) {
+    const auto& at = ch.parameters_at_bound;
+    EXPECT_NE(std::find(at.begin(), at.end(), "1 + a exp(b)"), at.end()) << fit.Report();
+    // The penalty is a slope of 1e3 against residuals of order 1: it yields a few thousandths.
+    EXPECT_NEAR(1.0 + ch.k.a * std::exp(ch.k.b), floor, 5e-3) << fit.Report();
+    EXPECT_LT(ch.k.a, -1.0) << "the floor, not the old box, holds it";
+  }
+  EXPECT_TRUE(Says(fit, "1 + a exp(b) at its bound"));
+  for (const auto& d : HemisphereDirections(200)) EXPECT_GE(fit.RadianceEnu(d).minCoeff(), 0.0);
+}
+
+TEST(PerezFitGuards, ASkyDarkerAtTheZenithPutsAAtTheOldBox) {
+  const Eigen::Vector3d sun = SunEnu(30, 0);
+  PerezFitOptions a_box;
+  a_box.gradation_guard = PerezGradationGuard::kABox;
+  const PerezFitResult fit = FitPerezSky(HorizonTwentyZeniths(), sun, a_box);
   const auto& at = fit.channels[0].parameters_at_bound;
   EXPECT_NE(std::find(at.begin(), at.end(), "a"), at.end()) << fit.Report();
-  bool said = false;
-  for (const auto& w : fit.Warnings()) said |= w.find("a at its bound") != std::string::npos;
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(Says(fit, "a at its bound"));
   for (const auto& d : HemisphereDirections(200)) EXPECT_GE(fit.RadianceEnu(d).minCoeff(), 0.0);
 }
 
@@ -460,6 +523,8 @@ TEST(PerezFitGuards, SkySeenOnlyNearTheZenithCannotPutTheHorizonBeyondTheSteepes
   // A canyon's view: sky only within 30 deg of the zenith, of a sky whose gradation is the
   // a -> -1, b -> 0 limit of Perez's, 1 / cos theta (a flat indicatrix). Without the bound on b the
   // fit follows it to |b| = 1e-4, and its horizon is 1 / (1 - exp(-1e-4)) = 10^4 times its zenith.
+  // The old box holds b at -0.15 (a at -1); the zenith floor holds 1 + a exp(b) at 0.139 (b near
+  // -0.16, a just below -1). Either way the horizon is 7.18 zeniths.
   const Eigen::Vector3d sun = SunEnu(35, 200);
   std::vector<SkySample> samples;
   for (const auto& d : HemisphereDirections(4000)) {
@@ -470,23 +535,30 @@ TEST(PerezFitGuards, SkySeenOnlyNearTheZenithCannotPutTheHorizonBeyondTheSteepes
     samples.push_back(s);
   }
   ASSERT_GT(samples.size(), 400u);
-  const PerezFitResult fit = FitPerezSky(samples, sun);
   const double steepest = 1.0 / (1.0 - std::exp(-kPerezMinGradationSteepness));  // 7.18
   EXPECT_NEAR(steepest, 7.1792, 1e-4);
-  for (const auto& ch : fit.channels) {
-    EXPECT_LE(ch.k.b, -kPerezMinGradationSteepness + 1e-9) << fit.Report();
-    EXPECT_NEAR(ch.k.b, -kPerezMinGradationSteepness, 1e-6) << "the data pull b to its bound";
-    EXPECT_NE(std::find(ch.parameters_at_bound.begin(), ch.parameters_at_bound.end(), "log(-b)"),
-              ch.parameters_at_bound.end());
-    EXPECT_LE(1.0 / (1.0 + ch.k.a * std::exp(ch.k.b)), steepest + 1e-6);
-  }
-  // Whatever the indicatrix, the horizon stays within the gradation's 7.18 times the zenith's times
-  // what the indicatrix can add: the model 1 deg above the horizon, anywhere, is finite and bounded.
-  const Eigen::Vector3d zenith = fit.RadianceEnu({0, 0, 1});
-  for (double az = 0; az < 360; az += 15) {
-    const double el = 1 * kPi / 180, a = az * kPi / 180;
-    const Eigen::Vector3d v = fit.RadianceEnu({std::cos(el) * std::sin(a), std::cos(el) * std::cos(a), std::sin(el)});
-    for (int c = 0; c < 3; ++c) EXPECT_LT(v[c] / zenith[c], 50.0) << "azimuth " << az << " channel " << c;
+  for (const PerezGradationGuard guard : {PerezGradationGuard::kZenithFloor, PerezGradationGuard::kABox}) {
+    PerezFitOptions options;
+    options.gradation_guard = guard;
+    const PerezFitResult fit = FitPerezSky(samples, sun, options);
+    const bool box = guard == PerezGradationGuard::kABox;
+    for (const auto& ch : fit.channels) {
+      EXPECT_LE(ch.k.b, -kPerezMinGradationSteepness + 1e-9) << fit.Report();
+      if (box) EXPECT_NEAR(ch.k.b, -kPerezMinGradationSteepness, 1e-6) << "the data pull b to its bound";
+      const char* held = box ? "log(-b)" : "1 + a exp(b)";
+      EXPECT_NE(std::find(ch.parameters_at_bound.begin(), ch.parameters_at_bound.end(), held),
+                ch.parameters_at_bound.end()) << held << "\n" << fit.Report();
+      EXPECT_LE(1.0 / (1.0 + ch.k.a * std::exp(ch.k.b)), steepest * (1 + 1e-3)) << fit.Report();
+    }
+    // Whatever the indicatrix, the horizon stays within the gradation's 7.18 times the zenith's
+    // times what the indicatrix can add: the model 1 deg above the horizon is finite and bounded.
+    const Eigen::Vector3d zenith = fit.RadianceEnu({0, 0, 1});
+    for (double az = 0; az < 360; az += 15) {
+      const double el = 1 * kPi / 180, a = az * kPi / 180;
+      const Eigen::Vector3d v =
+          fit.RadianceEnu({std::cos(el) * std::sin(a), std::cos(el) * std::cos(a), std::sin(el)});
+      for (int c = 0; c < 3; ++c) EXPECT_LT(v[c] / zenith[c], 50.0) << "azimuth " << az << " channel " << c;
+    }
   }
 }
 

@@ -346,6 +346,9 @@ struct ReconstructOptions {
   /// (`--no-clear-without-perez`); docs/model_selection.md, "A clear sky too small for Perez".
   bool clear_without_perez = true;
   double clear_without_perez_min_blue_share = 0.5;
+  /// The Perez fit keeps a >= -1 as a box (true, `--perez-a-box`, sessions 1 to 18) instead of
+  /// the zenith gradation's floor 1 + a exp(b) >= 0.139 (false, every preset; PerezGradationGuard).
+  bool perez_a_box = false;
   /// The veil offset of an affected image is estimated and applied only with at least this many
   /// blue-sky samples in it (the mean of a few pixels is noise). Default 50.
   int min_veil_samples = 50;

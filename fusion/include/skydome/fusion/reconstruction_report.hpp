@@ -255,6 +255,7 @@ struct KnobsReport {
   double overlap_scale = 0;
   bool uncorrected_images_yield = true;
   bool clear_without_perez = true;
+  bool perez_a_box = false;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

@@ -19,6 +19,19 @@ enum class PerezFitLoss { kL2, kHuber, kCauchy };
 /// (docs/perez_fit.md, "The gradation's bound").
 inline constexpr double kPerezMinGradationSteepness = 0.15;
 
+/// How the fit keeps the gradation 1 + a exp(b / cos theta) positive and its horizon bounded.
+/// Both keep the horizon within 7.18 times the zenith (the b bound's figure).
+enum class PerezGradationGuard {
+  /// A penalty on the zenith's gradation, its minimum over the hemisphere: 1 + a exp(b) >= 1 -
+  /// exp(-0.15) = 0.139. It allows a < -1 where b is steeper than -0.15, as published clear skies
+  /// have (Preetham, Shirley and Smits 1999: a = -1.106 at turbidity 2), and is what positivity
+  /// needs, no more (docs/perez_fit.md, "The zenith's gradation, not a >= -1, session 19").
+  kZenithFloor,
+  /// The box a >= -1, sufficient for positivity but stricter than needed: the fits of the clear
+  /// development segments ended on it in nearly every channel. The fit of sessions 1 to 18.
+  kABox,
+};
+
 /// A named starting shape; its Lz start is the closed-form scale of that shape.
 struct PerezStart {
   std::string name;
@@ -53,8 +66,10 @@ struct PerezFitOptions {
   /// Fits (channel x start) run on this many TBB threads, each Ceres solve single-threaded, so the
   /// result does not depend on it. Default 1.
   int num_threads = 1;
-  /// Weight of the positivity penalty on the indicatrix. Default 1e3.
+  /// Weight of the positivity penalties (the indicatrix's and the zenith gradation's). Default 1e3.
   double positivity_weight = 1e3;
+  /// Default kZenithFloor.
+  PerezGradationGuard gradation_guard = PerezGradationGuard::kZenithFloor;
 };
 
 /// The fit of one channel. The covariance is in the order (Lz, a, b, c, d, e).
@@ -72,7 +87,8 @@ struct PerezChannelFit {
   double rms_relative = 0;
   int sample_count = 0;
   /// Guards that acted, so that a clamp is visible in the report (issue 6): the shape parameters
-  /// that ended within 1e-6 of their box ("a", "log(-b)", "c", "log(-d)", "e"), and the points of
+  /// that ended within 1e-6 of their box ("a", "log(-b)", "c", "log(-d)", "e"; "1 + a exp(b)" for
+  /// the zenith gradation at its floor, PerezGradationGuard::kZenithFloor), and the points of
   /// the positivity grid where the indicatrix sits below its floor (the penalty is active).
   std::vector<std::string> parameters_at_bound;
   int positivity_penalty_points = 0;
