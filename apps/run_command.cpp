@@ -71,6 +71,8 @@ struct RunArgs {
   bool no_uncorrected_yield = false;
   bool no_clear_without_perez = false;
   bool perez_a_box = false;
+  bool no_smear_correction = false;
+  std::optional<double> smear_min_z;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
   bool no_sky_ring = false;
@@ -201,6 +203,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_uncorrected_yield) o.uncorrected_images_yield = false;
   if (a.no_clear_without_perez) o.clear_without_perez = false;
   if (a.perez_a_box) o.perez_a_box = true;
+  if (a.no_smear_correction) o.smear_correction = false;
+  if (a.smear_min_z) o.smear_min_significance = *a.smear_min_z;
   if (a.no_growth_pale_band) o.growth_pale_band = false;
   if (a.no_dark_blue_lidar) o.dark_blue_with_lidar = false;
   if (a.no_sky_ring) o.sky_ring = false;
@@ -325,6 +329,12 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--min-blue-share", args->min_blue_share,
                   "Perez is offered only where blue sky is at least this share of the sky pixels (else the sky is taken as "
                   "overcast); 0..1 (default 0.1)");
+  cmd->add_flag("--no-smear-correction", args->no_smear_correction,
+                "Leave each image's vertical smear in (default: measured on its sky and taken out where it stands 4 "
+                "standard errors above 0; docs/images.md)");
+  cmd->add_option("--smear-min-z", args->smear_min_z,
+                  "The vertical smear is taken out where it stands at least this many standard errors above 0 (1..100, "
+                  "default 3.5)");
   cmd->add_flag("--perez-a-box", args->perez_a_box,
                 "Keep the Perez fit's a >= -1 as a box, the fit of sessions 1 to 18 (default: the zenith's gradation "
                 "1 + a exp(b) >= 0.139, which allows the a < -1 of published clear skies; docs/perez_fit.md)");

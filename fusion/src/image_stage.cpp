@@ -15,6 +15,7 @@
 #include "skydome/core/image_io.hpp"
 #include "skydome/core/segment_images.hpp"
 #include "skydome/core/solar_position.hpp"
+#include "skydome/core/vertical_smear.hpp"
 #include "skydome/fusion/image_sky_samples.hpp"
 #include "skydome/fusion/sky_edge_weights.hpp"
 #include "skydome/segmentation/horizon.hpp"
@@ -331,6 +332,26 @@ std::vector<ImageReadAhead> ReadImagesAhead(const SegmentManifest& manifest, con
   return ahead;
 }
 
+// The vertical smear measured on the image's measured sky (blue sky and cloud) and, where
+// significant, taken out of its radiance before any sample is taken (docs/images.md).
+void TakeOutSmear(LinearImage& radiance, const FlatField* flat, std::span<const std::uint8_t> labels,
+                  double min_significance, SmearReport& report) {
+  std::vector<std::uint8_t> sky(labels.size());
+  for (std::size_t p = 0; p < labels.size(); ++p) {
+    sky[p] = labels[p] == static_cast<std::uint8_t>(MaskLabel::kBlueSky) ||
+             labels[p] == static_cast<std::uint8_t>(MaskLabel::kCloud);
+  }
+  VerticalSmearOptions options;
+  options.min_significance = min_significance;
+  const VerticalSmearEstimate smear = EstimateVerticalSmear(radiance, flat, sky, options);
+  report.estimated = smear.column_pairs > 0;
+  report.per_column_sum = smear.per_column_sum;
+  report.standard_error = smear.standard_error;
+  report.column_pairs = smear.column_pairs;
+  report.applied = smear.significant;
+  if (report.applied) report.clamped_values = RemoveVerticalSmear(radiance, flat, smear.per_column_sum);
+}
+
 ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
                          const CameraTable& cameras, const ImageStageSettings& settings,
                          const ImageMask* earlier, ImageReadAhead* ahead) {
@@ -374,6 +395,7 @@ ImageResult ProcessImage(std::size_t index, const SegmentManifest& manifest,
   if (mask.used == settings.mask.source) {
     for (std::string& w : mask.warnings) r.warnings.push_back(std::move(w));
   }
+  if (settings.smear_correction) TakeOutSmear(world.radiance, cam.flat_field.get(), mask.mask.labels, settings.smear_min_significance, r.smear);
   r.geometry_rays = static_cast<long long>(mask.geometry_rays);
   r.geometry_cast_s = mask.geometry_cast_seconds;
   r.geometry_rays_skipped_below_horizon = static_cast<long long>(mask.rays_skipped_below_horizon);
@@ -449,6 +471,9 @@ VeilResult CorrectImageVeil(std::size_t index, const SegmentManifest& manifest,
   if (!phase_one.radiance) {
     try {
       read_again = ReadRadiance(image, manifest.cameras.at(image.camera), cam);
+      if (phase_one.report.smear.applied) {  // as the first pass took it out
+        RemoveVerticalSmear(*read_again, cam.flat_field.get(), phase_one.report.smear.per_column_sum);
+      }
     } catch (const InputError& e) {
       throw ProcessingError(image.file + ": read in the first pass, not in the veil pass (was it "
                             "changed during the run?): " + e.what());

@@ -72,6 +72,10 @@ struct ImageStageSettings {
   /// The images (and the veil pass) in a pipeline rather than batches (ReconstructOptions::
   /// image_pipeline).
   bool pipeline = true;
+  /// Measure each image's vertical smear on its sky and take it out where significant
+  /// (ReconstructOptions::smear_correction).
+  bool smear_correction = true;
+  double smear_min_significance = 3.5;
 };
 
 /// What keeping every image's processed radiance may cost (13 bytes per pixel: R, G, B in float

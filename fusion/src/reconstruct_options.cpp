@@ -201,6 +201,9 @@ void ReconstructOptions::Check() const {
   if (!std::isfinite(min_blue_share) || min_blue_share < 0 || min_blue_share > 1) {
     throw InputError("--min-blue-share " + std::to_string(min_blue_share) + " is outside 0..1");
   }
+  if (!std::isfinite(smear_min_significance) || smear_min_significance < 1 || smear_min_significance > 100) {
+    throw InputError("--smear-min-z " + std::to_string(smear_min_significance) + " is outside 1..100");
+  }
   if (!std::isfinite(clear_without_perez_min_blue_share) || clear_without_perez_min_blue_share < 0 ||
       clear_without_perez_min_blue_share > 1) {
     throw InputError("clear_without_perez_min_blue_share must be in [0, 1]");

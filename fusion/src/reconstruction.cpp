@@ -147,6 +147,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.uncorrected_images_yield = o.uncorrected_images_yield;
   r.knobs.clear_without_perez = o.clear_without_perez;
   r.knobs.perez_a_box = o.perez_a_box;
+  r.knobs.smear_correction = o.smear_correction;
+  r.knobs.smear_min_significance = o.smear_min_significance;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }
 
@@ -271,6 +273,8 @@ class Pipeline {
     settings_.mask.source = ResolvedMaskSource(o_, !m_.geometry.empty());
     settings_.stride_px = o_.pixel_stride_px;
     settings_.pipeline = o_.image_pipeline;
+    settings_.smear_correction = o_.smear_correction;
+    settings_.smear_min_significance = o_.smear_min_significance;
     settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
     settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
     settings_.min_veil_samples = o_.min_veil_samples;

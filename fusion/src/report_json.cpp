@@ -148,6 +148,13 @@ json ImageJson(const ImageReport& r) {
             {"note", r.veil.note},
             {"clamped_values", r.veil.clamped_values},
             {"negative_channels", r.veil.negative_channels}}},
+          {"smear",
+           {{"estimated", r.smear.estimated},
+            {"applied", r.smear.applied},
+            {"per_column_sum", Number(r.smear.per_column_sum)},
+            {"standard_error", Number(r.smear.standard_error)},
+            {"column_pairs", r.smear.column_pairs},
+            {"clamped_values", r.smear.clamped_values}}},
           {"warnings", r.warnings}};
 }
 
@@ -244,6 +251,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"uncorrected_images_yield", r.knobs.uncorrected_images_yield},
                  {"clear_without_perez", r.knobs.clear_without_perez},
                  {"perez_gradation_guard", r.knobs.perez_a_box ? "a-box" : "zenith-floor"},
+                 {"smear_correction", r.knobs.smear_correction},
+                 {"smear_min_z", Number(r.knobs.smear_min_significance)},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},
                  {"cast_below_horizon", r.knobs.cast_below_horizon},

@@ -349,6 +349,11 @@ struct ReconstructOptions {
   /// The Perez fit keeps a >= -1 as a box (true, `--perez-a-box`, sessions 1 to 18) instead of
   /// the zenith gradation's floor 1 + a exp(b) >= 0.139 (false, every preset; PerezGradationGuard).
   bool perez_a_box = false;
+  /// Each image's vertical smear measured on its sky and taken out where significant (true in
+  /// every preset; `--no-smear-correction`; docs/images.md, "Vertical smear").
+  bool smear_correction = true;
+  /// ... where it stands at least this many standard errors above 0 (`--smear-min-z`, 1..100).
+  double smear_min_significance = 3.5;
   /// The veil offset of an affected image is estimated and applied only with at least this many
   /// blue-sky samples in it (the mean of a few pixels is noise). Default 50.
   int min_veil_samples = 50;

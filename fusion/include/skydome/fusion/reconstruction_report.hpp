@@ -125,6 +125,16 @@ struct VeilReport {
   int negative_channels = 0;
 };
 
+/// The vertical smear measured in an image and taken out (VerticalSmearEstimate, docs/images.md).
+struct SmearReport {
+  bool estimated = false;  ///< false: --no-smear-correction, or no sky to measure it on
+  bool applied = false;    ///< significant, so taken out before the masks' radiance is used
+  double per_column_sum = 0;
+  double standard_error = 0;
+  int column_pairs = 0;
+  long long clamped_values = 0;  ///< corrected values that fell below zero and were read as zero
+};
+
 struct ImageReport {
   std::string file;    ///< as the manifest writes it
   std::string camera;
@@ -148,6 +158,7 @@ struct ImageReport {
   long long below_horizon_pixels = 0;
   long long samples = 0;  ///< sky samples taken (every pixel_stride-th sky pixel)
   VeilReport veil;
+  SmearReport smear;
   long long geometry_rays = 0;     ///< fused masks: rays cast for the geometry labels
   double geometry_cast_s = 0;       ///< and their casting time
   /// Fused masks: rays not cast, per saving (docs/performance.md), and whether the image was
@@ -256,6 +267,8 @@ struct KnobsReport {
   bool uncorrected_images_yield = true;
   bool clear_without_perez = true;
   bool perez_a_box = false;
+  bool smear_correction = true;
+  double smear_min_significance = 3.5;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and
