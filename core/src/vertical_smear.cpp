@@ -15,6 +15,11 @@ namespace {
 
 float FlatAt(const FlatField* flat, std::size_t pixel, int c) { return flat ? flat->rgb[pixel * 3 + c] : 1.0f; }
 
+// The pixel's charge up to the image's constant: radiance times flat-field.
+double Charge(const LinearImage& radiance, const FlatField* flat, std::size_t pixel, int c) {
+  return double(radiance.rgb[pixel * 3 + c]) * FlatAt(flat, pixel, c);
+}
+
 void CheckSizes(const LinearImage& radiance, const FlatField* flat) {
   if (flat && (flat->width_px != radiance.width_px || flat->height_px != radiance.height_px)) {
     throw InputError("vertical smear: the flat-field is " + std::to_string(flat->width_px) + " x " +
@@ -57,7 +62,7 @@ std::vector<bool> ExcludedColumns(const LinearImage& radiance, const VerticalSme
 // One column pair in one channel: the mean step of its common sky rows, the step of the column
 // sums (both in units of the channel's mean sky charge), and the number of rows.
 struct Step {
-  double sky_step = 0, sum_step = 0, rows = 0;
+  double sky_step = 0, sum_step = 0, rows = 0, sky_rows = 0;
   int column = 0, channel = 0;
 };
 
@@ -163,27 +168,30 @@ VerticalSmearEstimate EstimateVerticalSmear(const LinearImage& radiance, const F
   const std::vector<std::uint8_t> inner = InnerSky(sky, radiance.width_px, radiance.height_px, options.sky_margin_px);
   const std::array<double, 3> scale = MeanSkyCharge(radiance, flat, inner);
   if (!(std::min({scale[0], scale[1], scale[2]}) > 0)) return out;
-  const auto sums = ColumnCharge(radiance, flat);
   const std::vector<bool> excluded = ExcludedColumns(radiance, options);
   std::vector<Step> steps;
   for (int x = 1; x < radiance.width_px; ++x) {
     if (excluded[x] || excluded[x - 1]) continue;
-    std::array<double, 3> step{0, 0, 0};
-    int rows = 0;
+    // The sky step over the rows inner sky in both columns; the sums' step over the rows that are
+    // not sky in both. The rows sky in both carry the sky's own structure across columns (and
+    // their noise), which the sky step shares; the rest, a building's corner, steps the sum alone.
+    std::array<double, 3> step{0, 0, 0}, solid_step{0, 0, 0};
+    int rows = 0, sky_rows = 0;
     for (int y = 0; y < radiance.height_px; ++y) {
       const std::size_t p = radiance.PixelIndex(x, y), q = radiance.PixelIndex(x - 1, y);
-      if (!inner[p] || !inner[q]) continue;
-      for (int c = 0; c < 3; ++c) {
-        step[c] += double(radiance.rgb[p * 3 + c]) * FlatAt(flat, p, c) - double(radiance.rgb[q * 3 + c]) * FlatAt(flat, q, c);
+      const bool both_sky = sky[p] && sky[q];
+      const bool both_inner = inner[p] && inner[q];
+      if (!both_sky && !both_inner) {
+        for (int c = 0; c < 3; ++c) solid_step[c] += Charge(radiance, flat, p, c) - Charge(radiance, flat, q, c);
       }
+      sky_rows += both_sky;
+      if (!both_inner) continue;
+      for (int c = 0; c < 3; ++c) step[c] += Charge(radiance, flat, p, c) - Charge(radiance, flat, q, c);
       ++rows;
     }
     if (rows < options.min_common_rows) continue;
     for (int c = 0; c < 3; ++c) {
-      // The sums' step without the common rows, whose noise is the sky step's own: with them, a
-      // noisy sky pair and its sums' step rise together, a slope of about 1 / H from noise alone.
-      const double other_rows_step = sums[c][x] - sums[c][x - 1] - step[c];
-      steps.push_back({step[c] / rows / scale[c], other_rows_step / scale[c], double(rows), x, c});
+      steps.push_back({step[c] / rows / scale[c], solid_step[c] / scale[c], double(rows), double(sky_rows), x, c});
     }
   }
   steps = HighPassed(steps, options.trend_half_width_px);
@@ -191,11 +199,12 @@ VerticalSmearEstimate EstimateVerticalSmear(const LinearImage& radiance, const F
   const Fit first = FitThroughZero(steps);
   const std::vector<Step> kept = WithoutOutliers(steps, first.slope);
   const Fit fit = FitThroughZero(kept);
-  // The sky step is s' times the whole sums' step, the other rows' plus n sky steps, so the slope
-  // k on the other rows' is s' / (1 - s' n): s' = k / (1 + k n), n the pairs' mean row count.
+  // The sky step is s' times the whole sums' step: the solid rows' plus n_sky times the sky step
+  // (the smear's step on each sky row), so the slope k on the solid rows' step is s' / (1 - s'
+  // n_sky): s' = k / (1 + k n_sky), n_sky the pairs' mean count of rows sky in both.
   double rows = 0, weight = 0;
   for (const Step& st : kept) {
-    rows += st.rows * st.rows;
+    rows += st.rows * st.sky_rows;
     weight += st.rows;
   }
   const double n = weight > 0 ? rows / weight : 0;

@@ -145,6 +145,28 @@ TEST(VerticalSmear, ClippedColumnsAreLeftOut) {
   EXPECT_NEAR(e.per_column_sum, exact, 0.01 * exact);
 }
 
+// A noise-free sky curved across the columns over a flat dark ground (the horizon level): the
+// rows that are sky in both columns share the sky's curvature with the sky step, so they are left
+// out of the sums' step; there is nothing else to step the sums, hence no estimate.
+TEST(VerticalSmear, ANoiseFreeCurvedSkyOverFlatGroundIsNotSmear) {
+  Scene s;
+  s.truth = LinearImage(kWidth, kHeight);
+  s.flat = {kWidth, kHeight, std::vector<float>(std::size_t(kWidth) * kHeight * 3, 1.0f), "none"};
+  s.sky.assign(std::size_t(kWidth) * kHeight, 0);
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const double u = (x - kWidth / 2.0) / kWidth;
+      const bool is_sky = y < kHeight / 2;
+      const std::size_t p = s.truth.PixelIndex(x, y);
+      for (int c = 0; c < 3; ++c) s.truth.rgb[p * 3 + c] = float(is_sky ? 1.0 + 2.0 * u * u + 0.5 * u * u * u : 0.01);
+      s.sky[p] = is_sky;
+    }
+  }
+  const VerticalSmearEstimate e = EstimateVerticalSmear(s.truth, &s.flat, s.sky);
+  EXPECT_FALSE(e.significant) << e.per_column_sum << " +- " << e.standard_error;
+  EXPECT_EQ(e.per_column_sum, 0.0);
+}
+
 TEST(VerticalSmear, BadInputIsRefusedWithItsSizes) {
   const Scene scene = StreetScene(1);
   LinearImage image = scene.truth;
