@@ -127,6 +127,30 @@ TEST(PerezCosts, TheShapeCacheGivesTheSameBits) {
   }
 }
 
+// A penalty's gradient below its floor against central differences of minus weight times the
+// guarded quantity; and above the floor, residual and gradient 0.
+template <typename Quantity>
+void ExpectPenaltyGradient(const double* j, const double* shape, double weight, const Quantity& quantity) {
+  const double h = 1e-7;
+  for (int i = 0; i < 5; ++i) {
+    double p[5], m[5];
+    std::copy(shape, shape + 5, p);
+    std::copy(shape, shape + 5, m);
+    p[i] += h;
+    m[i] -= h;
+    EXPECT_NEAR(j[i], -weight * (quantity(p) - quantity(m)) / (2 * h), 1e-4) << i;
+  }
+}
+
+void ExpectZeroAbove(const ceres::CostFunction& cost, const double* shape) {
+  double residual, j[5];
+  double* jacobians[1] = {j};
+  const double* parameters[1] = {shape};
+  ASSERT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
+  EXPECT_EQ(residual, 0.0);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(j[i], 0.0) << i;
+}
+
 // The indicatrix 1 + c exp(d gamma) + e cos^2 gamma: a shape whose c < 0 takes it below the floor
 // near the sun; there the penalty is weight * (floor - indicatrix), its gradient minus weight times
 // the indicatrix's; above the floor both are 0.
@@ -145,19 +169,8 @@ TEST(PerezCosts, PenaltyIsOneSidedAndLinear) {
   ASSERT_TRUE(cost.Evaluate(below, &residual, jacobians));
   ASSERT_LT(indicatrix(below_shape), floor);
   EXPECT_NEAR(residual, weight * (floor - indicatrix(below_shape)), 1e-12 * weight);
-  const double h = 1e-7;
-  for (int i = 0; i < 5; ++i) {
-    double p[5], m[5];
-    std::copy(below_shape, below_shape + 5, p);
-    std::copy(below_shape, below_shape + 5, m);
-    p[i] += h;
-    m[i] -= h;
-    EXPECT_NEAR(j[i], -weight * (indicatrix(p) - indicatrix(m)) / (2 * h), 1e-4) << i;
-  }
-  const double* above[1] = {above_shape};
-  ASSERT_TRUE(cost.Evaluate(above, &residual, jacobians));
-  EXPECT_EQ(residual, 0.0);
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(j[i], 0.0) << i;
+  ExpectPenaltyGradient(j, below_shape, weight, indicatrix);
+  ExpectZeroAbove(cost, above_shape);
 }
 
 // The zenith gradation 1 + a exp(b): a shape with a = -1.3, b = -0.2 puts it at 1 - 1.3 exp(-0.2)
@@ -176,20 +189,9 @@ TEST(PerezCosts, GradationPenaltyIsOneSidedAndLinear) {
   const double* below[1] = {below_shape};
   ASSERT_TRUE(cost.Evaluate(below, &residual, jacobians));
   EXPECT_NEAR(residual, weight * (floor - zenith_gradation_typed(below_shape)), 1e-12 * weight);
-  const double h = 1e-7;
-  for (int i = 0; i < 5; ++i) {
-    double p[5], m[5];
-    std::copy(below_shape, below_shape + 5, p);
-    std::copy(below_shape, below_shape + 5, m);
-    p[i] += h;
-    m[i] -= h;
-    EXPECT_NEAR(j[i], -weight * (zenith_gradation_typed(p) - zenith_gradation_typed(m)) / (2 * h), 1e-4) << i;
-  }
-  const double* above[1] = {above_shape};
-  ASSERT_TRUE(cost.Evaluate(above, &residual, jacobians));
+  ExpectPenaltyGradient(j, below_shape, weight, zenith_gradation_typed);
   EXPECT_GT(zenith_gradation_typed(above_shape), floor);
-  EXPECT_EQ(residual, 0.0);
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(j[i], 0.0) << i;
+  ExpectZeroAbove(cost, above_shape);
 }
 
 }  // namespace
