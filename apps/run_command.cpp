@@ -72,6 +72,7 @@ struct RunArgs {
   bool no_clear_without_perez = false;
   bool perez_a_box = false;
   bool no_smear_correction = false;
+  bool no_perez_samples_cap = false;
   std::optional<double> smear_min_z;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
@@ -204,6 +205,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_clear_without_perez) o.clear_without_perez = false;
   if (a.perez_a_box) o.perez_a_box = true;
   if (a.no_smear_correction) o.smear_correction = false;
+  if (a.no_perez_samples_cap) o.perez_samples_within_cells_cap = false;
   if (a.smear_min_z) o.smear_min_significance = *a.smear_min_z;
   if (a.no_growth_pale_band) o.growth_pale_band = false;
   if (a.no_dark_blue_lidar) o.dark_blue_with_lidar = false;
@@ -329,6 +331,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--min-blue-share", args->min_blue_share,
                   "Perez is offered only where blue sky is at least this share of the sky pixels (else the sky is taken as "
                   "overcast); 0..1 (default 0.1)");
+  cmd->add_flag("--no-perez-samples-cap", args->no_perez_samples_cap,
+                "Perez needs 60 reliable blue-sky fit samples whatever --fit-per-cell (default: at most what 12 cells hold "
+                "at --fit-per-cell each, 48 for fast)");
   cmd->add_flag("--no-smear-correction", args->no_smear_correction,
                 "Leave each image's vertical smear in (default: measured on its sky and taken out where it stands 4 "
                 "standard errors above 0; docs/images.md)");

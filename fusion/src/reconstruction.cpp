@@ -148,6 +148,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.clear_without_perez = o.clear_without_perez;
   r.knobs.perez_a_box = o.perez_a_box;
   r.knobs.smear_correction = o.smear_correction;
+  r.knobs.perez_samples_within_cells_cap = o.perez_samples_within_cells_cap;
   r.knobs.smear_min_significance = o.smear_min_significance;
   for (const std::string& w : m.warnings) r.warnings.push_back("manifest: " + w);
 }

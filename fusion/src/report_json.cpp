@@ -252,6 +252,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"clear_without_perez", r.knobs.clear_without_perez},
                  {"perez_gradation_guard", r.knobs.perez_a_box ? "a-box" : "zenith-floor"},
                  {"smear_correction", r.knobs.smear_correction},
+                 {"perez_samples_within_cells_cap", r.knobs.perez_samples_within_cells_cap},
                  {"smear_min_z", Number(r.knobs.smear_min_significance)},
                  {"rays_per_pixel", r.knobs.rays_per_pixel},
                  {"coarse_step", r.knobs.coarse_step_px},

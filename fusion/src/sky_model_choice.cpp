@@ -23,6 +23,14 @@
 #include "skydome/sky/scale_fit.hpp"
 
 namespace skydome {
+
+int PerezMinFitSamples(const ReconstructOptions& options) {
+  // The cells' cap bounds what min_fit_cells cells can hold: at 4 samples per cell (fast) 12 cells
+  // give 48, so a bar of 60 would ask fast for 15 cells where balanced needs 12.
+  if (!options.perez_samples_within_cells_cap) return options.min_fit_samples;
+  return std::min(options.min_fit_samples, options.min_fit_cells * options.fit_max_per_cell);
+}
+
 namespace {
 
 int DistinctCells(const std::vector<SkySample>& samples) {
@@ -184,6 +192,7 @@ std::vector<SkySample> PooledBlue(std::vector<SkySample> blue, const Reconstruct
 
 // ReliableOnly(in.blue_fit_samples) too thin to carry the dome and the pool able to: the pool
 // (ThinReliableBlueStandsIn says when); empty otherwise.
+
 std::optional<std::vector<SkySample>> ThinBluePool(const ModelChoiceInputs& in, const ReconstructOptions& options) {
   if (!options.stand_in_thin_reliable_blue) return std::nullopt;
   const std::vector<SkySample>& blue = in.blue_fit_samples;
@@ -194,7 +203,7 @@ std::optional<std::vector<SkySample>> ThinBluePool(const ModelChoiceInputs& in, 
   // Perez would not be offered on the pool either; under broken cloud the clouds are the sky.
   if (BlueShare(in) < std::max(options.min_blue_share, options.thin_blue_min_blue_share)) return std::nullopt;
   std::vector<SkySample> pool = PooledBlue(blue, options);
-  if (static_cast<int>(pool.size()) < options.min_fit_samples || DistinctCells(pool) < options.min_fit_cells)
+  if (static_cast<int>(pool.size()) < PerezMinFitSamples(options) || DistinctCells(pool) < options.min_fit_cells)
     return std::nullopt;
   return pool;
 }
@@ -290,6 +299,7 @@ std::string DirectionText(const Eigen::Vector3d& d) {
 
 }  // namespace
 
+
 bool ThinReliableBlueStandsIn(const ModelChoiceInputs& in, const ReconstructOptions& options) {
   return ThinBluePool(in, options).has_value();
 }
@@ -332,12 +342,12 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   report.fit_samples = static_cast<int>(reliable_blue.size());
   report.fit_cells = DistinctCells(reliable_blue);
 
-  const bool enough = report.fit_samples >= options.min_fit_samples &&
-                      report.fit_cells >= options.min_fit_cells &&
+  const int min_samples = PerezMinFitSamples(options);
+  const bool enough = report.fit_samples >= min_samples && report.fit_cells >= options.min_fit_cells &&
                       report.blue_share >= options.min_blue_share;
   if (!enough) {
     why << "Perez not offered: " << report.fit_samples << " blue-sky fit samples (need "
-        << options.min_fit_samples << "), in " << report.fit_cells << " dome cells (need "
+        << min_samples << "), in " << report.fit_cells << " dome cells (need "
         << options.min_fit_cells << "), blue sky " << 100.0 * report.blue_share
         << " % of the sky pixels (need " << 100.0 * options.min_blue_share << " %); ";
   }

@@ -91,6 +91,33 @@ TEST(ChooseSkyModel, ClearSkyGivesPerezThatReproducesIt) {
   EXPECT_EQ(model.radiance(Eigen::Vector3d(0, 1, -0.2)), Eigen::Vector3d::Zero());
 }
 
+// 48 reliable blue-sky samples over more than 12 cells: what fast's 4 samples per cell keep where
+// balanced's 16 keep about 4 times as many. Perez is offered at 4 per cell (12 cells hold 48) and
+// not with the fixed bar of 60; at 16 per cell the bar stays 60.
+TEST(ChooseSkyModel, FastsFourSamplesPerCellOfferPerezWhereTwelveCellsAreCovered) {
+  const Eigen::Vector3d sun = EnuFromZenithAzimuth(40 * kPi / 180, 120 * kPi / 180);
+  const auto radiance = [&](const Eigen::Vector3d& d) -> Eigen::Vector3d {
+    const double cz = std::max(d.normalized().z(), 0.01), gamma = std::acos(std::clamp(d.normalized().dot(sun), -1.0, 1.0));
+    return Eigen::Vector3d(0.3, 0.5, 0.9) * (1 - 0.9 * std::exp(-0.25 / cz)) * (1 + 6 * std::exp(-2 * gamma));
+  };
+  ModelChoiceInputs in = ClearInputs(radiance, sun);
+  in.blue_fit_samples = SpiralSamples(48, radiance);
+  in.sky_fit_samples = in.blue_fit_samples;
+  ReconstructOptions fast = FewStarts();
+  fast.fit_max_per_cell = 4;
+  EXPECT_EQ(PerezMinFitSamples(fast), 48);
+  const ChosenSkyModel offered = ChooseSkyModel(in, fast);
+  EXPECT_EQ(offered.report.reason.find("Perez not offered"), std::string::npos) << offered.report.reason;
+  fast.perez_samples_within_cells_cap = false;
+  EXPECT_EQ(PerezMinFitSamples(fast), 60);
+  const ChosenSkyModel fixed_bar = ChooseSkyModel(in, fast);
+  EXPECT_NE(fixed_bar.report.reason.find("Perez not offered: 48 blue-sky fit samples (need 60)"), std::string::npos)
+      << fixed_bar.report.reason;
+  ReconstructOptions balanced = FewStarts();
+  EXPECT_EQ(PerezMinFitSamples(balanced), 60);
+  EXPECT_NE(ChooseSkyModel(in, balanced).report.reason.find("Perez not offered"), std::string::npos);
+}
+
 TEST(ChooseSkyModel, LittleBlueSkyGivesTheScaledCieOvercastSky) {
   // Observed: 2, 3, 4 times ISO 15469's type 1 (gradation I: a = 4, b = -0.7), written here again.
   const auto radiance = [](const Eigen::Vector3d& d) -> Eigen::Vector3d {

@@ -307,6 +307,10 @@ struct ReconstructOptions {
   /// ... in at least this many distinct subsampling cells (of 512): the fit needs samples spread
   /// over the dome. Default 12.
   int min_fit_cells = 12;
+  /// ... and the samples' bar at most what min_fit_cells cells hold at fit_max_per_cell each (true,
+  /// every preset; `--no-perez-samples-cap` keeps 60 whatever the cap): at 4 per cell, 60 samples
+  /// asked fast for 15 cells where balanced needs 12 (docs/model_selection.md, session 19).
+  bool perez_samples_within_cells_cap = true;
   /// In the overcast colour regime the all-sky models (CIE, uniform) are fitted on every image's
   /// sky samples, not only the reliable ones, when the reliable sky samples are fewer than
   /// min_fit_samples or lie in fewer than min_fit_cells cells (as they are with none): a few

@@ -269,6 +269,7 @@ struct KnobsReport {
   bool perez_a_box = false;
   bool smear_correction = true;
   double smear_min_significance = 3.5;
+  bool perez_samples_within_cells_cap = true;
 };
 
 /// The process's own resources when the report is written (getrusage: peak resident memory and

@@ -51,6 +51,11 @@ bool PassesDomeGridCheck(const ChosenSkyModel& model, const DomeGrid& grid, Mode
 /// and RefitPerezWarm then fit on that pool, as with no reliable image.
 bool ThinReliableBlueStandsIn(const ModelChoiceInputs& inputs, const ReconstructOptions& options);
 
+/// The reliable blue-sky fit samples Perez needs: min_fit_samples, or with
+/// perez_samples_within_cells_cap no more than min_fit_cells cells can hold at fit_max_per_cell
+/// samples each (fast's 4 per cell: 48 in 12 cells).
+int PerezMinFitSamples(const ReconstructOptions& options);
+
 /// The model selection; a chosen model that fails PassesDomeGridCheck on the run's dome grid is
 /// refused (never clamped) and the scale models, all >= 0, compete again without Perez.
 /// Throws ProcessingError when no model can be fitted at all (no sky sample).
