@@ -1,6 +1,8 @@
 // Presets, --masks and the options' checks.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <limits>
 
 #include "skydome/core/error.hpp"
@@ -211,6 +213,24 @@ TEST(ReconstructOptionsCheck, OverlapScaleAndEdgeRampListTheirRanges) {
   }
   o.sky_edge_ramp_px = 16;
   EXPECT_NO_THROW(o.Check());
+  o = {};
+  for (double bad : {0.5, 101.0, std::nan("")}) {
+    o.smear_min_significance = bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("--smear-min-z"), std::string::npos) << bad;
+    EXPECT_NE(MessageOf([&] { o.Check(); }).find("1..100"), std::string::npos) << bad;
+  }
+  o.smear_min_significance = 3.5;
+  EXPECT_NO_THROW(o.Check());
+}
+
+TEST(Presets, SessionNineteensGuardsAreOnInEveryPreset) {
+  for (Preset p : {Preset::kFast, Preset::kBalanced, Preset::kAccurate}) {
+    const ReconstructOptions o = ReconstructOptions::FromPreset(p);
+    EXPECT_TRUE(o.smear_correction);
+    EXPECT_EQ(o.smear_min_significance, 3.5);
+    EXPECT_FALSE(o.perez_a_box);
+    EXPECT_TRUE(o.perez_samples_within_cells_cap);
+  }
 }
 
 TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
