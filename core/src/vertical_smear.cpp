@@ -35,7 +35,7 @@ std::array<std::vector<double>, 3> ColumnCharge(const LinearImage& radiance, con
   for (int y = 0; y < radiance.height_px; ++y) {
     for (int x = 0; x < radiance.width_px; ++x) {
       const std::size_t p = radiance.PixelIndex(x, y);
-      for (int c = 0; c < 3; ++c) sums[c][x] += double(radiance.rgb[p * 3 + c]) * FlatAt(flat, p, c);
+      for (int c = 0; c < 3; ++c) sums[c][x] += Charge(radiance, flat, p, c);
     }
   }
   return sums;
@@ -59,8 +59,9 @@ std::vector<bool> ExcludedColumns(const LinearImage& radiance, const VerticalSme
   return excluded;
 }
 
-// One column pair in one channel: the mean step of its common sky rows, the step of the column
-// sums (both in units of the channel's mean sky charge), and the number of rows.
+// One column pair in one channel: the mean step over its rows inner sky in both columns, the sums'
+// step over its rows not sky in both (both in units of the channel's mean sky charge), the count of
+// the former rows and of the rows sky in both.
 struct Step {
   double sky_step = 0, sum_step = 0, rows = 0, sky_rows = 0;
   int column = 0, channel = 0;
@@ -91,6 +92,12 @@ std::vector<Step> HighPassed(const std::vector<Step>& steps, int half_width) {
     out.push_back(s);
   }
   return out;
+}
+
+int DistinctColumns(const std::vector<Step>& steps) {
+  int n = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i) n += i == 0 || steps[i].column != steps[i - 1].column;
+  return n;
 }
 
 struct Fit {
@@ -133,7 +140,7 @@ std::array<double, 3> MeanSkyCharge(const LinearImage& radiance, const FlatField
   double n = 0;
   for (std::size_t p = 0; p < radiance.PixelCount(); ++p) {
     if (!sky[p]) continue;
-    for (int c = 0; c < 3; ++c) mean[c] += double(radiance.rgb[p * 3 + c]) * FlatAt(flat, p, c);
+    for (int c = 0; c < 3; ++c) mean[c] += Charge(radiance, flat, p, c);
     n += 1;
   }
   for (double& m : mean) m = n > 0 ? m / n : 0;
@@ -180,12 +187,11 @@ VerticalSmearEstimate EstimateVerticalSmear(const LinearImage& radiance, const F
     for (int y = 0; y < radiance.height_px; ++y) {
       const std::size_t p = radiance.PixelIndex(x, y), q = radiance.PixelIndex(x - 1, y);
       const bool both_sky = sky[p] && sky[q];
-      const bool both_inner = inner[p] && inner[q];
-      if (!both_sky && !both_inner) {
+      if (!both_sky) {
         for (int c = 0; c < 3; ++c) solid_step[c] += Charge(radiance, flat, p, c) - Charge(radiance, flat, q, c);
       }
       sky_rows += both_sky;
-      if (!both_inner) continue;
+      if (!inner[p] || !inner[q]) continue;  // inner implies sky
       for (int c = 0; c < 3; ++c) step[c] += Charge(radiance, flat, p, c) - Charge(radiance, flat, q, c);
       ++rows;
     }
@@ -210,8 +216,8 @@ VerticalSmearEstimate EstimateVerticalSmear(const LinearImage& radiance, const F
   const double n = weight > 0 ? rows / weight : 0;
   const double shrink = 1.0 / std::max(1e-12, 1.0 + fit.slope * n);
   out.per_column_sum = fit.slope * shrink;
-  out.standard_error = fit.standard_error * shrink * shrink;
-  out.column_pairs = static_cast<int>(kept.size() / 3);
+  out.standard_error = fit.standard_error * shrink * shrink;  // d s' / d k = 1 / (1 + k n)^2
+  out.column_pairs = DistinctColumns(kept);
   out.significant = std::isfinite(out.per_column_sum) && out.per_column_sum > 0 &&
                     out.per_column_sum >= options.min_significance * out.standard_error;
   return out;

@@ -192,7 +192,6 @@ std::vector<SkySample> PooledBlue(std::vector<SkySample> blue, const Reconstruct
 
 // ReliableOnly(in.blue_fit_samples) too thin to carry the dome and the pool able to: the pool
 // (ThinReliableBlueStandsIn says when); empty otherwise.
-
 std::optional<std::vector<SkySample>> ThinBluePool(const ModelChoiceInputs& in, const ReconstructOptions& options) {
   if (!options.stand_in_thin_reliable_blue) return std::nullopt;
   const std::vector<SkySample>& blue = in.blue_fit_samples;
@@ -298,7 +297,6 @@ std::string DirectionText(const Eigen::Vector3d& d) {
 }
 
 }  // namespace
-
 
 bool ThinReliableBlueStandsIn(const ModelChoiceInputs& in, const ReconstructOptions& options) {
   return ThinBluePool(in, options).has_value();

@@ -46,9 +46,10 @@ struct VerticalSmearOptions {
 /// Estimates the smear from the sky pixels (`sky`: one byte per pixel, non-zero where the pixel
 /// is sky whose radiance is used). The sky is smooth across one column, the column sums are not
 /// (a building's corner below the sky): the differences of adjacent sky pixels, averaged over
-/// their common rows, against the differences of their columns' sums, both high-passed across
-/// columns, by least squares through 0 over the pairs and channels, once again without the pairs
-/// beyond 4 robust standard deviations.
+/// the rows inner sky in both (sky_margin_px from anything else), against the differences of
+/// their columns' sums over the rows not sky in both, both high-passed across columns, by least
+/// squares through 0 over the pairs and channels, once again without the pairs beyond 4 robust
+/// standard deviations; the slope is then converted for the sky rows' own share of the smear.
 /// `flat` may be null (a flat-field of 1) or must have the image's size.
 VerticalSmearEstimate EstimateVerticalSmear(const LinearImage& radiance, const FlatField* flat,
                                             std::span<const std::uint8_t> sky,
