@@ -27,6 +27,7 @@ struct RunArgs {
   std::optional<int> dome_height_px;
   std::optional<int> pixel_stride_px;
   std::optional<int> fit_max_per_cell;
+  std::optional<int> fit_sparse_samples;
   std::string fit_starts;
   std::optional<int> selection_folds;
   std::optional<int> selection_min_heldout;
@@ -74,6 +75,7 @@ struct RunArgs {
   bool no_smear_correction = false;
   bool no_perez_samples_cap = false;
   std::optional<double> smear_min_z;
+  std::optional<double> growth_dim_max_spread;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
   bool no_sky_ring = false;
@@ -130,6 +132,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.dome_height_px) o.dome_height_px = *a.dome_height_px;
   if (a.pixel_stride_px) o.pixel_stride_px = *a.pixel_stride_px;
   if (a.fit_max_per_cell) o.fit_max_per_cell = *a.fit_max_per_cell;
+  if (a.fit_sparse_samples) o.fit_sparse_samples = *a.fit_sparse_samples;
   if (!a.fit_starts.empty()) {
     if (a.fit_starts != "all" && a.fit_starts != "clear") {
       throw InputError("--fit-starts '" + a.fit_starts + "' is not one of: all, clear");
@@ -181,6 +184,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_bloom) o.unknown_growth_bloom = false;
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_growth_dim) o.unknown_growth_dim = false;
+  if (a.growth_dim_max_spread) o.unknown_growth_dim_max_spread = *a.growth_dim_max_spread;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.no_margin_colour_sky_city) o.margin_colour_sky_city = false;
   if (a.no_growth_city) o.growth_city = false;
@@ -295,6 +299,9 @@ void AddRunCommand(CLI::App& app) {
                   "Every N-th pixel in x and y is a sky sample, 1..64 (balanced 1)");
   cmd->add_option("--fit-per-cell", args->fit_max_per_cell,
                   "Fit samples kept per equal-area dome cell (512 cells), 1..4096 (balanced 16)");
+  cmd->add_option("--fit-sparse-samples", args->fit_sparse_samples,
+                  "Where the sky covers few dome cells, raise --fit-per-cell (to at most 16) until the fit can hold "
+                  "this many samples; 0..65536, 0 = off (fast 1024, balanced and accurate 0)");
   cmd->add_option("--fit-starts", args->fit_starts,
                   "Perez starts: all (16) or clear (4: default-clear, CIE 11-13); balanced all");
   cmd->add_option("--selection-folds", args->selection_folds,
@@ -390,6 +397,9 @@ void AddRunCommand(CLI::App& app) {
                 "the image's open sky where its 3x3 neighbourhood is smooth (the default; off: the 0.7 floor)");
   cmd->add_flag("--no-growth-dim", args->no_growth_dim, "Fused masks with lidar: the sky grown into the unknown keeps the 0.7 brightness floor "
                 "(no dim smooth sky; the default takes it)");
+  cmd->add_option("--growth-dim-max-spread", args->growth_dim_max_spread,
+                  "Fused masks with lidar: the dim smooth sky's bar, the 3x3 spread (max - min) / max of its brightest "
+                  "channel at most this; 0..1 (default 0.07)");
   cmd->add_flag("--pale-cloud", args->pale_cloud,
                 "Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where "
                 "it passes the warmth bar (a pale sunlit cloud), whatever its ratio, --pale-cloud-depth-px inside the "

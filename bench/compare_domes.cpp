@@ -9,9 +9,10 @@
 // grid's upper half (north in the middle, the zenith at the top) with B's signed relative error where only B
 // observes (red: too bright, blue: too dark, full at +-20 %), A's where only A does (the same
 // colours, dimmed), grey where both do, black where neither. --json prints one object instead of the
-// bands: each result's RMSE over the directions both observe, over its own observed set and over
-// those only B observes, with their solid angles (scripts/measure-mask-table's like-for-like
-// columns). Not a benchmark: a tool.
+// bands: each result's RMSE over the directions both observe, over its own observed set, over
+// those only B observes and over those either observes, with their solid angles
+// (scripts/measure-mask-table's and scripts/compare-presets' like-for-like columns). Not a
+// benchmark: a tool.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -101,10 +102,13 @@ void WriteMap(const std::string& path, const Result& a, const Result& b, const D
 }
 
 // Each result's RMSE (a fraction; null where the set is empty) with the set's solid angle, over the
-// directions both observe, over its own observed set, and over those only B observes: there A's
-// dome is its model's fill and B's a measurement, so B's gain from its larger mask shows.
+// directions both observe, over its own observed set, over those only B observes (there A's dome is
+// its model's fill and B's a measurement, so B's gain from its larger mask shows), and over the
+// directions either observes: one set for both, each dome with what it holds there, measured or
+// filled (scripts/compare-presets' like-for-like measure).
 void PrintJson(const Result& a, const Result& b, const Dome& t, const std::vector<double>& w,
-               const std::vector<std::uint8_t>& both, const std::vector<std::uint8_t>& only_b) {
+               const std::vector<std::uint8_t>& both, const std::vector<std::uint8_t>& only_b,
+               const std::vector<std::uint8_t>& either) {
   const auto rmse = [&](const Dome& d, const std::vector<std::uint8_t>& keep) {
     std::vector<double> ws(w.size(), 0.0);
     for (std::size_t i = 0; i < w.size(); ++i) ws[i] = keep[i] ? w[i] : 0.0;
@@ -116,10 +120,11 @@ void PrintJson(const Result& a, const Result& b, const Dome& t, const std::vecto
     std::snprintf(text, sizeof text, "\"%s\": %.6g, \"%s_sr\": %.6g", name, r->joint, name, r->solid_angle_sr);
     return std::string(text);
   };
-  std::printf("{%s, %s, %s, %s, %s, %s}\n", field("a_over_both", rmse(a.dome, both)).c_str(),
+  std::printf("{%s, %s, %s, %s, %s, %s, %s, %s}\n", field("a_over_both", rmse(a.dome, both)).c_str(),
               field("b_over_both", rmse(b.dome, both)).c_str(), field("a_over_own", rmse(a.dome, a.observed)).c_str(),
               field("b_over_own", rmse(b.dome, b.observed)).c_str(), field("a_over_b_only", rmse(a.dome, only_b)).c_str(),
-              field("b_over_b_only", rmse(b.dome, only_b)).c_str());
+              field("b_over_b_only", rmse(b.dome, only_b)).c_str(), field("a_over_either", rmse(a.dome, either)).c_str(),
+              field("b_over_either", rmse(b.dome, either)).c_str());
 }
 
 }  // namespace
@@ -150,15 +155,16 @@ int main(int argc, char** argv) {
     const Result a = Load(a_dir, dome_file, e.relative_to_truth, truth.grid);
     const Result b = Load(b_dir, dome_file, e.relative_to_truth, truth.grid);
     const std::size_t n = w.size();
-    std::vector<std::uint8_t> both(n), only_a(n), only_b(n), neither(n), all(n, 1);
+    std::vector<std::uint8_t> both(n), only_a(n), only_b(n), neither(n), either(n), all(n, 1);
     for (std::size_t i = 0; i < n; ++i) {
       neither[i] = !a.observed[i] && !b.observed[i];
       both[i] = a.observed[i] && b.observed[i];
       only_a[i] = a.observed[i] && !b.observed[i];
       only_b[i] = !a.observed[i] && b.observed[i];
+      either[i] = !neither[i];
     }
     if (json) {
-      PrintJson(a, b, truth, w, both, only_b);
+      PrintJson(a, b, truth, w, both, only_b, either);
       return 0;
     }
     std::printf("%s: A %s, B %s (%s)\n", segment.c_str(), a_dir.c_str(), b_dir.c_str(), dome_file.c_str());

@@ -79,6 +79,7 @@ ReconstructOptions ReconstructOptions::FromPreset(Preset preset) {
       // starts cost it about 5 % of CPU and bring its dome to accurate's (docs/performance.md,
       // "Fast takes balanced's aggregation, session 18").
       o.fit_max_per_cell = 4;
+      o.fit_sparse_samples = 1024;
       o.rays_per_pixel = 1;
       o.coarse_step_px = 8;
       o.lidar_voxel_m = 0.1;
@@ -120,6 +121,9 @@ void ReconstructOptions::Check() const {
   }
   if (pixel_stride_px < 1 || pixel_stride_px > 64) {
     throw InputError("--pixel-stride " + std::to_string(pixel_stride_px) + " is outside 1..64");
+  }
+  if (fit_sparse_samples < 0 || fit_sparse_samples > 65536) {
+    throw InputError("--fit-sparse-samples " + std::to_string(fit_sparse_samples) + " is outside 0..65536");
   }
   if (fit_max_per_cell < 1 || fit_max_per_cell > 4096) {
     throw InputError("--fit-per-cell " + std::to_string(fit_max_per_cell) + " is outside 1..4096");
@@ -207,6 +211,10 @@ void ReconstructOptions::Check() const {
   if (!std::isfinite(clear_without_perez_min_blue_share) || clear_without_perez_min_blue_share < 0 ||
       clear_without_perez_min_blue_share > 1) {
     throw InputError("clear_without_perez_min_blue_share must be in [0, 1]");
+  }
+  if (!std::isfinite(unknown_growth_dim_max_spread) || unknown_growth_dim_max_spread < 0 ||
+      unknown_growth_dim_max_spread > 1) {
+    throw InputError("--growth-dim-max-spread must be in [0, 1], not " + std::to_string(unknown_growth_dim_max_spread));
   }
   if (!std::isfinite(colour_sky_max_spread) || colour_sky_max_spread < 0 || colour_sky_max_spread > 1) {
     throw InputError("--overcast-sky-max-spread must be in [0, 1] (0: off), not " + std::to_string(colour_sky_max_spread));

@@ -92,6 +92,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth = o.unknown_growth;
   r.knobs.unknown_growth_bloom = o.unknown_growth_bloom;
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
+  r.knobs.unknown_growth_dim_max_spread = o.unknown_growth_dim_max_spread;
+  r.knobs.fit_sparse_samples = o.fit_sparse_samples;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
   r.knobs.margin_colour_sky_city = o.margin_colour_sky_city;
   r.knobs.growth_city = o.growth_city;
@@ -269,7 +271,7 @@ class Pipeline {
  public:
   Pipeline(const SegmentManifest& manifest, const ReconstructOptions& options, int threads,
            const ProgressCallback& progress, Reconstruction& rec)
-      : m_(manifest), o_(options), threads_(threads), progress_(progress), rec_(rec),
+      : m_(manifest), o_(options), fit_o_(options), threads_(threads), progress_(progress), rec_(rec),
         report_(rec.report) {
     settings_.mask.source = ResolvedMaskSource(o_, !m_.geometry.empty());
     settings_.stride_px = o_.pixel_stride_px;
@@ -277,7 +279,7 @@ class Pipeline {
     settings_.smear_correction = o_.smear_correction;
     settings_.smear_min_significance = o_.smear_min_significance;
     settings_.grid = DomeGrid::FromHeight(o_.dome_height_px);
-    settings_.subsampling.max_per_cell = o_.fit_max_per_cell;
+    settings_.subsampling.max_per_cell = PerImageMaxPerCell(o_);
     settings_.min_veil_samples = o_.min_veil_samples;
     settings_.sky_edge_ramp_px = o_.sky_edge_ramp_px;
     settings_.keep_image_accumulators = o_.overlap_scale > 0 && AccumulatorsWithinBudget();
@@ -296,6 +298,7 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth = o_.unknown_growth;
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
+    settings_.mask.fusion.unknown_growth_dim_max_spread = o_.unknown_growth_dim_max_spread;
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
     settings_.mask.fusion.city_only.margin_colour_sky = o_.margin_colour_sky_city;
     settings_.mask.fusion.city_only.unknown_growth = o_.growth_city;
@@ -555,11 +558,15 @@ class Pipeline {
   /// False when no model can be made from the sky samples (the report says why).
   bool Fit() {
     Stage stage("fit", report_, progress_);
-    // Subsampled per image already; again over all images (the same as once over all samples).
+    // Subsampled per image already; again over all images (the same as once over all samples),
+    // at the cap the sky's coverage gives (fit_sparse_samples).
+    fit_o_ = o_;
+    fit_o_.fit_max_per_cell = FitMaxPerCell(o_, CoveredDomeCells(choice_.sky_fit_samples));
+    settings_.subsampling.max_per_cell = fit_o_.fit_max_per_cell;
     choice_.blue_fit_samples = SubsampleKeepingReliabilityApart(choice_.blue_fit_samples, settings_.subsampling);
     choice_.sky_fit_samples = SubsampleEvenlyOverDome(choice_.sky_fit_samples, settings_.subsampling);
     try {
-      model_ = ChooseSkyModel(choice_, o_);
+      model_ = ChooseSkyModel(choice_, fit_o_);
       if (o_.veil_refits > 0 && FitTakesAffectedSamples()) FitWithVeilOffsets();
     } catch (const ProcessingError& e) {
       stage.Done("failed: " + std::string(e.what()));
@@ -567,6 +574,7 @@ class Pipeline {
       return false;
     }
     report_.model = model_.report;
+    report_.model.fit_per_cell = fit_o_.fit_max_per_cell;
     if (settings_.mask.source == MaskSource::kFused && !MeetClippedSky()) {
       stage.Done("failed: " + report_.failure);
       return false;
@@ -582,7 +590,7 @@ class Pipeline {
       return !v.empty() && std::none_of(v.begin(), v.end(), [](const SkySample& s) { return s.reliable; });
     };
     return none_reliable(choice_.blue_fit_samples) || none_reliable(choice_.sky_fit_samples) ||
-           ThinReliableBlueStandsIn(choice_, o_);
+           ThinReliableBlueStandsIn(choice_, fit_o_);
   }
 
   /// The model and the affected images' veil offsets in turn (skydome/sky/veil_refit.hpp), each
@@ -608,14 +616,14 @@ class Pipeline {
           in.blue_fit_samples = blue;
           in.sky_fit_samples = sky;
           std::optional<ChosenSkyModel> warm;
-          if (o_.veil_refit_warm) warm = RefitPerezWarm(last, in, o_, /*check_grid=*/false);
+          if (o_.veil_refit_warm) warm = RefitPerezWarm(last, in, fit_o_, /*check_grid=*/false);
           last_warm = warm.has_value();
-          last = warm ? std::move(*warm) : ChooseSkyModel(in, o_);
+          last = warm ? std::move(*warm) : ChooseSkyModel(in, fit_o_);
           last_inputs = std::move(in);
           return last.radiance;
         });
     // The warm rounds' grid check on the last model alone; refused, the full choice decides.
-    if (last_warm && !PassesWarmGridCheck(last, o_)) last = ChooseSkyModel(last_inputs, o_);
+    if (last_warm && !PassesWarmGridCheck(last, fit_o_)) last = ChooseSkyModel(last_inputs, fit_o_);
     model_ = std::move(last);
     model_.report.veil_refits_run = refit.rounds_run;
     for (const auto& [image, offset] : refit.offsets)
@@ -810,6 +818,7 @@ class Pipeline {
 
   const SegmentManifest& m_;
   const ReconstructOptions& o_;
+  ReconstructOptions fit_o_;  ///< o_ with the fit's cap per cell (Fit: FitMaxPerCell)
   const int threads_;
   const ProgressCallback& progress_;
   Reconstruction& rec_;

@@ -31,9 +31,14 @@ int PerezMinFitSamples(const ReconstructOptions& options) {
   return std::min(options.min_fit_samples, options.min_fit_cells * options.fit_max_per_cell);
 }
 
-namespace {
+int FitMaxPerCell(const ReconstructOptions& options, int covered_cells) {
+  if (options.fit_sparse_samples <= 0 || covered_cells <= 0) return options.fit_max_per_cell;
+  const int wanted = (options.fit_sparse_samples + covered_cells - 1) / covered_cells;
+  const int top = std::max(options.fit_max_per_cell, ReconstructOptions::kSparseSkyMaxPerCell);
+  return std::clamp(wanted, options.fit_max_per_cell, top);
+}
 
-int DistinctCells(const std::vector<SkySample>& samples) {
+int CoveredDomeCells(const std::vector<SkySample>& samples) {
   const DomeSubsamplingOptions cells;
   std::set<int> seen;
   for (const SkySample& s : samples) {
@@ -42,6 +47,15 @@ int DistinctCells(const std::vector<SkySample>& samples) {
   }
   return static_cast<int>(seen.size());
 }
+
+int PerImageMaxPerCell(const ReconstructOptions& options) {
+  return options.fit_sparse_samples > 0 ? std::max(options.fit_max_per_cell, ReconstructOptions::kSparseSkyMaxPerCell)
+                                        : options.fit_max_per_cell;
+}
+
+namespace {
+
+int DistinctCells(const std::vector<SkySample>& samples) { return CoveredDomeCells(samples); }
 
 PerezGradationGuard GradationGuard(const ReconstructOptions& options) {
   return options.perez_a_box ? PerezGradationGuard::kABox : PerezGradationGuard::kZenithFloor;

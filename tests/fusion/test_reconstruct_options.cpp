@@ -246,6 +246,16 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
   o.fit_max_per_cell = 0;
   EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fit-per-cell 0 is outside 1..4096"), std::string::npos);
   o = {};
+  o.fit_sparse_samples = -1;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fit-sparse-samples -1 is outside 0..65536"), std::string::npos);
+  o.fit_sparse_samples = 65537;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fit-sparse-samples 65537"), std::string::npos);
+  o = {};
+  o.unknown_growth_dim_max_spread = 1.5;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--growth-dim-max-spread must be in [0, 1]"), std::string::npos);
+  o.unknown_growth_dim_max_spread = std::nan("");
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--growth-dim-max-spread"), std::string::npos);
+  o = {};
   o.pixel_stride_px = 65;
   EXPECT_NE(MessageOf([&] { o.Check(); }).find("--pixel-stride 65"), std::string::npos);
   for (int ok : {1, 4, 9}) {

@@ -207,9 +207,11 @@ TEST(SkyGrowth, TheStepBarIsChecked) {
 // Dim smooth sky (FusionOptions::unknown_growth_dim, docs/geometry_masks.md "The fusion" and
 // "Dim smooth sky and the margin's sky"): rows 0-1 open sky at 1.0 (the image's open-sky median), then unknown sky
 // falling 0.021 a row, L(y) = 1 - 0.021 (y - 1): each step under 5 % of the larger (at most
-// 0.021 / 0.517 = 4.1 %), the 3x3 spread at most 0.042 / 0.538 = 7.8 %. Rows 2-15 (L >= 0.706)
-// pass the 0.7 floor; rows 16-24 (0.685 down to 0.517) only the dim floor 0.5; rows 25-29
-// (0.496 and below) neither. The image's 8 open-sky pixels are its reference (the run asks 500).
+// 0.021 / 0.517 = 4.1 %), the 3x3 spread 0.042 / L(y - 1), at most 0.042 / 0.538 = 7.8 %. Rows
+// 2-15 (L >= 0.706) pass the 0.7 floor; rows 16-24 (0.685 down to 0.517) only the dim floor 0.5;
+// rows 25-29 (0.496 and below) neither. Under the default smoothness bar 0.07 rows 16-20 pass
+// (spread at most 0.042 / 0.622 = 6.75 %), rows from 22 on do not (7.24 % and more). The image's
+// 8 open-sky pixels are its reference (the run asks 500).
 Scene DimRamp() {
   Scene s(4, 30);
   for (int y = 0; y < 30; ++y) {
@@ -229,11 +231,14 @@ TEST(SkyGrowth, DimSmoothSkyIsTakenOnlyWithTheSwitch) {
   const Scene s = DimRamp();
   const SkyMask floor_only = s.Fuse(Reference(false));
   FusionOptions dim = Reference(true);
+  dim.unknown_growth_dim_max_spread = 0.1;  // the bar before session 20: the whole ramp to the dim floor
   const SkyMask with_dim = s.Fuse(dim);
+  const SkyMask with_default_bar = s.Fuse(Reference(true));
   for (int y = 2; y < 30; ++y) {
     for (int x = 0; x < 4; ++x) {
       EXPECT_EQ(IsSkyAt(floor_only, s.At(x, y)), y <= 15) << x << "," << y;
       EXPECT_EQ(IsSkyAt(with_dim, s.At(x, y)), y <= 24) << x << "," << y;
+      if (y != 21) EXPECT_EQ(IsSkyAt(with_default_bar, s.At(x, y)), y <= 20) << x << "," << y;
     }
   }
   // Dim sky is measured sky (cloud), as any the growth takes.
@@ -264,7 +269,7 @@ TEST(SkyGrowth, ADimWallBehindAStepIsNotTakenWithTheSwitch) {
 TEST(SkyGrowth, ATexturedDimWallIsNotTakenWithTheSwitch) {
   // Below row 15 (the last row above the 0.7 floor) a dim wall whose brightness alternates
   // 0.68 / 0.60 column by column: plausible and above the dim floor, but every pixel's 3x3
-  // spread is 0.08 / 0.68 = 11.8 %, over the 10 % bar; the step bar alone (any step) would let
+  // spread is 0.08 / 0.68 = 11.8 %, over the 7 % bar; the step bar alone (any step) would let
   // it in.
   Scene s = DimRamp();
   for (int y = 16; y < 30; ++y) {

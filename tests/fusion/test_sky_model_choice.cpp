@@ -118,6 +118,45 @@ TEST(ChooseSkyModel, FastsFourSamplesPerCellOfferPerezWhereTwelveCellsAreCovered
   EXPECT_NE(ChooseSkyModel(in, balanced).report.reason.find("Perez not offered"), std::string::npos);
 }
 
+// fit_sparse_samples (session 20): the cap per cell rises to ceil(N / covered cells), between
+// fit_max_per_cell and 16. Fast's 1024: a canyon's 55 cells get 16 (19 asked), 128 cells 8, 200
+// cells 6, half the dome and more fast's own 4.
+TEST(FitMaxPerCell, ASparseSkyRaisesFastsCapToWhatTheSamplesWant) {
+  ReconstructOptions fast = ReconstructOptions::FromPreset(Preset::kFast);
+  EXPECT_EQ(fast.fit_sparse_samples, 1024);
+  EXPECT_EQ(FitMaxPerCell(fast, 55), 16);
+  EXPECT_EQ(FitMaxPerCell(fast, 64), 16);
+  EXPECT_EQ(FitMaxPerCell(fast, 100), 11);
+  EXPECT_EQ(FitMaxPerCell(fast, 128), 8);
+  EXPECT_EQ(FitMaxPerCell(fast, 200), 6);
+  EXPECT_EQ(FitMaxPerCell(fast, 256), 4);
+  EXPECT_EQ(FitMaxPerCell(fast, 400), 4);
+  EXPECT_EQ(FitMaxPerCell(fast, 0), 4);  // no sky: the preset's own cap
+  EXPECT_EQ(PerImageMaxPerCell(fast), 16);
+  fast.fit_sparse_samples = 0;
+  EXPECT_EQ(FitMaxPerCell(fast, 20), 4);
+  EXPECT_EQ(PerImageMaxPerCell(fast), 4);
+  const ReconstructOptions balanced = ReconstructOptions::FromPreset(Preset::kBalanced);
+  EXPECT_EQ(balanced.fit_sparse_samples, 0);
+  EXPECT_EQ(FitMaxPerCell(balanced, 20), 16);
+  EXPECT_EQ(PerImageMaxPerCell(balanced), 16);
+  ReconstructOptions dense = balanced;  // a cap above 16 is never lowered
+  dense.fit_max_per_cell = 32;
+  dense.fit_sparse_samples = 512;
+  EXPECT_EQ(FitMaxPerCell(dense, 10), 32);
+  EXPECT_EQ(PerImageMaxPerCell(dense), 32);
+}
+
+TEST(FitMaxPerCell, CoveredDomeCellsCountsTheCellsAboveTheHorizon) {
+  std::vector<SkySample> samples(4);
+  samples[0].dir_enu = Eigen::Vector3d(0, 0, 1);
+  samples[1].dir_enu = Eigen::Vector3d(0, 0.001, 1);  // the zenith's cell again
+  samples[2].dir_enu = Eigen::Vector3d(1, 0, 0.1);
+  samples[3].dir_enu = Eigen::Vector3d(1, 0, -0.1);  // below the horizon: no cell
+  EXPECT_EQ(CoveredDomeCells(samples), 2);
+  EXPECT_EQ(CoveredDomeCells({}), 0);
+}
+
 TEST(ChooseSkyModel, LittleBlueSkyGivesTheScaledCieOvercastSky) {
   // Observed: 2, 3, 4 times ISO 15469's type 1 (gradation I: a = 4, b = -0.7), written here again.
   const auto radiance = [](const Eigen::Vector3d& d) -> Eigen::Vector3d {

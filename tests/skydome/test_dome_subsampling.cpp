@@ -119,6 +119,42 @@ TEST(DomeSubsampling, CapsADenseCornerAndKeepsTheChoiceIndependentOfOrder) {
   EXPECT_TRUE(SubsampleEvenlyOverDome(below, o).empty());
 }
 
+// What the run relies on when fast's cap per cell is decided after the images (fit_sparse_samples):
+// each image's samples thinned to 16 a cell and their union thinned to 4 keep exactly what
+// thinning all the samples to 4 at once keeps (a cell's first 4 in the hash order are among the
+// first 4, so the first 16, of their own image).
+TEST(DomeSubsampling, ThinningEachImageTo16ThenAllTo4KeepsWhatThinningAllTo4Keeps) {
+  std::vector<SkySample> all = Samples(4000, 6000, 5, 0.0);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> image(0, 5);
+  for (SkySample& s : all) s.source_id = static_cast<std::uint32_t>(image(rng));
+  DomeSubsamplingOptions at4, at16;
+  at4.max_per_cell = 4;
+  at16.max_per_cell = 16;
+  std::vector<SkySample> union16;
+  for (std::uint32_t k = 0; k < 6; ++k) {
+    std::vector<SkySample> one;
+    for (const SkySample& s : all) {
+      if (s.source_id == k) one.push_back(s);
+    }
+    const std::vector<SkySample> kept = SubsampleEvenlyOverDome(one, at16);
+    union16.insert(union16.end(), kept.begin(), kept.end());
+  }
+  const auto key = [](const SkySample& s) {
+    return std::make_tuple(s.source_id, s.dir_enu.x(), s.dir_enu.y(), s.dir_enu.z());
+  };
+  const auto sorted_keys = [&](const std::vector<SkySample>& v) {
+    std::vector<decltype(key(v[0]))> keys;
+    for (const SkySample& s : v) keys.push_back(key(s));
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  };
+  const auto direct = sorted_keys(SubsampleEvenlyOverDome(all, at4));
+  const auto staged = sorted_keys(SubsampleEvenlyOverDome(union16, at4));
+  ASSERT_GT(direct.size(), 1000u);
+  EXPECT_EQ(direct, staged);
+}
+
 TEST(DomeSubsampling, FitOfACappedDenseSetMatchesTheFitOfAUniformSet) {
   const Eigen::Vector3d sun = Dir(std::cos(0.7), 3.5);
   PerezFitOptions fo;

@@ -385,7 +385,10 @@ struct FusionOptions {
   /// pixels (0: any): a pane that mirrors the sky, taken as sky between its frames, seeds nothing.
   double solid_edge_min_seed_share = 0.0065;
   double unknown_growth_dim_min_relative_brightness = 0.5;
-  double unknown_growth_dim_max_spread = 0.1;
+  /// 0.07 since session 20 (0.1 before): the open sky's 90th percentile of the spread is 0.04-0.07
+  /// on the development images, and a worn sensor's blur smooths a shaded wall the scan did not
+  /// reach to 0.07-0.1 (seen worn-sensor 43, lidar alone: 0.694 -> 0.103 % false sky).
+  double unknown_growth_dim_max_spread = 0.07;
   /// For CityOnly::bloom_needs_source: per pixel, the angle between its ray and the sun, degrees
   /// (empty: unknown, the rule is off); overexposed pixels within `sun_glare_deg` of the sun are
   /// its own; the colour mask's bloom radius (SkyMaskOptions::bloom_radius_px at the image's size).

@@ -97,6 +97,15 @@ struct ReconstructOptions {
   /// Even subsampling of the fit's samples over the dome: at most this many per equal-area cell
   /// (512 cells). balanced 16 (fast 4, accurate 16).
   int fit_max_per_cell = 16;
+  /// Where the sky covers few dome cells, the cap per cell rises until the fit can hold this many
+  /// samples, to at most kSparseSkyMaxPerCell (balanced's 16): fast's 4 a cell leave a street
+  /// canyon's 30 cells 120 samples, and its Perez sky, fitted on them, misses the hemisphere by
+  /// three times balanced's (dev canyon 104: 36.5 against 12.0 %). The fit costs in proportion to
+  /// its samples, so a sparse sky costs little more. 0 = off (balanced, accurate); fast 1024: a
+  /// sky under 256 cells (half the dome) gets more than 4 a cell, under 64 cells 16
+  /// (`--fit-sparse-samples`, 0..65536; docs/performance.md, "A canyon's few cells, session 20").
+  int fit_sparse_samples = 0;
+  static constexpr int kSparseSkyMaxPerCell = 16;
   /// Perez starts: all 16 (the CIE skies and a clear one) when true, else only "default-clear"
   /// and the CIE clear skies 11-13. true in every preset (fast false until session 18).
   bool fit_all_starts = true;
@@ -174,6 +183,11 @@ struct ReconstructOptions {
   /// docs/geometry_masks.md, "Dim smooth sky and the margin's sky"). Default true since session 13
   /// (`--no-growth-dim` turns it off).
   bool unknown_growth_dim = true;
+  /// How smooth that dim sky must be: the 3x3 spread (max - min) / max of its brightest channel
+  /// at most this (FusionOptions::unknown_growth_dim_max_spread). 0 .. 1, default 0.07 since
+  /// session 20 (`--growth-dim-max-spread`; docs/geometry_masks.md, "The dim sky's smoothness bar,
+  /// session 20").
+  double unknown_growth_dim_max_spread = 0.07;
   /// Fused masks with lidar: the colour's sky in the safety margin is sky not measured instead of
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
   /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).

@@ -93,6 +93,7 @@ struct ModelReport {
   std::array<ModelChannelReport, 3> channels;  ///< R, G, B
   int fit_samples = 0;   ///< samples the model was fitted on (after subsampling)
   int fit_cells = 0;     ///< distinct subsampling cells they fall in
+  int fit_per_cell = 0;  ///< the cap per cell the fit's samples were thinned to (FitMaxPerCell)
   /// Perez fits averaged into the model (ReconstructOptions::fit_bags); 0: the one fit whose
   /// parameters `channels` gives.
   int fit_bags = 0;
@@ -212,6 +213,8 @@ struct KnobsReport {
   bool unknown_growth = true;
   bool unknown_growth_bloom = true;
   bool unknown_growth_dim = true;
+  double unknown_growth_dim_max_spread = 0.07;
+  int fit_sparse_samples = 0;
   bool margin_colour_sky = true;
   bool margin_colour_sky_city = true;
   bool growth_city = true;

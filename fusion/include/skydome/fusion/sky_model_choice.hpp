@@ -56,6 +56,19 @@ bool ThinReliableBlueStandsIn(const ModelChoiceInputs& inputs, const Reconstruct
 /// samples each (fast's 4 per cell: 48 in 12 cells).
 int PerezMinFitSamples(const ReconstructOptions& options);
 
+/// The fit's cap per dome cell for sky samples that cover `covered_cells` cells:
+/// fit_max_per_cell, raised with fit_sparse_samples to ceil(fit_sparse_samples / covered_cells),
+/// at most kSparseSkyMaxPerCell (never below fit_max_per_cell).
+int FitMaxPerCell(const ReconstructOptions& options, int covered_cells);
+
+/// The dome cells (DomeSubsamplingOptions' 512) that `samples` above the horizon fall in.
+int CoveredDomeCells(const std::vector<SkySample>& samples);
+
+/// The cap every image's own samples are thinned to before the fit's: the largest FitMaxPerCell
+/// can give, so that thinning the images' union again at the fit's cap keeps what thinning all
+/// samples at once would (a cell's first k in the hash order are among each image's first k).
+int PerImageMaxPerCell(const ReconstructOptions& options);
+
 /// The model selection; a chosen model that fails PassesDomeGridCheck on the run's dome grid is
 /// refused (never clamped) and the scale models, all >= 0, compete again without Perez.
 /// Throws ProcessingError when no model can be fitted at all (no sky sample).
