@@ -76,6 +76,7 @@ struct RunArgs {
   bool no_perez_samples_cap = false;
   std::optional<double> smear_min_z;
   std::optional<double> growth_dim_max_spread;
+  std::optional<double> city_dark_max_spread;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
   bool no_sky_ring = false;
@@ -185,6 +186,7 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.growth_dim) o.unknown_growth_dim = true;
   if (a.no_growth_dim) o.unknown_growth_dim = false;
   if (a.growth_dim_max_spread) o.unknown_growth_dim_max_spread = *a.growth_dim_max_spread;
+  if (a.city_dark_max_spread) o.city_dark_max_spread = *a.city_dark_max_spread;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.no_margin_colour_sky_city) o.margin_colour_sky_city = false;
   if (a.no_growth_city) o.growth_city = false;
@@ -400,6 +402,10 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--growth-dim-max-spread", args->growth_dim_max_spread,
                   "Fused masks with lidar: the dim smooth sky's bar, the 3x3 spread (max - min) / max of its brightest "
                   "channel at most this; 0..1 (default 0.07)");
+  cmd->add_option("--city-dark-max-spread", args->city_dark_max_spread,
+                  "Fused masks with the city model alone: a pixel eq. 1 called dark is sky under the model's open sky "
+                  "only where its 3x3 spread (max - min) / max of the brightest channel is at most this, or two thirds of its "
+                  "7 x 7 window vote sky; 0..1, 0 = off (default 0.07)");
   cmd->add_flag("--pale-cloud", args->pale_cloud,
                 "Fused masks with lidar: under open sky, a bright pixel that failed eq. 1's ratio is sky where "
                 "it passes the warmth bar (a pale sunlit cloud), whatever its ratio, --pale-cloud-depth-px inside the "

@@ -27,6 +27,10 @@ namespace skydome {
 
 namespace {
 
+// CityOnly::dark_max_spread: the share of a window's votes that gives a textured dark pixel its
+// vote back (the neighbourhood vote's own bar is 1/3).
+constexpr double kTexturedDarkWithinSkyShare = 2.0 / 3.0;
+
 using fusion_internal::Balanced;
 using fusion_internal::Brightest;
 using fusion_internal::Warmth;
@@ -407,6 +411,7 @@ void FusionOptions::Check() const {
   if (!(co.bloom_surround_min_coverage >= 0.0 && co.bloom_surround_min_coverage <= 100.0)) {
     fail("city_only.bloom_surround_min_coverage", co.bloom_surround_min_coverage);
   }
+  if (!(co.dark_max_spread >= 0.0 && co.dark_max_spread <= 1.0)) fail("city_only.dark_max_spread", co.dark_max_spread);
   if (!(co.dark_blue_max_warmth >= -1.0 && co.dark_blue_max_warmth <= 1.0)) {
     fail("city_only.dark_blue_max_warmth", co.dark_blue_max_warmth);
   }
@@ -505,6 +510,14 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     return reason == MaskReason::kDark || reason == MaskReason::kColour ||
            (reason == MaskReason::kMorphology && morphology_taken) || (reason == MaskReason::kBloom && bloom_taken);
   };
+  // City alone: a dark pixel under the model's open sky is sky only where it is as smooth as sky;
+  // the shaded wall of a building the model lacks is textured.
+  const bool dark_smoothness = city_only && options.city_only.dark_max_spread > 0.0;
+  const std::vector<float> dark_spread =
+      dark_smoothness ? fusion_internal::LocalSpread(*radiance) : std::vector<float>{};
+  const auto textured_dark = [&](std::size_t i, MaskReason reason) {
+    return dark_smoothness && reason == MaskReason::kDark && dark_spread[i] > options.city_only.dark_max_spread;
+  };
   // What the colour says of each open-sky pixel, for the city-only checks (votes) and the overturns.
   fusion_internal::SkyVotes votes(colour.labels.size(), -1);
   for (std::size_t i = 0; i < votes.size(); ++i) {
@@ -513,7 +526,9 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
     if (IsSky(static_cast<MaskLabel>(colour.labels[i]))) {
       votes[i] = 1;
     } else if (colour_failure(reason)) {
-      votes[i] = plausible_colour(i, reason, pale_ratio_ok_at(i)) && bright_enough(i) ? 1 : 0;
+      votes[i] = plausible_colour(i, reason, pale_ratio_ok_at(i)) && bright_enough(i) && !textured_dark(i, reason)
+                     ? 1
+                     : 0;
     }
   }
   // The blobs' surrounds are read from the votes beyond the bloom, which the bloom rule leaves be.
@@ -560,6 +575,19 @@ SkyMask FuseSkyMask(const SkyMask& colour_in, const GeometryLabels& geometry, Fu
       for (std::size_t i = 0; i < votes.size(); ++i) votes[i] = morphology_admitted[i] ? 1 : votes[i];
       holds = fusion_internal::NeighbourhoodHolds(votes, colour.width_px, colour.height_px,
                                                   options.city_only.vote_radius_px, options.city_only.vote_min_share);
+    }
+  }
+  if (dark_smoothness) {
+    // A textured dark pixel deep inside a sky region is the sky's noise: it gets its vote back
+    // where two thirds of its window vote sky (a wall the model lacks is textured as a whole).
+    const std::vector<std::uint8_t> within_sky = fusion_internal::NeighbourhoodHolds(
+        votes, colour.width_px, colour.height_px, options.city_only.vote_radius_px, kTexturedDarkWithinSkyShare);
+    for (std::size_t i = 0; i < votes.size(); ++i) {
+      const auto reason = static_cast<MaskReason>(colour.reasons[i]);
+      if (votes[i] == 0 && within_sky[i] && textured_dark(i, reason) &&
+          plausible_colour(i, reason, pale_ratio_ok_at(i)) && bright_enough(i)) {
+        votes[i] = 1;
+      }
     }
   }
   for (const auto& [i, vote] : silent_votes) votes[i] = vote;

@@ -212,6 +212,9 @@ void ReconstructOptions::Check() const {
       clear_without_perez_min_blue_share > 1) {
     throw InputError("clear_without_perez_min_blue_share must be in [0, 1]");
   }
+  if (!std::isfinite(city_dark_max_spread) || city_dark_max_spread < 0 || city_dark_max_spread > 1) {
+    throw InputError("--city-dark-max-spread must be in [0, 1] (0: off), not " + std::to_string(city_dark_max_spread));
+  }
   if (!std::isfinite(unknown_growth_dim_max_spread) || unknown_growth_dim_max_spread < 0 ||
       unknown_growth_dim_max_spread > 1) {
     throw InputError("--growth-dim-max-spread must be in [0, 1], not " + std::to_string(unknown_growth_dim_max_spread));

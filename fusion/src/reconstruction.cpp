@@ -94,6 +94,7 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.unknown_growth_dim = o.unknown_growth_dim;
   r.knobs.unknown_growth_dim_max_spread = o.unknown_growth_dim_max_spread;
   r.knobs.fit_sparse_samples = o.fit_sparse_samples;
+  r.knobs.city_dark_max_spread = o.city_dark_max_spread;
   r.knobs.margin_colour_sky = o.margin_colour_sky;
   r.knobs.margin_colour_sky_city = o.margin_colour_sky_city;
   r.knobs.growth_city = o.growth_city;
@@ -299,6 +300,7 @@ class Pipeline {
     settings_.mask.fusion.unknown_growth_bloom = o_.unknown_growth_bloom;
     settings_.mask.fusion.unknown_growth_dim = o_.unknown_growth_dim;
     settings_.mask.fusion.unknown_growth_dim_max_spread = o_.unknown_growth_dim_max_spread;
+    settings_.mask.fusion.city_only.dark_max_spread = o_.city_dark_max_spread;
     settings_.mask.fusion.margin_colour_sky_not_measured = o_.margin_colour_sky;
     settings_.mask.fusion.city_only.margin_colour_sky = o_.margin_colour_sky_city;
     settings_.mask.fusion.city_only.unknown_growth = o_.growth_city;

@@ -265,6 +265,7 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"unknown_growth_bloom", r.knobs.unknown_growth_bloom},
                  {"unknown_growth_dim", r.knobs.unknown_growth_dim},
                  {"unknown_growth_dim_max_spread", Number(r.knobs.unknown_growth_dim_max_spread)},
+                 {"city_dark_max_spread", Number(r.knobs.city_dark_max_spread)},
                  {"margin_colour_sky", r.knobs.margin_colour_sky},
                  {"margin_colour_sky_city", r.knobs.margin_colour_sky_city},
                  {"growth_city", r.knobs.growth_city},

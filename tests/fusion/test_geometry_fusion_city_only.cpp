@@ -4,6 +4,7 @@
 // segment-wide sky brightness, which every source meets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <string>
@@ -92,6 +93,7 @@ TEST(CityOnlyFusion, AllClippedOrNoneClipped) {
   const Image lidar = MakeImage(50, 20, bands, false);
   FusionOptions half;
   half.open_sky_min_relative_brightness = 0.5;
+  half.city_only.dark_max_spread = 0.0;  // the bands' 10-50 % steps are no texture to test here
   const SkyMask c = Fuse(city, half), l = Fuse(lidar, half);
   for (int y = 0; y < 20; ++y) {
     const int k = y / 2 + 1;
@@ -161,6 +163,75 @@ TEST(CityOnlyFusion, ATexturedWallPassingHereAndThereIsNotSkyASkyRegionIs) {
   EXPECT_EQ(Fuse(im, no_vote).SkyCount(), 30u * 30u + 100u);
 }
 
+TEST(CityOnlyFusion, ATexturedDarkWallIsNotSkyWithTheSmoothnessBar) {
+  // 60 x 30 open sky the colour called dark. Left half (x < 30): smooth sky at 1. Right half: a
+  // shaded wall alternating 1.0 / 0.85 column by column, every pixel plausible and bright enough,
+  // whose 3x3 spread is 0.15 / 1.0 = 15 %. Off, the vote takes the whole image; at the default
+  // bar 0.07 only the left half keeps its vote: x = 29's window (x = 28-30) is all at 1, x = 30's
+  // holds the wall's first 0.85 (x = 31). No wall pixel has two thirds of its 7 x 7 window voting
+  // sky (x = 30: 3 of 7 columns), so none gets its vote back. The lidar's labels never meet the bar.
+  const auto at = [](int x, int) {
+    return Pixel{G::kOpenSky, R::kDark, x < 30 || x % 2 == 0 ? 1.0f : 0.85f};
+  };
+  const Image im = MakeImage(60, 30, at);
+  FusionOptions bar;
+  EXPECT_EQ(bar.city_only.dark_max_spread, 0.07);
+  const SkyMask fused = Fuse(im, bar);
+  for (int y = 1; y < 29; ++y) {
+    for (int x = 0; x < 60; ++x) EXPECT_EQ(SkyAt(fused, x, y), x <= 29) << x << "," << y;
+  }
+  FusionOptions off;
+  off.city_only.dark_max_spread = 0.0;
+  EXPECT_EQ(Fuse(im, off).SkyCount(), 1800u);
+  // A bar above the wall's texture takes it again.
+  bar.city_only.dark_max_spread = 0.2;
+  EXPECT_EQ(Fuse(im, bar).SkyCount(), 1800u);
+  // Lidar's labels: the rule is the city model's alone.
+  bar.city_only.dark_max_spread = 0.07;
+  EXPECT_EQ(Fuse(MakeImage(60, 30, at, false), bar).SkyCount(), 1800u);
+}
+
+TEST(CityOnlyFusion, ATexturedDarkPixelInsideASkyRegionKeepsItsVote) {
+  // Smooth sky at 1 (60 x 30, the colour said dark) with single noisy pixels at 0.85 on a grid of
+  // 5 (x and y multiples of 5). Each noisy pixel and its 8 neighbours have a 3x3 spread of 15 %,
+  // over the bar: they do not vote. A smooth pixel is sky where a third of its 7 x 7 window votes
+  // (the neighbourhood vote), a textured one where two thirds do; the bar alone would leave a
+  // hole of 3 x 3 around every noisy pixel.
+  const auto at = [](int x, int y) {
+    return Pixel{G::kOpenSky, R::kDark, x % 5 == 0 && y % 5 == 0 ? 0.85f : 1.0f};
+  };
+  const Image im = MakeImage(60, 30, at);
+  FusionOptions options;
+  const SkyMask fused = Fuse(im, options);
+  FusionOptions off;
+  off.city_only.dark_max_spread = 0.0;
+  EXPECT_EQ(Fuse(im, off).SkyCount(), 1800u);
+  // Every pixel whose 7 x 7 window has two thirds of smooth (voting) pixels is sky.
+  const auto textured = [&](int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int u = x + dx, v = y + dy;
+        if (u >= 0 && u < 60 && v >= 0 && v < 30 && u % 5 == 0 && v % 5 == 0) return true;
+      }
+    }
+    return false;
+  };
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 0; x < 60; ++x) {
+      int counted = 0, smooth = 0;
+      for (int v = std::max(0, y - 3); v <= std::min(29, y + 3); ++v) {
+        for (int u = std::max(0, x - 3); u <= std::min(59, x + 3); ++u) {
+          ++counted;
+          smooth += textured(u, v) ? 0 : 1;
+        }
+      }
+      const double share = textured(x, y) ? 2.0 / 3.0 : 1.0 / 3.0;  // as NeighbourhoodHolds compares
+      const bool expected = static_cast<double>(smooth) >= share * static_cast<double>(counted);
+      EXPECT_EQ(SkyAt(fused, x, y), expected) << x << "," << y;
+    }
+  }
+}
+
 TEST(CityOnlyFusion, ASkyPixelAmongClippedOnesKeepsItsVote) {
   // The sun in the blob: a 3 x 3 patch of plausible sky inside a clipped region (the sun and
   // its glare, overexposed, not counted in the vote), plus 600 plain sky pixels so that the
@@ -171,7 +242,11 @@ TEST(CityOnlyFusion, ASkyPixelAmongClippedOnesKeepsItsVote) {
     if (x >= 10 && x < 13 && y >= 10 && y < 13) return Pixel{G::kOpenSky, R::kDark, 1.0f};
     return Pixel{G::kOpenSky, R::kOverexposed, 1.2f};
   });
-  const SkyMask fused = Fuse(im);
+  // The patch's 3x3 windows reach the clip's stored 1.2: a spread of 17 %, which the dark
+  // pixels' smoothness bar would read as texture; the vote is tested here without it.
+  FusionOptions no_bar;
+  no_bar.city_only.dark_max_spread = 0.0;
+  const SkyMask fused = Fuse(im, no_bar);
   for (int y = 10; y < 13; ++y) {
     for (int x = 10; x < 13; ++x) EXPECT_TRUE(SkyAt(fused, x, y)) << x << "," << y;
   }
@@ -189,6 +264,8 @@ TEST(CityOnlyFusion, OptionsOutOfRangeAreRefused) {
   refused([](FusionOptions::CityOnly& c) { c.min_sky_to_wall = -1.0; });
   refused([](FusionOptions::CityOnly& c) { c.vote_radius_px = -1; });
   refused([](FusionOptions::CityOnly& c) { c.vote_min_share = 1.5; });
+  refused([](FusionOptions::CityOnly& c) { c.dark_max_spread = 1.5; });
+  refused([](FusionOptions::CityOnly& c) { c.dark_max_spread = -0.1; });
 }
 
 TEST(SegmentSkyFusion, OpenSkyFarBelowTheSegmentsSkyIsAWallWhateverThisImageSays) {

@@ -205,6 +205,14 @@ struct FusionOptions {
     /// sky").
     bool dark_blue_sky = true;
     bool dark_blue_bloom = true;
+    /// A pixel eq. 1 called dark votes for the sky (and is overturned) only where its 3x3 spread
+    /// (max - min) / max of the brightest channel is at most this: the shaded wall of a building
+    /// the model lacks is textured (seen clear 44: the false sky's spread 0.08 / 0.13 / 0.21 at the
+    /// 10th / 50th / 90th percentile, the image's open sky 0.03 / 0.05 / 0.07). A textured dark
+    /// pixel gets its vote back where two thirds of its window vote sky (the sky's own noise).
+    /// 0 = off; default 0.07, the dim sky's bar (docs/geometry_masks.md, "City model alone:
+    /// textured dark walls, session 20").
+    double dark_max_spread = 0.07;
     double dark_blue_max_warmth = -0.3;
     double dark_blue_min_relative_brightness = 0.2;
     double dark_blue_min_component_fraction = 0.01;

@@ -188,6 +188,10 @@ struct ReconstructOptions {
   /// session 20 (`--growth-dim-max-spread`; docs/geometry_masks.md, "The dim sky's smoothness bar,
   /// session 20").
   double unknown_growth_dim_max_spread = 0.07;
+  /// City model alone: a pixel eq. 1 called dark is overturned under the model's open sky only
+  /// where its 3x3 spread is at most this (FusionOptions::CityOnly::dark_max_spread); 0 = off, 0..1,
+  /// default 0.07 (`--city-dark-max-spread`).
+  double city_dark_max_spread = 0.07;
   /// Fused masks with lidar: the colour's sky in the safety margin is sky not measured instead of
   /// not sky (FusionOptions::margin_colour_sky_not_measured; docs/geometry_masks.md, "The
   /// colour's sky in the margin"). Default true (`--no-margin-colour-sky` turns it off).

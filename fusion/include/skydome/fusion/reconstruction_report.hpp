@@ -215,6 +215,7 @@ struct KnobsReport {
   bool unknown_growth_dim = true;
   double unknown_growth_dim_max_spread = 0.07;
   int fit_sparse_samples = 0;
+  double city_dark_max_spread = 0.07;
   bool margin_colour_sky = true;
   bool margin_colour_sky_city = true;
   bool growth_city = true;
