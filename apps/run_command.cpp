@@ -77,6 +77,8 @@ struct RunArgs {
   std::optional<double> smear_min_z;
   std::optional<double> growth_dim_max_spread;
   std::optional<double> city_dark_max_spread;
+  std::optional<double> fill_agrees_within;
+  std::optional<double> fill_disagrees_beyond;
   bool no_growth_pale_band = false;
   bool no_dark_blue_lidar = false;
   bool no_sky_ring = false;
@@ -187,6 +189,8 @@ void ApplyKnobs(const RunArgs& a, ReconstructOptions& o) {
   if (a.no_growth_dim) o.unknown_growth_dim = false;
   if (a.growth_dim_max_spread) o.unknown_growth_dim_max_spread = *a.growth_dim_max_spread;
   if (a.city_dark_max_spread) o.city_dark_max_spread = *a.city_dark_max_spread;
+  if (a.fill_agrees_within) o.fill_agrees_within = *a.fill_agrees_within;
+  if (a.fill_disagrees_beyond) o.fill_disagrees_beyond = *a.fill_disagrees_beyond;
   if (a.no_margin_colour_sky) o.margin_colour_sky = false;
   if (a.no_margin_colour_sky_city) o.margin_colour_sky_city = false;
   if (a.no_growth_city) o.growth_city = false;
@@ -369,6 +373,12 @@ void AddRunCommand(CLI::App& app) {
                   "sides (both), in the holes only (outside: every observed pixel its observed "
                   "mean), or on both sides only where the model agrees with the sky seen round the "
                   "pixel (adaptive, the default)");
+  cmd->add_option("--fill-agree-within", args->fill_agrees_within,
+                  "--fill-blend adaptive: the model agrees where every channel's observed-to-model ratio round the pixel "
+                  "lies within [1/A, A] (default 1.05)");
+  cmd->add_option("--fill-disagree-beyond", args->fill_disagrees_beyond,
+                  "--fill-blend adaptive: the model disagrees where a channel's ratio lies beyond [1/B, B] (default 1.15; "
+                  "1 < A < B)");
   cmd->add_option("--rays-per-pixel", args->rays_per_pixel,
                   "Fused masks: sub-pixel rays per pixel, 1, 4 or 9 (balanced 1)");
   cmd->add_option("--coarse-step", args->coarse_step_px,

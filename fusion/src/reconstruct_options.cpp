@@ -212,6 +212,10 @@ void ReconstructOptions::Check() const {
       clear_without_perez_min_blue_share > 1) {
     throw InputError("clear_without_perez_min_blue_share must be in [0, 1]");
   }
+  if (!(fill_agrees_within > 1) || !(fill_disagrees_beyond > fill_agrees_within) || !std::isfinite(fill_disagrees_beyond)) {
+    throw InputError("--fill-agree-within and --fill-disagree-beyond need 1 < A < B, not " +
+                     std::to_string(fill_agrees_within) + " and " + std::to_string(fill_disagrees_beyond));
+  }
   if (!std::isfinite(city_dark_max_spread) || city_dark_max_spread < 0 || city_dark_max_spread > 1) {
     throw InputError("--city-dark-max-spread must be in [0, 1] (0: off), not " + std::to_string(city_dark_max_spread));
   }

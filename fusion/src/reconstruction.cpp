@@ -145,6 +145,8 @@ void StartReport(const SegmentManifest& m, const ReconstructOptions& o, int thre
   r.knobs.min_covered_share = o.min_covered_share;
   r.knobs.fill_scale_to_observed = o.fill_scale_to_observed;
   r.knobs.fill_blend = ToString(o.fill_blend);
+  r.knobs.fill_agrees_within = o.fill_agrees_within;
+  r.knobs.fill_disagrees_beyond = o.fill_disagrees_beyond;
   r.knobs.sky_edge_ramp_px = o.sky_edge_ramp_px;
   r.knobs.overlap_scale = o.overlap_scale;
   r.knobs.uncorrected_images_yield = o.uncorrected_images_yield;
@@ -752,6 +754,8 @@ class Pipeline {
     filling.min_covered_share = o_.min_covered_share;
     filling.scale_model_to_observed = o_.fill_scale_to_observed;
     filling.blend = o_.fill_blend;
+    filling.model_agrees_within = o_.fill_agrees_within;
+    filling.model_disagrees_beyond = o_.fill_disagrees_beyond;
     // The model on the grid once for both domes and the model dome (the same values as three
     // evaluations); the uncorrected and corrected domes side by side.
     const ModelOnDome model_on_dome = EvaluateModelOnDome(settings_.grid, model_.radiance);

@@ -248,6 +248,8 @@ std::string ReportJson(const ReconstructionReport& r) {
                  {"min_covered_share", Number(r.knobs.min_covered_share)},
                  {"fill_scale", r.knobs.fill_scale_to_observed ? "observed" : "none"},
                  {"fill_blend", r.knobs.fill_blend},
+                 {"fill_agrees_within", Number(r.knobs.fill_agrees_within)},
+                 {"fill_disagrees_beyond", Number(r.knobs.fill_disagrees_beyond)},
                  {"sky_edge_ramp", r.knobs.sky_edge_ramp_px},
                  {"overlap_scale", Number(r.knobs.overlap_scale)},
                  {"uncorrected_images_yield", r.knobs.uncorrected_images_yield},

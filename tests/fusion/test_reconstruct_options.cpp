@@ -251,6 +251,13 @@ TEST(ReconstructOptionsCheck, KnobsOutOfRangeListTheValidValues) {
   o.fit_sparse_samples = 65537;
   EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fit-sparse-samples 65537"), std::string::npos);
   o = {};
+  EXPECT_EQ(o.fill_agrees_within, 1.05);
+  EXPECT_EQ(o.fill_disagrees_beyond, 1.15);
+  o.fill_agrees_within = 1.0;
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("need 1 < A < B"), std::string::npos);
+  o.fill_agrees_within = 1.2;  // above B
+  EXPECT_NE(MessageOf([&] { o.Check(); }).find("--fill-disagree-beyond"), std::string::npos);
+  o = {};
   o.unknown_growth_dim_max_spread = 1.5;
   EXPECT_NE(MessageOf([&] { o.Check(); }).find("--growth-dim-max-spread must be in [0, 1]"), std::string::npos);
   o.unknown_growth_dim_max_spread = std::nan("");

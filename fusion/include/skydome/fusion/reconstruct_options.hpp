@@ -415,6 +415,15 @@ struct ReconstructOptions {
   /// kAdaptive), but with session 18's masks kAdaptive wins on the development seeds (observed
   /// mean 3.77 -> 3.21 %; docs/dome_aggregation.md, "Where the model is off").
   FillBlend fill_blend = FillBlend::kAdaptive;
+  /// kAdaptive's agreement: the model agrees where every channel's observed-to-model ratio round
+  /// the pixel lies within [1/a, a] and disagrees beyond [1/b, b] (HoleFillingOptions::
+  /// model_agrees_within, model_disagrees_beyond; `--fill-agree-within a`, `--fill-disagree-beyond
+  /// b`, 1 < a < b). 1.05 and 1.15 since session 20 (1.25 and 1.5 before): a clear Perez sky is
+  /// 11-18 % bright 0-5 deg above the horizon, which "agreed", and the band pulled the measured
+  /// horizon (accurate to 0.2 % in the images) 5 % bright; full segment, balanced, observed 0.98 ->
+  /// 0.54 % (docs/dome_aggregation.md, "The agreement's bars, session 20").
+  double fill_agrees_within = 1.05;
+  double fill_disagrees_beyond = 1.15;
 
   /// The options of a preset (threads and masks at their defaults).
   static ReconstructOptions FromPreset(Preset preset);

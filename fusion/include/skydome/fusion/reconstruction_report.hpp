@@ -266,6 +266,8 @@ struct KnobsReport {
   double min_covered_share = 0;
   bool fill_scale_to_observed = false;
   std::string fill_blend = "both";
+  double fill_agrees_within = 1.05;
+  double fill_disagrees_beyond = 1.15;
   int sky_edge_ramp_px = 0;
   double overlap_scale = 0;
   bool uncorrected_images_yield = true;
