@@ -112,6 +112,8 @@ struct HoleFillingOptions {
   /// model agrees where every channel's Q lies within [1/a, a] (a = model_agrees_within), and
   /// disagrees where one lies beyond [1/b, b] (b = model_disagrees_beyond); in between the band's
   /// pull towards the model is scaled down linearly in max |ln Q|. 1 < a < b.
+  /// The library's defaults; `skydome run` (ReconstructOptions::fill_agrees_within and
+  /// fill_disagrees_beyond) sets 1.05 and 1.15 since session 20.
   double model_agrees_within = 1.25;
   double model_disagrees_beyond = 1.5;
   void Check() const;
