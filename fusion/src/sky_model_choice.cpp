@@ -55,8 +55,6 @@ int PerImageMaxPerCell(const ReconstructOptions& options) {
 
 namespace {
 
-int DistinctCells(const std::vector<SkySample>& samples) { return CoveredDomeCells(samples); }
-
 PerezGradationGuard GradationGuard(const ReconstructOptions& options) {
   return options.perez_a_box ? PerezGradationGuard::kABox : PerezGradationGuard::kZenithFloor;
 }
@@ -187,7 +185,7 @@ double BlueShare(const ModelChoiceInputs& in) {
 bool StandInIfFewReliable(std::vector<SkySample>& samples, int min_samples, int min_cells) {
   const std::vector<SkySample> reliable = ReliableOnly(samples);
   if (reliable.empty() || reliable.size() == samples.size()) return false;
-  if (static_cast<int>(reliable.size()) >= min_samples && DistinctCells(reliable) >= min_cells) return false;
+  if (static_cast<int>(reliable.size()) >= min_samples && CoveredDomeCells(reliable) >= min_cells) return false;
   for (SkySample& s : samples) s.reliable = true;
   return true;
 }
@@ -212,11 +210,11 @@ std::optional<std::vector<SkySample>> ThinBluePool(const ModelChoiceInputs& in, 
   const std::vector<SkySample> reliable = ReliableOnly(blue);
   if (reliable.empty() || reliable.size() == blue.size()) return std::nullopt;
   const int count = static_cast<int>(reliable.size());
-  if (count >= options.min_fit_samples && DistinctCells(reliable) >= options.thin_blue_min_cells) return std::nullopt;
+  if (count >= options.min_fit_samples && CoveredDomeCells(reliable) >= options.thin_blue_min_cells) return std::nullopt;
   // Perez would not be offered on the pool either; under broken cloud the clouds are the sky.
   if (BlueShare(in) < std::max(options.min_blue_share, options.thin_blue_min_blue_share)) return std::nullopt;
   std::vector<SkySample> pool = PooledBlue(blue, options);
-  if (static_cast<int>(pool.size()) < PerezMinFitSamples(options) || DistinctCells(pool) < options.min_fit_cells)
+  if (static_cast<int>(pool.size()) < PerezMinFitSamples(options) || CoveredDomeCells(pool) < options.min_fit_cells)
     return std::nullopt;
   return pool;
 }
@@ -238,7 +236,7 @@ std::vector<SkySample> FitBlue(const ModelChoiceInputs& in, const ReconstructOpt
   const std::vector<SkySample> reliable = ReliableOnly(blue);
   if (why)
     *why << "reliable blue sky too thin to carry the dome (" << reliable.size() << " fit samples in "
-         << DistinctCells(reliable) << " dome cells, need " << options.min_fit_samples << " in "
+         << CoveredDomeCells(reliable) << " dome cells, need " << options.min_fit_samples << " in "
          << options.thin_blue_min_cells << "): the model is fitted on the blue sky of "
          << (options.thin_blue_keep_reliable ? "all images" : "the other images, as with no reliable one") << "; ";
   if (report)
@@ -279,7 +277,7 @@ std::optional<ChosenSkyModel> Selected(const std::vector<SkySample>& sky, const 
     } else if (selection.scale && ScaleIsUsable(*selection.scale)) {
       ModelReport scaled = report;
       scaled.fit_samples = selection.scale->sample_count;
-      scaled.fit_cells = DistinctCells(selection.scored_on == "blue sky" ? blue : in.sky_fit_samples);
+      scaled.fit_cells = CoveredDomeCells(selection.scored_on == "blue sky" ? blue : in.sky_fit_samples);
       chosen = SelectedScaleModel(selection.model, *selection.scale, in.sun_dir_enu, std::move(scaled));
     } else {
       why << "the selected model " << selection.chosen << " is not usable; ";
@@ -352,7 +350,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   }
   const std::vector<SkySample> reliable_blue = ReliableOnly(blue);
   report.fit_samples = static_cast<int>(reliable_blue.size());
-  report.fit_cells = DistinctCells(reliable_blue);
+  report.fit_cells = CoveredDomeCells(reliable_blue);
 
   const int min_samples = PerezMinFitSamples(options);
   const bool enough = report.fit_samples >= min_samples && report.fit_cells >= options.min_fit_cells &&
@@ -393,7 +391,7 @@ ChosenSkyModel ChooseSkyModel(const ModelChoiceInputs& in, const ReconstructOpti
   ScaleFitOptions scale_options;
   scale_options.reliable_only = false;
   report.fit_samples = static_cast<int>(in.sky_fit_samples.size());
-  report.fit_cells = DistinctCells(in.sky_fit_samples);
+  report.fit_cells = CoveredDomeCells(in.sky_fit_samples);
   try {
     const ScaleFitResult overcast = FitCieOvercastSkyScale(in.sky_fit_samples, scale_options);
     if (ScaleIsUsable(overcast)) {
